@@ -1,0 +1,90 @@
+# manipopt: manipulability-maximising continuous-time trajectory optimisation on Ceres.
+cmake_minimum_required(VERSION 3.16)
+project(manipopt VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(MANIPOPT_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(MANIPOPT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(MANIPOPT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+# Every executable lands in <build>/bin/.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+if(MANIPOPT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Ceres 2.1 REQUIRED)
+find_package(urdfdom REQUIRED)  # its config has no version file
+find_package(ccd REQUIRED)
+find_package(fcl REQUIRED)
+find_package(yaml-cpp REQUIRED)
+
+include(GNUInstallDirs)
+set(MANIPOPT_WARNINGS -Wall -Wextra)
+
+# ---------------------------------------------------------------------------- library
+add_library(manipopt
+  kinematics/robot_model.cc
+  kinematics/kinematics.cc
+  kinematics/manipulability.cc
+  kinematics/inspection.cc
+  solver/json_writer.cc
+)
+add_library(manipopt::manipopt ALIAS manipopt)
+target_include_directories(manipopt PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/manipopt>)
+target_link_libraries(manipopt
+  PUBLIC Eigen3::Eigen Ceres::ceres
+  PRIVATE urdfdom::urdfdom_model)
+target_compile_options(manipopt PRIVATE ${MANIPOPT_WARNINGS})
+set_target_properties(manipopt PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# ---------------------------------------------------------------------------- CLI
+add_executable(manipopt_cli
+  solver/cli/main.cc
+  solver/cli/arguments.cc
+  solver/cli/inspect_command.cc
+)
+set_target_properties(manipopt_cli PROPERTIES OUTPUT_NAME manipopt)
+target_link_libraries(manipopt_cli PRIVATE manipopt)
+target_compile_options(manipopt_cli PRIVATE ${MANIPOPT_WARNINGS})
+
+# ---------------------------------------------------------------------------- install
+install(TARGETS manipopt manipopt_cli EXPORT manipoptTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+foreach(module core factors kinematics solver)
+  install(DIRECTORY ${module}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/manipopt/${module}
+    FILES_MATCHING PATTERN "*.h" PATTERN "cli" EXCLUDE)
+endforeach()
+install(DIRECTORY configs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/manipopt/configs)
+install(EXPORT manipoptTargets NAMESPACE manipopt::
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/manipopt)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/manipoptConfig.cmake.in
+  ${CMAKE_BINARY_DIR}/manipoptConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/manipopt)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/manipoptConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/manipoptConfig.cmake ${CMAKE_BINARY_DIR}/manipoptConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/manipopt)
+
+# ---------------------------------------------------------------------------- tests, benchmarks
+if(MANIPOPT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(MANIPOPT_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,78 @@
+// Kinematics hot path per robot: FK+J, FK+J+index, and the full gradient evaluation
+// (FK, J, ∂J, index, gradient) that every manipulability factor performs once per point.
+// Run: build/bin/manipopt_bench_kinematics --benchmark_repetitions=10
+//        --benchmark_report_aggregates_only=true   (medians are the reported figures)
+#include <random>
+#include <string>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+
+#include "kinematics/kinematics.h"
+#include "kinematics/manipulability.h"
+#include "kinematics/robot_model.h"
+
+namespace manipopt {
+namespace {
+
+// A fixed, seeded set of configurations within the limits, cycled through so that neither the
+// branch predictor nor the cache sees one point only.
+std::vector<Eigen::VectorXd> Configurations(const RobotModel& model) {
+  std::mt19937 rng(42);
+  std::vector<Eigen::VectorXd> out;
+  for (int i = 0; i < 64; ++i) {
+    Eigen::VectorXd q(model.num_joints());
+    for (int j = 0; j < model.num_joints(); ++j) {
+      q[j] = std::uniform_real_distribution<double>(model.joints()[j].lower,
+                                                    model.joints()[j].upper)(rng);
+    }
+    out.push_back(q);
+  }
+  return out;
+}
+
+RobotModel Load(const std::string& stem) {
+  return RobotModel::FromUrdfFile(std::string(MANIPOPT_SOURCE_DIR) + "/configs/robots/" + stem +
+                                  ".urdf");
+}
+
+enum class Measure { kJacobian, kIndex, kGradient };
+
+void Run(benchmark::State& state, const std::string& stem, Measure measure) {
+  const RobotModel model = Load(stem);
+  const std::vector<Eigen::VectorXd> configurations = Configurations(model);
+  KinematicsData data(model);
+  JointVector gradient(model.num_joints());
+  size_t i = 0;
+  for (auto _ : state) {
+    const Eigen::VectorXd& q = configurations[i++ % configurations.size()];
+    ComputeForwardKinematics(model, q, &data);
+    if (measure == Measure::kIndex) {
+      benchmark::DoNotOptimize(Manipulability(data.jacobian, ManipulabilityRows::kAll));
+    } else if (measure == Measure::kGradient) {
+      ComputeJacobianDerivatives(model, &data);
+      benchmark::DoNotOptimize(ManipulabilityWithGradient(data, ManipulabilityRows::kAll, &gradient));
+    }
+    benchmark::DoNotOptimize(data.jacobian.data());
+    benchmark::ClobberMemory();
+  }
+}
+
+void BM_ur10_FkJacobian(benchmark::State& s) { Run(s, "ur10", Measure::kJacobian); }
+void BM_ur10_FkJacobianIndex(benchmark::State& s) { Run(s, "ur10", Measure::kIndex); }
+void BM_ur10_FullGradient(benchmark::State& s) { Run(s, "ur10", Measure::kGradient); }
+void BM_panda_FkJacobian(benchmark::State& s) { Run(s, "panda", Measure::kJacobian); }
+void BM_panda_FkJacobianIndex(benchmark::State& s) { Run(s, "panda", Measure::kIndex); }
+void BM_panda_FullGradient(benchmark::State& s) { Run(s, "panda", Measure::kGradient); }
+
+BENCHMARK(BM_ur10_FkJacobian);
+BENCHMARK(BM_ur10_FkJacobianIndex);
+BENCHMARK(BM_ur10_FullGradient);
+BENCHMARK(BM_panda_FkJacobian);
+BENCHMARK(BM_panda_FkJacobianIndex);
+BENCHMARK(BM_panda_FullGradient);
+
+}  // namespace
+}  // namespace manipopt
+
+BENCHMARK_MAIN();

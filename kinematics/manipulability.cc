@@ -1,0 +1,215 @@
+// Yoshikawa index and gradient: Cholesky fast path, SVD product form near singularities.
+#include "kinematics/manipulability.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/SVD>
+
+#include <algorithm>
+#include <limits>
+
+namespace manipopt {
+namespace {
+
+using RowBlock = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, 6,
+                               kMaxJoints>;
+using Gram = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxJoints,
+                           kMaxJoints>;
+using Svd = Eigen::JacobiSVD<RowBlock>;
+
+// The Cholesky formulas lose digits in proportion to cond(G) = (σ_max/σ_min)², G the Gram
+// matrix. 1/(tr G · tr G⁻¹) is a cheap lower bound on 1/cond(G) (within a factor k² of it);
+// below this bound (σ_min/σ_max ≲ 3e-4 at worst, errors ≲ 1e-9 relative) the SVD product form
+// takes over. Cholesky pivots alone are no safe test: they can stay large while σ_min is tiny.
+constexpr double kCholeskyMinReciprocalCondition = 1e-7;
+
+struct RowRange {
+  int first;
+  int count;
+};
+
+RowRange Range(ManipulabilityRows rows) {
+  switch (rows) {
+    case ManipulabilityRows::kTranslational: return {0, 3};
+    case ManipulabilityRows::kRotational: return {3, 3};
+    case ManipulabilityRows::kAll: break;
+  }
+  return {0, 6};
+}
+
+// ∂m/∂q_j = ⟨∂A/∂q_j, B⟩_F for every j, reading the row block of each stored ∂J/∂q_j in place.
+template <typename Block>
+void Contract(const std::vector<Jacobian>& derivatives, const RowRange& range, const Block& b,
+              JointVector* gradient) {
+  const int n = static_cast<int>(b.cols());
+  gradient->resize(n);
+  for (int j = 0; j < n; ++j) {
+    const Eigen::Map<const Block, 0, Eigen::OuterStride<6>> d(
+        derivatives[j].data() + range.first, range.count, n);
+    (*gradient)[j] = d.cwiseProduct(b).sum();
+  }
+}
+
+// The index as Π L_ii; false when the Gram matrix is too ill-conditioned for it.
+template <typename Gram>
+bool AcceptCholesky(const Gram& gram, const Eigen::LLT<Gram>& llt, double* index) {
+  if (llt.info() != Eigen::Success) return false;
+  // tr G⁻¹ = ‖L⁻¹‖²_F.
+  const Gram l_inverse = llt.matrixL().solve(Gram::Identity(gram.rows(), gram.cols()));
+  const double reciprocal_condition_bound = 1.0 / (gram.trace() * l_inverse.squaredNorm());
+  if (!(reciprocal_condition_bound > kCholeskyMinReciprocalCondition)) return false;
+  *index = llt.matrixLLT().diagonal().prod();
+  return true;
+}
+
+// Cholesky path: m = Π L_ii and ∂m = m·tr(∂A A⁺) = ⟨∂A, m·(AAᵀ)⁻¹A⟩ (or m·A(AᵀA)⁻¹ if n < k).
+// Block is a fixed-size type for the common shapes (so Eigen unrolls) or RowBlock otherwise.
+// Returns false, leaving the SVD path to the caller, when the Gram matrix is ill-conditioned.
+template <typename Block>
+bool CholeskyPath(const Jacobian& jacobian, const RowRange& range,
+                  const std::vector<Jacobian>* derivatives, double* index,
+                  JointVector* gradient) {
+  constexpr int kRows = Block::RowsAtCompileTime, kMaxRows = Block::MaxRowsAtCompileTime;
+  constexpr int kCols = Block::ColsAtCompileTime, kMaxCols = Block::MaxColsAtCompileTime;
+  const Block a = jacobian.block(range.first, 0, range.count, jacobian.cols());
+  Block b(a.rows(), a.cols());
+  if (a.cols() >= a.rows()) {
+    using Gram = Eigen::Matrix<double, kRows, kRows, Eigen::ColMajor, kMaxRows, kMaxRows>;
+    const Gram gram = a * a.transpose();
+    const Eigen::LLT<Gram> llt(gram);
+    if (!AcceptCholesky(gram, llt, index)) return false;
+    if (derivatives) b = llt.solve(a);
+  } else {
+    using Gram = Eigen::Matrix<double, kCols, kCols, Eigen::ColMajor, kMaxCols, kMaxCols>;
+    const Gram gram = a.transpose() * a;
+    const Eigen::LLT<Gram> llt(gram);
+    if (!AcceptCholesky(gram, llt, index)) return false;
+    if (derivatives) b = a * llt.solve(Gram::Identity(a.cols(), a.cols()));
+  }
+  if (derivatives) {
+    b *= *index;
+    Contract(*derivatives, range, b, gradient);
+  }
+  return true;
+}
+
+bool DispatchCholeskyPath(const Jacobian& jacobian, const RowRange& range,
+                          const std::vector<Jacobian>* derivatives, double* index,
+                          JointVector* gradient) {
+  const int n = static_cast<int>(jacobian.cols());
+  if (range.count == 6 && n == 6) {
+    return CholeskyPath<Eigen::Matrix<double, 6, 6>>(jacobian, range, derivatives, index, gradient);
+  }
+  if (range.count == 6 && n == 7) {
+    return CholeskyPath<Eigen::Matrix<double, 6, 7>>(jacobian, range, derivatives, index, gradient);
+  }
+  if (range.count == 3 && n == 6) {
+    return CholeskyPath<Eigen::Matrix<double, 3, 6>>(jacobian, range, derivatives, index, gradient);
+  }
+  if (range.count == 3 && n == 7) {
+    return CholeskyPath<Eigen::Matrix<double, 3, 7>>(jacobian, range, derivatives, index, gradient);
+  }
+  return CholeskyPath<RowBlock>(jacobian, range, derivatives, index, gradient);
+}
+
+// SVD path, exact at and near singularities: from A = UΣVᵀ,
+// ∂m = Σ_k (Π_{l≠k} σ_l) u_kᵀ ∂A v_k, so B = U diag(w) Vᵀ with w_k = Π_{l≠k} σ_l.
+double SvdPath(const Jacobian& jacobian, const RowRange& range,
+               const std::vector<Jacobian>& derivatives, JointVector* gradient) {
+  const RowBlock a = jacobian.block(range.first, 0, range.count, jacobian.cols());
+  const Svd svd(a, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  const auto& sigma = svd.singularValues();
+  const int k = static_cast<int>(sigma.size());
+  // w_k from prefix and suffix products: no division, exact when some σ are zero.
+  SingularValues prefix(k), w(k);
+  double running = 1.0;
+  for (int i = 0; i < k; ++i) {
+    prefix[i] = running;
+    running *= sigma[i];
+  }
+  const double index = running;
+  running = 1.0;
+  for (int i = k - 1; i >= 0; --i) {
+    w[i] = prefix[i] * running;
+    running *= sigma[i];
+  }
+  RowBlock b(a.rows(), a.cols());
+  b.noalias() = svd.matrixU() * w.asDiagonal() * svd.matrixV().transpose();
+  Contract(derivatives, range, b, gradient);
+  return index;
+}
+
+}  // namespace
+
+const char* ToString(ManipulabilityRows rows) {
+  switch (rows) {
+    case ManipulabilityRows::kTranslational: return "translational";
+    case ManipulabilityRows::kRotational: return "rotational";
+    case ManipulabilityRows::kAll: break;
+  }
+  return "all";
+}
+
+bool ParseManipulabilityRows(const std::string& text, ManipulabilityRows* rows) {
+  for (ManipulabilityRows r : {ManipulabilityRows::kAll, ManipulabilityRows::kTranslational,
+                               ManipulabilityRows::kRotational}) {
+    if (text == ToString(r)) {
+      *rows = r;
+      return true;
+    }
+  }
+  return false;
+}
+
+double Manipulability(const Jacobian& jacobian, ManipulabilityRows rows) {
+  double index = 0.0;
+  if (DispatchCholeskyPath(jacobian, Range(rows), nullptr, &index, nullptr)) return index;
+  return ComputeSingularValues(jacobian, rows).prod();
+}
+
+double ManipulabilityWithGradient(const KinematicsData& data, ManipulabilityRows rows,
+                                  JointVector* gradient) {
+  const RowRange range = Range(rows);
+  double index = 0.0;
+  if (DispatchCholeskyPath(data.jacobian, range, &data.jacobian_derivatives, &index, gradient)) {
+    return index;
+  }
+  return SvdPath(data.jacobian, range, data.jacobian_derivatives, gradient);
+}
+
+SingularValues ComputeSingularValues(const Jacobian& jacobian, ManipulabilityRows rows) {
+  const RowRange range = Range(rows);
+  const RowBlock a = jacobian.middleRows(range.first, range.count);
+  return Svd(a).singularValues();
+}
+
+double InverseCondition(const Jacobian& jacobian, ManipulabilityRows rows) {
+  const SingularValues sigma = ComputeSingularValues(jacobian, rows);
+  const double largest = sigma[0];
+  return largest > 0.0 ? sigma[sigma.size() - 1] / largest : 0.0;
+}
+
+}  // namespace manipopt
+
+namespace manipopt {
+
+double JointSpeedForTipTwist(const Jacobian& jacobian, const Twist& twist) {
+  const RowBlock a = jacobian;
+  const Svd svd(a, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  const auto& sigma = svd.singularValues();
+  // Directions with σ below this are numerically singular: a motion along them is impossible.
+  const double cutoff = 1e-12 * std::max(1.0, sigma[0]);
+  JointVector speed = JointVector::Zero(a.cols());
+  Twist reached = Twist::Zero();
+  for (int k = 0; k < sigma.size(); ++k) {
+    if (sigma[k] <= cutoff) continue;
+    const double along = svd.matrixU().col(k).dot(twist);
+    reached += along * svd.matrixU().col(k);
+    speed += (along / sigma[k]) * svd.matrixV().col(k);
+  }
+  if ((twist - reached).norm() > 1e-9 * std::max(twist.norm(), 1e-300)) {
+    return std::numeric_limits<double>::infinity();
+  }
+  return speed.lpNorm<Eigen::Infinity>();
+}
+
+}  // namespace manipopt

@@ -1,0 +1,53 @@
+// Manipulability measures of a Jacobian and their analytic gradients.
+//
+// The Yoshikawa index of a row block A (k×n) of J is m = √det(AAᵀ) = σ₁⋯σ_k (for n < k it is
+// generalised to √det(AᵀA) = σ₁⋯σ_n). Its gradient uses Cholesky when A is well conditioned
+// and the singular-value product form otherwise, so it is finite and exact at and near
+// singular configurations (docs/kinematics.md).
+#pragma once
+
+#include <string>
+
+#include <Eigen/Core>
+
+#include "kinematics/kinematics.h"
+
+namespace manipopt {
+
+/// Which rows of J the index measures.
+enum class ManipulabilityRows { kAll, kTranslational, kRotational };
+
+/// "all", "translational" or "rotational".
+const char* ToString(ManipulabilityRows rows);
+/// Parses the names of ToString; returns false for anything else.
+bool ParseManipulabilityRows(const std::string& text, ManipulabilityRows* rows);
+
+/// Singular values of a row block, descending (min(k, n) of them).
+using SingularValues = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, 6, 1>;
+
+/// \brief The Yoshikawa index of the selected rows of J.
+double Manipulability(const Jacobian& jacobian, ManipulabilityRows rows);
+
+/// \brief The index and its gradient with respect to q (∂m/∂q_j, n values).
+/// Requires ComputeForwardKinematics and ComputeJacobianDerivatives on data. Allocation-free.
+double ManipulabilityWithGradient(const KinematicsData& data, ManipulabilityRows rows,
+                                  JointVector* gradient);
+
+/// \brief Singular values of the selected rows of J, descending.
+SingularValues ComputeSingularValues(const Jacobian& jacobian, ManipulabilityRows rows);
+
+/// \brief σ_min / σ_max of the selected rows (0 at a singularity, 1 when isotropic).
+double InverseCondition(const Jacobian& jacobian, ManipulabilityRows rows);
+
+}  // namespace manipopt
+
+namespace manipopt {
+
+/// A tip twist [v; ω] in the base frame.
+using Twist = Eigen::Matrix<double, 6, 1>;
+
+/// \brief ‖J⁺ẋ‖∞: the largest joint speed needed to move the tip with twist ẋ (minimum-norm
+/// joint velocity). +inf when ẋ leaves the range of J (the motion is impossible there).
+double JointSpeedForTipTwist(const Jacobian& jacobian, const Twist& twist);
+
+}  // namespace manipopt

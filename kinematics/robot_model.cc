@@ -1,0 +1,270 @@
+// Reads a URDF with urdfdom and folds the base-to-tip chain into RobotModel.
+#include "kinematics/robot_model.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <mutex>
+#include <regex>
+#include <sstream>
+
+#include <console_bridge/console.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include "core/error.h"
+
+namespace manipopt {
+namespace {
+
+// urdfdom reports parse errors through console_bridge; collect them so that our exception can
+// say why, instead of letting them go to stderr.
+class CollectingOutputHandler : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && first_error_.empty()) {
+      first_error_ = text;
+    }
+  }
+  const std::string& first_error() const { return first_error_; }
+
+ private:
+  std::string first_error_;
+};
+
+urdf::ModelInterfaceSharedPtr ParseUrdf(const std::string& xml, std::string* error) {
+  static std::mutex console_mutex;  // console_bridge's handler is process-global
+  std::lock_guard<std::mutex> lock(console_mutex);
+  CollectingOutputHandler handler;
+  console_bridge::OutputHandler* previous = console_bridge::getOutputHandler();
+  console_bridge::useOutputHandler(&handler);
+  urdf::ModelInterfaceSharedPtr model;
+  try {
+    model = urdf::parseURDF(xml);
+  } catch (const std::exception& e) {
+    model.reset();
+    if (handler.first_error().empty()) *error = e.what();
+  }
+  console_bridge::useOutputHandler(previous);
+  if (!model && error->empty()) *error = handler.first_error();
+  return model;
+}
+
+// 1-based line of the element <tag ... name="value">, 0 if it cannot be found.
+int LineOfElement(const std::string& xml, const std::string& tag, const std::string& value) {
+  std::string escaped;
+  for (char c : value) {
+    if (std::string("\\^$.|?*+()[]{}").find(c) != std::string::npos) escaped += '\\';
+    escaped += c;
+  }
+  const std::regex pattern("<" + tag + "\\b[^>]*\\bname\\s*=\\s*[\"']" + escaped + "[\"']");
+  std::smatch match;
+  if (!std::regex_search(xml, match, pattern)) return 0;
+  const auto offset = match.position(0);
+  return 1 + static_cast<int>(std::count(xml.begin(), xml.begin() + offset, '\n'));
+}
+
+Eigen::Isometry3d ToIsometry(const urdf::Pose& pose) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translation() << pose.position.x, pose.position.y, pose.position.z;
+  t.linear() = Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y,
+                                  pose.rotation.z).normalized().toRotationMatrix();
+  return t;
+}
+
+bool IsFinite(const Eigen::Isometry3d& t) { return t.matrix().allFinite(); }
+
+struct Leaf {
+  urdf::LinkConstSharedPtr link;
+  urdf::LinkConstSharedPtr anchor;  // nearest ancestor reached by a moving joint (or the base)
+  int fixed_steps = 0;              // fixed joints between anchor and leaf
+};
+
+void CollectLeaves(const urdf::LinkConstSharedPtr& link, std::vector<Leaf>* leaves) {
+  if (link->child_links.empty()) {
+    Leaf leaf{link, link, 0};
+    leaves->push_back(leaf);
+    return;
+  }
+  for (const auto& child : link->child_links) CollectLeaves(child, leaves);
+}
+
+}  // namespace
+
+RobotModel RobotModel::FromUrdfFile(const std::string& path, const std::string& base,
+                                    const std::string& tip) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error("cannot read URDF file", path);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  if (in.bad()) throw Error("cannot read URDF file", path);
+  return FromUrdfString(buffer.str(), base, tip, path);
+}
+
+RobotModel RobotModel::FromUrdfString(const std::string& xml, const std::string& base,
+                                      const std::string& tip, const std::string& source) {
+  std::string parse_error;
+  const urdf::ModelInterfaceSharedPtr urdf = ParseUrdf(xml, &parse_error);
+  if (!urdf || !urdf->getRoot()) {
+    throw Error("invalid URDF" + (parse_error.empty() ? std::string() : ": " + parse_error),
+                source);
+  }
+
+  // Base link.
+  urdf::LinkConstSharedPtr base_link = urdf->getRoot();
+  if (!base.empty()) {
+    base_link = urdf->getLink(base);
+    if (!base_link) throw Error("no link named '" + base + "' in the URDF", source, "base");
+  }
+
+  // Tip link: given, or the unique leaf below the base. Tool frames hung off the flange by
+  // fixed joints (e.g. the Panda's hand TCP) do not make the choice ambiguous: among leaves that
+  // share the same last moving link, the one fewest fixed joints away (the flange) is chosen.
+  urdf::LinkConstSharedPtr tip_link;
+  if (!tip.empty()) {
+    tip_link = urdf->getLink(tip);
+    if (!tip_link) throw Error("no link named '" + tip + "' in the URDF", source, "tip");
+  } else {
+    std::vector<Leaf> leaves;
+    CollectLeaves(base_link, &leaves);
+    for (Leaf& leaf : leaves) {
+      while (leaf.anchor != base_link && leaf.anchor->parent_joint &&
+             leaf.anchor->parent_joint->type == urdf::Joint::FIXED) {
+        leaf.anchor = leaf.anchor->getParent();
+        ++leaf.fixed_steps;
+      }
+    }
+    bool one_anchor = true;
+    const Leaf* nearest = &leaves.front();
+    int nearest_count = 0;
+    for (const Leaf& leaf : leaves) {
+      one_anchor = one_anchor && leaf.anchor == leaves.front().anchor;
+      if (leaf.fixed_steps < nearest->fixed_steps) {
+        nearest = &leaf;
+        nearest_count = 0;
+      }
+      if (leaf.fixed_steps == nearest->fixed_steps) ++nearest_count;
+    }
+    if (!one_anchor || nearest_count != 1) {
+      std::string names;
+      for (const Leaf& leaf : leaves) names += (names.empty() ? "" : ", ") + leaf.link->name;
+      throw Error("the tip link is ambiguous (leaf links: " + names + "); give it explicitly",
+                  source, "tip");
+    }
+    tip_link = nearest->link;
+  }
+
+  // Walk up from the tip to the base, then fold the chain from the base down.
+  std::vector<urdf::LinkConstSharedPtr> chain;  // base ... tip
+  for (urdf::LinkConstSharedPtr link = tip_link; link; link = link->getParent()) {
+    chain.insert(chain.begin(), link);
+    if (link == base_link) break;
+  }
+  if (chain.front() != base_link) {
+    throw Error("tip link '" + tip_link->name + "' is not below base link '" + base_link->name +
+                    "'",
+                source, "tip", LineOfElement(xml, "link", tip_link->name));
+  }
+
+  RobotModel model;
+  model.name_ = urdf->getName();
+  model.links_.push_back(Link{base_link->name, -1, Eigen::Isometry3d::Identity()});
+  Eigen::Isometry3d since_last_joint = Eigen::Isometry3d::Identity();
+  for (size_t i = 1; i < chain.size(); ++i) {
+    const urdf::JointConstSharedPtr& uj = chain[i]->parent_joint;
+    const int line = LineOfElement(xml, "joint", uj->name);
+    const Eigen::Isometry3d origin = ToIsometry(uj->parent_to_joint_origin_transform);
+    if (!IsFinite(origin)) throw Error("joint origin is not finite", source, uj->name, line);
+    if (uj->mimic) {
+      throw Error("mimic joints are not supported on the chain", source, uj->name, line);
+    }
+    since_last_joint = since_last_joint * origin;
+    if (uj->type == urdf::Joint::FIXED) {
+      model.links_.push_back(Link{chain[i]->name, model.num_joints() - 1, since_last_joint});
+      continue;
+    }
+    Joint joint;
+    joint.name = uj->name;
+    switch (uj->type) {
+      case urdf::Joint::REVOLUTE: joint.type = JointType::kRevolute; break;
+      case urdf::Joint::CONTINUOUS: joint.type = JointType::kContinuous; break;
+      case urdf::Joint::PRISMATIC: joint.type = JointType::kPrismatic; break;
+      case urdf::Joint::FLOATING:
+        throw Error("floating joints are not supported on the chain", source, uj->name, line);
+      case urdf::Joint::PLANAR:
+        throw Error("planar joints are not supported on the chain", source, uj->name, line);
+      default:
+        throw Error("unknown joint type", source, uj->name, line);
+    }
+    joint.origin = since_last_joint;
+    joint.axis << uj->axis.x, uj->axis.y, uj->axis.z;
+    const double axis_norm = joint.axis.norm();
+    if (!std::isfinite(axis_norm) || axis_norm < 1e-9) {
+      throw Error("joint axis must be a finite non-zero vector", source, uj->name, line);
+    }
+    joint.axis /= axis_norm;
+
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    joint.lower = -kInf;
+    joint.upper = kInf;
+    joint.max_velocity = kInf;
+    if (uj->limits) {
+      const double velocity = uj->limits->velocity;
+      if (!std::isfinite(velocity) || velocity <= 0.0) {
+        throw Error("joint velocity limit must be a positive number", source, uj->name, line);
+      }
+      joint.max_velocity = velocity;
+      if (joint.has_position_limits()) {
+        joint.lower = uj->limits->lower;
+        joint.upper = uj->limits->upper;
+        if (!std::isfinite(joint.lower) || !std::isfinite(joint.upper) ||
+            joint.lower > joint.upper) {
+          throw Error("joint position limits must be finite with lower <= upper", source,
+                      uj->name, line);
+        }
+      }
+    } else if (joint.has_position_limits()) {
+      throw Error("revolute and prismatic joints need a <limit> element", source, uj->name,
+                  line);
+    }
+    if (model.num_joints() == kMaxJoints) {
+      throw Error("the chain has more than " + std::to_string(kMaxJoints) + " moving joints",
+                  source, uj->name, line);
+    }
+    model.joints_.push_back(joint);
+    since_last_joint = Eigen::Isometry3d::Identity();
+    model.links_.push_back(Link{chain[i]->name, model.num_joints() - 1, since_last_joint});
+  }
+  if (model.joints_.empty()) {
+    throw Error("the chain from '" + base_link->name + "' to '" + tip_link->name +
+                    "' has no moving joint",
+                source, "tip");
+  }
+  return model;
+}
+
+std::vector<std::string> RobotModel::joint_names() const {
+  std::vector<std::string> names;
+  for (const Joint& joint : joints_) names.push_back(joint.name);
+  return names;
+}
+
+int RobotModel::LinkIndex(const std::string& link_name) const {
+  for (size_t i = 0; i < links_.size(); ++i) {
+    if (links_[i].name == link_name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+bool RobotModel::WithinLimits(const Eigen::Ref<const Eigen::VectorXd>& q) const {
+  if (q.size() != num_joints()) return false;
+  constexpr double kTolerance = 1e-12;
+  for (int i = 0; i < num_joints(); ++i) {
+    if (!(q[i] >= joints_[i].lower - kTolerance && q[i] <= joints_[i].upper + kTolerance)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace manipopt

@@ -1,0 +1,87 @@
+// RobotModel: the immutable description of a serial chain (base link to tip link) read from a
+// URDF. Fixed joints are folded into constant transforms so that kinematics only visits the
+// moving joints. Kinematic quantities live in KinematicsData (kinematics/kinematics.h).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace manipopt {
+
+/// Largest number of moving joints in a chain. Fixed-capacity Eigen types use it so that the
+/// kinematics hot path never allocates.
+constexpr int kMaxJoints = 12;
+
+/// A joint-space vector with fixed capacity kMaxJoints (no heap allocation).
+using JointVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxJoints, 1>;
+
+enum class JointType { kRevolute, kContinuous, kPrismatic };
+
+/// \brief One moving joint of the chain.
+struct Joint {
+  std::string name;
+  JointType type = JointType::kRevolute;
+  /// Pose of the joint frame (before its motion) in the frame of the previous moving joint
+  /// (after its motion), or in the base frame for the first joint; fixed joints folded in.
+  Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();
+  /// Unit axis in the joint frame.
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
+  /// Position limits; -inf/+inf for a continuous joint.
+  double lower = 0.0;
+  double upper = 0.0;
+  /// Speed limit (rad/s or m/s); +inf when the URDF gives none (continuous joints only).
+  double max_velocity = 0.0;
+
+  bool is_revolute() const { return type != JointType::kPrismatic; }
+  bool has_position_limits() const { return type != JointType::kContinuous; }
+};
+
+/// \brief A link on the chain, located relative to the moving joint that carries it.
+struct Link {
+  std::string name;
+  /// Index of the last moving joint between the base and this link; -1 if none (fixed to base).
+  int joint = -1;
+  /// Pose of the link frame in that joint's frame (after its motion), or in the base frame.
+  Eigen::Isometry3d offset = Eigen::Isometry3d::Identity();
+};
+
+/// \brief A serial chain from a URDF, validated on construction.
+///
+/// Throws manipopt::Error for a broken URDF, unknown or ambiguous links, or unsupported features
+/// (mimic, floating or planar joints on the chain).
+class RobotModel {
+ public:
+  /// \param[in] path URDF file.
+  /// \param[in] base base link name; empty means the URDF root link.
+  /// \param[in] tip tip link name; empty means the default tip (see docs/kinematics.md).
+  static RobotModel FromUrdfFile(const std::string& path, const std::string& base = "",
+                                 const std::string& tip = "");
+  /// \param[in] source_name how errors name the source (a file name or "<string>").
+  static RobotModel FromUrdfString(const std::string& xml, const std::string& base = "",
+                                   const std::string& tip = "",
+                                   const std::string& source_name = "<string>");
+
+  const std::string& name() const { return name_; }
+  int num_joints() const { return static_cast<int>(joints_.size()); }
+  const std::vector<Joint>& joints() const { return joints_; }
+  /// The links of the chain in order, from the base (index 0) to the tip (last).
+  const std::vector<Link>& links() const { return links_; }
+  const std::string& base_link() const { return links_.front().name; }
+  const std::string& tip_link() const { return links_.back().name; }
+  std::vector<std::string> joint_names() const;
+  /// Index into links(), or -1 if the link is not on the chain.
+  int LinkIndex(const std::string& link_name) const;
+  /// True if every position lies within its limits (to 1e-12).
+  bool WithinLimits(const Eigen::Ref<const Eigen::VectorXd>& q) const;
+
+ private:
+  RobotModel() = default;
+  std::string name_;
+  std::vector<Joint> joints_;
+  std::vector<Link> links_;
+};
+
+}  // namespace manipopt

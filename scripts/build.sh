@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# Configures and builds manipopt into ${MANIPOPT_BUILD_DIR:-build}; extra CMake arguments may be
+# passed through MANIPOPT_CMAKE_ARGS (e.g. "-DMANIPOPT_SANITIZE=ON").
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${MANIPOPT_BUILD_DIR:-$root/build}"
+# shellcheck disable=SC2086
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release ${MANIPOPT_CMAKE_ARGS:-} >/dev/null
+cmake --build "$build" -j2

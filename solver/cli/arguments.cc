@@ -1,0 +1,69 @@
+// Arguments and ParseNumberList.
+#include "solver/cli/arguments.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+
+#include "core/error.h"
+
+namespace manipopt::cli {
+
+Arguments::Arguments(const std::vector<std::string>& args, const std::vector<std::string>& valued,
+                     const std::vector<std::string>& switches) {
+  auto contains = [](const std::vector<std::string>& list, const std::string& item) {
+    return std::find(list.begin(), list.end(), item) != list.end();
+  };
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& arg = args[i];
+    if (arg.size() < 2 || arg.compare(0, 2, "--") != 0) {
+      positional_.push_back(arg);
+    } else if (contains(switches, arg)) {
+      values_[arg] = "";
+    } else if (contains(valued, arg)) {
+      if (i + 1 >= args.size()) throw Error("needs a value", "", arg);
+      if (values_.count(arg)) throw Error("given more than once", "", arg);
+      values_[arg] = args[++i];
+    } else {
+      throw Error("unknown option (see --help)", "", arg);
+    }
+  }
+}
+
+std::string Arguments::Get(const std::string& flag, const std::string& fallback) const {
+  const auto it = values_.find(flag);
+  return it == values_.end() ? fallback : it->second;
+}
+
+Eigen::VectorXd ParseNumberList(const std::string& text, const std::string& file,
+                                const std::string& key, int line) {
+  std::vector<double> values;
+  size_t i = 0;
+  while (i < text.size()) {
+    const char c = text[i];
+    if (c == ',' || std::isspace(static_cast<unsigned char>(c))) {
+      ++i;
+      continue;
+    }
+    size_t end = i;
+    while (end < text.size() && text[end] != ',' &&
+           !std::isspace(static_cast<unsigned char>(text[end]))) {
+      ++end;
+    }
+    const std::string token = text.substr(i, end - i);
+    char* parsed_end = nullptr;
+    const double value = std::strtod(token.c_str(), &parsed_end);
+    if (parsed_end != token.c_str() + token.size() || token.empty()) {
+      throw Error("'" + token + "' is not a number", file, key, line);
+    }
+    if (!std::isfinite(value)) {
+      throw Error("'" + token + "' is not a finite number", file, key, line);
+    }
+    values.push_back(value);
+    i = end;
+  }
+  return Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
+}
+
+}  // namespace manipopt::cli

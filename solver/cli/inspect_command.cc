@@ -1,0 +1,171 @@
+// `manipopt inspect`: kinematics and manipulability of given configurations, as a side-by-side
+// table (one column per configuration) or as JSON Lines.
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "core/error.h"
+#include "kinematics/inspection.h"
+#include "solver/cli/arguments.h"
+#include "solver/cli/commands.h"
+#include "solver/json_writer.h"
+
+namespace manipopt::cli {
+
+const char* const kInspectUsage =
+    "usage: manipopt inspect --robot URDF [--base LINK] [--tip LINK]\n"
+    "                        (--q \"v1,v2,...\" | --q-file FILE) [--json]\n"
+    "  Prints the tip pose, manipulability indices (all, translational, rotational rows),\n"
+    "  singular values, inverse condition number, whether q is within limits, and the joint\n"
+    "  speed needed for a 1 cm/s tip motion along x, y and z (||J+ xdot||inf).\n"
+    "  --q-file: one configuration per non-empty line ('#' starts a comment), values separated\n"
+    "  by commas or spaces. --json: one JSON object per configuration, in input order.\n";
+
+namespace {
+
+struct Configuration {
+  Eigen::VectorXd q;
+  int line = 0;  // in the q file, 0 for --q
+};
+
+std::vector<Configuration> ReadConfigurations(const Arguments& args, int n) {
+  std::vector<Configuration> configurations;
+  auto check_count = [n](const Eigen::VectorXd& q, const std::string& file, const std::string& key,
+                         int line) {
+    if (q.size() != n) {
+      throw Error("expected " + std::to_string(n) + " joint values, got " +
+                      std::to_string(q.size()),
+                  file, key, line);
+    }
+  };
+  if (args.Has("--q")) {
+    Configuration c{ParseNumberList(args.Get("--q"), "", "--q"), 0};
+    check_count(c.q, "", "--q", 0);
+    configurations.push_back(c);
+    return configurations;
+  }
+  const std::string path = args.Get("--q-file");
+  std::ifstream in(path);
+  if (!in) throw Error("cannot read file", path, "--q-file");
+  std::string text;
+  for (int line = 1; std::getline(in, text); ++line) {
+    const size_t comment = text.find('#');
+    if (comment != std::string::npos) text.resize(comment);
+    if (text.find_first_not_of(" \t\r,") == std::string::npos) continue;
+    Configuration c{ParseNumberList(text, path, "", line), line};
+    check_count(c.q, path, "", line);
+    configurations.push_back(c);
+  }
+  if (in.bad()) throw Error("cannot read file", path, "--q-file");
+  if (configurations.empty()) throw Error("holds no configuration", path, "--q-file");
+  return configurations;
+}
+
+std::string Number(double value) {
+  if (std::isinf(value)) return value > 0 ? "impossible" : "-inf";
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.6g", value);
+  return buffer;
+}
+
+void PrintTable(const RobotModel& model, const std::vector<Inspection>& results) {
+  constexpr int kLabelWidth = 38;
+  constexpr int kColumnWidth = 15;
+  std::printf("robot %s: %s -> %s, %d joints\n\n", model.name().c_str(), model.base_link().c_str(),
+              model.tip_link().c_str(), model.num_joints());
+  auto row = [&](const std::string& label, auto cell) {
+    std::printf("%-*s", kLabelWidth, label.c_str());
+    for (size_t c = 0; c < results.size(); ++c) {
+      std::printf("%*s", kColumnWidth, cell(results[c]).c_str());
+    }
+    std::printf("\n");
+  };
+  row("", [&, c = 0](const Inspection&) mutable { return "q" + std::to_string(++c); });
+  for (int j = 0; j < model.num_joints(); ++j) {
+    const bool revolute = model.joints()[j].is_revolute();
+    row("  " + model.joints()[j].name + (revolute ? " [rad]" : " [m]"),
+        [j](const Inspection& r) { return Number(r.q[j]); });
+  }
+  row("within limits", [](const Inspection& r) { return std::string(r.within_limits ? "yes" : "NO"); });
+  const char* axes = "xyz";
+  for (int i = 0; i < 3; ++i) {
+    row(std::string("tip position ") + axes[i] + " [m]",
+        [i](const Inspection& r) { return Number(r.tip_position[i]); });
+  }
+  const char* quaternion = "xyzw";
+  for (int i = 0; i < 4; ++i) {
+    row(std::string("tip quaternion ") + quaternion[i],
+        [i](const Inspection& r) { return Number(r.tip_orientation.coeffs()[i]); });
+  }
+  row("manipulability (all rows)", [](const Inspection& r) { return Number(r.manipulability_all); });
+  row("manipulability (translational)",
+      [](const Inspection& r) { return Number(r.manipulability_translational); });
+  row("manipulability (rotational)",
+      [](const Inspection& r) { return Number(r.manipulability_rotational); });
+  const int num_sigma = static_cast<int>(results.front().singular_values.size());
+  for (int i = 0; i < num_sigma; ++i) {
+    row("singular value " + std::to_string(i + 1),
+        [i](const Inspection& r) { return Number(r.singular_values[i]); });
+  }
+  row("inverse condition (sigma_min/max)",
+      [](const Inspection& r) { return Number(r.inverse_condition); });
+  for (int i = 0; i < 3; ++i) {
+    row(std::string("joint speed for 1 cm/s along ") + axes[i],
+        [i](const Inspection& r) { return Number(r.joint_speed_for_1cm_per_s[i]); });
+  }
+}
+
+void PrintJson(const Inspection& r) {
+  std::ostringstream out;
+  JsonWriter json(out);
+  json.BeginObject();
+  json.Key("q").Array(r.q);
+  json.Key("within_limits").Value(r.within_limits);
+  json.Key("tip_position").Array(r.tip_position);
+  json.Key("tip_quaternion_xyzw").Array(r.tip_orientation.coeffs());
+  json.Key("manipulability").BeginObject();
+  json.Key("all").Value(r.manipulability_all);
+  json.Key("translational").Value(r.manipulability_translational);
+  json.Key("rotational").Value(r.manipulability_rotational);
+  json.EndObject();
+  json.Key("singular_values").Array(r.singular_values);
+  json.Key("inverse_condition").Value(r.inverse_condition);
+  json.Key("jacobian").BeginArray();
+  for (int i = 0; i < 6; ++i) json.Array(r.jacobian.row(i));
+  json.EndArray();
+  json.Key("manipulability_gradient").Array(r.manipulability_gradient);
+  // null where the motion is impossible (the direction leaves the range of J).
+  json.Key("joint_speed_for_1cm_per_s").Array(r.joint_speed_for_1cm_per_s);
+  json.EndObject();
+  std::cout << out.str() << '\n';
+}
+
+}  // namespace
+
+int RunInspect(const std::vector<std::string>& argv) {
+  const Arguments args(argv, {"--robot", "--base", "--tip", "--q", "--q-file"},
+                       {"--json", "--help"});
+  if (args.Has("--help")) {
+    std::cout << kInspectUsage;
+    return 0;
+  }
+  if (!args.positional().empty()) throw Error("unexpected argument '" + args.positional()[0] + "'");
+  if (!args.Has("--robot")) throw Error("is required", "", "--robot");
+  if (args.Has("--q") == args.Has("--q-file")) throw Error("give exactly one of --q and --q-file");
+  const RobotModel model =
+      RobotModel::FromUrdfFile(args.Get("--robot"), args.Get("--base"), args.Get("--tip"));
+  std::vector<Inspection> results;
+  for (const Configuration& c : ReadConfigurations(args, model.num_joints())) {
+    results.push_back(Inspect(model, c.q));
+  }
+  if (args.Has("--json")) {
+    for (const Inspection& r : results) PrintJson(r);
+  } else {
+    PrintTable(model, results);
+  }
+  return 0;
+}
+
+}  // namespace manipopt::cli

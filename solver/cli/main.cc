@@ -1,0 +1,39 @@
+// The manipopt command-line tool: a thin layer over the library. Invalid input of any kind ends
+// in one line on stderr and exit code 2; nothing reaches a crash.
+#include <exception>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+#include "solver/cli/commands.h"
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: manipopt <command> [options]\n"
+    "commands:\n"
+    "  inspect   kinematics and manipulability of robot configurations\n"
+    "run 'manipopt <command> --help' for a command's options.\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "--help" || args[0] == "-h") {
+    (args.empty() ? std::cerr : std::cout) << kUsage;
+    return args.empty() ? 2 : 0;
+  }
+  const std::string command = args[0];
+  const std::vector<std::string> rest(args.begin() + 1, args.end());
+  try {
+    if (command == "inspect") return manipopt::cli::RunInspect(rest);
+    throw manipopt::Error("unknown command '" + command + "' (see manipopt --help)");
+  } catch (const manipopt::Error& e) {
+    std::cerr << "manipopt " << command << ": " << e.what() << '\n';
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "manipopt " << command << ": internal error: " << e.what() << '\n';
+    return 3;
+  }
+}

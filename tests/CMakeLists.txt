@@ -1,0 +1,43 @@
+# GoogleTest suite, mirroring the module folders.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+function(manipopt_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE manipopt GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE MANIPOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_options(${name} PRIVATE ${MANIPOPT_WARNINGS})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+manipopt_test(kinematics_test
+  kinematics/robot_model_test.cc
+  kinematics/kinematics_test.cc
+  kinematics/manipulability_test.cc)
+manipopt_test(solver_test
+  solver/json_writer_test.cc)
+
+# The kinematics hot path compiled with Eigen's allocation guard: any heap allocation aborts.
+add_executable(no_allocation_test kinematics/no_allocation_test.cc
+  ${PROJECT_SOURCE_DIR}/kinematics/robot_model.cc
+  ${PROJECT_SOURCE_DIR}/kinematics/kinematics.cc
+  ${PROJECT_SOURCE_DIR}/kinematics/manipulability.cc)
+target_compile_definitions(no_allocation_test PRIVATE EIGEN_RUNTIME_NO_MALLOC
+  MANIPOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(no_allocation_test PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(no_allocation_test PRIVATE Eigen3::Eigen urdfdom::urdfdom_model GTest::gtest_main)
+gtest_discover_tests(no_allocation_test DISCOVERY_TIMEOUT 60)
+
+# The CLI, run as a user would: exit codes, stderr and output formats.
+manipopt_test(cli_test cli/inspect_cli_test.cc)
+target_compile_definitions(cli_test PRIVATE MANIPOPT_CLI="$<TARGET_FILE:manipopt_cli>")
+add_dependencies(cli_test manipopt_cli)
+
+# A downstream project built against an install tree with find_package(manipopt).
+add_test(NAME downstream_find_package
+  COMMAND ${CMAKE_COMMAND}
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/downstream
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream/run_downstream_test.cmake)
+set_tests_properties(downstream_find_package PROPERTIES TIMEOUT 600 LABELS downstream)

@@ -1,0 +1,151 @@
+// `manipopt inspect` run as a user would: exit codes, one-line errors, table and JSON output.
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "test_support.h"
+
+namespace manipopt {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::Not;
+
+struct CliRun {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string ReadAll(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+// Unique per test, since ctest runs the tests of this file in parallel.
+std::string TempPath(const std::string& name) {
+  return ::testing::TempDir() + "/manipopt_cli_" +
+         ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" + name;
+}
+
+CliRun Manipopt(const std::string& arguments) {
+  const std::string out = TempPath("stdout"), err = TempPath("stderr");
+  const std::string command =
+      std::string(MANIPOPT_CLI) + " " + arguments + " > " + out + " 2> " + err;
+  const int status = std::system(command.c_str());
+  CliRun run;
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  run.out = ReadAll(out);
+  run.err = ReadAll(err);
+  return run;
+}
+
+std::string Ur10() { return test::RobotPath("ur10"); }
+
+void ExpectUsageError(const CliRun& run, const std::string& fragment) {
+  EXPECT_EQ(run.exit_code, 2) << run.err;
+  EXPECT_THAT(run.err, HasSubstr(fragment));
+  EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+  EXPECT_EQ(run.out, "");
+}
+
+TEST(InspectCliTest, TablePrintsConfigurationsSideBySide) {
+  const std::string file = TempPath("two.txt");
+  std::ofstream(file) << "# near-singular, then dexterous\n"
+                         "0, -1.5707963, 0.001, -1.5707963, 0.001, 0\n\n"
+                         "0.3 -1.2 1.6 -1.9 -1.5707963 0.4\n";
+  const CliRun run = Manipopt("inspect --robot " + Ur10() + " --q-file " + file);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_THAT(run.out, HasSubstr("base_link -> tool0, 6 joints"));
+  EXPECT_THAT(run.out, HasSubstr("q1"));
+  EXPECT_THAT(run.out, HasSubstr("q2"));
+  EXPECT_THAT(run.out, HasSubstr("manipulability (all rows)"));
+  EXPECT_THAT(run.out, HasSubstr("inverse condition"));
+  EXPECT_THAT(run.out, HasSubstr("joint speed for 1 cm/s along x"));
+  EXPECT_THAT(run.out, HasSubstr("0.302589"));  // m of the dexterous configuration
+}
+
+TEST(InspectCliTest, JsonHasOneObjectPerConfigurationWithAllKeys) {
+  const std::string file = TempPath("three.txt");
+  std::ofstream(file) << "0 0 0 0 0 0\n0.1,0.2,0.3,0.4,0.5,0.6\n7 0 0 0 0 0\n";
+  const CliRun run = Manipopt("inspect --robot " + Ur10() + " --q-file " + file + " --json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  std::istringstream lines(run.out);
+  std::string line;
+  int count = 0;
+  while (std::getline(lines, line)) {
+    ++count;
+    for (const char* key : {"\"q\":", "\"within_limits\":", "\"tip_position\":",
+                            "\"tip_quaternion_xyzw\":", "\"manipulability\":{\"all\":",
+                            "\"translational\":", "\"rotational\":", "\"singular_values\":",
+                            "\"inverse_condition\":", "\"jacobian\":[[",
+                            "\"manipulability_gradient\":"}) {
+      EXPECT_THAT(line, HasSubstr(key)) << "configuration " << count;
+    }
+    EXPECT_THAT(line, Not(HasSubstr("nan")));
+    EXPECT_THAT(line, Not(HasSubstr("inf")));
+  }
+  EXPECT_EQ(count, 3);
+  // Input order kept; the third lies outside the ±2π limit and is reported, not rejected.
+  EXPECT_THAT(run.out, HasSubstr("\"q\":[0.1,0.2,0.3,0.4,0.5,0.6]"));
+  EXPECT_THAT(run.out, HasSubstr("\"q\":[7,0,0,0,0,0],\"within_limits\":false"));
+}
+
+TEST(InspectCliTest, PandaReadyPoseWithTcp) {
+  const CliRun run = Manipopt("inspect --robot " + test::RobotPath("panda") +
+                           " --tip panda_hand_tcp --q 0,-0.3,0,-2.2,0,2.0,0.785398163 --json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_THAT(run.out, HasSubstr("\"all\":0.08375"));
+  EXPECT_THAT(run.out, HasSubstr("\"translational\":0.14384"));
+}
+
+TEST(InspectCliTest, BadInputIsOneLineAndExitCode2) {
+  const std::string robot = " --robot " + Ur10();
+  ExpectUsageError(Manipopt("inspect" + robot + " --q 1,2,3"), "expected 6 joint values, got 3");
+  ExpectUsageError(Manipopt("inspect" + robot + " --q 1,2,x,4,5,6"), "'x' is not a number");
+  ExpectUsageError(Manipopt("inspect" + robot + " --q 1,2,nan,4,5,6"), "not a finite number");
+  ExpectUsageError(Manipopt("inspect" + robot + " --q 1,2,inf,4,5,6"), "not a finite number");
+  ExpectUsageError(Manipopt("inspect" + robot + " --q 1,2,1e999,4,5,6"), "not a finite number");
+  ExpectUsageError(Manipopt("inspect" + robot), "exactly one of --q and --q-file");
+  ExpectUsageError(Manipopt("inspect --q 0,0,0,0,0,0"), "--robot");
+  ExpectUsageError(Manipopt("inspect" + robot + " --q"), "--q: needs a value");
+  ExpectUsageError(Manipopt("inspect" + robot + " --frobnicate 1"), "unknown option");
+  ExpectUsageError(Manipopt("inspect" + robot + " --tip nowhere --q 0,0,0,0,0,0"),
+                   "no link named 'nowhere'");
+  ExpectUsageError(Manipopt("inspect" + robot + " --q-file /nonexistent/q.txt"),
+                   "/nonexistent/q.txt");
+  ExpectUsageError(Manipopt("inspect --robot /nonexistent.urdf --q 0"), "/nonexistent.urdf");
+  ExpectUsageError(Manipopt("frobnicate"), "unknown command");
+
+  const std::string broken = TempPath("broken.urdf");
+  std::ofstream(broken) << "<robot name='x'><link name='a'>";
+  ExpectUsageError(Manipopt("inspect --robot " + broken + " --q 0"), "invalid URDF");
+
+  const std::string bad_line = TempPath("bad_line.txt");
+  std::ofstream(bad_line) << "0 0 0 0 0 0\n\n0 0 0 0 0\n";
+  ExpectUsageError(Manipopt("inspect" + robot + " --q-file " + bad_line),
+                   bad_line + ":3: expected 6 joint values, got 5");
+  const std::string empty = TempPath("empty.txt");
+  std::ofstream(empty) << "# nothing\n\n";
+  ExpectUsageError(Manipopt("inspect" + robot + " --q-file " + empty), "holds no configuration");
+}
+
+TEST(InspectCliTest, HelpExitsZero) {
+  const CliRun run = Manipopt("inspect --help");
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_THAT(run.out, HasSubstr("usage: manipopt inspect"));
+  EXPECT_EQ(Manipopt("--help").exit_code, 0);
+  EXPECT_EQ(Manipopt("").exit_code, 2);
+}
+
+}  // namespace
+}  // namespace manipopt

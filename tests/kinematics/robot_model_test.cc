@@ -1,0 +1,216 @@
+// RobotModel: the bundled robots load as documented, and every URDF error path gives a clear
+// manipopt::Error (never a crash).
+#include "kinematics/robot_model.h"
+
+#include <cmath>
+#include <string>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "test_support.h"
+
+namespace manipopt {
+namespace {
+
+using ::testing::HasSubstr;
+using test::LoadRobot;
+
+TEST(RobotModelTest, BundledRobotsHaveDocumentedChains) {
+  const RobotModel ur10 = LoadRobot("ur10");
+  EXPECT_EQ(ur10.num_joints(), 6);
+  EXPECT_EQ(ur10.base_link(), "base_link");
+  EXPECT_EQ(ur10.tip_link(), "tool0");
+  EXPECT_EQ(ur10.joint_names().front(), "shoulder_pan_joint");
+  EXPECT_NEAR(ur10.joints()[2].max_velocity, M_PI, 1e-12);
+  EXPECT_NEAR(ur10.joints()[0].upper, 2 * M_PI, 1e-12);
+
+  const RobotModel panda = LoadRobot("panda");
+  EXPECT_EQ(panda.num_joints(), 7);
+  EXPECT_EQ(panda.base_link(), "panda_link0");
+  EXPECT_EQ(panda.tip_link(), "panda_link8");  // the flange, not the hand TCP beside it
+  EXPECT_DOUBLE_EQ(panda.joints()[3].upper, -0.0698);
+  EXPECT_DOUBLE_EQ(panda.joints()[5].lower, -0.0175);
+  EXPECT_DOUBLE_EQ(panda.joints()[6].max_velocity, 2.61);
+  EXPECT_EQ(LoadRobot("panda", "panda_hand_tcp").tip_link(), "panda_hand_tcp");
+
+  const RobotModel iiwa = LoadRobot("iiwa14");
+  EXPECT_EQ(iiwa.num_joints(), 7);
+  EXPECT_EQ(iiwa.tip_link(), "iiwa_link_ee");
+  EXPECT_NEAR(iiwa.joints()[6].upper, 175 * M_PI / 180, 1e-12);
+
+  const RobotModel planar = LoadRobot("planar3");
+  EXPECT_EQ(planar.num_joints(), 3);
+  EXPECT_EQ(planar.tip_link(), "tip");
+}
+
+TEST(RobotModelTest, FixedJointsFoldIntoLinksOnTheChain) {
+  const RobotModel ur10 = LoadRobot("ur10");
+  // base_link, base_link_inertia, six moving links, flange, tool0.
+  ASSERT_EQ(ur10.links().size(), 10u);
+  EXPECT_EQ(ur10.links()[1].name, "base_link_inertia");
+  EXPECT_EQ(ur10.links()[1].joint, -1);
+  EXPECT_EQ(ur10.LinkIndex("wrist_3_link"), 7);
+  EXPECT_EQ(ur10.links()[7].joint, 5);
+  EXPECT_EQ(ur10.LinkIndex("tool0"), 9);
+  EXPECT_EQ(ur10.LinkIndex("no_such_link"), -1);
+  // The π yaw of base_link_inertia is folded into the first joint's origin.
+  EXPECT_NEAR(ur10.joints()[0].origin.linear()(0, 0), -1.0, 1e-12);
+  EXPECT_NEAR(ur10.joints()[0].origin.translation().z(), 0.1273, 1e-12);
+}
+
+TEST(RobotModelTest, BaseAndTipCanBeChosen) {
+  const RobotModel sub =
+      RobotModel::FromUrdfFile(test::RobotPath("ur10"), "upper_arm_link", "wrist_2_link");
+  EXPECT_EQ(sub.num_joints(), 3);  // elbow, wrist 1, wrist 2
+  EXPECT_EQ(sub.joint_names().front(), "elbow_joint");
+}
+
+TEST(RobotModelTest, WithinLimits) {
+  const RobotModel panda = LoadRobot("panda");
+  Eigen::VectorXd q(7);
+  q << 0, -0.3, 0, -2.2, 0, 2.0, M_PI / 4;
+  EXPECT_TRUE(panda.WithinLimits(q));
+  q[3] = 0.0;  // above joint 4's upper limit of -0.0698
+  EXPECT_FALSE(panda.WithinLimits(q));
+  EXPECT_FALSE(panda.WithinLimits(Eigen::VectorXd::Zero(6)));
+}
+
+// ---------------------------------------------------------------- error paths
+
+std::string Robot(const std::string& body) {
+  return "<?xml version=\"1.0\"?>\n<robot name=\"r\">\n" + body + "</robot>\n";
+}
+
+std::string RevoluteJoint(const std::string& name, const std::string& parent,
+                          const std::string& child, const std::string& extra = "") {
+  return "  <joint name=\"" + name + "\" type=\"revolute\">\n    <parent link=\"" + parent +
+         "\"/>\n    <child link=\"" + child + "\"/>\n    <axis xyz=\"0 0 1\"/>\n" +
+         (extra.empty() ? "    <limit lower=\"-1\" upper=\"1\" velocity=\"1\" effort=\"1\"/>\n"
+                        : extra) +
+         "  </joint>\n";
+}
+
+const std::string kTwoLinks = "  <link name=\"a\"/>\n  <link name=\"b\"/>\n";
+
+// Expects FromUrdfString to throw an Error whose message contains every fragment.
+void ExpectUrdfError(const std::string& xml, const std::vector<std::string>& fragments,
+                     const std::string& base = "", const std::string& tip = "") {
+  try {
+    RobotModel::FromUrdfString(xml, base, tip, "robot.urdf");
+    FAIL() << "no error for:\n" << xml;
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("robot.urdf"));
+    for (const std::string& fragment : fragments) EXPECT_THAT(e.what(), HasSubstr(fragment));
+  }
+}
+
+TEST(RobotModelErrorTest, MissingFile) {
+  try {
+    RobotModel::FromUrdfFile("/nonexistent/robot.urdf");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("/nonexistent/robot.urdf"));
+    EXPECT_THAT(e.what(), HasSubstr("cannot read"));
+  }
+}
+
+TEST(RobotModelErrorTest, BrokenXml) {
+  ExpectUrdfError("<robot name=\"r\"><link name=\"a\">", {"invalid URDF"});
+  ExpectUrdfError("", {"invalid URDF"});
+  ExpectUrdfError("not xml at all", {"invalid URDF"});
+}
+
+TEST(RobotModelErrorTest, UrdfdomReasonIsReported) {
+  // A joint whose child link does not exist: urdfdom's own message is passed on.
+  ExpectUrdfError(Robot("  <link name=\"a\"/>\n" + RevoluteJoint("j", "a", "missing")),
+                  {"invalid URDF", "missing"});
+}
+
+TEST(RobotModelErrorTest, UnknownLinks) {
+  const std::string xml = Robot(kTwoLinks + RevoluteJoint("j", "a", "b"));
+  ExpectUrdfError(xml, {"base", "no link named 'nope'"}, "nope", "");
+  ExpectUrdfError(xml, {"tip", "no link named 'nope'"}, "", "nope");
+}
+
+TEST(RobotModelErrorTest, TipNotBelowBase) {
+  const std::string xml = Robot(kTwoLinks + RevoluteJoint("j", "a", "b"));
+  ExpectUrdfError(xml, {"not below base"}, "b", "a");
+}
+
+TEST(RobotModelErrorTest, AmbiguousTip) {
+  const std::string xml = Robot(kTwoLinks + "  <link name=\"c\"/>\n" +
+                                RevoluteJoint("j1", "a", "b") + RevoluteJoint("j2", "a", "c"));
+  ExpectUrdfError(xml, {"ambiguous", "b", "c"});
+  EXPECT_EQ(RobotModel::FromUrdfString(xml, "", "c").num_joints(), 1);
+}
+
+TEST(RobotModelErrorTest, NoMovingJoint) {
+  const std::string xml = Robot(kTwoLinks +
+                                "  <joint name=\"f\" type=\"fixed\"><parent link=\"a\"/>"
+                                "<child link=\"b\"/></joint>\n");
+  ExpectUrdfError(xml, {"no moving joint"});
+}
+
+TEST(RobotModelErrorTest, UnsupportedJointsNameTheJointAndLine) {
+  const std::string mimic = Robot(
+      kTwoLinks + RevoluteJoint("j_mimic", "a", "b",
+                                "    <limit lower=\"-1\" upper=\"1\" velocity=\"1\" effort=\"1\"/>\n"
+                                "    <mimic joint=\"j_mimic\"/>\n"));
+  // The joint element starts on line 5 (after the XML header, robot and two links).
+  ExpectUrdfError(mimic, {"robot.urdf:5", "j_mimic", "mimic"});
+  const std::string floating = Robot(kTwoLinks +
+                                     "  <joint name=\"free\" type=\"floating\"><parent link=\"a\"/>"
+                                     "<child link=\"b\"/></joint>\n");
+  ExpectUrdfError(floating, {"free", "floating"});
+  const std::string planar = Robot(kTwoLinks +
+                                   "  <joint name=\"flat\" type=\"planar\"><parent link=\"a\"/>"
+                                   "<child link=\"b\"/><axis xyz=\"0 0 1\"/></joint>\n");
+  ExpectUrdfError(planar, {"flat", "planar"});
+}
+
+TEST(RobotModelErrorTest, BadLimitsAndAxes) {
+  ExpectUrdfError(Robot(kTwoLinks + RevoluteJoint("j", "a", "b", "    <limit lower=\"1\" upper=\"-1\" velocity=\"1\" effort=\"1\"/>\n")),
+                  {"j", "lower <= upper"});
+  ExpectUrdfError(Robot(kTwoLinks + RevoluteJoint("j", "a", "b", "    <limit lower=\"-1\" upper=\"1\" velocity=\"0\" effort=\"1\"/>\n")),
+                  {"j", "velocity"});
+  const std::string zero_axis = Robot(
+      kTwoLinks + "  <joint name=\"j\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/>"
+                  "<axis xyz=\"0 0 0\"/><limit lower=\"-1\" upper=\"1\" velocity=\"1\" "
+                  "effort=\"1\"/></joint>\n");
+  ExpectUrdfError(zero_axis, {"j", "axis"});
+  const std::string nan_origin = Robot(
+      kTwoLinks + "  <joint name=\"j\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/>"
+                  "<origin xyz=\"nan 0 0\"/><axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\" "
+                  "velocity=\"1\" effort=\"1\"/></joint>\n");
+  try {
+    RobotModel::FromUrdfString(nan_origin, "", "", "robot.urdf");
+    FAIL() << "a NaN origin was accepted";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("robot.urdf"));
+  }
+}
+
+TEST(RobotModelErrorTest, ContinuousJointsNeedNoLimits) {
+  const std::string xml = Robot(
+      kTwoLinks + "  <joint name=\"spin\" type=\"continuous\"><parent link=\"a\"/>"
+                  "<child link=\"b\"/><axis xyz=\"0 0 1\"/></joint>\n");
+  const RobotModel model = RobotModel::FromUrdfString(xml);
+  EXPECT_FALSE(model.joints()[0].has_position_limits());
+  EXPECT_TRUE(std::isinf(model.joints()[0].max_velocity));
+  EXPECT_TRUE(model.WithinLimits(Eigen::VectorXd::Constant(1, 100.0)));
+}
+
+TEST(RobotModelErrorTest, TooManyJoints) {
+  std::string body = "  <link name=\"l0\"/>\n";
+  for (int i = 1; i <= kMaxJoints + 1; ++i) {
+    body += "  <link name=\"l" + std::to_string(i) + "\"/>\n" +
+            RevoluteJoint("j" + std::to_string(i), "l" + std::to_string(i - 1),
+                          "l" + std::to_string(i));
+  }
+  ExpectUrdfError(Robot(body), {"more than"});
+}
+
+}  // namespace
+}  // namespace manipopt
