@@ -112,7 +112,7 @@ void PrintTable(const RobotModel& model, const std::vector<Inspection>& results)
   row("inverse condition (sigma_min/max)",
       [](const Inspection& r) { return Number(r.inverse_condition); });
   for (int i = 0; i < 3; ++i) {
-    row(std::string("joint speed for 1 cm/s along ") + axes[i],
+    row(std::string("joint speed for 1 cm/s along ") + axes[i] + " [rad/s]",
         [i](const Inspection& r) { return Number(r.joint_speed_for_1cm_per_s[i]); });
   }
 }
