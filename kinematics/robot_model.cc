@@ -2,11 +2,11 @@
 #include "kinematics/robot_model.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <limits>
 #include <mutex>
-#include <regex>
 #include <sstream>
 
 #include <console_bridge/console.h>
@@ -52,16 +52,23 @@ urdf::ModelInterfaceSharedPtr ParseUrdf(const std::string& xml, std::string* err
 
 // 1-based line of the element <tag ... name="value">, 0 if it cannot be found.
 int LineOfElement(const std::string& xml, const std::string& tag, const std::string& value) {
-  std::string escaped;
-  for (char c : value) {
-    if (std::string("\\^$.|?*+()[]{}").find(c) != std::string::npos) escaped += '\\';
-    escaped += c;
+  const std::string open = "<" + tag;
+  for (size_t at = xml.find(open); at != std::string::npos; at = xml.find(open, at + 1)) {
+    if (at + open.size() >= xml.size() ||
+        !std::isspace(static_cast<unsigned char>(xml[at + open.size()]))) {
+      continue;
+    }
+    const size_t end = xml.find('>', at);
+    const std::string element = xml.substr(at, end == std::string::npos ? end : end - at);
+    for (const char quote : {'"', '\''}) {
+      const std::string attribute = "name=" + std::string(1, quote) + value + quote;
+      const size_t found = element.find(attribute);
+      if (found != std::string::npos && std::isspace(static_cast<unsigned char>(element[found - 1]))) {
+        return 1 + static_cast<int>(std::count(xml.begin(), xml.begin() + at, '\n'));
+      }
+    }
   }
-  const std::regex pattern("<" + tag + "\\b[^>]*\\bname\\s*=\\s*[\"']" + escaped + "[\"']");
-  std::smatch match;
-  if (!std::regex_search(xml, match, pattern)) return 0;
-  const auto offset = match.position(0);
-  return 1 + static_cast<int>(std::count(xml.begin(), xml.begin() + offset, '\n'));
+  return 0;
 }
 
 Eigen::Isometry3d ToIsometry(const urdf::Pose& pose) {
