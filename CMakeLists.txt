@@ -33,6 +33,15 @@ set(MANIPOPT_WARNINGS -Wall -Wextra)
 
 # ---------------------------------------------------------------------------- library
 add_library(manipopt
+  core/gp_prior.cc
+  core/trajectory.cc
+  factors/kinematics_cache.cc
+  factors/point_factor.cc
+  factors/gp_prior_factor.cc
+  factors/state_prior_factor.cc
+  factors/manipulability_factor.cc
+  factors/limit_factors.cc
+  factors/end_effector_factor.cc
   kinematics/robot_model.cc
   kinematics/kinematics.cc
   kinematics/manipulability.cc

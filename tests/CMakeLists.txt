@@ -15,6 +15,10 @@ manipopt_test(kinematics_test
   kinematics/robot_model_test.cc
   kinematics/kinematics_test.cc
   kinematics/manipulability_test.cc)
+manipopt_test(core_test
+  core/gp_prior_test.cc)
+manipopt_test(factors_test
+  factors/factors_test.cc)
 manipopt_test(solver_test
   solver/json_writer_test.cc)
 

@@ -1,0 +1,27 @@
+// EndEffectorPositionFactor.
+#include "factors/end_effector_factor.h"
+
+namespace manipopt {
+
+EndEffectorPositionFactor::EndEffectorPositionFactor(std::shared_ptr<KinematicsCache> cache,
+                                                     int slot, const EvaluationPoint& point,
+                                                     const Eigen::Vector3d& goal, double sigma)
+    : PointFactor(cache->model().num_joints(), 3, point),
+      cache_(std::move(cache)), slot_(slot), goal_(goal), inverse_sigma_(1.0 / sigma) {}
+
+bool EndEffectorPositionFactor::EvaluateState(const double* position, const double*,
+                                              double* residuals, double* d_position,
+                                              double*) const {
+  const KinematicsData& data = cache_->Get(slot_, position, false);
+  const Eigen::Vector3d r = (data.tip_pose.translation() - goal_) * inverse_sigma_;
+  for (int i = 0; i < 3; ++i) residuals[i] = r[i];
+  if (d_position) {
+    const int n = num_joints();
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < n; ++j) d_position[i * n + j] = data.jacobian(i, j) * inverse_sigma_;
+    }
+  }
+  return true;
+}
+
+}  // namespace manipopt

@@ -1,0 +1,31 @@
+// EndEffectorPositionFactor: the tip at a goal position, r = (p_e(θ) − p_goal)/σ,
+// ∂r/∂θ = J_v/σ, on a support state (usually the last).
+#pragma once
+
+#include <memory>
+
+#include <Eigen/Core>
+
+#include "factors/kinematics_cache.h"
+#include "factors/point_factor.h"
+
+namespace manipopt {
+
+class EndEffectorPositionFactor : public PointFactor {
+ public:
+  EndEffectorPositionFactor(std::shared_ptr<KinematicsCache> cache, int slot,
+                            const EvaluationPoint& point, const Eigen::Vector3d& goal,
+                            double sigma);
+
+ protected:
+  bool EvaluateState(const double* position, const double* velocity, double* residuals,
+                     double* d_position, double* d_velocity) const override;
+
+ private:
+  std::shared_ptr<KinematicsCache> cache_;
+  int slot_;
+  Eigen::Vector3d goal_;
+  double inverse_sigma_;
+};
+
+}  // namespace manipopt

@@ -1,0 +1,40 @@
+// ManipulabilityFactor: the paper's log-manipulability likelihood at a support or interpolated
+// state, r = log((m_max + c)/(m + c))/√Σ_S, ∂r/∂θ = −∇m/((m + c)√Σ_S).
+#pragma once
+
+#include <memory>
+
+#include "factors/kinematics_cache.h"
+#include "factors/point_factor.h"
+#include "kinematics/manipulability.h"
+
+namespace manipopt {
+
+struct ManipulabilityCost {
+  ManipulabilityRows rows = ManipulabilityRows::kAll;
+  double m_max = 1.0;       ///< manipulability at which the cost vanishes
+  double c = 1e-3;          ///< > 0: caps the log's growth as m → 0
+  double covariance = 1e-4; ///< Σ_S > 0: smaller weights manipulability more
+};
+
+class ManipulabilityFactor : public PointFactor {
+ public:
+  /// \param[in] slot this point's slot in cache (KinematicsCache::AddSlot).
+  ManipulabilityFactor(std::shared_ptr<KinematicsCache> cache, int slot,
+                       const EvaluationPoint& point, const ManipulabilityCost& cost);
+
+  /// h = log((m_max + c)/(m + c)) for an index value m.
+  static double LogCost(double m, const ManipulabilityCost& cost);
+
+ protected:
+  bool EvaluateState(const double* position, const double* velocity, double* residuals,
+                     double* d_position, double* d_velocity) const override;
+
+ private:
+  std::shared_ptr<KinematicsCache> cache_;
+  int slot_;
+  ManipulabilityCost cost_;
+  double inverse_sqrt_covariance_;
+};
+
+}  // namespace manipopt

@@ -1,0 +1,199 @@
+// Every factor's analytic Jacobian against numerical differentiation: at ordinary points, near
+// singular configurations, and on both sides of each hinge; plus what each residual means.
+#include <cmath>
+#include <memory>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "factors/end_effector_factor.h"
+#include "factors/factor_test_support.h"
+#include "factors/gp_prior_factor.h"
+#include "factors/kinematics_cache.h"
+#include "factors/limit_factors.h"
+#include "factors/manipulability_factor.h"
+#include "factors/state_prior_factor.h"
+#include "test_support.h"
+
+namespace manipopt {
+namespace {
+
+using test::ExpectJacobiansMatchNumeric;
+
+std::vector<double> State(const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
+  std::vector<double> x(q.data(), q.data() + q.size());
+  x.insert(x.end(), v.data(), v.data() + v.size());
+  return x;
+}
+
+std::vector<double> Evaluate(const ceres::CostFunction& cost,
+                             const std::vector<std::vector<double>>& blocks) {
+  std::vector<const double*> pointers;
+  for (const auto& b : blocks) pointers.push_back(b.data());
+  std::vector<double> r(cost.num_residuals());
+  EXPECT_TRUE(cost.Evaluate(pointers.data(), r.data(), nullptr));
+  return r;
+}
+
+std::shared_ptr<const RobotModel> Ur10() {
+  return std::make_shared<const RobotModel>(test::LoadRobot("ur10"));
+}
+
+Eigen::VectorXd Ur10Q(double elbow) {
+  Eigen::VectorXd q(6);
+  q << 0.4, -1.1, elbow, -1.3, 1.2, 0.7;
+  return q;
+}
+
+TEST(GpPriorFactorTest, ResidualIsWhitenedErrorAndJacobiansMatch) {
+  const Eigen::MatrixXd qc = 1e5 * Eigen::MatrixXd::Identity(3, 3);
+  const GpPriorFactor factor(0.1, qc);
+  const std::vector<double> x1 = {2, -5, 7, -1, 2, -9}, x2 = {-8, 4, -8, 3, -4, 7};
+  const std::vector<double> r = Evaluate(factor, {x1, x2});
+  double cost = 0.0;
+  for (double ri : r) cost += 0.5 * ri * ri;
+  EXPECT_NEAR(cost, 2.44252e6 / 1e5, 1e-4);
+  ExpectJacobiansMatchNumeric(factor, {x1, x2});
+}
+
+TEST(StatePriorFactorTest, ConstrainsOnlyGivenComponents) {
+  Eigen::VectorXd mean(4), sigma(4);
+  mean << 1, 2, 0, 0;
+  sigma << 0.1, 0.1, INFINITY, 0.5;  // position both joints, velocity of joint 2 only
+  const StatePriorFactor factor(mean, sigma);
+  EXPECT_EQ(factor.num_residuals(), 3);
+  const std::vector<double> x = {1.5, 2.0, 9.0, -1.0};
+  const std::vector<double> r = Evaluate(factor, {x});
+  EXPECT_NEAR(r[0], 5.0, 1e-12);
+  EXPECT_NEAR(r[1], 0.0, 1e-12);
+  EXPECT_NEAR(r[2], -2.0, 1e-12);
+  ExpectJacobiansMatchNumeric(factor, {x});
+}
+
+class ManipulabilityFactorTest : public ::testing::Test {
+ protected:
+  std::shared_ptr<KinematicsCache> cache_ = std::make_shared<KinematicsCache>(Ur10());
+  ManipulabilityCost cost_{ManipulabilityRows::kAll, 0.35, 1e-3, 1e-4};
+};
+
+TEST_F(ManipulabilityFactorTest, ResidualIsTheLogCost) {
+  const ManipulabilityFactor factor(cache_, cache_->AddSlot(), EvaluationPoint::Support(), cost_);
+  const Eigen::VectorXd q = Ur10Q(1.5);
+  KinematicsData data(cache_->model());
+  ComputeForwardKinematics(cache_->model(), q, &data);
+  const double m = Manipulability(data.jacobian, ManipulabilityRows::kAll);
+  const std::vector<double> r = Evaluate(factor, {State(q, Eigen::VectorXd::Zero(6))});
+  EXPECT_NEAR(r[0], std::log((0.35 + 1e-3) / (m + 1e-3)) / 1e-2, 1e-9);
+}
+
+TEST_F(ManipulabilityFactorTest, SupportJacobianAtOrdinaryAndNearSingularPoints) {
+  std::mt19937 rng(20);
+  for (ManipulabilityRows rows : {ManipulabilityRows::kAll, ManipulabilityRows::kTranslational,
+                                  ManipulabilityRows::kRotational}) {
+    ManipulabilityCost cost = cost_;
+    cost.rows = rows;
+    const ManipulabilityFactor factor(cache_, cache_->AddSlot(), EvaluationPoint::Support(), cost);
+    for (int trial = 0; trial < 5; ++trial) {
+      const Eigen::VectorXd q = test::RandomConfiguration(cache_->model(), &rng);
+      ExpectJacobiansMatchNumeric(factor, {State(q, Eigen::VectorXd::Ones(6))});
+    }
+    for (double elbow : {1e-2, 1e-4}) {  // near-singular: m ~ 1e-3 and 1e-5
+      ExpectJacobiansMatchNumeric(factor, {State(Ur10Q(elbow), Eigen::VectorXd::Zero(6))}, 1e-6);
+    }
+  }
+}
+
+TEST_F(ManipulabilityFactorTest, InterpolatedJacobianChainsThroughBothStates) {
+  const ManipulabilityFactor factor(cache_, cache_->AddSlot(),
+                                    EvaluationPoint::Interpolated(0.3, 1.0), cost_);
+  std::mt19937 rng(21);
+  for (int trial = 0; trial < 5; ++trial) {
+    const Eigen::VectorXd q0 = test::RandomConfiguration(cache_->model(), &rng);
+    const Eigen::VectorXd q1 = test::RandomConfiguration(cache_->model(), &rng);
+    ExpectJacobiansMatchNumeric(factor, {State(q0, 0.3 * Eigen::VectorXd::Ones(6)),
+                                         State(q1, -0.2 * Eigen::VectorXd::Ones(6))});
+  }
+  // Both ends near the elbow singularity.
+  ExpectJacobiansMatchNumeric(factor, {State(Ur10Q(1e-3), Eigen::VectorXd::Zero(6)),
+                                       State(Ur10Q(-1e-3), Eigen::VectorXd::Zero(6))}, 1e-6);
+}
+
+TEST_F(ManipulabilityFactorTest, FactorsOnOnePointShareItsKinematics) {
+  const int slot = cache_->AddSlot();
+  const ManipulabilityFactor a(cache_, slot, EvaluationPoint::Support(), cost_);
+  const EndEffectorPositionFactor b(cache_, slot, EvaluationPoint::Support(),
+                                    Eigen::Vector3d(0.5, 0.2, 0.4), 0.01);
+  const std::vector<double> x = State(Ur10Q(1.0), Eigen::VectorXd::Zero(6));
+  const long before = cache_->computations();
+  Evaluate(a, {x});
+  Evaluate(b, {x});
+  Evaluate(a, {x});
+  EXPECT_EQ(cache_->computations() - before, 1);
+  std::vector<double> moved = x;
+  moved[0] += 0.1;
+  Evaluate(b, {moved});
+  EXPECT_EQ(cache_->computations() - before, 2);  // a new θ is never served stale values
+}
+
+TEST(EndEffectorPositionFactorTest, ResidualAndJacobian) {
+  auto cache = std::make_shared<KinematicsCache>(Ur10());
+  const Eigen::Vector3d goal(0.6, 0.3, 0.5);
+  const EndEffectorPositionFactor factor(cache, cache->AddSlot(), EvaluationPoint::Support(), goal,
+                                         0.01);
+  const Eigen::VectorXd q = Ur10Q(1.2);
+  KinematicsData data(cache->model());
+  ComputeForwardKinematics(cache->model(), q, &data);
+  const std::vector<double> r = Evaluate(factor, {State(q, Eigen::VectorXd::Zero(6))});
+  EXPECT_NEAR(r[1], (data.tip_pose.translation().y() - 0.3) / 0.01, 1e-9);
+  ExpectJacobiansMatchNumeric(factor, {State(q, Eigen::VectorXd::Zero(6))});
+  ExpectJacobiansMatchNumeric(factor, {State(Ur10Q(1e-4), Eigen::VectorXd::Zero(6))});
+}
+
+LimitHinge Hinge() {
+  LimitHinge h;
+  h.lower = {-1.0, -2.0, -INFINITY};
+  h.upper = {1.0, 0.5, INFINITY};
+  h.margin = 0.1;
+  h.sigma = 0.01;
+  return h;
+}
+
+TEST(LimitFactorTest, JointHingeOnBothSidesAndInside) {
+  const JointLimitFactor factor(Hinge(), EvaluationPoint::Support());
+  // Joint 1 below lo+μ, joint 2 above hi−μ, joint 3 unlimited.
+  const std::vector<double> outside = {-0.95, 0.45, 100.0, 5, 5, 5};
+  std::vector<double> r = Evaluate(factor, {outside});
+  EXPECT_NEAR(r[0], 0.05 / 0.01, 1e-9);
+  EXPECT_NEAR(r[1], 0.05 / 0.01, 1e-9);
+  EXPECT_EQ(r[2], 0.0);
+  ExpectJacobiansMatchNumeric(factor, {outside});
+  const std::vector<double> inside = {0.2, -1.0, 3.0, 5, 5, 5};
+  r = Evaluate(factor, {inside});
+  EXPECT_EQ(r[0], 0.0);
+  EXPECT_EQ(r[1], 0.0);
+  ExpectJacobiansMatchNumeric(factor, {inside});
+  const std::vector<double> far_below = {-3.0, -5.0, 0.0, 0, 0, 0};
+  ExpectJacobiansMatchNumeric(factor, {far_below});
+}
+
+TEST(LimitFactorTest, VelocityHingeOnBothSidesAndInterpolated) {
+  const VelocityLimitFactor support(Hinge(), EvaluationPoint::Support());
+  const std::vector<double> fast = {0, 0, 0, 1.5, -2.5, 7.0};
+  const std::vector<double> r = Evaluate(support, {fast});
+  EXPECT_NEAR(r[0], 0.6 / 0.01, 1e-9);
+  EXPECT_NEAR(r[1], 0.6 / 0.01, 1e-9);
+  ExpectJacobiansMatchNumeric(support, {fast});
+  ExpectJacobiansMatchNumeric(support, {std::vector<double>{0, 0, 0, 0.2, -0.3, 1.0}});
+
+  const VelocityLimitFactor interpolated(Hinge(), EvaluationPoint::Interpolated(0.4, 1.0));
+  const JointLimitFactor joint_interpolated(Hinge(), EvaluationPoint::Interpolated(0.4, 1.0));
+  const std::vector<double> x0 = {-2.0, 1.0, 0.0, 3.0, -1.0, 0.0};
+  const std::vector<double> x1 = {2.0, 0.0, 1.0, -3.0, 2.0, 0.5};
+  ExpectJacobiansMatchNumeric(interpolated, {x0, x1});
+  ExpectJacobiansMatchNumeric(joint_interpolated, {x0, x1});
+  const std::vector<double> slow0 = {0.1, 0.1, 0.0, 0.1, 0.1, 0.0};
+  ExpectJacobiansMatchNumeric(interpolated, {slow0, slow0});
+}
+
+}  // namespace
+}  // namespace manipopt
