@@ -46,7 +46,13 @@ add_library(manipopt
   kinematics/kinematics.cc
   kinematics/manipulability.cc
   kinematics/inspection.cc
+  kinematics/max_manipulability.cc
   solver/json_writer.cc
+  solver/problem_spec.cc
+  solver/config_loader.cc
+  solver/problem_builder.cc
+  solver/planner.cc
+  solver/output_writers.cc
 )
 add_library(manipopt::manipopt ALIAS manipopt)
 target_include_directories(manipopt PUBLIC
@@ -54,7 +60,7 @@ target_include_directories(manipopt PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/manipopt>)
 target_link_libraries(manipopt
   PUBLIC Eigen3::Eigen Ceres::ceres
-  PRIVATE urdfdom::urdfdom_model)
+  PRIVATE urdfdom::urdfdom_model yaml-cpp)
 target_compile_options(manipopt PRIVATE ${MANIPOPT_WARNINGS})
 set_target_properties(manipopt PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
@@ -63,6 +69,7 @@ add_executable(manipopt_cli
   solver/cli/main.cc
   solver/cli/arguments.cc
   solver/cli/inspect_command.cc
+  solver/cli/solve_command.cc
 )
 set_target_properties(manipopt_cli PROPERTIES OUTPUT_NAME manipopt)
 target_link_libraries(manipopt_cli PRIVATE manipopt)

@@ -13,6 +13,8 @@ namespace {
 constexpr const char* kUsage =
     "usage: manipopt <command> [options]\n"
     "commands:\n"
+    "  solve     plan a trajectory from a YAML config and write the results\n"
+    "  validate  check a YAML config without solving\n"
     "  inspect   kinematics and manipulability of robot configurations\n"
     "run 'manipopt <command> --help' for a command's options.\n";
 
@@ -28,6 +30,8 @@ int main(int argc, char** argv) {
   const std::vector<std::string> rest(args.begin() + 1, args.end());
   try {
     if (command == "inspect") return manipopt::cli::RunInspect(rest);
+    if (command == "solve") return manipopt::cli::RunSolve(rest);
+    if (command == "validate") return manipopt::cli::RunValidate(rest);
     throw manipopt::Error("unknown command '" + command + "' (see manipopt --help)");
   } catch (const manipopt::Error& e) {
     std::cerr << "manipopt " << command << ": " << e.what() << '\n';

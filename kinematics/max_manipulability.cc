@@ -1,0 +1,91 @@
+// Sampling plus projected gradient ascent on m(q), with backtracking.
+#include "kinematics/max_manipulability.h"
+
+#include <algorithm>
+#include <map>
+#include <mutex>
+#include <random>
+#include <string>
+#include <utility>
+
+namespace manipopt {
+namespace {
+
+double Lower(const Joint& joint) { return joint.has_position_limits() ? joint.lower : -M_PI; }
+double Upper(const Joint& joint) { return joint.has_position_limits() ? joint.upper : M_PI; }
+
+Eigen::VectorXd Clamp(const RobotModel& model, Eigen::VectorXd q) {
+  for (int j = 0; j < model.num_joints(); ++j) {
+    q[j] = std::clamp(q[j], Lower(model.joints()[j]), Upper(model.joints()[j]));
+  }
+  return q;
+}
+
+double Ascend(const RobotModel& model, ManipulabilityRows rows, Eigen::VectorXd q,
+              KinematicsData* data) {
+  ComputeForwardKinematics(model, q, data);
+  ComputeJacobianDerivatives(model, data);
+  JointVector gradient;
+  double m = ManipulabilityWithGradient(*data, rows, &gradient);
+  double step = 0.5;
+  for (int iteration = 0; iteration < 60 && step > 1e-6; ++iteration) {
+    const double norm = gradient.norm();
+    if (!(norm > 1e-12)) break;
+    const Eigen::VectorXd candidate = Clamp(model, q + (step / norm) * Eigen::VectorXd(gradient));
+    ComputeForwardKinematics(model, candidate, data);
+    ComputeJacobianDerivatives(model, data);
+    JointVector candidate_gradient;
+    const double candidate_m = ManipulabilityWithGradient(*data, rows, &candidate_gradient);
+    if (candidate_m > m) {
+      q = candidate;
+      m = candidate_m;
+      gradient = candidate_gradient;
+      step *= 1.5;
+    } else {
+      step *= 0.5;
+    }
+  }
+  return m;
+}
+
+}  // namespace
+
+double EstimateMaxManipulability(const RobotModel& model, ManipulabilityRows rows) {
+  // Memoised: the planner asks once per solve, benchmarks and replanning loops many times.
+  static std::mutex mutex;
+  static std::map<std::string, double> memo;
+  std::string key = std::string(ToString(rows)) + "|" + model.name() + "|" + model.base_link() +
+                    "|" + model.tip_link();
+  for (const Joint& joint : model.joints()) {
+    key += "|" + std::to_string(joint.origin.translation().norm()) + "," +
+           std::to_string(Lower(joint)) + "," + std::to_string(Upper(joint));
+  }
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    const auto it = memo.find(key);
+    if (it != memo.end()) return it->second;
+  }
+
+  KinematicsData data(model);
+  std::mt19937 rng(12345);
+  std::vector<std::pair<double, Eigen::VectorXd>> samples;
+  for (int i = 0; i < 256; ++i) {
+    Eigen::VectorXd q(model.num_joints());
+    for (int j = 0; j < model.num_joints(); ++j) {
+      q[j] = std::uniform_real_distribution<double>(Lower(model.joints()[j]),
+                                                    Upper(model.joints()[j]))(rng);
+    }
+    ComputeForwardKinematics(model, q, &data);
+    samples.emplace_back(Manipulability(data.jacobian, rows), q);
+  }
+  std::partial_sort(samples.begin(), samples.begin() + 4, samples.end(),
+                    [](const auto& a, const auto& b) { return a.first > b.first; });
+  double best = samples.front().first;
+  for (int i = 0; i < 4; ++i) best = std::max(best, Ascend(model, rows, samples[i].second, &data));
+
+  std::lock_guard<std::mutex> lock(mutex);
+  memo[key] = best;
+  return best;
+}
+
+}  // namespace manipopt

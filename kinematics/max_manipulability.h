@@ -1,0 +1,15 @@
+// An estimate of a robot's largest manipulability index, the m_max of the log-manipulability
+// factor when the config says `m_max: auto`.
+#pragma once
+
+#include "kinematics/manipulability.h"
+#include "kinematics/robot_model.h"
+
+namespace manipopt {
+
+/// \brief max m over the joint limits (±π for unlimited joints): the best of 256 seeded random
+/// samples, refined by projected gradient ascent from the best 4. Deterministic; about 1 ms
+/// for a 6- or 7-joint arm, and memoised per robot chain and row selection in the process.
+double EstimateMaxManipulability(const RobotModel& model, ManipulabilityRows rows);
+
+}  // namespace manipopt

@@ -1,0 +1,117 @@
+// `manipopt solve` and `manipopt validate`.
+#include <cstdio>
+#include <iostream>
+
+#include "core/error.h"
+#include "solver/cli/arguments.h"
+#include "solver/cli/commands.h"
+#include "solver/config_loader.h"
+#include "solver/output_writers.h"
+#include "solver/planner.h"
+
+namespace manipopt::cli {
+
+const char* const kSolveUsage =
+    "usage: manipopt solve CONFIG.yaml [--out DIR] [--dt S] [--set key.path=value]...\n"
+    "                      [--json] [--quiet]\n"
+    "  Plans the trajectory the config describes and writes DIR (default out/):\n"
+    "  trajectory.csv, trajectory.json, report.json, manipulability.svg.\n"
+    "  --dt overrides output.dt; --set overrides any config key (docs/config.md), e.g.\n"
+    "  --set manipulability.covariance=2e-4. --json prints report.json instead of the summary.\n"
+    "  Exit codes: 0 solved with every requirement met, 1 a requirement not met (see the\n"
+    "  report), 2 invalid input.\n";
+
+const char* const kValidateUsage =
+    "usage: manipopt validate CONFIG.yaml [--set key.path=value]...\n"
+    "  Checks a config (keys, types, ranges, robot, vector lengths) without solving.\n";
+
+namespace {
+
+// --set may repeat: collect every occurrence before the generic parser sees the rest.
+std::vector<std::string> TakeOverrides(std::vector<std::string>* args) {
+  std::vector<std::string> overrides, rest;
+  for (size_t i = 0; i < args->size(); ++i) {
+    if ((*args)[i] == "--set") {
+      if (i + 1 >= args->size()) throw Error("needs a value", "", "--set");
+      overrides.push_back((*args)[++i]);
+    } else {
+      rest.push_back((*args)[i]);
+    }
+  }
+  *args = rest;
+  return overrides;
+}
+
+std::string ConfigPath(const Arguments& args) {
+  if (args.positional().size() != 1) throw Error("give exactly one CONFIG.yaml");
+  return args.positional()[0];
+}
+
+void PrintSummary(const Report& r, const std::string& out_dir) {
+  const Statistic& a = r.manipulability_initial;
+  const Statistic& b = r.manipulability_optimized;
+  std::printf("status: %s (%d iterations, %s)\n", r.status.c_str(), r.iterations,
+              r.linear_solver.c_str());
+  std::printf("manipulability   avg %.4g -> %.4g (x%.2f)   min %.4g -> %.4g   max %.4g -> %.4g\n",
+              a.avg, b.avg, a.avg > 0 ? b.avg / a.avg : 0.0, a.min, b.min, a.max, b.max);
+  std::printf("sigma_min        avg %.4g -> %.4g   min %.4g -> %.4g\n", r.sigma_min_initial.avg,
+              r.sigma_min_optimized.avg, r.sigma_min_initial.min, r.sigma_min_optimized.min);
+  std::printf("smoothness cost  %.4g -> %.4g\n", r.smoothness_initial, r.smoothness_optimized);
+  std::printf("max joint speed  %.4g rad/s   start error %.2g   goal error %.2g\n",
+              r.max_joint_speed, r.start_error, r.goal_error);
+  std::printf("time             %.2f ms (init %.2f, build %.2f, solve %.2f)\n", r.timing_ms.total,
+              r.timing_ms.init, r.timing_ms.build, r.timing_ms.solve);
+  for (const Requirement& q : r.requirements) {
+    if (!q.met) std::printf("NOT MET: %s: %s\n", q.name.c_str(), q.detail.c_str());
+  }
+  std::printf("wrote %s/{trajectory.csv, trajectory.json, report.json, manipulability.svg}\n",
+              out_dir.c_str());
+}
+
+}  // namespace
+
+int RunSolve(const std::vector<std::string>& argv) {
+  std::vector<std::string> rest = argv;
+  const std::vector<std::string> overrides_in = TakeOverrides(&rest);
+  const Arguments args(rest, {"--out", "--dt"}, {"--json", "--quiet", "--help"});
+  if (args.Has("--help")) {
+    std::cout << kSolveUsage;
+    return 0;
+  }
+  std::vector<std::string> overrides = overrides_in;
+  if (args.Has("--dt")) {
+    const Eigen::VectorXd dt = ParseNumberList(args.Get("--dt"), "", "--dt");
+    if (dt.size() != 1 || !(dt[0] > 0)) throw Error("must be one number > 0", "", "--dt");
+    overrides.push_back("output.dt=" + args.Get("--dt"));
+  }
+  const std::string config = ConfigPath(args);
+  const LoadedProblem loaded = LoadProblem(config, overrides);
+  const Planner planner(loaded.spec, loaded.robot);
+  const PlanResult result = planner.Plan();
+  const std::string out_dir = args.Get("--out", "out");
+  WriteOutputs(result, *loaded.robot, config, out_dir);
+  if (args.Has("--json")) {
+    WriteReportJson(result.report, std::cout);
+  } else if (!args.Has("--quiet")) {
+    PrintSummary(result.report, out_dir);
+  }
+  return result.report.status == "solved" ? 0 : 1;
+}
+
+int RunValidate(const std::vector<std::string>& argv) {
+  std::vector<std::string> rest = argv;
+  const std::vector<std::string> overrides = TakeOverrides(&rest);
+  const Arguments args(rest, {}, {"--help"});
+  if (args.Has("--help")) {
+    std::cout << kValidateUsage;
+    return 0;
+  }
+  const std::string config = ConfigPath(args);
+  const LoadedProblem loaded = LoadProblem(config, overrides);
+  std::printf("%s: valid (%s, %d joints, %d support states)\n", config.c_str(),
+              loaded.robot->name().c_str(), loaded.robot->num_joints(),
+              loaded.spec.trajectory.support_states);
+  return 0;
+}
+
+}  // namespace manipopt::cli

@@ -1,0 +1,445 @@
+// The YAML loader: type conversion and unknown keys here, with line numbers; semantic checks in
+// ProblemSpec::Validate, whose key paths are mapped back to lines.
+#include "solver/config_loader.h"
+
+#include <cmath>
+#include <fstream>
+#include <initializer_list>
+#include <set>
+#include <sstream>
+
+#include <yaml-cpp/yaml.h>
+
+#include "core/error.h"
+
+namespace manipopt {
+namespace {
+
+std::vector<std::string> SplitPath(const std::string& path) {
+  std::vector<std::string> parts;
+  std::stringstream in(path);
+  std::string part;
+  while (std::getline(in, part, '.')) parts.push_back(part);
+  return parts;
+}
+
+bool IsIndex(const std::string& text) {
+  return !text.empty() && text.size() < 9 &&
+         text.find_first_not_of("0123456789") == std::string::npos;
+}
+
+class Reader {
+ public:
+  Reader(std::string source, std::vector<std::string> overridden)
+      : source_(std::move(source)), overridden_(std::move(overridden)) {}
+
+  [[noreturn]] void Fail(const YAML::Node& node, const std::string& key,
+                         const std::string& message) const {
+    for (const std::string& path : overridden_) {
+      if (key == path || key.rfind(path + ".", 0) == 0) throw Error(message, "--set", key);
+    }
+    const int line = node.IsDefined() && node.Mark().line >= 0 ? node.Mark().line + 1 : 0;
+    throw Error(message, source_, key, line);
+  }
+
+  void Keys(const YAML::Node& map, const std::string& path,
+            std::initializer_list<const char*> allowed) const {
+    if (!map.IsMap()) Fail(map, path, "must be a mapping of keys to values");
+    for (const auto& entry : map) {
+      if (!entry.first.IsScalar()) Fail(entry.first, path, "keys must be plain names");
+      const std::string key = entry.first.Scalar();
+      bool known = false;
+      std::string list;
+      for (const char* a : allowed) {
+        known = known || key == a;
+        list += (list.empty() ? "" : ", ") + std::string(a);
+      }
+      if (!known) {
+        Fail(entry.first, Join(path, key), "unknown key (allowed here: " + list + ")");
+      }
+    }
+  }
+
+  double Number(const YAML::Node& node, const std::string& key) const {
+    double value = 0.0;
+    if (!node.IsScalar() || !YAML::convert<double>::decode(node, value)) {
+      Fail(node, key, "must be a number");
+    }
+    if (!std::isfinite(value)) Fail(node, key, "must be a finite number");
+    return value;
+  }
+
+  int Integer(const YAML::Node& node, const std::string& key) const {
+    const double value = Number(node, key);
+    if (value != std::floor(value) || std::abs(value) > 1e9) Fail(node, key, "must be an integer");
+    return static_cast<int>(value);
+  }
+
+  bool Bool(const YAML::Node& node, const std::string& key) const {
+    bool value = false;
+    if (!node.IsScalar() || !YAML::convert<bool>::decode(node, value)) {
+      Fail(node, key, "must be true or false");
+    }
+    return value;
+  }
+
+  std::string String(const YAML::Node& node, const std::string& key) const {
+    if (!node.IsScalar()) Fail(node, key, "must be a string");
+    return node.Scalar();
+  }
+
+  Eigen::VectorXd Vector(const YAML::Node& node, const std::string& key) const {
+    if (!node.IsSequence()) Fail(node, key, "must be a list of numbers");
+    Eigen::VectorXd v(static_cast<Eigen::Index>(node.size()));
+    for (size_t i = 0; i < node.size(); ++i) v[i] = Number(node[i], key + "." + std::to_string(i));
+    return v;
+  }
+
+  Eigen::MatrixXd Matrix(const YAML::Node& node, const std::string& key) const {
+    if (!node.IsSequence() || node.size() == 0) Fail(node, key, "must be a list of rows");
+    const Eigen::VectorXd first = Vector(node[0], key + ".0");
+    Eigen::MatrixXd m(static_cast<Eigen::Index>(node.size()), first.size());
+    for (size_t r = 0; r < node.size(); ++r) {
+      const Eigen::VectorXd row = Vector(node[r], key + "." + std::to_string(r));
+      if (row.size() != first.size()) Fail(node[r], key, "rows must all have the same length");
+      m.row(static_cast<Eigen::Index>(r)) = row.transpose();
+    }
+    return m;
+  }
+
+  static std::string Join(const std::string& path, const std::string& key) {
+    return path.empty() ? key : path + "." + key;
+  }
+
+  // The node at a key path, or the deepest existing ancestor (for lines of missing keys).
+  // (yaml-cpp's Node assignment writes through to the referenced node; reset() rebinds.)
+  static YAML::Node Find(const YAML::Node& root, const std::string& path) {
+    YAML::Node node;
+    node.reset(root);
+    for (const std::string& part : SplitPath(path)) {
+      YAML::Node child;
+      if (node.IsMap() && node[part]) child = node[part];
+      else if (node.IsSequence() && IsIndex(part) && std::stoul(part) < node.size())
+        child = node[std::stoul(part)];
+      else
+        break;
+      node.reset(child);
+    }
+    return node;
+  }
+
+ private:
+  std::string source_;
+  std::vector<std::string> overridden_;
+};
+
+std::string Resolve(const std::string& path, const std::string& base_dir) {
+  if (path.empty() || path[0] == '/' || base_dir.empty()) return path;
+  return base_dir + "/" + path;
+}
+
+void ApplyOverride(YAML::Node root, const std::string& assignment,
+                   std::vector<std::string>* overridden) {
+  const size_t equals = assignment.find('=');
+  if (equals == std::string::npos || equals == 0) {
+    throw Error("expected key.path=value, got '" + assignment + "'", "", "--set");
+  }
+  const std::string path = assignment.substr(0, equals);
+  YAML::Node value;
+  try {
+    value = YAML::Load(assignment.substr(equals + 1));
+  } catch (const YAML::Exception& e) {
+    throw Error("value is not valid YAML: " + e.msg, "--set", path);
+  }
+  const std::vector<std::string> parts = SplitPath(path);
+  if (parts.empty() || path.back() == '.') throw Error("empty key path", "--set", path);
+  for (const std::string& part : parts) {
+    if (part.empty()) throw Error("empty component in key path", "--set", path);
+  }
+  YAML::Node node;
+  node.reset(root);
+  for (size_t i = 0; i + 1 < parts.size(); ++i) {
+    YAML::Node child;
+    if (node.IsSequence() && IsIndex(parts[i])) {
+      const size_t index = std::stoul(parts[i]);
+      if (index >= node.size()) throw Error("list index out of range", "--set", path);
+      child = node[index];
+    } else {
+      if (node.IsSequence()) throw Error("'" + parts[i] + "' is not a list index", "--set", path);
+      if (!node[parts[i]] || !node[parts[i]].IsMap()) {
+        if (node[parts[i]] && node[parts[i]].IsSequence() && IsIndex(parts[i + 1])) {
+          child = node[parts[i]];
+          node.reset(child);
+          continue;
+        }
+        node[parts[i]] = YAML::Node(YAML::NodeType::Map);
+      }
+      child = node[parts[i]];
+    }
+    node.reset(child);
+  }
+  const std::string& last = parts.back();
+  if (node.IsSequence()) {
+    if (!IsIndex(last) || std::stoul(last) >= node.size()) {
+      throw Error("list index out of range", "--set", path);
+    }
+    node[std::stoul(last)] = value;
+  } else {
+    node[last] = value;
+  }
+  overridden->push_back(path);
+}
+
+BoundarySpec ParseBoundary(const Reader& r, const YAML::Node& node, const std::string& key,
+                           BoundarySpec b) {
+  r.Keys(node, key, {"position", "fixed", "velocity", "covariance", "velocity_covariance"});
+  if (!node["position"]) r.Fail(node, key + ".position", "is required");
+  b.position = r.Vector(node["position"], key + ".position");
+  if (node["fixed"]) b.fixed = r.Bool(node["fixed"], key + ".fixed");
+  if (node["velocity"]) {
+    const YAML::Node v = node["velocity"];
+    if (v.IsScalar() && v.Scalar() == "free") {
+      b.velocity_free = true;
+    } else {
+      b.velocity = r.Vector(v, key + ".velocity");
+    }
+  }
+  if (node["covariance"]) b.covariance = r.Number(node["covariance"], key + ".covariance");
+  b.velocity_covariance = b.covariance;
+  if (node["velocity_covariance"]) {
+    b.velocity_covariance = r.Number(node["velocity_covariance"], key + ".velocity_covariance");
+  }
+  return b;
+}
+
+ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& base_dir) {
+  ProblemSpec spec;
+  r.Keys(root, "", {"description", "robot", "trajectory", "start", "goal", "manipulability",
+                    "state_priors", "limits", "initialization", "solver", "output",
+                    "requirements"});
+  if (root["description"]) r.String(root["description"], "description");
+
+  if (!root["robot"]) r.Fail(root, "robot", "is required");
+  const YAML::Node robot = root["robot"];
+  r.Keys(robot, "robot", {"urdf", "base", "tip"});
+  if (!robot["urdf"]) r.Fail(robot, "robot.urdf", "is required");
+  spec.robot.urdf = Resolve(r.String(robot["urdf"], "robot.urdf"), base_dir);
+  if (robot["base"]) spec.robot.base = r.String(robot["base"], "robot.base");
+  if (robot["tip"]) spec.robot.tip = r.String(robot["tip"], "robot.tip");
+
+  if (const YAML::Node t = root["trajectory"]) {
+    r.Keys(t, "trajectory", {"duration", "support_states", "interpolated_per_interval", "qc"});
+    if (t["duration"]) spec.trajectory.duration = r.Number(t["duration"], "trajectory.duration");
+    if (t["support_states"]) {
+      spec.trajectory.support_states = r.Integer(t["support_states"], "trajectory.support_states");
+    }
+    if (t["interpolated_per_interval"]) {
+      spec.trajectory.interpolated_per_interval =
+          r.Integer(t["interpolated_per_interval"], "trajectory.interpolated_per_interval");
+    }
+    if (const YAML::Node qc = t["qc"]) {
+      if (qc.IsScalar()) {
+        spec.trajectory.qc_scale = r.Number(qc, "trajectory.qc");
+      } else if (qc.IsSequence() && qc.size() > 0 && qc[0].IsSequence()) {
+        spec.trajectory.qc = r.Matrix(qc, "trajectory.qc");
+      } else {
+        spec.trajectory.qc = r.Vector(qc, "trajectory.qc").asDiagonal();
+      }
+    }
+  }
+
+  if (!root["start"]) r.Fail(root, "start", "is required");
+  spec.start = ParseBoundary(r, root["start"], "start", spec.start);
+  if (!root["goal"]) r.Fail(root, "goal", "is required");
+  spec.goal = ParseBoundary(r, root["goal"], "goal", spec.goal);
+
+  if (const YAML::Node m = root["manipulability"]) {
+    const std::string k = "manipulability";
+    r.Keys(m, k, {"enabled", "covariance", "c", "m_max", "rows", "interpolated"});
+    ManipulabilitySpec& s = spec.manipulability;
+    if (m["enabled"]) s.enabled = r.Bool(m["enabled"], k + ".enabled");
+    if (m["covariance"]) s.covariance = r.Number(m["covariance"], k + ".covariance");
+    if (m["c"]) s.c = r.Number(m["c"], k + ".c");
+    if (m["m_max"]) {
+      if (m["m_max"].IsScalar() && m["m_max"].Scalar() == "auto") {
+        s.m_max = std::numeric_limits<double>::quiet_NaN();
+      } else {
+        s.m_max = r.Number(m["m_max"], k + ".m_max");
+      }
+    }
+    if (m["rows"]) {
+      const std::string rows = r.String(m["rows"], k + ".rows");
+      if (!ParseManipulabilityRows(rows, &s.rows)) {
+        r.Fail(m["rows"], k + ".rows", "must be all, translational or rotational");
+      }
+    }
+    if (m["interpolated"]) s.interpolated = r.Bool(m["interpolated"], k + ".interpolated");
+  }
+
+  if (const YAML::Node priors = root["state_priors"]) {
+    if (!priors.IsSequence()) r.Fail(priors, "state_priors", "must be a list");
+    for (size_t i = 0; i < priors.size(); ++i) {
+      const std::string k = "state_priors." + std::to_string(i);
+      const YAML::Node p = priors[i];
+      r.Keys(p, k, {"index", "mean", "covariance", "velocity_covariance"});
+      StatePriorSpec prior;
+      if (!p["index"]) r.Fail(p, k + ".index", "is required");
+      prior.index = r.Integer(p["index"], k + ".index");
+      if (p["mean"]) {
+        if (p["mean"].IsScalar() && p["mean"].Scalar() == "initial") {
+          prior.mean_from_initial = true;
+        } else {
+          prior.mean_from_initial = false;
+          prior.position = r.Vector(p["mean"], k + ".mean");
+        }
+      }
+      if (p["covariance"]) prior.covariance = r.Number(p["covariance"], k + ".covariance");
+      if (p["velocity_covariance"]) {
+        prior.velocity_covariance = r.Number(p["velocity_covariance"], k + ".velocity_covariance");
+      }
+      spec.state_priors.push_back(prior);
+    }
+  }
+
+  if (const YAML::Node l = root["limits"]) {
+    const std::string k = "limits";
+    r.Keys(l, k, {"position", "velocity", "interpolated", "covariance", "margin", "max_velocity"});
+    LimitsSpec& s = spec.limits;
+    if (l["position"]) s.position = r.Bool(l["position"], k + ".position");
+    if (l["velocity"]) s.velocity = r.Bool(l["velocity"], k + ".velocity");
+    if (l["interpolated"]) s.interpolated = r.Bool(l["interpolated"], k + ".interpolated");
+    if (l["covariance"]) s.covariance = r.Number(l["covariance"], k + ".covariance");
+    if (l["margin"]) s.margin = r.Number(l["margin"], k + ".margin");
+    if (const YAML::Node v = l["max_velocity"]) {
+      s.max_velocity = v.IsScalar() ? Eigen::VectorXd::Constant(1, r.Number(v, k + ".max_velocity"))
+                                    : r.Vector(v, k + ".max_velocity");
+    }
+  }
+
+  if (const YAML::Node init = root["initialization"]) {
+    const std::string k = "initialization";
+    YAML::Node method = init;
+    if (init.IsMap()) {
+      r.Keys(init, k, {"method", "waypoints"});
+      if (!init["method"]) r.Fail(init, k + ".method", "is required");
+      method = init["method"];
+      if (const YAML::Node w = init["waypoints"]) {
+        if (!w.IsSequence()) r.Fail(w, k + ".waypoints", "must be a list of configurations");
+        for (size_t i = 0; i < w.size(); ++i) {
+          spec.initialization.waypoints.push_back(
+              r.Vector(w[i], k + ".waypoints." + std::to_string(i)));
+        }
+      }
+    }
+    const std::string name = r.String(method, init.IsMap() ? k + ".method" : k);
+    if (name == "straight_line") {
+      spec.initialization.kind = InitializationSpec::Kind::kStraightLine;
+    } else if (name == "waypoints") {
+      spec.initialization.kind = InitializationSpec::Kind::kWaypoints;
+    } else {
+      r.Fail(method, init.IsMap() ? k + ".method" : k, "must be straight_line or waypoints");
+    }
+  }
+
+  if (const YAML::Node s = root["solver"]) {
+    const std::string k = "solver";
+    r.Keys(s, k, {"max_iterations", "function_tolerance", "gradient_tolerance",
+                  "parameter_tolerance", "linear_solver"});
+    SolverSpec& o = spec.solver;
+    if (s["max_iterations"]) o.max_iterations = r.Integer(s["max_iterations"], k + ".max_iterations");
+    if (s["function_tolerance"]) {
+      o.function_tolerance = r.Number(s["function_tolerance"], k + ".function_tolerance");
+    }
+    if (s["gradient_tolerance"]) {
+      o.gradient_tolerance = r.Number(s["gradient_tolerance"], k + ".gradient_tolerance");
+    }
+    if (s["parameter_tolerance"]) {
+      o.parameter_tolerance = r.Number(s["parameter_tolerance"], k + ".parameter_tolerance");
+    }
+    if (s["linear_solver"]) {
+      const std::string name = r.String(s["linear_solver"], k + ".linear_solver");
+      bool found = false;
+      for (auto solver : {SolverSpec::LinearSolver::kAuto, SolverSpec::LinearSolver::kDenseQr,
+                          SolverSpec::LinearSolver::kDenseNormalCholesky,
+                          SolverSpec::LinearSolver::kSparseNormalCholesky}) {
+        if (name == ToString(solver)) {
+          o.linear_solver = solver;
+          found = true;
+        }
+      }
+      if (!found) {
+        r.Fail(s["linear_solver"], k + ".linear_solver",
+               "must be auto, dense_qr, dense_normal_cholesky or sparse_normal_cholesky");
+      }
+    }
+  }
+
+  if (const YAML::Node o = root["output"]) {
+    r.Keys(o, "output", {"dt"});
+    if (o["dt"]) spec.output.dt = r.Number(o["dt"], "output.dt");
+  }
+  if (const YAML::Node q = root["requirements"]) {
+    r.Keys(q, "requirements", {"boundary_tolerance", "limit_tolerance"});
+    if (q["boundary_tolerance"]) {
+      spec.requirements.boundary_tolerance =
+          r.Number(q["boundary_tolerance"], "requirements.boundary_tolerance");
+    }
+    if (q["limit_tolerance"]) {
+      spec.requirements.limit_tolerance =
+          r.Number(q["limit_tolerance"], "requirements.limit_tolerance");
+    }
+  }
+  return spec;
+}
+
+}  // namespace
+
+LoadedProblem LoadProblemFromString(const std::string& yaml_text, const std::string& source,
+                                    const std::string& base_dir,
+                                    const std::vector<std::string>& overrides) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw Error("invalid YAML: " + e.msg, source, "", e.mark.line >= 0 ? e.mark.line + 1 : 0);
+  }
+  if (!root.IsDefined() || root.IsNull()) throw Error("the config is empty", source);
+  if (!root.IsMap()) throw Error("the config must be a mapping of keys to values", source);
+
+  std::vector<std::string> overridden;
+  for (const std::string& assignment : overrides) ApplyOverride(root, assignment, &overridden);
+  const Reader reader(source, overridden);
+
+  LoadedProblem loaded;
+  try {
+    loaded.spec = Parse(reader, root, base_dir);
+  } catch (const YAML::Exception& e) {  // conversions are checked above; this is a safety net
+    throw Error("unexpected YAML structure: " + e.msg, source, "",
+                e.mark.line >= 0 ? e.mark.line + 1 : 0);
+  }
+  try {
+    loaded.robot = std::make_shared<const RobotModel>(RobotModel::FromUrdfFile(
+        loaded.spec.robot.urdf, loaded.spec.robot.base, loaded.spec.robot.tip));
+  } catch (const Error& e) {
+    const std::string key = e.key() == "base" || e.key() == "tip" ? "robot." + e.key() : "robot.urdf";
+    reader.Fail(Reader::Find(root, key), key, e.what());
+  }
+  try {
+    loaded.spec.Validate(*loaded.robot);
+  } catch (const Error& e) {
+    reader.Fail(Reader::Find(root, e.key()), e.key(), e.message());
+  }
+  return loaded;
+}
+
+LoadedProblem LoadProblem(const std::string& yaml_path, const std::vector<std::string>& overrides) {
+  std::ifstream in(yaml_path, std::ios::binary);
+  if (!in) throw Error("cannot read config file", yaml_path);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  const size_t slash = yaml_path.find_last_of('/');
+  const std::string base_dir = slash == std::string::npos ? "." : yaml_path.substr(0, slash);
+  return LoadProblemFromString(buffer.str(), yaml_path, base_dir, overrides);
+}
+
+}  // namespace manipopt

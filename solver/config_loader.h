@@ -1,0 +1,35 @@
+// YAML → ProblemSpec. Everything is checked: unknown keys, wrong types, out-of-range values,
+// wrong vector lengths and missing files are manipopt::Error naming the file, the key path and
+// the line. Relative paths are resolved against the YAML file's folder. docs/config.md lists
+// every key.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "kinematics/robot_model.h"
+#include "solver/problem_spec.h"
+
+namespace manipopt {
+
+/// A validated spec together with the robot it was checked against.
+struct LoadedProblem {
+  ProblemSpec spec;
+  std::shared_ptr<const RobotModel> robot;
+};
+
+/// \brief Reads, overrides, parses, loads the robot and validates.
+/// \param[in] overrides "key.path=value" strings (the CLI's --set), applied before parsing;
+/// value is YAML ("2e-4", "[0, 1.2, 0]", "auto"). List items are addressed by index
+/// ("state_priors.0.index=4").
+LoadedProblem LoadProblem(const std::string& yaml_path,
+                          const std::vector<std::string>& overrides = {});
+
+/// \brief The same from YAML text; `source` names it in errors and `base_dir` resolves
+/// relative paths.
+LoadedProblem LoadProblemFromString(const std::string& yaml_text, const std::string& source,
+                                    const std::string& base_dir,
+                                    const std::vector<std::string>& overrides = {});
+
+}  // namespace manipopt

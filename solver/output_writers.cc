@@ -1,0 +1,193 @@
+// Output writers.
+#include "solver/output_writers.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <vector>
+
+#include "core/error.h"
+#include "solver/json_writer.h"
+
+namespace manipopt {
+namespace {
+
+// CSV cells: shortest round-trip text, and 0 in place of a non-finite value (never printed).
+std::string Cell(double value) { return JsonWriter::FormatNumber(std::isfinite(value) ? value : 0.0); }
+
+void WriteStatistic(JsonWriter& json, const char* key, const Statistic& s) {
+  json.Key(key).BeginObject();
+  json.Key("avg").Value(s.avg).Key("min").Value(s.min).Key("max").Value(s.max);
+  json.EndObject();
+}
+
+std::string Number(double value, const char* format = "%.3g") {
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), format, value);
+  return buffer;
+}
+
+// One panel of the SVG: two series against time.
+void Panel(std::ostream& out, double top, const std::string& label, const std::vector<double>& t,
+           const std::vector<double>& initial, const std::vector<double>& optimized) {
+  constexpr double kLeft = 80, kWidth = 620, kHeight = 200;
+  double y_max = 0.0;
+  for (double v : initial) y_max = std::max(y_max, std::isfinite(v) ? v : 0.0);
+  for (double v : optimized) y_max = std::max(y_max, std::isfinite(v) ? v : 0.0);
+  if (!(y_max > 0.0)) y_max = 1.0;
+  y_max *= 1.1;
+  const double t0 = t.front(), t1 = std::max(t.back(), t0 + 1e-9);
+  auto x = [&](double time) { return kLeft + kWidth * (time - t0) / (t1 - t0); };
+  auto y = [&](double v) { return top + kHeight * (1.0 - (std::isfinite(v) ? v : 0.0) / y_max); };
+
+  out << "<rect x='" << kLeft << "' y='" << top << "' width='" << kWidth << "' height='" << kHeight
+      << "' fill='none' stroke='#444'/>\n";
+  for (int i = 0; i <= 4; ++i) {  // y grid and ticks
+    const double v = y_max * i / 4;
+    out << "<line x1='" << kLeft << "' x2='" << kLeft + kWidth << "' y1='" << y(v) << "' y2='"
+        << y(v) << "' stroke='#ddd'/>\n<text x='" << kLeft - 6 << "' y='" << y(v) + 4
+        << "' text-anchor='end' font-size='11'>" << Number(v) << "</text>\n";
+  }
+  for (int i = 0; i <= 5; ++i) {  // x ticks
+    const double time = t0 + (t1 - t0) * i / 5;
+    out << "<text x='" << x(time) << "' y='" << top + kHeight + 15
+        << "' text-anchor='middle' font-size='11'>" << Number(time, "%.3g") << "</text>\n";
+  }
+  out << "<text x='" << kLeft - 55 << "' y='" << top + kHeight / 2
+      << "' font-size='13' text-anchor='middle' transform='rotate(-90 " << kLeft - 55 << " "
+      << top + kHeight / 2 << ")'>" << label << "</text>\n";
+  out << "<text x='" << kLeft + kWidth / 2 << "' y='" << top + kHeight + 32
+      << "' font-size='12' text-anchor='middle'>time [s]</text>\n";
+  auto polyline = [&](const std::vector<double>& values, const char* style) {
+    out << "<polyline fill='none' " << style << " points='";
+    for (size_t k = 0; k < values.size(); ++k) out << x(t[k]) << "," << y(values[k]) << " ";
+    out << "'/>\n";
+  };
+  polyline(initial, "stroke='#d62728' stroke-width='1.5' stroke-dasharray='6 4'");
+  polyline(optimized, "stroke='#1f77b4' stroke-width='2'");
+}
+
+std::string XmlEscape(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '&') out += "&amp;";
+    else if (c == '<') out += "&lt;";
+    else if (c == '>') out += "&gt;";
+    else if (c == '\'') out += "&apos;";
+    else out += c;
+  }
+  return out;
+}
+
+}  // namespace
+
+void WriteTrajectoryCsv(const DenseSamples& s, const RobotModel& robot, std::ostream& out) {
+  out << "t";
+  for (const std::string& name : robot.joint_names()) out << "," << name << "_pos";
+  for (const std::string& name : robot.joint_names()) out << "," << name << "_vel";
+  for (const std::string& name : robot.joint_names()) out << "," << name << "_acc";
+  out << ",manipulability,sigma_min\n";
+  for (size_t k = 0; k < s.times.size(); ++k) {
+    out << Cell(s.times[k]);
+    for (const auto* series : {&s.positions, &s.velocities, &s.accelerations}) {
+      for (int j = 0; j < (*series)[k].size(); ++j) out << "," << Cell((*series)[k][j]);
+    }
+    out << "," << Cell(s.manipulability[k]) << "," << Cell(s.sigma_min[k]) << "\n";
+  }
+}
+
+void WriteTrajectoryJson(const DenseSamples& s, const RobotModel& robot, std::ostream& out) {
+  JsonWriter json(out);
+  json.BeginObject();
+  json.Key("joint_names").BeginArray();
+  for (const std::string& name : robot.joint_names()) json.Value(name);
+  json.EndArray();
+  json.Key("points").BeginArray();
+  for (size_t k = 0; k < s.times.size(); ++k) {
+    json.BeginObject();
+    json.Key("positions").Array(s.positions[k]);
+    json.Key("velocities").Array(s.velocities[k]);
+    json.Key("accelerations").Array(s.accelerations[k]);
+    json.Key("time_from_start").Value(s.times[k]);
+    json.EndObject();
+  }
+  json.EndArray();
+  json.EndObject();
+  out << "\n";
+}
+
+void WriteReportJson(const Report& r, std::ostream& out) {
+  JsonWriter json(out);
+  json.BeginObject();
+  json.Key("status").Value(r.status);
+  json.Key("iterations").Value(r.iterations);
+  json.Key("termination").Value(r.termination);
+  json.Key("linear_solver").Value(r.linear_solver);
+  json.Key("m_max").Value(r.m_max);
+  json.Key("timing_ms").BeginObject();
+  json.Key("init").Value(r.timing_ms.init).Key("build").Value(r.timing_ms.build);
+  json.Key("solve").Value(r.timing_ms.solve).Key("total").Value(r.timing_ms.total);
+  json.EndObject();
+  json.Key("manipulability").BeginObject();
+  WriteStatistic(json, "initial", r.manipulability_initial);
+  WriteStatistic(json, "optimized", r.manipulability_optimized);
+  json.EndObject();
+  json.Key("sigma_min").BeginObject();
+  WriteStatistic(json, "initial", r.sigma_min_initial);
+  WriteStatistic(json, "optimized", r.sigma_min_optimized);
+  json.EndObject();
+  json.Key("smoothness_cost").BeginObject();
+  json.Key("initial").Value(r.smoothness_initial).Key("optimized").Value(r.smoothness_optimized);
+  json.EndObject();
+  json.Key("max_joint_speed").Value(r.max_joint_speed);
+  json.Key("start_error").Value(r.start_error);
+  json.Key("goal_error").Value(r.goal_error);
+  json.Key("factor_costs").BeginObject();
+  for (const auto& [name, cost] : r.factor_costs) json.Key(name).Value(cost);
+  json.EndObject();
+  json.Key("requirements").BeginArray();
+  for (const Requirement& q : r.requirements) {
+    json.BeginObject().Key("name").Value(q.name).Key("met").Value(q.met);
+    json.Key("detail").Value(q.detail).EndObject();
+  }
+  json.EndArray();
+  json.EndObject();
+  out << "\n";
+}
+
+void WriteManipulabilitySvg(const PlanResult& result, const std::string& title, std::ostream& out) {
+  const DenseSamples& a = result.initial_samples;
+  const DenseSamples& b = result.optimized_samples;
+  out << "<svg xmlns='http://www.w3.org/2000/svg' width='760' height='600' "
+         "font-family='sans-serif'>\n<rect width='760' height='600' fill='white'/>\n";
+  out << "<text x='390' y='24' font-size='15' text-anchor='middle'>" << XmlEscape(title) << "</text>\n";
+  Panel(out, 50, "manipulability m", a.times, a.manipulability, b.manipulability);
+  Panel(out, 320, "smallest singular value", a.times, a.sigma_min, b.sigma_min);
+  // Legend.
+  out << "<line x1='480' x2='510' y1='566' y2='566' stroke='#d62728' stroke-width='1.5' "
+         "stroke-dasharray='6 4'/><text x='515' y='570' font-size='12'>initial</text>\n"
+         "<line x1='580' x2='610' y1='566' y2='566' stroke='#1f77b4' stroke-width='2'/>"
+         "<text x='615' y='570' font-size='12'>optimised</text>\n</svg>\n";
+}
+
+void WriteOutputs(const PlanResult& result, const RobotModel& robot, const std::string& title,
+                  const std::string& directory) {
+  std::error_code error;
+  std::filesystem::create_directories(directory, error);
+  if (error) throw Error("cannot create output folder: " + error.message(), directory, "--out");
+  auto write = [&](const std::string& name, auto writer) {
+    const std::string path = directory + "/" + name;
+    std::ofstream out(path);
+    if (!out) throw Error("cannot write file", path, "--out");
+    writer(out);
+    if (!out) throw Error("cannot write file", path, "--out");
+  };
+  write("trajectory.csv", [&](std::ostream& o) { WriteTrajectoryCsv(result.optimized_samples, robot, o); });
+  write("trajectory.json", [&](std::ostream& o) { WriteTrajectoryJson(result.optimized_samples, robot, o); });
+  write("report.json", [&](std::ostream& o) { WriteReportJson(result.report, o); });
+  write("manipulability.svg", [&](std::ostream& o) { WriteManipulabilitySvg(result, title, o); });
+}
+
+}  // namespace manipopt

@@ -1,0 +1,206 @@
+// Planner::Plan and the report's figures.
+#include "solver/planner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include <ceres/solver.h>
+
+#include "kinematics/kinematics.h"
+#include "kinematics/manipulability.h"
+#include "kinematics/max_manipulability.h"
+#include "solver/problem_builder.h"
+
+namespace manipopt {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double Milliseconds(Clock::time_point from, Clock::time_point to) {
+  return std::chrono::duration<double, std::milli>(to - from).count();
+}
+
+std::string Format(const char* format, double a, double b = 0.0) {
+  char buffer[160];
+  std::snprintf(buffer, sizeof(buffer), format, a, b);
+  return buffer;
+}
+
+ceres::LinearSolverType ChooseLinearSolver(SolverSpec::LinearSolver choice, int num_parameters) {
+  switch (choice) {
+    case SolverSpec::LinearSolver::kDenseQr: return ceres::DENSE_QR;
+    case SolverSpec::LinearSolver::kDenseNormalCholesky: return ceres::DENSE_NORMAL_CHOLESKY;
+    case SolverSpec::LinearSolver::kSparseNormalCholesky: return ceres::SPARSE_NORMAL_CHOLESKY;
+    case SolverSpec::LinearSolver::kAuto: break;
+  }
+  // Measured with manipopt_bench_planner (docs/results.md): dense normal equations win for
+  // short chains, sparse Cholesky of the block-tridiagonal system for long ones.
+  return num_parameters <= kAutoDenseMaxParameters ? ceres::DENSE_NORMAL_CHOLESKY
+                                                   : ceres::SPARSE_NORMAL_CHOLESKY;
+}
+
+constexpr double kMinLmDiagonal = 1e4;
+
+}  // namespace
+
+DenseSamples SampleDensely(const Trajectory& trajectory, const RobotModel& robot,
+                           ManipulabilityRows rows, double dt) {
+  DenseSamples s;
+  s.times = trajectory.SampleTimes(dt);
+  KinematicsData data(robot);
+  Eigen::VectorXd q, v, a;
+  for (double t : s.times) {
+    trajectory.Evaluate(t, &q, &v, &a);
+    s.positions.push_back(q);
+    s.velocities.push_back(v);
+    s.accelerations.push_back(a);
+    ComputeForwardKinematics(robot, q, &data);
+    s.manipulability.push_back(Manipulability(data.jacobian, rows));
+    const SingularValues sigma = ComputeSingularValues(data.jacobian, ManipulabilityRows::kAll);
+    s.sigma_min.push_back(sigma[sigma.size() - 1]);
+  }
+  return s;
+}
+
+Statistic Summarise(const std::vector<double>& values) {
+  Statistic s;
+  if (values.empty()) return s;
+  s.min = *std::min_element(values.begin(), values.end());
+  s.max = *std::max_element(values.begin(), values.end());
+  double sum = 0.0;
+  for (double v : values) sum += v;
+  s.avg = sum / values.size();
+  return s;
+}
+
+bool Report::all_requirements_met() const {
+  return std::all_of(requirements.begin(), requirements.end(),
+                     [](const Requirement& r) { return r.met; });
+}
+
+Planner::Planner(ProblemSpec spec, std::shared_ptr<const RobotModel> robot)
+    : spec_(std::move(spec)), robot_(std::move(robot)) {
+  spec_.Validate(*robot_);
+}
+
+PlanResult Planner::Plan() const {
+  const Clock::time_point start = Clock::now();
+  const int n = robot_->num_joints();
+  PlanResult result;
+  Report& report = result.report;
+
+  report.m_max = std::isnan(spec_.manipulability.m_max)
+                     ? EstimateMaxManipulability(*robot_, spec_.manipulability.rows)
+                     : spec_.manipulability.m_max;
+  result.initial = InitialTrajectory(spec_);
+  const Clock::time_point initialised = Clock::now();
+
+  ProblemBuilder builder(spec_, robot_, report.m_max);
+  builder.Build(result.initial);
+  const Clock::time_point built = Clock::now();
+
+  ceres::Solver::Options options;
+  options.minimizer_type = ceres::TRUST_REGION;
+  options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  options.linear_solver_type = ChooseLinearSolver(spec_.solver.linear_solver,
+                                                  builder.num_parameters());
+  options.max_num_iterations = spec_.solver.max_iterations;
+  options.function_tolerance = spec_.solver.function_tolerance;
+  options.gradient_tolerance = spec_.solver.gradient_tolerance;
+  options.parameter_tolerance = spec_.solver.parameter_tolerance;
+  // Damp every parameter by at least kMinLmDiagonal/radius in unscaled units (as GTSAM's λI
+  // does) instead of Ceres' default Jacobi-scaled damping: support velocities are only weakly
+  // determined (Qc = 1e5 makes the GP prior nearly flat), so scaled damping lets the first LM
+  // steps swing them by tens of rad/s into the velocity hinges, and the trust region then
+  // collapses (docs/results.md, "LM damping").
+  options.jacobi_scaling = false;
+  options.min_lm_diagonal = kMinLmDiagonal;
+  options.num_threads = 1;  // the kinematics cache is shared by the factors
+  options.logging_type = ceres::SILENT;
+  options.minimizer_progress_to_stdout = false;
+  ceres::Solver::Summary summary;
+  std::string invalid;
+  if (!options.IsValid(&invalid)) {
+    report.status = "failed";
+    report.termination = "invalid solver options: " + invalid;
+  } else {
+    ceres::Solve(options, &builder.problem(), &summary);
+    report.termination = std::string(ceres::TerminationTypeToString(summary.termination_type)) +
+                         ": " + summary.message;
+  }
+  const Clock::time_point solved = Clock::now();
+  report.iterations = static_cast<int>(summary.iterations.size()) - 1;
+  if (report.iterations < 0) report.iterations = 0;
+  report.linear_solver = ceres::LinearSolverTypeToString(options.linear_solver_type);
+
+  result.optimized = builder.CurrentTrajectory();
+  report.factor_costs = builder.FactorCosts();
+
+  // Figures over dense samples of both trajectories.
+  const double dt = spec_.output.dt;
+  result.initial_samples = SampleDensely(result.initial, *robot_, spec_.manipulability.rows, dt);
+  result.optimized_samples = SampleDensely(result.optimized, *robot_, spec_.manipulability.rows, dt);
+  const DenseSamples& opt = result.optimized_samples;
+  report.manipulability_initial = Summarise(result.initial_samples.manipulability);
+  report.manipulability_optimized = Summarise(opt.manipulability);
+  report.sigma_min_initial = Summarise(result.initial_samples.sigma_min);
+  report.sigma_min_optimized = Summarise(opt.sigma_min);
+  const Eigen::MatrixXd qc = spec_.QcMatrix(n);
+  report.smoothness_initial = result.initial.SmoothnessCost(qc);
+  report.smoothness_optimized = result.optimized.SmoothnessCost(qc);
+
+  bool finite = true;
+  double position_excess = 0.0, velocity_excess = 0.0;
+  std::string position_where, velocity_where;
+  for (size_t k = 0; k < opt.times.size(); ++k) {
+    finite = finite && opt.positions[k].allFinite() && opt.velocities[k].allFinite();
+    for (int j = 0; j < n; ++j) {
+      const Joint& joint = robot_->joints()[j];
+      const double speed = std::abs(opt.velocities[k][j]);
+      report.max_joint_speed = std::max(report.max_joint_speed, speed);
+      const double v_max = spec_.limits.max_velocity.size() == 0 ? joint.max_velocity
+                           : spec_.limits.max_velocity.size() == 1 ? spec_.limits.max_velocity[0]
+                                                                   : spec_.limits.max_velocity[j];
+      const double q = opt.positions[k][j];
+      const double over = std::max(joint.lower - q, q - joint.upper);
+      if (over > position_excess) {
+        position_excess = over;
+        position_where = joint.name + Format(" at t = %.3f s", opt.times[k]);
+      }
+      if (speed - v_max > velocity_excess) {
+        velocity_excess = speed - v_max;
+        velocity_where = joint.name + Format(" at t = %.3f s", opt.times[k]);
+      }
+    }
+  }
+  report.start_error = (opt.positions.front() - spec_.start.position).lpNorm<Eigen::Infinity>();
+  report.goal_error = (opt.positions.back() - spec_.goal.position).lpNorm<Eigen::Infinity>();
+
+  const double boundary = spec_.requirements.boundary_tolerance;
+  const double limit = spec_.requirements.limit_tolerance;
+  const bool usable = summary.IsSolutionUsable() && finite;
+  report.requirements = {
+      {"solver_usable", usable, report.termination},
+      {"start_kept", report.start_error <= boundary,
+       Format("max |q(0) - start| = %.3g (tolerance %.3g)", report.start_error, boundary)},
+      {"goal_kept", report.goal_error <= boundary,
+       Format("max |q(T) - goal| = %.3g (tolerance %.3g)", report.goal_error, boundary)},
+      {"position_limits", position_excess <= limit,
+       position_excess > 0 ? Format("exceeded by %.3g", position_excess) + " (" + position_where + ")"
+                           : "within limits"},
+      {"velocity_limits", velocity_excess <= limit,
+       velocity_excess > 0 ? Format("exceeded by %.3g", velocity_excess) + " (" + velocity_where + ")"
+                           : "within limits"},
+  };
+  report.status = !usable ? "failed" : report.all_requirements_met() ? "solved"
+                                                                     : "requirements_not_met";
+  report.timing_ms.init = Milliseconds(start, initialised);
+  report.timing_ms.build = Milliseconds(initialised, built);
+  report.timing_ms.solve = Milliseconds(built, solved);
+  report.timing_ms.total = Milliseconds(start, solved);
+  return result;
+}
+
+}  // namespace manipopt

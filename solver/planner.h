@@ -1,0 +1,87 @@
+// Planner: initialise, build, solve, and report — the library entry point a user embeds, and
+// what `manipopt solve` runs.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/trajectory.h"
+#include "kinematics/robot_model.h"
+#include "solver/problem_spec.h"
+
+namespace manipopt {
+
+/// linear_solver: auto uses dense normal equations up to this many parameters, sparse Cholesky
+/// above (measured: docs/results.md).
+constexpr int kAutoDenseMaxParameters = 48;
+
+/// A trajectory sampled every dt: the dense view that outputs and the report use.
+struct DenseSamples {
+  std::vector<double> times;
+  std::vector<Eigen::VectorXd> positions, velocities, accelerations;
+  std::vector<double> manipulability;  ///< the configured index (manipulability.rows)
+  std::vector<double> sigma_min;       ///< smallest singular value of the full J
+};
+
+DenseSamples SampleDensely(const Trajectory& trajectory, const RobotModel& robot,
+                           ManipulabilityRows rows, double dt);
+
+struct Statistic {
+  double avg = 0.0, min = 0.0, max = 0.0;
+};
+Statistic Summarise(const std::vector<double>& values);
+
+/// A hard requirement on the result; any unmet one makes `manipopt solve` exit with 1.
+struct Requirement {
+  std::string name;
+  bool met = false;
+  std::string detail;
+};
+
+struct Report {
+  std::string status;       ///< "solved", "requirements_not_met" or "failed"
+  int iterations = 0;
+  std::string termination;  ///< Ceres' termination type and message
+  std::string linear_solver;
+  double m_max = 0.0;
+  struct {
+    double init = 0, build = 0, solve = 0, total = 0;
+  } timing_ms;
+  Statistic manipulability_initial, manipulability_optimized;
+  Statistic sigma_min_initial, sigma_min_optimized;
+  double smoothness_initial = 0.0, smoothness_optimized = 0.0;
+  double max_joint_speed = 0.0;  ///< max |θ̇_j| over the dense samples and joints
+  double start_error = 0.0;      ///< max |θ(0) − start| over joints
+  double goal_error = 0.0;       ///< max |θ(T) − goal| over joints
+  std::map<std::string, double> factor_costs;
+  std::vector<Requirement> requirements;
+
+  bool all_requirements_met() const;
+};
+
+struct PlanResult {
+  Trajectory initial;
+  Trajectory optimized;
+  DenseSamples initial_samples;
+  DenseSamples optimized_samples;
+  Report report;
+};
+
+class Planner {
+ public:
+  /// \param[in] spec a spec that passed spec.Validate(*robot) (the constructor checks again).
+  Planner(ProblemSpec spec, std::shared_ptr<const RobotModel> robot);
+
+  PlanResult Plan() const;
+
+  const ProblemSpec& spec() const { return spec_; }
+  const RobotModel& robot() const { return *robot_; }
+
+ private:
+  ProblemSpec spec_;
+  std::shared_ptr<const RobotModel> robot_;
+};
+
+}  // namespace manipopt

@@ -1,0 +1,191 @@
+// ProblemBuilder: wires the factors to the support states.
+#include "solver/problem_builder.h"
+
+#include <cmath>
+
+#include <ceres/manifold.h>
+
+#include "factors/gp_prior_factor.h"
+#include "factors/limit_factors.h"
+#include "factors/manipulability_factor.h"
+#include "factors/point_factor.h"
+#include "factors/state_prior_factor.h"
+
+namespace manipopt {
+
+Trajectory InitialTrajectory(const ProblemSpec& spec) {
+  const int count = spec.trajectory.support_states;
+  const double duration = spec.trajectory.duration;
+  // Piecewise linear in joint space through start, waypoints, goal, equal time per segment.
+  std::vector<Eigen::VectorXd> points = {spec.start.position};
+  if (spec.initialization.kind == InitializationSpec::Kind::kWaypoints) {
+    points.insert(points.end(), spec.initialization.waypoints.begin(),
+                  spec.initialization.waypoints.end());
+  }
+  points.push_back(spec.goal.position);
+  const int segments = static_cast<int>(points.size()) - 1;
+  const double segment_time = duration / segments;
+
+  std::vector<double> times;
+  std::vector<Eigen::VectorXd> positions, velocities;
+  for (int i = 0; i < count; ++i) {
+    const double t = duration * i / (count - 1);
+    const int s = std::min(segments - 1, static_cast<int>(t / segment_time));
+    const double u = t / segment_time - s;
+    times.push_back(t);
+    positions.push_back(points[s] + u * (points[s + 1] - points[s]));
+    velocities.push_back((points[s + 1] - points[s]) / segment_time);
+  }
+  return Trajectory(times, positions, velocities);
+}
+
+ProblemBuilder::ProblemBuilder(const ProblemSpec& spec, std::shared_ptr<const RobotModel> robot,
+                               double m_max)
+    : spec_(spec), robot_(std::move(robot)), m_max_(m_max) {}
+
+int ProblemBuilder::num_parameters() const {
+  return static_cast<int>(states_.size()) * 2 * robot_->num_joints();
+}
+
+int ProblemBuilder::num_residual_blocks() const { return problem_->NumResidualBlocks(); }
+
+void ProblemBuilder::Add(const std::string& group, ceres::CostFunction* cost, int first_state,
+                         bool two_states) {
+  ceres::ResidualBlockId id =
+      two_states ? problem_->AddResidualBlock(cost, nullptr, states_[first_state].data(),
+                                              states_[first_state + 1].data())
+                 : problem_->AddResidualBlock(cost, nullptr, states_[first_state].data());
+  groups_[group].push_back(id);
+}
+
+void ProblemBuilder::Build(const Trajectory& initial) {
+  const int n = robot_->num_joints();
+  const int count = initial.num_support_states();
+  times_ = initial.times();
+  states_.assign(count, std::vector<double>(2 * n));
+  for (int i = 0; i < count; ++i) {
+    Eigen::Map<Eigen::VectorXd>(states_[i].data(), n) = initial.positions()[i];
+    Eigen::Map<Eigen::VectorXd>(states_[i].data() + n, n) = initial.velocities()[i];
+  }
+  ceres::Problem::Options options;
+  options.enable_fast_removal = false;
+  problem_ = std::make_unique<ceres::Problem>(options);
+  groups_.clear();
+  cache_ = std::make_shared<KinematicsCache>(robot_);
+  for (int i = 0; i < count; ++i) problem_->AddParameterBlock(states_[i].data(), 2 * n);
+
+  // GP prior between neighbours.
+  const Eigen::MatrixXd qc = spec_.QcMatrix(n);
+  for (int i = 0; i + 1 < count; ++i) {
+    Add("gp_prior", new GpPriorFactor(times_[i + 1] - times_[i], qc), i, true);
+  }
+
+  // Start and goal priors.
+  auto boundary = [&](const BoundarySpec& b, int index, const std::string& group) {
+    Eigen::VectorXd mean(2 * n), sigma(2 * n);
+    mean.head(n) = b.position;
+    mean.tail(n) = b.velocity.size() ? b.velocity : Eigen::VectorXd::Zero(n);
+    sigma.head(n).setConstant(b.fixed ? INFINITY : std::sqrt(b.covariance));
+    sigma.tail(n).setConstant(b.velocity_free ? INFINITY : std::sqrt(b.velocity_covariance));
+    if (b.fixed) {
+      // Hold θ exactly at the given position; only θ̇ stays free (under its prior).
+      Eigen::Map<Eigen::VectorXd>(states_[index].data(), n) = b.position;
+      std::vector<int> constant(n);
+      for (int j = 0; j < n; ++j) constant[j] = j;
+      problem_->SetManifold(states_[index].data(), new ceres::SubsetManifold(2 * n, constant));
+    }
+    if (!b.fixed || !b.velocity_free) Add(group, new StatePriorFactor(mean, sigma), index);
+  };
+  boundary(spec_.start, 0, "start_prior");
+  boundary(spec_.goal, count - 1, "goal_prior");
+
+  // Intermediate priors.
+  for (const StatePriorSpec& p : spec_.state_priors) {
+    Eigen::VectorXd mean(2 * n), sigma(2 * n);
+    mean.head(n) = p.mean_from_initial ? initial.positions()[p.index] : p.position;
+    mean.tail(n) = initial.velocities()[p.index];
+    sigma.head(n).setConstant(std::sqrt(p.covariance));
+    sigma.tail(n).setConstant(std::isnan(p.velocity_covariance) ? INFINITY
+                                                                : std::sqrt(p.velocity_covariance));
+    Add("state_prior", new StatePriorFactor(mean, sigma), p.index);
+  }
+
+  // Point factors on every support state and, where asked, on interpolated states.
+  LimitHinge position_hinge, velocity_hinge;
+  for (const Joint& joint : robot_->joints()) {
+    position_hinge.lower.push_back(joint.lower);
+    position_hinge.upper.push_back(joint.upper);
+  }
+  for (int j = 0; j < n; ++j) {
+    const double v = spec_.limits.max_velocity.size() == 0 ? robot_->joints()[j].max_velocity
+                     : spec_.limits.max_velocity.size() == 1 ? spec_.limits.max_velocity[0]
+                                                             : spec_.limits.max_velocity[j];
+    velocity_hinge.lower.push_back(-v);
+    velocity_hinge.upper.push_back(v);
+  }
+  position_hinge.margin = spec_.limits.margin;
+  position_hinge.sigma = velocity_hinge.sigma = std::sqrt(spec_.limits.covariance);
+
+  ManipulabilityCost manipulability;
+  manipulability.rows = spec_.manipulability.rows;
+  manipulability.m_max = m_max_;
+  manipulability.c = spec_.manipulability.c;
+  manipulability.covariance = spec_.manipulability.covariance;
+
+  // A support state whose position is held fixed gets no position-only factors: they would be
+  // constants.
+  auto fixed_position = [&](int i) {
+    return (i == 0 && spec_.start.fixed) || (i == count - 1 && spec_.goal.fixed);
+  };
+  auto add_point_factors = [&](int i, const EvaluationPoint& point, bool interpolated) {
+    const bool two = point.interpolated;
+    const bool constant_position = !interpolated && fixed_position(i);
+    if (spec_.manipulability.enabled && !constant_position &&
+        (!interpolated || spec_.manipulability.interpolated)) {
+      Add("manipulability", new ManipulabilityFactor(cache_, cache_->AddSlot(), point,
+                                                      manipulability), i, two);
+    }
+    if (!interpolated || spec_.limits.interpolated) {
+      if (spec_.limits.position && !constant_position) {
+        Add("joint_limits", new JointLimitFactor(position_hinge, point), i, two);
+      }
+      if (spec_.limits.velocity) {
+        Add("velocity_limits", new VelocityLimitFactor(velocity_hinge, point), i, two);
+      }
+    }
+  };
+  const int per_interval = spec_.trajectory.interpolated_per_interval;
+  for (int i = 0; i < count; ++i) {
+    add_point_factors(i, EvaluationPoint::Support(), false);
+    if (i + 1 == count) break;
+    const double dt = times_[i + 1] - times_[i];
+    for (int k = 1; k <= per_interval; ++k) {
+      add_point_factors(i, EvaluationPoint::Interpolated(dt * k / (per_interval + 1), dt), true);
+    }
+  }
+}
+
+Trajectory ProblemBuilder::CurrentTrajectory() const {
+  const int n = robot_->num_joints();
+  std::vector<Eigen::VectorXd> positions, velocities;
+  for (const std::vector<double>& x : states_) {
+    positions.push_back(Eigen::Map<const Eigen::VectorXd>(x.data(), n));
+    velocities.push_back(Eigen::Map<const Eigen::VectorXd>(x.data() + n, n));
+  }
+  return Trajectory(times_, positions, velocities);
+}
+
+std::map<std::string, double> ProblemBuilder::FactorCosts() {
+  std::map<std::string, double> costs;
+  for (const auto& [group, ids] : groups_) {
+    ceres::Problem::EvaluateOptions options;
+    options.residual_blocks = ids;
+    options.apply_loss_function = false;
+    double cost = 0.0;
+    problem_->Evaluate(options, &cost, nullptr, nullptr, nullptr);
+    costs[group] = cost;
+  }
+  return costs;
+}
+
+}  // namespace manipopt

@@ -1,0 +1,54 @@
+// ProblemBuilder: ProblemSpec + robot + initial trajectory → ceres::Problem, one parameter
+// block [θᵢ; θ̇ᵢ] per support state, every paper factor as a residual block (docs/config.md
+// lists which keys add which factors).
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <ceres/problem.h>
+
+#include "core/trajectory.h"
+#include "factors/kinematics_cache.h"
+#include "kinematics/robot_model.h"
+#include "solver/problem_spec.h"
+
+namespace manipopt {
+
+class ProblemBuilder {
+ public:
+  /// \param[in] m_max the resolved manipulability bound (the spec's, or the estimate).
+  ProblemBuilder(const ProblemSpec& spec, std::shared_ptr<const RobotModel> robot, double m_max);
+
+  /// \brief Creates the problem around a copy of `initial`'s support states.
+  void Build(const Trajectory& initial);
+
+  ceres::Problem& problem() { return *problem_; }
+  /// The support states as the solver leaves them.
+  Trajectory CurrentTrajectory() const;
+  /// ½Σ‖r‖² of each factor type ("gp_prior", "start_prior", "goal_prior", "state_prior",
+  /// "manipulability", "joint_limits", "velocity_limits") at the current states.
+  std::map<std::string, double> FactorCosts();
+  int num_parameters() const;
+  int num_residual_blocks() const;
+
+ private:
+  void Add(const std::string& group, ceres::CostFunction* cost, int first_state,
+           bool two_states = false);
+
+  const ProblemSpec& spec_;
+  std::shared_ptr<const RobotModel> robot_;
+  double m_max_;
+  std::vector<double> times_;
+  std::vector<std::vector<double>> states_;
+  std::shared_ptr<KinematicsCache> cache_;
+  std::unique_ptr<ceres::Problem> problem_;
+  std::map<std::string, std::vector<ceres::ResidualBlockId>> groups_;
+};
+
+/// Initial support states for the spec (straight line or waypoints).
+Trajectory InitialTrajectory(const ProblemSpec& spec);
+
+}  // namespace manipopt

@@ -1,0 +1,124 @@
+// ProblemSpec: everything that defines a planning problem, as plain data. Built from YAML by
+// LoadProblemSpec (solver/config_loader.h) or filled in from C++; Validate() checks it against
+// the robot and throws manipopt::Error naming the offending key path. docs/config.md documents
+// every field and its default.
+#pragma once
+
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "kinematics/manipulability.h"
+#include "kinematics/robot_model.h"
+
+namespace manipopt {
+
+struct RobotSpec {
+  std::string urdf;  ///< path (relative paths in YAML are resolved against the YAML file)
+  std::string base;  ///< empty: the URDF root
+  std::string tip;   ///< empty: the default tip
+};
+
+struct TrajectorySpec {
+  double duration = 10.0;             ///< T > 0 [s]
+  int support_states = 11;            ///< N + 1 ≥ 2
+  int interpolated_per_interval = 8;  ///< interpolated evaluation points inside each interval
+  /// GP power-spectral density Qc: n×n SPD, or empty for qc_scale·I.
+  Eigen::MatrixXd qc;
+  double qc_scale = 1e5;
+};
+
+/// A start or goal state: position required, velocity given or free.
+struct BoundarySpec {
+  Eigen::VectorXd position;
+  /// Hold the position exactly (the default). Soft priors cannot hold a near-singular start
+  /// against the manipulability factors at the paper's Σ_S (docs/config.md explains).
+  bool fixed = true;
+  Eigen::VectorXd velocity;  ///< empty: zero
+  bool velocity_free = false;
+  double covariance = 1e-3;           ///< of the position prior (σ² per joint) if not fixed
+  double velocity_covariance = 1e-3;  ///< of the velocity prior
+};
+
+struct ManipulabilitySpec {
+  bool enabled = true;
+  double covariance = 1e-4;  ///< Σ_S
+  double c = 3e-2;           ///< see docs/config.md for the choice
+  /// m_max; NaN means estimate it for the robot (EstimateMaxManipulability).
+  double m_max = std::numeric_limits<double>::quiet_NaN();
+  ManipulabilityRows rows = ManipulabilityRows::kAll;
+  bool interpolated = true;  ///< also on the interpolated states
+};
+
+struct StatePriorSpec {
+  int index = 0;                  ///< support state 0..N
+  bool mean_from_initial = true;  ///< else `position`
+  Eigen::VectorXd position;
+  double covariance = 1e-3;
+  /// Velocity prior covariance; NaN for no velocity prior.
+  double velocity_covariance = std::numeric_limits<double>::quiet_NaN();
+};
+
+struct LimitsSpec {
+  bool position = true;
+  bool velocity = true;
+  bool interpolated = true;
+  double covariance = 1e-6;  ///< hinge σ²: stiff
+  double margin = 0.0;       ///< μ, moved inside the position limits [rad or m]
+  /// Speed limit per joint, or one value for all joints; empty: the URDF's.
+  Eigen::VectorXd max_velocity;
+};
+
+struct InitializationSpec {
+  enum class Kind { kStraightLine, kWaypoints };
+  Kind kind = Kind::kStraightLine;
+  std::vector<Eigen::VectorXd> waypoints;  ///< interior joint-space waypoints (kWaypoints)
+};
+
+struct SolverSpec {
+  enum class LinearSolver { kAuto, kDenseQr, kDenseNormalCholesky, kSparseNormalCholesky };
+  int max_iterations = 200;
+  double function_tolerance = 1e-5;
+  double gradient_tolerance = 1e-10;
+  double parameter_tolerance = 1e-8;
+  LinearSolver linear_solver = LinearSolver::kAuto;
+};
+
+struct OutputSpec {
+  double dt = 0.02;  ///< dense sampling step of the outputs [s]
+};
+
+/// Hard requirements checked after solving (exit code 1 if one fails).
+struct RequirementsSpec {
+  double boundary_tolerance = 1e-2;  ///< max |θ − θ_start/goal| at t = 0 and T [rad or m]
+  double limit_tolerance = 1e-3;     ///< allowed excess over position/velocity limits
+};
+
+struct ProblemSpec {
+  RobotSpec robot;
+  TrajectorySpec trajectory;
+  BoundarySpec start;
+  BoundarySpec goal;
+  ManipulabilitySpec manipulability;
+  std::vector<StatePriorSpec> state_priors;
+  LimitsSpec limits;
+  InitializationSpec initialization;
+  SolverSpec solver;
+  OutputSpec output;
+  RequirementsSpec requirements;
+
+  /// \brief Checks every value against its range and every vector against the robot's joint
+  /// count. Throws manipopt::Error whose key() is the offending key path (e.g. "start.position").
+  void Validate(const RobotModel& robot) const;
+
+  /// Qc as an n×n matrix.
+  Eigen::MatrixXd QcMatrix(int num_joints) const;
+};
+
+const char* ToString(SolverSpec::LinearSolver solver);
+const char* ToString(InitializationSpec::Kind kind);
+
+}  // namespace manipopt
