@@ -35,8 +35,11 @@ class Reader {
 
   [[noreturn]] void Fail(const YAML::Node& node, const std::string& key,
                          const std::string& message) const {
+    // A key set (or created) by --set, or inside or above one, has no line in the file.
     for (const std::string& path : overridden_) {
-      if (key == path || key.rfind(path + ".", 0) == 0) throw Error(message, "--set", key);
+      if (key == path || key.rfind(path + ".", 0) == 0 || path.rfind(key + ".", 0) == 0) {
+        throw Error(message, "--set", key);
+      }
     }
     const int line = node.IsDefined() && node.Mark().line >= 0 ? node.Mark().line + 1 : 0;
     throw Error(message, source_, key, line);
@@ -45,9 +48,11 @@ class Reader {
   void Keys(const YAML::Node& map, const std::string& path,
             std::initializer_list<const char*> allowed) const {
     if (!map.IsMap()) Fail(map, path, "must be a mapping of keys to values");
+    std::set<std::string> seen;
     for (const auto& entry : map) {
       if (!entry.first.IsScalar()) Fail(entry.first, path, "keys must be plain names");
       const std::string key = entry.first.Scalar();
+      if (!seen.insert(key).second) Fail(entry.first, Join(path, key), "key given twice");
       bool known = false;
       std::string list;
       for (const char* a : allowed) {
@@ -318,11 +323,12 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
 
   if (const YAML::Node init = root["initialization"]) {
     const std::string k = "initialization";
-    YAML::Node method = init;
+    YAML::Node method;
+    method.reset(init);
     if (init.IsMap()) {
       r.Keys(init, k, {"method", "waypoints"});
       if (!init["method"]) r.Fail(init, k + ".method", "is required");
-      method = init["method"];
+      method.reset(init["method"]);
       if (const YAML::Node w = init["waypoints"]) {
         if (!w.IsSequence()) r.Fail(w, k + ".waypoints", "must be a list of configurations");
         for (size_t i = 0; i < w.size(); ++i) {

@@ -10,6 +10,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "cli/cli_support.h"
 #include "test_support.h"
 
 namespace manipopt {
@@ -18,45 +19,7 @@ namespace {
 using ::testing::HasSubstr;
 using ::testing::Not;
 
-struct CliRun {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string ReadAll(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
-
-// Unique per test, since ctest runs the tests of this file in parallel.
-std::string TempPath(const std::string& name) {
-  return ::testing::TempDir() + "/manipopt_cli_" +
-         ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" + name;
-}
-
-CliRun Manipopt(const std::string& arguments) {
-  const std::string out = TempPath("stdout"), err = TempPath("stderr");
-  const std::string command =
-      std::string(MANIPOPT_CLI) + " " + arguments + " > " + out + " 2> " + err;
-  const int status = std::system(command.c_str());
-  CliRun run;
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  run.out = ReadAll(out);
-  run.err = ReadAll(err);
-  return run;
-}
-
 std::string Ur10() { return test::RobotPath("ur10"); }
-
-void ExpectUsageError(const CliRun& run, const std::string& fragment) {
-  EXPECT_EQ(run.exit_code, 2) << run.err;
-  EXPECT_THAT(run.err, HasSubstr(fragment));
-  EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
-  EXPECT_EQ(run.out, "");
-}
 
 TEST(InspectCliTest, TablePrintsConfigurationsSideBySide) {
   const std::string file = TempPath("two.txt");

@@ -1,0 +1,144 @@
+// The YAML loader: a valid scenario loads; every kind of bad input is an Error naming the file,
+// the key path and the line; --set overrides any key.
+#include "solver/config_loader.h"
+
+#include <fstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "test_support.h"
+
+namespace manipopt {
+namespace {
+
+using ::testing::HasSubstr;
+
+const std::string kRobotsDir = std::string(MANIPOPT_SOURCE_DIR) + "/configs/robots";
+
+// A minimal valid config for the UR10 (relative URDF path, resolved against kRobotsDir).
+std::string Minimal(const std::string& extra = "") {
+  return "robot:\n"
+         "  urdf: ur10.urdf\n"
+         "start:\n"
+         "  position: [0.3, -1.2, 0.1, -1.9, -1.57, 0.4]\n"
+         "goal:\n"
+         "  position: [1.0, -1.4, 1.0, -1.2, -1.57, 0.5]\n" +
+         extra;
+}
+
+LoadedProblem Load(const std::string& yaml, const std::vector<std::string>& overrides = {}) {
+  return LoadProblemFromString(yaml, "test.yaml", kRobotsDir, overrides);
+}
+
+void ExpectError(const std::string& yaml, const std::vector<std::string>& fragments,
+                 const std::vector<std::string>& overrides = {}) {
+  try {
+    Load(yaml, overrides);
+    FAIL() << "accepted:\n" << yaml;
+  } catch (const Error& e) {
+    for (const std::string& f : fragments) EXPECT_THAT(e.what(), HasSubstr(f)) << yaml;
+  }
+}
+
+TEST(ConfigLoaderTest, BundledScenarioLoads) {
+  const LoadedProblem p =
+      LoadProblem(std::string(MANIPOPT_SOURCE_DIR) + "/configs/scenarios/fig3_goal_config.yaml");
+  EXPECT_EQ(p.robot->num_joints(), 6);
+  EXPECT_EQ(p.spec.trajectory.support_states, 11);
+  EXPECT_DOUBLE_EQ(p.spec.trajectory.qc_scale, 1e5);
+  EXPECT_DOUBLE_EQ(p.spec.manipulability.covariance, 1e-4);
+  EXPECT_TRUE(std::isnan(p.spec.manipulability.m_max));
+}
+
+TEST(ConfigLoaderTest, DefaultsApplyAndKeysParse) {
+  const LoadedProblem p = Load(Minimal(
+      "trajectory: {duration: 5, support_states: 6, interpolated_per_interval: 2, qc: [1, 2, 3, 4, 5, 6]}\n"
+      "manipulability: {rows: translational, m_max: 0.5, c: 0.1, interpolated: false}\n"
+      "state_priors:\n  - {index: 3, mean: initial, covariance: 1e-2}\n"
+      "limits: {max_velocity: 1.0, margin: 0.01}\n"
+      "initialization: {method: waypoints, waypoints: [[0.5, -1.2, 0.5, -1.5, -1.57, 0.4]]}\n"
+      "solver: {linear_solver: sparse_normal_cholesky, max_iterations: 20}\n"
+      "output: {dt: 0.05}\n"));
+  EXPECT_EQ(p.spec.trajectory.support_states, 6);
+  EXPECT_DOUBLE_EQ(p.spec.trajectory.qc(2, 2), 3.0);
+  EXPECT_EQ(p.spec.manipulability.rows, ManipulabilityRows::kTranslational);
+  EXPECT_DOUBLE_EQ(p.spec.manipulability.m_max, 0.5);
+  ASSERT_EQ(p.spec.state_priors.size(), 1u);
+  EXPECT_EQ(p.spec.state_priors[0].index, 3);
+  EXPECT_EQ(p.spec.initialization.kind, InitializationSpec::Kind::kWaypoints);
+  EXPECT_EQ(p.spec.solver.linear_solver, SolverSpec::LinearSolver::kSparseNormalCholesky);
+  EXPECT_DOUBLE_EQ(p.spec.output.dt, 0.05);
+  EXPECT_TRUE(p.spec.start.fixed);
+}
+
+TEST(ConfigLoaderTest, ErrorsNameFileKeyAndLine) {
+  ExpectError(Minimal("trajectory:\n  duraton: 3\n"), {"test.yaml:8", "trajectory.duraton", "unknown key"});
+  ExpectError(Minimal("colour: red\n"), {"test.yaml:7", "colour", "unknown key"});
+  ExpectError(Minimal("trajectory:\n  duration: fast\n"), {"test.yaml:8", "trajectory.duration", "must be a number"});
+  ExpectError(Minimal("trajectory:\n  duration: -1\n"), {"test.yaml:8", "trajectory.duration", "> 0"});
+  ExpectError(Minimal("trajectory:\n  duration: .inf\n"), {"trajectory.duration", "finite"});
+  ExpectError(Minimal("trajectory:\n  support_states: 2.5\n"), {"trajectory.support_states", "integer"});
+  ExpectError(Minimal("trajectory:\n  support_states: 1\n"), {"trajectory.support_states", "from 2"});
+  ExpectError(Minimal("manipulability:\n  rows: diagonal\n"), {"test.yaml:8", "manipulability.rows"});
+  ExpectError(Minimal("manipulability:\n  c: 0\n"), {"manipulability.c", "> 0"});
+  ExpectError(Minimal("manipulability:\n  interpolated: maybe\n"), {"manipulability.interpolated", "true or false"});
+  ExpectError(Minimal("state_priors:\n  - {index: 11, covariance: 1e-3}\n"), {"test.yaml:8", "state_priors.0.index"});
+  ExpectError(Minimal("state_priors:\n  - {covariance: 1e-3}\n"), {"state_priors.0.index", "required"});
+  ExpectError(Minimal("initialization: teleport\n"), {"test.yaml:7", "initialization", "straight_line or waypoints"});
+  ExpectError(Minimal("initialization: waypoints\n"), {"initialization.waypoints", "at least one"});
+  ExpectError(Minimal("solver:\n  linear_solver: magic\n"), {"solver.linear_solver"});
+  ExpectError(Minimal("limits:\n  max_velocity: [1, 2]\n"), {"test.yaml:8", "limits.max_velocity", "needs 6 values"});
+  ExpectError(Minimal("trajectory:\n  qc: [[1, 0], [0, 1]]\n"), {"trajectory.qc", "6×6"});
+  ExpectError(Minimal("trajectory:\n  qc: [[1, 2, 0, 0, 0, 0], [2, 1, 0, 0, 0, 0], [0, 0, 1, 0, 0, 0], [0, 0, 0, 1, 0, 0], [0, 0, 0, 0, 1, 0], [0, 0, 0, 0, 0, 1]]\n"),
+              {"trajectory.qc", "positive definite"});
+}
+
+TEST(ConfigLoaderTest, WrongLengthsAndMissingPieces) {
+  ExpectError("robot:\n  urdf: ur10.urdf\nstart:\n  position: [1, 2, 3]\ngoal:\n  position: [0, 0, 0, 0, 0, 0]\n",
+              {"test.yaml:4", "start.position", "needs 6 values", "got 3"});
+  ExpectError("robot:\n  urdf: ur10.urdf\nstart:\n  position: [0, 0, 0, 0, 0, 0]\n", {"goal", "required"});
+  ExpectError("robot:\n  urdf: ur10.urdf\nstart:\n  velocity: [0, 0, 0, 0, 0, 0]\ngoal:\n  position: [0, 0, 0, 0, 0, 0]\n",
+              {"test.yaml:4", "start.position", "required"});
+  ExpectError("start:\n  position: [0]\n", {"robot", "required"});
+  ExpectError("robot:\n  urdf: nowhere.urdf\nstart: {position: [0]}\ngoal: {position: [0]}\n",
+              {"test.yaml:2", "robot.urdf", "cannot read URDF"});
+  ExpectError("robot:\n  urdf: ur10.urdf\n  tip: nowhere\nstart: {position: [0]}\ngoal: {position: [0]}\n",
+              {"test.yaml:3", "robot.tip", "no link named"});
+}
+
+TEST(ConfigLoaderTest, BrokenYamlAndEmptyFiles) {
+  ExpectError("robot: [unclosed\n", {"test.yaml", "invalid YAML"});
+  ExpectError("", {"test.yaml", "empty"});
+  ExpectError("- just\n- a list\n", {"test.yaml", "mapping"});
+  ExpectError(Minimal("robot: {urdf: ur10.urdf}\n"), {"test.yaml:7", "robot", "twice"});
+  try {
+    LoadProblem("/nonexistent/config.yaml");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("/nonexistent/config.yaml"));
+  }
+}
+
+TEST(ConfigLoaderTest, SetOverridesAnyKey) {
+  const LoadedProblem p = Load(Minimal("state_priors:\n  - {index: 2}\n"),
+                               {"manipulability.covariance=2e-4", "trajectory.qc=[1,1,1,1,1,1]",
+                                "state_priors.0.index=4", "output.dt=0.1",
+                                "manipulability.m_max=auto"});
+  EXPECT_DOUBLE_EQ(p.spec.manipulability.covariance, 2e-4);
+  EXPECT_DOUBLE_EQ(p.spec.trajectory.qc(5, 5), 1.0);
+  EXPECT_EQ(p.spec.state_priors[0].index, 4);
+  EXPECT_DOUBLE_EQ(p.spec.output.dt, 0.1);
+  // Errors in overridden values name --set, not a line of the file.
+  ExpectError(Minimal(), {"--set", "manipulability.covariance"}, {"manipulability.covariance=-1"});
+  ExpectError(Minimal(), {"--set", "unknown key"}, {"manipulability.colour=1"});
+  ExpectError(Minimal(), {"--set", "key.path=value"}, {"no_equals_sign"});
+  ExpectError(Minimal(), {"--set", "state_priors"}, {"state_priors.3.index=1"});
+  ExpectError(Minimal("state_priors:\n  - {index: 2}\n"), {"--set", "out of range"},
+              {"state_priors.3.index=1"});
+  ExpectError(Minimal(), {"--set", "empty"}, {"a..b=1"});
+}
+
+}  // namespace
+}  // namespace manipopt
