@@ -1,0 +1,47 @@
+// Builds a planning problem in C++ (no YAML), plans, and samples the result: the library use
+// an embedding application needs. Usage: plan_in_code path/to/ur10.urdf
+#include <iostream>
+#include <memory>
+
+#include "core/error.h"
+#include "kinematics/robot_model.h"
+#include "solver/planner.h"
+
+int main(int argc, char** argv) {
+  if (argc != 2) {
+    std::cerr << "usage: plan_in_code ROBOT.urdf\n";
+    return 2;
+  }
+  try {
+    auto robot = std::make_shared<const manipopt::RobotModel>(
+        manipopt::RobotModel::FromUrdfFile(argv[1]));
+
+    manipopt::ProblemSpec spec;  // defaults: 10 s, 11 support states, Qc = 1e5·I, Σ_S = 1e-4
+    spec.robot.urdf = argv[1];
+    spec.start.position.resize(6);
+    spec.start.position << 0.3, -1.2, 0.001, -1.9, -1.5707963, 0.4;  // near-singular elbow
+    spec.goal.position.resize(6);
+    spec.goal.position << 1.0, -1.4, 1.0, -1.2, -1.5707963, 0.5;
+
+    const manipopt::Planner planner(spec, robot);  // validates the spec
+    const manipopt::PlanResult result = planner.Plan();
+
+    // The optimised trajectory is continuous: query it at any time.
+    Eigen::VectorXd q, q_dot;
+    for (double t : {0.0, 2.5, 5.0, 7.5, 10.0}) {
+      result.optimized.Evaluate(t, &q, &q_dot);
+      std::cout << "t = " << t << " s  q = " << q.transpose() << "\n";
+    }
+    const manipopt::Report& report = result.report;
+    std::cout << "status " << report.status << ", average manipulability "
+              << report.manipulability_initial.avg << " -> " << report.manipulability_optimized.avg
+              << " in " << report.timing_ms.total << " ms\n";
+    for (const manipopt::Requirement& requirement : report.requirements) {
+      if (!requirement.met) std::cout << "not met: " << requirement.name << ": " << requirement.detail << "\n";
+    }
+    return report.status == "solved" ? 0 : 1;
+  } catch (const manipopt::Error& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  }
+}
