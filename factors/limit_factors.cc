@@ -1,26 +1,27 @@
 // Limit hinges.
 #include "factors/limit_factors.h"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace manipopt {
 
-void EvaluateLimitHinge(const LimitHinge& hinge, const double* x, double* residuals, double* d) {
+void EvaluateLimitHinge(const LimitHinge& hinge, const double* x, double* residual, double* d) {
   const int n = static_cast<int>(hinge.lower.size());
-  const double inverse_sigma = 1.0 / hinge.sigma;
+  double squared = 0.0;
   for (int j = 0; j < n; ++j) {
     const double lo = hinge.lower[j] + hinge.margin;
     const double hi = hinge.upper[j] - hinge.margin;
-    double r = 0.0, slope = 0.0;
-    if (x[j] < lo) {
-      r = lo - x[j];
-      slope = -1.0;
-    } else if (x[j] > hi) {
-      r = x[j] - hi;
-      slope = 1.0;
-    }
-    residuals[j] = r * inverse_sigma;
-    if (d) d[j * n + j] = slope * inverse_sigma;
+    // Signed excess: ∂‖c‖²/∂x_j = 2·excess_j.
+    const double excess = x[j] < lo ? x[j] - lo : x[j] > hi ? x[j] - hi : 0.0;
+    squared += excess * excess;
+    if (d) d[j] = excess;
+  }
+  const double norm = std::sqrt(squared);
+  residual[0] = norm / hinge.sigma;
+  if (d) {
+    const double scale = norm > 0.0 ? 1.0 / (norm * hinge.sigma) : 0.0;
+    for (int j = 0; j < n; ++j) d[j] *= scale;
   }
 }
 
@@ -36,7 +37,7 @@ int CheckedSize(const LimitHinge& hinge) {
 }  // namespace
 
 JointLimitFactor::JointLimitFactor(const LimitHinge& hinge, const EvaluationPoint& point)
-    : PointFactor(CheckedSize(hinge), CheckedSize(hinge), point), hinge_(hinge) {}
+    : PointFactor(CheckedSize(hinge), 1, point), hinge_(hinge) {}
 
 bool JointLimitFactor::EvaluateState(const double* position, const double*, double* residuals,
                                      double* d_position, double*) const {
@@ -45,7 +46,7 @@ bool JointLimitFactor::EvaluateState(const double* position, const double*, doub
 }
 
 VelocityLimitFactor::VelocityLimitFactor(const LimitHinge& hinge, const EvaluationPoint& point)
-    : PointFactor(CheckedSize(hinge), CheckedSize(hinge), point), hinge_(hinge) {}
+    : PointFactor(CheckedSize(hinge), 1, point), hinge_(hinge) {}
 
 bool VelocityLimitFactor::EvaluateState(const double*, const double* velocity,
                                         double* residuals, double*, double* d_velocity) const {

@@ -49,66 +49,87 @@ void Contract(const std::vector<Jacobian>& derivatives, const RowRange& range, c
   }
 }
 
-// The index as Π L_ii; false when the Gram matrix is too ill-conditioned for it.
-template <typename Gram>
-bool AcceptCholesky(const Gram& gram, const Eigen::LLT<Gram>& llt, double* index) {
-  if (llt.info() != Eigen::Success) return false;
-  // tr G⁻¹ = ‖L⁻¹‖²_F.
-  const Gram l_inverse = llt.matrixL().solve(Gram::Identity(gram.rows(), gram.cols()));
-  const double reciprocal_condition_bound = 1.0 / (gram.trace() * l_inverse.squaredNorm());
-  if (!(reciprocal_condition_bound > kCholeskyMinReciprocalCondition)) return false;
-  *index = llt.matrixLLT().diagonal().prod();
-  return true;
+// L⁻¹ of a lower-triangular L by forward substitution. Written out because Eigen's triangular
+// solves dispatch to its blocked kernel even for fixed 6×6 sizes, which cost more here than the
+// arithmetic.
+template <typename Square>
+Square LowerInverse(const Square& l) {
+  const int k = static_cast<int>(l.rows());
+  Square inverse = Square::Zero(k, k);
+  for (int c = 0; c < k; ++c) {
+    inverse(c, c) = 1.0 / l(c, c);
+    for (int r = c + 1; r < k; ++r) {
+      double sum = 0.0;
+      for (int m = c; m < r; ++m) sum += l(r, m) * inverse(m, c);
+      inverse(r, c) = -sum / l(r, r);
+    }
+  }
+  return inverse;
 }
 
-// Cholesky path: m = Π L_ii and ∂m = m·tr(∂A A⁺) = ⟨∂A, m·(AAᵀ)⁻¹A⟩ (or m·A(AᵀA)⁻¹ if n < k).
-// Block is a fixed-size type for the common shapes (so Eigen unrolls) or RowBlock otherwise.
-// Returns false, leaving the SVD path to the caller, when the Gram matrix is ill-conditioned.
-template <typename Block>
+// Cholesky path: m = Π L_ii and ∂m = m·tr(∂A A⁺) = ⟨∂A, m·G⁻¹A⟩ with G = AAᵀ (or ⟨∂A, m·AG⁻¹⟩
+// with G = AᵀA if n < k). Block is a fixed-size type for the common shapes (so Eigen unrolls) or
+// RowBlock otherwise. Returns false, leaving the SVD path to the caller, when G is too
+// ill-conditioned for it.
+template <typename Block, typename Gram, bool kWide>
 bool CholeskyPath(const Jacobian& jacobian, const RowRange& range,
                   const std::vector<Jacobian>* derivatives, double* index,
                   JointVector* gradient) {
-  constexpr int kRows = Block::RowsAtCompileTime, kMaxRows = Block::MaxRowsAtCompileTime;
-  constexpr int kCols = Block::ColsAtCompileTime, kMaxCols = Block::MaxColsAtCompileTime;
   const Block a = jacobian.block(range.first, 0, range.count, jacobian.cols());
-  Block b(a.rows(), a.cols());
-  if (a.cols() >= a.rows()) {
-    using Gram = Eigen::Matrix<double, kRows, kRows, Eigen::ColMajor, kMaxRows, kMaxRows>;
-    const Gram gram = a * a.transpose();
-    const Eigen::LLT<Gram> llt(gram);
-    if (!AcceptCholesky(gram, llt, index)) return false;
-    if (derivatives) b = llt.solve(a);
+  Gram gram;
+  if constexpr (kWide) {
+    gram.noalias() = a * a.transpose();
   } else {
-    using Gram = Eigen::Matrix<double, kCols, kCols, Eigen::ColMajor, kMaxCols, kMaxCols>;
-    const Gram gram = a.transpose() * a;
-    const Eigen::LLT<Gram> llt(gram);
-    if (!AcceptCholesky(gram, llt, index)) return false;
-    if (derivatives) b = a * llt.solve(Gram::Identity(a.cols(), a.cols()));
+    gram.noalias() = a.transpose() * a;
   }
-  if (derivatives) {
-    b *= *index;
-    Contract(*derivatives, range, b, gradient);
+  const Eigen::LLT<Gram> llt(gram);
+  if (llt.info() != Eigen::Success) return false;
+  const Gram l = llt.matrixL();
+  const Gram l_inverse = LowerInverse(l);
+  // tr G⁻¹ = ‖L⁻¹‖²_F, so 1/(tr G · tr G⁻¹) is the conditioning bound described above.
+  const double reciprocal_condition_bound = 1.0 / (gram.trace() * l_inverse.squaredNorm());
+  if (!(reciprocal_condition_bound > kCholeskyMinReciprocalCondition)) return false;
+  *index = l.diagonal().prod();
+  if (!derivatives) return true;
+  const Gram g_inverse = l_inverse.transpose() * l_inverse;
+  Block b(a.rows(), a.cols());
+  if constexpr (kWide) {
+    b.noalias() = *index * (g_inverse * a);
+  } else {
+    b.noalias() = *index * (a * g_inverse);
   }
+  Contract(*derivatives, range, b, gradient);
   return true;
 }
 
+// Fixed-size instantiations for the common shapes (so Eigen unrolls), dynamic otherwise.
 bool DispatchCholeskyPath(const Jacobian& jacobian, const RowRange& range,
                           const std::vector<Jacobian>* derivatives, double* index,
                           JointVector* gradient) {
+  using Eigen::Matrix;
+  using SmallGram = Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, 6, 6>;
   const int n = static_cast<int>(jacobian.cols());
+  const auto* d = derivatives;
   if (range.count == 6 && n == 6) {
-    return CholeskyPath<Eigen::Matrix<double, 6, 6>>(jacobian, range, derivatives, index, gradient);
+    return CholeskyPath<Matrix<double, 6, 6>, Matrix<double, 6, 6>, true>(jacobian, range, d,
+                                                                          index, gradient);
   }
   if (range.count == 6 && n == 7) {
-    return CholeskyPath<Eigen::Matrix<double, 6, 7>>(jacobian, range, derivatives, index, gradient);
+    return CholeskyPath<Matrix<double, 6, 7>, Matrix<double, 6, 6>, true>(jacobian, range, d,
+                                                                          index, gradient);
   }
   if (range.count == 3 && n == 6) {
-    return CholeskyPath<Eigen::Matrix<double, 3, 6>>(jacobian, range, derivatives, index, gradient);
+    return CholeskyPath<Matrix<double, 3, 6>, Matrix<double, 3, 3>, true>(jacobian, range, d,
+                                                                          index, gradient);
   }
   if (range.count == 3 && n == 7) {
-    return CholeskyPath<Eigen::Matrix<double, 3, 7>>(jacobian, range, derivatives, index, gradient);
+    return CholeskyPath<Matrix<double, 3, 7>, Matrix<double, 3, 3>, true>(jacobian, range, d,
+                                                                          index, gradient);
   }
-  return CholeskyPath<RowBlock>(jacobian, range, derivatives, index, gradient);
+  if (n >= range.count) {
+    return CholeskyPath<RowBlock, SmallGram, true>(jacobian, range, d, index, gradient);
+  }
+  return CholeskyPath<RowBlock, Gram, false>(jacobian, range, d, index, gradient);
 }
 
 // SVD path, exact at and near singularities: from A = UΣVᵀ,

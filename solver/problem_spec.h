@@ -81,7 +81,7 @@ struct InitializationSpec {
 struct SolverSpec {
   enum class LinearSolver { kAuto, kDenseQr, kDenseNormalCholesky, kSparseNormalCholesky };
   int max_iterations = 200;
-  double function_tolerance = 1e-5;
+  double function_tolerance = 1e-4;
   double gradient_tolerance = 1e-10;
   double parameter_tolerance = 1e-8;
   LinearSolver linear_solver = LinearSolver::kAuto;

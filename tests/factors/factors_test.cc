@@ -161,16 +161,21 @@ LimitHinge Hinge() {
 TEST(LimitFactorTest, JointHingeOnBothSidesAndInside) {
   const JointLimitFactor factor(Hinge(), EvaluationPoint::Support());
   // Joint 1 below lo+μ, joint 2 above hi−μ, joint 3 unlimited.
+  // One residual: ‖c‖/σ, so the cost is Σ_j ½c_j²/σ² as with one residual per joint.
+  EXPECT_EQ(factor.num_residuals(), 1);
   const std::vector<double> outside = {-0.95, 0.45, 100.0, 5, 5, 5};
   std::vector<double> r = Evaluate(factor, {outside});
-  EXPECT_NEAR(r[0], 0.05 / 0.01, 1e-9);
-  EXPECT_NEAR(r[1], 0.05 / 0.01, 1e-9);
-  EXPECT_EQ(r[2], 0.0);
+  EXPECT_NEAR(r[0], std::hypot(0.05, 0.05) / 0.01, 1e-9);
   ExpectJacobiansMatchNumeric(factor, {outside});
+  const std::vector<double> below_only = {-0.95, 0.0, 0.0, 5, 5, 5};
+  EXPECT_NEAR(Evaluate(factor, {below_only})[0], 0.05 / 0.01, 1e-9);
+  ExpectJacobiansMatchNumeric(factor, {below_only});
+  const std::vector<double> above_only = {0.0, 0.45, 0.0, 5, 5, 5};
+  EXPECT_NEAR(Evaluate(factor, {above_only})[0], 0.05 / 0.01, 1e-9);
+  ExpectJacobiansMatchNumeric(factor, {above_only});
   const std::vector<double> inside = {0.2, -1.0, 3.0, 5, 5, 5};
   r = Evaluate(factor, {inside});
   EXPECT_EQ(r[0], 0.0);
-  EXPECT_EQ(r[1], 0.0);
   ExpectJacobiansMatchNumeric(factor, {inside});
   const std::vector<double> far_below = {-3.0, -5.0, 0.0, 0, 0, 0};
   ExpectJacobiansMatchNumeric(factor, {far_below});
@@ -180,8 +185,7 @@ TEST(LimitFactorTest, VelocityHingeOnBothSidesAndInterpolated) {
   const VelocityLimitFactor support(Hinge(), EvaluationPoint::Support());
   const std::vector<double> fast = {0, 0, 0, 1.5, -2.5, 7.0};
   const std::vector<double> r = Evaluate(support, {fast});
-  EXPECT_NEAR(r[0], 0.6 / 0.01, 1e-9);
-  EXPECT_NEAR(r[1], 0.6 / 0.01, 1e-9);
+  EXPECT_NEAR(r[0], std::hypot(0.6, 0.6) / 0.01, 1e-9);
   ExpectJacobiansMatchNumeric(support, {fast});
   ExpectJacobiansMatchNumeric(support, {std::vector<double>{0, 0, 0, 0.2, -0.3, 1.0}});
 

@@ -1,0 +1,91 @@
+// The Fig. 3 problem end to end and by phase (initialise, build, solve), and the linear solvers
+// side by side on it. Run:
+//   build/bin/manipopt_bench_planner --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
+#include <string>
+
+#include <benchmark/benchmark.h>
+
+#include <ceres/crs_matrix.h>
+
+#include "kinematics/max_manipulability.h"
+#include "solver/config_loader.h"
+#include "solver/planner.h"
+#include "solver/problem_builder.h"
+
+namespace manipopt {
+namespace {
+
+LoadedProblem Fig3(const std::vector<std::string>& overrides = {}) {
+  return LoadProblem(std::string(MANIPOPT_SOURCE_DIR) + "/configs/scenarios/fig3_goal_config.yaml",
+                     overrides);
+}
+
+// Plan() end to end (m_max memoised after the first call, as in any process that plans twice).
+void BM_fig3_Plan(benchmark::State& state, std::vector<std::string> overrides) {
+  const LoadedProblem loaded = Fig3(overrides);
+  const Planner planner(loaded.spec, loaded.robot);
+  double solve_ms = 0.0;
+  int iterations = 0;
+  for (auto _ : state) {
+    const PlanResult result = planner.Plan();
+    solve_ms = result.report.timing_ms.solve;
+    iterations = result.report.iterations;
+    benchmark::DoNotOptimize(result.report.manipulability_optimized.avg);
+  }
+  state.counters["solve_ms"] = solve_ms;
+  state.counters["lm_iterations"] = iterations;
+}
+BENCHMARK_CAPTURE(BM_fig3_Plan, default, std::vector<std::string>{})->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_fig3_Plan, dense_normal_cholesky,
+                  std::vector<std::string>{"solver.linear_solver=dense_normal_cholesky"})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_fig3_Plan, sparse_normal_cholesky,
+                  std::vector<std::string>{"solver.linear_solver=sparse_normal_cholesky"})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_fig3_Plan, no_interpolation,
+                  std::vector<std::string>{"trajectory.interpolated_per_interval=0"})
+    ->Unit(benchmark::kMillisecond);
+
+void BM_fig3_PhaseInit(benchmark::State& state) {
+  const LoadedProblem loaded = Fig3();
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(EstimateMaxManipulability(*loaded.robot, loaded.spec.manipulability.rows));
+    const Trajectory initial = InitialTrajectory(loaded.spec);
+    benchmark::DoNotOptimize(initial.positions().data());
+  }
+}
+BENCHMARK(BM_fig3_PhaseInit)->Unit(benchmark::kMicrosecond);
+
+void BM_fig3_PhaseBuild(benchmark::State& state) {
+  const LoadedProblem loaded = Fig3();
+  const Trajectory initial = InitialTrajectory(loaded.spec);
+  for (auto _ : state) {
+    ProblemBuilder builder(loaded.spec, loaded.robot, 0.358);
+    builder.Build(initial);
+    benchmark::DoNotOptimize(builder.num_residual_blocks());
+  }
+}
+BENCHMARK(BM_fig3_PhaseBuild)->Unit(benchmark::kMicrosecond);
+
+// One evaluation of every residual and Jacobian: the per-iteration cost outside the linear
+// solver.
+void BM_fig3_EvaluateJacobian(benchmark::State& state) {
+  const LoadedProblem loaded = Fig3();
+  ProblemBuilder builder(loaded.spec, loaded.robot, 0.358);
+  builder.Build(InitialTrajectory(loaded.spec));
+  ceres::CRSMatrix jacobian;
+  double cost = 0.0;
+  for (auto _ : state) {
+    // The same point every time: the cache serves FK after the first pass, as it does when
+    // Ceres evaluates residuals and then Jacobians at one iterate.
+    builder.problem().Evaluate(ceres::Problem::EvaluateOptions(), &cost, nullptr, nullptr,
+                               &jacobian);
+    benchmark::DoNotOptimize(cost);
+  }
+}
+BENCHMARK(BM_fig3_EvaluateJacobian)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace manipopt
+
+BENCHMARK_MAIN();
