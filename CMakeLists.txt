@@ -12,12 +12,22 @@ endif()
 option(MANIPOPT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MANIPOPT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(MANIPOPT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(MANIPOPT_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 
 # Every executable lands in <build>/bin/.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 if(MANIPOPT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(MANIPOPT_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "MANIPOPT_BUILD_FUZZERS needs clang (CXX=clang++)")
+  endif()
+  # Coverage instrumentation everywhere; the fuzz targets add the libFuzzer driver.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

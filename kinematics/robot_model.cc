@@ -4,9 +4,11 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <mutex>
+#include <set>
 #include <sstream>
 
 #include <console_bridge/console.h>
@@ -87,19 +89,30 @@ struct Leaf {
   int fixed_steps = 0;              // fixed joints between anchor and leaf
 };
 
-void CollectLeaves(const urdf::LinkConstSharedPtr& link, std::vector<Leaf>* leaves) {
+// Leaves below `link`. urdfdom accepts some cyclic trees (a joint whose parent is its child):
+// `visited` turns those into an error instead of endless recursion.
+void CollectLeaves(const urdf::LinkConstSharedPtr& link, std::set<const urdf::Link*>* visited,
+                   std::vector<Leaf>* leaves, const std::string& source) {
+  if (!visited->insert(link.get()).second) {
+    throw Error("the URDF's kinematic tree has a cycle through link '" + link->name + "'", source);
+  }
   if (link->child_links.empty()) {
     Leaf leaf{link, link, 0};
     leaves->push_back(leaf);
     return;
   }
-  for (const auto& child : link->child_links) CollectLeaves(child, leaves);
+  for (const auto& child : link->child_links) CollectLeaves(child, visited, leaves, source);
 }
 
 }  // namespace
 
 RobotModel RobotModel::FromUrdfFile(const std::string& path, const std::string& base,
                                     const std::string& tip) {
+  // Only regular files: a device or FIFO (/dev/zero, /dev/stdin) would never end.
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error)) {
+    throw Error("cannot read URDF file (no such regular file)", path);
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error("cannot read URDF file", path);
   std::stringstream buffer;
@@ -133,10 +146,11 @@ RobotModel RobotModel::FromUrdfString(const std::string& xml, const std::string&
     if (!tip_link) throw Error("no link named '" + tip + "' in the URDF", source, "tip");
   } else {
     std::vector<Leaf> leaves;
-    CollectLeaves(base_link, &leaves);
+    std::set<const urdf::Link*> visited;
+    CollectLeaves(base_link, &visited, &leaves, source);
     for (Leaf& leaf : leaves) {
       while (leaf.anchor != base_link && leaf.anchor->parent_joint &&
-             leaf.anchor->parent_joint->type == urdf::Joint::FIXED) {
+             leaf.anchor->parent_joint->type == urdf::Joint::FIXED && leaf.anchor->getParent()) {
         leaf.anchor = leaf.anchor->getParent();
         ++leaf.fixed_steps;
       }
@@ -163,7 +177,12 @@ RobotModel RobotModel::FromUrdfString(const std::string& xml, const std::string&
 
   // Walk up from the tip to the base, then fold the chain from the base down.
   std::vector<urdf::LinkConstSharedPtr> chain;  // base ... tip
+  std::set<const urdf::Link*> on_chain;
   for (urdf::LinkConstSharedPtr link = tip_link; link; link = link->getParent()) {
+    if (!on_chain.insert(link.get()).second) {
+      throw Error("the URDF's kinematic tree has a cycle through link '" + link->name + "'",
+                  source, "tip");
+    }
     chain.insert(chain.begin(), link);
     if (link == base_link) break;
   }

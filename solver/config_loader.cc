@@ -3,6 +3,7 @@
 #include "solver/config_loader.h"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <initializer_list>
 #include <set>
@@ -439,6 +440,10 @@ LoadedProblem LoadProblemFromString(const std::string& yaml_text, const std::str
 }
 
 LoadedProblem LoadProblem(const std::string& yaml_path, const std::vector<std::string>& overrides) {
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(yaml_path, error)) {
+    throw Error("cannot read config file (no such regular file)", yaml_path);
+  }
   std::ifstream in(yaml_path, std::ios::binary);
   if (!in) throw Error("cannot read config file", yaml_path);
   std::stringstream buffer;

@@ -47,3 +47,16 @@ add_test(NAME downstream_find_package
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/downstream
     -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream/run_downstream_test.cmake)
 set_tests_properties(downstream_find_package PROPERTIES TIMEOUT 600 LABELS downstream)
+
+# Fuzzing: the regression test replays the seed corpus and saved crash inputs in every build;
+# the libFuzzer targets themselves need clang (MANIPOPT_BUILD_FUZZERS, run by .ci/run).
+manipopt_test(fuzz_regression_test fuzz/fuzz_regression_test.cc)
+if(MANIPOPT_BUILD_FUZZERS)
+  foreach(target fuzz_config_loader fuzz_urdf)
+    add_executable(${target} fuzz/${target}.cc)
+    target_link_libraries(${target} PRIVATE manipopt)
+    target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_compile_definitions(${target} PRIVATE MANIPOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+  endforeach()
+endif()

@@ -202,6 +202,16 @@ TEST(RobotModelErrorTest, ContinuousJointsNeedNoLimits) {
   EXPECT_TRUE(model.WithinLimits(Eigen::VectorXd::Constant(1, 100.0)));
 }
 
+TEST(RobotModelErrorTest, CyclicTreesAreRejectedNotLoopedOn) {
+  // urdfdom accepts a joint whose child is its own parent; walking such a tree never ends.
+  // (Found by the URDF fuzzer: tests/fuzz/regressions/urdf/cyclic_tree_hang.urdf.)
+  const std::string loop = Robot(kTwoLinks + RevoluteJoint("j1", "a", "b") +
+                                 "  <joint name=\"j2\" type=\"fixed\"><parent link=\"b\"/>"
+                                 "<child link=\"b\"/></joint>\n");
+  ExpectUrdfError(loop, {"cycle", "'b'"});
+  ExpectUrdfError(loop, {"cycle"}, "", "b");
+}
+
 TEST(RobotModelErrorTest, TooManyJoints) {
   std::string body = "  <link name=\"l0\"/>\n";
   for (int i = 1; i <= kMaxJoints + 1; ++i) {
