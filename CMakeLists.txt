@@ -17,8 +17,14 @@ option(MANIPOPT_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 # Every executable lands in <build>/bin/.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
+# Under AddressSanitizer Eigen switches to its own aligned malloc (a header before each block),
+# while the uninstrumented libceres uses plain malloc: Eigen memory freed on the other side of
+# that boundary (e.g. GradientChecker::ProbeResults) would then be misread. glibc's malloc is
+# already 16-byte aligned, which is all Eigen needs here, so keep plain malloc everywhere.
+set(MANIPOPT_SANITIZER_EIGEN_FIX -DEIGEN_MALLOC_ALREADY_ALIGNED=1)
 if(MANIPOPT_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+                      ${MANIPOPT_SANITIZER_EIGEN_FIX})
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -27,7 +33,8 @@ if(MANIPOPT_BUILD_FUZZERS)
     message(FATAL_ERROR "MANIPOPT_BUILD_FUZZERS needs clang (CXX=clang++)")
   endif()
   # Coverage instrumentation everywhere; the fuzz targets add the libFuzzer driver.
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      ${MANIPOPT_SANITIZER_EIGEN_FIX})
   add_link_options(-fsanitize=address,undefined)
 endif()
 

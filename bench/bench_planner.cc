@@ -35,6 +35,26 @@ void BM_fig3_Plan(benchmark::State& state, std::vector<std::string> overrides) {
   state.counters["solve_ms"] = solve_ms;
   state.counters["lm_iterations"] = iterations;
 }
+
+// The Fig. 3 sweep over Σ_S (docs/results.md): quality figures as counters beside the time.
+void BM_fig3_SigmaS(benchmark::State& state, const std::string& covariance) {
+  const LoadedProblem loaded = Fig3({"manipulability.covariance=" + covariance});
+  const Planner planner(loaded.spec, loaded.robot);
+  Report report;
+  for (auto _ : state) {
+    report = planner.Plan().report;
+    benchmark::DoNotOptimize(report.manipulability_optimized.avg);
+  }
+  state.counters["m_avg"] = report.manipulability_optimized.avg;
+  state.counters["m_min"] = report.manipulability_optimized.min;
+  state.counters["m_avg_initial"] = report.manipulability_initial.avg;
+  state.counters["smoothness"] = report.smoothness_optimized;
+  state.counters["lm_iterations"] = report.iterations;
+  state.counters["solve_ms"] = report.timing_ms.solve;
+}
+BENCHMARK_CAPTURE(BM_fig3_SigmaS, 1e-4, std::string("1e-4"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_fig3_SigmaS, 2e-4, std::string("2e-4"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_fig3_SigmaS, 3e-4, std::string("3e-4"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_fig3_Plan, default, std::vector<std::string>{})->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_fig3_Plan, dense_normal_cholesky,
                   std::vector<std::string>{"solver.linear_solver=dense_normal_cholesky"})

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include <ceres/gradient_checker.h>
@@ -27,10 +28,16 @@ inline void ExpectJacobiansMatchNumeric(const ceres::CostFunction& cost,
   checker.Probe(pointers.data(), precision, &results);
   ASSERT_TRUE(results.return_value) << "the cost function failed";
   for (size_t b = 0; b < blocks.size(); ++b) {
+    // Plain loops: the matrices were allocated inside libceres, whose Eigen alignment settings
+    // need not match this build's vectorised reductions (ASan flags the reads).
     const auto& analytic = results.jacobians[b];
     const auto& numeric = results.numeric_jacobians[b];
-    const double scale = std::max(1.0, numeric.cwiseAbs().maxCoeff());
-    const double error = (analytic - numeric).cwiseAbs().maxCoeff();
+    ASSERT_EQ(analytic.size(), numeric.size());
+    double scale = 1.0, error = 0.0;
+    for (Eigen::Index i = 0; i < numeric.size(); ++i) {
+      scale = std::max(scale, std::abs(numeric.data()[i]));
+      error = std::max(error, std::abs(analytic.data()[i] - numeric.data()[i]));
+    }
     EXPECT_LE(error, precision * scale) << "block " << b << "\n" << results.error_log;
   }
 }

@@ -46,6 +46,19 @@ TEST(PlannerTest, SmallerManipulabilityCovarianceGivesHigherAverage) {
   }
 }
 
+TEST(PlannerTest, SmallerCovarianceGivesHigherSmoothnessCostWhereSpeedLimitsDoNotBind) {
+  // The paper's Fig. 3d trend. With the UR10's speed limits on, every Σ_S rises at the limit and
+  // the smoothness cost is set by the limit, not by Σ_S (docs/results.md); without them the
+  // trade-off shows.
+  double previous = INFINITY;
+  for (const char* covariance : {"1e-4", "2e-4", "3e-4"}) {
+    const PlanResult result = Solve({std::string("manipulability.covariance=") + covariance,
+                                     "limits.velocity=false"});
+    EXPECT_LT(result.report.smoothness_optimized, previous) << covariance;
+    previous = result.report.smoothness_optimized;
+  }
+}
+
 TEST(PlannerTest, DeterministicForTheSameInput) {
   const PlanResult a = Solve(), b = Solve();
   ASSERT_EQ(a.optimized.num_support_states(), b.optimized.num_support_states());
