@@ -51,6 +51,7 @@ set(MANIPOPT_WARNINGS -Wall -Wextra)
 # ---------------------------------------------------------------------------- library
 add_library(manipopt
   core/gp_prior.cc
+  core/text_file.cc
   core/trajectory.cc
   factors/kinematics_cache.cc
   factors/point_factor.cc

@@ -4,17 +4,15 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <limits>
 #include <mutex>
 #include <set>
-#include <sstream>
 
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include "core/error.h"
+#include "core/text_file.h"
 
 namespace manipopt {
 namespace {
@@ -108,17 +106,7 @@ void CollectLeaves(const urdf::LinkConstSharedPtr& link, std::set<const urdf::Li
 
 RobotModel RobotModel::FromUrdfFile(const std::string& path, const std::string& base,
                                     const std::string& tip) {
-  // Only regular files: a device or FIFO (/dev/zero, /dev/stdin) would never end.
-  std::error_code error;
-  if (!std::filesystem::is_regular_file(path, error)) {
-    throw Error("cannot read URDF file (no such regular file)", path);
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("cannot read URDF file", path);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad()) throw Error("cannot read URDF file", path);
-  return FromUrdfString(buffer.str(), base, tip, path);
+  return FromUrdfString(ReadTextFile(path, "URDF"), base, tip, path);
 }
 
 RobotModel RobotModel::FromUrdfString(const std::string& xml, const std::string& base,

@@ -3,8 +3,6 @@
 #include "solver/config_loader.h"
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <initializer_list>
 #include <set>
 #include <sstream>
@@ -12,6 +10,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "core/error.h"
+#include "core/text_file.h"
 
 namespace manipopt {
 namespace {
@@ -440,17 +439,10 @@ LoadedProblem LoadProblemFromString(const std::string& yaml_text, const std::str
 }
 
 LoadedProblem LoadProblem(const std::string& yaml_path, const std::vector<std::string>& overrides) {
-  std::error_code error;
-  if (!std::filesystem::is_regular_file(yaml_path, error)) {
-    throw Error("cannot read config file (no such regular file)", yaml_path);
-  }
-  std::ifstream in(yaml_path, std::ios::binary);
-  if (!in) throw Error("cannot read config file", yaml_path);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
+  const std::string text = ReadTextFile(yaml_path, "config");
   const size_t slash = yaml_path.find_last_of('/');
   const std::string base_dir = slash == std::string::npos ? "." : yaml_path.substr(0, slash);
-  return LoadProblemFromString(buffer.str(), yaml_path, base_dir, overrides);
+  return LoadProblemFromString(text, yaml_path, base_dir, overrides);
 }
 
 }  // namespace manipopt

@@ -27,6 +27,7 @@ manipopt_test(solver_test
 # The kinematics hot path compiled with Eigen's allocation guard: any heap allocation aborts.
 add_executable(no_allocation_test kinematics/no_allocation_test.cc
   ${PROJECT_SOURCE_DIR}/kinematics/robot_model.cc
+  ${PROJECT_SOURCE_DIR}/core/text_file.cc
   ${PROJECT_SOURCE_DIR}/kinematics/kinematics.cc
   ${PROJECT_SOURCE_DIR}/kinematics/manipulability.cc)
 target_compile_definitions(no_allocation_test PRIVATE EIGEN_RUNTIME_NO_MALLOC
