@@ -2,6 +2,7 @@
 #include "solver/problem_spec.h"
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include <Eigen/Cholesky>
@@ -19,6 +20,17 @@ void RequirePositive(double value, const std::string& key) {
   Require(std::isfinite(value) && value > 0.0, key, "must be a finite number > 0");
 }
 
+// Bounds that keep every derived quantity (Δ^{-3/2}, Qc⁻¹, 1/σ) finite in double precision.
+void RequireInRange(double value, double lo, double hi, const std::string& key) {
+  char text[96];
+  std::snprintf(text, sizeof(text), "must be a number from %g to %g", lo, hi);
+  Require(std::isfinite(value) && value >= lo && value <= hi, key, text);
+}
+
+void RequireCovariance(double value, const std::string& key) {
+  RequireInRange(value, 1e-15, 1e15, key);
+}
+
 void RequireJointVector(const Eigen::VectorXd& v, int n, const std::string& key) {
   Require(v.size() == n, key,
           "needs " + std::to_string(n) + " values (one per joint), got " + std::to_string(v.size()));
@@ -28,8 +40,8 @@ void RequireJointVector(const Eigen::VectorXd& v, int n, const std::string& key)
 void ValidateBoundary(const BoundarySpec& b, int n, const std::string& key) {
   RequireJointVector(b.position, n, key + ".position");
   if (b.velocity.size() > 0) RequireJointVector(b.velocity, n, key + ".velocity");
-  RequirePositive(b.covariance, key + ".covariance");
-  RequirePositive(b.velocity_covariance, key + ".velocity_covariance");
+  RequireCovariance(b.covariance, key + ".covariance");
+  RequireCovariance(b.velocity_covariance, key + ".velocity_covariance");
 }
 
 }  // namespace
@@ -41,29 +53,37 @@ Eigen::MatrixXd ProblemSpec::QcMatrix(int num_joints) const {
 
 void ProblemSpec::Validate(const RobotModel& robot) const {
   const int n = robot.num_joints();
-  RequirePositive(trajectory.duration, "trajectory.duration");
+  RequireInRange(trajectory.duration, 1e-3, 1e6, "trajectory.duration");
   Require(trajectory.support_states >= 2 && trajectory.support_states <= 10000,
           "trajectory.support_states", "must be an integer from 2 to 10000");
   Require(trajectory.interpolated_per_interval >= 0 && trajectory.interpolated_per_interval <= 1000,
           "trajectory.interpolated_per_interval", "must be an integer from 0 to 1000");
+  const double points = double(trajectory.support_states) +
+                        double(trajectory.support_states - 1) * trajectory.interpolated_per_interval;
+  Require(points <= 100000, "trajectory.interpolated_per_interval",
+          "gives more than 100000 evaluation points in all (support_states + intervals × "
+          "interpolated_per_interval)");
   if (trajectory.qc.size() > 0) {
     Require(trajectory.qc.rows() == n && trajectory.qc.cols() == n, "trajectory.qc",
             "a matrix Qc must be " + std::to_string(n) + "×" + std::to_string(n));
-    Require(trajectory.qc.allFinite(), "trajectory.qc", "values must be finite");
+    Require(trajectory.qc.allFinite() && trajectory.qc.cwiseAbs().maxCoeff() <= 1e12,
+            "trajectory.qc", "values must be finite and at most 1e12 in magnitude");
     Require((trajectory.qc - trajectory.qc.transpose()).norm() <= 1e-12 * trajectory.qc.norm(),
             "trajectory.qc", "must be symmetric");
     Require(trajectory.qc.llt().info() == Eigen::Success &&
-                trajectory.qc.llt().matrixLLT().diagonal().minCoeff() > 0.0,
-            "trajectory.qc", "must be positive definite");
+                trajectory.qc.llt().matrixLLT().diagonal().minCoeff() > 1e-6,
+            "trajectory.qc", "must be positive definite (eigenvalues above 1e-12)");
   } else {
-    RequirePositive(trajectory.qc_scale, "trajectory.qc");
+    RequireInRange(trajectory.qc_scale, 1e-12, 1e12, "trajectory.qc");
   }
   ValidateBoundary(start, n, "start");
   ValidateBoundary(goal, n, "goal");
 
-  RequirePositive(manipulability.covariance, "manipulability.covariance");
-  RequirePositive(manipulability.c, "manipulability.c");
-  if (!std::isnan(manipulability.m_max)) RequirePositive(manipulability.m_max, "manipulability.m_max");
+  RequireCovariance(manipulability.covariance, "manipulability.covariance");
+  RequireInRange(manipulability.c, 1e-12, 1e6, "manipulability.c");
+  if (!std::isnan(manipulability.m_max)) {
+    RequireInRange(manipulability.m_max, 1e-12, 1e6, "manipulability.m_max");
+  }
 
   for (size_t i = 0; i < state_priors.size(); ++i) {
     const StatePriorSpec& p = state_priors[i];
@@ -72,13 +92,13 @@ void ProblemSpec::Validate(const RobotModel& robot) const {
             "must be a support state index from 0 to " +
                 std::to_string(trajectory.support_states - 1));
     if (!p.mean_from_initial) RequireJointVector(p.position, n, key + ".mean");
-    RequirePositive(p.covariance, key + ".covariance");
+    RequireCovariance(p.covariance, key + ".covariance");
     if (!std::isnan(p.velocity_covariance)) {
-      RequirePositive(p.velocity_covariance, key + ".velocity_covariance");
+      RequireCovariance(p.velocity_covariance, key + ".velocity_covariance");
     }
   }
 
-  RequirePositive(limits.covariance, "limits.covariance");
+  RequireCovariance(limits.covariance, "limits.covariance");
   Require(std::isfinite(limits.margin) && limits.margin >= 0.0, "limits.margin",
           "must be a finite number >= 0");
   if (limits.max_velocity.size() > 1) {
@@ -111,8 +131,8 @@ void ProblemSpec::Validate(const RobotModel& robot) const {
   RequirePositive(solver.parameter_tolerance, "solver.parameter_tolerance");
 
   RequirePositive(output.dt, "output.dt");
-  Require(trajectory.duration / output.dt <= 1e6, "output.dt",
-          "gives more than a million samples over the duration");
+  Require(trajectory.duration / output.dt <= 2e5, "output.dt",
+          "gives more than 200000 samples over the duration");
   RequirePositive(requirements.boundary_tolerance, "requirements.boundary_tolerance");
   Require(std::isfinite(requirements.limit_tolerance) && requirements.limit_tolerance >= 0.0,
           "requirements.limit_tolerance", "must be a finite number >= 0");

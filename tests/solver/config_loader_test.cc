@@ -77,12 +77,17 @@ TEST(ConfigLoaderTest, ErrorsNameFileKeyAndLine) {
   ExpectError(Minimal("trajectory:\n  duraton: 3\n"), {"test.yaml:8", "trajectory.duraton", "unknown key"});
   ExpectError(Minimal("colour: red\n"), {"test.yaml:7", "colour", "unknown key"});
   ExpectError(Minimal("trajectory:\n  duration: fast\n"), {"test.yaml:8", "trajectory.duration", "must be a number"});
-  ExpectError(Minimal("trajectory:\n  duration: -1\n"), {"test.yaml:8", "trajectory.duration", "> 0"});
+  ExpectError(Minimal("trajectory:\n  duration: -1\n"), {"test.yaml:8", "trajectory.duration", "from 0.001 to 1e+06"});
   ExpectError(Minimal("trajectory:\n  duration: .inf\n"), {"trajectory.duration", "finite"});
   ExpectError(Minimal("trajectory:\n  support_states: 2.5\n"), {"trajectory.support_states", "integer"});
   ExpectError(Minimal("trajectory:\n  support_states: 1\n"), {"trajectory.support_states", "from 2"});
   ExpectError(Minimal("manipulability:\n  rows: diagonal\n"), {"test.yaml:8", "manipulability.rows"});
-  ExpectError(Minimal("manipulability:\n  c: 0\n"), {"manipulability.c", "> 0"});
+  ExpectError(Minimal("manipulability:\n  c: 0\n"), {"manipulability.c", "from 1e-12"});
+  ExpectError(Minimal("manipulability:\n  covariance: 1e-300\n"), {"manipulability.covariance", "from 1e-15"});
+  ExpectError(Minimal("trajectory:\n  qc: 1e300\n"), {"trajectory.qc", "to 1e+12"});
+  ExpectError(Minimal("trajectory:\n  support_states: 10000\n  interpolated_per_interval: 1000\n"),
+              {"trajectory.interpolated_per_interval", "100000 evaluation points"});
+  ExpectError(Minimal("output:\n  dt: 1e-9\n"), {"output.dt", "200000 samples"});
   ExpectError(Minimal("manipulability:\n  interpolated: maybe\n"), {"manipulability.interpolated", "true or false"});
   ExpectError(Minimal("state_priors:\n  - {index: 11, covariance: 1e-3}\n"), {"test.yaml:8", "state_priors.0.index"});
   ExpectError(Minimal("state_priors:\n  - {covariance: 1e-3}\n"), {"state_priors.0.index", "required"});
