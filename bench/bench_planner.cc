@@ -30,7 +30,7 @@ void BM_fig3_Plan(benchmark::State& state, std::vector<std::string> overrides) {
     const PlanResult result = planner.Plan();
     solve_ms = result.report.timing_ms.solve;
     iterations = result.report.iterations;
-    benchmark::DoNotOptimize(result.report.manipulability_optimized.avg);
+    benchmark::ClobberMemory();
   }
   state.counters["solve_ms"] = solve_ms;
   state.counters["lm_iterations"] = iterations;
@@ -43,9 +43,11 @@ void BM_fig3_SigmaS(benchmark::State& state, const std::string& covariance) {
   Report report;
   for (auto _ : state) {
     report = planner.Plan().report;
-    benchmark::DoNotOptimize(report.manipulability_optimized.avg);
+    // Not DoNotOptimize(a double lvalue): with GCC 12 and benchmark 1.7.1 its "+m,r" constraint
+    // came back with the value zeroed.
+    benchmark::ClobberMemory();
   }
-  state.counters["m_avg"] = report.manipulability_optimized.avg;
+  state.counters["m_avg_optimized"] = report.manipulability_optimized.avg;
   state.counters["m_min"] = report.manipulability_optimized.min;
   state.counters["m_avg_initial"] = report.manipulability_initial.avg;
   state.counters["smoothness"] = report.smoothness_optimized;

@@ -2,6 +2,7 @@
 #include "kinematics/manipulability.h"
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 
 #include <algorithm>
@@ -201,6 +202,24 @@ SingularValues ComputeSingularValues(const Jacobian& jacobian, ManipulabilityRow
   const RowRange range = Range(rows);
   const RowBlock a = jacobian.middleRows(range.first, range.count);
   return Svd(a).singularValues();
+}
+
+double SmallestSingularValue(const Jacobian& jacobian) {
+  const RowBlock a = jacobian;
+  Gram gram;
+  if (a.cols() >= a.rows()) {
+    gram.noalias() = a * a.transpose();
+  } else {
+    gram.noalias() = a.transpose() * a;
+  }
+  const Eigen::SelfAdjointEigenSolver<Gram> eigen(gram, Eigen::EigenvaluesOnly);
+  const auto& lambda = eigen.eigenvalues();  // ascending
+  // σ² loses digits below ~1e-6 of the largest: take the SVD there.
+  if (eigen.info() == Eigen::Success && lambda[0] > 1e-6 * lambda[lambda.size() - 1]) {
+    return std::sqrt(lambda[0]);
+  }
+  const SingularValues sigma = ComputeSingularValues(jacobian, ManipulabilityRows::kAll);
+  return sigma[sigma.size() - 1];
 }
 
 double InverseCondition(const Jacobian& jacobian, ManipulabilityRows rows) {

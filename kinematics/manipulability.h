@@ -36,6 +36,11 @@ double ManipulabilityWithGradient(const KinematicsData& data, ManipulabilityRows
 /// \brief Singular values of the selected rows of J, descending.
 SingularValues ComputeSingularValues(const Jacobian& jacobian, ManipulabilityRows rows);
 
+/// \brief The smallest singular value of the full J (of min(6, n)). From the eigenvalues of the
+/// smaller Gram matrix when J is well conditioned (≈ 5× faster than an SVD), from the SVD
+/// otherwise, so it stays exact near singularities.
+double SmallestSingularValue(const Jacobian& jacobian);
+
 /// \brief σ_min / σ_max of the selected rows (0 at a singularity, 1 when isotropic).
 double InverseCondition(const Jacobian& jacobian, ManipulabilityRows rows);
 

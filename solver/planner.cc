@@ -58,8 +58,7 @@ DenseSamples SampleDensely(const Trajectory& trajectory, const RobotModel& robot
     s.accelerations.push_back(a);
     ComputeForwardKinematics(robot, q, &data);
     s.manipulability.push_back(Manipulability(data.jacobian, rows));
-    const SingularValues sigma = ComputeSingularValues(data.jacobian, ManipulabilityRows::kAll);
-    s.sigma_min.push_back(sigma[sigma.size() - 1]);
+    s.sigma_min.push_back(SmallestSingularValue(data.jacobian));
   }
   return s;
 }

@@ -202,6 +202,22 @@ TEST(GradientNearSingularityTest, TranslationalAndRotationalAtSingularitiesAreFi
   }
 }
 
+TEST(SmallestSingularValueTest, MatchesTheSvdOnBothPaths) {
+  for (const char* stem : {"ur10", "panda", "planar3"}) {
+    const RobotModel model = test::LoadRobot(stem);
+    KinematicsData data(model);
+    std::mt19937 rng(12);
+    std::vector<VectorXd> configurations;
+    for (int i = 0; i < 20; ++i) configurations.push_back(test::RandomConfiguration(model, &rng));
+    configurations.push_back(VectorXd::Zero(model.num_joints()));  // singular for all three
+    for (const VectorXd& q : configurations) {
+      ComputeForwardKinematics(model, q, &data);
+      const SingularValues sigma = ComputeSingularValues(data.jacobian, ManipulabilityRows::kAll);
+      EXPECT_NEAR(SmallestSingularValue(data.jacobian), sigma[sigma.size() - 1], 1e-9) << stem;
+    }
+  }
+}
+
 TEST(InverseConditionTest, RangesFromZeroToOne) {
   const RobotModel ur10 = test::LoadRobot("ur10");
   KinematicsData data(ur10);
