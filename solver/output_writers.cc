@@ -37,7 +37,14 @@ void Panel(std::ostream& out, double top, const std::string& label, const std::v
   for (double v : initial) y_max = std::max(y_max, std::isfinite(v) ? v : 0.0);
   for (double v : optimized) y_max = std::max(y_max, std::isfinite(v) ? v : 0.0);
   if (!(y_max > 0.0)) y_max = 1.0;
-  y_max *= 1.1;
+  // Round the axis up to 1, 2, 4 or 5 × 10^k so that the four grid steps are round numbers.
+  const double decade = std::pow(10.0, std::floor(std::log10(y_max * 1.05)));
+  for (double step : {1.0, 2.0, 4.0, 5.0, 10.0}) {
+    if (step * decade >= y_max * 1.05) {
+      y_max = step * decade;
+      break;
+    }
+  }
   const double t0 = t.front(), t1 = std::max(t.back(), t0 + 1e-9);
   auto x = [&](double time) { return kLeft + kWidth * (time - t0) / (t1 - t0); };
   auto y = [&](double v) { return top + kHeight * (1.0 - (std::isfinite(v) ? v : 0.0) / y_max); };

@@ -1,5 +1,6 @@
 // `manipopt solve` and `manipopt validate`.
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 #include "core/error.h"
@@ -89,7 +90,9 @@ int RunSolve(const std::vector<std::string>& argv) {
   const Planner planner(loaded.spec, loaded.robot);
   const PlanResult result = planner.Plan();
   const std::string out_dir = args.Get("--out", "out");
-  WriteOutputs(result, *loaded.robot, config, out_dir);
+  const std::string title = std::filesystem::path(config).filename().string() + ": m(t) and " +
+                            "σ_min(t), initial and optimised";
+  WriteOutputs(result, *loaded.robot, title, out_dir);
   if (args.Has("--json")) {
     WriteReportJson(result.report, std::cout);
   } else if (!args.Has("--quiet")) {
