@@ -160,6 +160,9 @@ void WriteReportJson(const Report& r, std::ostream& out) {
     json.Key("detail").Value(q.detail).EndObject();
   }
   json.EndArray();
+  json.Key("warnings").BeginArray();
+  for (const std::string& w : r.warnings) json.Value(w);
+  json.EndArray();
   json.EndObject();
   out << "\n";
 }

@@ -43,6 +43,29 @@ ceres::LinearSolverType ChooseLinearSolver(SolverSpec::LinearSolver choice, int 
 
 constexpr double kMinLmDiagonal = 1e4;
 
+// Where m vanishes to second order (two singular values at once, or two singularities sharing
+// one singular direction, as the UR10's straight elbow with wrist 2 at 0), ∇m = 0: the log
+// factor cannot move a support state off such a point, so say so instead of failing silently.
+std::vector<std::string> StuckAtSingularityWarnings(const Trajectory& initial,
+                                                    const RobotModel& robot,
+                                                    ManipulabilityRows rows) {
+  std::vector<std::string> warnings;
+  KinematicsData data(robot);
+  JointVector gradient;
+  for (int i = 0; i < initial.num_support_states(); ++i) {
+    ComputeForwardKinematics(robot, initial.positions()[i], &data);
+    ComputeJacobianDerivatives(robot, &data);
+    const double m = ManipulabilityWithGradient(data, rows, &gradient);
+    if (m < 1e-12 && gradient.norm() < 1e-9) {
+      warnings.push_back(Format("support state %.0f (t = %.3g s)", i, initial.times()[i]) +
+                         " of the initial trajectory is singular with a zero manipulability "
+                         "gradient (m is second order there), so the manipulability factor "
+                         "cannot move it; perturb the start, goal or waypoints");
+    }
+  }
+  return warnings;
+}
+
 }  // namespace
 
 DenseSamples SampleDensely(const Trajectory& trajectory, const RobotModel& robot,
@@ -95,6 +118,9 @@ PlanResult Planner::Plan() const {
                      : spec_.manipulability.m_max;
   result.initial = InitialTrajectory(spec_);
   const Clock::time_point initialised = Clock::now();
+  if (spec_.manipulability.enabled) {
+    report.warnings = StuckAtSingularityWarnings(result.initial, *robot_, spec_.manipulability.rows);
+  }
 
   ProblemBuilder builder(spec_, robot_, report.m_max);
   builder.Build(result.initial);

@@ -57,6 +57,8 @@ struct Report {
   double goal_error = 0.0;       ///< max |θ(T) − goal| over joints
   std::map<std::string, double> factor_costs;
   std::vector<Requirement> requirements;
+  /// Things a user should know that are not failures (e.g. a start on a double singularity).
+  std::vector<std::string> warnings;
 
   bool all_requirements_met() const;
 };

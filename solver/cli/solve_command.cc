@@ -65,6 +65,7 @@ void PrintSummary(const Report& r, const std::string& out_dir) {
   for (const Requirement& q : r.requirements) {
     if (!q.met) std::printf("NOT MET: %s: %s\n", q.name.c_str(), q.detail.c_str());
   }
+  for (const std::string& w : r.warnings) std::printf("warning: %s\n", w.c_str());
   std::printf("wrote %s/{trajectory.csv, trajectory.json, report.json, manipulability.svg}\n",
               out_dir.c_str());
 }

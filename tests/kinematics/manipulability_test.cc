@@ -172,7 +172,9 @@ TEST(GradientNearSingularityTest, ExactSimpleSingularityGivesTheOneSidedSlope) {
 }
 
 TEST(GradientNearSingularityTest, DoubleSingularityHasZeroGradient) {
-  // Elbow straight and wrist aligned at once: two σ vanish, m is second order, ∇m = 0.
+  // Elbow straight and wrist 2 at 0 at once: the two singularities share one singular
+  // direction (σ_min ∝ δ_elbow·δ_wrist, the other σ stay finite), so m is second order and
+  // ∇m = 0, as where two σ vanish together.
   const RobotModel ur10 = test::LoadRobot("ur10");
   const VectorXd q = Ur10Configuration(0.0, 0.0);
   for (ManipulabilityRows rows : {ManipulabilityRows::kAll}) {

@@ -75,6 +75,51 @@ TEST(PlannerTest, WithoutManipulabilityTheStraightLineStays) {
               1e-3);
 }
 
+TEST(PlannerTest, UnusualButValidConfigsSolveToFiniteResults) {
+  // Every optional branch of the builder at once, on a 3-joint arm (n < 6 rows) and on the
+  // 7-joint Panda: soft start, free velocities, an intermediate prior, waypoints, translational
+  // rows, per-joint speed limits, a dense solver. Each must end with finite numbers, no crash.
+  const std::string robots = std::string(MANIPOPT_SOURCE_DIR) + "/configs/robots";
+  const std::vector<std::string> configs = {
+      "robot: {urdf: planar3.urdf}\n"
+      "trajectory: {duration: 4, support_states: 5, interpolated_per_interval: 2, qc: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}\n"
+      "start: {position: [0, 0.5, 0.5], fixed: false, velocity: free}\n"
+      "goal: {position: [1, 0.5, -0.5], velocity_covariance: 1e-2}\n"
+      "manipulability: {covariance: 1e-3, c: 0.1, rows: translational, interpolated: false}\n"
+      "state_priors: [{index: 2, mean: initial, covariance: 1e-2, velocity_covariance: 1}]\n"
+      "limits: {margin: 0.01, max_velocity: [1, 1, 1]}\n"
+      "initialization: {method: waypoints, waypoints: [[0.5, 0.5, 0]]}\n"
+      "solver: {linear_solver: dense_qr, max_iterations: 20}\n",
+      "robot: {urdf: panda.urdf, tip: panda_hand_tcp}\n"
+      "trajectory: {support_states: 6, interpolated_per_interval: 3}\n"
+      "start: {position: [0, -0.3, 0, -2.2, 0, 2.0, 0.78]}\n"
+      "goal: {position: [0.5, 0.2, 0.1, -1.8, 0.3, 1.8, 0.5]}\n"
+      "manipulability: {rows: rotational, m_max: 2.0}\n"
+      "limits: {interpolated: false}\n",
+      "robot: {urdf: ur10.urdf}\n"
+      "trajectory: {support_states: 2, interpolated_per_interval: 0}\n"
+      "start: {position: [0, 0, 0, 0, 0, 0]}\n"  // exactly doubly singular
+      "goal: {position: [0, 0, 0, 0, 0, 0]}\n"
+      "manipulability: {enabled: false}\n"};
+  for (const std::string& yaml : configs) {
+    SCOPED_TRACE(yaml);
+    const LoadedProblem loaded = LoadProblemFromString(yaml, "test.yaml", robots);
+    const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
+    EXPECT_NE(result.report.status, "failed") << result.report.termination;
+    EXPECT_TRUE(std::isfinite(result.report.manipulability_optimized.avg));
+    EXPECT_TRUE(std::isfinite(result.report.smoothness_optimized));
+    for (const Eigen::VectorXd& q : result.optimized_samples.positions) ASSERT_TRUE(q.allFinite());
+  }
+}
+
+TEST(PlannerTest, WarnsAboutAStartWhereTheGradientVanishes) {
+  // Elbow straight and wrist 2 at 0: m is second order there (the kinematics tests show why).
+  const PlanResult on = Solve({"start.position=[0.3, -1.2, 0, -1.9, 0, 0.4]"});
+  ASSERT_FALSE(on.report.warnings.empty());
+  EXPECT_NE(on.report.warnings[0].find("support state 0"), std::string::npos);
+  EXPECT_TRUE(Solve().report.warnings.empty());  // a simple singularity is not flagged
+}
+
 TEST(PlannerTest, UnmetRequirementIsReported) {
   // A 0.1 rad/s limit cannot be met over this motion in 10 s with the stiff default hinge
   // fighting the manipulability factor: the report must say which requirement failed.
