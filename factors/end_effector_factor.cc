@@ -6,10 +6,10 @@ namespace manipopt {
 EndEffectorPositionFactor::EndEffectorPositionFactor(std::shared_ptr<KinematicsCache> cache,
                                                      int slot, const EvaluationPoint& point,
                                                      const Eigen::Vector3d& goal, double sigma)
-    : PointFactor(cache->model().num_joints(), 3, point),
+    : PointFactor(cache->model().num_joints(), 3, {point}),
       cache_(std::move(cache)), slot_(slot), goal_(goal), inverse_sigma_(1.0 / sigma) {}
 
-bool EndEffectorPositionFactor::EvaluateState(const double* position, const double*,
+bool EndEffectorPositionFactor::EvaluateState(int, const double* position, const double*,
                                               double* residuals, double* d_position,
                                               double*) const {
   const KinematicsData& data = cache_->Get(slot_, position, false);

@@ -18,7 +18,7 @@ class EndEffectorPositionFactor : public PointFactor {
                             double sigma);
 
  protected:
-  bool EvaluateState(const double* position, const double* velocity, double* residuals,
+  bool EvaluateState(int p, const double* position, const double* velocity, double* residuals,
                      double* d_position, double* d_velocity) const override;
 
  private:

@@ -36,19 +36,20 @@ int CheckedSize(const LimitHinge& hinge) {
 
 }  // namespace
 
-JointLimitFactor::JointLimitFactor(const LimitHinge& hinge, const EvaluationPoint& point)
-    : PointFactor(CheckedSize(hinge), 1, point), hinge_(hinge) {}
+JointLimitFactor::JointLimitFactor(const LimitHinge& hinge, std::vector<EvaluationPoint> points)
+    : PointFactor(CheckedSize(hinge), 1, std::move(points)), hinge_(hinge) {}
 
-bool JointLimitFactor::EvaluateState(const double* position, const double*, double* residuals,
+bool JointLimitFactor::EvaluateState(int, const double* position, const double*, double* residuals,
                                      double* d_position, double*) const {
   EvaluateLimitHinge(hinge_, position, residuals, d_position);
   return true;
 }
 
-VelocityLimitFactor::VelocityLimitFactor(const LimitHinge& hinge, const EvaluationPoint& point)
-    : PointFactor(CheckedSize(hinge), 1, point), hinge_(hinge) {}
+VelocityLimitFactor::VelocityLimitFactor(const LimitHinge& hinge,
+                                         std::vector<EvaluationPoint> points)
+    : PointFactor(CheckedSize(hinge), 1, std::move(points)), hinge_(hinge) {}
 
-bool VelocityLimitFactor::EvaluateState(const double*, const double* velocity,
+bool VelocityLimitFactor::EvaluateState(int, const double*, const double* velocity,
                                         double* residuals, double*, double* d_velocity) const {
   EvaluateLimitHinge(hinge_, velocity, residuals, d_velocity);
   return true;

@@ -25,10 +25,10 @@ struct LimitHinge {
 /// Limits on θ.
 class JointLimitFactor : public PointFactor {
  public:
-  JointLimitFactor(const LimitHinge& hinge, const EvaluationPoint& point);
+  JointLimitFactor(const LimitHinge& hinge, std::vector<EvaluationPoint> points);
 
  protected:
-  bool EvaluateState(const double* position, const double* velocity, double* residuals,
+  bool EvaluateState(int p, const double* position, const double* velocity, double* residuals,
                      double* d_position, double* d_velocity) const override;
 
  private:
@@ -38,10 +38,10 @@ class JointLimitFactor : public PointFactor {
 /// Limits on θ̇ (lower = −v_max, upper = v_max).
 class VelocityLimitFactor : public PointFactor {
  public:
-  VelocityLimitFactor(const LimitHinge& hinge, const EvaluationPoint& point);
+  VelocityLimitFactor(const LimitHinge& hinge, std::vector<EvaluationPoint> points);
 
  protected:
-  bool EvaluateState(const double* position, const double* velocity, double* residuals,
+  bool EvaluateState(int p, const double* position, const double* velocity, double* residuals,
                      double* d_position, double* d_velocity) const override;
 
  private:

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include "factors/kinematics_cache.h"
 #include "factors/point_factor.h"
@@ -22,17 +23,20 @@ class ManipulabilityFactor : public PointFactor {
   /// \param[in] slot this point's slot in cache (KinematicsCache::AddSlot).
   ManipulabilityFactor(std::shared_ptr<KinematicsCache> cache, int slot,
                        const EvaluationPoint& point, const ManipulabilityCost& cost);
+  /// Several interpolated points of one interval, with one cache slot each.
+  ManipulabilityFactor(std::shared_ptr<KinematicsCache> cache, std::vector<int> slots,
+                       std::vector<EvaluationPoint> points, const ManipulabilityCost& cost);
 
   /// h = log((m_max + c)/(m + c)) for an index value m.
   static double LogCost(double m, const ManipulabilityCost& cost);
 
  protected:
-  bool EvaluateState(const double* position, const double* velocity, double* residuals,
+  bool EvaluateState(int p, const double* position, const double* velocity, double* residuals,
                      double* d_position, double* d_velocity) const override;
 
  private:
   std::shared_ptr<KinematicsCache> cache_;
-  int slot_;
+  std::vector<int> slots_;
   ManipulabilityCost cost_;
   double inverse_sqrt_covariance_;
 };

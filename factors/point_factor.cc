@@ -1,4 +1,4 @@
-// PointFactor: interpolation of the state and the chain rule through Λ and Ψ.
+// PointFactor: interpolation of the state and the chain rule through Λ and Ψ, point by point.
 #include "factors/point_factor.h"
 
 #include <array>
@@ -10,10 +10,16 @@
 namespace manipopt {
 namespace {
 
-// Largest residual count of a point factor times n: joint-limit factors have n residuals.
+// Largest per-point residual count times n.
 constexpr int kMaxBlock = kMaxJoints * kMaxJoints;
 
 }  // namespace
+
+EvaluationPoint EvaluationPoint::Support() {
+  EvaluationPoint p;
+  p.weights = ComputeHermiteWeights(0.0, 1.0);
+  return p;
+}
 
 EvaluationPoint EvaluationPoint::Interpolated(double tau, double dt) {
   EvaluationPoint p;
@@ -22,56 +28,73 @@ EvaluationPoint EvaluationPoint::Interpolated(double tau, double dt) {
   return p;
 }
 
-PointFactor::PointFactor(int num_joints, int num_residuals, const EvaluationPoint& point)
-    : num_joints_(num_joints), point_(point) {
-  if (num_residuals > kMaxJoints || num_joints > kMaxJoints) {
-    throw std::invalid_argument("PointFactor: at most kMaxJoints residuals and joints");
+PointFactor::PointFactor(int num_joints, int residuals_per_point,
+                         std::vector<EvaluationPoint> points)
+    : num_joints_(num_joints), residuals_per_point_(residuals_per_point),
+      points_(std::move(points)) {
+  if (residuals_per_point > kMaxJoints || num_joints > kMaxJoints || points_.empty()) {
+    throw std::invalid_argument("PointFactor: 1+ points, at most kMaxJoints residuals and joints");
   }
-  set_num_residuals(num_residuals);
+  const bool interpolated = points_.front().interpolated;
+  for (const EvaluationPoint& p : points_) {
+    if (p.interpolated != interpolated || (!interpolated && points_.size() > 1)) {
+      throw std::invalid_argument("PointFactor: one support point, or interpolated points only");
+    }
+  }
+  set_num_residuals(residuals_per_point * num_points());
   mutable_parameter_block_sizes()->push_back(2 * num_joints);
-  if (point.interpolated) mutable_parameter_block_sizes()->push_back(2 * num_joints);
+  if (interpolated) mutable_parameter_block_sizes()->push_back(2 * num_joints);
 }
 
 bool PointFactor::Evaluate(double const* const* parameters, double* residuals,
                            double** jacobians) const {
   const int n = num_joints_;
-  const int m = num_residuals();
+  const int m = residuals_per_point_;
+  const bool interpolated = points_.front().interpolated;
+  const int blocks = interpolated ? 2 : 1;
+  const bool want_jacobians = jacobians && (jacobians[0] || (interpolated && jacobians[1]));
+  const double* x0 = parameters[0];
+  const double* x1 = interpolated ? parameters[1] : nullptr;
   std::array<double, kMaxJoints> position, velocity;
-  const double* q0 = parameters[0];
-  if (point_.interpolated) {
-    const Eigen::Matrix2d& l = point_.weights.lambda;
-    const Eigen::Matrix2d& p = point_.weights.psi;
-    const double* q1 = parameters[1];
-    for (int j = 0; j < n; ++j) {
-      position[j] = l(0, 0) * q0[j] + l(0, 1) * q0[n + j] + p(0, 0) * q1[j] + p(0, 1) * q1[n + j];
-      velocity[j] = l(1, 0) * q0[j] + l(1, 1) * q0[n + j] + p(1, 0) * q1[j] + p(1, 1) * q1[n + j];
-    }
-  } else {
-    std::memcpy(position.data(), q0, n * sizeof(double));
-    std::memcpy(velocity.data(), q0 + n, n * sizeof(double));
-  }
+  std::array<double, kMaxBlock> d_position, d_velocity;
 
-  const bool want_jacobians = jacobians && (jacobians[0] || (point_.interpolated && jacobians[1]));
-  if (!want_jacobians) {
-    return EvaluateState(position.data(), velocity.data(), residuals, nullptr, nullptr);
-  }
-  std::array<double, kMaxBlock> d_position{}, d_velocity{};
-  if (!EvaluateState(position.data(), velocity.data(), residuals, d_position.data(),
-                     d_velocity.data())) {
-    return false;
-  }
-  // ∂r/∂[θ_b; θ̇_b] = ∂r/∂θ · (weights of θ on block b) + ∂r/∂θ̇ · (weights of θ̇ on block b).
-  const int blocks = point_.interpolated ? 2 : 1;
-  for (int b = 0; b < blocks; ++b) {
-    double* jacobian = jacobians[b];
-    if (!jacobian) continue;
-    Eigen::Matrix2d w = Eigen::Matrix2d::Identity();
-    if (point_.interpolated) w = b == 0 ? point_.weights.lambda : point_.weights.psi;
-    for (int r = 0; r < m; ++r) {
+  for (int p = 0; p < num_points(); ++p) {
+    const EvaluationPoint& point = points_[p];
+    if (interpolated) {
+      const Eigen::Matrix2d& l = point.weights.lambda;
+      const Eigen::Matrix2d& s = point.weights.psi;
       for (int j = 0; j < n; ++j) {
-        const double dp = d_position[r * n + j], dv = d_velocity[r * n + j];
-        jacobian[r * 2 * n + j] = dp * w(0, 0) + dv * w(1, 0);
-        jacobian[r * 2 * n + n + j] = dp * w(0, 1) + dv * w(1, 1);
+        position[j] = l(0, 0) * x0[j] + l(0, 1) * x0[n + j] + s(0, 0) * x1[j] + s(0, 1) * x1[n + j];
+        velocity[j] = l(1, 0) * x0[j] + l(1, 1) * x0[n + j] + s(1, 0) * x1[j] + s(1, 1) * x1[n + j];
+      }
+    } else {
+      std::memcpy(position.data(), x0, n * sizeof(double));
+      std::memcpy(velocity.data(), x0 + n, n * sizeof(double));
+    }
+    double* r = residuals + p * m;
+    if (!want_jacobians) {
+      if (!EvaluateState(p, position.data(), velocity.data(), r, nullptr, nullptr)) return false;
+      continue;
+    }
+    std::fill(d_position.begin(), d_position.begin() + m * n, 0.0);
+    std::fill(d_velocity.begin(), d_velocity.begin() + m * n, 0.0);
+    if (!EvaluateState(p, position.data(), velocity.data(), r, d_position.data(),
+                       d_velocity.data())) {
+      return false;
+    }
+    // ∂r/∂[θ_b; θ̇_b] = ∂r/∂θ · (weights of θ on block b) + ∂r/∂θ̇ · (weights of θ̇ on block b).
+    for (int b = 0; b < blocks; ++b) {
+      double* jacobian = jacobians[b];
+      if (!jacobian) continue;
+      Eigen::Matrix2d w = Eigen::Matrix2d::Identity();
+      if (interpolated) w = b == 0 ? point.weights.lambda : point.weights.psi;
+      for (int row = 0; row < m; ++row) {
+        double* out = jacobian + (p * m + row) * 2 * n;
+        for (int j = 0; j < n; ++j) {
+          const double dp = d_position[row * n + j], dv = d_velocity[row * n + j];
+          out[j] = dp * w(0, 0) + dv * w(1, 0);
+          out[n + j] = dp * w(0, 1) + dv * w(1, 1);
+        }
       }
     }
   }

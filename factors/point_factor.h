@@ -1,8 +1,15 @@
-// PointFactor: the base of every factor that is a function of the state at one time — a support
-// state (one parameter block) or an interpolated state between two (two blocks). Subclasses
-// write r(θ, θ̇) and its derivatives; the base interpolates and chains the Jacobians through the
-// Hermite weights Λ, Ψ (core/gp_prior.h). Obstacle factors plug in the same way.
+// PointFactor: the base of every factor that is a function of the state at given times — a
+// support state (one parameter block), or one or more interpolated states inside the same
+// interval (two blocks). Subclasses write r(θ, θ̇) and its derivatives for one point; the base
+// interpolates and chains the Jacobians through the Hermite weights Λ, Ψ (core/gp_prior.h).
+// Obstacle factors plug in the same way.
+//
+// Bundling all interpolated points of an interval into one residual block (instead of one block
+// per point) keeps the paper's factor per point — one residual set each — while Ceres sees a few
+// large blocks: forming JᵀJ and evaluating blocks has a per-block cost that dominated solves.
 #pragma once
+
+#include <vector>
 
 #include <ceres/cost_function.h>
 
@@ -12,8 +19,8 @@ namespace manipopt {
 
 /// \brief Where a point factor is evaluated.
 struct EvaluationPoint {
-  /// A support state (one parameter block).
-  static EvaluationPoint Support() { return EvaluationPoint{}; }
+  /// A support state (one parameter block); its weights are those of τ = 0 (Λ = I, Ψ = 0).
+  static EvaluationPoint Support();
   /// τ ∈ (0, Δ) into the interval between two support states Δ apart (two parameter blocks).
   static EvaluationPoint Interpolated(double tau, double dt);
 
@@ -23,23 +30,28 @@ struct EvaluationPoint {
 
 class PointFactor : public ceres::CostFunction {
  public:
-  PointFactor(int num_joints, int num_residuals, const EvaluationPoint& point);
+  /// \param[in] residuals_per_point residuals of the factor at one point.
+  /// \param[in] points one support point, or interpolated points of a single interval.
+  PointFactor(int num_joints, int residuals_per_point, std::vector<EvaluationPoint> points);
 
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const final;
 
   int num_joints() const { return num_joints_; }
-  const EvaluationPoint& point() const { return point_; }
+  int num_points() const { return static_cast<int>(points_.size()); }
+  const EvaluationPoint& point(int p) const { return points_[p]; }
 
  protected:
-  /// \brief Residuals at (θ, θ̇). d_position and d_velocity (row-major, num_residuals × n) are
-  /// null when no Jacobian is wanted, and arrive zeroed otherwise. Return false on failure.
-  virtual bool EvaluateState(const double* position, const double* velocity, double* residuals,
-                             double* d_position, double* d_velocity) const = 0;
+  /// \brief Residuals at point p, state (θ, θ̇). d_position and d_velocity (row-major,
+  /// residuals_per_point × n) are null when no Jacobian is wanted, and arrive zeroed otherwise.
+  /// Return false on failure.
+  virtual bool EvaluateState(int p, const double* position, const double* velocity,
+                             double* residuals, double* d_position, double* d_velocity) const = 0;
 
  private:
   int num_joints_;
-  EvaluationPoint point_;
+  int residuals_per_point_;
+  std::vector<EvaluationPoint> points_;
 };
 
 }  // namespace manipopt

@@ -137,30 +137,41 @@ void ProblemBuilder::Build(const Trajectory& initial) {
   auto fixed_position = [&](int i) {
     return (i == 0 && spec_.start.fixed) || (i == count - 1 && spec_.goal.fixed);
   };
-  auto add_point_factors = [&](int i, const EvaluationPoint& point, bool interpolated) {
-    const bool two = point.interpolated;
-    const bool constant_position = !interpolated && fixed_position(i);
-    if (spec_.manipulability.enabled && !constant_position &&
-        (!interpolated || spec_.manipulability.interpolated)) {
-      Add("manipulability", new ManipulabilityFactor(cache_, cache_->AddSlot(), point,
-                                                      manipulability), i, two);
-    }
-    if (!interpolated || spec_.limits.interpolated) {
-      if (spec_.limits.position && !constant_position) {
-        Add("joint_limits", new JointLimitFactor(position_hinge, point), i, two);
-      }
-      if (spec_.limits.velocity) {
-        Add("velocity_limits", new VelocityLimitFactor(velocity_hinge, point), i, two);
-      }
-    }
-  };
-  const int per_interval = spec_.trajectory.interpolated_per_interval;
+  const bool manipulability_on = spec_.manipulability.enabled;
+  // Support states: one factor of each kind per state.
   for (int i = 0; i < count; ++i) {
-    add_point_factors(i, EvaluationPoint::Support(), false);
-    if (i + 1 == count) break;
+    const std::vector<EvaluationPoint> support = {EvaluationPoint::Support()};
+    if (manipulability_on && !fixed_position(i)) {
+      Add("manipulability",
+          new ManipulabilityFactor(cache_, cache_->AddSlot(), support[0], manipulability), i);
+    }
+    if (spec_.limits.position && !fixed_position(i)) {
+      Add("joint_limits", new JointLimitFactor(position_hinge, support), i);
+    }
+    if (spec_.limits.velocity) {
+      Add("velocity_limits", new VelocityLimitFactor(velocity_hinge, support), i);
+    }
+  }
+  // Interpolated states: each kind bundles the points of one interval into one residual block
+  // (factors/point_factor.h says why).
+  const int per_interval = spec_.trajectory.interpolated_per_interval;
+  for (int i = 0; per_interval > 0 && i + 1 < count; ++i) {
     const double dt = times_[i + 1] - times_[i];
+    std::vector<EvaluationPoint> points;
+    std::vector<int> slots;
     for (int k = 1; k <= per_interval; ++k) {
-      add_point_factors(i, EvaluationPoint::Interpolated(dt * k / (per_interval + 1), dt), true);
+      points.push_back(EvaluationPoint::Interpolated(dt * k / (per_interval + 1), dt));
+    }
+    if (manipulability_on && spec_.manipulability.interpolated) {
+      for (int k = 0; k < per_interval; ++k) slots.push_back(cache_->AddSlot());
+      Add("manipulability", new ManipulabilityFactor(cache_, slots, points, manipulability), i,
+          true);
+    }
+    if (spec_.limits.interpolated && spec_.limits.position) {
+      Add("joint_limits", new JointLimitFactor(position_hinge, points), i, true);
+    }
+    if (spec_.limits.interpolated && spec_.limits.velocity) {
+      Add("velocity_limits", new VelocityLimitFactor(velocity_hinge, points), i, true);
     }
   }
 }

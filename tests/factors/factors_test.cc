@@ -70,6 +70,15 @@ TEST(StatePriorFactorTest, ConstrainsOnlyGivenComponents) {
   ExpectJacobiansMatchNumeric(factor, {x});
 }
 
+// Limits for six joints, tight enough that ±2 rad violates them.
+LimitHinge Hinge3() {
+  LimitHinge h;
+  h.lower.assign(6, -1.0);
+  h.upper.assign(6, 1.0);
+  h.sigma = 0.01;
+  return h;
+}
+
 class ManipulabilityFactorTest : public ::testing::Test {
  protected:
   std::shared_ptr<KinematicsCache> cache_ = std::make_shared<KinematicsCache>(Ur10());
@@ -118,6 +127,35 @@ TEST_F(ManipulabilityFactorTest, InterpolatedJacobianChainsThroughBothStates) {
                                        State(Ur10Q(-1e-3), Eigen::VectorXd::Zero(6))}, 1e-6);
 }
 
+TEST_F(ManipulabilityFactorTest, BundledPointsEqualSeparateFactors) {
+  // One residual block for three interpolated points of an interval gives the residuals and
+  // Jacobian rows of three single-point factors, and its Jacobian checks out numerically.
+  std::vector<EvaluationPoint> points;
+  std::vector<int> slots;
+  for (double tau : {0.2, 0.5, 0.8}) {
+    points.push_back(EvaluationPoint::Interpolated(tau, 1.0));
+    slots.push_back(cache_->AddSlot());
+  }
+  const ManipulabilityFactor bundle(cache_, slots, points, cost_);
+  ASSERT_EQ(bundle.num_residuals(), 3);
+  std::mt19937 rng(22);
+  const Eigen::VectorXd q0 = test::RandomConfiguration(cache_->model(), &rng);
+  const Eigen::VectorXd q1 = test::RandomConfiguration(cache_->model(), &rng);
+  const std::vector<std::vector<double>> blocks = {State(q0, 0.2 * Eigen::VectorXd::Ones(6)),
+                                                   State(q1, -0.1 * Eigen::VectorXd::Ones(6))};
+  const std::vector<double> together = Evaluate(bundle, blocks);
+  for (int p = 0; p < 3; ++p) {
+    const ManipulabilityFactor single(cache_, cache_->AddSlot(), points[p], cost_);
+    EXPECT_NEAR(Evaluate(single, blocks)[0], together[p], 1e-12);
+  }
+  ExpectJacobiansMatchNumeric(bundle, blocks);
+  const JointLimitFactor limits(Hinge3(), points);
+  const std::vector<std::vector<double>> outside = {std::vector<double>(12, 2.0),
+                                                    std::vector<double>(12, -2.0)};
+  EXPECT_EQ(limits.num_residuals(), 3);
+  ExpectJacobiansMatchNumeric(limits, outside);
+}
+
 TEST_F(ManipulabilityFactorTest, FactorsOnOnePointShareItsKinematics) {
   const int slot = cache_->AddSlot();
   const ManipulabilityFactor a(cache_, slot, EvaluationPoint::Support(), cost_);
@@ -159,7 +197,7 @@ LimitHinge Hinge() {
 }
 
 TEST(LimitFactorTest, JointHingeOnBothSidesAndInside) {
-  const JointLimitFactor factor(Hinge(), EvaluationPoint::Support());
+  const JointLimitFactor factor(Hinge(), {EvaluationPoint::Support()});
   // Joint 1 below lo+μ, joint 2 above hi−μ, joint 3 unlimited.
   // One residual: ‖c‖/σ, so the cost is Σ_j ½c_j²/σ² as with one residual per joint.
   EXPECT_EQ(factor.num_residuals(), 1);
@@ -182,15 +220,15 @@ TEST(LimitFactorTest, JointHingeOnBothSidesAndInside) {
 }
 
 TEST(LimitFactorTest, VelocityHingeOnBothSidesAndInterpolated) {
-  const VelocityLimitFactor support(Hinge(), EvaluationPoint::Support());
+  const VelocityLimitFactor support(Hinge(), {EvaluationPoint::Support()});
   const std::vector<double> fast = {0, 0, 0, 1.5, -2.5, 7.0};
   const std::vector<double> r = Evaluate(support, {fast});
   EXPECT_NEAR(r[0], std::hypot(0.6, 0.6) / 0.01, 1e-9);
   ExpectJacobiansMatchNumeric(support, {fast});
   ExpectJacobiansMatchNumeric(support, {std::vector<double>{0, 0, 0, 0.2, -0.3, 1.0}});
 
-  const VelocityLimitFactor interpolated(Hinge(), EvaluationPoint::Interpolated(0.4, 1.0));
-  const JointLimitFactor joint_interpolated(Hinge(), EvaluationPoint::Interpolated(0.4, 1.0));
+  const VelocityLimitFactor interpolated(Hinge(), {EvaluationPoint::Interpolated(0.4, 1.0)});
+  const JointLimitFactor joint_interpolated(Hinge(), {EvaluationPoint::Interpolated(0.4, 1.0)});
   const std::vector<double> x0 = {-2.0, 1.0, 0.0, 3.0, -1.0, 0.0};
   const std::vector<double> x1 = {2.0, 0.0, 1.0, -3.0, 2.0, 0.5};
   ExpectJacobiansMatchNumeric(interpolated, {x0, x1});
