@@ -6,6 +6,7 @@
 #include <benchmark/benchmark.h>
 
 #include <ceres/crs_matrix.h>
+#include <ceres/solver.h>
 
 #include "kinematics/max_manipulability.h"
 #include "solver/config_loader.h"
@@ -88,6 +89,26 @@ void BM_fig3_PhaseBuild(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_fig3_PhaseBuild)->Unit(benchmark::kMicrosecond);
+
+// The LM solve alone (build excluded): the figure the ≤ 2 ms target is about.
+void BM_fig3_PhaseSolve(benchmark::State& state) {
+  const LoadedProblem loaded = Fig3();
+  const Trajectory initial = InitialTrajectory(loaded.spec);
+  int iterations = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    ProblemBuilder builder(loaded.spec, loaded.robot, 0.358);
+    builder.Build(initial);
+    const ceres::Solver::Options options =
+        MakeSolverOptions(loaded.spec.solver, builder.num_parameters());
+    state.ResumeTiming();
+    ceres::Solver::Summary summary;
+    ceres::Solve(options, &builder.problem(), &summary);
+    iterations = static_cast<int>(summary.iterations.size()) - 1;
+  }
+  state.counters["lm_iterations"] = iterations;
+}
+BENCHMARK(BM_fig3_PhaseSolve)->Unit(benchmark::kMillisecond);
 
 // One evaluation of every residual and Jacobian: the per-iteration cost outside the linear
 // solver.

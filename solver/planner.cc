@@ -68,6 +68,28 @@ std::vector<std::string> StuckAtSingularityWarnings(const Trajectory& initial,
 
 }  // namespace
 
+ceres::Solver::Options MakeSolverOptions(const SolverSpec& solver, int num_parameters) {
+  ceres::Solver::Options options;
+  options.minimizer_type = ceres::TRUST_REGION;
+  options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  options.linear_solver_type = ChooseLinearSolver(solver.linear_solver, num_parameters);
+  options.max_num_iterations = solver.max_iterations;
+  options.function_tolerance = solver.function_tolerance;
+  options.gradient_tolerance = solver.gradient_tolerance;
+  options.parameter_tolerance = solver.parameter_tolerance;
+  // Damp every parameter by at least kMinLmDiagonal/radius in unscaled units (as GTSAM's λI
+  // does) instead of Ceres' default Jacobi-scaled damping: support velocities are only weakly
+  // determined (Qc = 1e5 makes the GP prior nearly flat), so scaled damping lets the first LM
+  // steps swing them by tens of rad/s into the velocity hinges, and the trust region then
+  // collapses (docs/results.md, "LM damping").
+  options.jacobi_scaling = false;
+  options.min_lm_diagonal = kMinLmDiagonal;
+  options.num_threads = 1;  // the kinematics cache is shared by the factors
+  options.logging_type = ceres::SILENT;
+  options.minimizer_progress_to_stdout = false;
+  return options;
+}
+
 DenseSamples SampleDensely(const Trajectory& trajectory, const RobotModel& robot,
                            ManipulabilityRows rows, double dt) {
   DenseSamples s;
@@ -126,25 +148,8 @@ PlanResult Planner::Plan() const {
   builder.Build(result.initial);
   const Clock::time_point built = Clock::now();
 
-  ceres::Solver::Options options;
-  options.minimizer_type = ceres::TRUST_REGION;
-  options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-  options.linear_solver_type = ChooseLinearSolver(spec_.solver.linear_solver,
-                                                  builder.num_parameters());
-  options.max_num_iterations = spec_.solver.max_iterations;
-  options.function_tolerance = spec_.solver.function_tolerance;
-  options.gradient_tolerance = spec_.solver.gradient_tolerance;
-  options.parameter_tolerance = spec_.solver.parameter_tolerance;
-  // Damp every parameter by at least kMinLmDiagonal/radius in unscaled units (as GTSAM's λI
-  // does) instead of Ceres' default Jacobi-scaled damping: support velocities are only weakly
-  // determined (Qc = 1e5 makes the GP prior nearly flat), so scaled damping lets the first LM
-  // steps swing them by tens of rad/s into the velocity hinges, and the trust region then
-  // collapses (docs/results.md, "LM damping").
-  options.jacobi_scaling = false;
-  options.min_lm_diagonal = kMinLmDiagonal;
-  options.num_threads = 1;  // the kinematics cache is shared by the factors
-  options.logging_type = ceres::SILENT;
-  options.minimizer_progress_to_stdout = false;
+  const ceres::Solver::Options options =
+      MakeSolverOptions(spec_.solver, builder.num_parameters());
   ceres::Solver::Summary summary;
   std::string invalid;
   if (!options.IsValid(&invalid)) {

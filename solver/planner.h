@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <ceres/solver.h>
+
 #include "core/trajectory.h"
 #include "kinematics/robot_model.h"
 #include "solver/problem_spec.h"
@@ -16,6 +18,9 @@ namespace manipopt {
 /// linear_solver: auto uses dense normal equations up to this many parameters, sparse Cholesky
 /// above (measured: docs/results.md).
 constexpr int kAutoDenseMaxParameters = 48;
+
+/// The Ceres options the planner solves with (LM, damping, tolerances, linear solver).
+ceres::Solver::Options MakeSolverOptions(const SolverSpec& solver, int num_parameters);
 
 /// A trajectory sampled every dt: the dense view that outputs and the report use.
 struct DenseSamples {
