@@ -220,8 +220,8 @@ BoundarySpec ParseBoundary(const Reader& r, const YAML::Node& node, const std::s
 ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& base_dir) {
   ProblemSpec spec;
   r.Keys(root, "", {"description", "robot", "trajectory", "start", "goal", "manipulability",
-                    "state_priors", "limits", "initialization", "solver", "output",
-                    "requirements"});
+                    "state_priors", "end_effector", "limits", "initialization", "solver",
+                    "output", "requirements"});
   if (root["description"]) r.String(root["description"], "description");
 
   if (!root["robot"]) r.Fail(root, "robot", "is required");
@@ -306,15 +306,29 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
     }
   }
 
+  if (const YAML::Node e = root["end_effector"]) {
+    const std::string k = "end_effector";
+    r.Keys(e, k, {"position", "index", "covariance"});
+    if (!e["position"]) r.Fail(e, k + ".position", "is required");
+    const Eigen::VectorXd p = r.Vector(e["position"], k + ".position");
+    if (p.size() != 3) r.Fail(e["position"], k + ".position", "needs 3 values (x, y, z)");
+    spec.end_effector.enabled = true;
+    spec.end_effector.position = p;
+    if (e["index"]) spec.end_effector.index = r.Integer(e["index"], k + ".index");
+    if (e["covariance"]) spec.end_effector.covariance = r.Number(e["covariance"], k + ".covariance");
+  }
+
   if (const YAML::Node l = root["limits"]) {
     const std::string k = "limits";
-    r.Keys(l, k, {"position", "velocity", "interpolated", "covariance", "margin", "max_velocity"});
+    r.Keys(l, k, {"position", "velocity", "interpolated", "covariance", "margin", "velocity_margin",
+                  "max_velocity"});
     LimitsSpec& s = spec.limits;
     if (l["position"]) s.position = r.Bool(l["position"], k + ".position");
     if (l["velocity"]) s.velocity = r.Bool(l["velocity"], k + ".velocity");
     if (l["interpolated"]) s.interpolated = r.Bool(l["interpolated"], k + ".interpolated");
     if (l["covariance"]) s.covariance = r.Number(l["covariance"], k + ".covariance");
     if (l["margin"]) s.margin = r.Number(l["margin"], k + ".margin");
+    if (l["velocity_margin"]) s.velocity_margin = r.Number(l["velocity_margin"], k + ".velocity_margin");
     if (const YAML::Node v = l["max_velocity"]) {
       s.max_velocity = v.IsScalar() ? Eigen::VectorXd::Constant(1, r.Number(v, k + ".max_velocity"))
                                     : r.Vector(v, k + ".max_velocity");
@@ -385,10 +399,13 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
     if (o["dt"]) spec.output.dt = r.Number(o["dt"], "output.dt");
   }
   if (const YAML::Node q = root["requirements"]) {
-    r.Keys(q, "requirements", {"boundary_tolerance", "limit_tolerance"});
+    r.Keys(q, "requirements", {"boundary_tolerance", "limit_tolerance", "tip_tolerance"});
     if (q["boundary_tolerance"]) {
       spec.requirements.boundary_tolerance =
           r.Number(q["boundary_tolerance"], "requirements.boundary_tolerance");
+    }
+    if (q["tip_tolerance"]) {
+      spec.requirements.tip_tolerance = r.Number(q["tip_tolerance"], "requirements.tip_tolerance");
     }
     if (q["limit_tolerance"]) {
       spec.requirements.limit_tolerance =

@@ -151,6 +151,7 @@ void WriteReportJson(const Report& r, std::ostream& out) {
   json.Key("max_joint_speed").Value(r.max_joint_speed);
   json.Key("start_error").Value(r.start_error);
   json.Key("goal_error").Value(r.goal_error);
+  json.Key("tip_error").Value(r.tip_error);
   json.Key("factor_costs").BeginObject();
   for (const auto& [name, cost] : r.factor_costs) json.Key(name).Value(cost);
   json.EndObject();

@@ -213,9 +213,10 @@ PlanResult Planner::Plan() const {
   const bool usable = summary.IsSolutionUsable() && finite;
   report.requirements = {
       {"solver_usable", usable, report.termination},
-      {"start_kept", report.start_error <= boundary,
+      // A boundary held with fixed: false is a soft prior the user chose: not a requirement.
+      {"start_kept", !spec_.start.fixed || report.start_error <= boundary,
        Format("max |q(0) - start| = %.3g (tolerance %.3g)", report.start_error, boundary)},
-      {"goal_kept", report.goal_error <= boundary,
+      {"goal_kept", !spec_.goal.fixed || report.goal_error <= boundary,
        Format("max |q(T) - goal| = %.3g (tolerance %.3g)", report.goal_error, boundary)},
       {"position_limits", position_excess <= limit,
        position_excess > 0 ? Format("exceeded by %.3g", position_excess) + " (" + position_where + ")"
@@ -224,6 +225,15 @@ PlanResult Planner::Plan() const {
        velocity_excess > 0 ? Format("exceeded by %.3g", velocity_excess) + " (" + velocity_where + ")"
                            : "within limits"},
   };
+  if (spec_.end_effector.enabled) {
+    KinematicsData data(*robot_);
+    ComputeForwardKinematics(*robot_, result.optimized.positions()[spec_.EndEffectorIndex()], &data);
+    report.tip_error = (data.tip_pose.translation() - spec_.end_effector.position).norm();
+    const double tolerance = spec_.requirements.tip_tolerance;
+    report.requirements.push_back(
+        {"end_effector_reached", report.tip_error <= tolerance,
+         Format("tip %.3g m from the goal (tolerance %.3g m)", report.tip_error, tolerance)});
+  }
   report.status = !usable ? "failed" : report.all_requirements_met() ? "solved"
                                                                      : "requirements_not_met";
   report.timing_ms.init = Milliseconds(start, initialised);

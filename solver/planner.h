@@ -60,6 +60,7 @@ struct Report {
   double max_joint_speed = 0.0;  ///< max |θ̇_j| over the dense samples and joints
   double start_error = 0.0;      ///< max |θ(0) − start| over joints
   double goal_error = 0.0;       ///< max |θ(T) − goal| over joints
+  double tip_error = 0.0;        ///< tip distance to end_effector.position [m] (if enabled)
   std::map<std::string, double> factor_costs;
   std::vector<Requirement> requirements;
   /// Things a user should know that are not failures (e.g. a start on a double singularity).

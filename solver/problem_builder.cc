@@ -5,6 +5,7 @@
 
 #include <ceres/manifold.h>
 
+#include "factors/end_effector_factor.h"
 #include "factors/gp_prior_factor.h"
 #include "factors/limit_factors.h"
 #include "factors/manipulability_factor.h"
@@ -110,6 +111,15 @@ void ProblemBuilder::Build(const Trajectory& initial) {
     Add("state_prior", new StatePriorFactor(mean, sigma), p.index);
   }
 
+  // End-effector position goal.
+  if (spec_.end_effector.enabled) {
+    Add("end_effector", new EndEffectorPositionFactor(cache_, cache_->AddSlot(),
+                                                      EvaluationPoint::Support(),
+                                                      spec_.end_effector.position,
+                                                      std::sqrt(spec_.end_effector.covariance)),
+        spec_.EndEffectorIndex());
+  }
+
   // Point factors on every support state and, where asked, on interpolated states.
   LimitHinge position_hinge, velocity_hinge;
   for (const Joint& joint : robot_->joints()) {
@@ -124,6 +134,7 @@ void ProblemBuilder::Build(const Trajectory& initial) {
     velocity_hinge.upper.push_back(v);
   }
   position_hinge.margin = spec_.limits.margin;
+  velocity_hinge.margin = spec_.limits.velocity_margin;
   position_hinge.sigma = velocity_hinge.sigma = std::sqrt(spec_.limits.covariance);
 
   ManipulabilityCost manipulability;

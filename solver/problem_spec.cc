@@ -98,9 +98,25 @@ void ProblemSpec::Validate(const RobotModel& robot) const {
     }
   }
 
+  if (end_effector.enabled) {
+    Require(end_effector.position.allFinite(), "end_effector.position", "values must be finite");
+    Require(end_effector.index >= -1 && end_effector.index < trajectory.support_states,
+            "end_effector.index",
+            "must be -1 (the last state) or a support state index from 0 to " +
+                std::to_string(trajectory.support_states - 1));
+    RequireCovariance(end_effector.covariance, "end_effector.covariance");
+    const int index = EndEffectorIndex();
+    Require(!((index == 0 && start.fixed) || (index == trajectory.support_states - 1 && goal.fixed)),
+            "end_effector.index",
+            "is on a state whose position is fixed, where the goal can have no effect; set "
+            "goal.fixed (or start.fixed) to false");
+  }
+
   RequireCovariance(limits.covariance, "limits.covariance");
   Require(std::isfinite(limits.margin) && limits.margin >= 0.0, "limits.margin",
           "must be a finite number >= 0");
+  Require(std::isfinite(limits.velocity_margin) && limits.velocity_margin >= 0.0,
+          "limits.velocity_margin", "must be a finite number >= 0");
   if (limits.max_velocity.size() > 1) {
     RequireJointVector(limits.max_velocity, n, "limits.max_velocity");
   }
@@ -109,6 +125,13 @@ void ProblemSpec::Validate(const RobotModel& robot) const {
   }
   for (int j = 0; j < n; ++j) {
     const Joint& joint = robot.joints()[j];
+    if (limits.velocity) {
+      const double v = limits.max_velocity.size() == 0   ? joint.max_velocity
+                       : limits.max_velocity.size() == 1 ? limits.max_velocity[0]
+                                                         : limits.max_velocity[j];
+      Require(v > limits.velocity_margin, "limits.velocity_margin",
+              "is not below the speed limit of joint '" + joint.name + "'");
+    }
     if (joint.has_position_limits() && limits.position) {
       Require(joint.upper - joint.lower > 2 * limits.margin, "limits.margin",
               "leaves no room between the limits of joint '" + joint.name + "'");
@@ -136,6 +159,7 @@ void ProblemSpec::Validate(const RobotModel& robot) const {
   RequirePositive(requirements.boundary_tolerance, "requirements.boundary_tolerance");
   Require(std::isfinite(requirements.limit_tolerance) && requirements.limit_tolerance >= 0.0,
           "requirements.limit_tolerance", "must be a finite number >= 0");
+  RequirePositive(requirements.tip_tolerance, "requirements.tip_tolerance");
 }
 
 const char* ToString(SolverSpec::LinearSolver solver) {

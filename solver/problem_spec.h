@@ -62,12 +62,23 @@ struct StatePriorSpec {
   double velocity_covariance = std::numeric_limits<double>::quiet_NaN();
 };
 
+/// An end-effector position goal on one support state (the tip origin, base frame).
+struct EndEffectorSpec {
+  bool enabled = false;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  int index = -1;             ///< support state; -1 means the last
+  double covariance = 1e-8;   ///< σ² [m²]: σ = 0.1 mm, stiff against the manipulability pull
+};
+
 struct LimitsSpec {
   bool position = true;
   bool velocity = true;
   bool interpolated = true;
   double covariance = 1e-6;  ///< hinge σ²: stiff
   double margin = 0.0;       ///< μ, moved inside the position limits [rad or m]
+  /// Moved inside the speed limits [rad/s or m/s]: the hinge is soft, and between evaluation
+  /// points the speed may overshoot it slightly.
+  double velocity_margin = 0.01;
   /// Speed limit per joint, or one value for all joints; empty: the URDF's.
   Eigen::VectorXd max_velocity;
 };
@@ -95,6 +106,7 @@ struct OutputSpec {
 struct RequirementsSpec {
   double boundary_tolerance = 1e-2;  ///< max |θ − θ_start/goal| at t = 0 and T [rad or m]
   double limit_tolerance = 1e-3;     ///< allowed excess over position/velocity limits
+  double tip_tolerance = 1e-3;       ///< max tip distance to end_effector.position [m]
 };
 
 struct ProblemSpec {
@@ -104,6 +116,7 @@ struct ProblemSpec {
   BoundarySpec goal;
   ManipulabilitySpec manipulability;
   std::vector<StatePriorSpec> state_priors;
+  EndEffectorSpec end_effector;
   LimitsSpec limits;
   InitializationSpec initialization;
   SolverSpec solver;
@@ -114,6 +127,10 @@ struct ProblemSpec {
   /// count. Throws manipopt::Error whose key() is the offending key path (e.g. "start.position").
   void Validate(const RobotModel& robot) const;
 
+  /// The support state the end-effector goal is on (resolving -1).
+  int EndEffectorIndex() const {
+    return end_effector.index < 0 ? trajectory.support_states - 1 : end_effector.index;
+  }
   /// Qc as an n×n matrix.
   Eigen::MatrixXd QcMatrix(int num_joints) const;
 };

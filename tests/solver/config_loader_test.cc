@@ -91,6 +91,9 @@ TEST(ConfigLoaderTest, ErrorsNameFileKeyAndLine) {
   ExpectError(Minimal("manipulability:\n  interpolated: maybe\n"), {"manipulability.interpolated", "true or false"});
   ExpectError(Minimal("state_priors:\n  - {index: 11, covariance: 1e-3}\n"), {"test.yaml:8", "state_priors.0.index"});
   ExpectError(Minimal("state_priors:\n  - {covariance: 1e-3}\n"), {"state_priors.0.index", "required"});
+  ExpectError(Minimal("end_effector:\n  position: [1, 2]\n"), {"test.yaml:8", "end_effector.position", "3 values"});
+  ExpectError(Minimal("end_effector:\n  position: [0.3, 0.7, 0.75]\n"), {"end_effector.index", "fixed"});
+  ExpectError(Minimal("limits:\n  velocity_margin: 5\n"), {"limits.velocity_margin", "speed limit"});
   ExpectError(Minimal("initialization: teleport\n"), {"test.yaml:7", "initialization", "straight_line or waypoints"});
   ExpectError(Minimal("initialization: waypoints\n"), {"initialization.waypoints", "at least one"});
   ExpectError(Minimal("solver:\n  linear_solver: magic\n"), {"solver.linear_solver"});

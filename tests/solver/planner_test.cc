@@ -120,6 +120,15 @@ TEST(PlannerTest, WarnsAboutAStartWhereTheGradientVanishes) {
   EXPECT_TRUE(Solve().report.warnings.empty());  // a simple singularity is not flagged
 }
 
+TEST(PlannerTest, EndEffectorGoalIsReachedWithAFreeGoalState) {
+  // The goal configuration becomes a soft prior; the tip must end within 1 mm of the target.
+  const PlanResult result = Solve({"goal.fixed=false", "end_effector={position: [0.30, 0.70, 0.75]}"});
+  EXPECT_EQ(result.report.status, "solved") << result.report.termination;
+  EXPECT_LT(result.report.tip_error, 1e-3);
+  EXPECT_GT(result.report.goal_error, 0.01);  // the goal configuration gave way, as it may
+  EXPECT_GT(result.report.factor_costs.count("end_effector"), 0u);
+}
+
 TEST(PlannerTest, UnmetRequirementIsReported) {
   // A 0.1 rad/s limit cannot be met over this motion in 10 s with the stiff default hinge
   // fighting the manipulability factor: the report must say which requirement failed.
