@@ -3,8 +3,10 @@
 # build tools and libraries manipopt needs are missing, quietly. Sourced or run by run.sh/test.sh.
 set -euo pipefail
 
+# clang and its sanitizer/libFuzzer runtime (only recommended by clang, so named here) are for
+# CI's fuzzing stage; everything else builds with GCC.
 packages=(
-  build-essential cmake clang
+  build-essential cmake clang libclang-rt-14-dev
   libceres-dev libeigen3-dev liburdfdom-dev libfcl-dev libccd-dev liboctomap-dev
   libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev
 )
