@@ -190,9 +190,7 @@ PlanResult Planner::Plan() const {
       const Joint& joint = robot_->joints()[j];
       const double speed = std::abs(opt.velocities[k][j]);
       report.max_joint_speed = std::max(report.max_joint_speed, speed);
-      const double v_max = spec_.limits.max_velocity.size() == 0 ? joint.max_velocity
-                           : spec_.limits.max_velocity.size() == 1 ? spec_.limits.max_velocity[0]
-                                                                   : spec_.limits.max_velocity[j];
+      const double v_max = spec_.MaxVelocity(*robot_, j);
       const double q = opt.positions[k][j];
       const double over = std::max(joint.lower - q, q - joint.upper);
       if (over > position_excess) {

@@ -127,9 +127,7 @@ void ProblemBuilder::Build(const Trajectory& initial) {
     position_hinge.upper.push_back(joint.upper);
   }
   for (int j = 0; j < n; ++j) {
-    const double v = spec_.limits.max_velocity.size() == 0 ? robot_->joints()[j].max_velocity
-                     : spec_.limits.max_velocity.size() == 1 ? spec_.limits.max_velocity[0]
-                                                             : spec_.limits.max_velocity[j];
+    const double v = spec_.MaxVelocity(*robot_, j);
     velocity_hinge.lower.push_back(-v);
     velocity_hinge.upper.push_back(v);
   }

@@ -126,10 +126,7 @@ void ProblemSpec::Validate(const RobotModel& robot) const {
   for (int j = 0; j < n; ++j) {
     const Joint& joint = robot.joints()[j];
     if (limits.velocity) {
-      const double v = limits.max_velocity.size() == 0   ? joint.max_velocity
-                       : limits.max_velocity.size() == 1 ? limits.max_velocity[0]
-                                                         : limits.max_velocity[j];
-      Require(v > limits.velocity_margin, "limits.velocity_margin",
+      Require(MaxVelocity(robot, j) > limits.velocity_margin, "limits.velocity_margin",
               "is not below the speed limit of joint '" + joint.name + "'");
     }
     if (joint.has_position_limits() && limits.position) {

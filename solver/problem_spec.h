@@ -131,6 +131,11 @@ struct ProblemSpec {
   int EndEffectorIndex() const {
     return end_effector.index < 0 ? trajectory.support_states - 1 : end_effector.index;
   }
+  /// The speed limit of joint j: limits.max_velocity (one value or per joint) or the URDF's.
+  double MaxVelocity(const RobotModel& robot, int j) const {
+    if (limits.max_velocity.size() == 0) return robot.joints()[j].max_velocity;
+    return limits.max_velocity.size() == 1 ? limits.max_velocity[0] : limits.max_velocity[j];
+  }
   /// Qc as an n×n matrix.
   Eigen::MatrixXd QcMatrix(int num_joints) const;
 };
