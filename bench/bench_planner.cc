@@ -94,10 +94,11 @@ BENCHMARK(BM_fig3_PhaseBuild)->Unit(benchmark::kMicrosecond);
 void BM_fig3_PhaseSolve(benchmark::State& state) {
   const LoadedProblem loaded = Fig3();
   const Trajectory initial = InitialTrajectory(loaded.spec);
+  const double m_max = EstimateMaxManipulability(*loaded.robot, loaded.spec.manipulability.rows);
   int iterations = 0;
   for (auto _ : state) {
     state.PauseTiming();
-    ProblemBuilder builder(loaded.spec, loaded.robot, 0.358);
+    ProblemBuilder builder(loaded.spec, loaded.robot, m_max);
     builder.Build(initial);
     const ceres::Solver::Options options =
         MakeSolverOptions(loaded.spec.solver, builder.num_parameters());

@@ -78,7 +78,7 @@ struct LimitsSpec {
   double margin = 0.0;       ///< μ, moved inside the position limits [rad or m]
   /// Moved inside the speed limits [rad/s or m/s]: the hinge is soft, and between evaluation
   /// points the speed may overshoot it slightly.
-  double velocity_margin = 0.01;
+  double velocity_margin = 0.03;
   /// Speed limit per joint, or one value for all joints; empty: the URDF's.
   Eigen::VectorXd max_velocity;
 };

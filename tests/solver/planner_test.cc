@@ -129,6 +129,16 @@ TEST(PlannerTest, EndEffectorGoalIsReachedWithAFreeGoalState) {
   EXPECT_GT(result.report.factor_costs.count("end_effector"), 0u);
 }
 
+TEST(PlannerTest, PandaScenarioSolvesWithTheSameDefaults) {
+  const LoadedProblem loaded = LoadProblem(std::string(MANIPOPT_SOURCE_DIR) +
+                                           "/configs/scenarios/panda_goal_config.yaml");
+  const Report report = Planner(loaded.spec, loaded.robot).Plan().report;
+  EXPECT_EQ(report.status, "solved") << report.termination;
+  for (const Requirement& q : report.requirements) EXPECT_TRUE(q.met) << q.name << ": " << q.detail;
+  EXPECT_GT(report.manipulability_optimized.avg, 1.3 * report.manipulability_initial.avg);
+  EXPECT_GT(report.sigma_min_optimized.min, 0.99 * report.sigma_min_initial.min);
+}
+
 TEST(PlannerTest, UnmetRequirementIsReported) {
   // A 0.1 rad/s limit cannot be met over this motion in 10 s with the stiff default hinge
   // fighting the manipulability factor: the report must say which requirement failed.
