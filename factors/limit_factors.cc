@@ -36,22 +36,17 @@ int CheckedSize(const LimitHinge& hinge) {
 
 }  // namespace
 
-JointLimitFactor::JointLimitFactor(const LimitHinge& hinge, std::vector<EvaluationPoint> points)
-    : PointFactor(CheckedSize(hinge), 1, std::move(points)), hinge_(hinge) {}
+LimitFactor::LimitFactor(Quantity quantity, const LimitHinge& hinge,
+                         std::vector<EvaluationPoint> points)
+    : PointFactor(CheckedSize(hinge), 1, std::move(points)), quantity_(quantity), hinge_(hinge) {}
 
-bool JointLimitFactor::EvaluateState(int, const double* position, const double*, double* residuals,
-                                     double* d_position, double*) const {
-  EvaluateLimitHinge(hinge_, position, residuals, d_position);
-  return true;
-}
-
-VelocityLimitFactor::VelocityLimitFactor(const LimitHinge& hinge,
-                                         std::vector<EvaluationPoint> points)
-    : PointFactor(CheckedSize(hinge), 1, std::move(points)), hinge_(hinge) {}
-
-bool VelocityLimitFactor::EvaluateState(int, const double*, const double* velocity,
-                                        double* residuals, double*, double* d_velocity) const {
-  EvaluateLimitHinge(hinge_, velocity, residuals, d_velocity);
+bool LimitFactor::EvaluateState(int, const double* position, const double* velocity,
+                                double* residuals, double* d_position, double* d_velocity) const {
+  if (quantity_ == Quantity::kPosition) {
+    EvaluateLimitHinge(hinge_, position, residuals, d_position);
+  } else {
+    EvaluateLimitHinge(hinge_, velocity, residuals, d_velocity);
+  }
   return true;
 }
 

@@ -22,33 +22,23 @@ struct LimitHinge {
   double sigma = 1e-2;        ///< σ > 0
 };
 
-/// Limits on θ.
-class JointLimitFactor : public PointFactor {
+/// A limit hinge on θ (joint limits) or on θ̇ (speed limits: lower = −v_max, upper = v_max).
+class LimitFactor : public PointFactor {
  public:
-  JointLimitFactor(const LimitHinge& hinge, std::vector<EvaluationPoint> points);
+  enum class Quantity { kPosition, kVelocity };
+
+  LimitFactor(Quantity quantity, const LimitHinge& hinge, std::vector<EvaluationPoint> points);
 
  protected:
   bool EvaluateState(int p, const double* position, const double* velocity, double* residuals,
                      double* d_position, double* d_velocity) const override;
 
  private:
+  Quantity quantity_;
   LimitHinge hinge_;
 };
 
-/// Limits on θ̇ (lower = −v_max, upper = v_max).
-class VelocityLimitFactor : public PointFactor {
- public:
-  VelocityLimitFactor(const LimitHinge& hinge, std::vector<EvaluationPoint> points);
-
- protected:
-  bool EvaluateState(int p, const double* position, const double* velocity, double* residuals,
-                     double* d_position, double* d_velocity) const override;
-
- private:
-  LimitHinge hinge_;
-};
-
-/// The hinge itself, shared by both factors: the residual ‖c(x)‖/σ and, if d is not null,
+/// The hinge itself: the residual ‖c(x)‖/σ and, if d is not null,
 /// its gradient ∂r/∂x (n values; zero where no hinge is active).
 void EvaluateLimitHinge(const LimitHinge& hinge, const double* x, double* residual, double* d);
 

@@ -155,10 +155,10 @@ void ProblemBuilder::Build(const Trajectory& initial) {
           new ManipulabilityFactor(cache_, cache_->AddSlot(), support[0], manipulability), i);
     }
     if (spec_.limits.position && !fixed_position(i)) {
-      Add("joint_limits", new JointLimitFactor(position_hinge, support), i);
+      Add("joint_limits", new LimitFactor(LimitFactor::Quantity::kPosition, position_hinge, support), i);
     }
     if (spec_.limits.velocity) {
-      Add("velocity_limits", new VelocityLimitFactor(velocity_hinge, support), i);
+      Add("velocity_limits", new LimitFactor(LimitFactor::Quantity::kVelocity, velocity_hinge, support), i);
     }
   }
   // Interpolated states: each kind bundles the points of one interval into one residual block
@@ -177,10 +177,10 @@ void ProblemBuilder::Build(const Trajectory& initial) {
           true);
     }
     if (spec_.limits.interpolated && spec_.limits.position) {
-      Add("joint_limits", new JointLimitFactor(position_hinge, points), i, true);
+      Add("joint_limits", new LimitFactor(LimitFactor::Quantity::kPosition, position_hinge, points), i, true);
     }
     if (spec_.limits.interpolated && spec_.limits.velocity) {
-      Add("velocity_limits", new VelocityLimitFactor(velocity_hinge, points), i, true);
+      Add("velocity_limits", new LimitFactor(LimitFactor::Quantity::kVelocity, velocity_hinge, points), i, true);
     }
   }
 }

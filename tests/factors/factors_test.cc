@@ -149,7 +149,7 @@ TEST_F(ManipulabilityFactorTest, BundledPointsEqualSeparateFactors) {
     EXPECT_NEAR(Evaluate(single, blocks)[0], together[p], 1e-12);
   }
   ExpectJacobiansMatchNumeric(bundle, blocks);
-  const JointLimitFactor limits(Hinge3(), points);
+  const LimitFactor limits(LimitFactor::Quantity::kPosition, Hinge3(), points);
   const std::vector<std::vector<double>> outside = {std::vector<double>(12, 2.0),
                                                     std::vector<double>(12, -2.0)};
   EXPECT_EQ(limits.num_residuals(), 3);
@@ -197,7 +197,7 @@ LimitHinge Hinge() {
 }
 
 TEST(LimitFactorTest, JointHingeOnBothSidesAndInside) {
-  const JointLimitFactor factor(Hinge(), {EvaluationPoint::Support()});
+  const LimitFactor factor(LimitFactor::Quantity::kPosition, Hinge(), {EvaluationPoint::Support()});
   // Joint 1 below lo+μ, joint 2 above hi−μ, joint 3 unlimited.
   // One residual: ‖c‖/σ, so the cost is Σ_j ½c_j²/σ² as with one residual per joint.
   EXPECT_EQ(factor.num_residuals(), 1);
@@ -220,15 +220,17 @@ TEST(LimitFactorTest, JointHingeOnBothSidesAndInside) {
 }
 
 TEST(LimitFactorTest, VelocityHingeOnBothSidesAndInterpolated) {
-  const VelocityLimitFactor support(Hinge(), {EvaluationPoint::Support()});
+  const LimitFactor support(LimitFactor::Quantity::kVelocity, Hinge(), {EvaluationPoint::Support()});
   const std::vector<double> fast = {0, 0, 0, 1.5, -2.5, 7.0};
   const std::vector<double> r = Evaluate(support, {fast});
   EXPECT_NEAR(r[0], std::hypot(0.6, 0.6) / 0.01, 1e-9);
   ExpectJacobiansMatchNumeric(support, {fast});
   ExpectJacobiansMatchNumeric(support, {std::vector<double>{0, 0, 0, 0.2, -0.3, 1.0}});
 
-  const VelocityLimitFactor interpolated(Hinge(), {EvaluationPoint::Interpolated(0.4, 1.0)});
-  const JointLimitFactor joint_interpolated(Hinge(), {EvaluationPoint::Interpolated(0.4, 1.0)});
+  const LimitFactor interpolated(LimitFactor::Quantity::kVelocity, Hinge(),
+                                   {EvaluationPoint::Interpolated(0.4, 1.0)});
+  const LimitFactor joint_interpolated(LimitFactor::Quantity::kPosition, Hinge(),
+                                         {EvaluationPoint::Interpolated(0.4, 1.0)});
   const std::vector<double> x0 = {-2.0, 1.0, 0.0, 3.0, -1.0, 0.0};
   const std::vector<double> x1 = {2.0, 0.0, 1.0, -3.0, 2.0, 0.5};
   ExpectJacobiansMatchNumeric(interpolated, {x0, x1});
