@@ -6,6 +6,7 @@
 #include <Eigen/SVD>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace manipopt {
@@ -103,6 +104,48 @@ bool CholeskyPath(const Jacobian& jacobian, const RowRange& range,
   return true;
 }
 
+// Square path (k = n, e.g. the full J of a 6-joint arm): m = |det A| and ∂m = ⟨∂A, m·A⁻ᵀ⟩,
+// from one Gauss–Jordan inversion with partial pivoting. It skips the Gram matrix, so its error
+// grows with cond(A), not cond(A)²; and ‖A‖²_F‖A⁻¹‖²_F = tr G · tr G⁻¹ gives the same
+// conditioning test as the Cholesky path. Returns false at an exactly zero pivot.
+template <int N>
+bool SquarePath(const Jacobian& jacobian, const RowRange& range,
+                const std::vector<Jacobian>* derivatives, double* index, JointVector* gradient) {
+  using Square = Eigen::Matrix<double, N, N>;
+  const Square a = jacobian.block<N, N>(range.first, 0);
+  Square work = a;
+  Square inverse = Square::Identity();
+  double determinant = 1.0;
+  for (int c = 0; c < N; ++c) {
+    int pivot = c;
+    for (int r = c + 1; r < N; ++r) {
+      if (std::abs(work(r, c)) > std::abs(work(pivot, c))) pivot = r;
+    }
+    if (work(pivot, c) == 0.0) return false;
+    if (pivot != c) {
+      work.row(pivot).swap(work.row(c));
+      inverse.row(pivot).swap(inverse.row(c));
+    }
+    const double scale = 1.0 / work(c, c);
+    determinant *= work(c, c);
+    work.row(c) *= scale;
+    inverse.row(c) *= scale;
+    for (int r = 0; r < N; ++r) {
+      if (r == c) continue;
+      const double f = work(r, c);
+      work.row(r) -= f * work.row(c);
+      inverse.row(r) -= f * inverse.row(c);
+    }
+  }
+  const double reciprocal_condition_bound = 1.0 / (a.squaredNorm() * inverse.squaredNorm());
+  if (!(reciprocal_condition_bound > kCholeskyMinReciprocalCondition)) return false;
+  *index = std::abs(determinant);
+  if (!derivatives) return true;
+  const Square b = *index * inverse.transpose();
+  Contract(*derivatives, range, b, gradient);
+  return true;
+}
+
 // Fixed-size instantiations for the common shapes (so Eigen unrolls), dynamic otherwise.
 bool DispatchCholeskyPath(const Jacobian& jacobian, const RowRange& range,
                           const std::vector<Jacobian>* derivatives, double* index,
@@ -111,10 +154,8 @@ bool DispatchCholeskyPath(const Jacobian& jacobian, const RowRange& range,
   using SmallGram = Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, 6, 6>;
   const int n = static_cast<int>(jacobian.cols());
   const auto* d = derivatives;
-  if (range.count == 6 && n == 6) {
-    return CholeskyPath<Matrix<double, 6, 6>, Matrix<double, 6, 6>, true>(jacobian, range, d,
-                                                                          index, gradient);
-  }
+  if (range.count == 6 && n == 6) return SquarePath<6>(jacobian, range, d, index, gradient);
+  if (range.count == 3 && n == 3) return SquarePath<3>(jacobian, range, d, index, gradient);
   if (range.count == 6 && n == 7) {
     return CholeskyPath<Matrix<double, 6, 7>, Matrix<double, 6, 6>, true>(jacobian, range, d,
                                                                           index, gradient);

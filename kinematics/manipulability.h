@@ -1,9 +1,9 @@
 // Manipulability measures of a Jacobian and their analytic gradients.
 //
 // The Yoshikawa index of a row block A (k×n) of J is m = √det(AAᵀ) = σ₁⋯σ_k (for n < k it is
-// generalised to √det(AᵀA) = σ₁⋯σ_n). Its gradient uses Cholesky when A is well conditioned
-// and the singular-value product form otherwise, so it is finite and exact at and near
-// singular configurations (docs/kinematics.md).
+// generalised to √det(AᵀA) = σ₁⋯σ_n). Its gradient uses an inverse (square A) or Cholesky
+// when A is well conditioned and the singular-value product form otherwise, so it is finite
+// and exact at and near singular configurations (docs/kinematics.md).
 #pragma once
 
 #include <string>

@@ -61,7 +61,7 @@ TEST(ManipulabilityTest, PandaReadyPoseCheckValues) {
   EXPECT_NEAR(IndexAt(flange, qr, ManipulabilityRows::kAll), 0.0837515, 5e-7);
 }
 
-TEST(ManipulabilityTest, IndexIsProductOfSingularValuesAndCholeskyAgrees) {
+TEST(ManipulabilityTest, IndexIsProductOfSingularValuesOnEveryPath) {
   const RobotModel ur10 = test::LoadRobot("ur10");
   std::mt19937 rng(10);
   for (int trial = 0; trial < 20; ++trial) {
@@ -132,9 +132,10 @@ TEST(GradientNearSingularityTest, MatchesFiniteDifferencesWhereIndexIsTiny) {
   }
 }
 
-TEST(GradientNearSingularityTest, AccurateAcrossTheCholeskyToSvdSwitch) {
-  // Approaching the elbow singularity crosses from the Cholesky to the SVD path; both the index
-  // (against the SVD product) and the gradient (against finite differences) stay accurate.
+TEST(GradientNearSingularityTest, AccurateAcrossTheInverseToSvdSwitch) {
+  // Approaching the elbow singularity crosses from the square (inverse) to the SVD path; both
+  // the index (against the SVD product) and the gradient (against finite differences) stay
+  // accurate.
   const RobotModel ur10 = test::LoadRobot("ur10");
   for (double offset = 0.3; offset > 1e-6; offset *= 0.5) {
     const VectorXd q = Ur10Configuration(offset, 1.2);
