@@ -65,6 +65,7 @@ add_library(manipopt
   kinematics/manipulability.cc
   kinematics/inspection.cc
   kinematics/max_manipulability.cc
+  kinematics/signed_distance.cc
   solver/json_writer.cc
   solver/problem_spec.cc
   solver/config_loader.cc
@@ -77,7 +78,7 @@ target_include_directories(manipopt PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/manipopt>)
 target_link_libraries(manipopt
-  PUBLIC Eigen3::Eigen Ceres::ceres
+  PUBLIC Eigen3::Eigen Ceres::ceres fcl
   PRIVATE urdfdom::urdfdom_model yaml-cpp)
 target_compile_options(manipopt PRIVATE ${MANIPOPT_WARNINGS})
 set_target_properties(manipopt PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -14,7 +14,8 @@ endfunction()
 manipopt_test(kinematics_test
   kinematics/robot_model_test.cc
   kinematics/kinematics_test.cc
-  kinematics/manipulability_test.cc)
+  kinematics/manipulability_test.cc
+  kinematics/signed_distance_test.cc)
 manipopt_test(core_test
   core/gp_prior_test.cc)
 manipopt_test(factors_test

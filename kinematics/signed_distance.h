@@ -1,0 +1,85 @@
+// Convex primitive shapes and the signed distance between a robot body (a sphere or a capsule)
+// and an obstacle (a sphere, box, cylinder or capsule).
+//
+// A robot body is a core (a point or a segment) grown by its radius, so its distance is the
+// core's distance less the radius. Separated cores, the usual case, go through FCL's libccd
+// solver: its closed forms for sphere–box/capsule/cylinder/sphere and capsule–capsule, GJK
+// otherwise, with witness points. A core inside an obstacle (penetration deeper than the
+// radius, or contact) is computed here in closed form: FCL 0.7's EPA penetration aborts on an
+// assertion in Debian's build for such configurations, which no config may reach.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace fcl {
+template <typename S>
+class CollisionGeometry;
+}
+
+namespace manipopt {
+
+/// \brief A convex primitive in its own frame: a sphere at the origin, a box centred on it,
+/// and a cylinder or capsule centred on it along z (`length` is the cylinder part; a capsule
+/// adds a hemisphere of `radius` at each end).
+struct Shape {
+  enum class Kind { kSphere, kBox, kCylinder, kCapsule };
+  Kind kind = Kind::kSphere;
+  double radius = 0.0;                              ///< sphere, cylinder, capsule
+  double length = 0.0;                              ///< cylinder, capsule
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();   ///< box side lengths
+
+  static Shape Sphere(double radius);
+  static Shape Box(const Eigen::Vector3d& size);
+  static Shape Cylinder(double radius, double length);
+  static Shape Capsule(double radius, double length);
+  /// Radius of a sphere about the origin that contains the shape.
+  double BoundingRadius() const;
+};
+
+/// "sphere", "box", "cylinder" or "capsule".
+const char* ToString(Shape::Kind kind);
+bool ParseShapeKind(const std::string& text, Shape::Kind* kind);
+
+/// \brief A shape with its FCL geometry, made once and reused for every query.
+struct Geometry {
+  explicit Geometry(const Shape& shape);
+  Shape shape;
+  std::shared_ptr<const fcl::CollisionGeometry<double>> fcl;
+};
+
+/// \brief A robot body: a point (sphere) or segment (capsule) core grown by a radius.
+struct BodyGeometry {
+  /// \param[in] shape a sphere or a capsule (throws std::invalid_argument otherwise).
+  explicit BodyGeometry(const Shape& shape);
+  Shape shape;    ///< the body as given
+  Geometry core;  ///< radius 0
+};
+
+/// \brief The result of one signed-distance query between a body and an obstacle.
+struct SignedDistance {
+  double distance = 0.0;  ///< negative in penetration (minus the penetration depth)
+  /// Witness point on the body's core (world frame): where a point fixed to the body moves the
+  /// distance fastest. Any point on the line through it along direction gives the same
+  /// first-order change.
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+  /// ∂distance/∂(body translation): the unit direction of increasing distance, or, where a
+  /// capsule's core lies across a ridge of the obstacle's distance field, the blend of the two
+  /// sides' directions that is the derivative there (shorter than 1).
+  Eigen::Vector3d direction = Eigen::Vector3d::Zero();
+};
+
+/// \brief Signed distance between a body at body_pose and an obstacle at obstacle_pose.
+SignedDistance ComputeSignedDistance(const BodyGeometry& body, const Eigen::Isometry3d& body_pose,
+                                     const Geometry& obstacle,
+                                     const Eigen::Isometry3d& obstacle_pose);
+
+/// \brief Signed distance of a point (obstacle frame) to a shape, and its gradient: the
+/// closed forms used in penetration, exposed for tests.
+double PointSignedDistance(const Shape& shape, const Eigen::Vector3d& point,
+                           Eigen::Vector3d* gradient);
+
+}  // namespace manipopt
