@@ -78,8 +78,8 @@ target_include_directories(manipopt PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/manipopt>)
 target_link_libraries(manipopt
-  PUBLIC Eigen3::Eigen Ceres::ceres fcl
-  PRIVATE urdfdom::urdfdom_model yaml-cpp)
+  PUBLIC Eigen3::Eigen Ceres::ceres
+  PRIVATE urdfdom::urdfdom_model yaml-cpp fcl)
 target_compile_options(manipopt PRIVATE ${MANIPOPT_WARNINGS})
 set_target_properties(manipopt PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

@@ -102,6 +102,51 @@ void CollectLeaves(const urdf::LinkConstSharedPtr& link, std::set<const urdf::Li
   for (const auto& child : link->child_links) CollectLeaves(child, visited, leaves, source);
 }
 
+// The link's URDF collision elements as robot bodies (see CollisionPrimitive).
+std::vector<CollisionPrimitive> ReadCollisions(const urdf::Link& link, const std::string& source,
+                                               const std::string& xml) {
+  std::vector<CollisionPrimitive> bodies;
+  for (const urdf::CollisionSharedPtr& collision : link.collision_array) {
+    if (!collision || !collision->geometry) continue;
+    CollisionPrimitive body;
+    body.origin = ToIsometry(collision->origin);
+    const urdf::Geometry& g = *collision->geometry;
+    double radius = 0.0, length = 0.0;
+    switch (g.type) {
+      case urdf::Geometry::SPHERE:
+        radius = static_cast<const urdf::Sphere&>(g).radius;
+        break;
+      case urdf::Geometry::CYLINDER:
+        radius = static_cast<const urdf::Cylinder&>(g).radius;
+        length = static_cast<const urdf::Cylinder&>(g).length;
+        break;
+      case urdf::Geometry::BOX: {
+        const urdf::Vector3& d = static_cast<const urdf::Box&>(g).dim;
+        Eigen::Vector3d size(d.x, d.y, d.z);
+        int longest = 0;
+        size.maxCoeff(&longest);
+        // The capsule's axis is z: turn the box's longest side onto it.
+        body.origin = body.origin * Eigen::Quaterniond::FromTwoVectors(
+                                        Eigen::Vector3d::UnitZ(), Eigen::Vector3d::Unit(longest));
+        length = size[longest];
+        size[longest] = 0.0;
+        radius = 0.5 * size.norm();
+        break;
+      }
+      default: continue;  // meshes: give spheres or capsules in the config instead
+    }
+    if (!IsFinite(body.origin) || !std::isfinite(radius) || !std::isfinite(length) ||
+        radius <= 0.0 || length < 0.0) {
+      throw Error("collision geometry must be finite with a positive size", source, link.name,
+                  LineOfElement(xml, "link", link.name));
+    }
+    body.shape = g.type == urdf::Geometry::SPHERE ? Shape::Sphere(radius)
+                                                  : Shape::Capsule(radius, length);
+    bodies.push_back(body);
+  }
+  return bodies;
+}
+
 }  // namespace
 
 RobotModel RobotModel::FromUrdfFile(const std::string& path, const std::string& base,
@@ -182,7 +227,8 @@ RobotModel RobotModel::FromUrdfString(const std::string& xml, const std::string&
 
   RobotModel model;
   model.name_ = urdf->getName();
-  model.links_.push_back(Link{base_link->name, -1, Eigen::Isometry3d::Identity()});
+  model.links_.push_back(Link{base_link->name, -1, Eigen::Isometry3d::Identity(),
+                              ReadCollisions(*base_link, source, xml)});
   Eigen::Isometry3d since_last_joint = Eigen::Isometry3d::Identity();
   for (size_t i = 1; i < chain.size(); ++i) {
     const urdf::JointConstSharedPtr& uj = chain[i]->parent_joint;
@@ -194,7 +240,8 @@ RobotModel RobotModel::FromUrdfString(const std::string& xml, const std::string&
     }
     since_last_joint = since_last_joint * origin;
     if (uj->type == urdf::Joint::FIXED) {
-      model.links_.push_back(Link{chain[i]->name, model.num_joints() - 1, since_last_joint});
+      model.links_.push_back(Link{chain[i]->name, model.num_joints() - 1, since_last_joint,
+                                  ReadCollisions(*chain[i], source, xml)});
       continue;
     }
     Joint joint;
@@ -247,7 +294,8 @@ RobotModel RobotModel::FromUrdfString(const std::string& xml, const std::string&
     }
     model.joints_.push_back(joint);
     since_last_joint = Eigen::Isometry3d::Identity();
-    model.links_.push_back(Link{chain[i]->name, model.num_joints() - 1, since_last_joint});
+    model.links_.push_back(Link{chain[i]->name, model.num_joints() - 1, since_last_joint,
+                                ReadCollisions(*chain[i], source, xml)});
   }
   if (model.joints_.empty()) {
     throw Error("the chain from '" + base_link->name + "' to '" + tip_link->name +

@@ -9,6 +9,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "kinematics/signed_distance.h"
+
 namespace manipopt {
 
 /// Largest number of moving joints in a chain. Fixed-capacity Eigen types use it so that the
@@ -39,6 +41,14 @@ struct Joint {
   bool has_position_limits() const { return type != JointType::kContinuous; }
 };
 
+/// \brief A collision body of a link, from a URDF <collision> element: a sphere stays a
+/// sphere, a cylinder becomes the capsule around it, and a box the capsule around it along its
+/// longest side (robot bodies are spheres and capsules; docs/collision.md). Meshes are skipped.
+struct CollisionPrimitive {
+  Shape shape;
+  Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  ///< in the link frame
+};
+
 /// \brief A link on the chain, located relative to the moving joint that carries it.
 struct Link {
   std::string name;
@@ -46,6 +56,7 @@ struct Link {
   int joint = -1;
   /// Pose of the link frame in that joint's frame (after its motion), or in the base frame.
   Eigen::Isometry3d offset = Eigen::Isometry3d::Identity();
+  std::vector<CollisionPrimitive> collisions;
 };
 
 /// \brief A serial chain from a URDF, validated on construction.

@@ -28,13 +28,14 @@ manipopt_test(solver_test
 # The kinematics hot path compiled with Eigen's allocation guard: any heap allocation aborts.
 add_executable(no_allocation_test kinematics/no_allocation_test.cc
   ${PROJECT_SOURCE_DIR}/kinematics/robot_model.cc
+  ${PROJECT_SOURCE_DIR}/kinematics/signed_distance.cc
   ${PROJECT_SOURCE_DIR}/core/text_file.cc
   ${PROJECT_SOURCE_DIR}/kinematics/kinematics.cc
   ${PROJECT_SOURCE_DIR}/kinematics/manipulability.cc)
 target_compile_definitions(no_allocation_test PRIVATE EIGEN_RUNTIME_NO_MALLOC
   MANIPOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(no_allocation_test PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(no_allocation_test PRIVATE Eigen3::Eigen urdfdom::urdfdom_model GTest::gtest_main)
+target_link_libraries(no_allocation_test PRIVATE Eigen3::Eigen urdfdom::urdfdom_model fcl GTest::gtest_main)
 gtest_discover_tests(no_allocation_test DISCOVERY_TIMEOUT 60)
 
 # The CLI, run as a user would: exit codes, stderr and output formats.
