@@ -60,12 +60,14 @@ add_library(manipopt
   factors/manipulability_factor.cc
   factors/limit_factors.cc
   factors/end_effector_factor.cc
+  factors/obstacle_factor.cc
   kinematics/robot_model.cc
   kinematics/kinematics.cc
   kinematics/manipulability.cc
   kinematics/inspection.cc
   kinematics/max_manipulability.cc
   kinematics/signed_distance.cc
+  kinematics/collision_model.cc
   solver/json_writer.cc
   solver/problem_spec.cc
   solver/config_loader.cc

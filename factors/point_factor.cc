@@ -11,7 +11,7 @@ namespace manipopt {
 namespace {
 
 // Largest per-point residual count times n.
-constexpr int kMaxBlock = kMaxJoints * kMaxJoints;
+constexpr int kMaxBlock = kMaxResidualsPerPoint * kMaxJoints;
 
 }  // namespace
 
@@ -32,8 +32,9 @@ PointFactor::PointFactor(int num_joints, int residuals_per_point,
                          std::vector<EvaluationPoint> points)
     : num_joints_(num_joints), residuals_per_point_(residuals_per_point),
       points_(std::move(points)) {
-  if (residuals_per_point > kMaxJoints || num_joints > kMaxJoints || points_.empty()) {
-    throw std::invalid_argument("PointFactor: 1+ points, at most kMaxJoints residuals and joints");
+  if (residuals_per_point > kMaxResidualsPerPoint || num_joints > kMaxJoints || points_.empty()) {
+    throw std::invalid_argument(
+        "PointFactor: 1+ points, at most kMaxResidualsPerPoint residuals, kMaxJoints joints");
   }
   const bool interpolated = points_.front().interpolated;
   for (const EvaluationPoint& p : points_) {

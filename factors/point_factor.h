@@ -17,6 +17,10 @@
 
 namespace manipopt {
 
+/// Most residuals a point factor may have per point (an obstacle factor has one per robot
+/// body).
+constexpr int kMaxResidualsPerPoint = 32;
+
 /// \brief Where a point factor is evaluated.
 struct EvaluationPoint {
   /// A support state (one parameter block); its weights are those of τ = 0 (Λ = I, Ψ = 0).

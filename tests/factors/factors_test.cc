@@ -12,6 +12,7 @@
 #include "factors/kinematics_cache.h"
 #include "factors/limit_factors.h"
 #include "factors/manipulability_factor.h"
+#include "factors/obstacle_factor.h"
 #include "factors/state_prior_factor.h"
 #include "test_support.h"
 
@@ -237,6 +238,89 @@ TEST(LimitFactorTest, VelocityHingeOnBothSidesAndInterpolated) {
   ExpectJacobiansMatchNumeric(joint_interpolated, {x0, x1});
   const std::vector<double> slow0 = {0.1, 0.1, 0.0, 0.1, 0.1, 0.0};
   ExpectJacobiansMatchNumeric(interpolated, {slow0, slow0});
+}
+
+// Obstacle hinge: a sphere placed beside the forearm capsule at a chosen clearance.
+class ObstacleFactorTest : public ::testing::Test {
+ protected:
+  // The scene with one sphere (radius 0.1) `gap` metres from the forearm's surface at q.
+  std::shared_ptr<const CollisionScene> SceneWithGap(const Eigen::VectorXd& q, double gap) {
+    auto scene = std::make_shared<CollisionScene>();
+    scene->bodies = BodiesFromUrdf(*robot_);
+    KinematicsData data(*robot_);
+    ComputeForwardKinematics(*robot_, q, &data);
+    for (const RobotBody& body : scene->bodies) {
+      if (body.name != "forearm_link") continue;
+      const Eigen::Isometry3d pose = BodyPose(*robot_, data, body);
+      // Off the capsule's middle, along its local x: clearance = offset − 0.06 − 0.1.
+      const Eigen::Vector3d centre = pose * Eigen::Vector3d(0.06 + 0.1 + gap, 0.0, 0.05);
+      Eigen::Isometry3d at = Eigen::Isometry3d::Identity();
+      at.translation() = centre;
+      scene->obstacles.emplace_back("ball", Shape::Sphere(0.1), at);
+    }
+    return scene;
+  }
+  int BodyIndex(const CollisionScene& scene, const std::string& name) {
+    for (size_t b = 0; b < scene.bodies.size(); ++b) {
+      if (scene.bodies[b].name == name) return static_cast<int>(b);
+    }
+    return -1;
+  }
+
+  std::shared_ptr<const RobotModel> robot_ = Ur10();
+  ObstacleHinge hinge_{0.1, 0.01};
+};
+
+TEST_F(ObstacleFactorTest, HingeIsZeroWhenClearAndLinearInside) {
+  const Eigen::VectorXd q = Ur10Q(1.2);
+  for (double gap : {0.3, 0.05, -0.03, -0.12}) {  // clear, inside ε, penetrating, core inside
+    auto cache = std::make_shared<KinematicsCache>(robot_);
+    const auto scene = SceneWithGap(q, gap);
+    const ObstacleFactor factor(cache, {cache->AddSlot()}, {EvaluationPoint::Support()}, scene,
+                                hinge_);
+    ASSERT_EQ(factor.num_residuals(), static_cast<int>(scene->bodies.size()));
+    const std::vector<double> r = Evaluate(factor, {State(q, Eigen::VectorXd::Zero(6))});
+    const double expected = gap < hinge_.epsilon ? (hinge_.epsilon - gap) / hinge_.sigma : 0.0;
+    EXPECT_NEAR(r[BodyIndex(*scene, "forearm_link")], expected, 1e-7) << "gap " << gap;
+  }
+}
+
+TEST_F(ObstacleFactorTest, SupportJacobianOnBothSidesOfTheHingeAndInPenetration) {
+  for (double elbow : {1.2, 1e-4}) {  // ordinary and near-singular
+    const Eigen::VectorXd q = Ur10Q(elbow);
+    for (double gap : {0.12, 0.08, 0.02, -0.03, -0.12}) {
+      auto cache = std::make_shared<KinematicsCache>(robot_);
+      const ObstacleFactor factor(cache, {cache->AddSlot()}, {EvaluationPoint::Support()},
+                                  SceneWithGap(q, gap), hinge_);
+      SCOPED_TRACE(::testing::Message() << "elbow " << elbow << " gap " << gap);
+      ExpectJacobiansMatchNumeric(factor, {State(q, Eigen::VectorXd::Zero(6))}, 1e-6);
+    }
+  }
+}
+
+TEST_F(ObstacleFactorTest, InterpolatedJacobianChainsThroughBothStates) {
+  const Eigen::VectorXd q0 = Ur10Q(1.2), v0 = Eigen::VectorXd::Constant(6, 0.1);
+  const Eigen::VectorXd q1 = q0 + Eigen::VectorXd::Constant(6, 0.05), v1 = v0;
+  const double dt = 1.0;
+  // The ball sits at the clearance of the middle point; the points around it straddle ε.
+  Eigen::VectorXd middle(6);
+  const HermiteWeights w = ComputeHermiteWeights(0.5 * dt, dt);
+  for (int j = 0; j < 6; ++j) {
+    middle[j] = w.lambda(0, 0) * q0[j] + w.lambda(0, 1) * v0[j] + w.psi(0, 0) * q1[j] +
+                w.psi(0, 1) * v1[j];
+  }
+  auto cache = std::make_shared<KinematicsCache>(robot_);
+  std::vector<int> slots;
+  std::vector<EvaluationPoint> points;
+  for (double tau : {0.2, 0.5, 0.8}) {
+    slots.push_back(cache->AddSlot());
+    points.push_back(EvaluationPoint::Interpolated(tau * dt, dt));
+  }
+  const ObstacleFactor factor(cache, slots, points, SceneWithGap(middle, 0.05), hinge_);
+  const std::vector<std::vector<double>> blocks = {State(q0, v0), State(q1, v1)};
+  const std::vector<double> r = Evaluate(factor, blocks);
+  EXPECT_GT(*std::max_element(r.begin(), r.end()), 0.0);
+  ExpectJacobiansMatchNumeric(factor, blocks, 1e-6);
 }
 
 }  // namespace

@@ -1,0 +1,47 @@
+// ObstacleFactor: the paper's obstacle hinge (method.md §6) at a support state or at the
+// interpolated states of one interval. One residual per robot body and point,
+// r_b = max(0, ε − d_b)/σ_obs with d_b the body's signed distance to its nearest obstacle, and
+// ∂r_b/∂θ = −nᵀ J_p(w)/σ_obs when the hinge is active (w the witness point on the body, n the
+// direction of increasing distance, J_p the translational Jacobian of w fixed to its link).
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "factors/kinematics_cache.h"
+#include "factors/point_factor.h"
+#include "kinematics/collision_model.h"
+
+namespace manipopt {
+
+struct ObstacleHinge {
+  double epsilon = 0.1;  ///< ε ≥ 0: the clearance below which the hinge acts [m]
+  double sigma = 1e-2;   ///< σ_obs > 0
+};
+
+/// The robot bodies and the scene, shared by every obstacle factor of a problem.
+struct CollisionScene {
+  std::vector<RobotBody> bodies;
+  std::vector<Obstacle> obstacles;
+};
+
+class ObstacleFactor : public PointFactor {
+ public:
+  /// \param[in] slots one cache slot per point (shared with the other factors on the point).
+  ObstacleFactor(std::shared_ptr<KinematicsCache> cache, std::vector<int> slots,
+                 std::vector<EvaluationPoint> points,
+                 std::shared_ptr<const CollisionScene> scene, const ObstacleHinge& hinge);
+
+ protected:
+  bool EvaluateState(int p, const double* position, const double* velocity, double* residuals,
+                     double* d_position, double* d_velocity) const override;
+
+ private:
+  std::shared_ptr<KinematicsCache> cache_;
+  std::vector<int> slots_;
+  std::shared_ptr<const CollisionScene> scene_;
+  ObstacleHinge hinge_;
+  mutable std::vector<BodyClearance> clearances_;  // workspace, sized once
+};
+
+}  // namespace manipopt

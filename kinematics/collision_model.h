@@ -1,0 +1,57 @@
+// The robot's collision bodies (spheres and capsules fixed to chain links) and the obstacles of
+// a scene, and the clearance of each body to the nearest obstacle at a configuration.
+#pragma once
+
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "kinematics/kinematics.h"
+#include "kinematics/robot_model.h"
+#include "kinematics/signed_distance.h"
+
+namespace manipopt {
+
+/// \brief A collision body: a sphere or capsule fixed to a link of the chain.
+struct RobotBody {
+  RobotBody(std::string name, int link, const Eigen::Isometry3d& origin, const Shape& shape);
+  std::string name;
+  int link;                   ///< index into RobotModel::links()
+  Eigen::Isometry3d origin;   ///< in the link frame
+  BodyGeometry geometry;
+};
+
+/// \brief A static obstacle in the base frame.
+struct Obstacle {
+  Obstacle(std::string name, const Shape& shape, const Eigen::Isometry3d& pose);
+  std::string name;
+  Eigen::Isometry3d pose;
+  Geometry geometry;
+};
+
+/// Every collision body the URDF gives the chain's links, named "<link>" (or "<link>/<k>" for
+/// a link's k-th body when it has several).
+std::vector<RobotBody> BodiesFromUrdf(const RobotModel& model);
+
+/// \brief One body's clearance: the signed distance to its nearest obstacle.
+struct BodyClearance {
+  double distance = std::numeric_limits<double>::infinity();  ///< +inf: nothing within range
+  int obstacle = -1;
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();      ///< witness on the body (world)
+  Eigen::Vector3d direction = Eigen::Vector3d::Zero();  ///< ∂distance/∂(body translation)
+};
+
+/// \brief The clearance of each body at the configuration in `data` (after
+/// ComputeForwardKinematics). Obstacles whose bounding sphere is farther than `range` from the
+/// body's are skipped (the broadphase); a body with none in range keeps distance +inf.
+/// \param[out] clearances resized to bodies.size().
+void ComputeClearances(const RobotModel& model, const KinematicsData& data,
+                       const std::vector<RobotBody>& bodies,
+                       const std::vector<Obstacle>& obstacles, double range,
+                       std::vector<BodyClearance>* clearances);
+
+/// The world pose of a body at the configuration in `data`.
+Eigen::Isometry3d BodyPose(const RobotModel& model, const KinematicsData& data,
+                           const RobotBody& body);
+
+}  // namespace manipopt
