@@ -73,6 +73,7 @@ add_library(manipopt
   solver/config_loader.cc
   solver/problem_builder.cc
   solver/planner.cc
+  solver/collision_check.cc
   solver/output_writers.cc
 )
 add_library(manipopt::manipopt ALIAS manipopt)

@@ -217,11 +217,79 @@ BoundarySpec ParseBoundary(const Reader& r, const YAML::Node& node, const std::s
   return b;
 }
 
+// A pose from `position` [x, y, z] and `rpy` [roll, pitch, yaw] (URDF convention,
+// R = Rz(yaw)·Ry(pitch)·Rx(roll)) or `quaternion` [x, y, z, w]; both default to identity.
+Eigen::Isometry3d ParsePose(const Reader& r, const YAML::Node& node, const std::string& key) {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  if (node["position"]) {
+    const Eigen::VectorXd p = r.Vector(node["position"], key + ".position");
+    if (p.size() != 3) r.Fail(node["position"], key + ".position", "needs 3 values (x, y, z)");
+    pose.translation() = p;
+  }
+  if (node["rpy"] && node["quaternion"]) {
+    r.Fail(node["quaternion"], key + ".quaternion", "give rpy or quaternion, not both");
+  }
+  if (node["rpy"]) {
+    const Eigen::VectorXd a = r.Vector(node["rpy"], key + ".rpy");
+    if (a.size() != 3) r.Fail(node["rpy"], key + ".rpy", "needs 3 angles (roll, pitch, yaw) [rad]");
+    pose.linear() = (Eigen::AngleAxisd(a[2], Eigen::Vector3d::UnitZ()) *
+                     Eigen::AngleAxisd(a[1], Eigen::Vector3d::UnitY()) *
+                     Eigen::AngleAxisd(a[0], Eigen::Vector3d::UnitX()))
+                        .toRotationMatrix();
+  }
+  if (node["quaternion"]) {
+    const Eigen::VectorXd q = r.Vector(node["quaternion"], key + ".quaternion");
+    if (q.size() != 4) r.Fail(node["quaternion"], key + ".quaternion", "needs 4 values (x, y, z, w)");
+    if (!(q.norm() > 1e-9)) r.Fail(node["quaternion"], key + ".quaternion", "must not be zero");
+    pose.linear() = Eigen::Quaterniond(q[3], q[0], q[1], q[2]).normalized().toRotationMatrix();
+  }
+  return pose;
+}
+
+// `shape` and its sizes: sphere (radius), box (size [x, y, z]), cylinder and capsule (radius,
+// length along z). Ranges are checked by Validate.
+Shape ParseShape(const Reader& r, const YAML::Node& node, const std::string& key) {
+  if (!node["shape"]) r.Fail(node, key + ".shape", "is required (sphere, box, cylinder or capsule)");
+  Shape shape;
+  if (!ParseShapeKind(r.String(node["shape"], key + ".shape"), &shape.kind)) {
+    r.Fail(node["shape"], key + ".shape", "must be sphere, box, cylinder or capsule");
+  }
+  auto require = [&](const char* name) {
+    if (!node[name]) {
+      r.Fail(node, key + "." + name,
+             std::string("is required for a ") + ToString(shape.kind));
+    }
+    return node[name];
+  };
+  auto forbid = [&](const char* name) {
+    if (node[name]) {
+      r.Fail(node[name], key + "." + name,
+             std::string("does not apply to a ") + ToString(shape.kind));
+    }
+  };
+  if (shape.kind == Shape::Kind::kBox) {
+    const Eigen::VectorXd size = r.Vector(require("size"), key + ".size");
+    if (size.size() != 3) r.Fail(node["size"], key + ".size", "needs 3 side lengths (x, y, z)");
+    shape.size = size;
+    forbid("radius");
+    forbid("length");
+  } else {
+    shape.radius = r.Number(require("radius"), key + ".radius");
+    forbid("size");
+    if (shape.kind == Shape::Kind::kSphere) {
+      forbid("length");
+    } else {
+      shape.length = r.Number(require("length"), key + ".length");
+    }
+  }
+  return shape;
+}
+
 ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& base_dir) {
   ProblemSpec spec;
   r.Keys(root, "", {"description", "robot", "trajectory", "start", "goal", "manipulability",
-                    "state_priors", "end_effector", "limits", "initialization", "solver",
-                    "output", "requirements"});
+                    "state_priors", "end_effector", "limits", "obstacles", "collision",
+                    "initialization", "solver", "output", "requirements"});
   if (root["description"]) r.String(root["description"], "description");
 
   if (!root["robot"]) r.Fail(root, "robot", "is required");
@@ -335,6 +403,46 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
     }
   }
 
+  if (const YAML::Node list = root["obstacles"]) {
+    if (!list.IsSequence()) r.Fail(list, "obstacles", "must be a list");
+    for (size_t i = 0; i < list.size(); ++i) {
+      const std::string k = "obstacles." + std::to_string(i);
+      const YAML::Node o = list[i];
+      r.Keys(o, k, {"name", "shape", "radius", "length", "size", "position", "rpy", "quaternion"});
+      ObstacleSpec obstacle;
+      obstacle.name = o["name"] ? r.String(o["name"], k + ".name") : "obstacle_" + std::to_string(i);
+      obstacle.shape = ParseShape(r, o, k);
+      obstacle.pose = ParsePose(r, o, k);
+      spec.obstacles.push_back(obstacle);
+    }
+  }
+
+  if (const YAML::Node c = root["collision"]) {
+    const std::string k = "collision";
+    r.Keys(c, k, {"enabled", "epsilon", "covariance", "interpolated", "bodies", "check_step"});
+    CollisionSpec& s = spec.collision;
+    if (c["enabled"]) s.enabled = r.Bool(c["enabled"], k + ".enabled");
+    if (c["epsilon"]) s.epsilon = r.Number(c["epsilon"], k + ".epsilon");
+    if (c["covariance"]) s.covariance = r.Number(c["covariance"], k + ".covariance");
+    if (c["interpolated"]) s.interpolated = r.Bool(c["interpolated"], k + ".interpolated");
+    if (c["check_step"]) s.check_step = r.Number(c["check_step"], k + ".check_step");
+    if (const YAML::Node bodies = c["bodies"]) {
+      if (!bodies.IsSequence()) r.Fail(bodies, k + ".bodies", "must be a list");
+      for (size_t i = 0; i < bodies.size(); ++i) {
+        const std::string bk = k + ".bodies." + std::to_string(i);
+        const YAML::Node b = bodies[i];
+        r.Keys(b, bk, {"name", "link", "shape", "radius", "length", "position", "rpy", "quaternion"});
+        CollisionBodySpec body;
+        if (!b["link"]) r.Fail(b, bk + ".link", "is required");
+        body.link = r.String(b["link"], bk + ".link");
+        if (b["name"]) body.name = r.String(b["name"], bk + ".name");
+        body.shape = ParseShape(r, b, bk);
+        body.origin = ParsePose(r, b, bk);
+        s.bodies.push_back(body);
+      }
+    }
+  }
+
   if (const YAML::Node init = root["initialization"]) {
     const std::string k = "initialization";
     YAML::Node method;
@@ -399,7 +507,11 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
     if (o["dt"]) spec.output.dt = r.Number(o["dt"], "output.dt");
   }
   if (const YAML::Node q = root["requirements"]) {
-    r.Keys(q, "requirements", {"boundary_tolerance", "limit_tolerance", "tip_tolerance"});
+    r.Keys(q, "requirements",
+           {"boundary_tolerance", "limit_tolerance", "tip_tolerance", "min_clearance"});
+    if (q["min_clearance"]) {
+      spec.requirements.min_clearance = r.Number(q["min_clearance"], "requirements.min_clearance");
+    }
     if (q["boundary_tolerance"]) {
       spec.requirements.boundary_tolerance =
           r.Number(q["boundary_tolerance"], "requirements.boundary_tolerance");

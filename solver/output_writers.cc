@@ -29,30 +29,40 @@ std::string Number(double value, const char* format = "%.3g") {
   return buffer;
 }
 
-// One panel of the SVG: two series against time.
+// Rounds a positive axis bound up to 1, 2, 4 or 5 × 10^k, so that grid steps are round.
+double RoundUp(double v) {
+  const double decade = std::pow(10.0, std::floor(std::log10(v * 1.05)));
+  for (double step : {1.0, 2.0, 4.0, 5.0}) {
+    if (step * decade >= v * 1.05) return step * decade;
+  }
+  return 10.0 * decade;
+}
+
+// One panel of the SVG: two series against time, from 0 (or below, for negative values).
 void Panel(std::ostream& out, double top, const std::string& label, const std::vector<double>& t,
            const std::vector<double>& initial, const std::vector<double>& optimized) {
   constexpr double kLeft = 80, kWidth = 620, kHeight = 200;
-  double y_max = 0.0;
-  for (double v : initial) y_max = std::max(y_max, std::isfinite(v) ? v : 0.0);
-  for (double v : optimized) y_max = std::max(y_max, std::isfinite(v) ? v : 0.0);
-  if (!(y_max > 0.0)) y_max = 1.0;
-  // Round the axis up to 1, 2, 4 or 5 × 10^k so that the four grid steps are round numbers.
-  const double decade = std::pow(10.0, std::floor(std::log10(y_max * 1.05)));
-  for (double step : {1.0, 2.0, 4.0, 5.0, 10.0}) {
-    if (step * decade >= y_max * 1.05) {
-      y_max = step * decade;
-      break;
+  double y_max = 0.0, y_min = 0.0;
+  for (const auto* series : {&initial, &optimized}) {
+    for (double v : *series) {
+      if (!std::isfinite(v)) continue;
+      y_max = std::max(y_max, v);
+      y_min = std::min(y_min, v);
     }
   }
+  y_max = y_max > 0.0 ? RoundUp(y_max) : (y_min < 0.0 ? 0.0 : 1.0);
+  if (y_min < 0.0) y_min = -RoundUp(-y_min);
   const double t0 = t.front(), t1 = std::max(t.back(), t0 + 1e-9);
   auto x = [&](double time) { return kLeft + kWidth * (time - t0) / (t1 - t0); };
-  auto y = [&](double v) { return top + kHeight * (1.0 - (std::isfinite(v) ? v : 0.0) / y_max); };
+  auto y = [&](double v) {
+    const double clamped = std::isfinite(v) ? std::clamp(v, y_min, y_max) : 0.0;
+    return top + kHeight * (y_max - clamped) / (y_max - y_min);
+  };
 
   out << "<rect x='" << kLeft << "' y='" << top << "' width='" << kWidth << "' height='" << kHeight
       << "' fill='none' stroke='#444'/>\n";
   for (int i = 0; i <= 4; ++i) {  // y grid and ticks
-    const double v = y_max * i / 4;
+    const double v = y_min + (y_max - y_min) * i / 4;
     out << "<line x1='" << kLeft << "' x2='" << kLeft + kWidth << "' y1='" << y(v) << "' y2='"
         << y(v) << "' stroke='#ddd'/>\n<text x='" << kLeft - 6 << "' y='" << y(v) + 4
         << "' text-anchor='end' font-size='11'>" << Number(v) << "</text>\n";
@@ -95,13 +105,15 @@ void WriteTrajectoryCsv(const DenseSamples& s, const RobotModel& robot, std::ost
   for (const std::string& name : robot.joint_names()) out << "," << name << "_pos";
   for (const std::string& name : robot.joint_names()) out << "," << name << "_vel";
   for (const std::string& name : robot.joint_names()) out << "," << name << "_acc";
-  out << ",manipulability,sigma_min\n";
+  out << ",manipulability,sigma_min" << (s.clearance.empty() ? "" : ",clearance") << "\n";
   for (size_t k = 0; k < s.times.size(); ++k) {
     out << Cell(s.times[k]);
     for (const auto* series : {&s.positions, &s.velocities, &s.accelerations}) {
       for (int j = 0; j < (*series)[k].size(); ++j) out << "," << Cell((*series)[k][j]);
     }
-    out << "," << Cell(s.manipulability[k]) << "," << Cell(s.sigma_min[k]) << "\n";
+    out << "," << Cell(s.manipulability[k]) << "," << Cell(s.sigma_min[k]);
+    if (!s.clearance.empty()) out << "," << Cell(s.clearance[k]);
+    out << "\n";
   }
 }
 
@@ -152,6 +164,19 @@ void WriteReportJson(const Report& r, std::ostream& out) {
   json.Key("start_error").Value(r.start_error);
   json.Key("goal_error").Value(r.goal_error);
   json.Key("tip_error").Value(r.tip_error);
+  // null where a 1 cm/s tip motion along x is impossible (J has lost that direction).
+  json.Key("max_joint_speed_for_tip_cm_per_s").BeginObject();
+  json.Key("initial").Value(r.tip_speed_joint_initial);
+  json.Key("optimized").Value(r.tip_speed_joint_optimized);
+  json.EndObject();
+  if (r.collision_checked) {
+    json.Key("min_clearance").BeginObject();
+    json.Key("initial").Value(r.min_clearance_initial);
+    json.Key("optimized").Value(r.min_clearance_optimized);
+    json.Key("where").Value(r.min_clearance_where);
+    json.Key("samples").Value(static_cast<double>(r.collision_samples));
+    json.EndObject();
+  }
   json.Key("factor_costs").BeginObject();
   for (const auto& [name, cost] : r.factor_costs) json.Key(name).Value(cost);
   json.EndObject();
@@ -171,16 +196,22 @@ void WriteReportJson(const Report& r, std::ostream& out) {
 void WriteManipulabilitySvg(const PlanResult& result, const std::string& title, std::ostream& out) {
   const DenseSamples& a = result.initial_samples;
   const DenseSamples& b = result.optimized_samples;
-  out << "<svg xmlns='http://www.w3.org/2000/svg' width='760' height='600' "
-         "font-family='sans-serif'>\n<rect width='760' height='600' fill='white'/>\n";
+  const bool clearance = !a.clearance.empty() && !b.clearance.empty();
+  const int height = clearance ? 870 : 600;
+  out << "<svg xmlns='http://www.w3.org/2000/svg' width='760' height='" << height
+      << "' font-family='sans-serif'>\n<rect width='760' height='" << height
+      << "' fill='white'/>\n";
   out << "<text x='390' y='24' font-size='15' text-anchor='middle'>" << XmlEscape(title) << "</text>\n";
   Panel(out, 50, "manipulability m", a.times, a.manipulability, b.manipulability);
   Panel(out, 320, "smallest singular value", a.times, a.sigma_min, b.sigma_min);
+  if (clearance) Panel(out, 590, "least clearance [m]", a.times, a.clearance, b.clearance);
   // Legend.
-  out << "<line x1='480' x2='510' y1='566' y2='566' stroke='#d62728' stroke-width='1.5' "
-         "stroke-dasharray='6 4'/><text x='515' y='570' font-size='12'>initial</text>\n"
-         "<line x1='580' x2='610' y1='566' y2='566' stroke='#1f77b4' stroke-width='2'/>"
-         "<text x='615' y='570' font-size='12'>optimised</text>\n</svg>\n";
+  const int legend = height - 34;
+  out << "<line x1='480' x2='510' y1='" << legend << "' y2='" << legend
+      << "' stroke='#d62728' stroke-width='1.5' stroke-dasharray='6 4'/><text x='515' y='"
+      << legend + 4 << "' font-size='12'>initial</text>\n<line x1='580' x2='610' y1='" << legend
+      << "' y2='" << legend << "' stroke='#1f77b4' stroke-width='2'/><text x='615' y='"
+      << legend + 4 << "' font-size='12'>optimised</text>\n</svg>\n";
 }
 
 void WriteOutputs(const PlanResult& result, const RobotModel& robot, const std::string& title,

@@ -11,6 +11,7 @@
 #include "kinematics/kinematics.h"
 #include "kinematics/manipulability.h"
 #include "kinematics/max_manipulability.h"
+#include "solver/collision_check.h"
 #include "solver/problem_builder.h"
 
 namespace manipopt {
@@ -42,6 +43,15 @@ ceres::LinearSolverType ChooseLinearSolver(SolverSpec::LinearSolver choice, int 
 }
 
 constexpr double kMinLmDiagonal = 1e4;
+
+// 1 cm/s along base x, no rotation: the paper's Fig. 4 singularity example.
+const Twist kTipTwist = (Twist() << 0.01, 0, 0, 0, 0, 0).finished();
+
+double MaxOf(const std::vector<double>& values) {
+  double m = 0.0;
+  for (double v : values) m = std::max(m, v);
+  return m;
+}
 
 // Where m vanishes to second order (two singular values at once, or two singularities sharing
 // one singular direction, as the UR10's straight elbow with wrist 2 at 0), ∇m = 0: the log
@@ -104,6 +114,7 @@ DenseSamples SampleDensely(const Trajectory& trajectory, const RobotModel& robot
     ComputeForwardKinematics(robot, q, &data);
     s.manipulability.push_back(Manipulability(data.jacobian, rows));
     s.sigma_min.push_back(SmallestSingularValue(data.jacobian));
+    s.joint_speed_for_tip.push_back(JointSpeedForTipTwist(data.jacobian, kTipTwist));
   }
   return s;
 }
@@ -206,6 +217,26 @@ PlanResult Planner::Plan() const {
   report.start_error = (opt.positions.front() - spec_.start.position).lpNorm<Eigen::Infinity>();
   report.goal_error = (opt.positions.back() - spec_.goal.position).lpNorm<Eigen::Infinity>();
 
+  report.tip_speed_joint_initial = MaxOf(result.initial_samples.joint_speed_for_tip);
+  report.tip_speed_joint_optimized = MaxOf(opt.joint_speed_for_tip);
+
+  ClearanceCheck clearance;
+  if (spec_.CollisionActive()) {
+    const CollisionScene scene = MakeCollisionScene(spec_, *robot_);
+    const double step = spec_.collision.check_step;
+    const ClearanceCheck initial = CheckClearance(result.initial, *robot_, scene,
+                                                  result.initial_samples.times, step);
+    clearance = CheckClearance(result.optimized, *robot_, scene, opt.times, step);
+    result.initial_samples.clearance = initial.at_times;
+    result.optimized_samples.clearance = clearance.at_times;
+    report.collision_checked = true;
+    report.min_clearance_initial = initial.min_clearance;
+    report.min_clearance_optimized = clearance.min_clearance;
+    report.min_clearance_where = clearance.body + " to " + clearance.obstacle +
+                                 Format(" at t = %.3f s", clearance.time);
+    report.collision_samples = clearance.samples;
+  }
+
   const double boundary = spec_.requirements.boundary_tolerance;
   const double limit = spec_.requirements.limit_tolerance;
   const bool usable = summary.IsSolutionUsable() && finite;
@@ -223,6 +254,13 @@ PlanResult Planner::Plan() const {
        velocity_excess > 0 ? Format("exceeded by %.3g", velocity_excess) + " (" + velocity_where + ")"
                            : "within limits"},
   };
+  if (report.collision_checked) {
+    const double needed = spec_.requirements.min_clearance;
+    report.requirements.push_back(
+        {"collision_free", clearance.min_clearance >= needed,
+         Format("least clearance %.3g m", clearance.min_clearance, 0) + " (" +
+             report.min_clearance_where + Format("; required %.3g m)", needed)});
+  }
   if (spec_.end_effector.enabled) {
     KinematicsData data(*robot_);
     ComputeForwardKinematics(*robot_, result.optimized.positions()[spec_.EndEffectorIndex()], &data);

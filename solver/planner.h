@@ -28,6 +28,10 @@ struct DenseSamples {
   std::vector<Eigen::VectorXd> positions, velocities, accelerations;
   std::vector<double> manipulability;  ///< the configured index (manipulability.rows)
   std::vector<double> sigma_min;       ///< smallest singular value of the full J
+  /// ‖J⁺ẋ‖∞ for a 1 cm/s tip motion along base x (+inf where that motion is impossible).
+  std::vector<double> joint_speed_for_tip;
+  /// Least body–obstacle clearance [m]; empty without obstacles.
+  std::vector<double> clearance;
 };
 
 DenseSamples SampleDensely(const Trajectory& trajectory, const RobotModel& robot,
@@ -61,6 +65,13 @@ struct Report {
   double start_error = 0.0;      ///< max |θ(0) − start| over joints
   double goal_error = 0.0;       ///< max |θ(T) − goal| over joints
   double tip_error = 0.0;        ///< tip distance to end_effector.position [m] (if enabled)
+  /// max over time of ‖J⁺ẋ‖∞ for ẋ = 1 cm/s along x (the paper's singularity example).
+  double tip_speed_joint_initial = 0.0, tip_speed_joint_optimized = 0.0;
+  /// With obstacles: the dense check's least clearance [m], and where the optimised one is.
+  bool collision_checked = false;
+  double min_clearance_initial = 0.0, min_clearance_optimized = 0.0;
+  std::string min_clearance_where;
+  long collision_samples = 0;    ///< configurations the optimised trajectory's check visited
   std::map<std::string, double> factor_costs;
   std::vector<Requirement> requirements;
   /// Things a user should know that are not failures (e.g. a start on a double singularity).

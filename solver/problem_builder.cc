@@ -9,6 +9,7 @@
 #include "factors/gp_prior_factor.h"
 #include "factors/limit_factors.h"
 #include "factors/manipulability_factor.h"
+#include "factors/obstacle_factor.h"
 #include "factors/point_factor.h"
 #include "factors/state_prior_factor.h"
 
@@ -111,9 +112,19 @@ void ProblemBuilder::Build(const Trajectory& initial) {
     Add("state_prior", new StatePriorFactor(mean, sigma), p.index);
   }
 
+  // One kinematics-cache slot per evaluation point, shared by every factor on it.
+  const int per_interval = spec_.trajectory.interpolated_per_interval;
+  std::vector<int> support_slots(count);
+  std::vector<std::vector<int>> interval_slots(count - 1);
+  for (int i = 0; i < count; ++i) support_slots[i] = cache_->AddSlot();
+  for (int i = 0; i + 1 < count; ++i) {
+    for (int k = 0; k < per_interval; ++k) interval_slots[i].push_back(cache_->AddSlot());
+  }
+
   // End-effector position goal.
   if (spec_.end_effector.enabled) {
-    Add("end_effector", new EndEffectorPositionFactor(cache_, cache_->AddSlot(),
+    Add("end_effector", new EndEffectorPositionFactor(cache_,
+                                                      support_slots[spec_.EndEffectorIndex()],
                                                       EvaluationPoint::Support(),
                                                       spec_.end_effector.position,
                                                       std::sqrt(spec_.end_effector.covariance)),
@@ -147,12 +158,23 @@ void ProblemBuilder::Build(const Trajectory& initial) {
     return (i == 0 && spec_.start.fixed) || (i == count - 1 && spec_.goal.fixed);
   };
   const bool manipulability_on = spec_.manipulability.enabled;
+  const bool collision_on = spec_.CollisionActive();
+  std::shared_ptr<const CollisionScene> scene;
+  ObstacleHinge obstacle_hinge;
+  if (collision_on) {
+    scene = std::make_shared<const CollisionScene>(MakeCollisionScene(spec_, *robot_));
+    obstacle_hinge.epsilon = spec_.collision.epsilon;
+    obstacle_hinge.sigma = std::sqrt(spec_.collision.covariance);
+  }
   // Support states: one factor of each kind per state.
   for (int i = 0; i < count; ++i) {
     const std::vector<EvaluationPoint> support = {EvaluationPoint::Support()};
     if (manipulability_on && !fixed_position(i)) {
       Add("manipulability",
-          new ManipulabilityFactor(cache_, cache_->AddSlot(), support[0], manipulability), i);
+          new ManipulabilityFactor(cache_, support_slots[i], support[0], manipulability), i);
+    }
+    if (collision_on && !fixed_position(i)) {
+      Add("obstacles", new ObstacleFactor(cache_, {support_slots[i]}, support, scene, obstacle_hinge), i);
     }
     if (spec_.limits.position && !fixed_position(i)) {
       Add("joint_limits", new LimitFactor(LimitFactor::Quantity::kPosition, position_hinge, support), i);
@@ -163,18 +185,19 @@ void ProblemBuilder::Build(const Trajectory& initial) {
   }
   // Interpolated states: each kind bundles the points of one interval into one residual block
   // (factors/point_factor.h says why).
-  const int per_interval = spec_.trajectory.interpolated_per_interval;
   for (int i = 0; per_interval > 0 && i + 1 < count; ++i) {
     const double dt = times_[i + 1] - times_[i];
     std::vector<EvaluationPoint> points;
-    std::vector<int> slots;
     for (int k = 1; k <= per_interval; ++k) {
       points.push_back(EvaluationPoint::Interpolated(dt * k / (per_interval + 1), dt));
     }
     if (manipulability_on && spec_.manipulability.interpolated) {
-      for (int k = 0; k < per_interval; ++k) slots.push_back(cache_->AddSlot());
-      Add("manipulability", new ManipulabilityFactor(cache_, slots, points, manipulability), i,
-          true);
+      Add("manipulability",
+          new ManipulabilityFactor(cache_, interval_slots[i], points, manipulability), i, true);
+    }
+    if (collision_on && spec_.collision.interpolated) {
+      Add("obstacles", new ObstacleFactor(cache_, interval_slots[i], points, scene, obstacle_hinge),
+          i, true);
     }
     if (spec_.limits.interpolated && spec_.limits.position) {
       Add("joint_limits", new LimitFactor(LimitFactor::Quantity::kPosition, position_hinge, points), i, true);

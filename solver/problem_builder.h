@@ -29,7 +29,8 @@ class ProblemBuilder {
   /// The support states as the solver leaves them.
   Trajectory CurrentTrajectory() const;
   /// ½Σ‖r‖² of each factor type ("gp_prior", "start_prior", "goal_prior", "state_prior",
-  /// "manipulability", "joint_limits", "velocity_limits") at the current states.
+  /// "manipulability", "joint_limits", "velocity_limits", "end_effector", "obstacles") at the
+  /// current states.
   std::map<std::string, double> FactorCosts();
   int num_parameters() const;
   int num_residual_blocks() const;

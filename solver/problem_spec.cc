@@ -8,6 +8,7 @@
 #include <Eigen/Cholesky>
 
 #include "core/error.h"
+#include "factors/point_factor.h"
 
 namespace manipopt {
 namespace {
@@ -42,6 +43,28 @@ void ValidateBoundary(const BoundarySpec& b, int n, const std::string& key) {
   if (b.velocity.size() > 0) RequireJointVector(b.velocity, n, key + ".velocity");
   RequireCovariance(b.covariance, key + ".covariance");
   RequireCovariance(b.velocity_covariance, key + ".velocity_covariance");
+}
+
+// Sizes in metres: positive and at most 1 km (anything larger is a unit mistake).
+void ValidateShape(const Shape& shape, const std::string& key) {
+  switch (shape.kind) {
+    case Shape::Kind::kSphere: RequireInRange(shape.radius, 1e-6, 1e3, key + ".radius"); break;
+    case Shape::Kind::kBox:
+      for (int k = 0; k < 3; ++k) RequireInRange(shape.size[k], 1e-6, 1e3, key + ".size");
+      break;
+    case Shape::Kind::kCylinder:
+    case Shape::Kind::kCapsule:
+      RequireInRange(shape.radius, 1e-6, 1e3, key + ".radius");
+      RequireInRange(shape.length, shape.kind == Shape::Kind::kCapsule ? 0.0 : 1e-6, 1e3,
+                     key + ".length");
+      break;
+  }
+}
+
+void ValidatePose(const Eigen::Isometry3d& pose, const std::string& key) {
+  Require(pose.translation().allFinite() && pose.translation().cwiseAbs().maxCoeff() <= 1e4,
+          key + ".position", "values must be finite, at most 1e4 m from the base");
+  Require(pose.linear().allFinite(), key + ".rpy", "the orientation must be finite");
 }
 
 }  // namespace
@@ -135,6 +158,42 @@ void ProblemSpec::Validate(const RobotModel& robot) const {
     }
   }
 
+  for (size_t i = 0; i < obstacles.size(); ++i) {
+    const std::string key = "obstacles." + std::to_string(i);
+    ValidateShape(obstacles[i].shape, key);
+    ValidatePose(obstacles[i].pose, key);
+    for (size_t k = 0; k < i; ++k) {
+      Require(obstacles[k].name != obstacles[i].name, key + ".name",
+              "'" + obstacles[i].name + "' names an earlier obstacle too");
+    }
+  }
+  RequireInRange(collision.epsilon, 0.0, 10.0, "collision.epsilon");
+  RequireCovariance(collision.covariance, "collision.covariance");
+  RequireInRange(collision.check_step, 1e-5, 1.0, "collision.check_step");
+  for (size_t i = 0; i < collision.bodies.size(); ++i) {
+    const CollisionBodySpec& b = collision.bodies[i];
+    const std::string key = "collision.bodies." + std::to_string(i);
+    Require(robot.LinkIndex(b.link) >= 0, key + ".link",
+            "'" + b.link + "' is not a link of the chain from '" + robot.base_link() + "' to '" +
+                robot.tip_link() + "'");
+    Require(b.shape.kind == Shape::Kind::kSphere || b.shape.kind == Shape::Kind::kCapsule,
+            key + ".shape", "robot bodies must be spheres or capsules");
+    ValidateShape(b.shape, key);
+    ValidatePose(b.origin, key);
+  }
+  Require(collision.bodies.size() <= size_t(kMaxResidualsPerPoint), "collision.bodies",
+          "more than " + std::to_string(kMaxResidualsPerPoint) + " bodies");
+  if (CollisionActive() && collision.bodies.empty()) {
+    size_t urdf_bodies = 0;
+    for (const Link& link : robot.links()) urdf_bodies += link.collisions.size();
+    Require(urdf_bodies > 0, "collision.bodies",
+            "there are obstacles but the URDF gives the chain no collision geometry (spheres, "
+            "boxes or cylinders); give bodies here or set collision.enabled: false");
+    Require(urdf_bodies <= size_t(kMaxResidualsPerPoint), "collision.bodies",
+            "the URDF gives more than " + std::to_string(kMaxResidualsPerPoint) +
+                " collision bodies; give fewer here");
+  }
+
   if (initialization.kind == InitializationSpec::Kind::kWaypoints) {
     Require(!initialization.waypoints.empty(), "initialization.waypoints",
             "`waypoints` initialisation needs at least one waypoint");
@@ -157,6 +216,21 @@ void ProblemSpec::Validate(const RobotModel& robot) const {
   Require(std::isfinite(requirements.limit_tolerance) && requirements.limit_tolerance >= 0.0,
           "requirements.limit_tolerance", "must be a finite number >= 0");
   RequirePositive(requirements.tip_tolerance, "requirements.tip_tolerance");
+  RequireInRange(requirements.min_clearance, -10.0, 10.0, "requirements.min_clearance");
+}
+
+CollisionScene MakeCollisionScene(const ProblemSpec& spec, const RobotModel& robot) {
+  CollisionScene scene;
+  if (spec.collision.bodies.empty()) {
+    scene.bodies = BodiesFromUrdf(robot);
+  } else {
+    for (const CollisionBodySpec& b : spec.collision.bodies) {
+      scene.bodies.emplace_back(b.name.empty() ? b.link : b.name, robot.LinkIndex(b.link),
+                                b.origin, b.shape);
+    }
+  }
+  for (const ObstacleSpec& o : spec.obstacles) scene.obstacles.emplace_back(o.name, o.shape, o.pose);
+  return scene;
 }
 
 const char* ToString(SolverSpec::LinearSolver solver) {

@@ -13,6 +13,8 @@
 
 #include "kinematics/manipulability.h"
 #include "kinematics/robot_model.h"
+#include "factors/obstacle_factor.h"
+#include "kinematics/signed_distance.h"
 
 namespace manipopt {
 
@@ -102,11 +104,40 @@ struct OutputSpec {
   double dt = 0.02;  ///< dense sampling step of the outputs [s]
 };
 
+/// A static obstacle: a box, sphere, cylinder or capsule at a pose in the base frame.
+struct ObstacleSpec {
+  std::string name;
+  Shape shape;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+};
+
+/// A robot collision body given in the config (overriding the URDF's): a sphere or capsule
+/// fixed to a link.
+struct CollisionBodySpec {
+  std::string name;  ///< empty: the link's name
+  std::string link;
+  Shape shape;
+  Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  ///< in the link frame
+};
+
+/// The obstacle hinge factors (active when there are obstacles) and the dense check.
+struct CollisionSpec {
+  bool enabled = true;
+  double epsilon = 0.05;      ///< ε: the clearance the hinge asks for [m]
+  double covariance = 1e-6;   ///< Σ_obs (σ² [m²]): stiff, as the limit hinges
+  bool interpolated = true;   ///< also on the interpolated states
+  /// Bodies replacing the URDF's collision elements; empty: the URDF's.
+  std::vector<CollisionBodySpec> bodies;
+  /// The dense check samples finely enough that no body point moves farther than this [m].
+  double check_step = 0.005;
+};
+
 /// Hard requirements checked after solving (exit code 1 if one fails).
 struct RequirementsSpec {
   double boundary_tolerance = 1e-2;  ///< max |θ − θ_start/goal| at t = 0 and T [rad or m]
   double limit_tolerance = 1e-3;     ///< allowed excess over position/velocity limits
   double tip_tolerance = 1e-3;       ///< max tip distance to end_effector.position [m]
+  double min_clearance = 0.0;        ///< least clearance the dense check must find [m]
 };
 
 struct ProblemSpec {
@@ -118,6 +149,8 @@ struct ProblemSpec {
   std::vector<StatePriorSpec> state_priors;
   EndEffectorSpec end_effector;
   LimitsSpec limits;
+  std::vector<ObstacleSpec> obstacles;
+  CollisionSpec collision;
   InitializationSpec initialization;
   SolverSpec solver;
   OutputSpec output;
@@ -136,9 +169,14 @@ struct ProblemSpec {
     if (limits.max_velocity.size() == 0) return robot.joints()[j].max_velocity;
     return limits.max_velocity.size() == 1 ? limits.max_velocity[0] : limits.max_velocity[j];
   }
+  /// True when obstacle factors and the collision check apply.
+  bool CollisionActive() const { return collision.enabled && !obstacles.empty(); }
   /// Qc as an n×n matrix.
   Eigen::MatrixXd QcMatrix(int num_joints) const;
 };
+
+/// The robot bodies (the config's, else the URDF's) and the obstacles of a validated spec.
+CollisionScene MakeCollisionScene(const ProblemSpec& spec, const RobotModel& robot);
 
 const char* ToString(SolverSpec::LinearSolver solver);
 const char* ToString(InitializationSpec::Kind kind);

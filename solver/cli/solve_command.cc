@@ -60,6 +60,10 @@ void PrintSummary(const Report& r, const std::string& out_dir) {
   std::printf("smoothness cost  %.4g -> %.4g\n", r.smoothness_initial, r.smoothness_optimized);
   std::printf("max joint speed  %.4g rad/s   start error %.2g   goal error %.2g\n",
               r.max_joint_speed, r.start_error, r.goal_error);
+  if (r.collision_checked) {
+    std::printf("clearance        min %.4g -> %.4g m (%s)\n", r.min_clearance_initial,
+                r.min_clearance_optimized, r.min_clearance_where.c_str());
+  }
   std::printf("time             %.2f ms (init %.2f, build %.2f, solve %.2f)\n", r.timing_ms.total,
               r.timing_ms.init, r.timing_ms.build, r.timing_ms.solve);
   for (const Requirement& q : r.requirements) {

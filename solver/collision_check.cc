@@ -1,0 +1,73 @@
+// Dense collision check.
+#include "solver/collision_check.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "kinematics/collision_model.h"
+#include "kinematics/kinematics.h"
+
+namespace manipopt {
+namespace {
+
+// The points whose motion bounds a body's motion: its centre, or its core's end points.
+void KeyPoints(const RobotModel& robot, const KinematicsData& data, const CollisionScene& scene,
+               std::vector<Eigen::Vector3d>* points) {
+  points->clear();
+  for (const RobotBody& body : scene.bodies) {
+    const Eigen::Isometry3d pose = BodyPose(robot, data, body);
+    const double half = body.geometry.shape.kind == Shape::Kind::kCapsule
+                            ? 0.5 * body.geometry.shape.length : 0.0;
+    points->push_back(pose * Eigen::Vector3d(0, 0, -half));
+    points->push_back(pose * Eigen::Vector3d(0, 0, half));
+  }
+}
+
+}  // namespace
+
+ClearanceCheck CheckClearance(const Trajectory& trajectory, const RobotModel& robot,
+                              const CollisionScene& scene, const std::vector<double>& times,
+                              double max_step) {
+  ClearanceCheck check;
+  KinematicsData data(robot);
+  std::vector<BodyClearance> clearances;
+  std::vector<Eigen::Vector3d> previous_points, points;
+  Eigen::VectorXd q, v, a;
+  constexpr double kAll = std::numeric_limits<double>::infinity();
+  // Least clearance at time t; updates the overall minimum.
+  auto at = [&](double t) {
+    trajectory.Evaluate(t, &q, &v, &a);
+    ComputeForwardKinematics(robot, q, &data);
+    ComputeClearances(robot, data, scene.bodies, scene.obstacles, kAll, &clearances);
+    ++check.samples;
+    double least = kAll;
+    for (size_t b = 0; b < clearances.size(); ++b) {
+      least = std::min(least, clearances[b].distance);
+      if (clearances[b].distance < check.min_clearance) {
+        check.min_clearance = clearances[b].distance;
+        check.time = t;
+        check.body = scene.bodies[b].name;
+        check.obstacle = scene.obstacles[clearances[b].obstacle].name;
+      }
+    }
+    return least;
+  };
+  for (size_t k = 0; k < times.size(); ++k) {
+    check.at_times.push_back(at(times[k]));
+    KeyPoints(robot, data, scene, &points);
+    if (k > 0) {
+      double chord = 0.0;
+      for (size_t i = 0; i < points.size(); ++i) {
+        chord = std::max(chord, (points[i] - previous_points[i]).norm());
+      }
+      // Bounded so that a pathological trajectory cannot stall the check.
+      const int pieces = static_cast<int>(std::min(1e4, std::ceil(chord / max_step)));
+      for (int i = 1; i < pieces; ++i) at(times[k - 1] + (times[k] - times[k - 1]) * i / pieces);
+      // `at` moved `data` on: the key points of times[k] are still in `points`.
+    }
+    previous_points.swap(points);
+  }
+  return check;
+}
+
+}  // namespace manipopt
