@@ -41,7 +41,14 @@ class ObstacleFactor : public PointFactor {
   std::vector<int> slots_;
   std::shared_ptr<const CollisionScene> scene_;
   ObstacleHinge hinge_;
-  mutable std::vector<BodyClearance> clearances_;  // workspace, sized once
+  // Each point's clearances at the θ they were computed for: LM evaluates the residuals at a
+  // trial point and, if it accepts it, the Jacobians at the same point, so this halves the
+  // distance queries. Sized once.
+  struct Memo {
+    JointVector theta;
+    std::vector<BodyClearance> clearances;
+  };
+  mutable std::vector<Memo> memos_;
 };
 
 }  // namespace manipopt

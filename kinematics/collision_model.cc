@@ -1,6 +1,7 @@
 // Robot bodies, obstacles and clearances.
 #include "kinematics/collision_model.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace manipopt {
@@ -10,7 +11,7 @@ RobotBody::RobotBody(std::string body_name, int body_link, const Eigen::Isometry
     : name(std::move(body_name)), link(body_link), origin(body_origin), geometry(shape) {}
 
 Obstacle::Obstacle(std::string obstacle_name, const Shape& shape, const Eigen::Isometry3d& at)
-    : name(std::move(obstacle_name)), pose(at), geometry(shape) {}
+    : name(std::move(obstacle_name)), pose(at), pose_inverse(at.inverse()), geometry(shape) {}
 
 std::vector<RobotBody> BodiesFromUrdf(const RobotModel& model) {
   std::vector<RobotBody> bodies;
@@ -43,10 +44,16 @@ void ComputeClearances(const RobotModel& model, const KinematicsData& data,
     BodyClearance& best = (*clearances)[b];
     for (size_t o = 0; o < obstacles.size(); ++o) {
       const Obstacle& obstacle = obstacles[o];
-      // Bounding spheres give a lower bound on the distance: skip what cannot be in range.
-      const double lower_bound = (pose.translation() - obstacle.pose.translation()).norm() -
-                                 body_radius - obstacle.geometry.shape.BoundingRadius();
-      if (lower_bound > range || lower_bound > best.distance) continue;
+      // The broadphase, two bounds from below: bounding spheres, then (tighter) the exact
+      // distance from the body's centre, less its bounding radius.
+      const double cutoff = std::min(range, best.distance);
+      const double spheres = (pose.translation() - obstacle.pose.translation()).norm() -
+                             body_radius - obstacle.geometry.shape.BoundingRadius();
+      if (spheres > cutoff) continue;
+      Eigen::Vector3d unused;
+      const double centre = PointSignedDistance(obstacle.geometry.shape,
+                                                obstacle.pose_inverse * pose.translation(), &unused);
+      if (centre - body_radius > cutoff) continue;
       const SignedDistance d =
           ComputeSignedDistance(body.geometry, pose, obstacle.geometry, obstacle.pose);
       if (d.distance < best.distance) {

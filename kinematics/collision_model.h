@@ -26,6 +26,7 @@ struct Obstacle {
   Obstacle(std::string name, const Shape& shape, const Eigen::Isometry3d& pose);
   std::string name;
   Eigen::Isometry3d pose;
+  Eigen::Isometry3d pose_inverse;  ///< base frame → obstacle frame
   Geometry geometry;
 };
 
@@ -42,8 +43,9 @@ struct BodyClearance {
 };
 
 /// \brief The clearance of each body at the configuration in `data` (after
-/// ComputeForwardKinematics). Obstacles whose bounding sphere is farther than `range` from the
-/// body's are skipped (the broadphase); a body with none in range keeps distance +inf.
+/// ComputeForwardKinematics). Obstacles that cannot come within `range` of a body (its
+/// bounding sphere's centre is more than range + radius from them: the broadphase) are
+/// skipped; a body with none in range keeps distance +inf.
 /// \param[out] clearances resized to bodies.size().
 void ComputeClearances(const RobotModel& model, const KinematicsData& data,
                        const std::vector<RobotBody>& bodies,
