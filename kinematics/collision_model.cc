@@ -11,7 +11,8 @@ RobotBody::RobotBody(std::string body_name, int body_link, const Eigen::Isometry
     : name(std::move(body_name)), link(body_link), origin(body_origin), geometry(shape) {}
 
 Obstacle::Obstacle(std::string obstacle_name, const Shape& shape, const Eigen::Isometry3d& at)
-    : name(std::move(obstacle_name)), pose(at), pose_inverse(at.inverse()), geometry(shape) {}
+    : name(std::move(obstacle_name)), pose(at), pose_inverse(at.inverse()), geometry(shape),
+      bounding_radius(shape.BoundingRadius()) {}
 
 std::vector<RobotBody> BodiesFromUrdf(const RobotModel& model) {
   std::vector<RobotBody> bodies;
@@ -48,7 +49,7 @@ void ComputeClearances(const RobotModel& model, const KinematicsData& data,
       // distance from the body's centre, less its bounding radius.
       const double cutoff = std::min(range, best.distance);
       const double spheres = (pose.translation() - obstacle.pose.translation()).norm() -
-                             body_radius - obstacle.geometry.shape.BoundingRadius();
+                             body_radius - obstacle.bounding_radius;
       if (spheres > cutoff) continue;
       Eigen::Vector3d unused;
       const double centre = PointSignedDistance(obstacle.geometry.shape,

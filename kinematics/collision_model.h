@@ -28,6 +28,7 @@ struct Obstacle {
   Eigen::Isometry3d pose;
   Eigen::Isometry3d pose_inverse;  ///< base frame → obstacle frame
   Geometry geometry;
+  double bounding_radius;          ///< of the shape about its origin
 };
 
 /// Every collision body the URDF gives the chain's links, named "<link>" (or "<link>/<k>" for
