@@ -43,6 +43,10 @@ find_package(Ceres 2.1 REQUIRED)
 find_package(urdfdom REQUIRED)  # its config has no version file
 find_package(ccd REQUIRED)
 find_package(fcl REQUIRED)
+find_package(ompl REQUIRED)  # RRT-Connect for `initialization: planner`
+# OMPL_LIBRARIES also names the Boost development libraries (.so links that Debian installs only
+# with libboost-*-dev); libompl itself carries its runtime dependencies, so link it alone.
+list(GET OMPL_LIBRARIES 0 MANIPOPT_OMPL_LIBRARY)
 find_package(yaml-cpp REQUIRED)
 
 include(GNUInstallDirs)
@@ -74,6 +78,7 @@ add_library(manipopt
   solver/problem_builder.cc
   solver/planner.cc
   solver/collision_check.cc
+  solver/sampling_planner.cc
   solver/output_writers.cc
 )
 add_library(manipopt::manipopt ALIAS manipopt)
@@ -82,7 +87,8 @@ target_include_directories(manipopt PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/manipopt>)
 target_link_libraries(manipopt
   PUBLIC Eigen3::Eigen Ceres::ceres
-  PRIVATE urdfdom::urdfdom_model yaml-cpp fcl)
+  PRIVATE urdfdom::urdfdom_model yaml-cpp fcl ${MANIPOPT_OMPL_LIBRARY})
+target_include_directories(manipopt SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 target_compile_options(manipopt PRIVATE ${MANIPOPT_WARNINGS})
 set_target_properties(manipopt PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

@@ -448,7 +448,20 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
     YAML::Node method;
     method.reset(init);
     if (init.IsMap()) {
-      r.Keys(init, k, {"method", "waypoints"});
+      r.Keys(init, k, {"method", "waypoints", "planner"});
+      if (const YAML::Node p = init["planner"]) {
+        const std::string pk = k + ".planner";
+        r.Keys(p, pk, {"seed", "max_iterations", "clearance", "resolution"});
+        SamplingPlannerOptions& o = spec.initialization.planner;
+        if (p["seed"]) {
+          const int seed = r.Integer(p["seed"], pk + ".seed");
+          if (seed < 0) r.Fail(p["seed"], pk + ".seed", "must be an integer >= 0");
+          o.seed = static_cast<unsigned>(seed);
+        }
+        if (p["max_iterations"]) o.max_iterations = r.Integer(p["max_iterations"], pk + ".max_iterations");
+        if (p["clearance"]) o.clearance = r.Number(p["clearance"], pk + ".clearance");
+        if (p["resolution"]) o.resolution = r.Number(p["resolution"], pk + ".resolution");
+      }
       if (!init["method"]) r.Fail(init, k + ".method", "is required");
       method.reset(init["method"]);
       if (const YAML::Node w = init["waypoints"]) {
@@ -464,8 +477,11 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
       spec.initialization.kind = InitializationSpec::Kind::kStraightLine;
     } else if (name == "waypoints") {
       spec.initialization.kind = InitializationSpec::Kind::kWaypoints;
+    } else if (name == "planner") {
+      spec.initialization.kind = InitializationSpec::Kind::kPlanner;
     } else {
-      r.Fail(method, init.IsMap() ? k + ".method" : k, "must be straight_line or waypoints");
+      r.Fail(method, init.IsMap() ? k + ".method" : k,
+             "must be straight_line, waypoints or planner");
     }
   }
 

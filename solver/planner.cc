@@ -13,6 +13,7 @@
 #include "kinematics/max_manipulability.h"
 #include "solver/collision_check.h"
 #include "solver/problem_builder.h"
+#include "solver/sampling_planner.h"
 
 namespace manipopt {
 namespace {
@@ -149,7 +150,24 @@ PlanResult Planner::Plan() const {
   report.m_max = std::isnan(spec_.manipulability.m_max)
                      ? EstimateMaxManipulability(*robot_, spec_.manipulability.rows)
                      : spec_.manipulability.m_max;
-  result.initial = InitialTrajectory(spec_);
+  Requirement initial_path{"initial_path_found", true, "not asked for"};
+  if (spec_.initialization.kind == InitializationSpec::Kind::kPlanner) {
+    const SampledPath path =
+        PlanCollisionFreePath(*robot_, MakeCollisionScene(spec_, *robot_), spec_.start.position,
+                              spec_.goal.position, spec_.initialization.planner);
+    if (path.found) {
+      result.initial = TrajectoryAlongPath(path.points, spec_.trajectory.support_states,
+                                           spec_.trajectory.duration);
+      initial_path.detail = "RRT-Connect path with " + std::to_string(path.points.size()) +
+                            " waypoints after simplification";
+    } else {
+      // Optimise from the straight line all the same: the result may still be usable.
+      result.initial = InitialTrajectory(spec_);
+      initial_path = {"initial_path_found", false, path.message + "; started from the straight line"};
+    }
+  } else {
+    result.initial = InitialTrajectory(spec_);
+  }
   const Clock::time_point initialised = Clock::now();
   if (spec_.manipulability.enabled) {
     report.warnings = StuckAtSingularityWarnings(result.initial, *robot_, spec_.manipulability.rows);
@@ -254,6 +272,9 @@ PlanResult Planner::Plan() const {
        velocity_excess > 0 ? Format("exceeded by %.3g", velocity_excess) + " (" + velocity_where + ")"
                            : "within limits"},
   };
+  if (spec_.initialization.kind == InitializationSpec::Kind::kPlanner) {
+    report.requirements.push_back(initial_path);
+  }
   if (report.collision_checked) {
     const double needed = spec_.requirements.min_clearance;
     report.requirements.push_back(

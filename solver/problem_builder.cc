@@ -1,6 +1,7 @@
 // ProblemBuilder: wires the factors to the support states.
 #include "solver/problem_builder.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <ceres/manifold.h>
@@ -15,9 +16,30 @@
 
 namespace manipopt {
 
+namespace {
+
+// Support states on the polyline through `points`, segment s taking segment_times[s].
+Trajectory Polyline(const std::vector<Eigen::VectorXd>& points,
+                    const std::vector<double>& segment_times, int count, double duration) {
+  std::vector<double> times;
+  std::vector<Eigen::VectorXd> positions, velocities;
+  int s = 0;
+  double segment_start = 0.0;
+  const int last = static_cast<int>(segment_times.size()) - 1;
+  for (int i = 0; i < count; ++i) {
+    const double t = duration * i / (count - 1);
+    while (s < last && t >= segment_start + segment_times[s]) segment_start += segment_times[s++];
+    const double u = std::clamp((t - segment_start) / segment_times[s], 0.0, 1.0);
+    times.push_back(t);
+    positions.push_back(points[s] + u * (points[s + 1] - points[s]));
+    velocities.push_back((points[s + 1] - points[s]) / segment_times[s]);
+  }
+  return Trajectory(times, positions, velocities);
+}
+
+}  // namespace
+
 Trajectory InitialTrajectory(const ProblemSpec& spec) {
-  const int count = spec.trajectory.support_states;
-  const double duration = spec.trajectory.duration;
   // Piecewise linear in joint space through start, waypoints, goal, equal time per segment.
   std::vector<Eigen::VectorXd> points = {spec.start.position};
   if (spec.initialization.kind == InitializationSpec::Kind::kWaypoints) {
@@ -25,20 +47,25 @@ Trajectory InitialTrajectory(const ProblemSpec& spec) {
                   spec.initialization.waypoints.end());
   }
   points.push_back(spec.goal.position);
-  const int segments = static_cast<int>(points.size()) - 1;
-  const double segment_time = duration / segments;
+  const double duration = spec.trajectory.duration;
+  const std::vector<double> segment_times(points.size() - 1, duration / (points.size() - 1));
+  return Polyline(points, segment_times, spec.trajectory.support_states, duration);
+}
 
-  std::vector<double> times;
-  std::vector<Eigen::VectorXd> positions, velocities;
-  for (int i = 0; i < count; ++i) {
-    const double t = duration * i / (count - 1);
-    const int s = std::min(segments - 1, static_cast<int>(t / segment_time));
-    const double u = t / segment_time - s;
-    times.push_back(t);
-    positions.push_back(points[s] + u * (points[s + 1] - points[s]));
-    velocities.push_back((points[s + 1] - points[s]) / segment_time);
+Trajectory TrajectoryAlongPath(const std::vector<Eigen::VectorXd>& points, int support_states,
+                               double duration) {
+  std::vector<double> lengths;
+  double total = 0.0;
+  for (size_t i = 0; i + 1 < points.size(); ++i) {
+    lengths.push_back((points[i + 1] - points[i]).norm());
+    total += lengths.back();
   }
-  return Trajectory(times, positions, velocities);
+  // Zero-length segments (repeated points) get a sliver of time, never a division by zero.
+  std::vector<double> segment_times;
+  for (double l : lengths) {
+    segment_times.push_back(duration * (total > 0.0 ? std::max(l / total, 1e-9) : 1.0 / lengths.size()));
+  }
+  return Polyline(points, segment_times, support_states, duration);
 }
 
 ProblemBuilder::ProblemBuilder(const ProblemSpec& spec, std::shared_ptr<const RobotModel> robot,

@@ -198,6 +198,15 @@ void ProblemSpec::Validate(const RobotModel& robot) const {
     Require(!initialization.waypoints.empty(), "initialization.waypoints",
             "`waypoints` initialisation needs at least one waypoint");
   }
+  if (initialization.kind == InitializationSpec::Kind::kPlanner) {
+    Require(!obstacles.empty(), "initialization.method",
+            "`planner` initialisation plans around obstacles: the config has none");
+    const SamplingPlannerOptions& p = initialization.planner;
+    Require(p.max_iterations >= 1 && p.max_iterations <= 10000000,
+            "initialization.planner.max_iterations", "must be an integer from 1 to 10000000");
+    RequireInRange(p.clearance, 0.0, 1.0, "initialization.planner.clearance");
+    RequireInRange(p.resolution, 1e-4, 1.0, "initialization.planner.resolution");
+  }
   for (size_t i = 0; i < initialization.waypoints.size(); ++i) {
     RequireJointVector(initialization.waypoints[i], n,
                        "initialization.waypoints." + std::to_string(i));
@@ -244,7 +253,12 @@ const char* ToString(SolverSpec::LinearSolver solver) {
 }
 
 const char* ToString(InitializationSpec::Kind kind) {
-  return kind == InitializationSpec::Kind::kWaypoints ? "waypoints" : "straight_line";
+  switch (kind) {
+    case InitializationSpec::Kind::kWaypoints: return "waypoints";
+    case InitializationSpec::Kind::kPlanner: return "planner";
+    case InitializationSpec::Kind::kStraightLine: break;
+  }
+  return "straight_line";
 }
 
 }  // namespace manipopt

@@ -15,6 +15,7 @@
 #include "kinematics/robot_model.h"
 #include "factors/obstacle_factor.h"
 #include "kinematics/signed_distance.h"
+#include "solver/sampling_planner.h"
 
 namespace manipopt {
 
@@ -86,9 +87,10 @@ struct LimitsSpec {
 };
 
 struct InitializationSpec {
-  enum class Kind { kStraightLine, kWaypoints };
+  enum class Kind { kStraightLine, kWaypoints, kPlanner };
   Kind kind = Kind::kStraightLine;
   std::vector<Eigen::VectorXd> waypoints;  ///< interior joint-space waypoints (kWaypoints)
+  SamplingPlannerOptions planner;          ///< OMPL RRT-Connect (kPlanner)
 };
 
 struct SolverSpec {

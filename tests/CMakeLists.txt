@@ -23,7 +23,8 @@ manipopt_test(factors_test
 manipopt_test(solver_test
   solver/json_writer_test.cc
   solver/config_loader_test.cc
-  solver/planner_test.cc)
+  solver/planner_test.cc
+  solver/collision_planner_test.cc)
 
 # The kinematics hot path compiled with Eigen's allocation guard: any heap allocation aborts.
 add_executable(no_allocation_test kinematics/no_allocation_test.cc

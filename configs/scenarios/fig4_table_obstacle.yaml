@@ -1,8 +1,9 @@
 # Fig. 4 of Marić et al. (IROS 2019): the UR10 swings from one side of a table to the other.
-# The straight line in joint space sweeps the forearm through the table top, so the initial
-# trajectory is a collision-free detour over it that lifts the arm straight up, through the
-# elbow singularity (m = 3.5e-3 at the middle waypoint), as a motion planner's path may.
-description: UR10 around a table-shaped obstacle from a collision-free, near-singular initial path (paper Fig. 4)
+# The straight line in joint space sweeps the forearm through the table top; OMPL's RRT-Connect
+# (seeded, deterministic) finds a collision-free path over it, which passes close to the elbow
+# singularity (min m = 6.6e-5; a 1 cm/s tip motion along x needs up to 43 rad/s on it). The
+# optimiser keeps it collision-free and moves it away from the singularity.
+description: UR10 around a table-shaped obstacle from an RRT-Connect path (paper Fig. 4)
 robot:
   urdf: ../robots/ur10.urdf
 trajectory:
@@ -22,8 +23,8 @@ manipulability:
   covariance: 1.0e-4
   m_max: auto
   interpolated: true
-# The paper's prior at the fifth support state (t = 4.5 s... here 4 s), equal to the initial
-# trajectory there.
+# The paper's prior at the fifth support state (4 s here: 11 states over 10 s), equal to the
+# initial trajectory there.
 state_priors:
   - {index: 4, mean: initial, covariance: 1.0e-3}
 obstacles:   # a table: top and four legs, in front of the robot
@@ -37,10 +38,7 @@ collision:
   covariance: 1.0e-6
   interpolated: true
 initialization:
-  method: waypoints
-  waypoints:
-    - [0.7, -0.9, 0.6, -1.9, -1.5707963, 0.0]
-    - [0.0, -0.4, 0.0005, -1.5, -1.5707963, 0.0]
-    - [-0.7, -0.9, 0.6, -1.9, -1.5707963, 0.0]
+  method: planner
+  planner: {seed: 1, max_iterations: 20000, clearance: 0.02, resolution: 0.01}
 output:
   dt: 0.01

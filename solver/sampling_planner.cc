@@ -1,0 +1,122 @@
+// RRT-Connect through OMPL, made deterministic.
+#include "solver/sampling_planner.h"
+
+#include <cmath>
+#include <memory>
+
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/datastructures/NearestNeighborsLinear.h>
+#include <ompl/geometric/PathSimplifier.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/util/Console.h>
+
+#include "kinematics/collision_model.h"
+#include "kinematics/kinematics.h"
+
+namespace manipopt {
+namespace {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+// OMPL's classes keep their generators protected: these subclasses seed them.
+class SeededSampler : public ob::RealVectorStateSampler {
+ public:
+  SeededSampler(const ob::StateSpace* space, unsigned seed) : RealVectorStateSampler(space) {
+    rng_.setLocalSeed(seed);
+  }
+};
+
+class SeededRrtConnect : public og::RRTConnect {
+ public:
+  SeededRrtConnect(const ob::SpaceInformationPtr& si, unsigned seed) : RRTConnect(si) {
+    rng_.setLocalSeed(seed);
+  }
+};
+
+class SeededSimplifier : public og::PathSimplifier {
+ public:
+  SeededSimplifier(const ob::SpaceInformationPtr& si, unsigned seed) : PathSimplifier(si) {
+    rng_.setLocalSeed(seed);
+  }
+};
+
+Eigen::VectorXd ToVector(const ob::State* state, int n) {
+  const auto* values = state->as<ob::RealVectorStateSpace::StateType>()->values;
+  return Eigen::Map<const Eigen::VectorXd>(values, n);
+}
+
+}  // namespace
+
+SampledPath PlanCollisionFreePath(const RobotModel& robot, const CollisionScene& scene,
+                                  const Eigen::VectorXd& start, const Eigen::VectorXd& goal,
+                                  const SamplingPlannerOptions& options) {
+  // OMPL logs planner progress at INFO level on stderr; a library must stay quiet.
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  const int n = robot.num_joints();
+  auto space = std::make_shared<ob::RealVectorStateSpace>(n);
+  ob::RealVectorBounds bounds(n);
+  for (int j = 0; j < n; ++j) {
+    const Joint& joint = robot.joints()[j];
+    bounds.setLow(j, joint.has_position_limits() ? joint.lower : -M_PI);
+    bounds.setHigh(j, joint.has_position_limits() ? joint.upper : M_PI);
+  }
+  space->setBounds(bounds);
+  const unsigned seed = options.seed;
+  space->setStateSamplerAllocator(
+      [seed](const ob::StateSpace* s) { return std::make_shared<SeededSampler>(s, seed); });
+
+  og::SimpleSetup setup(space);
+  const ob::SpaceInformationPtr si = setup.getSpaceInformation();
+  auto data = std::make_shared<KinematicsData>(robot);
+  auto clearances = std::make_shared<std::vector<BodyClearance>>();
+  auto valid = [&robot, &scene, data, clearances, &options, n](const Eigen::VectorXd& q) {
+    ComputeForwardKinematics(robot, q, data.get());
+    ComputeClearances(robot, *data, scene.bodies, scene.obstacles, options.clearance, clearances.get());
+    for (const BodyClearance& c : *clearances) {
+      if (c.distance <= options.clearance) return false;
+    }
+    return true;
+  };
+  setup.setStateValidityChecker(
+      [&valid, n](const ob::State* state) { return valid(ToVector(state, n)); });
+  si->setStateValidityCheckingResolution(options.resolution / space->getMaximumExtent());
+
+  SampledPath result;
+  if (!valid(start)) {
+    result.message = "the start is within the planner's clearance of an obstacle";
+    return result;
+  }
+  if (!valid(goal)) {
+    result.message = "the goal is within the planner's clearance of an obstacle";
+    return result;
+  }
+  ob::ScopedState<> from(space), to(space);
+  for (int j = 0; j < n; ++j) {
+    from[j] = start[j];
+    to[j] = goal[j];
+  }
+  setup.setStartAndGoalStates(from, to);
+  auto planner = std::make_shared<SeededRrtConnect>(si, seed);
+  planner->setNearestNeighbors<ompl::NearestNeighborsLinear>();  // GNAT's pivots are random
+  setup.setPlanner(planner);
+  setup.setup();
+  long iterations = 0;
+  const ob::PlannerTerminationCondition stop(
+      [&iterations, &options] { return ++iterations > options.max_iterations; });
+  if (setup.solve(stop) != ob::PlannerStatus::EXACT_SOLUTION) {
+    result.message = "RRT-Connect found no collision-free path in " +
+                     std::to_string(options.max_iterations) + " iterations";
+    return result;
+  }
+  og::PathGeometric path = setup.getSolutionPath();
+  SeededSimplifier(si, seed).simplifyMax(path);
+  for (std::size_t i = 0; i < path.getStateCount(); ++i) {
+    result.points.push_back(ToVector(path.getState(i), n));
+  }
+  result.found = true;
+  return result;
+}
+
+}  // namespace manipopt

@@ -1,0 +1,36 @@
+// A collision-free joint-space path from OMPL's RRT-Connect, with the robot's collision bodies
+// and the scene's obstacles (FCL distances) as the validity checker, simplified by OMPL's
+// path simplifier. Seeded and deterministic: every random number generator involved is seeded
+// from the config, the tree uses exact nearest neighbours, and the planner stops after a fixed
+// number of iterations rather than a time.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "factors/obstacle_factor.h"
+#include "kinematics/robot_model.h"
+
+namespace manipopt {
+
+struct SamplingPlannerOptions {
+  unsigned seed = 1;
+  long max_iterations = 20000;  ///< RRT-Connect iterations before giving up
+  double clearance = 0.02;      ///< a state is valid if every body is this far from obstacles [m]
+  double resolution = 0.01;     ///< largest joint step between checked states on an edge [rad]
+};
+
+struct SampledPath {
+  bool found = false;
+  std::string message;                  ///< why not, when not found
+  std::vector<Eigen::VectorXd> points;  ///< start, …, goal (found only)
+};
+
+/// \brief Plans from start to goal within the joint limits (±π for unlimited joints).
+SampledPath PlanCollisionFreePath(const RobotModel& robot, const CollisionScene& scene,
+                                  const Eigen::VectorXd& start, const Eigen::VectorXd& goal,
+                                  const SamplingPlannerOptions& options);
+
+}  // namespace manipopt

@@ -1,0 +1,128 @@
+// The Fig. 4 scenario and the collision machinery around the planner: what the issue asks it to
+// show, asserted; the dense check; the RRT-Connect initialisation's determinism.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "solver/collision_check.h"
+#include "solver/config_loader.h"
+#include "solver/planner.h"
+#include "solver/problem_builder.h"
+#include "solver/sampling_planner.h"
+
+namespace manipopt {
+namespace {
+
+std::string Scenario(const std::string& name) {
+  return std::string(MANIPOPT_SOURCE_DIR) + "/configs/scenarios/" + name + ".yaml";
+}
+
+PlanResult Solve(const std::string& scenario, const std::vector<std::string>& overrides = {}) {
+  const LoadedProblem loaded = LoadProblem(Scenario(scenario), overrides);
+  return Planner(loaded.spec, loaded.robot).Plan();
+}
+
+const Requirement* Find(const Report& r, const std::string& name) {
+  for (const Requirement& q : r.requirements) {
+    if (q.name == name) return &q;
+  }
+  return nullptr;
+}
+
+// What Fig. 4 must show: collision-free by the dense check, min m and min σ_min above the
+// initial's, and the joint speed for 1 cm/s tip motion cut at least tenfold at its worst.
+void ExpectFig4Behaviour(const Report& r) {
+  EXPECT_EQ(r.status, "solved") << r.termination;
+  for (const Requirement& q : r.requirements) EXPECT_TRUE(q.met) << q.name << ": " << q.detail;
+  ASSERT_TRUE(r.collision_checked);
+  EXPECT_GT(r.min_clearance_initial, 0.0);  // the initial path is collision-free too
+  EXPECT_GT(r.min_clearance_optimized, 0.0);
+  EXPECT_GT(r.manipulability_optimized.min, r.manipulability_initial.min);
+  EXPECT_GT(r.sigma_min_optimized.min, r.sigma_min_initial.min);
+  EXPECT_GT(r.tip_speed_joint_initial, 10.0 * r.tip_speed_joint_optimized);
+  ASSERT_NE(Find(r, "collision_free"), nullptr);
+}
+
+TEST(CollisionPlannerTest, Fig4FromRrtConnectIsCollisionFreeAndLeavesTheSingularity) {
+  const PlanResult result = Solve("fig4_table_obstacle");
+  ExpectFig4Behaviour(result.report);
+  ASSERT_NE(Find(result.report, "initial_path_found"), nullptr);
+  EXPECT_TRUE(Find(result.report, "initial_path_found")->met);
+}
+
+TEST(CollisionPlannerTest, Fig4FromHandMadePathIsCollisionFreeAndLeavesTheSingularity) {
+  const PlanResult result = Solve("fig4_table_obstacle_waypoints");
+  ExpectFig4Behaviour(result.report);
+  EXPECT_GT(result.report.tip_speed_joint_initial, 150.0);  // the paper's "> 150 rad/s"
+  // The clearance column is in the outputs, finite everywhere.
+  ASSERT_EQ(result.optimized_samples.clearance.size(), result.optimized_samples.times.size());
+  for (double c : result.optimized_samples.clearance) ASSERT_TRUE(std::isfinite(c));
+}
+
+TEST(CollisionPlannerTest, ACollidingResultFailsTheCollisionRequirement) {
+  // Without obstacle factors and from the straight line, the forearm sweeps through the table.
+  const PlanResult result = Solve("fig4_table_obstacle", {"initialization=straight_line",
+                                                          "collision.covariance=1e15"});
+  const Requirement* q = Find(result.report, "collision_free");
+  ASSERT_NE(q, nullptr);
+  EXPECT_FALSE(q->met);
+  EXPECT_LT(result.report.min_clearance_optimized, 0.0);
+  EXPECT_NE(q->detail.find("table_top"), std::string::npos) << q->detail;
+  EXPECT_EQ(result.report.status, "requirements_not_met");
+}
+
+TEST(CollisionPlannerTest, DenseCheckFindsAThinObstacleBetweenOutputSamples) {
+  // A straight line whose forearm crosses the 5 cm table top: with output samples 1 s apart the
+  // crossing falls between them, and only the step-bounded refinement sees it.
+  const LoadedProblem loaded = LoadProblem(Scenario("fig4_table_obstacle"),
+                                           {"initialization=straight_line"});
+  const Trajectory line = InitialTrajectory(loaded.spec);
+  const CollisionScene scene = MakeCollisionScene(loaded.spec, *loaded.robot);
+  std::vector<double> coarse;
+  for (int k = 0; k <= 10; ++k) coarse.push_back(k);
+  const ClearanceCheck check = CheckClearance(line, *loaded.robot, scene, coarse, 0.005);
+  EXPECT_LT(check.min_clearance, 0.0);
+  EXPECT_GT(check.samples, 100);
+  EXPECT_EQ(check.obstacle, "table_top");
+  EXPECT_EQ(check.at_times.size(), coarse.size());
+  // Far from the table at the ends.
+  EXPECT_GT(check.at_times.front(), 0.2);
+  EXPECT_GT(check.at_times.back(), 0.2);
+}
+
+TEST(CollisionPlannerTest, RrtConnectIsDeterministicWithinAProcessAndBySeed) {
+  const LoadedProblem loaded = LoadProblem(Scenario("fig4_table_obstacle"));
+  const CollisionScene scene = MakeCollisionScene(loaded.spec, *loaded.robot);
+  SamplingPlannerOptions options = loaded.spec.initialization.planner;
+  const SampledPath a = PlanCollisionFreePath(*loaded.robot, scene, loaded.spec.start.position,
+                                              loaded.spec.goal.position, options);
+  const SampledPath b = PlanCollisionFreePath(*loaded.robot, scene, loaded.spec.start.position,
+                                              loaded.spec.goal.position, options);
+  ASSERT_TRUE(a.found) << a.message;
+  ASSERT_EQ(a.points.size(), b.points.size());
+  for (size_t i = 0; i < a.points.size(); ++i) EXPECT_EQ(a.points[i], b.points[i]);
+  EXPECT_EQ(a.points.front(), loaded.spec.start.position);
+  EXPECT_EQ(a.points.back(), loaded.spec.goal.position);
+  // Another seed, another (still valid) path.
+  options.seed = 7;
+  const SampledPath c = PlanCollisionFreePath(*loaded.robot, scene, loaded.spec.start.position,
+                                              loaded.spec.goal.position, options);
+  ASSERT_TRUE(c.found) << c.message;
+  bool same = c.points.size() == a.points.size();
+  for (size_t i = 0; same && i < a.points.size(); ++i) same = c.points[i] == a.points[i];
+  EXPECT_FALSE(same);
+}
+
+TEST(CollisionPlannerTest, PlannerReportsAStartInCollision) {
+  // A start with the forearm in the table top: no path, said so, and the solve goes on.
+  const PlanResult result = Solve("fig4_table_obstacle",
+                                  {"start.position=[0, -0.3, 1.2, -2.4, -1.5707963, 0]"});
+  const Requirement* q = Find(result.report, "initial_path_found");
+  ASSERT_NE(q, nullptr);
+  EXPECT_FALSE(q->met);
+  EXPECT_NE(q->detail.find("start"), std::string::npos) << q->detail;
+  EXPECT_EQ(result.report.status, "requirements_not_met");
+}
+
+}  // namespace
+}  // namespace manipopt
