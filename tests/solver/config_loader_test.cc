@@ -94,13 +94,81 @@ TEST(ConfigLoaderTest, ErrorsNameFileKeyAndLine) {
   ExpectError(Minimal("end_effector:\n  position: [1, 2]\n"), {"test.yaml:8", "end_effector.position", "3 values"});
   ExpectError(Minimal("end_effector:\n  position: [0.3, 0.7, 0.75]\n"), {"end_effector.index", "fixed"});
   ExpectError(Minimal("limits:\n  velocity_margin: 5\n"), {"limits.velocity_margin", "speed limit"});
-  ExpectError(Minimal("initialization: teleport\n"), {"test.yaml:7", "initialization", "straight_line or waypoints"});
+  ExpectError(Minimal("initialization: teleport\n"), {"test.yaml:7", "initialization", "straight_line, waypoints or planner"});
   ExpectError(Minimal("initialization: waypoints\n"), {"initialization.waypoints", "at least one"});
   ExpectError(Minimal("solver:\n  linear_solver: magic\n"), {"solver.linear_solver"});
   ExpectError(Minimal("limits:\n  max_velocity: [1, 2]\n"), {"test.yaml:8", "limits.max_velocity", "needs 6 values"});
   ExpectError(Minimal("trajectory:\n  qc: [[1, 0], [0, 1]]\n"), {"trajectory.qc", "6×6"});
   ExpectError(Minimal("trajectory:\n  qc: [[1, 2, 0, 0, 0, 0], [2, 1, 0, 0, 0, 0], [0, 0, 1, 0, 0, 0], [0, 0, 0, 1, 0, 0], [0, 0, 0, 0, 1, 0], [0, 0, 0, 0, 0, 1]]\n"),
               {"trajectory.qc", "positive definite"});
+}
+
+TEST(ConfigLoaderTest, ObstaclesCollisionAndPlannerKeysParse) {
+  const LoadedProblem p = Load(Minimal(
+      "obstacles:\n"
+      "  - {name: top, shape: box, size: [1, 2, 0.1], position: [1, 0, 0.5], rpy: [0, 0, 1.5707963]}\n"
+      "  - {shape: capsule, radius: 0.1, length: 0.4, quaternion: [0, 0, 0, 2]}\n"
+      "collision:\n"
+      "  epsilon: 0.1\n"
+      "  covariance: 1e-4\n"
+      "  interpolated: false\n"
+      "  bodies:\n"
+      "    - {link: forearm_link, shape: capsule, radius: 0.06, length: 0.5, position: [-0.3, 0, 0], rpy: [0, 1.5707963, 0]}\n"
+      "initialization: {method: planner, planner: {seed: 4, max_iterations: 500, clearance: 0.01}}\n"
+      "requirements: {min_clearance: 0.01}\n"));
+  ASSERT_EQ(p.spec.obstacles.size(), 2u);
+  EXPECT_EQ(p.spec.obstacles[0].name, "top");
+  EXPECT_EQ(p.spec.obstacles[1].name, "obstacle_1");  // the default name
+  EXPECT_EQ(p.spec.obstacles[0].shape.kind, Shape::Kind::kBox);
+  // rpy is URDF's: yaw π/2 turns x onto y.
+  EXPECT_NEAR((p.spec.obstacles[0].pose.linear() * Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitY()).norm(), 0.0, 1e-7);
+  EXPECT_TRUE(p.spec.obstacles[1].pose.linear().isIdentity(1e-12));  // normalised quaternion
+  EXPECT_DOUBLE_EQ(p.spec.collision.epsilon, 0.1);
+  EXPECT_FALSE(p.spec.collision.interpolated);
+  ASSERT_EQ(p.spec.collision.bodies.size(), 1u);
+  EXPECT_EQ(p.spec.collision.bodies[0].link, "forearm_link");
+  EXPECT_EQ(p.spec.initialization.kind, InitializationSpec::Kind::kPlanner);
+  EXPECT_EQ(p.spec.initialization.planner.seed, 4u);
+  EXPECT_EQ(p.spec.initialization.planner.max_iterations, 500);
+  EXPECT_DOUBLE_EQ(p.spec.requirements.min_clearance, 0.01);
+  EXPECT_TRUE(p.spec.CollisionActive());
+  // The config's bodies replace the URDF's.
+  EXPECT_EQ(MakeCollisionScene(p.spec, *p.robot).bodies.size(), 1u);
+  EXPECT_EQ(MakeCollisionScene(Load(Minimal()).spec, *p.robot).bodies.size(), 6u);
+}
+
+TEST(ConfigLoaderTest, ObstacleAndCollisionErrorsNameTheKey) {
+  ExpectError(Minimal("obstacles:\n  - {shape: cone, radius: 1}\n"), {"test.yaml:8", "obstacles.0.shape", "sphere, box"});
+  ExpectError(Minimal("obstacles:\n  - {shape: sphere}\n"), {"obstacles.0.radius", "required for a sphere"});
+  ExpectError(Minimal("obstacles:\n  - {shape: sphere, radius: 1, size: [1, 1, 1]}\n"), {"obstacles.0.size", "does not apply"});
+  ExpectError(Minimal("obstacles:\n  - {shape: box, size: [1, 1]}\n"), {"obstacles.0.size", "3 side lengths"});
+  ExpectError(Minimal("obstacles:\n  - {shape: box, size: [1, 0, 1]}\n"), {"obstacles.0.size", "from 1e-06"});
+  ExpectError(Minimal("obstacles:\n  - {shape: sphere, radius: 1, rpy: [0, 0, 0], quaternion: [0, 0, 0, 1]}\n"),
+              {"obstacles.0.quaternion", "not both"});
+  ExpectError(Minimal("obstacles:\n  - {shape: sphere, radius: 1, quaternion: [0, 0, 0, 0]}\n"), {"obstacles.0.quaternion", "zero"});
+  ExpectError(Minimal("obstacles:\n  - {shape: sphere, radius: 1, position: [0, 1]}\n"), {"obstacles.0.position", "3 values"});
+  ExpectError(Minimal("obstacles:\n  - {name: a, shape: sphere, radius: 1}\n  - {name: a, shape: sphere, radius: 2}\n"),
+              {"obstacles.1.name", "earlier"});
+  ExpectError(Minimal("obstacles:\n  - {shape: sphere, radius: 1, colour: red}\n"), {"obstacles.0.colour", "unknown key"});
+  ExpectError(Minimal("obstacles: {shape: sphere}\n"), {"obstacles", "must be a list"});
+  ExpectError(Minimal("collision:\n  epsilon: -1\n"), {"collision.epsilon", "from 0"});
+  ExpectError(Minimal("collision:\n  bodies:\n    - {link: nowhere, shape: sphere, radius: 0.1}\n"),
+              {"test.yaml:9", "collision.bodies.0.link", "not a link of the chain"});
+  ExpectError(Minimal("collision:\n  bodies:\n    - {link: forearm_link, shape: cylinder, radius: 0.1, length: 0.2}\n"),
+              {"collision.bodies.0.shape", "spheres or capsules"});
+  ExpectError(Minimal("initialization: planner\n"), {"initialization.method", "has none"});
+  ExpectError(Minimal("obstacles:\n  - {shape: sphere, radius: 0.1, position: [2, 2, 2]}\n"
+                      "initialization: {method: planner, planner: {max_iterations: 0}}\n"),
+              {"initialization.planner.max_iterations", "from 1"});
+  ExpectError(Minimal("initialization: {method: planner, planner: {speed: 3}}\n"),
+              {"initialization.planner.speed", "unknown key"});
+}
+
+TEST(ConfigLoaderTest, ObstaclesNeedCollisionGeometry) {
+  // The planar arm's URDF has no collision elements: obstacles without bodies are an error.
+  ExpectError("robot: {urdf: planar3.urdf}\nstart: {position: [0, 0, 0]}\ngoal: {position: [1, 0, 0]}\n"
+              "obstacles:\n  - {shape: sphere, radius: 0.1, position: [2, 2, 2]}\n",
+              {"collision.bodies", "no collision geometry"});
 }
 
 TEST(ConfigLoaderTest, WrongLengthsAndMissingPieces) {
