@@ -1,5 +1,5 @@
 // The Fig. 3 problem end to end and by phase (initialise, build, solve), and the linear solvers
-// side by side on it. Run:
+// side by side on it; the Fig. 4 problem with and without interpolated collision states. Run:
 //   build/bin/manipopt_bench_planner --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
 #include <string>
 
@@ -67,6 +67,39 @@ BENCHMARK_CAPTURE(BM_fig3_Plan, sparse_normal_cholesky,
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_fig3_Plan, no_interpolation,
                   std::vector<std::string>{"trajectory.interpolated_per_interval=0"})
+    ->Unit(benchmark::kMillisecond);
+
+// Fig. 4 (docs/results.md): Plan() end to end, RRT-Connect initialisation included; the counters
+// give the phases and the quality figures of the last run.
+void BM_fig4_Plan(benchmark::State& state, std::string scenario,
+                  std::vector<std::string> overrides) {
+  const LoadedProblem loaded = LoadProblem(
+      std::string(MANIPOPT_SOURCE_DIR) + "/configs/scenarios/" + scenario + ".yaml", overrides);
+  const Planner planner(loaded.spec, loaded.robot);
+  Report report;
+  for (auto _ : state) {
+    report = planner.Plan().report;
+    benchmark::ClobberMemory();
+  }
+  state.counters["init_ms"] = report.timing_ms.init;
+  state.counters["solve_ms"] = report.timing_ms.solve;
+  state.counters["lm_iterations"] = report.iterations;
+  state.counters["clearance"] = report.min_clearance_optimized;
+  state.counters["m_min"] = report.manipulability_optimized.min;
+  state.counters["tip_speed_ratio"] = report.tip_speed_joint_initial / report.tip_speed_joint_optimized;
+  state.counters["solved"] = report.status == "solved";
+}
+BENCHMARK_CAPTURE(BM_fig4_Plan, interpolated, std::string("fig4_table_obstacle"),
+                  std::vector<std::string>{})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_fig4_Plan, support_only, std::string("fig4_table_obstacle"),
+                  std::vector<std::string>{"collision.interpolated=false"})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_fig4_Plan, waypoints_interpolated, std::string("fig4_table_obstacle_waypoints"),
+                  std::vector<std::string>{})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_fig4_Plan, waypoints_support_only, std::string("fig4_table_obstacle_waypoints"),
+                  std::vector<std::string>{"collision.interpolated=false"})
     ->Unit(benchmark::kMillisecond);
 
 void BM_fig3_PhaseInit(benchmark::State& state) {

@@ -4,10 +4,14 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 #include "core/error.h"
+#include "kinematics/collision_model.h"
 #include "kinematics/inspection.h"
+#include "solver/config_loader.h"
+#include "solver/problem_spec.h"
 #include "solver/cli/arguments.h"
 #include "solver/cli/commands.h"
 #include "solver/json_writer.h"
@@ -17,11 +21,15 @@ namespace manipopt::cli {
 const char* const kInspectUsage =
     "usage: manipopt inspect --robot URDF [--base LINK] [--tip LINK]\n"
     "                        (--q \"v1,v2,...\" | --q-file FILE) [--json]\n"
+    "                        [--collision [--obstacles CONFIG.yaml]]\n"
     "  Prints the tip pose, manipulability indices (all, translational, rotational rows),\n"
     "  singular values, inverse condition number, whether q is within limits, and the joint\n"
     "  speed needed for a 1 cm/s tip motion along x, y and z (||J+ xdot||inf).\n"
     "  --q-file: one configuration per non-empty line ('#' starts a comment), values separated\n"
-    "  by commas or spaces. --json: one JSON object per configuration, in input order.\n";
+    "  by commas or spaces. --json: one JSON object per configuration, in input order.\n"
+    "  --collision: also lists the robot's collision bodies (the URDF's, or the config's\n"
+    "  collision.bodies) and, with --obstacles, the signed distance [m] of each body to each\n"
+    "  obstacle of that config at each q (negative in penetration).\n";
 
 namespace {
 
@@ -70,7 +78,55 @@ std::string Number(double value) {
   return buffer;
 }
 
-void PrintTable(const RobotModel& model, const std::vector<Inspection>& results) {
+// The bodies (and obstacles) `--collision` reports on, and the distance of every pair at q.
+struct CollisionView {
+  CollisionScene scene;
+  // distances[c][b * obstacles + o] for configuration c.
+  std::vector<std::vector<double>> distances;
+};
+
+CollisionView ViewCollisions(const Arguments& args, const RobotModel& model,
+                             const std::vector<Configuration>& configurations) {
+  CollisionView view;
+  if (args.Has("--obstacles")) {
+    const LoadedProblem loaded = LoadProblem(args.Get("--obstacles"));
+    for (const CollisionBodySpec& b : loaded.spec.collision.bodies) {
+      if (model.LinkIndex(b.link) < 0) {
+        throw Error("collision body link '" + b.link + "' is not on the --robot chain",
+                    args.Get("--obstacles"), "collision.bodies");
+      }
+    }
+    view.scene = MakeCollisionScene(loaded.spec, model);
+  } else {
+    view.scene.bodies = BodiesFromUrdf(model);
+  }
+  KinematicsData data(model);
+  for (const Configuration& c : configurations) {
+    ComputeForwardKinematics(model, c.q, &data);
+    std::vector<double> d;
+    for (const RobotBody& body : view.scene.bodies) {
+      const Eigen::Isometry3d pose = BodyPose(model, data, body);
+      for (const Obstacle& o : view.scene.obstacles) {
+        d.push_back(ComputeSignedDistance(body.geometry, pose, o.geometry, o.pose).distance);
+      }
+    }
+    view.distances.push_back(d);
+  }
+  return view;
+}
+
+std::string Describe(const RobotBody& body, const RobotModel& model) {
+  const Shape& s = body.geometry.shape;
+  char text[160];
+  std::snprintf(text, sizeof(text), "%s on %s, r %.4g m", ToString(s.kind),
+                model.links()[body.link].name.c_str(), s.radius);
+  std::string out = text;
+  if (s.kind == Shape::Kind::kCapsule) out += ", length " + Number(s.length) + " m";
+  return out;
+}
+
+void PrintTable(const RobotModel& model, const std::vector<Inspection>& results,
+                const CollisionView* collision) {
   constexpr int kLabelWidth = 38;
   constexpr int kColumnWidth = 15;
   std::printf("robot %s: %s -> %s, %d joints\n\n", model.name().c_str(), model.base_link().c_str(),
@@ -115,9 +171,27 @@ void PrintTable(const RobotModel& model, const std::vector<Inspection>& results)
     row(std::string("joint speed for 1 cm/s along ") + axes[i] + " [rad/s]",
         [i](const Inspection& r) { return Number(r.joint_speed_for_1cm_per_s[i]); });
   }
+  if (!collision) return;
+  const CollisionScene& scene = collision->scene;
+  std::printf("\ncollision bodies (%zu):\n", scene.bodies.size());
+  for (const RobotBody& body : scene.bodies) {
+    std::printf("  %-20s %s\n", body.name.c_str(), Describe(body, model).c_str());
+  }
+  if (scene.obstacles.empty()) return;
+  std::printf("\nsigned distance [m]\n");
+  const size_t obstacles = scene.obstacles.size();
+  for (size_t b = 0; b < scene.bodies.size(); ++b) {
+    for (size_t o = 0; o < obstacles; ++o) {
+      const std::string label = "  " + scene.bodies[b].name + " - " + scene.obstacles[o].name;
+      row(label, [&, c = 0](const Inspection&) mutable {
+        return Number(collision->distances[c++][b * obstacles + o]);
+      });
+    }
+  }
 }
 
-void PrintJson(const Inspection& r) {
+void PrintJson(const Inspection& r, const RobotModel& model, const CollisionView* collision,
+               size_t index) {
   std::ostringstream out;
   JsonWriter json(out);
   json.BeginObject();
@@ -138,6 +212,29 @@ void PrintJson(const Inspection& r) {
   json.Key("manipulability_gradient").Array(r.manipulability_gradient);
   // null where the motion is impossible (the direction leaves the range of J).
   json.Key("joint_speed_for_1cm_per_s").Array(r.joint_speed_for_1cm_per_s);
+  if (collision) {
+    const CollisionScene& scene = collision->scene;
+    json.Key("collision_bodies").BeginArray();
+    for (const RobotBody& body : scene.bodies) {
+      const Shape& shape = body.geometry.shape;
+      json.BeginObject().Key("name").Value(body.name);
+      json.Key("link").Value(model.links()[body.link].name);
+      json.Key("shape").Value(std::string(ToString(shape.kind)));
+      json.Key("radius").Value(shape.radius).Key("length").Value(shape.length);
+      json.EndObject();
+    }
+    json.EndArray();
+    json.Key("signed_distances").BeginArray();
+    const size_t obstacles = scene.obstacles.size();
+    for (size_t b = 0; b < scene.bodies.size(); ++b) {
+      for (size_t o = 0; o < obstacles; ++o) {
+        json.BeginObject().Key("body").Value(scene.bodies[b].name);
+        json.Key("obstacle").Value(scene.obstacles[o].name);
+        json.Key("distance").Value(collision->distances[index][b * obstacles + o]).EndObject();
+      }
+    }
+    json.EndArray();
+  }
   json.EndObject();
   std::cout << out.str() << '\n';
 }
@@ -145,8 +242,8 @@ void PrintJson(const Inspection& r) {
 }  // namespace
 
 int RunInspect(const std::vector<std::string>& argv) {
-  const Arguments args(argv, {"--robot", "--base", "--tip", "--q", "--q-file"},
-                       {"--json", "--help"});
+  const Arguments args(argv, {"--robot", "--base", "--tip", "--q", "--q-file", "--obstacles"},
+                       {"--json", "--help", "--collision"});
   if (args.Has("--help")) {
     std::cout << kInspectUsage;
     return 0;
@@ -156,14 +253,20 @@ int RunInspect(const std::vector<std::string>& argv) {
   if (args.Has("--q") == args.Has("--q-file")) throw Error("give exactly one of --q and --q-file");
   const RobotModel model =
       RobotModel::FromUrdfFile(args.Get("--robot"), args.Get("--base"), args.Get("--tip"));
+  if (args.Has("--obstacles") && !args.Has("--collision")) {
+    throw Error("needs --collision", "", "--obstacles");
+  }
+  const std::vector<Configuration> configurations = ReadConfigurations(args, model.num_joints());
   std::vector<Inspection> results;
-  for (const Configuration& c : ReadConfigurations(args, model.num_joints())) {
-    results.push_back(Inspect(model, c.q));
+  for (const Configuration& c : configurations) results.push_back(Inspect(model, c.q));
+  std::unique_ptr<CollisionView> collision;
+  if (args.Has("--collision")) {
+    collision = std::make_unique<CollisionView>(ViewCollisions(args, model, configurations));
   }
   if (args.Has("--json")) {
-    for (const Inspection& r : results) PrintJson(r);
+    for (size_t i = 0; i < results.size(); ++i) PrintJson(results[i], model, collision.get(), i);
   } else {
-    PrintTable(model, results);
+    PrintTable(model, results, collision.get());
   }
   return 0;
 }
