@@ -3,21 +3,34 @@
 // must end in manipopt::Error, which is caught here; anything else escapes and fails.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "core/error.h"
+#include "kinematics/collision_model.h"
 #include "kinematics/robot_model.h"
 #include "solver/config_loader.h"
+#include "solver/problem_spec.h"
 
 namespace manipopt::fuzz {
 
-/// A config as YAML text; relative URDF paths resolve against `robots_dir`.
+/// A config as YAML text; relative URDF paths resolve against `robots_dir`. A config that
+/// loads also has its collision scene built and every body's clearance computed at the start
+/// configuration (FCL and the closed forms on whatever shapes and poses the input gives).
 inline void LoadConfig(const uint8_t* data, size_t size, const std::string& robots_dir) {
   try {
-    LoadProblemFromString(std::string(reinterpret_cast<const char*>(data), size), "fuzz.yaml",
-                          robots_dir);
+    const LoadedProblem loaded = LoadProblemFromString(
+        std::string(reinterpret_cast<const char*>(data), size), "fuzz.yaml", robots_dir);
+    if (!loaded.spec.CollisionActive()) return;
+    const CollisionScene scene = MakeCollisionScene(loaded.spec, *loaded.robot);
+    KinematicsData kinematics(*loaded.robot);
+    ComputeForwardKinematics(*loaded.robot, loaded.spec.start.position, &kinematics);
+    std::vector<BodyClearance> clearances;
+    ComputeClearances(*loaded.robot, kinematics, scene.bodies, scene.obstacles, INFINITY,
+                      &clearances);
   } catch (const Error&) {
   }
 }

@@ -4,14 +4,28 @@
      conventional URDF layout: base_link (X forward), a pi yaw to base_link_inertia, tip tool0
      (coincides with wrist_3_link; the flange/tool0 pair composes to identity). -->
 <robot name="ur10">
+  <!-- Collision bodies: cylinders (read as the capsules around them) along each link's tube
+       in this zero-offset DH layout, radii from the UR10's housings; docs/collision.md. -->
   <link name="base_link"/>
   <link name="base_link_inertia"/>
-  <link name="shoulder_link"/>
-  <link name="upper_arm_link"/>
-  <link name="forearm_link"/>
-  <link name="wrist_1_link"/>
-  <link name="wrist_2_link"/>
-  <link name="wrist_3_link"/>
+  <link name="shoulder_link">
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><cylinder radius="0.09" length="0.18"/></geometry></collision>
+  </link>
+  <link name="upper_arm_link">
+    <collision><origin xyz="-0.306 0 0" rpy="0 1.5707963 0"/><geometry><cylinder radius="0.075" length="0.612"/></geometry></collision>
+  </link>
+  <link name="forearm_link">
+    <collision><origin xyz="-0.28615 0 0" rpy="0 1.5707963 0"/><geometry><cylinder radius="0.06" length="0.5723"/></geometry></collision>
+  </link>
+  <link name="wrist_1_link">
+    <collision><origin xyz="0 -0.05785 0" rpy="1.5707963 0 0"/><geometry><cylinder radius="0.055" length="0.1157"/></geometry></collision>
+  </link>
+  <link name="wrist_2_link">
+    <collision><origin xyz="0 0.0461 0" rpy="1.5707963 0 0"/><geometry><cylinder radius="0.055" length="0.0922"/></geometry></collision>
+  </link>
+  <link name="wrist_3_link">
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.05"/></geometry></collision>
+  </link>
   <link name="flange"/>
   <link name="tool0"/>
   <joint name="base_link-base_link_inertia" type="fixed">
