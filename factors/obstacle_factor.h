@@ -3,6 +3,8 @@
 // r_b = max(0, ε − d_b)/σ_obs with d_b the body's signed distance to its nearest obstacle, and
 // ∂r_b/∂θ = −nᵀ J_p(w)/σ_obs when the hinge is active (w the witness point on the body, n the
 // direction of increasing distance, J_p the translational Jacobian of w fixed to its link).
+// Then one residual per self-collision pair (a, b), the same hinge on their distance, with
+// ∂d/∂θ = nᵀ (J_p,a(w_a) − J_p,b(w_b)).
 #pragma once
 
 #include <memory>
@@ -23,6 +25,7 @@ struct ObstacleHinge {
 struct CollisionScene {
   std::vector<RobotBody> bodies;
   std::vector<Obstacle> obstacles;
+  std::vector<std::pair<int, int>> self_pairs;  ///< body index pairs checked for self-collision
 };
 
 class ObstacleFactor : public PointFactor {
@@ -46,7 +49,9 @@ class ObstacleFactor : public PointFactor {
   // distance queries. Sized once.
   struct Memo {
     JointVector theta;
+    bool valid = false;
     std::vector<BodyClearance> clearances;
+    std::vector<PairClearance> pairs;
   };
   mutable std::vector<Memo> memos_;
 };

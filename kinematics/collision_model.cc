@@ -67,4 +67,24 @@ void ComputeClearances(const RobotModel& model, const KinematicsData& data,
   }
 }
 
+void ComputePairClearances(const RobotModel& model, const KinematicsData& data,
+                           const std::vector<RobotBody>& bodies,
+                           const std::vector<std::pair<int, int>>& pairs, double range,
+                           std::vector<PairClearance>* clearances) {
+  clearances->assign(pairs.size(), PairClearance());
+  for (size_t k = 0; k < pairs.size(); ++k) {
+    const RobotBody& a = bodies[pairs[k].first];
+    const RobotBody& b = bodies[pairs[k].second];
+    const Eigen::Isometry3d pose_a = BodyPose(model, data, a), pose_b = BodyPose(model, data, b);
+    const double spheres = (pose_a.translation() - pose_b.translation()).norm() -
+                           a.geometry.shape.BoundingRadius() - b.geometry.shape.BoundingRadius();
+    if (spheres > range) continue;
+    PairClearance& c = (*clearances)[k];
+    const SignedDistance d = ComputeBodyDistance(a.geometry, pose_a, b.geometry, pose_b, &c.point_b);
+    c.distance = d.distance;
+    c.point_a = d.point;
+    c.direction = d.direction;
+  }
+}
+
 }  // namespace manipopt

@@ -4,6 +4,7 @@
 
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "kinematics/kinematics.h"
@@ -52,6 +53,22 @@ void ComputeClearances(const RobotModel& model, const KinematicsData& data,
                        const std::vector<RobotBody>& bodies,
                        const std::vector<Obstacle>& obstacles, double range,
                        std::vector<BodyClearance>* clearances);
+
+/// \brief The clearance between two robot bodies (self-collision).
+struct PairClearance {
+  double distance = std::numeric_limits<double>::infinity();  ///< +inf: not within range
+  Eigen::Vector3d point_a = Eigen::Vector3d::Zero();    ///< witness on body a (world)
+  Eigen::Vector3d point_b = Eigen::Vector3d::Zero();    ///< witness on body b (world)
+  Eigen::Vector3d direction = Eigen::Vector3d::Zero();  ///< moving a along it increases distance
+};
+
+/// \brief The clearance of each body pair (indices into bodies) at the configuration in
+/// `data`; pairs whose bounding spheres are farther apart than `range` keep +inf.
+/// \param[out] clearances resized to pairs.size().
+void ComputePairClearances(const RobotModel& model, const KinematicsData& data,
+                           const std::vector<RobotBody>& bodies,
+                           const std::vector<std::pair<int, int>>& pairs, double range,
+                           std::vector<PairClearance>* clearances);
 
 /// The world pose of a body at the configuration in `data`.
 Eigen::Isometry3d BodyPose(const RobotModel& model, const KinematicsData& data,

@@ -159,17 +159,41 @@ double PointSignedDistance(const Shape& shape, const Eigen::Vector3d& p,
   return 0.0;
 }
 
-SignedDistance ComputeSignedDistance(const BodyGeometry& body, const Eigen::Isometry3d& body_pose,
-                                     const Geometry& obstacle,
-                                     const Eigen::Isometry3d& obstacle_pose) {
-  const double radius = body.shape.radius;
+namespace {
+
+fcl::DistanceRequestd PreciseRequest() {
   fcl::DistanceRequestd request(/*enable_nearest_points=*/true);
   request.gjk_solver_type = fcl::GST_LIBCCD;
   // FCL's default GJK tolerance (1e-6) leaves distance errors of ~2e-6, visible in the
   // obstacle factor's finite-difference checks; at 1e-10 they are ~1e-10.
   request.distance_tolerance = 1e-10;
+  return request;
+}
+
+}  // namespace
+
+SignedDistance ComputeBodyDistance(const BodyGeometry& a, const Eigen::Isometry3d& pose_a,
+                                   const BodyGeometry& b, const Eigen::Isometry3d& pose_b,
+                                   Eigen::Vector3d* point_b) {
   fcl::DistanceResultd result;
-  fcl::distance(body.core.fcl.get(), body_pose, obstacle.fcl.get(), obstacle_pose, request, result);
+  fcl::distance(a.core.fcl.get(), pose_a, b.core.fcl.get(), pose_b, PreciseRequest(), result);
+  SignedDistance d;
+  // Points and segments: FCL's closed forms, exact; the distance is 0 (or −1) when they meet.
+  const double core = std::max(result.min_distance, 0.0);
+  d.distance = core - a.shape.radius - b.shape.radius;
+  d.point = result.nearest_points[0];
+  *point_b = result.nearest_points[1];
+  d.direction = core > 1e-9 ? Eigen::Vector3d((d.point - *point_b) / core) : Eigen::Vector3d::Zero();
+  return d;
+}
+
+SignedDistance ComputeSignedDistance(const BodyGeometry& body, const Eigen::Isometry3d& body_pose,
+                                     const Geometry& obstacle,
+                                     const Eigen::Isometry3d& obstacle_pose) {
+  const double radius = body.shape.radius;
+  fcl::DistanceResultd result;
+  fcl::distance(body.core.fcl.get(), body_pose, obstacle.fcl.get(), obstacle_pose,
+                PreciseRequest(), result);
   SignedDistance d;
   // Separated by more than rounding: FCL's distance and witness points are exact.
   if (result.min_distance > 1e-9) {

@@ -77,6 +77,14 @@ SignedDistance ComputeSignedDistance(const BodyGeometry& body, const Eigen::Isom
                                      const Geometry& obstacle,
                                      const Eigen::Isometry3d& obstacle_pose);
 
+/// \brief Distance between two robot bodies (for self-collision), from their cores' exact
+/// distance in FCL less both radii. `point` is on A's core, `point_b` on B's, and `direction`
+/// the direction in which moving A increases the distance (moving B along −direction does).
+/// Where the cores meet (penetration deeper than the radii allow for) the direction is zero.
+SignedDistance ComputeBodyDistance(const BodyGeometry& a, const Eigen::Isometry3d& pose_a,
+                                   const BodyGeometry& b, const Eigen::Isometry3d& pose_b,
+                                   Eigen::Vector3d* point_b);
+
 /// \brief Signed distance of a point (obstacle frame) to a shape, and its gradient: the
 /// closed forms used in penetration, exposed for tests.
 double PointSignedDistance(const Shape& shape, const Eigen::Vector3d& point,

@@ -31,6 +31,7 @@ ClearanceCheck CheckClearance(const Trajectory& trajectory, const RobotModel& ro
   ClearanceCheck check;
   KinematicsData data(robot);
   std::vector<BodyClearance> clearances;
+  std::vector<PairClearance> pairs;
   std::vector<Eigen::Vector3d> previous_points, points;
   Eigen::VectorXd q, v, a;
   constexpr double kAll = std::numeric_limits<double>::infinity();
@@ -41,14 +42,24 @@ ClearanceCheck CheckClearance(const Trajectory& trajectory, const RobotModel& ro
     ComputeClearances(robot, data, scene.bodies, scene.obstacles, kAll, &clearances);
     ++check.samples;
     double least = kAll;
-    for (size_t b = 0; b < clearances.size(); ++b) {
-      least = std::min(least, clearances[b].distance);
-      if (clearances[b].distance < check.min_clearance) {
-        check.min_clearance = clearances[b].distance;
+    auto update = [&](double distance, const std::string& body, const std::string& other) {
+      least = std::min(least, distance);
+      if (distance < check.min_clearance) {
+        check.min_clearance = distance;
         check.time = t;
-        check.body = scene.bodies[b].name;
-        check.obstacle = scene.obstacles[clearances[b].obstacle].name;
+        check.body = body;
+        check.obstacle = other;
       }
+    };
+    for (size_t b = 0; b < clearances.size(); ++b) {
+      if (clearances[b].obstacle < 0) continue;
+      update(clearances[b].distance, scene.bodies[b].name,
+             scene.obstacles[clearances[b].obstacle].name);
+    }
+    ComputePairClearances(robot, data, scene.bodies, scene.self_pairs, kAll, &pairs);
+    for (size_t k = 0; k < pairs.size(); ++k) {
+      update(pairs[k].distance, scene.bodies[scene.self_pairs[k].first].name,
+             scene.bodies[scene.self_pairs[k].second].name + " (self)");
     }
     return least;
   };

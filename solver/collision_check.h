@@ -16,7 +16,7 @@ struct ClearanceCheck {
   double min_clearance = std::numeric_limits<double>::infinity();
   double time = 0.0;     ///< where the minimum is [s]
   std::string body;      ///< and between which body
-  std::string obstacle;  ///< and which obstacle
+  std::string obstacle;  ///< and which obstacle (or "<body> (self)" for a self-collision pair)
   long samples = 0;      ///< configurations checked
   /// The least clearance over bodies at each of `times`.
   std::vector<double> at_times;

@@ -419,7 +419,19 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
 
   if (const YAML::Node c = root["collision"]) {
     const std::string k = "collision";
-    r.Keys(c, k, {"enabled", "epsilon", "covariance", "interpolated", "bodies", "check_step"});
+    r.Keys(c, k, {"enabled", "epsilon", "covariance", "interpolated", "bodies", "check_step",
+                  "self_pairs"});
+    if (const YAML::Node pairs = c["self_pairs"]) {
+      if (!pairs.IsSequence()) r.Fail(pairs, k + ".self_pairs", "must be a list of [link, link] pairs");
+      for (size_t i = 0; i < pairs.size(); ++i) {
+        const std::string pk = k + ".self_pairs." + std::to_string(i);
+        if (!pairs[i].IsSequence() || pairs[i].size() != 2) {
+          r.Fail(pairs[i], pk, "must be a pair of link names: [link, link]");
+        }
+        spec.collision.self_pairs.emplace_back(r.String(pairs[i][0], pk + ".0"),
+                                               r.String(pairs[i][1], pk + ".1"));
+      }
+    }
     CollisionSpec& s = spec.collision;
     if (c["enabled"]) s.enabled = r.Bool(c["enabled"], k + ".enabled");
     if (c["epsilon"]) s.epsilon = r.Number(c["epsilon"], k + ".epsilon");

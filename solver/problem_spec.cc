@@ -183,17 +183,48 @@ void ProblemSpec::Validate(const RobotModel& robot) const {
   }
   Require(collision.bodies.size() <= size_t(kMaxResidualsPerPoint), "collision.bodies",
           "more than " + std::to_string(kMaxResidualsPerPoint) + " bodies");
+  for (size_t i = 0; i < collision.self_pairs.size(); ++i) {
+    const std::string key = "collision.self_pairs." + std::to_string(i);
+    const auto& [first, second] = collision.self_pairs[i];
+    const int a = robot.LinkIndex(first), b = robot.LinkIndex(second);
+    for (const std::string* name : {&first, &second}) {
+      Require(robot.LinkIndex(*name) >= 0, key,
+              "'" + *name + "' is not a link of the chain from '" + robot.base_link() + "' to '" +
+                  robot.tip_link() + "'");
+    }
+    const int joints_apart = std::abs(robot.links()[a].joint - robot.links()[b].joint);
+    Require(joints_apart >= 2, key,
+            "'" + first + "' and '" + second + "' are " +
+                (joints_apart == 0 ? "one rigid body" : "adjacent (one joint apart)") +
+                ": self-collision pairs must be at least two joints apart");
+  }
   if (CollisionActive() && collision.bodies.empty()) {
     size_t urdf_bodies = 0;
     for (const Link& link : robot.links()) urdf_bodies += link.collisions.size();
     Require(urdf_bodies > 0, "collision.bodies",
-            "there are obstacles but the URDF gives the chain no collision geometry (spheres, "
+            "collision is on but the URDF gives the chain no collision geometry (spheres, "
             "boxes or cylinders); give bodies here or set collision.enabled: false");
     Require(urdf_bodies <= size_t(kMaxResidualsPerPoint), "collision.bodies",
             "the URDF gives more than " + std::to_string(kMaxResidualsPerPoint) +
                 " collision bodies; give fewer here");
   }
 
+  if (CollisionActive()) {
+    const CollisionScene scene = MakeCollisionScene(*this, robot);
+    Require(scene.bodies.size() + scene.self_pairs.size() <= size_t(kMaxResidualsPerPoint),
+            "collision.self_pairs",
+            "bodies plus body pairs exceed " + std::to_string(kMaxResidualsPerPoint) +
+                " (one hinge residual each per point)");
+    for (size_t i = 0; i < collision.self_pairs.size(); ++i) {
+      bool paired = false;
+      for (const auto& [a, b] : scene.self_pairs) {
+        paired = paired || (scene.bodies[a].link == robot.LinkIndex(collision.self_pairs[i].first) &&
+                            scene.bodies[b].link == robot.LinkIndex(collision.self_pairs[i].second));
+      }
+      Require(paired, "collision.self_pairs." + std::to_string(i),
+              "a link of this pair has no collision body");
+    }
+  }
   if (initialization.kind == InitializationSpec::Kind::kWaypoints) {
     Require(!initialization.waypoints.empty(), "initialization.waypoints",
             "`waypoints` initialisation needs at least one waypoint");
@@ -239,6 +270,16 @@ CollisionScene MakeCollisionScene(const ProblemSpec& spec, const RobotModel& rob
     }
   }
   for (const ObstacleSpec& o : spec.obstacles) scene.obstacles.emplace_back(o.name, o.shape, o.pose);
+  for (const auto& [first, second] : spec.collision.self_pairs) {
+    const int a = robot.LinkIndex(first), b = robot.LinkIndex(second);
+    for (size_t i = 0; i < scene.bodies.size(); ++i) {
+      for (size_t j = 0; j < scene.bodies.size(); ++j) {
+        if (scene.bodies[i].link == a && scene.bodies[j].link == b) {
+          scene.self_pairs.emplace_back(static_cast<int>(i), static_cast<int>(j));
+        }
+      }
+    }
+  }
   return scene;
 }
 

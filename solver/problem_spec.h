@@ -7,6 +7,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -130,6 +131,9 @@ struct CollisionSpec {
   bool interpolated = true;   ///< also on the interpolated states
   /// Bodies replacing the URDF's collision elements; empty: the URDF's.
   std::vector<CollisionBodySpec> bodies;
+  /// Link pairs checked for self-collision (every body of one against every body of the
+  /// other); the links must be moved by joints at least two apart.
+  std::vector<std::pair<std::string, std::string>> self_pairs;
   /// The dense check samples finely enough that no body point moves farther than this [m].
   double check_step = 0.005;
 };
@@ -172,7 +176,9 @@ struct ProblemSpec {
     return limits.max_velocity.size() == 1 ? limits.max_velocity[0] : limits.max_velocity[j];
   }
   /// True when obstacle factors and the collision check apply.
-  bool CollisionActive() const { return collision.enabled && !obstacles.empty(); }
+  bool CollisionActive() const {
+    return collision.enabled && (!obstacles.empty() || !collision.self_pairs.empty());
+  }
   /// Qc as an n×n matrix.
   Eigen::MatrixXd QcMatrix(int num_joints) const;
 };

@@ -70,11 +70,16 @@ SampledPath PlanCollisionFreePath(const RobotModel& robot, const CollisionScene&
   og::SimpleSetup setup(space);
   const ob::SpaceInformationPtr si = setup.getSpaceInformation();
   auto data = std::make_shared<KinematicsData>(robot);
-  auto clearances = std::make_shared<std::vector<BodyClearance>>();
-  auto valid = [&robot, &scene, data, clearances, &options, n](const Eigen::VectorXd& q) {
+  std::vector<BodyClearance> clearances;
+  std::vector<PairClearance> pairs;
+  auto valid = [&](const Eigen::VectorXd& q) {
     ComputeForwardKinematics(robot, q, data.get());
-    ComputeClearances(robot, *data, scene.bodies, scene.obstacles, options.clearance, clearances.get());
-    for (const BodyClearance& c : *clearances) {
+    ComputeClearances(robot, *data, scene.bodies, scene.obstacles, options.clearance, &clearances);
+    ComputePairClearances(robot, *data, scene.bodies, scene.self_pairs, options.clearance, &pairs);
+    for (const BodyClearance& c : clearances) {
+      if (c.distance <= options.clearance) return false;
+    }
+    for (const PairClearance& c : pairs) {
       if (c.distance <= options.clearance) return false;
     }
     return true;

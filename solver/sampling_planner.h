@@ -1,5 +1,5 @@
-// A collision-free joint-space path from OMPL's RRT-Connect, with the robot's collision bodies
-// and the scene's obstacles (FCL distances) as the validity checker, simplified by OMPL's
+// A collision-free joint-space path from OMPL's RRT-Connect, with the robot's collision bodies,
+// the scene's obstacles and its self-collision pairs (FCL distances) as the validity checker, simplified by OMPL's
 // path simplifier. Seeded and deterministic: every random number generator involved is seeded
 // from the config, the tree uses exact nearest neighbours, and the planner stops after a fixed
 // number of iterations rather than a time.
@@ -18,7 +18,7 @@ namespace manipopt {
 struct SamplingPlannerOptions {
   unsigned seed = 1;
   long max_iterations = 20000;  ///< RRT-Connect iterations before giving up
-  double clearance = 0.02;      ///< a state is valid if every body is this far from obstacles [m]
+  double clearance = 0.02;      ///< valid: every body this far from obstacles and its pairs [m]
   double resolution = 0.01;     ///< largest joint step between checked states on an edge [rad]
 };
 

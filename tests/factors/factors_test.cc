@@ -323,5 +323,58 @@ TEST_F(ObstacleFactorTest, InterpolatedJacobianChainsThroughBothStates) {
   ExpectJacobiansMatchNumeric(factor, blocks, 1e-6);
 }
 
+// Self-collision: a sphere on the wrist and a capsule on the upper arm, with the elbow folded so
+// that they come close; the sphere's radius sets the gap.
+class SelfCollisionFactorTest : public ::testing::Test {
+ protected:
+  Eigen::VectorXd Folded(double elbow) const {
+    Eigen::VectorXd q(6);
+    q << 0.3, -1.0, elbow, -1.0, 1.2, 0.4;
+    return q;
+  }
+  // The scene whose wrist sphere is `gap` from the upper-arm capsule at q (radius 0.075).
+  std::shared_ptr<const CollisionScene> SceneWithGap(const Eigen::VectorXd& q, double gap) {
+    const int upper_arm = robot_->LinkIndex("upper_arm_link"), wrist = robot_->LinkIndex("wrist_3_link");
+    Eigen::Isometry3d along = Eigen::Isometry3d::Identity();
+    along.translation() << -0.306, 0, 0;
+    along.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    const RobotBody arm("upper_arm", upper_arm, along, Shape::Capsule(0.075, 0.612));
+    KinematicsData data(*robot_);
+    ComputeForwardKinematics(*robot_, q, &data);
+    Eigen::Vector3d unused;
+    const RobotBody probe("probe", wrist, Eigen::Isometry3d::Identity(), Shape::Sphere(0.0));
+    const double core = ComputeBodyDistance(probe.geometry, BodyPose(*robot_, data, probe),
+                                            arm.geometry, BodyPose(*robot_, data, arm), &unused)
+                            .distance + 0.075;
+    auto scene = std::make_shared<CollisionScene>();
+    scene->bodies = {arm, RobotBody("wrist", wrist, Eigen::Isometry3d::Identity(),
+                                    Shape::Sphere(core - 0.075 - gap))};
+    scene->self_pairs = {{0, 1}};
+    return scene;
+  }
+  std::shared_ptr<const RobotModel> robot_ = Ur10();
+  ObstacleHinge hinge_{0.1, 0.01};
+};
+
+TEST_F(SelfCollisionFactorTest, HingeOnThePairDistanceAndItsJacobian) {
+  for (double elbow : {2.6, 2.8}) {
+    const Eigen::VectorXd q = Folded(elbow);
+    for (double gap : {0.15, 0.06, -0.02}) {  // beyond ε, inside it, penetrating
+      auto cache = std::make_shared<KinematicsCache>(robot_);
+      const auto scene = SceneWithGap(q, gap);
+      ASSERT_GT(scene->bodies[1].geometry.shape.radius, 0.05) << "the fold brings them close";
+      const ObstacleFactor factor(cache, {cache->AddSlot()}, {EvaluationPoint::Support()}, scene,
+                                  hinge_);
+      ASSERT_EQ(factor.num_residuals(), 3);  // two bodies (no obstacles) and one pair
+      const std::vector<double> r = Evaluate(factor, {State(q, Eigen::VectorXd::Zero(6))});
+      EXPECT_EQ(r[0], 0.0);
+      EXPECT_EQ(r[1], 0.0);
+      EXPECT_NEAR(r[2], gap < hinge_.epsilon ? (hinge_.epsilon - gap) / hinge_.sigma : 0.0, 1e-6);
+      SCOPED_TRACE(::testing::Message() << "elbow " << elbow << " gap " << gap);
+      ExpectJacobiansMatchNumeric(factor, {State(q, Eigen::VectorXd::Zero(6))}, 1e-6);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace manipopt

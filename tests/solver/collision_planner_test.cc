@@ -124,5 +124,21 @@ TEST(CollisionPlannerTest, PlannerReportsAStartInCollision) {
   EXPECT_EQ(result.report.status, "requirements_not_met");
 }
 
+TEST(CollisionPlannerTest, DenseCheckReportsSelfCollision) {
+  // Folding the elbow all the way brings the forearm onto the shoulder: with that pair checked,
+  // the dense check finds the self-collision and names it.
+  const std::string folded = "[0.3, -1.0, 3.1, -1.0, 1.2, 0.4]";
+  const LoadedProblem loaded = LoadProblem(
+      Scenario("fig3_goal_config"),
+      {"goal.position=" + folded, "collision.self_pairs=[[shoulder_link, forearm_link]]"});
+  const CollisionScene scene = MakeCollisionScene(loaded.spec, *loaded.robot);
+  const Trajectory line = InitialTrajectory(loaded.spec);
+  const ClearanceCheck check = CheckClearance(line, *loaded.robot, scene, {0.0, 5.0, 10.0}, 0.005);
+  EXPECT_LT(check.min_clearance, 0.0);
+  EXPECT_EQ(check.body, "shoulder_link");
+  EXPECT_EQ(check.obstacle, "forearm_link (self)");
+  EXPECT_GT(check.time, 5.0);
+}
+
 }  // namespace
 }  // namespace manipopt

@@ -164,6 +164,26 @@ TEST(ConfigLoaderTest, ObstacleAndCollisionErrorsNameTheKey) {
               {"initialization.planner.speed", "unknown key"});
 }
 
+TEST(ConfigLoaderTest, SelfCollisionPairsParseAndAreChecked) {
+  const LoadedProblem p = Load(Minimal("collision:\n  self_pairs: [[shoulder_link, forearm_link], [upper_arm_link, wrist_3_link]]\n"));
+  ASSERT_EQ(p.spec.collision.self_pairs.size(), 2u);
+  EXPECT_EQ(p.spec.collision.self_pairs[1].second, "wrist_3_link");
+  EXPECT_TRUE(p.spec.CollisionActive());  // self pairs alone turn collision on
+  const CollisionScene scene = MakeCollisionScene(p.spec, *p.robot);
+  ASSERT_EQ(scene.self_pairs.size(), 2u);
+  EXPECT_EQ(scene.bodies[scene.self_pairs[0].first].name, "shoulder_link");
+  ExpectError(Minimal("collision:\n  self_pairs: [[forearm_link, wrist_1_link]]\n"),
+              {"test.yaml:8", "collision.self_pairs.0", "adjacent"});
+  ExpectError(Minimal("collision:\n  self_pairs: [[wrist_3_link, tool0]]\n"),
+              {"collision.self_pairs.0", "one rigid body"});
+  ExpectError(Minimal("collision:\n  self_pairs: [[forearm_link, nowhere]]\n"),
+              {"collision.self_pairs.0", "'nowhere' is not a link"});
+  ExpectError(Minimal("collision:\n  self_pairs: [[forearm_link]]\n"),
+              {"collision.self_pairs.0", "pair of link names"});
+  ExpectError(Minimal("collision:\n  self_pairs: [[base_link, forearm_link]]\n"),
+              {"collision.self_pairs.0", "no collision body"});
+}
+
 TEST(ConfigLoaderTest, ObstaclesNeedCollisionGeometry) {
   // The planar arm's URDF has no collision elements: obstacles without bodies are an error.
   ExpectError("robot: {urdf: planar3.urdf}\nstart: {position: [0, 0, 0]}\ngoal: {position: [1, 0, 0]}\n"
