@@ -2,14 +2,30 @@
 <!-- KUKA LBR iiwa 14 R820, written for manipopt from the published DH parameters
      (d = 0.36, 0, 0.42, 0, 0.4, 0, 0.126): axes z, y, z, -y, z, y, z; tip iiwa_link_ee. -->
 <robot name="iiwa14">
+  <!-- Collision bodies: approximate housings as cylinders along each link's z (manipopt reads
+       them as the capsules around them), sized from the arm's segment lengths. -->
   <link name="iiwa_link_0"/>
-  <link name="iiwa_link_1"/>
-  <link name="iiwa_link_2"/>
-  <link name="iiwa_link_3"/>
-  <link name="iiwa_link_4"/>
-  <link name="iiwa_link_5"/>
-  <link name="iiwa_link_6"/>
-  <link name="iiwa_link_7"/>
+  <link name="iiwa_link_1">
+    <collision><origin xyz="0 0 0.2" rpy="0 0 0"/><geometry><cylinder radius="0.08" length="0.2"/></geometry></collision>
+  </link>
+  <link name="iiwa_link_2">
+    <collision><origin xyz="0 0 0.1" rpy="0 0 0"/><geometry><cylinder radius="0.08" length="0.12"/></geometry></collision>
+  </link>
+  <link name="iiwa_link_3">
+    <collision><origin xyz="0 0 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.07" length="0.2"/></geometry></collision>
+  </link>
+  <link name="iiwa_link_4">
+    <collision><origin xyz="0 0 0.1" rpy="0 0 0"/><geometry><cylinder radius="0.07" length="0.12"/></geometry></collision>
+  </link>
+  <link name="iiwa_link_5">
+    <collision><origin xyz="0 0 0.24" rpy="0 0 0"/><geometry><cylinder radius="0.065" length="0.18"/></geometry></collision>
+  </link>
+  <link name="iiwa_link_6">
+    <collision><origin xyz="0 0 0.03" rpy="0 0 0"/><geometry><cylinder radius="0.07" length="0.06"/></geometry></collision>
+  </link>
+  <link name="iiwa_link_7">
+    <collision><origin xyz="0 0 0.07" rpy="0 0 0"/><geometry><cylinder radius="0.05" length="0.05"/></geometry></collision>
+  </link>
   <link name="iiwa_link_ee"/>
   <joint name="iiwa_joint_1" type="revolute">
     <parent link="iiwa_link_0"/>

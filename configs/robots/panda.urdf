@@ -4,16 +4,36 @@
      are rigidly attached to the same body; they hang off panda_link7 beside panda_link8 so that
      the flange stays the nearest leaf and thus the default tip (docs/kinematics.md). -->
 <robot name="panda">
+  <!-- Collision bodies: Franka's published self-collision capsules (centre, axis z, radius,
+       length, without its 0.03 m padding), written as cylinders, which manipopt reads as the
+       capsules around them; the hand's is an approximation along its finger axis. -->
   <link name="panda_link0"/>
-  <link name="panda_link1"/>
-  <link name="panda_link2"/>
-  <link name="panda_link3"/>
-  <link name="panda_link4"/>
-  <link name="panda_link5"/>
-  <link name="panda_link6"/>
-  <link name="panda_link7"/>
+  <link name="panda_link1">
+    <collision><origin xyz="0 0 -0.1915" rpy="0 0 0"/><geometry><cylinder radius="0.06" length="0.283"/></geometry></collision>
+  </link>
+  <link name="panda_link2">
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><cylinder radius="0.06" length="0.12"/></geometry></collision>
+  </link>
+  <link name="panda_link3">
+    <collision><origin xyz="0 0 -0.145" rpy="0 0 0"/><geometry><cylinder radius="0.06" length="0.15"/></geometry></collision>
+  </link>
+  <link name="panda_link4">
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><cylinder radius="0.06" length="0.12"/></geometry></collision>
+  </link>
+  <link name="panda_link5">
+    <collision><origin xyz="0 0 -0.26" rpy="0 0 0"/><geometry><cylinder radius="0.06" length="0.1"/></geometry></collision>
+    <collision><origin xyz="0 0.08 -0.13" rpy="0 0 0"/><geometry><cylinder radius="0.025" length="0.14"/></geometry></collision>
+  </link>
+  <link name="panda_link6">
+    <collision><origin xyz="0 0 -0.03" rpy="0 0 0"/><geometry><cylinder radius="0.05" length="0.08"/></geometry></collision>
+  </link>
+  <link name="panda_link7">
+    <collision><origin xyz="0 0 0.01" rpy="0 0 0"/><geometry><cylinder radius="0.04" length="0.14"/></geometry></collision>
+  </link>
   <link name="panda_link8"/>
-  <link name="panda_hand"/>
+  <link name="panda_hand">
+    <collision><origin xyz="0 0 0.04" rpy="1.5707963 0 0"/><geometry><cylinder radius="0.04" length="0.12"/></geometry></collision>
+  </link>
   <link name="panda_hand_tcp"/>
   <joint name="panda_joint1" type="revolute">
     <parent link="panda_link0"/>
