@@ -67,6 +67,32 @@ void ComputeClearances(const RobotModel& model, const KinematicsData& data,
   }
 }
 
+double LeastClearance(const RobotModel& model, const KinematicsData& data,
+                      const std::vector<RobotBody>& bodies, const std::vector<Obstacle>& obstacles,
+                      int* body, int* obstacle) {
+  double least = std::numeric_limits<double>::infinity();
+  *body = *obstacle = -1;
+  for (size_t b = 0; b < bodies.size(); ++b) {
+    const Eigen::Isometry3d pose = BodyPose(model, data, bodies[b]);
+    const double body_radius = bodies[b].geometry.shape.BoundingRadius();
+    for (size_t o = 0; o < obstacles.size(); ++o) {
+      const Obstacle& ob = obstacles[o];
+      if ((pose.translation() - ob.pose.translation()).norm() - body_radius - ob.bounding_radius >
+          least) {
+        continue;
+      }
+      const double d =
+          ComputeSignedDistance(bodies[b].geometry, pose, ob.geometry, ob.pose).distance;
+      if (d < least) {
+        least = d;
+        *body = static_cast<int>(b);
+        *obstacle = static_cast<int>(o);
+      }
+    }
+  }
+  return least;
+}
+
 void ComputePairClearances(const RobotModel& model, const KinematicsData& data,
                            const std::vector<RobotBody>& bodies,
                            const std::vector<std::pair<int, int>>& pairs, double range,

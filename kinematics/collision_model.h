@@ -54,6 +54,13 @@ void ComputeClearances(const RobotModel& model, const KinematicsData& data,
                        const std::vector<Obstacle>& obstacles, double range,
                        std::vector<BodyClearance>* clearances);
 
+/// \brief The least clearance over all bodies and obstacles at the configuration in `data`
+/// (+inf without obstacles), and which pair has it. Pairs that cannot beat the least found so
+/// far are skipped, so this costs far fewer distance queries than ComputeClearances.
+double LeastClearance(const RobotModel& model, const KinematicsData& data,
+                      const std::vector<RobotBody>& bodies, const std::vector<Obstacle>& obstacles,
+                      int* body, int* obstacle);
+
 /// \brief The clearance between two robot bodies (self-collision).
 struct PairClearance {
   double distance = std::numeric_limits<double>::infinity();  ///< +inf: not within range

@@ -274,6 +274,17 @@ double InverseCondition(const Jacobian& jacobian, ManipulabilityRows rows) {
 namespace manipopt {
 
 double JointSpeedForTipTwist(const Jacobian& jacobian, const Twist& twist) {
+  // Well conditioned (the usual case, and 10× cheaper than the SVD): J⁺ẋ = Jᵀ(JJᵀ)⁻¹ẋ through
+  // a Cholesky factorisation of the 6×6 Gram matrix, whose rounding errors are ≲ cond(JJᵀ)·eps.
+  if (jacobian.cols() >= 6) {
+    const Eigen::Matrix<double, 6, 6> gram = jacobian * jacobian.transpose();
+    const Eigen::LLT<Eigen::Matrix<double, 6, 6>> llt(gram);
+    if (llt.info() == Eigen::Success && llt.rcond() > 1e-8) {
+      const Eigen::Matrix<double, 6, 1> y = llt.solve(twist);
+      const JointVector speed = jacobian.transpose() * y;
+      return speed.lpNorm<Eigen::Infinity>();
+    }
+  }
   const RowBlock a = jacobian;
   const Svd svd(a, Eigen::ComputeThinU | Eigen::ComputeThinV);
   const auto& sigma = svd.singularValues();

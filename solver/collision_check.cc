@@ -30,7 +30,6 @@ ClearanceCheck CheckClearance(const Trajectory& trajectory, const RobotModel& ro
                               double max_step) {
   ClearanceCheck check;
   KinematicsData data(robot);
-  std::vector<BodyClearance> clearances;
   std::vector<PairClearance> pairs;
   std::vector<Eigen::Vector3d> previous_points, points;
   Eigen::VectorXd q, v, a;
@@ -39,7 +38,8 @@ ClearanceCheck CheckClearance(const Trajectory& trajectory, const RobotModel& ro
   auto at = [&](double t) {
     trajectory.Evaluate(t, &q, &v, &a);
     ComputeForwardKinematics(robot, q, &data);
-    ComputeClearances(robot, data, scene.bodies, scene.obstacles, kAll, &clearances);
+    int body = -1, obstacle = -1;
+    const double nearest = LeastClearance(robot, data, scene.bodies, scene.obstacles, &body, &obstacle);
     ++check.samples;
     double least = kAll;
     auto update = [&](double distance, const std::string& body, const std::string& other) {
@@ -51,11 +51,7 @@ ClearanceCheck CheckClearance(const Trajectory& trajectory, const RobotModel& ro
         check.obstacle = other;
       }
     };
-    for (size_t b = 0; b < clearances.size(); ++b) {
-      if (clearances[b].obstacle < 0) continue;
-      update(clearances[b].distance, scene.bodies[b].name,
-             scene.obstacles[clearances[b].obstacle].name);
-    }
+    if (body >= 0) update(nearest, scene.bodies[body].name, scene.obstacles[obstacle].name);
     ComputePairClearances(robot, data, scene.bodies, scene.self_pairs, kAll, &pairs);
     for (size_t k = 0; k < pairs.size(); ++k) {
       update(pairs[k].distance, scene.bodies[scene.self_pairs[k].first].name,

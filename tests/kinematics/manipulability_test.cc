@@ -254,6 +254,33 @@ TEST(JointSpeedTest, MatchesPseudoInverseAndFlagsImpossibleMotions) {
   EXPECT_TRUE(std::isinf(JointSpeedForTipTwist(planar_data.jacobian, up)));
 }
 
+TEST(JointSpeedTest, CholeskyAndSvdPathsAgreeWithThePseudoInverse) {
+  // Approaching the elbow singularity moves from the Cholesky path to the SVD path; the
+  // 7-joint Panda takes the Cholesky path with a wide J.
+  Twist twist;
+  twist << 0.01, -0.004, 0.002, 0.0, 0.01, 0.0;
+  const RobotModel ur10 = test::LoadRobot("ur10");
+  KinematicsData data(ur10);
+  for (double offset = 0.5; offset > 1e-5; offset *= 0.3) {
+    ComputeForwardKinematics(ur10, Ur10Configuration(offset, 1.2), &data);
+    const Eigen::MatrixXd j = data.jacobian;
+    const double expected =
+        j.completeOrthogonalDecomposition().solve(twist).lpNorm<Eigen::Infinity>();
+    EXPECT_NEAR(JointSpeedForTipTwist(data.jacobian, twist), expected, 1e-7 * expected)
+        << "offset " << offset;
+  }
+  const RobotModel panda = test::LoadRobot("panda");
+  KinematicsData panda_data(panda);
+  std::mt19937 rng(12);
+  for (int trial = 0; trial < 10; ++trial) {
+    ComputeForwardKinematics(panda, test::RandomConfiguration(panda, &rng), &panda_data);
+    const Eigen::MatrixXd j = panda_data.jacobian;
+    const double expected =
+        j.completeOrthogonalDecomposition().solve(twist).lpNorm<Eigen::Infinity>();
+    EXPECT_NEAR(JointSpeedForTipTwist(panda_data.jacobian, twist), expected, 1e-9 * expected);
+  }
+}
+
 TEST(ManipulabilityRowsTest, RoundTripsNames) {
   for (ManipulabilityRows rows : kAllRowSets) {
     ManipulabilityRows parsed = ManipulabilityRows::kAll;
