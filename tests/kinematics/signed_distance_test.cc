@@ -198,6 +198,38 @@ TEST(PointSignedDistanceTest, GradientMatchesFiniteDifferencesInsideAndOutside) 
   }
 }
 
+TEST(SignedDistanceTest, ExtremeAndDegenerateInputsGiveFiniteResults) {
+  // Sizes across the config's whole range, poses on top of each other, cores on faces, edges
+  // and axes: every query returns finite values (no FCL assertion, no NaN).
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::uniform_real_distribution<double> exponent(-6.0, 3.0);
+  auto size = [&] { return std::pow(10.0, exponent(rng)); };
+  for (int trial = 0; trial < 400; ++trial) {
+    const Shape body = trial % 2 ? Shape::Sphere(size()) : Shape::Capsule(size(), size());
+    Shape obstacle;
+    switch (trial % 4) {
+      case 0: obstacle = Shape::Box(Vector3d(size(), size(), size())); break;
+      case 1: obstacle = Shape::Cylinder(size(), size()); break;
+      case 2: obstacle = Shape::Capsule(size(), size()); break;
+      default: obstacle = Shape::Sphere(size()); break;
+    }
+    const double scale = trial % 3 == 0 ? 0.0 : size();  // coincident origins a third of the time
+    const Isometry3d pa = At(scale * Vector3d(u(rng), u(rng), u(rng)),
+                             Eigen::AngleAxisd(trial % 5 == 0 ? 0.0 : 3 * u(rng),
+                                               Vector3d(u(rng), u(rng), 1).normalized()));
+    const SignedDistance d =
+        ComputeSignedDistance(BodyGeometry(body), pa, Geometry(obstacle), At(Vector3d::Zero()));
+    ASSERT_TRUE(std::isfinite(d.distance)) << "trial " << trial;
+    ASSERT_TRUE(d.point.allFinite() && d.direction.allFinite()) << "trial " << trial;
+    ASSERT_LE(d.direction.norm(), 1.0 + 1e-9);
+    Vector3d other;
+    const SignedDistance pair = ComputeBodyDistance(BodyGeometry(body), pa, BodyGeometry(body),
+                                                    At(Vector3d::Zero()), &other);
+    ASSERT_TRUE(std::isfinite(pair.distance) && pair.direction.allFinite()) << "trial " << trial;
+  }
+}
+
 TEST(ShapeTest, NamesRoundTripAndBoundingRadiusCoversTheShape) {
   for (Shape::Kind k : {Shape::Kind::kSphere, Shape::Kind::kBox, Shape::Kind::kCylinder,
                         Shape::Kind::kCapsule}) {
