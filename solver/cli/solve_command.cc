@@ -95,8 +95,9 @@ int RunSolve(const std::vector<std::string>& argv) {
   const Planner planner(loaded.spec, loaded.robot);
   const PlanResult result = planner.Plan();
   const std::string out_dir = args.Get("--out", "out");
-  const std::string title = std::filesystem::path(config).filename().string() + ": m(t) and " +
-                            "σ_min(t), initial and optimised";
+  const std::string title = std::filesystem::path(config).filename().string() + ": m(t), " +
+                            (result.report.collision_checked ? "σ_min(t) and clearance" : "σ_min(t)") +
+                            ", initial and optimised";
   WriteOutputs(result, *loaded.robot, title, out_dir);
   if (args.Has("--json")) {
     WriteReportJson(result.report, std::cout);
