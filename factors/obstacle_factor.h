@@ -21,13 +21,6 @@ struct ObstacleHinge {
   double sigma = 1e-2;   ///< σ_obs > 0
 };
 
-/// The robot bodies and the scene, shared by every obstacle factor of a problem.
-struct CollisionScene {
-  std::vector<RobotBody> bodies;
-  std::vector<Obstacle> obstacles;
-  std::vector<std::pair<int, int>> self_pairs;  ///< body index pairs checked for self-collision
-};
-
 class ObstacleFactor : public PointFactor {
  public:
   /// \param[in] slots one cache slot per point (shared with the other factors on the point).

@@ -1,5 +1,5 @@
-// The robot's collision bodies (spheres and capsules fixed to chain links) and the obstacles of
-// a scene, and the clearance of each body to the nearest obstacle at a configuration.
+// The robot's collision bodies (spheres and capsules fixed to chain links), the obstacles of a
+// scene, and the clearances between them (and between chosen body pairs) at a configuration.
 #pragma once
 
 #include <limits>
@@ -30,6 +30,14 @@ struct Obstacle {
   Eigen::Isometry3d pose_inverse;  ///< base frame → obstacle frame
   Geometry geometry;
   double bounding_radius;          ///< of the shape about its origin
+};
+
+/// \brief The robot's bodies, the obstacles and the self-collision pairs of a problem: what the
+/// obstacle factors, the dense check and the sampling planner query.
+struct CollisionScene {
+  std::vector<RobotBody> bodies;
+  std::vector<Obstacle> obstacles;
+  std::vector<std::pair<int, int>> self_pairs;  ///< body index pairs checked for self-collision
 };
 
 /// Every collision body the URDF gives the chain's links, named "<link>" (or "<link>/<k>" for

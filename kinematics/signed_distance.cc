@@ -97,20 +97,25 @@ Eigen::Vector3d UnitOr(const Eigen::Vector3d& v, const Eigen::Vector3d& fallback
   return n > 0.0 ? Eigen::Vector3d(v / n) : fallback;
 }
 
-// Signed distance from a point to the segment-free shapes' "distance to a convex set" pieces.
-double OutsideOrInside(const Eigen::Vector2d& excess, const Eigen::Vector2d& sign_axes,
-                       Eigen::Vector2d* gradient) {
-  // excess = per-axis (radial, axial) distances past the surfaces; both ≤ 0 means inside.
+// Signed distance from per-axis excesses past a convex shape's faces (box: |p| − half sizes;
+// cylinder: radial and axial), with its gradient in those axes, signed by the point's side.
+// Outside, the distance to the nearest surface point; inside, minus the depth to the nearest face.
+template <int N>
+double FromExcess(const Eigen::Matrix<double, N, 1>& excess, const Eigen::Matrix<double, N, 1>& side,
+                  Eigen::Matrix<double, N, 1>* gradient) {
   if (excess.maxCoeff() > 0.0) {
-    const Eigen::Vector2d outside = excess.cwiseMax(0.0);
-    *gradient = outside.normalized().cwiseProduct(sign_axes);
+    const Eigen::Matrix<double, N, 1> outside = excess.cwiseMax(0.0);
+    *gradient = outside.normalized().cwiseProduct(side);
     return outside.norm();
   }
-  const int k = excess[0] >= excess[1] ? 0 : 1;
-  *gradient = Eigen::Vector2d::Zero();
-  (*gradient)[k] = sign_axes[k];
+  int k = 0;
+  excess.maxCoeff(&k);
+  gradient->setZero();
+  (*gradient)[k] = side[k];
   return excess[k];
 }
+
+double Side(double x) { return x < 0.0 ? -1.0 : 1.0; }
 
 }  // namespace
 
@@ -130,27 +135,15 @@ double PointSignedDistance(const Shape& shape, const Eigen::Vector3d& p,
       *gradient = UnitOr(p - axis_point, Eigen::Vector3d::UnitX());
       return (p - axis_point).norm() - shape.radius;
     }
-    case Shape::Kind::kBox: {
-      const Eigen::Vector3d half = 0.5 * shape.size;
-      const Eigen::Vector3d sign = p.unaryExpr([](double x) { return x < 0.0 ? -1.0 : 1.0; });
-      const Eigen::Vector3d excess = p.cwiseAbs() - half;
-      if (excess.maxCoeff() > 0.0) {
-        const Eigen::Vector3d outside = excess.cwiseMax(0.0);
-        *gradient = outside.normalized().cwiseProduct(sign);
-        return outside.norm();
-      }
-      int k = 0;
-      excess.maxCoeff(&k);
-      *gradient = Eigen::Vector3d::Zero();
-      (*gradient)[k] = sign[k];
-      return excess[k];
-    }
+    case Shape::Kind::kBox:
+      return FromExcess<3>(p.cwiseAbs() - 0.5 * shape.size, p.unaryExpr(&Side), gradient);
     case Shape::Kind::kCylinder: {
       const Eigen::Vector2d radial(p.x(), p.y());
       const double rho = radial.norm();
-      const Eigen::Vector2d excess(rho - shape.radius, std::abs(p.z()) - 0.5 * shape.length);
       Eigen::Vector2d g;
-      const double d = OutsideOrInside(excess, Eigen::Vector2d(1.0, p.z() < 0.0 ? -1.0 : 1.0), &g);
+      const double d = FromExcess<2>(
+          Eigen::Vector2d(rho - shape.radius, std::abs(p.z()) - 0.5 * shape.length),
+          Eigen::Vector2d(1.0, Side(p.z())), &g);
       const Eigen::Vector2d out = rho > 0.0 ? Eigen::Vector2d(radial / rho) : Eigen::Vector2d::UnitX();
       *gradient = Eigen::Vector3d(g[0] * out.x(), g[0] * out.y(), g[1]);
       return d;

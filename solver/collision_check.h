@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "core/trajectory.h"
-#include "factors/obstacle_factor.h"
+#include "kinematics/collision_model.h"
 #include "kinematics/robot_model.h"
 
 namespace manipopt {

@@ -12,9 +12,9 @@
 
 #include <Eigen/Core>
 
+#include "kinematics/collision_model.h"
 #include "kinematics/manipulability.h"
 #include "kinematics/robot_model.h"
-#include "factors/obstacle_factor.h"
 #include "kinematics/signed_distance.h"
 #include "solver/sampling_planner.h"
 

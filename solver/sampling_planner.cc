@@ -69,13 +69,13 @@ SampledPath PlanCollisionFreePath(const RobotModel& robot, const CollisionScene&
 
   og::SimpleSetup setup(space);
   const ob::SpaceInformationPtr si = setup.getSpaceInformation();
-  auto data = std::make_shared<KinematicsData>(robot);
+  KinematicsData data(robot);  // the checker's workspace, reused for every state
   std::vector<BodyClearance> clearances;
   std::vector<PairClearance> pairs;
   auto valid = [&](const Eigen::VectorXd& q) {
-    ComputeForwardKinematics(robot, q, data.get());
-    ComputeClearances(robot, *data, scene.bodies, scene.obstacles, options.clearance, &clearances);
-    ComputePairClearances(robot, *data, scene.bodies, scene.self_pairs, options.clearance, &pairs);
+    ComputeForwardKinematics(robot, q, &data);
+    ComputeClearances(robot, data, scene.bodies, scene.obstacles, options.clearance, &clearances);
+    ComputePairClearances(robot, data, scene.bodies, scene.self_pairs, options.clearance, &pairs);
     for (const BodyClearance& c : clearances) {
       if (c.distance <= options.clearance) return false;
     }
@@ -90,11 +90,11 @@ SampledPath PlanCollisionFreePath(const RobotModel& robot, const CollisionScene&
 
   SampledPath result;
   if (!valid(start)) {
-    result.message = "the start is within the planner's clearance of an obstacle";
+    result.message = "the start is within the planner's clearance of an obstacle (or of itself)";
     return result;
   }
   if (!valid(goal)) {
-    result.message = "the goal is within the planner's clearance of an obstacle";
+    result.message = "the goal is within the planner's clearance of an obstacle (or of itself)";
     return result;
   }
   ob::ScopedState<> from(space), to(space);

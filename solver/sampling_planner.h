@@ -10,7 +10,7 @@
 
 #include <Eigen/Core>
 
-#include "factors/obstacle_factor.h"
+#include "kinematics/collision_model.h"
 #include "kinematics/robot_model.h"
 
 namespace manipopt {
