@@ -22,6 +22,13 @@ int main(int argc, char** argv) {
     spec.start.position << 0.3, -1.2, 0.001, -1.9, -1.5707963, 0.4;  // near-singular elbow
     spec.goal.position.resize(6);
     spec.goal.position << 1.0, -1.4, 1.0, -1.2, -1.5707963, 0.5;
+    // An obstacle: the URDF's collision bodies keep clear of it (hinge factors on every support
+    // and interpolated state, then a dense check of the result).
+    manipopt::ObstacleSpec ball;
+    ball.name = "ball";
+    ball.shape = manipopt::Shape::Sphere(0.15);
+    ball.pose.translation() << -0.6, -0.6, 0.3;
+    spec.obstacles.push_back(ball);
 
     const manipopt::Planner planner(spec, robot);  // validates the spec
     const manipopt::PlanResult result = planner.Plan();
@@ -35,7 +42,8 @@ int main(int argc, char** argv) {
     const manipopt::Report& report = result.report;
     std::cout << "status " << report.status << ", average manipulability "
               << report.manipulability_initial.avg << " -> " << report.manipulability_optimized.avg
-              << " in " << report.timing_ms.total << " ms\n";
+              << " in " << report.timing_ms.total << " ms, least clearance "
+              << report.min_clearance_optimized << " m\n";
     for (const manipopt::Requirement& requirement : report.requirements) {
       if (!requirement.met) std::cout << "not met: " << requirement.name << ": " << requirement.detail << "\n";
     }
