@@ -1,6 +1,7 @@
 // RRT-Connect through OMPL, made deterministic.
 #include "solver/sampling_planner.h"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -10,6 +11,7 @@
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/Console.h>
+#include <ompl/util/Exception.h>
 
 #include "kinematics/collision_model.h"
 #include "kinematics/kinematics.h"
@@ -49,9 +51,11 @@ Eigen::VectorXd ToVector(const ob::State* state, int n) {
 
 }  // namespace
 
-SampledPath PlanCollisionFreePath(const RobotModel& robot, const CollisionScene& scene,
-                                  const Eigen::VectorXd& start, const Eigen::VectorXd& goal,
-                                  const SamplingPlannerOptions& options) {
+namespace {
+
+SampledPath Plan(const RobotModel& robot, const CollisionScene& scene,
+                 const Eigen::VectorXd& start, const Eigen::VectorXd& goal,
+                 const SamplingPlannerOptions& options) {
   // OMPL logs planner progress at INFO level on stderr; a library must stay quiet.
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
   const int n = robot.num_joints();
@@ -86,7 +90,13 @@ SampledPath PlanCollisionFreePath(const RobotModel& robot, const CollisionScene&
   };
   setup.setStateValidityChecker(
       [&valid, n](const ob::State* state) { return valid(ToVector(state, n)); });
-  si->setStateValidityCheckingResolution(options.resolution / space->getMaximumExtent());
+  const double extent = space->getMaximumExtent();
+  if (!(extent > 0.0)) {
+    SampledPath none;
+    none.message = "the joint limits leave no room to plan in";
+    return none;
+  }
+  si->setStateValidityCheckingResolution(std::min(1.0, options.resolution / extent));
 
   SampledPath result;
   if (!valid(start)) {
@@ -122,6 +132,22 @@ SampledPath PlanCollisionFreePath(const RobotModel& robot, const CollisionScene&
   }
   result.found = true;
   return result;
+}
+
+}  // namespace
+
+SampledPath PlanCollisionFreePath(const RobotModel& robot, const CollisionScene& scene,
+                                  const Eigen::VectorXd& start, const Eigen::VectorXd& goal,
+                                  const SamplingPlannerOptions& options) {
+  // OMPL reports what it cannot do (degenerate bounds, say) by throwing: a failed search, not a
+  // failed run.
+  try {
+    return Plan(robot, scene, start, goal, options);
+  } catch (const ompl::Exception& e) {
+    SampledPath failed;
+    failed.message = std::string("OMPL: ") + e.what();
+    return failed;
+  }
 }
 
 }  // namespace manipopt

@@ -140,5 +140,24 @@ TEST(CollisionPlannerTest, DenseCheckReportsSelfCollision) {
   EXPECT_GT(check.time, 5.0);
 }
 
+TEST(CollisionPlannerTest, DegenerateJointRangeIsAFailedSearchNotACrash) {
+  // One joint whose limits coincide: nothing to sample; said so instead of an OMPL exception.
+  const RobotModel robot = RobotModel::FromUrdfString(
+      "<robot name='stuck'><link name='base'/><link name='arm'><collision><geometry>"
+      "<sphere radius='0.1'/></geometry></collision></link>"
+      "<joint name='j' type='revolute'><parent link='base'/><child link='arm'/>"
+      "<axis xyz='0 0 1'/><limit lower='0.5' upper='0.5' velocity='1' effort='1'/></joint>"
+      "</robot>");
+  CollisionScene scene;
+  scene.bodies = BodiesFromUrdf(robot);
+  Eigen::Isometry3d far = Eigen::Isometry3d::Identity();
+  far.translation() << 5, 0, 0;
+  scene.obstacles.emplace_back("ball", Shape::Sphere(0.2), far);
+  const Eigen::VectorXd q = Eigen::VectorXd::Constant(1, 0.5);
+  const SampledPath path = PlanCollisionFreePath(robot, scene, q, q, SamplingPlannerOptions());
+  EXPECT_FALSE(path.found);
+  EXPECT_FALSE(path.message.empty());
+}
+
 }  // namespace
 }  // namespace manipopt
