@@ -197,9 +197,32 @@ void ApplyOverride(YAML::Node root, const std::string& assignment,
 
 BoundarySpec ParseBoundary(const Reader& r, const YAML::Node& node, const std::string& key,
                            BoundarySpec b) {
-  r.Keys(node, key, {"position", "fixed", "velocity", "covariance", "velocity_covariance"});
-  if (!node["position"]) r.Fail(node, key + ".position", "is required");
-  b.position = r.Vector(node["position"], key + ".position");
+  const bool goal = key == "goal";
+  if (goal) {
+    r.Keys(node, key, {"position", "fixed", "velocity", "velocity_fixed", "covariance",
+                       "velocity_covariance", "end_effector", "end_effector_covariance"});
+  } else {
+    r.Keys(node, key, {"position", "fixed", "velocity", "velocity_fixed", "covariance",
+                       "velocity_covariance"});
+  }
+  if (node["velocity_fixed"]) b.velocity_fixed = r.Bool(node["velocity_fixed"], key + ".velocity_fixed");
+  if (goal && node["end_effector"]) {
+    const Eigen::VectorXd p = r.Vector(node["end_effector"], key + ".end_effector");
+    if (p.size() != 3) r.Fail(node["end_effector"], key + ".end_effector", "needs 3 values (x, y, z)");
+    b.reach = true;
+    b.end_effector = p;
+    if (node["end_effector_covariance"]) {
+      b.end_effector_covariance =
+          r.Number(node["end_effector_covariance"], key + ".end_effector_covariance");
+    }
+  } else if (goal && node["end_effector_covariance"]) {
+    r.Fail(node["end_effector_covariance"], key + ".end_effector_covariance",
+           "applies only with goal.end_effector");
+  }
+  if (!node["position"] && !b.reach) {
+    r.Fail(node, key + ".position", goal ? "is required (or goal.end_effector)" : "is required");
+  }
+  if (node["position"]) b.position = r.Vector(node["position"], key + ".position");
   if (node["fixed"]) b.fixed = r.Bool(node["fixed"], key + ".fixed");
   if (node["velocity"]) {
     const YAML::Node v = node["velocity"];
@@ -460,7 +483,15 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
     YAML::Node method;
     method.reset(init);
     if (init.IsMap()) {
-      r.Keys(init, k, {"method", "waypoints", "planner"});
+      r.Keys(init, k, {"method", "waypoints", "planner", "ik_solutions", "ik_seed"});
+      if (init["ik_solutions"]) {
+        spec.initialization.ik_solutions = r.Integer(init["ik_solutions"], k + ".ik_solutions");
+      }
+      if (init["ik_seed"]) {
+        const int seed = r.Integer(init["ik_seed"], k + ".ik_seed");
+        if (seed < 0) r.Fail(init["ik_seed"], k + ".ik_seed", "must be an integer >= 0");
+        spec.initialization.ik_seed = static_cast<unsigned>(seed);
+      }
       if (const YAML::Node p = init["planner"]) {
         const std::string pk = k + ".planner";
         r.Keys(p, pk, {"seed", "max_iterations", "clearance", "resolution"});

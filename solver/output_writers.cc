@@ -169,6 +169,12 @@ void WriteReportJson(const Report& r, std::ostream& out) {
   json.Key("initial").Value(r.tip_speed_joint_initial);
   json.Key("optimized").Value(r.tip_speed_joint_optimized);
   json.EndObject();
+  if (r.ik_solutions > 0) {
+    json.Key("ik").BeginObject();
+    json.Key("solutions").Value(r.ik_solutions);
+    json.Key("best_line_min_manipulability").Value(r.ik_best_min_manipulability);
+    json.EndObject();
+  }
   if (r.collision_checked) {
     json.Key("min_clearance").BeginObject();
     json.Key("initial").Value(r.min_clearance_initial);

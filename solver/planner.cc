@@ -8,6 +8,8 @@
 
 #include <ceres/solver.h>
 
+#include "core/error.h"
+#include "kinematics/inverse_kinematics.h"
 #include "kinematics/kinematics.h"
 #include "kinematics/manipulability.h"
 #include "kinematics/max_manipulability.h"
@@ -75,6 +77,53 @@ std::vector<std::string> StuckAtSingularityWarnings(const Trajectory& initial,
     }
   }
   return warnings;
+}
+
+// The reaching initialisation (method.md §8): inverse-kinematics solutions for the tip goal,
+// each scored by the minimum manipulability along the straight line to it from the start, over
+// samples every output.dt; the best becomes the goal configuration, held softly (goal
+// covariance), with the tip held by an end-effector factor on the last state.
+ProblemSpec ResolveReachingGoal(const ProblemSpec& spec, const RobotModel& robot, Report* report) {
+  PositionIkOptions options;
+  options.solutions = spec.initialization.ik_solutions;
+  options.attempts = 20 * spec.initialization.ik_solutions;
+  options.seed = spec.initialization.ik_seed;
+  const PositionIkResult ik = SolvePositionIk(robot, spec.goal.end_effector, options);
+  if (ik.solutions.empty()) {
+    throw Error("no inverse-kinematics solution within the joint limits in " +
+                    std::to_string(ik.attempts) + " attempts: the target may be out of reach",
+                "", "goal.end_effector");
+  }
+  ProblemSpec resolved = spec;
+  resolved.goal.reach = false;
+  resolved.goal.fixed = false;
+  // The "zero final velocity": the tip arrives at rest, exactly (unless asked free).
+  resolved.goal.velocity_fixed = !spec.goal.velocity_free;
+  resolved.end_effector.enabled = true;
+  resolved.end_effector.position = spec.goal.end_effector;
+  resolved.end_effector.index = -1;
+  resolved.end_effector.covariance = spec.goal.end_effector_covariance;
+  double best = -1.0;
+  KinematicsData data(robot);
+  Eigen::VectorXd q, v, a;
+  for (const Eigen::VectorXd& candidate : ik.solutions) {
+    ProblemSpec line = resolved;
+    line.goal.position = candidate;
+    const Trajectory trajectory = InitialTrajectory(line);
+    double worst = INFINITY;
+    for (double t : trajectory.SampleTimes(spec.output.dt)) {
+      trajectory.Evaluate(t, &q, &v, &a);
+      ComputeForwardKinematics(robot, q, &data);
+      worst = std::min(worst, Manipulability(data.jacobian, spec.manipulability.rows));
+    }
+    if (worst > best) {
+      best = worst;
+      resolved.goal.position = candidate;
+    }
+  }
+  report->ik_solutions = static_cast<int>(ik.solutions.size());
+  report->ik_best_min_manipulability = best;
+  return resolved;
 }
 
 }  // namespace
@@ -146,39 +195,41 @@ PlanResult Planner::Plan() const {
   const int n = robot_->num_joints();
   PlanResult result;
   Report& report = result.report;
+  // Reaching a tip position: choose the goal configuration first; the rest plans as usual.
+  const ProblemSpec spec = spec_.goal.reach ? ResolveReachingGoal(spec_, *robot_, &report) : spec_;
 
-  report.m_max = std::isnan(spec_.manipulability.m_max)
-                     ? EstimateMaxManipulability(*robot_, spec_.manipulability.rows)
-                     : spec_.manipulability.m_max;
+  report.m_max = std::isnan(spec.manipulability.m_max)
+                     ? EstimateMaxManipulability(*robot_, spec.manipulability.rows)
+                     : spec.manipulability.m_max;
   Requirement initial_path{"initial_path_found", true, "not asked for"};
-  if (spec_.initialization.kind == InitializationSpec::Kind::kPlanner) {
+  if (spec.initialization.kind == InitializationSpec::Kind::kPlanner) {
     const SampledPath path =
-        PlanCollisionFreePath(*robot_, MakeCollisionScene(spec_, *robot_), spec_.start.position,
-                              spec_.goal.position, spec_.initialization.planner);
+        PlanCollisionFreePath(*robot_, MakeCollisionScene(spec, *robot_), spec.start.position,
+                              spec.goal.position, spec.initialization.planner);
     if (path.found) {
-      result.initial = TrajectoryAlongPath(path.points, spec_.trajectory.support_states,
-                                           spec_.trajectory.duration);
+      result.initial = TrajectoryAlongPath(path.points, spec.trajectory.support_states,
+                                           spec.trajectory.duration);
       initial_path.detail = "RRT-Connect path with " + std::to_string(path.points.size()) +
                             " waypoints after simplification";
     } else {
       // Optimise from the straight line all the same: the result may still be usable.
-      result.initial = InitialTrajectory(spec_);
+      result.initial = InitialTrajectory(spec);
       initial_path = {"initial_path_found", false, path.message + "; started from the straight line"};
     }
   } else {
-    result.initial = InitialTrajectory(spec_);
+    result.initial = InitialTrajectory(spec);
   }
   const Clock::time_point initialised = Clock::now();
-  if (spec_.manipulability.enabled) {
-    report.warnings = StuckAtSingularityWarnings(result.initial, *robot_, spec_.manipulability.rows);
+  if (spec.manipulability.enabled) {
+    report.warnings = StuckAtSingularityWarnings(result.initial, *robot_, spec.manipulability.rows);
   }
 
-  ProblemBuilder builder(spec_, robot_, report.m_max);
+  ProblemBuilder builder(spec, robot_, report.m_max);
   builder.Build(result.initial);
   const Clock::time_point built = Clock::now();
 
   const ceres::Solver::Options options =
-      MakeSolverOptions(spec_.solver, builder.num_parameters());
+      MakeSolverOptions(spec.solver, builder.num_parameters());
   ceres::Solver::Summary summary;
   std::string invalid;
   if (!options.IsValid(&invalid)) {
@@ -198,15 +249,15 @@ PlanResult Planner::Plan() const {
   report.factor_costs = builder.FactorCosts();
 
   // Figures over dense samples of both trajectories.
-  const double dt = spec_.output.dt;
-  result.initial_samples = SampleDensely(result.initial, *robot_, spec_.manipulability.rows, dt);
-  result.optimized_samples = SampleDensely(result.optimized, *robot_, spec_.manipulability.rows, dt);
+  const double dt = spec.output.dt;
+  result.initial_samples = SampleDensely(result.initial, *robot_, spec.manipulability.rows, dt);
+  result.optimized_samples = SampleDensely(result.optimized, *robot_, spec.manipulability.rows, dt);
   const DenseSamples& opt = result.optimized_samples;
   report.manipulability_initial = Summarise(result.initial_samples.manipulability);
   report.manipulability_optimized = Summarise(opt.manipulability);
   report.sigma_min_initial = Summarise(result.initial_samples.sigma_min);
   report.sigma_min_optimized = Summarise(opt.sigma_min);
-  const Eigen::MatrixXd qc = spec_.QcMatrix(n);
+  const Eigen::MatrixXd qc = spec.QcMatrix(n);
   report.smoothness_initial = result.initial.SmoothnessCost(qc);
   report.smoothness_optimized = result.optimized.SmoothnessCost(qc);
 
@@ -219,7 +270,7 @@ PlanResult Planner::Plan() const {
       const Joint& joint = robot_->joints()[j];
       const double speed = std::abs(opt.velocities[k][j]);
       report.max_joint_speed = std::max(report.max_joint_speed, speed);
-      const double v_max = spec_.MaxVelocity(*robot_, j);
+      const double v_max = spec.MaxVelocity(*robot_, j);
       const double q = opt.positions[k][j];
       const double over = std::max(joint.lower - q, q - joint.upper);
       if (over > position_excess) {
@@ -232,16 +283,16 @@ PlanResult Planner::Plan() const {
       }
     }
   }
-  report.start_error = (opt.positions.front() - spec_.start.position).lpNorm<Eigen::Infinity>();
-  report.goal_error = (opt.positions.back() - spec_.goal.position).lpNorm<Eigen::Infinity>();
+  report.start_error = (opt.positions.front() - spec.start.position).lpNorm<Eigen::Infinity>();
+  report.goal_error = (opt.positions.back() - spec.goal.position).lpNorm<Eigen::Infinity>();
 
   report.tip_speed_joint_initial = MaxOf(result.initial_samples.joint_speed_for_tip);
   report.tip_speed_joint_optimized = MaxOf(opt.joint_speed_for_tip);
 
   ClearanceCheck clearance;
-  if (spec_.CollisionActive()) {
-    const CollisionScene scene = MakeCollisionScene(spec_, *robot_);
-    const double step = spec_.collision.check_step;
+  if (spec.CollisionActive()) {
+    const CollisionScene scene = MakeCollisionScene(spec, *robot_);
+    const double step = spec.collision.check_step;
     const ClearanceCheck initial = CheckClearance(result.initial, *robot_, scene,
                                                   result.initial_samples.times, step);
     clearance = CheckClearance(result.optimized, *robot_, scene, opt.times, step);
@@ -255,15 +306,15 @@ PlanResult Planner::Plan() const {
     report.collision_samples = clearance.samples;
   }
 
-  const double boundary = spec_.requirements.boundary_tolerance;
-  const double limit = spec_.requirements.limit_tolerance;
+  const double boundary = spec.requirements.boundary_tolerance;
+  const double limit = spec.requirements.limit_tolerance;
   const bool usable = summary.IsSolutionUsable() && finite;
   report.requirements = {
       {"solver_usable", usable, report.termination},
       // A boundary held with fixed: false is a soft prior the user chose: not a requirement.
-      {"start_kept", !spec_.start.fixed || report.start_error <= boundary,
+      {"start_kept", !spec.start.fixed || report.start_error <= boundary,
        Format("max |q(0) - start| = %.3g (tolerance %.3g)", report.start_error, boundary)},
-      {"goal_kept", !spec_.goal.fixed || report.goal_error <= boundary,
+      {"goal_kept", !spec.goal.fixed || report.goal_error <= boundary,
        Format("max |q(T) - goal| = %.3g (tolerance %.3g)", report.goal_error, boundary)},
       {"position_limits", position_excess <= limit,
        position_excess > 0 ? Format("exceeded by %.3g", position_excess) + " (" + position_where + ")"
@@ -272,21 +323,21 @@ PlanResult Planner::Plan() const {
        velocity_excess > 0 ? Format("exceeded by %.3g", velocity_excess) + " (" + velocity_where + ")"
                            : "within limits"},
   };
-  if (spec_.initialization.kind == InitializationSpec::Kind::kPlanner) {
+  if (spec.initialization.kind == InitializationSpec::Kind::kPlanner) {
     report.requirements.push_back(initial_path);
   }
   if (report.collision_checked) {
-    const double needed = spec_.requirements.min_clearance;
+    const double needed = spec.requirements.min_clearance;
     report.requirements.push_back(
         {"collision_free", clearance.min_clearance >= needed,
          Format("least clearance %.3g m", clearance.min_clearance, 0) + " (" +
              report.min_clearance_where + Format("; required %.3g m)", needed)});
   }
-  if (spec_.end_effector.enabled) {
+  if (spec.end_effector.enabled) {
     KinematicsData data(*robot_);
-    ComputeForwardKinematics(*robot_, result.optimized.positions()[spec_.EndEffectorIndex()], &data);
-    report.tip_error = (data.tip_pose.translation() - spec_.end_effector.position).norm();
-    const double tolerance = spec_.requirements.tip_tolerance;
+    ComputeForwardKinematics(*robot_, result.optimized.positions()[spec.EndEffectorIndex()], &data);
+    report.tip_error = (data.tip_pose.translation() - spec.end_effector.position).norm();
+    const double tolerance = spec.requirements.tip_tolerance;
     report.requirements.push_back(
         {"end_effector_reached", report.tip_error <= tolerance,
          Format("tip %.3g m from the goal (tolerance %.3g m)", report.tip_error, tolerance)});

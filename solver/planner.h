@@ -72,6 +72,9 @@ struct Report {
   double min_clearance_initial = 0.0, min_clearance_optimized = 0.0;
   std::string min_clearance_where;
   long collision_samples = 0;    ///< configurations the optimised trajectory's check visited
+  /// Reaching a tip position: the IK solutions scored, and the best straight line's minimum m.
+  int ik_solutions = 0;
+  double ik_best_min_manipulability = 0.0;
   std::map<std::string, double> factor_costs;
   std::vector<Requirement> requirements;
   /// Things a user should know that are not failures (e.g. a start on a double singularity).

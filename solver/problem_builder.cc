@@ -115,15 +115,22 @@ void ProblemBuilder::Build(const Trajectory& initial) {
     mean.head(n) = b.position;
     mean.tail(n) = b.velocity.size() ? b.velocity : Eigen::VectorXd::Zero(n);
     sigma.head(n).setConstant(b.fixed ? INFINITY : std::sqrt(b.covariance));
-    sigma.tail(n).setConstant(b.velocity_free ? INFINITY : std::sqrt(b.velocity_covariance));
+    const bool velocity_prior = !b.velocity_free && !b.velocity_fixed;
+    sigma.tail(n).setConstant(velocity_prior ? std::sqrt(b.velocity_covariance) : INFINITY);
+    // Held components are set to their values and kept constant by a SubsetManifold.
+    std::vector<int> constant;
     if (b.fixed) {
-      // Hold θ exactly at the given position; only θ̇ stays free (under its prior).
       Eigen::Map<Eigen::VectorXd>(states_[index].data(), n) = b.position;
-      std::vector<int> constant(n);
-      for (int j = 0; j < n; ++j) constant[j] = j;
+      for (int j = 0; j < n; ++j) constant.push_back(j);
+    }
+    if (b.velocity_fixed) {
+      Eigen::Map<Eigen::VectorXd>(states_[index].data() + n, n) = mean.tail(n);
+      for (int j = 0; j < n; ++j) constant.push_back(n + j);
+    }
+    if (!constant.empty()) {
       problem_->SetManifold(states_[index].data(), new ceres::SubsetManifold(2 * n, constant));
     }
-    if (!b.fixed || !b.velocity_free) Add(group, new StatePriorFactor(mean, sigma), index);
+    if (!b.fixed || velocity_prior) Add(group, new StatePriorFactor(mean, sigma), index);
   };
   boundary(spec_.start, 0, "start_prior");
   boundary(spec_.goal, count - 1, "goal_prior");

@@ -39,6 +39,8 @@ void RequireJointVector(const Eigen::VectorXd& v, int n, const std::string& key)
 }
 
 void ValidateBoundary(const BoundarySpec& b, int n, const std::string& key) {
+  Require(!(b.velocity_free && b.velocity_fixed), key + ".velocity_fixed",
+          "contradicts velocity: free");
   RequireJointVector(b.position, n, key + ".position");
   if (b.velocity.size() > 0) RequireJointVector(b.velocity, n, key + ".velocity");
   RequireCovariance(b.covariance, key + ".covariance");
@@ -100,7 +102,26 @@ void ProblemSpec::Validate(const RobotModel& robot) const {
     RequireInRange(trajectory.qc_scale, 1e-12, 1e12, "trajectory.qc");
   }
   ValidateBoundary(start, n, "start");
-  ValidateBoundary(goal, n, "goal");
+  if (goal.reach) {
+    Require(goal.position.size() == 0, "goal.end_effector",
+            "give goal.position or goal.end_effector, not both");
+    Require(goal.end_effector.allFinite(), "goal.end_effector", "values must be finite");
+    RequireCovariance(goal.end_effector_covariance, "goal.end_effector_covariance");
+    if (goal.velocity.size() > 0) RequireJointVector(goal.velocity, n, "goal.velocity");
+    Require(!(goal.velocity_free && goal.velocity_fixed), "goal.velocity_fixed",
+            "contradicts velocity: free");
+    RequireCovariance(goal.covariance, "goal.covariance");
+    RequireCovariance(goal.velocity_covariance, "goal.velocity_covariance");
+    Require(!end_effector.enabled, "end_effector",
+            "goal.end_effector already sets the tip goal; drop one of the two");
+    Require(initialization.kind == InitializationSpec::Kind::kStraightLine, "initialization",
+            "goal.end_effector starts from straight lines to inverse-kinematics solutions; "
+            "waypoints and planner initialisation need a goal configuration");
+    Require(initialization.ik_solutions >= 1 && initialization.ik_solutions <= 1000,
+            "initialization.ik_solutions", "must be an integer from 1 to 1000");
+  } else {
+    ValidateBoundary(goal, n, "goal");
+  }
 
   RequireCovariance(manipulability.covariance, "manipulability.covariance");
   RequireInRange(manipulability.c, 1e-12, 1e6, "manipulability.c");

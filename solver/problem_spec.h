@@ -43,8 +43,15 @@ struct BoundarySpec {
   bool fixed = true;
   Eigen::VectorXd velocity;  ///< empty: zero
   bool velocity_free = false;
+  bool velocity_fixed = false;  ///< hold the velocity exactly (e.g. at rest), no prior
   double covariance = 1e-3;           ///< of the position prior (σ² per joint) if not fixed
   double velocity_covariance = 1e-3;  ///< of the velocity prior
+  /// Goal only: reach a tip position instead of a configuration (`goal.end_effector`). The
+  /// planner then picks the goal configuration among inverse-kinematics solutions (method.md
+  /// §8) and holds the tip there with an end-effector factor.
+  bool reach = false;
+  Eigen::Vector3d end_effector = Eigen::Vector3d::Zero();  ///< [m], base frame
+  double end_effector_covariance = 1e-8;                   ///< σ² [m²]
 };
 
 struct ManipulabilitySpec {
@@ -92,6 +99,9 @@ struct InitializationSpec {
   Kind kind = Kind::kStraightLine;
   std::vector<Eigen::VectorXd> waypoints;  ///< interior joint-space waypoints (kWaypoints)
   SamplingPlannerOptions planner;          ///< OMPL RRT-Connect (kPlanner)
+  /// Reaching a tip position: how many inverse-kinematics solutions to score, and their seed.
+  int ik_solutions = 20;
+  unsigned ik_seed = 1;
 };
 
 struct SolverSpec {

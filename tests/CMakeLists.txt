@@ -15,7 +15,8 @@ manipopt_test(kinematics_test
   kinematics/robot_model_test.cc
   kinematics/kinematics_test.cc
   kinematics/manipulability_test.cc
-  kinematics/signed_distance_test.cc)
+  kinematics/signed_distance_test.cc
+  kinematics/inverse_kinematics_test.cc)
 manipopt_test(core_test
   core/gp_prior_test.cc)
 manipopt_test(factors_test
@@ -24,7 +25,8 @@ manipopt_test(solver_test
   solver/json_writer_test.cc
   solver/config_loader_test.cc
   solver/planner_test.cc
-  solver/collision_planner_test.cc)
+  solver/collision_planner_test.cc
+  solver/reaching_test.cc)
 
 # The kinematics hot path compiled with Eigen's allocation guard: any heap allocation aborts.
 add_executable(no_allocation_test kinematics/no_allocation_test.cc

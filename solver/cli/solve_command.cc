@@ -60,6 +60,10 @@ void PrintSummary(const Report& r, const std::string& out_dir) {
   std::printf("smoothness cost  %.4g -> %.4g\n", r.smoothness_initial, r.smoothness_optimized);
   std::printf("max joint speed  %.4g rad/s   start error %.2g   goal error %.2g\n",
               r.max_joint_speed, r.start_error, r.goal_error);
+  if (r.ik_solutions > 0) {
+    std::printf("reaching         %d IK solutions scored; best straight line's min m %.4g; tip error %.2g m\n",
+                r.ik_solutions, r.ik_best_min_manipulability, r.tip_error);
+  }
   if (r.collision_checked) {
     std::printf("clearance        min %.4g -> %.4g m (%s)\n", r.min_clearance_initial,
                 r.min_clearance_optimized, r.min_clearance_where.c_str());

@@ -1,0 +1,100 @@
+// Reaching a tip position (goal.end_effector): the IK-initialised plan reaches the target and
+// ends at rest; more IK solutions never give a worse starting line; bad input is an Error.
+#include <cmath>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "kinematics/kinematics.h"
+#include "solver/config_loader.h"
+#include "solver/planner.h"
+#include "test_support.h"
+
+namespace manipopt {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::string Reaching(const std::string& extra = "") {
+  return "robot: {urdf: ur10.urdf}\n"
+         "start: {position: [0.3, -1.2, 1.0, -1.9, -1.5707963, 0.4]}\n"
+         "goal: {end_effector: [0.5, 0.6, 0.4]}\n" + extra;
+}
+
+LoadedProblem Load(const std::string& yaml, const std::vector<std::string>& overrides = {}) {
+  return LoadProblemFromString(yaml, "reach.yaml", std::string(MANIPOPT_SOURCE_DIR) + "/configs/robots", overrides);
+}
+
+TEST(ReachingTest, PlansToTheTipTargetFromTheBestIkLine) {
+  const LoadedProblem loaded = Load(Reaching());
+  const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
+  const Report& r = result.report;
+  EXPECT_EQ(r.status, "solved") << r.termination;
+  for (const Requirement& q : r.requirements) EXPECT_TRUE(q.met) << q.name << ": " << q.detail;
+  EXPECT_EQ(r.ik_solutions, 20);
+  EXPECT_LT(r.tip_error, loaded.spec.requirements.tip_tolerance);
+  // The tip is at the target at the end, at rest (the goal velocity prior), and the start held.
+  KinematicsData data(*loaded.robot);
+  ComputeForwardKinematics(*loaded.robot, result.optimized_samples.positions.back(), &data);
+  EXPECT_LT((data.tip_pose.translation() - Eigen::Vector3d(0.5, 0.6, 0.4)).norm(), 1e-3);
+  EXPECT_LT(result.optimized.velocities().back().lpNorm<Eigen::Infinity>(), 0.05);
+  EXPECT_LT(r.start_error, 1e-9);
+  EXPECT_GT(r.manipulability_optimized.min, r.manipulability_initial.min);
+  // Deterministic.
+  const PlanResult again = Planner(loaded.spec, loaded.robot).Plan();
+  EXPECT_EQ(again.optimized.positions().back(), result.optimized.positions().back());
+}
+
+TEST(ReachingTest, MoreIkSolutionsNeverGiveAWorseStartingLine) {
+  // With one seed the first K solutions are a prefix of the first K' > K: the best line's
+  // minimum manipulability can only rise with K (the paper's Fig. 5 trend starts here).
+  double previous = -1.0;
+  for (int k : {1, 5, 20}) {
+    const LoadedProblem loaded = Load(Reaching(), {"initialization.method=straight_line",
+                                                   "initialization.ik_solutions=" + std::to_string(k)});
+    const Report r = Planner(loaded.spec, loaded.robot).Plan().report;
+    EXPECT_EQ(r.ik_solutions, k);
+    EXPECT_GE(r.ik_best_min_manipulability, previous) << "K = " << k;
+    previous = r.ik_best_min_manipulability;
+  }
+}
+
+TEST(ReachingTest, BadReachingInputIsAnErrorNamingTheKey) {
+  auto expect_error = [](const std::string& yaml, const std::string& fragment) {
+    try {
+      Load(yaml);
+      FAIL() << "accepted:\n" << yaml;
+    } catch (const Error& e) {
+      EXPECT_THAT(e.what(), HasSubstr(fragment)) << yaml;
+    }
+  };
+  expect_error("robot: {urdf: ur10.urdf}\nstart: {position: [0, 0, 0, 0, 0, 0]}\n"
+               "goal: {position: [0, 0, 0, 0, 0, 0], end_effector: [0.5, 0.6, 0.4]}\n",
+               "not both");
+  expect_error("robot: {urdf: ur10.urdf}\nstart: {position: [0, 0, 0, 0, 0, 0]}\ngoal: {end_effector: [1, 2]}\n",
+               "goal.end_effector: needs 3 values");
+  expect_error("robot: {urdf: ur10.urdf}\nstart: {position: [0, 0, 0, 0, 0, 0], end_effector: [1, 2, 3]}\n"
+               "goal: {position: [0, 0, 0, 0, 0, 0]}\n",
+               "start.end_effector: unknown key");
+  expect_error("robot: {urdf: ur10.urdf}\nstart: {position: [0, 0, 0, 0, 0, 0]}\ngoal: {fixed: true}\n",
+               "goal.position: is required (or goal.end_effector)");
+  expect_error(Reaching("end_effector: {position: [0.5, 0.6, 0.4]}\ngoal_unused: 1\n"), "unknown key");
+  expect_error(Reaching("end_effector: {position: [0.5, 0.6, 0.4], index: 5}\n"), "already sets the tip goal");
+  expect_error(Reaching("initialization: {method: waypoints, waypoints: [[0, 0, 0, 0, 0, 0]]}\n"),
+               "straight lines to inverse-kinematics solutions");
+  expect_error(Reaching("initialization: {method: straight_line, ik_solutions: 0}\n"),
+               "initialization.ik_solutions");
+  // Out of reach: the plan says so (the CLI's exit code 2), naming the key.
+  const LoadedProblem far = Load(Reaching(), {"goal.end_effector=[4, 0, 0.5]"});
+  try {
+    Planner(far.spec, far.robot).Plan();
+    FAIL() << "planned to an unreachable target";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.key(), "goal.end_effector");
+    EXPECT_THAT(e.what(), HasSubstr("out of reach"));
+  }
+}
+
+}  // namespace
+}  // namespace manipopt
