@@ -8,6 +8,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "kinematics/inverse_kinematics.h"
 #include "kinematics/kinematics.h"
 #include "kinematics/manipulability.h"
 #include "kinematics/robot_model.h"
@@ -65,12 +66,35 @@ void BM_panda_FkJacobian(benchmark::State& s) { Run(s, "panda", Measure::kJacobi
 void BM_panda_FkJacobianIndex(benchmark::State& s) { Run(s, "panda", Measure::kIndex); }
 void BM_panda_FullGradient(benchmark::State& s) { Run(s, "panda", Measure::kGradient); }
 
+// 20 distinct position-IK solutions (the reaching initialisation; the paper's MATLAB quadprog
+// IK took 0.23 s for 20). A different seeded target each run, within reach.
+void PositionIk(benchmark::State& state, const std::string& stem) {
+  const RobotModel model = Load(stem);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-0.6, 0.6);
+  PositionIkOptions options;
+  int attempts = 0, solutions = 0;
+  for (auto _ : state) {
+    const Eigen::Vector3d target(u(rng), u(rng), 0.2 + 0.5 * std::abs(u(rng)));
+    const PositionIkResult result = SolvePositionIk(model, target, options);
+    attempts += result.attempts;
+    solutions += static_cast<int>(result.solutions.size());
+    benchmark::ClobberMemory();
+  }
+  state.counters["attempts_per_run"] = benchmark::Counter(attempts, benchmark::Counter::kAvgIterations);
+  state.counters["solutions_per_run"] = benchmark::Counter(solutions, benchmark::Counter::kAvgIterations);
+}
+void BM_ur10_PositionIk20(benchmark::State& s) { PositionIk(s, "ur10"); }
+void BM_panda_PositionIk20(benchmark::State& s) { PositionIk(s, "panda"); }
+
 BENCHMARK(BM_ur10_FkJacobian);
 BENCHMARK(BM_ur10_FkJacobianIndex);
 BENCHMARK(BM_ur10_FullGradient);
 BENCHMARK(BM_panda_FkJacobian);
 BENCHMARK(BM_panda_FkJacobianIndex);
 BENCHMARK(BM_panda_FullGradient);
+BENCHMARK(BM_ur10_PositionIk20)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_panda_PositionIk20)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace manipopt

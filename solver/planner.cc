@@ -80,8 +80,8 @@ std::vector<std::string> StuckAtSingularityWarnings(const Trajectory& initial,
 }
 
 // The reaching initialisation (method.md §8): inverse-kinematics solutions for the tip goal,
-// each scored by the minimum manipulability along the straight line to it from the start, over
-// samples every output.dt; the best becomes the goal configuration, held softly (goal
+// each scored by the minimum manipulability along the straight line to it from the start; the
+// best becomes the goal configuration, held softly (goal
 // covariance), with the tip held by an end-effector factor on the last state.
 ProblemSpec ResolveReachingGoal(const ProblemSpec& spec, const RobotModel& robot, Report* report) {
   PositionIkOptions options;
@@ -103,6 +103,17 @@ ProblemSpec ResolveReachingGoal(const ProblemSpec& spec, const RobotModel& robot
   resolved.end_effector.position = spec.goal.end_effector;
   resolved.end_effector.index = -1;
   resolved.end_effector.covariance = spec.goal.end_effector_covariance;
+  // Scored where the optimiser evaluates the trajectory: support states and interpolated
+  // states (at least 8 per interval, so that a line's dip between support states is seen).
+  std::vector<double> score_times;
+  const int per_interval = std::max(spec.trajectory.interpolated_per_interval, 8);
+  const int intervals = spec.trajectory.support_states - 1;
+  for (int i = 0; i < intervals; ++i) {
+    for (int k = 0; k <= per_interval; ++k) {
+      score_times.push_back(spec.trajectory.duration * (i + k / (per_interval + 1.0)) / intervals);
+    }
+  }
+  score_times.push_back(spec.trajectory.duration);
   double best = -1.0;
   KinematicsData data(robot);
   Eigen::VectorXd q, v, a;
@@ -111,7 +122,7 @@ ProblemSpec ResolveReachingGoal(const ProblemSpec& spec, const RobotModel& robot
     line.goal.position = candidate;
     const Trajectory trajectory = InitialTrajectory(line);
     double worst = INFINITY;
-    for (double t : trajectory.SampleTimes(spec.output.dt)) {
+    for (double t : score_times) {
       trajectory.Evaluate(t, &q, &v, &a);
       ComputeForwardKinematics(robot, q, &data);
       worst = std::min(worst, Manipulability(data.jacobian, spec.manipulability.rows));
