@@ -80,6 +80,7 @@ add_library(manipopt
   solver/planner.cc
   solver/collision_check.cc
   solver/sampling_planner.cc
+  solver/baselines/chiaverini_dls.cc
   solver/output_writers.cc
 )
 add_library(manipopt::manipopt ALIAS manipopt)

@@ -1,0 +1,68 @@
+// Chiaverini's damped least squares with numerical filtering.
+#include "solver/baselines/chiaverini_dls.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/SVD>
+
+#include "kinematics/kinematics.h"
+
+namespace manipopt {
+
+Eigen::MatrixXd FilteredDampedPseudoInverse(const Eigen::MatrixXd& jacobian,
+                                            const DlsOptions& options) {
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(jacobian, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  const Eigen::VectorXd& sigma = svd.singularValues();  // descending
+  const int k = static_cast<int>(sigma.size());
+  const double beta2 = options.beta * options.beta;
+  const double smallest = sigma[k - 1];
+  const double ratio = smallest / options.epsilon;
+  const double lambda2 =
+      smallest >= options.epsilon ? 0.0
+                                  : (1.0 - ratio * ratio) * options.lambda_max * options.lambda_max;
+  Eigen::VectorXd weights(k);
+  for (int i = 0; i < k; ++i) {
+    const double damping = beta2 + (i == k - 1 ? lambda2 : 0.0);
+    // σ/(σ² + damping), with 0 for an exactly singular, undamped direction.
+    const double denominator = sigma[i] * sigma[i] + damping;
+    weights[i] = denominator > 0.0 ? sigma[i] / denominator : 0.0;
+  }
+  return svd.matrixV() * weights.asDiagonal() * svd.matrixU().transpose();
+}
+
+ControllerRun RunChiaveriniDls(const RobotModel& robot, const Eigen::VectorXd& start,
+                               const Eigen::Vector3d& target, const Eigen::VectorXd& max_velocity,
+                               const DlsOptions& options) {
+  const int n = robot.num_joints();
+  ControllerRun run;
+  KinematicsData data(robot);
+  Eigen::VectorXd q = start;
+  for (int step = 0;; ++step) {
+    ComputeForwardKinematics(robot, q, &data);
+    const Eigen::Vector3d error = target - data.tip_pose.translation();
+    run.positions.push_back(q);
+    run.tip_error = error.norm();
+    if (run.tip_error < options.tolerance) {
+      run.reached = true;
+      break;
+    }
+    if (step == options.max_steps) break;
+    const Eigen::MatrixXd jv = data.jacobian.topRows<3>();
+    Eigen::VectorXd velocity = FilteredDampedPseudoInverse(jv, options) * (options.gain * error);
+    // Uniform scaling keeps the direction of the joint motion.
+    double scale = 1.0;
+    for (int j = 0; j < n; ++j) scale = std::max(scale, std::abs(velocity[j]) / max_velocity[j]);
+    velocity /= scale;
+    run.velocities.push_back(velocity);
+    q += options.dt * velocity;
+    for (int j = 0; j < n; ++j) {
+      const Joint& joint = robot.joints()[j];
+      if (joint.has_position_limits()) q[j] = std::clamp(q[j], joint.lower, joint.upper);
+    }
+  }
+  run.velocities.push_back(Eigen::VectorXd::Zero(n));
+  return run;
+}
+
+}  // namespace manipopt
