@@ -80,6 +80,9 @@ add_library(manipopt
   solver/planner.cc
   solver/collision_check.cc
   solver/sampling_planner.cc
+  solver/baselines/active_set_qp.cc
+  solver/baselines/controller.cc
+  solver/baselines/zhang_qp.cc
   solver/baselines/chiaverini_dls.cc
   solver/output_writers.cc
 )

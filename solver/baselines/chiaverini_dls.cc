@@ -35,34 +35,15 @@ ControllerRun RunChiaveriniDls(const RobotModel& robot, const Eigen::VectorXd& s
                                const Eigen::Vector3d& target, const Eigen::VectorXd& max_velocity,
                                const DlsOptions& options) {
   const int n = robot.num_joints();
-  ControllerRun run;
-  KinematicsData data(robot);
-  Eigen::VectorXd q = start;
-  for (int step = 0;; ++step) {
-    ComputeForwardKinematics(robot, q, &data);
-    const Eigen::Vector3d error = target - data.tip_pose.translation();
-    run.positions.push_back(q);
-    run.tip_error = error.norm();
-    if (run.tip_error < options.tolerance) {
-      run.reached = true;
-      break;
-    }
-    if (step == options.max_steps) break;
+  return RunController(robot, start, target, options.loop,
+                       [&](const KinematicsData& data, const Eigen::Vector3d& error) {
     const Eigen::MatrixXd jv = data.jacobian.topRows<3>();
     Eigen::VectorXd velocity = FilteredDampedPseudoInverse(jv, options) * (options.gain * error);
     // Uniform scaling keeps the direction of the joint motion.
     double scale = 1.0;
     for (int j = 0; j < n; ++j) scale = std::max(scale, std::abs(velocity[j]) / max_velocity[j]);
-    velocity /= scale;
-    run.velocities.push_back(velocity);
-    q += options.dt * velocity;
-    for (int j = 0; j < n; ++j) {
-      const Joint& joint = robot.joints()[j];
-      if (joint.has_position_limits()) q[j] = std::clamp(q[j], joint.lower, joint.upper);
-    }
-  }
-  run.velocities.push_back(Eigen::VectorXd::Zero(n));
-  return run;
+    return Eigen::VectorXd(velocity / scale);
+  });
 }
 
 }  // namespace manipopt

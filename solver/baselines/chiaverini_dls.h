@@ -4,29 +4,19 @@
 // compared against it.
 #pragma once
 
-#include <vector>
-
 #include <Eigen/Core>
 
 #include "kinematics/robot_model.h"
+#include "solver/baselines/controller.h"
 
 namespace manipopt {
 
 struct DlsOptions {
-  double dt = 0.02;           ///< control step T [s] (θₖ₊₁ = θₖ + T·θ̇ₖ)
-  int max_steps = 2500;       ///< step budget (50 s at T = 0.02 s)
+  ControllerLoop loop;        ///< T, step budget, tolerance
   double gain = 1.0;          ///< K_p [1/s] on the tip position error
   double beta = 0.0;          ///< β: damping on every singular value
   double epsilon = 0.05;      ///< ε: below this the smallest singular value is filtered
   double lambda_max = 0.05;   ///< λ_max: the filter's largest damping
-  double tolerance = 1e-3;    ///< tip distance that counts as reached [m]
-};
-
-struct ControllerRun {
-  bool reached = false;
-  std::vector<Eigen::VectorXd> positions;   ///< θₖ, k = 0 … steps
-  std::vector<Eigen::VectorXd> velocities;  ///< θ̇ₖ applied over step k (zero after the last)
-  double tip_error = 0.0;                   ///< at the last θ [m]
 };
 
 /// \brief The damped least-squares pseudo-inverse of a k×n Jacobian block (k ≤ n) with
@@ -36,8 +26,7 @@ struct ControllerRun {
 Eigen::MatrixXd FilteredDampedPseudoInverse(const Eigen::MatrixXd& jacobian, const DlsOptions& options);
 
 /// \brief Drives the tip from `start` to `target` (base frame): θ̇ = J# K_p (p_d − pₑ) on the
-/// translational rows, scaled down uniformly to respect `max_velocity` (one value per joint),
-/// and each step clamped to the joint limits.
+/// translational rows, scaled down uniformly to respect `max_velocity` (one value per joint).
 ControllerRun RunChiaveriniDls(const RobotModel& robot, const Eigen::VectorXd& start,
                                const Eigen::Vector3d& target, const Eigen::VectorXd& max_velocity,
                                const DlsOptions& options);

@@ -61,7 +61,7 @@ TEST(ChiaveriniDlsTest, ReachesTargetsWithinTheSpeedLimitFromOrdinaryAndSingular
   }
   // An unreachable target uses up the budget and says so.
   DlsOptions short_budget = options;
-  short_budget.max_steps = 50;
+  short_budget.loop.max_steps = 50;
   const ControllerRun far = RunChiaveriniDls(ur10, ordinary, Eigen::Vector3d(3, 0, 0.5), v_max, short_budget);
   EXPECT_FALSE(far.reached);
   EXPECT_EQ(far.positions.size(), 51u);

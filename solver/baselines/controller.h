@@ -1,0 +1,38 @@
+// The loop both Table I baselines share: a velocity-level controller stepped at T until the tip
+// is within tolerance of a target position or the step budget runs out (method.md §10).
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "kinematics/kinematics.h"
+#include "kinematics/robot_model.h"
+
+namespace manipopt {
+
+struct ControllerRun {
+  bool reached = false;
+  std::vector<Eigen::VectorXd> positions;   ///< θₖ, k = 0 … steps
+  std::vector<Eigen::VectorXd> velocities;  ///< θ̇ₖ applied over step k (zero after the last)
+  double tip_error = 0.0;                   ///< at the last θ [m]
+};
+
+struct ControllerLoop {
+  double dt = 0.02;         ///< T [s]: θₖ₊₁ = θₖ + T·θ̇ₖ
+  int max_steps = 2500;     ///< budget (50 s at T = 0.02 s)
+  double tolerance = 1e-3;  ///< tip distance that counts as reached [m]
+};
+
+/// The joint velocity for one step, from the kinematics at θ (FK done) and the tip error.
+using VelocityLaw = std::function<Eigen::VectorXd(const KinematicsData& data,
+                                                  const Eigen::Vector3d& error)>;
+
+/// \brief Steps θ from `start` with `law` until the tip reaches `target`; each step is clamped
+/// to the joint limits.
+ControllerRun RunController(const RobotModel& robot, const Eigen::VectorXd& start,
+                            const Eigen::Vector3d& target, const ControllerLoop& loop,
+                            const VelocityLaw& law);
+
+}  // namespace manipopt

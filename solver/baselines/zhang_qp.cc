@@ -1,0 +1,50 @@
+// The Zhang et al. QP controller, one active-set QP per step.
+#include "solver/baselines/zhang_qp.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "kinematics/manipulability.h"
+#include "solver/baselines/active_set_qp.h"
+
+namespace manipopt {
+
+ControllerRun RunZhangQp(const RobotModel& robot, const Eigen::VectorXd& start,
+                         const Eigen::Vector3d& target, const Eigen::VectorXd& max_velocity,
+                         const ZhangQpOptions& options) {
+  const int n = robot.num_joints();
+  // Variables [θ̇; s]: H = diag(I, W), g = [−κ∇m; −W] (½W(1 − s)² up to a constant).
+  Eigen::MatrixXd H = Eigen::MatrixXd::Identity(n + 1, n + 1);
+  H(n, n) = options.elastic_weight;
+  return RunController(robot, start, target, options.loop,
+                       [&](const KinematicsData& data, const Eigen::Vector3d& error) {
+    KinematicsData derivatives = data;
+    ComputeJacobianDerivatives(robot, &derivatives);
+    JointVector gradient;
+    ManipulabilityWithGradient(derivatives, ManipulabilityRows::kAll, &gradient);
+    Eigen::VectorXd g(n + 1), lower(n + 1), upper(n + 1);
+    g.head(n) = -options.kappa * gradient;
+    g[n] = -options.elastic_weight;
+    Eigen::MatrixXd A(3, n + 1);
+    A.leftCols(n) = data.jacobian.topRows<3>();
+    A.col(n) = -options.beta * error;
+    for (int j = 0; j < n; ++j) {
+      const Joint& joint = robot.joints()[j];
+      const double q = data.q[j];
+      lower[j] = -max_velocity[j];
+      upper[j] = max_velocity[j];
+      if (joint.has_position_limits()) {
+        lower[j] = std::max(lower[j], options.mu * (joint.lower - q));
+        upper[j] = std::min(upper[j], options.mu * (joint.upper - q));
+      }
+    }
+    lower[n] = 0.0;
+    upper[n] = 1.0;
+    // θ̇ = 0, s = 0 is feasible: θ is within its limits, so ξ⁻ ≤ 0 ≤ ξ⁺.
+    const QpResult qp = SolveBoundedQp(H, g, A, Eigen::Vector3d::Zero(), lower, upper,
+                                       Eigen::VectorXd::Zero(n + 1));
+    return Eigen::VectorXd(qp.x.head(n));
+  });
+}
+
+}  // namespace manipopt

@@ -1,0 +1,31 @@
+// Baseline of the paper's Table I: Zhang et al. (2016), a QP manipulability-maximising
+// velocity controller towards a tip position (method.md §10):
+//   min ½θ̇ᵀθ̇ − κ ∇m(θ)ᵀθ̇   s.t.   Jᵥ θ̇ = β (p_d − pₑ(θ)),   ξ⁻ ≤ θ̇ ≤ ξ⁺,
+//   ξ⁻ᵢ = max(−v_max,ᵢ, μ(θ⁻ᵢ − θᵢ)),   ξ⁺ᵢ = min(v_max,ᵢ, μ(θ⁺ᵢ − θᵢ)).
+// Where the commanded tip velocity is out of the bounds' reach the equality is relaxed to
+// Jᵥθ̇ = s·β(p_d − pₑ) with s ∈ [0, 1] pulled towards 1 by a weight W (an elastic equality, so
+// every step has a solution; s = 1 whenever the paper's QP is feasible).
+#pragma once
+
+#include <Eigen/Core>
+
+#include "kinematics/robot_model.h"
+#include "solver/baselines/controller.h"
+
+namespace manipopt {
+
+struct ZhangQpOptions {
+  ControllerLoop loop;       ///< T, step budget, tolerance
+  double kappa = 1.0;        ///< κ: weight of the manipulability gradient [rad/s per unit ∇m]
+  double beta = 1.0;         ///< β [1/s]: tip position gain
+  double mu = 1.0;           ///< μ [1/s]: joint-limit gain
+  double elastic_weight = 1e6;  ///< W: the price of not commanding the full tip velocity
+};
+
+/// \brief Drives the tip from `start` to `target` (base frame) with the QP scheme above;
+/// `max_velocity` has one value per joint.
+ControllerRun RunZhangQp(const RobotModel& robot, const Eigen::VectorXd& start,
+                         const Eigen::Vector3d& target, const Eigen::VectorXd& max_velocity,
+                         const ZhangQpOptions& options);
+
+}  // namespace manipopt

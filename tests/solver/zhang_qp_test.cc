@@ -1,0 +1,80 @@
+// The Zhang et al. QP baseline: reaches targets within the speed and joint limits, and its
+// manipulability term raises m along the way compared with κ = 0.
+#include "solver/baselines/zhang_qp.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "kinematics/kinematics.h"
+#include "kinematics/manipulability.h"
+#include "test_support.h"
+
+namespace manipopt {
+namespace {
+
+double AverageManipulability(const RobotModel& robot, const ControllerRun& run) {
+  KinematicsData data(robot);
+  double sum = 0.0;
+  for (const Eigen::VectorXd& q : run.positions) {
+    ComputeForwardKinematics(robot, q, &data);
+    sum += Manipulability(data.jacobian, ManipulabilityRows::kAll);
+  }
+  return sum / run.positions.size();
+}
+
+TEST(ZhangQpTest, ReachesTheTargetWithinLimitsAndItsGradientTermRaisesManipulability) {
+  const RobotModel ur10 = test::LoadRobot("ur10");
+  const Eigen::VectorXd v_max = Eigen::VectorXd::Constant(6, M_PI / 3);
+  Eigen::VectorXd start(6);
+  start << 0.3, -1.2, 1.0, -1.9, -1.5707963, 0.4;
+  const Eigen::Vector3d target(0.5, 0.6, 0.4);
+  ZhangQpOptions options;
+  const ControllerRun run = RunZhangQp(ur10, start, target, v_max, options);
+  EXPECT_TRUE(run.reached) << "tip error " << run.tip_error;
+  for (const Eigen::VectorXd& v : run.velocities) {
+    ASSERT_TRUE(v.allFinite());
+    ASSERT_LE(v.lpNorm<Eigen::Infinity>(), M_PI / 3 + 1e-9);
+  }
+  for (const Eigen::VectorXd& q : run.positions) ASSERT_TRUE(ur10.WithinLimits(q));
+  ZhangQpOptions plain = options;
+  plain.kappa = 0.0;  // the minimum-norm controller
+  const ControllerRun minimum_norm = RunZhangQp(ur10, start, target, v_max, plain);
+  EXPECT_TRUE(minimum_norm.reached);
+  EXPECT_GT(AverageManipulability(ur10, run), AverageManipulability(ur10, minimum_norm));
+  // Deterministic.
+  EXPECT_EQ(RunZhangQp(ur10, start, target, v_max, options).positions.back(), run.positions.back());
+}
+
+TEST(ZhangQpTest, FarTargetsSaturateInsteadOfFailing) {
+  // A far target commands more tip speed than π/3 rad/s allows: the elastic equality keeps each
+  // step solvable, at the speed limit.
+  const RobotModel ur10 = test::LoadRobot("ur10");
+  const Eigen::VectorXd v_max = Eigen::VectorXd::Constant(6, M_PI / 3);
+  Eigen::VectorXd start(6);
+  start << 0.3, -1.2, 1.0, -1.9, -1.5707963, 0.4;
+  ZhangQpOptions options;
+  options.beta = 20.0;
+  options.loop.max_steps = 400;
+  const ControllerRun run = RunZhangQp(ur10, start, Eigen::Vector3d(-0.6, -0.7, 0.5), v_max, options);
+  EXPECT_TRUE(run.reached) << run.tip_error;
+  double fastest = 0.0;
+  for (const Eigen::VectorXd& v : run.velocities) fastest = std::max(fastest, v.lpNorm<Eigen::Infinity>());
+  EXPECT_NEAR(fastest, M_PI / 3, 1e-6);
+}
+
+TEST(ZhangQpTest, PandaJointLimitsHoldThroughTheMuBounds) {
+  // The Panda's tight limits (joint 4 in [−3.07, −0.07]): the ξ bounds keep every step inside.
+  const RobotModel panda = test::LoadRobot("panda");
+  const Eigen::VectorXd v_max = Eigen::VectorXd::Constant(7, M_PI / 3);
+  Eigen::VectorXd ready(7);
+  ready << 0, -0.3, 0, -2.2, 0, 2.0, 0.785398;
+  for (const Eigen::Vector3d& target : {Eigen::Vector3d(0.6, 0.2, 0.3), Eigen::Vector3d(0.2, -0.5, 0.7)}) {
+    const ControllerRun run = RunZhangQp(panda, ready, target, v_max, ZhangQpOptions());
+    EXPECT_TRUE(run.reached) << "tip error " << run.tip_error;
+    for (const Eigen::VectorXd& q : run.positions) ASSERT_TRUE(panda.WithinLimits(q)) << q.transpose();
+  }
+}
+
+}  // namespace
+}  // namespace manipopt
