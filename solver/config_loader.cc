@@ -312,7 +312,19 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
   ProblemSpec spec;
   r.Keys(root, "", {"description", "robot", "trajectory", "start", "goal", "manipulability",
                     "state_priors", "end_effector", "limits", "obstacles", "collision",
-                    "initialization", "solver", "output", "requirements"});
+                    "initialization", "planner", "solver", "output", "requirements"});
+  if (const YAML::Node p = root["planner"]) {
+    const std::string name = r.String(p, "planner");
+    bool found = false;
+    for (auto kind : {MethodSpec::Kind::kGpManipulability, MethodSpec::Kind::kZhangQp,
+                      MethodSpec::Kind::kChiaveriniDls}) {
+      if (name == ToString(kind)) {
+        spec.planner.kind = kind;
+        found = true;
+      }
+    }
+    if (!found) r.Fail(p, "planner", "must be gp_manipulability, zhang_qp or chiaverini_dls");
+  }
   if (root["description"]) r.String(root["description"], "description");
 
   if (!root["robot"]) r.Fail(root, "robot", "is required");

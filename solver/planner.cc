@@ -13,6 +13,7 @@
 #include "kinematics/kinematics.h"
 #include "kinematics/manipulability.h"
 #include "kinematics/max_manipulability.h"
+#include "solver/baselines/run_baseline.h"
 #include "solver/collision_check.h"
 #include "solver/problem_builder.h"
 #include "solver/sampling_planner.h"
@@ -202,6 +203,9 @@ Planner::Planner(ProblemSpec spec, std::shared_ptr<const RobotModel> robot)
 }
 
 PlanResult Planner::Plan() const {
+  if (spec_.planner.kind != MethodSpec::Kind::kGpManipulability) {
+    return PlanWithBaseline(spec_, *robot_);
+  }
   const Clock::time_point start = Clock::now();
   const int n = robot_->num_joints();
   PlanResult result;

@@ -314,6 +314,15 @@ const char* ToString(SolverSpec::LinearSolver solver) {
   return "auto";
 }
 
+const char* ToString(MethodSpec::Kind kind) {
+  switch (kind) {
+    case MethodSpec::Kind::kZhangQp: return "zhang_qp";
+    case MethodSpec::Kind::kChiaveriniDls: return "chiaverini_dls";
+    case MethodSpec::Kind::kGpManipulability: break;
+  }
+  return "gp_manipulability";
+}
+
 const char* ToString(InitializationSpec::Kind kind) {
   switch (kind) {
     case InitializationSpec::Kind::kWaypoints: return "waypoints";

@@ -104,6 +104,13 @@ struct InitializationSpec {
   unsigned ik_seed = 1;
 };
 
+/// Which method plans: the GP trajectory optimiser, or one of the Table I baselines (velocity
+/// controllers towards the tip goal, docs/baselines.md).
+struct MethodSpec {
+  enum class Kind { kGpManipulability, kZhangQp, kChiaveriniDls };
+  Kind kind = Kind::kGpManipulability;
+};
+
 struct SolverSpec {
   enum class LinearSolver { kAuto, kDenseQr, kDenseNormalCholesky, kSparseNormalCholesky };
   int max_iterations = 200;
@@ -168,6 +175,7 @@ struct ProblemSpec {
   std::vector<ObstacleSpec> obstacles;
   CollisionSpec collision;
   InitializationSpec initialization;
+  MethodSpec planner;
   SolverSpec solver;
   OutputSpec output;
   RequirementsSpec requirements;
@@ -198,5 +206,6 @@ CollisionScene MakeCollisionScene(const ProblemSpec& spec, const RobotModel& rob
 
 const char* ToString(SolverSpec::LinearSolver solver);
 const char* ToString(InitializationSpec::Kind kind);
+const char* ToString(MethodSpec::Kind kind);  ///< gp_manipulability, zhang_qp, chiaverini_dls
 
 }  // namespace manipopt

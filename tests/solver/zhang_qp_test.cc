@@ -6,8 +6,12 @@
 
 #include <gtest/gtest.h>
 
+#include "core/error.h"
+
 #include "kinematics/kinematics.h"
 #include "kinematics/manipulability.h"
+#include "solver/config_loader.h"
+#include "solver/planner.h"
 #include "test_support.h"
 
 namespace manipopt {
@@ -74,6 +78,28 @@ TEST(ZhangQpTest, PandaJointLimitsHoldThroughTheMuBounds) {
     EXPECT_TRUE(run.reached) << "tip error " << run.tip_error;
     for (const Eigen::VectorXd& q : run.positions) ASSERT_TRUE(panda.WithinLimits(q)) << q.transpose();
   }
+}
+
+TEST(BaselinePlannerTest, ConfigsRunEitherBaselineWithTheSameReport) {
+  const std::string scenario =
+      std::string(MANIPOPT_SOURCE_DIR) + "/configs/scenarios/ur10_reach_position.yaml";
+  for (const char* method : {"zhang_qp", "chiaverini_dls"}) {
+    const LoadedProblem loaded = LoadProblem(scenario, {std::string("planner=") + method});
+    const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
+    const Report& r = result.report;
+    EXPECT_EQ(r.status, "solved") << method << ": " << r.termination;
+    EXPECT_EQ(r.linear_solver, method);
+    EXPECT_LT(r.tip_error, loaded.spec.requirements.tip_tolerance);
+    EXPECT_LE(r.max_joint_speed, loaded.robot->joints()[0].max_velocity + 1e-9);
+    EXPECT_GT(r.manipulability_optimized.min, 0.0);
+    ASSERT_GT(result.optimized_samples.times.size(), 10u);
+    for (const Eigen::VectorXd& q : result.optimized_samples.positions) ASSERT_TRUE(q.allFinite());
+  }
+  // A joint goal works too: the target is that configuration's tip.
+  const LoadedProblem joint_goal = LoadProblem(
+      std::string(MANIPOPT_SOURCE_DIR) + "/configs/scenarios/fig3_goal_config.yaml", {"planner=chiaverini_dls"});
+  EXPECT_EQ(Planner(joint_goal.spec, joint_goal.robot).Plan().report.status, "solved");
+  EXPECT_THROW(LoadProblem(scenario, {"planner=teleport"}), Error);
 }
 
 }  // namespace

@@ -1,0 +1,17 @@
+// Running a Table I baseline on a scenario (`planner: zhang_qp | chiaverini_dls`): the
+// controller drives the tip to the goal (goal.end_effector, or the goal configuration's tip),
+// and its run becomes a PlanResult with the same report and outputs as the optimiser's.
+#pragma once
+
+#include "kinematics/robot_model.h"
+#include "solver/planner.h"
+#include "solver/problem_spec.h"
+
+namespace manipopt {
+
+/// \brief The controller's steps at output.dt from the start, as the optimised trajectory (and,
+/// there being no other, as the initial one too). Requirements: target_reached (tip within
+/// requirements.tip_tolerance), velocity_limits, position_limits.
+PlanResult PlanWithBaseline(const ProblemSpec& spec, const RobotModel& robot);
+
+}  // namespace manipopt
