@@ -50,6 +50,28 @@ urdf::ModelInterfaceSharedPtr ParseUrdf(const std::string& xml, std::string* err
   return model;
 }
 
+// Offset of the first byte that breaks UTF-8 (a stray continuation byte, a truncated or
+// overlong sequence, a NUL), or npos. TinyXML 2.6 (under urdfdom) steps over multi-byte
+// sequences by their lead byte and so reads past the end of a text that ends inside one
+// (found by the URDF fuzzer): such input must not reach it.
+size_t FirstInvalidUtf8(const std::string& text) {
+  const auto* bytes = reinterpret_cast<const unsigned char*>(text.data());
+  const size_t size = text.size();
+  for (size_t i = 0; i < size;) {
+    const unsigned char lead = bytes[i];
+    const int length = lead == 0 ? 0 : lead < 0x80 ? 1 : (lead >> 5) == 0x6 ? 2
+                     : (lead >> 4) == 0xE ? 3 : (lead >> 3) == 0x1E ? 4 : 0;
+    if (length == 0 || i + length > size || (length == 2 && lead < 0xC2) || (length == 4 && lead > 0xF4)) {
+      return i;
+    }
+    for (int k = 1; k < length; ++k) {
+      if ((bytes[i + k] & 0xC0) != 0x80) return i;
+    }
+    i += length;
+  }
+  return std::string::npos;
+}
+
 // 1-based line of the element <tag ... name="value">, 0 if it cannot be found.
 int LineOfElement(const std::string& xml, const std::string& tag, const std::string& value) {
   const std::string open = "<" + tag;
@@ -156,6 +178,10 @@ RobotModel RobotModel::FromUrdfFile(const std::string& path, const std::string& 
 
 RobotModel RobotModel::FromUrdfString(const std::string& xml, const std::string& base,
                                       const std::string& tip, const std::string& source) {
+  if (const size_t bad = FirstInvalidUtf8(xml); bad != std::string::npos) {
+    throw Error("the URDF is not UTF-8 text (byte " + std::to_string(bad) + ")", source, "",
+                1 + static_cast<int>(std::count(xml.begin(), xml.begin() + bad, '\n')));
+  }
   std::string parse_error;
   const urdf::ModelInterfaceSharedPtr urdf = ParseUrdf(xml, &parse_error);
   if (!urdf || !urdf->getRoot()) {

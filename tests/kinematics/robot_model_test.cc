@@ -212,6 +212,20 @@ TEST(RobotModelErrorTest, CyclicTreesAreRejectedNotLoopedOn) {
   ExpectUrdfError(loop, {"cycle"}, "", "b");
 }
 
+TEST(RobotModelErrorTest, TextThatIsNotUtf8IsRejectedBeforeParsing) {
+  // TinyXML, under urdfdom, reads past the end of a text that ends inside a multi-byte
+  // sequence (found by the URDF fuzzer: tests/fuzz/regressions/urdf/tinyxml_utf8_overread.urdf).
+  const std::string good = Robot(kTwoLinks + RevoluteJoint("j1", "a", "b"));
+  ExpectUrdfError(good + "\xF3\xF3", {"not UTF-8", "byte " + std::to_string(good.size())});
+  ExpectUrdfError(good.substr(0, 10) + "\x80" + good.substr(10), {"not UTF-8", "byte 10", ":1"});
+  ExpectUrdfError(good + std::string(1, '\0'), {"not UTF-8"});
+  ExpectUrdfError("<robot name=\"\xC0\xAF\"/>", {"not UTF-8"});  // overlong
+  // Well-formed multi-byte text (a comment in Greek and a name with an umlaut) loads.
+  const RobotModel model = RobotModel::FromUrdfString(
+      "<!-- σ_min -->" + Robot(kTwoLinks + RevoluteJoint("gelenk_ü", "a", "b")));
+  EXPECT_EQ(model.joints()[0].name, "gelenk_ü");
+}
+
 TEST(RobotModelErrorTest, TooManyJoints) {
   std::string body = "  <link name=\"l0\"/>\n";
   for (int i = 1; i <= kMaxJoints + 1; ++i) {
