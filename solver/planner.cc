@@ -82,8 +82,8 @@ std::vector<std::string> StuckAtSingularityWarnings(const Trajectory& initial,
 
 // The reaching initialisation (method.md §8): inverse-kinematics solutions for the tip goal,
 // each scored by the minimum manipulability along the straight line to it from the start; the
-// best becomes the goal configuration, held softly (goal
-// covariance), with the tip held by an end-effector factor on the last state.
+// best becomes the goal configuration, held softly (goal covariance), with the tip held by an
+// end-effector factor on the last state.
 ProblemSpec ResolveReachingGoal(const ProblemSpec& spec, const RobotModel& robot, Report* report) {
   PositionIkOptions options;
   options.solutions = spec.initialization.ik_solutions;

@@ -36,8 +36,8 @@ ControllerRun RunChiaveriniDls(const RobotModel& robot, const Eigen::VectorXd& s
                                const DlsOptions& options) {
   const int n = robot.num_joints();
   return RunController(robot, start, target, options.loop,
-                       [&](const KinematicsData& data, const Eigen::Vector3d& error) {
-    const Eigen::MatrixXd jv = data.jacobian.topRows<3>();
+                       [&](KinematicsData* data, const Eigen::Vector3d& error) {
+    const Eigen::MatrixXd jv = data->jacobian.topRows<3>();
     Eigen::VectorXd velocity = FilteredDampedPseudoInverse(jv, options) * (options.gain * error);
     // Uniform scaling keeps the direction of the joint motion.
     double scale = 1.0;

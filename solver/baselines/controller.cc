@@ -22,7 +22,7 @@ ControllerRun RunController(const RobotModel& robot, const Eigen::VectorXd& star
       break;
     }
     if (step == loop.max_steps) break;
-    const Eigen::VectorXd velocity = law(data, error);
+    const Eigen::VectorXd velocity = law(&data, error);
     run.velocities.push_back(velocity);
     q += loop.dt * velocity;
     for (int j = 0; j < n; ++j) {

@@ -25,8 +25,9 @@ struct ControllerLoop {
   double tolerance = 1e-3;  ///< tip distance that counts as reached [m]
 };
 
-/// The joint velocity for one step, from the kinematics at θ (FK done) and the tip error.
-using VelocityLaw = std::function<Eigen::VectorXd(const KinematicsData& data,
+/// The joint velocity for one step, from the kinematics at θ (FK done; the law may add ∂J in
+/// place) and the tip error.
+using VelocityLaw = std::function<Eigen::VectorXd(KinematicsData* data,
                                                   const Eigen::Vector3d& error)>;
 
 /// \brief Steps θ from `start` with `law` until the tip reaches `target`; each step is clamped

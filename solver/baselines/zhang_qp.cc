@@ -17,20 +17,19 @@ ControllerRun RunZhangQp(const RobotModel& robot, const Eigen::VectorXd& start,
   Eigen::MatrixXd H = Eigen::MatrixXd::Identity(n + 1, n + 1);
   H(n, n) = options.elastic_weight;
   return RunController(robot, start, target, options.loop,
-                       [&](const KinematicsData& data, const Eigen::Vector3d& error) {
-    KinematicsData derivatives = data;
-    ComputeJacobianDerivatives(robot, &derivatives);
+                       [&](KinematicsData* data, const Eigen::Vector3d& error) {
+    ComputeJacobianDerivatives(robot, data);
     JointVector gradient;
-    ManipulabilityWithGradient(derivatives, ManipulabilityRows::kAll, &gradient);
+    ManipulabilityWithGradient(*data, ManipulabilityRows::kAll, &gradient);
     Eigen::VectorXd g(n + 1), lower(n + 1), upper(n + 1);
     g.head(n) = -options.kappa * gradient;
     g[n] = -options.elastic_weight;
     Eigen::MatrixXd A(3, n + 1);
-    A.leftCols(n) = data.jacobian.topRows<3>();
+    A.leftCols(n) = data->jacobian.topRows<3>();
     A.col(n) = -options.beta * error;
     for (int j = 0; j < n; ++j) {
       const Joint& joint = robot.joints()[j];
-      const double q = data.q[j];
+      const double q = data->q[j];
       lower[j] = -max_velocity[j];
       upper[j] = max_velocity[j];
       if (joint.has_position_limits()) {
