@@ -1,4 +1,4 @@
-# Google Benchmark micro-benchmarks (and, later, the Table I harness).
+# Google Benchmark micro-benchmarks and the Table I harness.
 find_package(benchmark REQUIRED)
 
 add_executable(manipopt_bench_kinematics bench_kinematics.cc)
@@ -12,3 +12,17 @@ target_link_libraries(manipopt_bench_planner PRIVATE manipopt benchmark::benchma
 target_compile_definitions(manipopt_bench_planner PRIVATE
   MANIPOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(manipopt_bench_planner PRIVATE ${MANIPOPT_WARNINGS})
+
+# The Table I / Fig. 5 harness: a small library (tested in tests/bench) and manipopt-bench.
+add_library(manipopt_harness STATIC
+  harness/harness.cc
+  harness/bar_chart.cc
+  ${PROJECT_SOURCE_DIR}/solver/cli/arguments.cc)
+target_link_libraries(manipopt_harness PUBLIC manipopt)
+target_compile_definitions(manipopt_harness PRIVATE MANIPOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_options(manipopt_harness PRIVATE ${MANIPOPT_WARNINGS})
+
+add_executable(manipopt_bench_harness harness/main.cc)
+set_target_properties(manipopt_bench_harness PROPERTIES OUTPUT_NAME manipopt-bench)
+target_link_libraries(manipopt_bench_harness PRIVATE manipopt_harness)
+target_compile_options(manipopt_bench_harness PRIVATE ${MANIPOPT_WARNINGS})

@@ -312,7 +312,7 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
   ProblemSpec spec;
   r.Keys(root, "", {"description", "robot", "trajectory", "start", "goal", "manipulability",
                     "state_priors", "end_effector", "limits", "obstacles", "collision",
-                    "initialization", "planner", "solver", "output", "requirements"});
+                    "initialization", "planner", "baselines", "solver", "output", "requirements"});
   if (const YAML::Node p = root["planner"]) {
     const std::string name = r.String(p, "planner");
     bool found = false;
@@ -324,6 +324,26 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
       }
     }
     if (!found) r.Fail(p, "planner", "must be gp_manipulability, zhang_qp or chiaverini_dls");
+  }
+  if (const YAML::Node b = root["baselines"]) {
+    r.Keys(b, "baselines", {"zhang_qp", "chiaverini_dls"});
+    if (const YAML::Node z = b["zhang_qp"]) {
+      const std::string k = "baselines.zhang_qp";
+      r.Keys(z, k, {"kappa", "beta", "mu"});
+      ZhangQpOptions& o = spec.planner.zhang_qp;
+      if (z["kappa"]) o.kappa = r.Number(z["kappa"], k + ".kappa");
+      if (z["beta"]) o.beta = r.Number(z["beta"], k + ".beta");
+      if (z["mu"]) o.mu = r.Number(z["mu"], k + ".mu");
+    }
+    if (const YAML::Node d = b["chiaverini_dls"]) {
+      const std::string k = "baselines.chiaverini_dls";
+      r.Keys(d, k, {"gain", "beta", "epsilon", "lambda_max"});
+      DlsOptions& o = spec.planner.chiaverini_dls;
+      if (d["gain"]) o.gain = r.Number(d["gain"], k + ".gain");
+      if (d["beta"]) o.beta = r.Number(d["beta"], k + ".beta");
+      if (d["epsilon"]) o.epsilon = r.Number(d["epsilon"], k + ".epsilon");
+      if (d["lambda_max"]) o.lambda_max = r.Number(d["lambda_max"], k + ".lambda_max");
+    }
   }
   if (root["description"]) r.String(root["description"], "description");
 
@@ -337,7 +357,17 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
 
   if (const YAML::Node t = root["trajectory"]) {
     r.Keys(t, "trajectory", {"duration", "support_states", "interpolated_per_interval", "qc"});
-    if (t["duration"]) spec.trajectory.duration = r.Number(t["duration"], "trajectory.duration");
+    if (const YAML::Node d = t["duration"]) {
+      if (d.IsScalar() && d.Scalar() == "auto") {
+        spec.trajectory.auto_duration = true;
+      } else {
+        double value = 0.0;
+        if (!d.IsScalar() || !YAML::convert<double>::decode(d, value)) {
+          r.Fail(d, "trajectory.duration", "must be a number [s] or auto");
+        }
+        spec.trajectory.duration = r.Number(d, "trajectory.duration");
+      }
+    }
     if (t["support_states"]) {
       spec.trajectory.support_states = r.Integer(t["support_states"], "trajectory.support_states");
     }
@@ -424,8 +454,9 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
   if (const YAML::Node l = root["limits"]) {
     const std::string k = "limits";
     r.Keys(l, k, {"position", "velocity", "interpolated", "covariance", "margin", "velocity_margin",
-                  "max_velocity"});
+                  "max_velocity", "retime"});
     LimitsSpec& s = spec.limits;
+    if (l["retime"]) s.retime = r.Bool(l["retime"], k + ".retime");
     if (l["position"]) s.position = r.Bool(l["position"], k + ".position");
     if (l["velocity"]) s.velocity = r.Bool(l["velocity"], k + ".velocity");
     if (l["interpolated"]) s.interpolated = r.Bool(l["interpolated"], k + ".interpolated");

@@ -145,6 +145,8 @@ void WriteReportJson(const Report& r, std::ostream& out) {
   json.Key("termination").Value(r.termination);
   json.Key("linear_solver").Value(r.linear_solver);
   json.Key("m_max").Value(r.m_max);
+  json.Key("duration").Value(r.duration);
+  json.Key("retime_factor").Value(r.retime_factor);
   json.Key("timing_ms").BeginObject();
   json.Key("init").Value(r.timing_ms.init).Key("build").Value(r.timing_ms.build);
   json.Key("solve").Value(r.timing_ms.solve).Key("total").Value(r.timing_ms.total);

@@ -162,6 +162,46 @@ ceres::Solver::Options MakeSolverOptions(const SolverSpec& solver, int num_param
   return options;
 }
 
+double AutoDuration(const ProblemSpec& spec, const RobotModel& robot) {
+  double duration = kAutoDurationMin;
+  for (int j = 0; j < robot.num_joints(); ++j) {
+    const double distance = std::abs(spec.goal.position[j] - spec.start.position[j]);
+    duration = std::max(duration, distance / (kAutoDurationSpeedFraction * spec.MaxVelocity(robot, j)));
+  }
+  const double steps = std::ceil(duration / spec.output.dt - 1e-9);
+  if (!(steps <= 2e5)) {
+    throw Error(Format("auto gives T = %.6g s, more than 200000 output samples; set a duration or "
+                       "a larger output.dt", duration),
+                "", "trajectory.duration");
+  }
+  return steps * spec.output.dt;
+}
+
+double SpeedLimitOvershoot(const Trajectory& trajectory, const ProblemSpec& spec,
+                           const RobotModel& robot) {
+  // Sampled four times finer than the output, so that the stretched trajectory's output samples
+  // stay within the limit to second order in the step.
+  double ratio = 0.0;
+  Eigen::VectorXd q, v;
+  for (double t : trajectory.SampleTimes(spec.output.dt / 4)) {
+    trajectory.Evaluate(t, &q, &v);
+    for (int j = 0; j < robot.num_joints(); ++j) {
+      ratio = std::max(ratio, std::abs(v[j]) / spec.MaxVelocity(robot, j));
+    }
+  }
+  return ratio;
+}
+
+Trajectory Stretched(const Trajectory& trajectory, double factor) {
+  // The GP interpolation is cubic Hermite in (θ, θ̇): scaling the support times by s and the
+  // velocities by 1/s gives exactly θ(t/s), so every speed is divided by s and the path kept.
+  std::vector<double> times = trajectory.times();
+  std::vector<Eigen::VectorXd> velocities = trajectory.velocities();
+  for (double& t : times) t = trajectory.start_time() + factor * (t - trajectory.start_time());
+  for (Eigen::VectorXd& v : velocities) v /= factor;
+  return Trajectory(times, trajectory.positions(), velocities);
+}
+
 DenseSamples SampleDensely(const Trajectory& trajectory, const RobotModel& robot,
                            ManipulabilityRows rows, double dt) {
   DenseSamples s;
@@ -211,7 +251,12 @@ PlanResult Planner::Plan() const {
   PlanResult result;
   Report& report = result.report;
   // Reaching a tip position: choose the goal configuration first; the rest plans as usual.
-  const ProblemSpec spec = spec_.goal.reach ? ResolveReachingGoal(spec_, *robot_, &report) : spec_;
+  ProblemSpec spec = spec_.goal.reach ? ResolveReachingGoal(spec_, *robot_, &report) : spec_;
+  if (spec.trajectory.auto_duration) {
+    spec.trajectory.duration = AutoDuration(spec, *robot_);
+    spec.trajectory.auto_duration = false;
+  }
+  report.duration = spec.trajectory.duration;
 
   report.m_max = std::isnan(spec.manipulability.m_max)
                      ? EstimateMaxManipulability(*robot_, spec.manipulability.rows)
@@ -262,6 +307,19 @@ PlanResult Planner::Plan() const {
 
   result.optimized = builder.CurrentTrajectory();
   report.factor_costs = builder.FactorCosts();
+  if (spec.limits.velocity && spec.limits.retime) {
+    report.retime_factor = SpeedLimitOvershoot(result.optimized, spec, *robot_) / kRetimeTarget;
+    if (report.retime_factor > 1.0) {
+      result.optimized = Stretched(result.optimized, report.retime_factor);
+      report.duration = result.optimized.end_time();
+      report.warnings.push_back(
+          Format("the optimum overshot a speed limit by a factor %.6g; its time was stretched "
+                 "by that factor to T = %.6g s (limits.retime)",
+                 report.retime_factor, report.duration));
+    } else {
+      report.retime_factor = 1.0;
+    }
+  }
 
   // Figures over dense samples of both trajectories.
   const double dt = spec.output.dt;

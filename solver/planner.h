@@ -22,6 +22,31 @@ constexpr int kAutoDenseMaxParameters = 48;
 /// The Ceres options the planner solves with (LM, damping, tolerances, linear solver).
 ceres::Solver::Options MakeSolverOptions(const SolverSpec& solver, int num_parameters);
 
+/// `trajectory.duration: auto` plans each joint at no more than this fraction of its speed
+/// limit on average: the optimised trajectory starts and ends at rest, so its peak speed is
+/// about 1.5× its average (a cubic rest-to-rest profile), and the manipulability detour adds
+/// to the path (measured on Table I: docs/benchmarks.md).
+constexpr double kAutoDurationSpeedFraction = 0.25;
+/// The shortest duration `auto` gives [s].
+constexpr double kAutoDurationMin = 1.0;
+
+/// \brief T = max(kAutoDurationMin, max_j |goal_j − start_j| / (kAutoDurationSpeedFraction ·
+/// v_max,j)), rounded up to a whole number of output steps. Throws manipopt::Error (key
+/// trajectory.duration) when that gives more than 200000 output samples.
+double AutoDuration(const ProblemSpec& spec, const RobotModel& robot);
+
+/// Retiming stretches to this fraction of the speed limits, so that the output samples (which
+/// fall elsewhere on the stretched curve than the samples that measured it) stay within them.
+constexpr double kRetimeTarget = 0.999;
+
+/// \brief The largest |θ̇_j| / v_max,j over the trajectory (sampled at output.dt / 4).
+double SpeedLimitOvershoot(const Trajectory& trajectory, const ProblemSpec& spec,
+                           const RobotModel& robot);
+
+/// \brief The same path in `factor` times the time: θ_s(t) = θ(t₀ + (t − t₀)/factor), exact for
+/// the GP's Hermite interpolation, every speed divided by `factor`.
+Trajectory Stretched(const Trajectory& trajectory, double factor);
+
 /// A trajectory sampled every dt: the dense view that outputs and the report use.
 struct DenseSamples {
   std::vector<double> times;
@@ -55,6 +80,10 @@ struct Report {
   std::string termination;  ///< Ceres' termination type and message
   std::string linear_solver;
   double m_max = 0.0;
+  double duration = 0.0;  ///< T [s] (as given, or from `duration: auto`, then retimed)
+  /// limits.retime: the factor the optimum's time was stretched by (1: it was within the speed
+  /// limits; 0: retiming off).
+  double retime_factor = 0.0;
   struct {
     double init = 0, build = 0, solve = 0, total = 0;
   } timing_ms;

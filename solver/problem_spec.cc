@@ -264,6 +264,16 @@ void ProblemSpec::Validate(const RobotModel& robot) const {
                        "initialization.waypoints." + std::to_string(i));
   }
 
+  const ZhangQpOptions& zhang = planner.zhang_qp;
+  RequireInRange(zhang.kappa, 0.0, 1e6, "baselines.zhang_qp.kappa");
+  RequireInRange(zhang.beta, 1e-6, 1e3, "baselines.zhang_qp.beta");
+  RequireInRange(zhang.mu, 1e-6, 1e3, "baselines.zhang_qp.mu");
+  const DlsOptions& dls = planner.chiaverini_dls;
+  RequireInRange(dls.gain, 1e-6, 1e3, "baselines.chiaverini_dls.gain");
+  RequireInRange(dls.beta, 0.0, 10.0, "baselines.chiaverini_dls.beta");
+  RequireInRange(dls.epsilon, 1e-9, 10.0, "baselines.chiaverini_dls.epsilon");
+  RequireInRange(dls.lambda_max, 0.0, 10.0, "baselines.chiaverini_dls.lambda_max");
+
   Require(solver.max_iterations >= 0 && solver.max_iterations <= 100000, "solver.max_iterations",
           "must be an integer from 0 to 100000");
   RequirePositive(solver.function_tolerance, "solver.function_tolerance");

@@ -16,6 +16,8 @@
 #include "kinematics/manipulability.h"
 #include "kinematics/robot_model.h"
 #include "kinematics/signed_distance.h"
+#include "solver/baselines/chiaverini_dls.h"
+#include "solver/baselines/zhang_qp.h"
 #include "solver/sampling_planner.h"
 
 namespace manipopt {
@@ -28,6 +30,9 @@ struct RobotSpec {
 
 struct TrajectorySpec {
   double duration = 10.0;             ///< T > 0 [s]
+  /// `duration: auto`: the planner sets T from the start and (resolved) goal so that the speed
+  /// limits are feasible (AutoDuration in solver/planner.h); `duration` is ignored until then.
+  bool auto_duration = false;
   int support_states = 11;            ///< N + 1 ≥ 2
   int interpolated_per_interval = 8;  ///< interpolated evaluation points inside each interval
   /// GP power-spectral density Qc: n×n SPD, or empty for qc_scale·I.
@@ -92,6 +97,9 @@ struct LimitsSpec {
   double velocity_margin = 0.03;
   /// Speed limit per joint, or one value for all joints; empty: the URDF's.
   Eigen::VectorXd max_velocity;
+  /// Where the optimum still overshoots a speed limit, stretch its time uniformly until it does
+  /// not (the path is unchanged; the duration grows by the overshoot ratio).
+  bool retime = true;
 };
 
 struct InitializationSpec {
@@ -109,6 +117,10 @@ struct InitializationSpec {
 struct MethodSpec {
   enum class Kind { kGpManipulability, kZhangQp, kChiaveriniDls };
   Kind kind = Kind::kGpManipulability;
+  /// The baselines' gains (`baselines.zhang_qp.*`, `baselines.chiaverini_dls.*`); their loop
+  /// (step, budget, tolerance) comes from output.dt and the requirements.
+  ZhangQpOptions zhang_qp;
+  DlsOptions chiaverini_dls;
 };
 
 struct SolverSpec {

@@ -26,14 +26,15 @@ PlanResult PlanWithBaseline(const ProblemSpec& spec, const RobotModel& robot) {
   ControllerLoop loop;
   loop.dt = spec.output.dt;
   loop.tolerance = spec.requirements.tip_tolerance;
-  loop.max_steps = static_cast<int>(std::ceil(std::max(50.0, 5 * spec.trajectory.duration) / loop.dt));
+  const double budget = spec.trajectory.auto_duration ? 50.0 : std::max(50.0, 5 * spec.trajectory.duration);
+  loop.max_steps = static_cast<int>(std::ceil(budget / loop.dt));
   ControllerRun run;
   if (spec.planner.kind == MethodSpec::Kind::kZhangQp) {
-    ZhangQpOptions options;
+    ZhangQpOptions options = spec.planner.zhang_qp;
     options.loop = loop;
     run = RunZhangQp(robot, spec.start.position, target, max_velocity, options);
   } else {
-    DlsOptions options;
+    DlsOptions options = spec.planner.chiaverini_dls;
     options.loop = loop;
     run = RunChiaveriniDls(robot, spec.start.position, target, max_velocity, options);
   }
@@ -54,6 +55,7 @@ PlanResult PlanWithBaseline(const ProblemSpec& spec, const RobotModel& robot) {
 
   Report& r = result.report;
   r.iterations = static_cast<int>(run.positions.size()) - 1;
+  r.duration = times.back();
   r.linear_solver = ToString(spec.planner.kind);
   r.termination = run.reached ? "tip reached" : "step budget used up";
   r.manipulability_initial = r.manipulability_optimized = Summarise(result.optimized_samples.manipulability);

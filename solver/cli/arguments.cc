@@ -66,4 +66,18 @@ Eigen::VectorXd ParseNumberList(const std::string& text, const std::string& file
   return Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
 }
 
+std::vector<std::string> TakeRepeated(std::vector<std::string>* args, const std::string& flag) {
+  std::vector<std::string> values, rest;
+  for (size_t i = 0; i < args->size(); ++i) {
+    if ((*args)[i] == flag) {
+      if (i + 1 >= args->size()) throw Error("needs a value", "", flag);
+      values.push_back((*args)[++i]);
+    } else {
+      rest.push_back((*args)[i]);
+    }
+  }
+  *args = rest;
+  return values;
+}
+
 }  // namespace manipopt::cli

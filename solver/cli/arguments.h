@@ -29,6 +29,10 @@ class Arguments {
   std::vector<std::string> positional_;
 };
 
+/// \brief Removes every "flag value" pair from args and returns the values in order (for flags
+/// that may repeat, such as --set).
+std::vector<std::string> TakeRepeated(std::vector<std::string>* args, const std::string& flag);
+
 /// \brief Parses finite numbers separated by commas and/or whitespace; errors name the source
 /// by file, key (e.g. "--q") and line where given.
 Eigen::VectorXd ParseNumberList(const std::string& text, const std::string& file,

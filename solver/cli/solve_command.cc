@@ -28,21 +28,6 @@ const char* const kValidateUsage =
 
 namespace {
 
-// --set may repeat: collect every occurrence before the generic parser sees the rest.
-std::vector<std::string> TakeOverrides(std::vector<std::string>* args) {
-  std::vector<std::string> overrides, rest;
-  for (size_t i = 0; i < args->size(); ++i) {
-    if ((*args)[i] == "--set") {
-      if (i + 1 >= args->size()) throw Error("needs a value", "", "--set");
-      overrides.push_back((*args)[++i]);
-    } else {
-      rest.push_back((*args)[i]);
-    }
-  }
-  *args = rest;
-  return overrides;
-}
-
 std::string ConfigPath(const Arguments& args) {
   if (args.positional().size() != 1) throw Error("give exactly one CONFIG.yaml");
   return args.positional()[0];
@@ -82,7 +67,8 @@ void PrintSummary(const Report& r, const std::string& out_dir) {
 
 int RunSolve(const std::vector<std::string>& argv) {
   std::vector<std::string> rest = argv;
-  const std::vector<std::string> overrides_in = TakeOverrides(&rest);
+  // --set may repeat: collect every occurrence before the generic parser sees the rest.
+  const std::vector<std::string> overrides_in = TakeRepeated(&rest, "--set");
   const Arguments args(rest, {"--out", "--dt"}, {"--json", "--quiet", "--help"});
   if (args.Has("--help")) {
     std::cout << kSolveUsage;
@@ -113,7 +99,7 @@ int RunSolve(const std::vector<std::string>& argv) {
 
 int RunValidate(const std::vector<std::string>& argv) {
   std::vector<std::string> rest = argv;
-  const std::vector<std::string> overrides = TakeOverrides(&rest);
+  const std::vector<std::string> overrides = TakeRepeated(&rest, "--set");
   const Arguments args(rest, {}, {"--help"});
   if (args.Has("--help")) {
     std::cout << kValidateUsage;

@@ -58,7 +58,7 @@ TEST(SolveCliTest, JsonPrintsTheReport) {
 
 TEST(SolveCliTest, UnmetRequirementExitsOne) {
   const CliRun run = Manipopt("solve " + kFig3 + " --out " + TempPath("out") +
-                              " --set limits.max_velocity=0.05 --dt 0.1");
+                              " --set limits.max_velocity=0.05 --set limits.retime=false --dt 0.1");
   EXPECT_EQ(run.exit_code, 1) << run.err;
   EXPECT_THAT(run.out, HasSubstr("NOT MET: velocity_limits"));
 }

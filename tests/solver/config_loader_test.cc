@@ -217,6 +217,28 @@ TEST(ConfigLoaderTest, BrokenYamlAndEmptyFiles) {
   }
 }
 
+TEST(ConfigLoaderTest, BaselineGainsParseAndAreChecked) {
+  const LoadedProblem p = Load(Minimal(
+      "planner: zhang_qp\n"
+      "baselines:\n"
+      "  zhang_qp: {kappa: 4, beta: 2, mu: 3}\n"
+      "  chiaverini_dls: {gain: 2, beta: 0.01, epsilon: 0.1, lambda_max: 0.2}\n"));
+  EXPECT_EQ(p.spec.planner.kind, MethodSpec::Kind::kZhangQp);
+  EXPECT_DOUBLE_EQ(p.spec.planner.zhang_qp.kappa, 4);
+  EXPECT_DOUBLE_EQ(p.spec.planner.zhang_qp.beta, 2);
+  EXPECT_DOUBLE_EQ(p.spec.planner.zhang_qp.mu, 3);
+  EXPECT_DOUBLE_EQ(p.spec.planner.chiaverini_dls.gain, 2);
+  EXPECT_DOUBLE_EQ(p.spec.planner.chiaverini_dls.beta, 0.01);
+  EXPECT_DOUBLE_EQ(p.spec.planner.chiaverini_dls.epsilon, 0.1);
+  EXPECT_DOUBLE_EQ(p.spec.planner.chiaverini_dls.lambda_max, 0.2);
+  ExpectError(Minimal("baselines: {zhang_qp: {kappa: -1}}\n"),
+              {"test.yaml:", "baselines.zhang_qp.kappa", "from 0 to"});
+  ExpectError(Minimal("baselines:\n  chiaverini_dls: {epsilon: 0}\n"),
+              {"test.yaml:8", "baselines.chiaverini_dls.epsilon"});
+  ExpectError(Minimal("baselines: {qp: {}}\n"), {"baselines.qp", "unknown key"});
+  ExpectError(Minimal("baselines: {zhang_qp: {gain: 1}}\n"), {"baselines.zhang_qp.gain", "unknown key"});
+}
+
 TEST(ConfigLoaderTest, SetOverridesAnyKey) {
   const LoadedProblem p = Load(Minimal("state_priors:\n  - {index: 2}\n"),
                                {"manipulability.covariance=2e-4", "trajectory.qc=[1,1,1,1,1,1]",

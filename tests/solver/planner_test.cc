@@ -140,9 +140,10 @@ TEST(PlannerTest, PandaScenarioSolvesWithTheSameDefaults) {
 }
 
 TEST(PlannerTest, UnmetRequirementIsReported) {
-  // A 0.1 rad/s limit cannot be met over this motion in 10 s with the stiff default hinge
-  // fighting the manipulability factor: the report must say which requirement failed.
-  const PlanResult result = Solve({"limits.max_velocity=0.05"});
+  // A 0.05 rad/s limit cannot be met over this motion in 10 s with the stiff default hinge
+  // fighting the manipulability factor: without retiming, the report must say which
+  // requirement failed.
+  const PlanResult result = Solve({"limits.max_velocity=0.05", "limits.retime=false"});
   EXPECT_EQ(result.report.status, "requirements_not_met");
   bool velocity_flagged = false;
   for (const Requirement& q : result.report.requirements) {

@@ -60,6 +60,57 @@ TEST(ReachingTest, MoreIkSolutionsNeverGiveAWorseStartingLine) {
   }
 }
 
+TEST(ReachingTest, AutoDurationAndRetimingKeepTheSpeedLimits) {
+  // The rule: T = max(1 s, max_j |Δθ_j| / (kAutoDurationSpeedFraction · v_max,j)), on the
+  // output grid.
+  const LoadedProblem loaded = Load(Reaching("trajectory: {duration: auto}\n"
+                                             "limits: {max_velocity: 1.0471976}\noutput: {dt: 0.02}\n"));
+  ASSERT_TRUE(loaded.spec.trajectory.auto_duration);
+  ProblemSpec joint_goal = loaded.spec;
+  joint_goal.goal.position = joint_goal.start.position;
+  joint_goal.goal.position[2] += 2.0;  // the largest move: 2 rad
+  const double expected = 2.0 / (kAutoDurationSpeedFraction * 1.0471976);
+  const double duration = AutoDuration(joint_goal, *loaded.robot);
+  EXPECT_GE(duration, expected);
+  EXPECT_LT(duration, expected + 0.02);
+  EXPECT_NEAR(std::remainder(duration, 0.02), 0.0, 1e-9);
+
+  // Planned with it, the result is within the limits: the soft speed hinges may leave an
+  // overshoot, which retiming removes by stretching time (never shrinking it).
+  const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
+  const Report& r = result.report;
+  EXPECT_EQ(r.status, "solved") << r.termination;
+  EXPECT_GE(r.retime_factor, 1.0);
+  EXPECT_DOUBLE_EQ(result.optimized.times().back(), r.duration);
+  EXPECT_LE(r.max_joint_speed, 1.0471976);
+  // Stretching keeps the path and divides every speed by the factor.
+  const Trajectory& t = result.optimized;
+  const Trajectory slower = Stretched(t, 2.0);
+  EXPECT_DOUBLE_EQ(slower.end_time(), 2.0 * t.end_time());
+  Eigen::VectorXd q, v, q2, v2;
+  for (double time : {0.3, 1.7, 0.5 * t.end_time(), t.end_time()}) {
+    t.Evaluate(time, &q, &v);
+    slower.Evaluate(2.0 * time, &q2, &v2);
+    EXPECT_LT((q2 - q).norm(), 1e-12);
+    EXPECT_LT((2.0 * v2 - v).norm(), 1e-12);
+  }
+  EXPECT_EQ(Planner(loaded.spec, loaded.robot).Plan().report.duration, r.duration);  // deterministic
+
+  // A start already at the goal still gets a positive duration; absurdly slow limits are an
+  // error naming the key, not a huge allocation.
+  ProblemSpec still = loaded.spec;
+  still.goal.position = still.start.position;
+  EXPECT_DOUBLE_EQ(AutoDuration(still, *loaded.robot), kAutoDurationMin);
+  ProblemSpec slow = joint_goal;
+  slow.limits.max_velocity = Eigen::VectorXd::Constant(1, 1e-4);
+  try {
+    AutoDuration(slow, *loaded.robot);
+    FAIL() << "accepted a duration of more than 200000 samples";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.key(), "trajectory.duration");
+  }
+}
+
 TEST(ReachingTest, BadReachingInputIsAnErrorNamingTheKey) {
   auto expect_error = [](const std::string& yaml, const std::string& fragment) {
     try {
@@ -85,6 +136,7 @@ TEST(ReachingTest, BadReachingInputIsAnErrorNamingTheKey) {
                "straight lines to inverse-kinematics solutions");
   expect_error(Reaching("initialization: {method: straight_line, ik_solutions: 0}\n"),
                "initialization.ik_solutions");
+  expect_error(Reaching("trajectory: {duration: soon}\n"), "trajectory.duration: must be a number [s] or auto");
   // Out of reach: the plan says so (the CLI's exit code 2), naming the key.
   const LoadedProblem far = Load(Reaching(), {"goal.end_effector=[4, 0, 0.5]"});
   try {
