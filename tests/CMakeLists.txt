@@ -69,3 +69,9 @@ if(MANIPOPT_BUILD_FUZZERS)
     target_link_options(${target} PRIVATE -fsanitize=fuzzer)
   endforeach()
 endif()
+
+# The Table I harness (bench/harness), when the benchmarks are built.
+if(MANIPOPT_BUILD_BENCHMARKS)
+  manipopt_test(harness_test bench/harness_test.cc)
+  target_link_libraries(harness_test PRIVATE manipopt_harness)
+endif()

@@ -23,6 +23,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kMinHeight = 0.05;           // [m] above the base plane
 constexpr double kMinGoalDistance = 0.2;      // [m] tip to goal
 constexpr double kMinRelativeManipulability = 1e-3;
+constexpr double kLimitClearance = 0.05;      // [rad or m] inside each position limit
 
 std::string Number(double value) {
   char text[32];
@@ -78,12 +79,16 @@ BaseProblem MakeBaseProblem(const BenchmarkOptions& options, Method method) {
        << "start: {position: [" << zeros << "]}\n"
        << "goal:\n  end_effector: [" << Number(options.goal.x()) << ", " << Number(options.goal.y())
        << ", " << Number(options.goal.z()) << "]\n  covariance: 1.0e-3\n"
+       // σ = 10 µm: at Σ_S = 0.0013 the default 0.1 mm let the manipulability pull leave the
+       // tip up to 1.3 mm off (the success test allows 1 mm).
+       << "  end_effector_covariance: 1.0e-10\n"
        // Without interpolation the manipulability factors sit on the support states only; the
        // speed and joint limits stay on the interpolated states, else nothing bounds the speed
        // between support states (docs/benchmarks.md).
        << "manipulability: {covariance: 0.0013, m_max: auto, interpolated: "
        << (method == Method::kGpNoInterp ? "false" : "true") << "}\n"
-       << "limits: {max_velocity: " << Number(M_PI / 3) << "}\n"
+       // The limit hinges are soft: a small margin keeps their overshoot inside the limits.
+       << "limits: {max_velocity: " << Number(M_PI / 3) << ", margin: 0.03}\n"
        << "initialization: {method: straight_line, ik_solutions: " << options.inits << "}\n"
        << "output: {dt: 0.02}\n";
   if (method == Method::kZhangQp) yaml << "planner: zhang_qp\n";
@@ -116,6 +121,10 @@ StartSampling RandomFeasibleStarts(const RobotModel& robot, const Eigen::Vector3
       if (joint.is_revolute()) {
         lo = std::max(lo, -M_PI);
         hi = std::min(hi, M_PI);
+      }
+      if (joint.has_position_limits() && hi - lo > 2 * kLimitClearance) {
+        lo += kLimitClearance;
+        hi -= kLimitClearance;
       }
       q[j] = lo + (hi - lo) * Uniform01(&generator);
     }

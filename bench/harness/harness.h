@@ -39,7 +39,7 @@ struct BenchmarkOptions {
 
 /// \brief The base problem every method plans: the paper's Table I parameters (50 support
 /// states, Qc = 1e6·I, Σ_S = 0.0013, Σ_θ = 1e-3, output every 0.02 s, |θ̇| ≤ π/3,
-/// duration: auto) for one method, with a placeholder start. Errors (bad URDF, bad override)
+/// duration: auto, a 0.03 rad limit margin) for one method, with a placeholder start. Errors (bad URDF, bad override)
 /// are manipopt::Error.
 struct BaseProblem {
   ProblemSpec spec;
@@ -47,14 +47,14 @@ struct BaseProblem {
 };
 BaseProblem MakeBaseProblem(const BenchmarkOptions& options, Method method);
 
-/// Start configurations rejected by RandomFeasibleStarts, by reason.
+/// The starts RandomFeasibleStarts kept, and how many draws it took.
 struct StartSampling {
   std::vector<Eigen::VectorXd> starts;
   int draws = 0;
 };
 
 /// \brief `count` start configurations drawn uniformly within the joint limits (clipped to
-/// [−π, π]) from a 64-bit Mersenne Twister seeded with `seed`, keeping a draw only if every
+/// [−π, π], 0.05 rad inside each limit) from a 64-bit Mersenne Twister seeded with `seed`, keeping a draw only if every
 /// joint frame and the tip are at least 5 cm above the base plane (no floor contact), the tip
 /// is at least 0.2 m from `goal` and m(q) ≥ 1e-3·m_max (not already at a singularity). The
 /// same seed gives the same starts on every platform (no std:: distributions). Throws

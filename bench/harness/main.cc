@@ -222,15 +222,15 @@ int RunFig5(const std::vector<std::string>& argv) {
 std::vector<std::map<std::string, double>> Grid(Method method) {
   std::vector<std::map<std::string, double>> grid;
   if (method == Method::kZhangQp) {
-    for (double kappa : {0.0, 0.5, 1.0, 2.0, 5.0, 10.0, 20.0}) {
-      for (double beta : {0.5, 1.0, 2.0, 4.0}) {
+    for (double kappa : {0.0, 1.0, 5.0, 10.0, 20.0, 50.0, 100.0, 200.0}) {
+      for (double beta : {0.25, 0.5, 1.0, 2.0}) {
         for (double mu : {1.0, 5.0}) grid.push_back({{"kappa", kappa}, {"beta", beta}, {"mu", mu}});
       }
     }
   } else {
-    for (double gain : {0.5, 1.0, 2.0, 4.0}) {
-      for (double epsilon : {0.01, 0.05, 0.1, 0.2}) {
-        for (double lambda_max : {0.01, 0.05, 0.1, 0.2}) {
+    for (double gain : {0.25, 0.5, 1.0, 2.0}) {
+      for (double epsilon : {0.05, 0.1, 0.2, 0.4}) {
+        for (double lambda_max : {0.05, 0.1, 0.2, 0.4}) {
           grid.push_back({{"gain", gain}, {"epsilon", epsilon}, {"lambda_max", lambda_max}});
         }
       }

@@ -13,10 +13,11 @@ namespace manipopt {
 
 struct DlsOptions {
   ControllerLoop loop;        ///< T, step budget, tolerance
-  double gain = 1.0;          ///< K_p [1/s] on the tip position error
+  // Defaults: the best of the Table I sweep (docs/baselines.md).
+  double gain = 0.5;          ///< K_p [1/s] on the tip position error
   double beta = 0.0;          ///< β: damping on every singular value
-  double epsilon = 0.05;      ///< ε: below this the smallest singular value is filtered
-  double lambda_max = 0.05;   ///< λ_max: the filter's largest damping
+  double epsilon = 0.4;       ///< ε: below this the smallest singular value is filtered
+  double lambda_max = 0.1;    ///< λ_max: the filter's largest damping
 };
 
 /// \brief The damped least-squares pseudo-inverse of a k×n Jacobian block (k ≤ n) with

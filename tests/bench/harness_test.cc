@@ -1,0 +1,152 @@
+// The Table I harness: seeded starts are feasible and reproducible; every method runs on the
+// same starts; the summaries follow the documented definitions; the CSVs have the issue's
+// columns and never a "nan".
+#include "bench/harness/harness.h"
+
+#include <algorithm>
+#include <limits>
+#include <sstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "kinematics/kinematics.h"
+
+namespace manipopt::bench {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::Not;
+
+TEST(HarnessTest, StartsAreFeasibleAndReproducible) {
+  const BenchmarkOptions options;
+  const BaseProblem base = MakeBaseProblem(options, Method::kGpInterp);
+  const StartSampling a = RandomFeasibleStarts(*base.robot, options.goal, 20, 7);
+  const StartSampling b = RandomFeasibleStarts(*base.robot, options.goal, 20, 7);
+  const StartSampling c = RandomFeasibleStarts(*base.robot, options.goal, 20, 8);
+  ASSERT_EQ(a.starts.size(), 20u);
+  EXPECT_GE(a.draws, 20);
+  EXPECT_EQ(a.starts, b.starts);
+  EXPECT_NE(a.starts.front(), c.starts.front());
+  KinematicsData data(*base.robot);
+  for (const Eigen::VectorXd& q : a.starts) {
+    EXPECT_TRUE(base.robot->WithinLimits(q));
+    EXPECT_LE(q.cwiseAbs().maxCoeff(), M_PI);
+    ComputeForwardKinematics(*base.robot, q, &data);
+    EXPECT_GE(data.tip_pose.translation().z(), 0.05);
+    EXPECT_GE((data.tip_pose.translation() - options.goal).norm(), 0.2);
+  }
+}
+
+TEST(HarnessTest, BaseProblemsCarryTheTableISettings) {
+  BenchmarkOptions options;
+  options.inits = 7;
+  const ProblemSpec no_interp = MakeBaseProblem(options, Method::kGpNoInterp).spec;
+  const ProblemSpec interp = MakeBaseProblem(options, Method::kGpInterp).spec;
+  EXPECT_EQ(interp.trajectory.support_states, 50);
+  EXPECT_DOUBLE_EQ(interp.trajectory.qc_scale, 1e6);
+  EXPECT_DOUBLE_EQ(interp.manipulability.covariance, 0.0013);
+  EXPECT_DOUBLE_EQ(interp.goal.covariance, 1e-3);
+  EXPECT_DOUBLE_EQ(interp.output.dt, 0.02);
+  EXPECT_DOUBLE_EQ(interp.limits.max_velocity[0], M_PI / 3);
+  EXPECT_TRUE(interp.trajectory.auto_duration);
+  EXPECT_TRUE(interp.goal.reach);
+  EXPECT_EQ(interp.initialization.ik_solutions, 7);
+  EXPECT_TRUE(interp.manipulability.interpolated);
+  EXPECT_FALSE(no_interp.manipulability.interpolated);
+  EXPECT_EQ(MakeBaseProblem(options, Method::kZhangQp).spec.planner.kind, MethodSpec::Kind::kZhangQp);
+  EXPECT_EQ(MakeBaseProblem(options, Method::kChiaveriniDls).spec.planner.kind,
+            MethodSpec::Kind::kChiaveriniDls);
+  // Overrides reach every method, and bad ones are errors naming the key.
+  options.overrides = {"baselines.zhang_qp.kappa=3"};
+  EXPECT_DOUBLE_EQ(MakeBaseProblem(options, Method::kZhangQp).spec.planner.zhang_qp.kappa, 3);
+  options.overrides = {"manipulability.covariance=-1"};
+  EXPECT_THROW(MakeBaseProblem(options, Method::kGpInterp), Error);
+  options.overrides = {};
+  options.urdf = "/no/such/robot.urdf";
+  EXPECT_THROW(MakeBaseProblem(options, Method::kGpInterp), Error);
+}
+
+TEST(HarnessTest, EveryMethodRunsOnTheSameStartsAndIsSummarised) {
+  BenchmarkOptions options;
+  options.problems = 3;
+  options.inits = 5;
+  const BaseProblem base = MakeBaseProblem(options, Method::kGpInterp);
+  const std::vector<Eigen::VectorXd> starts =
+      RandomFeasibleStarts(*base.robot, options.goal, options.problems, options.seed).starts;
+  int calls = 0;
+  const std::vector<Outcome> outcomes = RunBenchmark(
+      options, AllMethods(), starts, [&](int done, int total, const std::string&) {
+        EXPECT_EQ(done, ++calls);
+        EXPECT_EQ(total, 12);
+      });
+  ASSERT_EQ(outcomes.size(), 12u);
+  EXPECT_EQ(calls, 12);
+  std::vector<Summary> rows;
+  for (Method m : AllMethods()) {
+    rows.push_back(Summarise(m, outcomes));
+    EXPECT_EQ(rows.back().problems, 3);
+  }
+  for (const Outcome& o : outcomes) {
+    EXPECT_TRUE(o.solved) << ToString(o.method) << " #" << o.problem << ": " << o.failure;
+    EXPECT_LE(o.vel_max, M_PI / 3 + 1e-3);
+    EXPECT_GT(o.vel_avg, 0.0);
+    EXPECT_LE(o.vel_avg, o.vel_max);
+    EXPECT_LE(o.m_min, o.m_avg);
+    EXPECT_LE(o.m_avg, o.m_max);
+    EXPECT_NEAR(o.time_total_s, o.time_init_s + o.time_opt_s, 1e-12);
+    const bool baseline = o.method == Method::kZhangQp || o.method == Method::kChiaveriniDls;
+    if (baseline) {
+      EXPECT_EQ(o.time_init_s, 0.0);
+    } else {
+      EXPECT_GT(o.time_init_s, 0.0);
+    }
+  }
+  // The summary is the mean over solved problems of each figure.
+  const Summary& interp = rows[1];
+  double mean = 0;
+  for (const Outcome& o : outcomes) {
+    if (o.method == Method::kGpInterp) mean += o.m_avg / 3;
+  }
+  EXPECT_NEAR(interp.m_avg, mean, 1e-12);
+  EXPECT_EQ(interp.solved, 3);
+
+  std::ostringstream table, problems, markdown;
+  WriteSummaryCsv(rows, table);
+  WriteOutcomesCsv(outcomes, starts, problems);
+  WriteMarkdownTable(rows, markdown);
+  EXPECT_EQ(table.str().substr(0, table.str().find('\n')),
+            "method,m_avg,m_min,m_max,vel_max,vel_avg,time_total_s,time_opt_s,time_init_s,solved,problems");
+  for (const char* name : {"gp_no_interp,", "gp_interp,", "zhang_qp,", "chiaverini_dls,"}) {
+    EXPECT_THAT(table.str(), HasSubstr(std::string("\n") + name));
+  }
+  const std::string problem_rows = problems.str();
+  EXPECT_EQ(std::count(problem_rows.begin(), problem_rows.end(), '\n'), 13);
+  EXPECT_THAT(markdown.str(), HasSubstr("| gp_interp |"));
+  EXPECT_THAT(table.str() + problems.str(), Not(HasSubstr("nan")));
+  // Same inputs, same quality figures (times aside).
+  const std::vector<Outcome> again = RunBenchmark(options, {Method::kGpInterp}, starts, nullptr);
+  EXPECT_EQ(again[0].m_avg, outcomes[3].m_avg);
+}
+
+TEST(HarnessTest, UnsolvedRowsHaveEmptyFieldsNotNan) {
+  Outcome failed;
+  failed.method = Method::kZhangQp;
+  failed.solved = false;
+  failed.failure = "target_reached: tip 0.5 m from the goal";
+  failed.m_avg = failed.m_min = failed.m_max = std::numeric_limits<double>::quiet_NaN();
+  const Summary s = Summarise(Method::kZhangQp, {failed});
+  EXPECT_EQ(s.solved, 0);
+  EXPECT_EQ(s.problems, 1);
+  std::ostringstream csv, markdown;
+  WriteSummaryCsv({s}, csv);
+  WriteMarkdownTable({s}, markdown);
+  EXPECT_THAT(csv.str(), HasSubstr("\nzhang_qp,,,,,,"));
+  EXPECT_THAT(csv.str() + markdown.str(), Not(HasSubstr("nan")));
+  EXPECT_DOUBLE_EQ(Median({3, 1, 2}), 2);
+  EXPECT_DOUBLE_EQ(Median({4, 1, 2, 3}), 2.5);
+}
+
+}  // namespace
+}  // namespace manipopt::bench
