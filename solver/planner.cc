@@ -179,14 +179,24 @@ double AutoDuration(const ProblemSpec& spec, const RobotModel& robot) {
 
 double SpeedLimitOvershoot(const Trajectory& trajectory, const ProblemSpec& spec,
                            const RobotModel& robot) {
-  // Sampled four times finer than the output, so that the stretched trajectory's output samples
-  // stay within the limit to second order in the step.
+  // Exact, not sampled: on an interval the Hermite velocity is the quadratic
+  // v(s) = v0 + B·s + A·s², s ∈ [0, 1], with d = (q1 − q0)/Δ, B = 6d − 4v0 − 2v1,
+  // A = 3(v0 + v1) − 6d; its extremes are at the ends or at s* = −B/(2A).
   double ratio = 0.0;
-  Eigen::VectorXd q, v;
-  for (double t : trajectory.SampleTimes(spec.output.dt / 4)) {
-    trajectory.Evaluate(t, &q, &v);
+  const std::vector<double>& times = trajectory.times();
+  for (size_t i = 0; i + 1 < times.size(); ++i) {
+    const double dt = times[i + 1] - times[i];
+    const Eigen::VectorXd& q0 = trajectory.positions()[i];
+    const Eigen::VectorXd& q1 = trajectory.positions()[i + 1];
+    const Eigen::VectorXd& v0 = trajectory.velocities()[i];
+    const Eigen::VectorXd& v1 = trajectory.velocities()[i + 1];
     for (int j = 0; j < robot.num_joints(); ++j) {
-      ratio = std::max(ratio, std::abs(v[j]) / spec.MaxVelocity(robot, j));
+      const double d = (q1[j] - q0[j]) / dt;
+      const double b = 6 * d - 4 * v0[j] - 2 * v1[j], a = 3 * (v0[j] + v1[j]) - 6 * d;
+      double peak = std::max(std::abs(v0[j]), std::abs(v1[j]));
+      const double s = a != 0.0 ? -b / (2 * a) : -1.0;
+      if (s > 0.0 && s < 1.0) peak = std::max(peak, std::abs(v0[j] + s * (b + s * a)));
+      ratio = std::max(ratio, peak / spec.MaxVelocity(robot, j));
     }
   }
   return ratio;

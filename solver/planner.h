@@ -35,11 +35,12 @@ constexpr double kAutoDurationMin = 1.0;
 /// trajectory.duration) when that gives more than 200000 output samples.
 double AutoDuration(const ProblemSpec& spec, const RobotModel& robot);
 
-/// Retiming stretches to this fraction of the speed limits, so that the output samples (which
-/// fall elsewhere on the stretched curve than the samples that measured it) stay within them.
-constexpr double kRetimeTarget = 0.999;
+/// Retiming stretches to this fraction of the speed limits (a margin for rounding only: the
+/// overshoot is measured exactly).
+constexpr double kRetimeTarget = 1.0 - 1e-9;
 
-/// \brief The largest |θ̇_j| / v_max,j over the trajectory (sampled at output.dt / 4).
+/// \brief The largest |θ̇_j(t)| / v_max,j over the whole trajectory, exactly (the Hermite
+/// velocity is quadratic on each interval).
 double SpeedLimitOvershoot(const Trajectory& trajectory, const ProblemSpec& spec,
                            const RobotModel& robot);
 

@@ -14,10 +14,10 @@ namespace manipopt {
 struct DlsOptions {
   ControllerLoop loop;        ///< T, step budget, tolerance
   // Defaults: the best of the Table I sweep (docs/baselines.md).
-  double gain = 0.5;          ///< K_p [1/s] on the tip position error
+  double gain = 0.25;         ///< K_p [1/s] on the tip position error
   double beta = 0.0;          ///< β: damping on every singular value
-  double epsilon = 0.4;       ///< ε: below this the smallest singular value is filtered
-  double lambda_max = 0.1;    ///< λ_max: the filter's largest damping
+  double epsilon = 0.2;       ///< ε: below this the smallest singular value is filtered
+  double lambda_max = 0.2;    ///< λ_max: the filter's largest damping
 };
 
 /// \brief The damped least-squares pseudo-inverse of a k×n Jacobian block (k ≤ n) with

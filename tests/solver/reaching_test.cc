@@ -96,6 +96,18 @@ TEST(ReachingTest, AutoDurationAndRetimingKeepTheSpeedLimits) {
   }
   EXPECT_EQ(Planner(loaded.spec, loaded.robot).Plan().report.duration, r.duration);  // deterministic
 
+  // The overshoot is the exact peak speed ratio: never below a fine sampling, and equal to it
+  // in the limit.
+  double sampled = 0.0;
+  for (double time : slower.SampleTimes(slower.end_time() / 200000)) {
+    slower.Evaluate(time, &q, &v);
+    sampled = std::max(sampled, v.cwiseAbs().maxCoeff() / 1.0471976);
+  }
+  const double exact = SpeedLimitOvershoot(slower, loaded.spec, *loaded.robot);
+  EXPECT_GE(exact, sampled);
+  EXPECT_NEAR(exact, sampled, 1e-7);
+  EXPECT_NEAR(exact, 0.5 * SpeedLimitOvershoot(t, loaded.spec, *loaded.robot), 1e-12);
+
   // A start already at the goal still gets a positive duration; absurdly slow limits are an
   // error naming the key, not a huge allocation.
   ProblemSpec still = loaded.spec;
