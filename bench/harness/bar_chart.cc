@@ -43,7 +43,7 @@ double NiceCeiling(double value) {
 
 void WriteBarChartSvg(const BarChart& chart, std::ostream& out) {
   const double plot_width = kWidth - kLeft - kRight;
-  const double height = kTop + chart.panels.size() * (kPanelHeight + kPanelGap) + kBottom;
+  const double height = kTop + chart.panels.size() * (kPanelHeight + kPanelGap) - kPanelGap + kBottom;
   out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << kWidth << "\" height=\""
       << Fixed(height) << "\" font-family=\"sans-serif\" font-size=\"12\">\n"
       << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
@@ -69,7 +69,7 @@ void WriteBarChartSvg(const BarChart& chart, std::ostream& out) {
       out << "<line x1=\"" << kLeft << "\" x2=\"" << kLeft + plot_width << "\" y1=\"" << Fixed(y(v))
           << "\" y2=\"" << Fixed(y(v)) << "\" stroke=\"#ddd\"/>\n"
           << "<text x=\"" << kLeft - 6 << "\" y=\"" << Fixed(y(v) + 4) << "\" text-anchor=\"end\">"
-          << Fixed(v, y_max < 0.1 ? 3 : 2) << "</text>\n";
+          << Fixed(v, y_max < 0.1 ? 3 : y_max < 10 ? 2 : 0) << "</text>\n";
     }
     out << "<line x1=\"" << kLeft << "\" x2=\"" << kLeft << "\" y1=\"" << top << "\" y2=\"" << bottom
         << "\" stroke=\"black\"/>\n<line x1=\"" << kLeft << "\" x2=\"" << kLeft + plot_width
