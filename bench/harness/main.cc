@@ -13,6 +13,7 @@
 #include "bench/harness/bar_chart.h"
 #include "bench/harness/harness.h"
 #include "core/error.h"
+#include "kinematics/inverse_kinematics.h"
 #include "solver/cli/arguments.h"
 
 namespace manipopt::bench {
@@ -77,9 +78,24 @@ Common ParseCommon(std::vector<std::string> argv, const std::vector<std::string>
   return c;
 }
 
+// The goal must be reachable (else every run fails the same way), then the seeded starts.
 void SampleStarts(Common* c) {
   const BaseProblem base = MakeBaseProblem(c->options, Method::kGpInterp);
+  PositionIkOptions ik;
+  ik.solutions = 1;
+  if (SolvePositionIk(*base.robot, c->options.goal, ik).solutions.empty()) {
+    throw Error("no inverse-kinematics solution within the joint limits: the goal is out of reach",
+                "", "--goal");
+  }
   c->starts = RandomFeasibleStarts(*base.robot, c->options.goal, c->options.problems, c->options.seed).starts;
+}
+
+// A figure for stdout: "–" where there is none (nothing solved, a zero time).
+std::string Figure(double value, const char* format = "%.4f") {
+  if (!std::isfinite(value)) return "–";
+  char text[32];
+  std::snprintf(text, sizeof(text), format, value);
+  return text;
 }
 
 std::ofstream OpenOutput(const std::string& dir, const std::string& name) {
@@ -119,6 +135,8 @@ int RunTable1(const std::vector<std::string>& argv) {
       methods.push_back(m);
     }
   }
+  std::ofstream table = OpenOutput(c.out_dir, "table1.csv");
+  std::ofstream problems = OpenOutput(c.out_dir, "problems.csv");
   SampleStarts(&c);
   const std::vector<Outcome> outcomes = RunBenchmark(c.options, methods, c.starts, ShowProgress);
   std::vector<Summary> rows;
@@ -139,7 +157,7 @@ int RunTable1(const std::vector<std::string>& argv) {
     for (const Outcome& o : outcomes) {
       if (o.method == m && all_solved[o.problem]) sum += o.m_avg;
     }
-    std::printf(" %s %.4f", ToString(m), common ? sum / common : NAN);
+    std::printf(" %s %s", ToString(m), Figure(common ? sum / common : NAN).c_str());
   }
   std::printf("\n");
   for (Method ours : {Method::kGpNoInterp, Method::kGpInterp}) {
@@ -148,14 +166,12 @@ int RunTable1(const std::vector<std::string>& argv) {
     for (Method peer : {Method::kZhangQp, Method::kChiaveriniDls}) {
       const Summary* p = Find(rows, peer);
       if (p) {
-        std::printf("median total time %s / %s = %.3g\n", ToString(peer), ToString(ours),
-                    p->time_total_s / s->time_total_s);
+        std::printf("median total time %s / %s = %s\n", ToString(peer), ToString(ours),
+                    Figure(p->time_total_s / s->time_total_s, "%.3g").c_str());
       }
     }
   }
-  std::ofstream table = OpenOutput(c.out_dir, "table1.csv");
   WriteSummaryCsv(rows, table);
-  std::ofstream problems = OpenOutput(c.out_dir, "problems.csv");
   WriteOutcomesCsv(outcomes, c.starts, problems);
   std::printf("wrote %s/table1.csv and %s/problems.csv\n", c.out_dir.c_str(), c.out_dir.c_str());
   return 0;
@@ -179,9 +195,10 @@ int RunFig5(const std::vector<std::string>& argv) {
     }
     if (inits.empty()) throw Error("needs at least one number", "", "--inits");
   }
+  std::ofstream csv = OpenOutput(c.out_dir, "fig5.csv");
+  std::ofstream svg = OpenOutput(c.out_dir, "fig5.svg");
   SampleStarts(&c);
   const std::vector<Method> methods = {Method::kGpNoInterp, Method::kGpInterp};
-  std::ofstream csv = OpenOutput(c.out_dir, "fig5.csv");
   csv << "inits,method,m_avg,m_min,time_total_s,time_opt_s,time_init_s,solved,problems\n";
   BarChart chart;
   chart.title = "Average manipulability and time against IK initialisations";
@@ -208,11 +225,11 @@ int RunFig5(const std::vector<std::string>& argv) {
       std::string text = line;
       for (size_t at; (at = text.find("nan")) != std::string::npos;) text.erase(at, 3);
       csv << text;
-      std::printf("| %d | %s | %.4f | %.4f | %.4f | %d/%d |\n", k, ToString(row.method), row.m_avg,
-                  row.m_min, row.time_total_s, row.solved, row.problems);
+      std::printf("| %d | %s | %s | %s | %s | %d/%d |\n", k, ToString(row.method),
+                  Figure(row.m_avg).c_str(), Figure(row.m_min).c_str(),
+                  Figure(row.time_total_s).c_str(), row.solved, row.problems);
     }
   }
-  std::ofstream svg = OpenOutput(c.out_dir, "fig5.svg");
   WriteBarChartSvg(chart, svg);
   std::printf("wrote %s/fig5.csv and %s/fig5.svg\n", c.out_dir.c_str(), c.out_dir.c_str());
   return 0;
@@ -251,9 +268,9 @@ int RunSweep(const std::vector<std::string>& argv) {
       (method != Method::kZhangQp && method != Method::kChiaveriniDls)) {
     throw Error("give one baseline to sweep: zhang_qp or chiaverini_dls");
   }
+  std::ofstream csv = OpenOutput(c.out_dir, std::string("sweep_") + ToString(method) + ".csv");
   SampleStarts(&c);
   const std::vector<std::map<std::string, double>> grid = Grid(method);
-  std::ofstream csv = OpenOutput(c.out_dir, std::string("sweep_") + ToString(method) + ".csv");
   std::string header;
   for (const auto& [name, value] : grid.front()) header += name + ",";
   csv << header << "m_avg,m_min,vel_max,time_total_s,solved,problems\n";
@@ -288,8 +305,8 @@ int RunSweep(const std::vector<std::string>& argv) {
   }
   std::printf("best %s:", ToString(method));
   for (const auto& [name, value] : best) std::printf(" %s=%g", name.c_str(), value);
-  std::printf(" -> m avg %.4f, m min %.4f, solved %d/%d\n", best_row.m_avg, best_row.m_min,
-              best_row.solved, best_row.problems);
+  std::printf(" -> m avg %s, m min %s, solved %d/%d\n", Figure(best_row.m_avg).c_str(),
+              Figure(best_row.m_min).c_str(), best_row.solved, best_row.problems);
   std::printf("wrote %s/sweep_%s.csv\n", c.out_dir.c_str(), ToString(method));
   return 0;
 }

@@ -10,6 +10,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "cli/cli_support.h"
 #include "core/error.h"
 #include "kinematics/kinematics.h"
 
@@ -146,6 +147,36 @@ TEST(HarnessTest, UnsolvedRowsHaveEmptyFieldsNotNan) {
   EXPECT_THAT(csv.str() + markdown.str(), Not(HasSubstr("nan")));
   EXPECT_DOUBLE_EQ(Median({3, 1, 2}), 2);
   EXPECT_DOUBLE_EQ(Median({4, 1, 2, 3}), 2.5);
+}
+
+TEST(HarnessCliTest, Table1WritesTheTableAndBadInputExitsTwo) {
+  const std::string out = TempPath("out");
+  const CliRun run = RunBinary(MANIPOPT_BENCH, "table1 --problems 2 --inits 3 --methods gp_interp,zhang_qp --out " + out);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_THAT(run.out, HasSubstr("| method | m avg | m min | m max | vel max | vel avg | total s | opt s | init s | solved |"));
+  EXPECT_THAT(run.out, HasSubstr("median total time zhang_qp / gp_interp = "));
+  EXPECT_THAT(run.err, HasSubstr("4/4"));  // the progress bar
+  const std::string table = ReadAll(out + "/table1.csv");
+  EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 3);
+  EXPECT_THAT(table, HasSubstr("\ngp_interp,"));
+  EXPECT_THAT(table, HasSubstr("\nzhang_qp,"));
+  EXPECT_THAT(ReadAll(out + "/problems.csv"), HasSubstr("\ngp_interp,1,"));
+
+  for (const auto& [arguments, fragment] : std::vector<std::pair<std::string, std::string>>{
+           {"table9", "unknown command"},
+           {"table1 --problems 0", "--problems: must be an integer"},
+           {"table1 --goal 1,2", "--goal: needs 3 numbers"},
+           {"table1 --goal 5,5,5", "--goal: no inverse-kinematics solution"},
+           {"table1 --methods teleport", "--methods: unknown method teleport"},
+           {"table1 --set manipulability.covariance=-1", "manipulability.covariance"},
+           {"fig5 --inits 1,0", "--inits: values must be integers"},
+           {"sweep gp_interp", "zhang_qp or chiaverini_dls"},
+           {"table1 --robot /no/such.urdf", "/no/such.urdf"}}) {
+    const CliRun bad = RunBinary(MANIPOPT_BENCH, arguments);
+    EXPECT_EQ(bad.exit_code, 2) << arguments;
+    EXPECT_THAT(bad.err, HasSubstr(fragment)) << arguments;
+    EXPECT_EQ(std::count(bad.err.begin(), bad.err.end(), '\n'), 1) << arguments << ": " << bad.err;
+  }
 }
 
 }  // namespace

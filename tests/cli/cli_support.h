@@ -33,10 +33,9 @@ inline std::string TempPath(const std::string& name) {
          ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" + name;
 }
 
-inline CliRun Manipopt(const std::string& arguments) {
+inline CliRun RunBinary(const std::string& binary, const std::string& arguments) {
   const std::string out = TempPath("stdout"), err = TempPath("stderr");
-  const std::string command =
-      std::string(MANIPOPT_CLI) + " " + arguments + " > " + out + " 2> " + err;
+  const std::string command = binary + " " + arguments + " > " + out + " 2> " + err;
   const int status = std::system(command.c_str());
   CliRun run;
   run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -44,6 +43,10 @@ inline CliRun Manipopt(const std::string& arguments) {
   run.err = ReadAll(err);
   return run;
 }
+
+#ifdef MANIPOPT_CLI
+inline CliRun Manipopt(const std::string& arguments) { return RunBinary(MANIPOPT_CLI, arguments); }
+#endif
 
 inline void ExpectUsageError(const CliRun& run, const std::string& fragment) {
   EXPECT_EQ(run.exit_code, 2) << run.err;
