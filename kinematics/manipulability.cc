@@ -111,7 +111,9 @@ bool CholeskyPath(const Jacobian& jacobian, const RowRange& range,
 template <int N>
 bool SquarePath(const Jacobian& jacobian, const RowRange& range,
                 const std::vector<Jacobian>* derivatives, double* index, JointVector* gradient) {
-  using Square = Eigen::Matrix<double, N, N>;
+  // Row-major: the elimination works on whole rows, contiguous this way (213 → 121 ns for the
+  // UR10's index, manipopt_bench_kinematics).
+  using Square = Eigen::Matrix<double, N, N, Eigen::RowMajor>;
   const Square a = jacobian.block<N, N>(range.first, 0);
   Square work = a;
   Square inverse = Square::Identity();
@@ -131,8 +133,8 @@ bool SquarePath(const Jacobian& jacobian, const RowRange& range,
     work.row(c) *= scale;
     inverse.row(c) *= scale;
     for (int r = 0; r < N; ++r) {
-      if (r == c) continue;
       const double f = work(r, c);
+      if (r == c || f == 0.0) continue;
       work.row(r) -= f * work.row(c);
       inverse.row(r) -= f * inverse.row(c);
     }
@@ -141,7 +143,7 @@ bool SquarePath(const Jacobian& jacobian, const RowRange& range,
   if (!(reciprocal_condition_bound > kCholeskyMinReciprocalCondition)) return false;
   *index = std::abs(determinant);
   if (!derivatives) return true;
-  const Square b = *index * inverse.transpose();
+  const Eigen::Matrix<double, N, N> b = *index * inverse.transpose();
   Contract(*derivatives, range, b, gradient);
   return true;
 }
