@@ -144,6 +144,25 @@ void BM_fig3_PhaseSolve(benchmark::State& state) {
 }
 BENCHMARK(BM_fig3_PhaseSolve)->Unit(benchmark::kMillisecond);
 
+// Replanning after the goal moved by 0.05 rad on two joints: cold (straight line) against warm
+// (from the previous plan), in the same process.
+void BM_fig3_Replan(benchmark::State& state, bool warm) {
+  const LoadedProblem loaded = Fig3();
+  const Trajectory previous = Planner(loaded.spec, loaded.robot).Plan().optimized;
+  const LoadedProblem moved = Fig3({"goal.position=[1.05, -1.4, 0.95, -1.2, -1.5707963, 0.5]"});
+  const Planner planner(moved.spec, moved.robot);
+  Report report;
+  for (auto _ : state) {
+    report = (warm ? planner.Plan(previous) : planner.Plan()).report;
+    benchmark::ClobberMemory();
+  }
+  state.counters["solve_ms"] = report.timing_ms.solve;
+  state.counters["lm_iterations"] = report.iterations;
+  state.counters["m_avg"] = report.manipulability_optimized.avg;
+}
+BENCHMARK_CAPTURE(BM_fig3_Replan, cold, false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_fig3_Replan, warm, true)->Unit(benchmark::kMillisecond);
+
 // One evaluation of every residual and Jacobian: the per-iteration cost outside the linear
 // solver.
 void BM_fig3_EvaluateJacobian(benchmark::State& state) {

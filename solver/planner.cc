@@ -80,6 +80,37 @@ std::vector<std::string> StuckAtSingularityWarnings(const Trajectory& initial,
   return warnings;
 }
 
+// A reaching spec with its goal configuration chosen: the goal held softly (goal covariance) and
+// the tip by an end-effector factor on the last state.
+ProblemSpec ReachingSpec(const ProblemSpec& spec, const Eigen::VectorXd& goal_configuration) {
+  ProblemSpec resolved = spec;
+  resolved.goal.reach = false;
+  resolved.goal.fixed = false;
+  resolved.goal.position = goal_configuration;
+  // The "zero final velocity": the tip arrives at rest, exactly (unless asked free).
+  resolved.goal.velocity_fixed = !spec.goal.velocity_free;
+  resolved.end_effector.enabled = true;
+  resolved.end_effector.position = spec.goal.end_effector;
+  resolved.end_effector.index = -1;
+  resolved.end_effector.covariance = spec.goal.end_effector_covariance;
+  return resolved;
+}
+
+// A warm start on the spec's support grid: `initial` stretched over the duration (positions
+// interpolated, velocities scaled by the stretch).
+Trajectory OnSupportGrid(const Trajectory& initial, const TrajectorySpec& grid) {
+  const int count = grid.support_states;
+  const double scale = (initial.end_time() - initial.start_time()) / grid.duration;
+  std::vector<double> times;
+  std::vector<Eigen::VectorXd> positions(count), velocities(count);
+  for (int i = 0; i < count; ++i) {
+    times.push_back(grid.duration * i / (count - 1));
+    initial.Evaluate(initial.start_time() + scale * times.back(), &positions[i], &velocities[i]);
+    velocities[i] *= scale;
+  }
+  return Trajectory(times, positions, velocities);
+}
+
 // The reaching initialisation (method.md §8): inverse-kinematics solutions for the tip goal,
 // each scored by the minimum manipulability along the straight line to it from the start; the
 // best becomes the goal configuration, held softly (goal covariance), with the tip held by an
@@ -95,15 +126,7 @@ ProblemSpec ResolveReachingGoal(const ProblemSpec& spec, const RobotModel& robot
                     std::to_string(ik.attempts) + " attempts: the target may be out of reach",
                 "", "goal.end_effector");
   }
-  ProblemSpec resolved = spec;
-  resolved.goal.reach = false;
-  resolved.goal.fixed = false;
-  // The "zero final velocity": the tip arrives at rest, exactly (unless asked free).
-  resolved.goal.velocity_fixed = !spec.goal.velocity_free;
-  resolved.end_effector.enabled = true;
-  resolved.end_effector.position = spec.goal.end_effector;
-  resolved.end_effector.index = -1;
-  resolved.end_effector.covariance = spec.goal.end_effector_covariance;
+  ProblemSpec resolved = ReachingSpec(spec, ik.solutions.front());
   // Scored where the optimiser evaluates the trajectory: support states and interpolated
   // states (at least 8 per interval, so that a line's dip between support states is seen).
   std::vector<double> score_times;
@@ -252,7 +275,24 @@ Planner::Planner(ProblemSpec spec, std::shared_ptr<const RobotModel> robot)
   spec_.Validate(*robot_);
 }
 
-PlanResult Planner::Plan() const {
+PlanResult Planner::Plan() const { return Solve(nullptr); }
+
+PlanResult Planner::Plan(const Trajectory& initial) const {
+  const int n = robot_->num_joints();
+  bool usable = initial.num_support_states() >= 2 && initial.num_joints() == n &&
+                initial.end_time() > initial.start_time();
+  for (int i = 0; usable && i < initial.num_support_states(); ++i) {
+    usable = initial.positions()[i].allFinite() && initial.velocities()[i].allFinite();
+  }
+  if (!usable) {
+    throw Error("a warm start needs at least two finite states of " + std::to_string(n) +
+                    " joints over a positive time span",
+                "", "initial");
+  }
+  return Solve(&initial);
+}
+
+PlanResult Planner::Solve(const Trajectory* warm_start) const {
   if (spec_.planner.kind != MethodSpec::Kind::kGpManipulability) {
     return PlanWithBaseline(spec_, *robot_);
   }
@@ -260,8 +300,13 @@ PlanResult Planner::Plan() const {
   const int n = robot_->num_joints();
   PlanResult result;
   Report& report = result.report;
-  // Reaching a tip position: choose the goal configuration first; the rest plans as usual.
-  ProblemSpec spec = spec_.goal.reach ? ResolveReachingGoal(spec_, *robot_, &report) : spec_;
+  // Reaching a tip position: choose the goal configuration first (a warm start brings its own);
+  // the rest plans as usual.
+  ProblemSpec spec = spec_;
+  if (spec_.goal.reach) {
+    spec = warm_start ? ReachingSpec(spec_, warm_start->positions().back())
+                      : ResolveReachingGoal(spec_, *robot_, &report);
+  }
   if (spec.trajectory.auto_duration) {
     spec.trajectory.duration = AutoDuration(spec, *robot_);
     spec.trajectory.auto_duration = false;
@@ -272,7 +317,9 @@ PlanResult Planner::Plan() const {
                      ? EstimateMaxManipulability(*robot_, spec.manipulability.rows)
                      : spec.manipulability.m_max;
   Requirement initial_path{"initial_path_found", true, "not asked for"};
-  if (spec.initialization.kind == InitializationSpec::Kind::kPlanner) {
+  if (warm_start) {
+    result.initial = OnSupportGrid(*warm_start, spec.trajectory);
+  } else if (spec.initialization.kind == InitializationSpec::Kind::kPlanner) {
     const SampledPath path =
         PlanCollisionFreePath(*robot_, MakeCollisionScene(spec, *robot_), spec.start.position,
                               spec.goal.position, spec.initialization.planner);

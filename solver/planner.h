@@ -128,10 +128,20 @@ class Planner {
 
   PlanResult Plan() const;
 
+  /// \brief Plans from `initial` instead of the configured initialisation: a warm start, e.g. the
+  /// previous plan when replanning after the goal or an obstacle moved. `initial` is stretched
+  /// over the spec's duration and resampled on its support grid; held start and goal states
+  /// take the spec's values; with goal.end_effector its last configuration is the goal
+  /// configuration (no inverse kinematics). Throws manipopt::Error (key "initial") if it has the
+  /// wrong joint count, fewer than two states, no time span or a non-finite value.
+  PlanResult Plan(const Trajectory& initial) const;
+
   const ProblemSpec& spec() const { return spec_; }
   const RobotModel& robot() const { return *robot_; }
 
  private:
+  PlanResult Solve(const Trajectory* warm_start) const;
+
   ProblemSpec spec_;
   std::shared_ptr<const RobotModel> robot_;
 };

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/error.h"
 #include "solver/config_loader.h"
 #include "test_support.h"
 
@@ -150,6 +151,64 @@ TEST(PlannerTest, UnmetRequirementIsReported) {
     if (q.name == "velocity_limits") velocity_flagged = !q.met;
   }
   EXPECT_TRUE(velocity_flagged);
+}
+
+}  // namespace
+}  // namespace manipopt
+
+namespace manipopt {
+namespace {
+
+TEST(WarmStartTest, ReplanningFromThePreviousPlanIsFasterAndAsGood) {
+  const LoadedProblem loaded = LoadProblem(kFig3);
+  const PlanResult first = Planner(loaded.spec, loaded.robot).Plan();
+  // The goal moves by 0.05 rad on two joints: replan cold and from the previous plan.
+  const LoadedProblem moved = LoadProblem(kFig3, {"goal.position=[1.05, -1.4, 0.95, -1.2, -1.5707963, 0.5]"});
+  const Planner replanner(moved.spec, moved.robot);
+  const PlanResult cold = replanner.Plan();
+  const PlanResult warm = replanner.Plan(first.optimized);
+  EXPECT_EQ(warm.report.status, "solved") << warm.report.termination;
+  for (const Requirement& q : warm.report.requirements) EXPECT_TRUE(q.met) << q.name << ": " << q.detail;
+  EXPECT_LT(warm.report.iterations, cold.report.iterations);
+  EXPECT_NEAR(warm.report.manipulability_optimized.avg, cold.report.manipulability_optimized.avg,
+              0.02 * cold.report.manipulability_optimized.avg);
+  // The held goal is the new one, not the warm start's.
+  EXPECT_LT((warm.optimized.positions().back() - moved.spec.goal.position).norm(), 1e-12);
+  // From its own optimum a plan stays there.
+  const PlanResult again = Planner(loaded.spec, loaded.robot).Plan(first.optimized);
+  EXPECT_LT(again.report.iterations, first.report.iterations);
+  EXPECT_GE(again.report.manipulability_optimized.avg, first.report.manipulability_optimized.avg - 1e-4);
+
+  // A warm start of another length is stretched onto the grid.
+  const PlanResult stretched = Planner(loaded.spec, loaded.robot).Plan(Stretched(first.optimized, 2.0));
+  EXPECT_EQ(stretched.report.status, "solved");
+  EXPECT_DOUBLE_EQ(stretched.optimized.end_time(), loaded.spec.trajectory.duration);
+
+  // Unusable warm starts are errors naming "initial".
+  const Planner planner(loaded.spec, loaded.robot);
+  for (const Trajectory& bad :
+       {Trajectory(), Trajectory({0.0, 1.0}, {Eigen::VectorXd::Zero(3), Eigen::VectorXd::Zero(3)},
+                                 {Eigen::VectorXd::Zero(3), Eigen::VectorXd::Zero(3)}),
+        Trajectory({0.0, 1.0}, {Eigen::VectorXd::Zero(6), Eigen::VectorXd::Constant(6, NAN)},
+                   {Eigen::VectorXd::Zero(6), Eigen::VectorXd::Zero(6)})}) {
+    try {
+      planner.Plan(bad);
+      FAIL() << "accepted an unusable warm start";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.key(), "initial");
+    }
+  }
+}
+
+TEST(WarmStartTest, ReachingKeepsTheWarmStartsGoalConfiguration) {
+  const std::string scenario = std::string(MANIPOPT_SOURCE_DIR) + "/configs/scenarios/ur10_reach_position.yaml";
+  const LoadedProblem loaded = LoadProblem(scenario);
+  const PlanResult first = Planner(loaded.spec, loaded.robot).Plan();
+  const LoadedProblem moved = LoadProblem(scenario, {"goal.end_effector=[0.52, 0.6, 0.4]"});
+  const PlanResult warm = Planner(moved.spec, moved.robot).Plan(first.optimized);
+  EXPECT_EQ(warm.report.status, "solved") << warm.report.termination;
+  EXPECT_EQ(warm.report.ik_solutions, 0);  // no inverse kinematics
+  EXPECT_LT(warm.report.tip_error, moved.spec.requirements.tip_tolerance);
 }
 
 }  // namespace
