@@ -13,6 +13,7 @@
 #include "cli/cli_support.h"
 #include "core/error.h"
 #include "kinematics/kinematics.h"
+#include "solver/config_loader.h"
 
 namespace manipopt::bench {
 namespace {
@@ -129,6 +130,24 @@ TEST(HarnessTest, EveryMethodRunsOnTheSameStartsAndIsSummarised) {
   // Same inputs, same quality figures (times aside).
   const std::vector<Outcome> again = RunBenchmark(options, {Method::kGpInterp}, starts, nullptr);
   EXPECT_EQ(again[0].m_avg, outcomes[3].m_avg);
+}
+
+TEST(HarnessTest, TheBundledTable1ScenarioIsTheHarnessProblemZero) {
+  // configs/scenarios/table1_reach_ur10.yaml lets a user rerun one Table I problem with
+  // `manipopt solve`: it must be the harness's problem 0 of seed 1, with the same result.
+  const BenchmarkOptions options;
+  const BaseProblem base = MakeBaseProblem(options, Method::kGpInterp);
+  const Eigen::VectorXd start = RandomFeasibleStarts(*base.robot, options.goal, 1, 1).starts[0];
+  const LoadedProblem scenario =
+      LoadProblem(std::string(MANIPOPT_SOURCE_DIR) + "/configs/scenarios/table1_reach_ur10.yaml");
+  EXPECT_LT((scenario.spec.start.position - start).norm(), 1e-12);
+  ProblemSpec spec = base.spec;
+  spec.start.position = start;
+  const Outcome harness = RunProblem(spec, *base.robot, Method::kGpInterp, 0);
+  const Outcome solve = RunProblem(scenario.spec, *scenario.robot, Method::kGpInterp, 0);
+  EXPECT_TRUE(solve.solved) << solve.failure;
+  EXPECT_EQ(solve.m_avg, harness.m_avg);
+  EXPECT_EQ(solve.duration_s, harness.duration_s);
 }
 
 TEST(HarnessTest, UnsolvedRowsHaveEmptyFieldsNotNan) {
