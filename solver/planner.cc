@@ -365,16 +365,22 @@ PlanResult Planner::Solve(const Trajectory* warm_start) const {
   result.optimized = builder.CurrentTrajectory();
   report.factor_costs = builder.FactorCosts();
   if (spec.limits.velocity && spec.limits.retime) {
-    report.retime_factor = SpeedLimitOvershoot(result.optimized, spec, *robot_) / kRetimeTarget;
-    if (report.retime_factor > 1.0) {
-      result.optimized = Stretched(result.optimized, report.retime_factor);
+    const double factor = SpeedLimitOvershoot(result.optimized, spec, *robot_) / kRetimeTarget;
+    const double stretched = factor * spec.trajectory.duration;
+    report.retime_factor = 1.0;
+    if (factor > 1.0 && stretched / spec.output.dt <= 2e5) {
+      report.retime_factor = factor;
+      result.optimized = Stretched(result.optimized, factor);
       report.duration = result.optimized.end_time();
       report.warnings.push_back(
           Format("the optimum overshot a speed limit by a factor %.6g; its time was stretched "
                  "by that factor to T = %.6g s (limits.retime)",
-                 report.retime_factor, report.duration));
-    } else {
-      report.retime_factor = 1.0;
+                 factor, report.duration));
+    } else if (factor > 1.0 || std::isnan(factor)) {
+      // Not stretched into a huge (or undefined) duration: velocity_limits reports the excess.
+      report.warnings.push_back(Format("the optimum overshoots a speed limit by a factor %.6g, "
+                                       "beyond what retiming stretches (200000 output samples)",
+                                       factor));
     }
   }
 

@@ -140,6 +140,17 @@ TEST(PlannerTest, PandaScenarioSolvesWithTheSameDefaults) {
   EXPECT_GT(report.sigma_min_optimized.min, 0.99 * report.sigma_min_initial.min);
 }
 
+TEST(PlannerTest, RetimingNeverStretchesBeyondTheSampleLimit) {
+  // 1e-4 rad/s would need a stretch to ~1e5 s, 1e7 output samples: not retimed, reported.
+  const PlanResult result = Solve({"limits.max_velocity=1e-4", "limits.velocity_margin=0"});
+  EXPECT_EQ(result.report.retime_factor, 1.0);
+  EXPECT_DOUBLE_EQ(result.optimized.end_time(), 10.0);
+  EXPECT_EQ(result.report.status, "requirements_not_met");
+  bool warned = false;
+  for (const std::string& w : result.report.warnings) warned = warned || w.find("beyond what retiming") != std::string::npos;
+  EXPECT_TRUE(warned);
+}
+
 TEST(PlannerTest, UnmetRequirementIsReported) {
   // A 0.05 rad/s limit cannot be met over this motion in 10 s with the stiff default hinge
   // fighting the manipulability factor: without retiming, the report must say which
