@@ -142,13 +142,14 @@ StartSampling RandomFeasibleStarts(const RobotModel& robot, const Eigen::Vector3
   return sampling;
 }
 
-Outcome RunProblem(const ProblemSpec& spec, const RobotModel& robot, Method method, int problem) {
+Outcome RunProblem(const ProblemSpec& spec, std::shared_ptr<const RobotModel> robot, Method method,
+                   int problem) {
   Outcome o;
   o.method = method;
   o.problem = problem;
   PlanResult result;
   try {
-    result = Planner(spec, std::shared_ptr<const RobotModel>(&robot, [](const RobotModel*) {})).Plan();
+    result = Planner(spec, std::move(robot)).Plan();
   } catch (const Error& e) {
     o.failure = e.what();
     o.m_avg = o.m_min = o.m_max = o.vel_max = o.vel_avg = kNaN;
@@ -180,6 +181,8 @@ Outcome RunProblem(const ProblemSpec& spec, const RobotModel& robot, Method meth
   o.solved = o.failure.empty();
   return o;
 }
+
+std::string CsvNumber(double value) { return std::isfinite(value) ? Number(value) : std::string(); }
 
 double Median(std::vector<double> values) {
   if (values.empty()) return kNaN;
@@ -233,7 +236,7 @@ std::vector<Outcome> RunBenchmark(const BenchmarkOptions& options, const std::ve
     for (size_t k = 0; k < methods.size(); ++k) {
       ProblemSpec spec = bases[k].spec;
       spec.start.position = starts[p];
-      by_method[k].push_back(RunProblem(spec, *bases[k].robot, methods[k], static_cast<int>(p)));
+      by_method[k].push_back(RunProblem(spec, bases[k].robot, methods[k], static_cast<int>(p)));
       if (progress) progress(++done, runs, std::string(ToString(methods[k])) + " #" + std::to_string(p));
     }
   }
@@ -246,7 +249,7 @@ void WriteSummaryCsv(const std::vector<Summary>& rows, std::ostream& out) {
   out << "method,m_avg,m_min,m_max,vel_max,vel_avg,time_total_s,time_opt_s,time_init_s,solved,problems\n";
   for (const Summary& s : rows) {
     // A method that solved nothing has no quality figures: empty fields, never "nan".
-    auto field = [](double v) { return std::isfinite(v) ? Number(v) : std::string(); };
+    const auto field = CsvNumber;
     out << ToString(s.method) << ',' << field(s.m_avg) << ',' << field(s.m_min) << ','
         << field(s.m_max) << ',' << field(s.vel_max) << ',' << field(s.vel_avg) << ','
         << field(s.time_total_s) << ',' << field(s.time_opt_s) << ',' << field(s.time_init_s) << ','
@@ -258,7 +261,7 @@ void WriteOutcomesCsv(const std::vector<Outcome>& outcomes,
                       const std::vector<Eigen::VectorXd>& starts, std::ostream& out) {
   out << "method,problem,solved,m_avg,m_min,m_max,vel_max,vel_avg,time_total_s,time_opt_s,"
          "time_init_s,duration_s,tip_error_m,iterations,start,failure\n";
-  auto field = [](double v) { return std::isfinite(v) ? Number(v) : std::string(); };
+  const auto field = CsvNumber;
   for (const Outcome& o : outcomes) {
     std::string start;
     if (o.problem >= 0 && o.problem < static_cast<int>(starts.size())) {

@@ -79,7 +79,8 @@ struct Outcome {
 
 /// \brief Runs `spec` (a base problem with its start set) and measures it. A manipopt::Error
 /// from planning (e.g. no IK solution) is an unsolved outcome, not a crash.
-Outcome RunProblem(const ProblemSpec& spec, const RobotModel& robot, Method method, int problem);
+Outcome RunProblem(const ProblemSpec& spec, std::shared_ptr<const RobotModel> robot, Method method,
+                   int problem);
 
 /// A method's row of Table I.
 struct Summary {
@@ -92,6 +93,9 @@ struct Summary {
   double worst_vel_max = 0;  ///< max over all problems of vel_max
 };
 Summary Summarise(Method method, const std::vector<Outcome>& outcomes);
+
+/// A CSV field: the number to full precision, or empty when it is not finite (never "nan").
+std::string CsvNumber(double value);
 
 /// Median of values (NaN if empty).
 double Median(std::vector<double> values);

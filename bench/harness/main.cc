@@ -217,14 +217,10 @@ int RunFig5(const std::vector<std::string>& argv) {
       const Summary row = Summarise(methods[s], outcomes);
       chart.panels[0].values[s].push_back(row.m_avg);
       chart.panels[1].values[s].push_back(1e3 * row.time_total_s);
-      char line[256];
-      std::snprintf(line, sizeof(line), "%d,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%d\n", k,
-                    ToString(row.method), row.m_avg, row.m_min, row.time_total_s, row.time_opt_s,
-                    row.time_init_s, row.solved, row.problems);
-      // An all-failed row has no quality figures: empty fields, never "nan".
-      std::string text = line;
-      for (size_t at; (at = text.find("nan")) != std::string::npos;) text.erase(at, 3);
-      csv << text;
+      csv << k << ',' << ToString(row.method) << ',' << CsvNumber(row.m_avg) << ','
+          << CsvNumber(row.m_min) << ',' << CsvNumber(row.time_total_s) << ','
+          << CsvNumber(row.time_opt_s) << ',' << CsvNumber(row.time_init_s) << ',' << row.solved
+          << ',' << row.problems << '\n';
       std::printf("| %d | %s | %s | %s | %s | %d/%d |\n", k, ToString(row.method),
                   Figure(row.m_avg).c_str(), Figure(row.m_min).c_str(),
                   Figure(row.time_total_s).c_str(), row.solved, row.problems);
@@ -290,13 +286,9 @@ int RunSweep(const std::vector<std::string>& argv) {
     const std::vector<Outcome> outcomes = RunBenchmark(options, {method}, c.starts, nullptr);
     const Summary row = Summarise(method, outcomes);
     ShowProgress(static_cast<int>(g + 1), static_cast<int>(grid.size()), setting);
-    for (const auto& entry : grid[g]) csv << entry.second << ',';
-    char line[160];
-    std::snprintf(line, sizeof(line), "%.17g,%.17g,%.17g,%.17g,%d,%d\n", row.m_avg, row.m_min,
-                  row.worst_vel_max, row.time_total_s, row.solved, row.problems);
-    std::string text = line;
-    for (size_t at; (at = text.find("nan")) != std::string::npos;) text.erase(at, 3);
-    csv << text;
+    for (const auto& entry : grid[g]) csv << CsvNumber(entry.second) << ',';
+    csv << CsvNumber(row.m_avg) << ',' << CsvNumber(row.m_min) << ',' << CsvNumber(row.worst_vel_max)
+        << ',' << CsvNumber(row.time_total_s) << ',' << row.solved << ',' << row.problems << '\n';
     // Most problems solved first, then the highest average manipulability.
     if (row.solved > best_row.solved || (row.solved == best_row.solved && row.m_avg > best_row.m_avg)) {
       best_row = row;

@@ -143,8 +143,8 @@ TEST(HarnessTest, TheBundledTable1ScenarioIsTheHarnessProblemZero) {
   EXPECT_LT((scenario.spec.start.position - start).norm(), 1e-12);
   ProblemSpec spec = base.spec;
   spec.start.position = start;
-  const Outcome harness = RunProblem(spec, *base.robot, Method::kGpInterp, 0);
-  const Outcome solve = RunProblem(scenario.spec, *scenario.robot, Method::kGpInterp, 0);
+  const Outcome harness = RunProblem(spec, base.robot, Method::kGpInterp, 0);
+  const Outcome solve = RunProblem(scenario.spec, scenario.robot, Method::kGpInterp, 0);
   EXPECT_TRUE(solve.solved) << solve.failure;
   EXPECT_EQ(solve.m_avg, harness.m_avg);
   EXPECT_EQ(solve.duration_s, harness.duration_s);
