@@ -286,7 +286,7 @@ int RunSweep(const std::vector<std::string>& argv) {
     const std::vector<Outcome> outcomes = RunBenchmark(options, {method}, c.starts, nullptr);
     const Summary row = Summarise(method, outcomes);
     ShowProgress(static_cast<int>(g + 1), static_cast<int>(grid.size()), setting);
-    for (const auto& entry : grid[g]) csv << CsvNumber(entry.second) << ',';
+    for (const auto& entry : grid[g]) csv << Figure(entry.second, "%g") << ',';  // as set
     csv << CsvNumber(row.m_avg) << ',' << CsvNumber(row.m_min) << ',' << CsvNumber(row.worst_vel_max)
         << ',' << CsvNumber(row.time_total_s) << ',' << row.solved << ',' << row.problems << '\n';
     // Most problems solved first, then the highest average manipulability.
