@@ -86,6 +86,9 @@ void Panel(std::ostream& out, double top, const std::string& label, const std::v
   polyline(optimized, "stroke='#1f77b4' stroke-width='2'");
 }
 
+
+}  // namespace
+
 std::string XmlEscape(const std::string& text) {
   std::string out;
   for (char c : text) {
@@ -97,8 +100,6 @@ std::string XmlEscape(const std::string& text) {
   }
   return out;
 }
-
-}  // namespace
 
 void WriteTrajectoryCsv(const DenseSamples& s, const RobotModel& robot, std::ostream& out) {
   out << "t";

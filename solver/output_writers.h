@@ -20,4 +20,7 @@ void WriteManipulabilitySvg(const PlanResult& result, const std::string& title, 
 void WriteOutputs(const PlanResult& result, const RobotModel& robot, const std::string& title,
                   const std::string& directory);
 
+/// Text safe inside SVG/XML elements and single-quoted attributes.
+std::string XmlEscape(const std::string& text);
+
 }  // namespace manipopt

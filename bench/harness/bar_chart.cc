@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "solver/output_writers.h"
+
 namespace manipopt::bench {
 namespace {
 
@@ -18,16 +20,6 @@ std::string Fixed(double v, int digits = 1) {
   return text;
 }
 
-std::string Escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '&') out += "&amp;";
-    else out += c;
-  }
-  return out;
-}
 
 // 1, 2 or 5 times a power of ten, at least `value`.
 double NiceCeiling(double value) {
@@ -48,7 +40,7 @@ void WriteBarChartSvg(const BarChart& chart, std::ostream& out) {
       << Fixed(height) << "\" font-family=\"sans-serif\" font-size=\"12\">\n"
       << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
       << "<text x=\"" << kWidth / 2 << "\" y=\"22\" text-anchor=\"middle\" font-size=\"15\">"
-      << Escape(chart.title) << "</text>\n";
+      << XmlEscape(chart.title) << "</text>\n";
   const size_t groups = chart.groups.size(), series = chart.series.size();
   const double group_width = groups ? plot_width / groups : plot_width;
   const double bar_width = series ? 0.8 * group_width / series : 0;
@@ -75,7 +67,7 @@ void WriteBarChartSvg(const BarChart& chart, std::ostream& out) {
         << "\" stroke=\"black\"/>\n<line x1=\"" << kLeft << "\" x2=\"" << kLeft + plot_width
         << "\" y1=\"" << bottom << "\" y2=\"" << bottom << "\" stroke=\"black\"/>\n"
         << "<text transform=\"translate(20," << Fixed((top + bottom) / 2)
-        << ") rotate(-90)\" text-anchor=\"middle\">" << Escape(panel.y_label) << "</text>\n";
+        << ") rotate(-90)\" text-anchor=\"middle\">" << XmlEscape(panel.y_label) << "</text>\n";
     for (size_t g = 0; g < groups; ++g) {
       const double x0 = kLeft + g * group_width + 0.1 * group_width;
       for (size_t s = 0; s < series && s < panel.values.size(); ++s) {
@@ -83,20 +75,20 @@ void WriteBarChartSvg(const BarChart& chart, std::ostream& out) {
         const double v = panel.values[s][g];
         out << "<rect x=\"" << Fixed(x0 + s * bar_width) << "\" y=\"" << Fixed(y(v)) << "\" width=\""
             << Fixed(bar_width - 2) << "\" height=\"" << Fixed(bottom - y(v)) << "\" fill=\""
-            << kColours[s % 5] << "\"><title>" << Escape(chart.series[s]) << ", "
-            << Escape(chart.groups[g]) << ": " << v << "</title></rect>\n";
+            << kColours[s % 5] << "\"><title>" << XmlEscape(chart.series[s]) << ", "
+            << XmlEscape(chart.groups[g]) << ": " << v << "</title></rect>\n";
       }
       out << "<text x=\"" << Fixed(kLeft + (g + 0.5) * group_width) << "\" y=\"" << bottom + 16
-          << "\" text-anchor=\"middle\">" << Escape(chart.groups[g]) << "</text>\n";
+          << "\" text-anchor=\"middle\">" << XmlEscape(chart.groups[g]) << "</text>\n";
     }
     out << "<text x=\"" << Fixed(kLeft + plot_width / 2) << "\" y=\"" << bottom + 34
-        << "\" text-anchor=\"middle\">" << Escape(chart.x_label) << "</text>\n";
+        << "\" text-anchor=\"middle\">" << XmlEscape(chart.x_label) << "</text>\n";
   }
   for (size_t s = 0; s < series; ++s) {
     const double ly = kTop + 10 + 20 * s;
     out << "<rect x=\"" << kWidth - kRight + 15 << "\" y=\"" << ly - 10 << "\" width=\"12\" height=\"12\" fill=\""
         << kColours[s % 5] << "\"/>\n<text x=\"" << kWidth - kRight + 32 << "\" y=\"" << ly
-        << "\">" << Escape(chart.series[s]) << "</text>\n";
+        << "\">" << XmlEscape(chart.series[s]) << "</text>\n";
   }
   out << "</svg>\n";
 }
