@@ -72,8 +72,10 @@ BaseProblem MakeBaseProblem(const BenchmarkOptions& options, Method method) {
   const int n = RobotModel::FromUrdfFile(urdf).num_joints();
   std::string zeros;
   for (int j = 0; j < n; ++j) zeros += j ? ", 0" : "0";
+  std::string quoted;  // a YAML single-quoted scalar doubles its quotes
+  for (char c : urdf) quoted += c == '\'' ? std::string("''") : std::string(1, c);
   std::ostringstream yaml;
-  yaml << "robot: {urdf: '" << urdf << "'}\n"
+  yaml << "robot: {urdf: '" << quoted << "'}\n"
        << "trajectory:\n  duration: auto\n  support_states: 50\n  qc: 1.0e6\n"
        << "  interpolated_per_interval: " << options.interpolated_per_interval << "\n"
        << "start: {position: [" << zeros << "]}\n"
