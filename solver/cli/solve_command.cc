@@ -43,8 +43,8 @@ void PrintSummary(const Report& r, const std::string& out_dir) {
   std::printf("sigma_min        avg %.4g -> %.4g   min %.4g -> %.4g\n", r.sigma_min_initial.avg,
               r.sigma_min_optimized.avg, r.sigma_min_initial.min, r.sigma_min_optimized.min);
   std::printf("smoothness cost  %.4g -> %.4g\n", r.smoothness_initial, r.smoothness_optimized);
-  std::printf("max joint speed  %.4g rad/s   start error %.2g   goal error %.2g\n",
-              r.max_joint_speed, r.start_error, r.goal_error);
+  std::printf("max joint speed  %.4g rad/s   start error %.2g   goal error %.2g   duration %.4g s\n",
+              r.max_joint_speed, r.start_error, r.goal_error, r.duration);
   if (r.ik_solutions > 0) {
     std::printf("reaching         %d IK solutions scored; best straight line's min m %.4g; tip error %.2g m\n",
                 r.ik_solutions, r.ik_best_min_manipulability, r.tip_error);
