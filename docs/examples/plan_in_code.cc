@@ -47,7 +47,14 @@ int main(int argc, char** argv) {
     for (const manipopt::Requirement& requirement : report.requirements) {
       if (!requirement.met) std::cout << "not met: " << requirement.name << ": " << requirement.detail << "\n";
     }
-    return report.status == "solved" ? 0 : 1;
+
+    // Replanning online: the ball moved; plan again from the previous plan (a warm start).
+    spec.obstacles[0].pose.translation() << -0.55, -0.65, 0.35;
+    const manipopt::PlanResult replanned = manipopt::Planner(spec, robot).Plan(result.optimized);
+    std::cout << "replanned: status " << replanned.report.status << " in "
+              << replanned.report.iterations << " iterations (" << replanned.report.timing_ms.solve
+              << " ms solve), least clearance " << replanned.report.min_clearance_optimized << " m\n";
+    return report.status == "solved" && replanned.report.status == "solved" ? 0 : 1;
   } catch (const manipopt::Error& e) {
     std::cerr << e.what() << "\n";
     return 2;
