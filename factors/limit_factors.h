@@ -1,10 +1,17 @@
 // Joint-position and joint-velocity limit hinges (GPMP2 style, with a safety margin μ), on a
 // support or interpolated state. Per joint the hinge is c_j = (lo+μ) − x below lo+μ,
-// x − (hi−μ) above hi−μ, 0 between; the factor has ONE residual, r = ‖c‖/σ, so its cost
-// ½‖c‖²/σ² is that of one residual per joint while the Jacobian has one row instead of n.
-// That matters: these factors sit on every interpolated state, most hinges are inactive, and
-// per-joint rows made up 80 % of the Jacobian (and of the time to form JᵀJ). The Gauss–Newton
-// curvature is the same whenever at most one joint of a point is at a limit.
+// x − (hi−μ) above hi−μ, 0 between; at each point the factor has ONE residual, r_p = ‖c‖/σ,
+// so its cost ½‖c‖²/σ² is that of one residual per joint while the Jacobian has one row
+// instead of n. That matters: these factors sit on every interpolated state, most hinges are
+// inactive, and per-joint rows made up 80 % of the Jacobian (and of the time to form JᵀJ).
+// The Gauss–Newton curvature is the same whenever at most one joint of a point is at a limit.
+//
+// Joint-limit factors also pool an interval's points into one residual, R = (Σ_p r_p²)^½
+// (PointFactor::Rows::kPooled): the same cost, one row per interval, exact curvature while at
+// most one hinge of the interval is active — joint limits are rarely reached (Fig. 3's solve:
+// 2.87 → 2.76 ms, the same iterates). Speed limits keep a row per point: they bind over whole
+// stretches of reaching motions, where a pooled row's rank-one curvature stalled LM (a warm
+// replan in tests/solver/planner_test.cc stopped 3 mm off its tip goal).
 // Hinge residuals rather than parameter bounds keep LM free of line searches and let
 // interpolated states be limited too.
 #pragma once

@@ -34,9 +34,19 @@ struct EvaluationPoint {
 
 class PointFactor : public ceres::CostFunction {
  public:
+  /// How the points' residuals reach Ceres.
+  enum class Rows {
+    kPerPoint,  ///< residuals_per_point rows for each point
+    kPooled,    ///< one row for all points, R = (Σ_p r_p²)^½ (residuals_per_point must be 1)
+  };
+
   /// \param[in] residuals_per_point residuals of the factor at one point.
   /// \param[in] points one support point, or interpolated points of a single interval.
-  PointFactor(int num_joints, int residuals_per_point, std::vector<EvaluationPoint> points);
+  /// \param[in] rows kPooled gives the same cost ½Σ_p r_p² and gradient with one Jacobian row
+  /// instead of one per point; its Gauss–Newton curvature is exact while at most one point has
+  /// r_p ≠ 0 (for hinges that are mostly inactive, as the limit factors).
+  PointFactor(int num_joints, int residuals_per_point, std::vector<EvaluationPoint> points,
+              Rows rows = Rows::kPerPoint);
 
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const final;
@@ -56,6 +66,7 @@ class PointFactor : public ceres::CostFunction {
   int num_joints_;
   int residuals_per_point_;
   std::vector<EvaluationPoint> points_;
+  Rows rows_;
 };
 
 }  // namespace manipopt

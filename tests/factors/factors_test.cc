@@ -153,7 +153,7 @@ TEST_F(ManipulabilityFactorTest, BundledPointsEqualSeparateFactors) {
   const LimitFactor limits(LimitFactor::Quantity::kPosition, Hinge3(), points);
   const std::vector<std::vector<double>> outside = {std::vector<double>(12, 2.0),
                                                     std::vector<double>(12, -2.0)};
-  EXPECT_EQ(limits.num_residuals(), 3);
+  EXPECT_EQ(limits.num_residuals(), 1);  // pooled (LimitFactorTest.PooledPoints)
   ExpectJacobiansMatchNumeric(limits, outside);
 }
 
@@ -238,6 +238,35 @@ TEST(LimitFactorTest, VelocityHingeOnBothSidesAndInterpolated) {
   ExpectJacobiansMatchNumeric(joint_interpolated, {x0, x1});
   const std::vector<double> slow0 = {0.1, 0.1, 0.0, 0.1, 0.1, 0.0};
   ExpectJacobiansMatchNumeric(interpolated, {slow0, slow0});
+}
+
+TEST(LimitFactorTest, PooledPointsKeepThePerPointCost) {
+  // Joint limits pool an interval's points into one residual R, with ½R² = Σ_p ½r_p² of
+  // single-point factors. Three interpolated points of a rest-to-rest interval θ: 0 → P on
+  // joint 1 (limits ±0.9 with the margin): inside (R = 0), one point over, all three below.
+  std::vector<EvaluationPoint> points;
+  for (double tau : {0.2, 0.5, 0.8}) points.push_back(EvaluationPoint::Interpolated(tau, 1.0));
+  const LimitFactor pooled(LimitFactor::Quantity::kPosition, Hinge(), points);
+  ASSERT_EQ(pooled.num_residuals(), 1);
+  const std::vector<int> expected_active = {0, 1, 3};
+  const std::vector<double> ends = {0.5, 1.5, -10.0};
+  for (size_t k = 0; k < ends.size(); ++k) {
+    const std::vector<std::vector<double>> blocks = {std::vector<double>(6, 0.0),
+                                                     {ends[k], 0.0, 0.0, 0.0, 0.0, 0.0}};
+    double squares = 0.0;
+    int active = 0;
+    for (const EvaluationPoint& p : points) {
+      const double r = Evaluate(LimitFactor(LimitFactor::Quantity::kPosition, Hinge(), {p}),
+                                blocks)[0];
+      squares += r * r;
+      active += r > 0.0;
+    }
+    EXPECT_EQ(active, expected_active[k]);
+    EXPECT_NEAR(Evaluate(pooled, blocks)[0], std::sqrt(squares), 1e-9 * (1.0 + squares));
+    ExpectJacobiansMatchNumeric(pooled, blocks);
+  }
+  // Speed limits keep one row per point.
+  EXPECT_EQ(LimitFactor(LimitFactor::Quantity::kVelocity, Hinge(), points).num_residuals(), 3);
 }
 
 // Obstacle hinge: a sphere placed beside the forearm capsule at a chosen clearance.
