@@ -51,7 +51,6 @@ void Run(benchmark::State& state, const std::string& stem, Measure measure) {
     if (measure == Measure::kIndex) {
       benchmark::DoNotOptimize(Manipulability(data.jacobian, ManipulabilityRows::kAll));
     } else if (measure == Measure::kGradient) {
-      ComputeJacobianDerivatives(model, &data);
       benchmark::DoNotOptimize(ManipulabilityWithGradient(data, ManipulabilityRows::kAll, &gradient));
     }
     benchmark::DoNotOptimize(data.jacobian.data());

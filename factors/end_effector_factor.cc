@@ -12,7 +12,7 @@ EndEffectorPositionFactor::EndEffectorPositionFactor(std::shared_ptr<KinematicsC
 bool EndEffectorPositionFactor::EvaluateState(int, const double* position, const double*,
                                               double* residuals, double* d_position,
                                               double*) const {
-  const KinematicsData& data = cache_->Get(slot_, position, false);
+  const KinematicsData& data = cache_->Get(slot_, position);
   const Eigen::Vector3d r = (data.tip_pose.translation() - goal_) * inverse_sigma_;
   for (int i = 0; i < 3; ++i) residuals[i] = r[i];
   if (d_position) {

@@ -13,19 +13,14 @@ int KinematicsCache::AddSlot() {
   return num_slots() - 1;
 }
 
-const KinematicsData& KinematicsCache::Get(int slot, const double* theta, bool with_derivatives) {
+const KinematicsData& KinematicsCache::Get(int slot, const double* theta) {
   Slot& s = slots_[slot];
   const int n = model_->num_joints();
   const bool same_theta = s.valid && std::equal(theta, theta + n, s.data.q.data());
   if (!same_theta) {
     ComputeForwardKinematics(*model_, Eigen::Map<const Eigen::VectorXd>(theta, n), &s.data);
     s.valid = true;
-    s.has_derivatives = false;
     ++computations_;
-  }
-  if (with_derivatives && !s.has_derivatives) {
-    ComputeJacobianDerivatives(*model_, &s.data);
-    s.has_derivatives = true;
   }
   return s.data;
 }

@@ -2,9 +2,10 @@
 // interpolated state), computed once per configuration and shared by every factor on it.
 //
 // Factors ask for their slot with the θ they were handed. The cache recomputes only when θ
-// differs from the slot's last θ (or ∂J is wanted and missing), so it can never hand out stale
+// differs from the slot's last θ, so it can never hand out stale
 // values: correct under any evaluation order (trial points, GradientChecker, Problem::Evaluate)
-// and, in a solve, each point's FK, J and ∂J are computed once per new iterate. Not
+// and, in a solve, each point's FK and J are computed once per new iterate (the manipulability
+// gradient needs no ∂J: kinematics/manipulability.h). Not
 // thread-safe: solve with num_threads = 1 (the planner does).
 #pragma once
 
@@ -25,8 +26,8 @@ class KinematicsCache {
   int num_slots() const { return static_cast<int>(slots_.size()); }
   const RobotModel& model() const { return *model_; }
 
-  /// \brief FK and J at θ (n values) for a slot, and ∂J/∂θ if with_derivatives.
-  const KinematicsData& Get(int slot, const double* theta, bool with_derivatives);
+  /// \brief FK and J at θ (n values) for a slot.
+  const KinematicsData& Get(int slot, const double* theta);
 
   /// Number of FK evaluations so far (for tests of the sharing).
   long computations() const { return computations_; }
@@ -36,7 +37,6 @@ class KinematicsCache {
     explicit Slot(const RobotModel& model) : data(model) {}
     KinematicsData data;
     bool valid = false;
-    bool has_derivatives = false;
   };
   std::shared_ptr<const RobotModel> model_;
   std::vector<Slot> slots_;

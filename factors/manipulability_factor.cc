@@ -31,7 +31,7 @@ double ManipulabilityFactor::LogCost(double m, const ManipulabilityCost& cost) {
 bool ManipulabilityFactor::EvaluateState(int p, const double* position, const double*,
                                          double* residuals, double* d_position,
                                          double*) const {
-  const KinematicsData& data = cache_->Get(slots_[p], position, d_position != nullptr);
+  const KinematicsData& data = cache_->Get(slots_[p], position);
   if (!d_position) {
     const double m = Manipulability(data.jacobian, cost_.rows);
     residuals[0] = LogCost(m, cost_) * inverse_sqrt_covariance_;

@@ -24,7 +24,7 @@ bool ObstacleFactor::EvaluateState(int p, const double* position, const double*,
                                    double* residuals, double* d_position, double*) const {
   const RobotModel& model = cache_->model();
   const int n = num_joints();
-  const KinematicsData& data = cache_->Get(slots_[p], position, false);
+  const KinematicsData& data = cache_->Get(slots_[p], position);
   Memo& memo = memos_[p];
   const Eigen::Map<const Eigen::VectorXd> theta(position, n);
   if (!memo.valid || memo.theta != theta) {

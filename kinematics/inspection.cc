@@ -6,7 +6,6 @@ namespace manipopt {
 Inspection Inspect(const RobotModel& model, const Eigen::VectorXd& q) {
   KinematicsData data(model);
   ComputeForwardKinematics(model, q, &data);
-  ComputeJacobianDerivatives(model, &data);
 
   Inspection out;
   out.q = q;

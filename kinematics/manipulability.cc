@@ -38,16 +38,36 @@ RowRange Range(ManipulabilityRows rows) {
   return {0, 6};
 }
 
-// ∂m/∂q_j = ⟨∂A/∂q_j, B⟩_F for every j, reading the row block of each stored ∂J/∂q_j in place.
+// ∂m/∂q_j = ⟨∂A/∂q_j, B⟩_F for every j (A the rows `range` of J, B of A's shape), in O(n)
+// from the columns [v_k; ω_k] of J, without forming ∂J (docs/kinematics.md). With B's columns
+// [b_k; β_k] (zero outside the range), the closed form of ∂J/∂q_j gives
+//   ⟨∂J/∂q_j, B⟩ = ω_j · Σ_{k≥j} (v_k × b_k + ω_k × β_k) + v_j · Σ_{k<j} (b_k × ω_k),
+// for revolute (ω_j = z_j) and prismatic (ω_j = 0) joints alike: a suffix and a prefix sum.
 template <typename Block>
-void Contract(const std::vector<Jacobian>& derivatives, const RowRange& range, const Block& b,
+void Contract(const Jacobian& jacobian, const RowRange& range, const Block& b,
               JointVector* gradient) {
-  const int n = static_cast<int>(b.cols());
+  const int n = static_cast<int>(jacobian.cols());
+  const bool linear = range.first == 0, angular = range.first + range.count == 6;
+  // Column k of B split into its linear and angular rows (zero for rows not in the range).
+  auto linear_part = [&](int k) -> Eigen::Vector3d {
+    return linear ? Eigen::Vector3d(b.template block<3, 1>(0, k)) : Eigen::Vector3d::Zero();
+  };
+  auto angular_part = [&](int k) -> Eigen::Vector3d {
+    return angular ? Eigen::Vector3d(b.template block<3, 1>(range.count - 3, k))
+                   : Eigen::Vector3d::Zero();
+  };
   gradient->resize(n);
+  Eigen::Vector3d suffix = Eigen::Vector3d::Zero();
+  for (int j = n - 1; j >= 0; --j) {
+    const Eigen::Vector3d v = jacobian.col(j).head<3>(), w = jacobian.col(j).tail<3>();
+    suffix += v.cross(linear_part(j)) + w.cross(angular_part(j));
+    (*gradient)[j] = w.dot(suffix);
+  }
+  Eigen::Vector3d prefix = Eigen::Vector3d::Zero();
   for (int j = 0; j < n; ++j) {
-    const Eigen::Map<const Block, 0, Eigen::OuterStride<6>> d(
-        derivatives[j].data() + range.first, range.count, n);
-    (*gradient)[j] = d.cwiseProduct(b).sum();
+    const Eigen::Vector3d v = jacobian.col(j).head<3>(), w = jacobian.col(j).tail<3>();
+    (*gradient)[j] += v.dot(prefix);
+    prefix += linear_part(j).cross(w);
   }
 }
 
@@ -75,8 +95,7 @@ Square LowerInverse(const Square& l) {
 // ill-conditioned for it.
 template <typename Block, typename Gram, bool kWide>
 bool CholeskyPath(const Jacobian& jacobian, const RowRange& range,
-                  const std::vector<Jacobian>* derivatives, double* index,
-                  JointVector* gradient) {
+                  double* index, JointVector* gradient) {
   const Block a = jacobian.block(range.first, 0, range.count, jacobian.cols());
   Gram gram;
   if constexpr (kWide) {
@@ -92,7 +111,7 @@ bool CholeskyPath(const Jacobian& jacobian, const RowRange& range,
   const double reciprocal_condition_bound = 1.0 / (gram.trace() * l_inverse.squaredNorm());
   if (!(reciprocal_condition_bound > kCholeskyMinReciprocalCondition)) return false;
   *index = l.diagonal().prod();
-  if (!derivatives) return true;
+  if (!gradient) return true;
   const Gram g_inverse = l_inverse.transpose() * l_inverse;
   Block b(a.rows(), a.cols());
   if constexpr (kWide) {
@@ -100,7 +119,7 @@ bool CholeskyPath(const Jacobian& jacobian, const RowRange& range,
   } else {
     b.noalias() = *index * (a * g_inverse);
   }
-  Contract(*derivatives, range, b, gradient);
+  Contract(jacobian, range, b, gradient);
   return true;
 }
 
@@ -109,8 +128,8 @@ bool CholeskyPath(const Jacobian& jacobian, const RowRange& range,
 // grows with cond(A), not cond(A)²; and ‖A‖²_F‖A⁻¹‖²_F = tr G · tr G⁻¹ gives the same
 // conditioning test as the Cholesky path. Returns false at an exactly zero pivot.
 template <int N>
-bool SquarePath(const Jacobian& jacobian, const RowRange& range,
-                const std::vector<Jacobian>* derivatives, double* index, JointVector* gradient) {
+bool SquarePath(const Jacobian& jacobian, const RowRange& range, double* index,
+                JointVector* gradient) {
   // Row-major: the elimination works on whole rows, contiguous this way (213 → 121 ns for the
   // UR10's index, manipopt_bench_kinematics).
   using Square = Eigen::Matrix<double, N, N, Eigen::RowMajor>;
@@ -142,44 +161,41 @@ bool SquarePath(const Jacobian& jacobian, const RowRange& range,
   const double reciprocal_condition_bound = 1.0 / (a.squaredNorm() * inverse.squaredNorm());
   if (!(reciprocal_condition_bound > kCholeskyMinReciprocalCondition)) return false;
   *index = std::abs(determinant);
-  if (!derivatives) return true;
+  if (!gradient) return true;
   const Eigen::Matrix<double, N, N> b = *index * inverse.transpose();
-  Contract(*derivatives, range, b, gradient);
+  Contract(jacobian, range, b, gradient);
   return true;
 }
 
 // Fixed-size instantiations for the common shapes (so Eigen unrolls), dynamic otherwise.
-bool DispatchCholeskyPath(const Jacobian& jacobian, const RowRange& range,
-                          const std::vector<Jacobian>* derivatives, double* index,
+bool DispatchCholeskyPath(const Jacobian& jacobian, const RowRange& range, double* index,
                           JointVector* gradient) {
   using Eigen::Matrix;
   using SmallGram = Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, 6, 6>;
   const int n = static_cast<int>(jacobian.cols());
-  const auto* d = derivatives;
-  if (range.count == 6 && n == 6) return SquarePath<6>(jacobian, range, d, index, gradient);
-  if (range.count == 3 && n == 3) return SquarePath<3>(jacobian, range, d, index, gradient);
+  if (range.count == 6 && n == 6) return SquarePath<6>(jacobian, range, index, gradient);
+  if (range.count == 3 && n == 3) return SquarePath<3>(jacobian, range, index, gradient);
   if (range.count == 6 && n == 7) {
-    return CholeskyPath<Matrix<double, 6, 7>, Matrix<double, 6, 6>, true>(jacobian, range, d,
-                                                                          index, gradient);
+    return CholeskyPath<Matrix<double, 6, 7>, Matrix<double, 6, 6>, true>(jacobian, range, index,
+                                                                          gradient);
   }
   if (range.count == 3 && n == 6) {
-    return CholeskyPath<Matrix<double, 3, 6>, Matrix<double, 3, 3>, true>(jacobian, range, d,
-                                                                          index, gradient);
+    return CholeskyPath<Matrix<double, 3, 6>, Matrix<double, 3, 3>, true>(jacobian, range, index,
+                                                                          gradient);
   }
   if (range.count == 3 && n == 7) {
-    return CholeskyPath<Matrix<double, 3, 7>, Matrix<double, 3, 3>, true>(jacobian, range, d,
-                                                                          index, gradient);
+    return CholeskyPath<Matrix<double, 3, 7>, Matrix<double, 3, 3>, true>(jacobian, range, index,
+                                                                          gradient);
   }
   if (n >= range.count) {
-    return CholeskyPath<RowBlock, SmallGram, true>(jacobian, range, d, index, gradient);
+    return CholeskyPath<RowBlock, SmallGram, true>(jacobian, range, index, gradient);
   }
-  return CholeskyPath<RowBlock, Gram, false>(jacobian, range, d, index, gradient);
+  return CholeskyPath<RowBlock, Gram, false>(jacobian, range, index, gradient);
 }
 
 // SVD path, exact at and near singularities: from A = UΣVᵀ,
 // ∂m = Σ_k (Π_{l≠k} σ_l) u_kᵀ ∂A v_k, so B = U diag(w) Vᵀ with w_k = Π_{l≠k} σ_l.
-double SvdPath(const Jacobian& jacobian, const RowRange& range,
-               const std::vector<Jacobian>& derivatives, JointVector* gradient) {
+double SvdPath(const Jacobian& jacobian, const RowRange& range, JointVector* gradient) {
   const RowBlock a = jacobian.block(range.first, 0, range.count, jacobian.cols());
   const Svd svd(a, Eigen::ComputeThinU | Eigen::ComputeThinV);
   const auto& sigma = svd.singularValues();
@@ -199,7 +215,7 @@ double SvdPath(const Jacobian& jacobian, const RowRange& range,
   }
   RowBlock b(a.rows(), a.cols());
   b.noalias() = svd.matrixU() * w.asDiagonal() * svd.matrixV().transpose();
-  Contract(derivatives, range, b, gradient);
+  Contract(jacobian, range, b, gradient);
   return index;
 }
 
@@ -227,7 +243,7 @@ bool ParseManipulabilityRows(const std::string& text, ManipulabilityRows* rows) 
 
 double Manipulability(const Jacobian& jacobian, ManipulabilityRows rows) {
   double index = 0.0;
-  if (DispatchCholeskyPath(jacobian, Range(rows), nullptr, &index, nullptr)) return index;
+  if (DispatchCholeskyPath(jacobian, Range(rows), &index, nullptr)) return index;
   return ComputeSingularValues(jacobian, rows).prod();
 }
 
@@ -235,10 +251,8 @@ double ManipulabilityWithGradient(const KinematicsData& data, ManipulabilityRows
                                   JointVector* gradient) {
   const RowRange range = Range(rows);
   double index = 0.0;
-  if (DispatchCholeskyPath(data.jacobian, range, &data.jacobian_derivatives, &index, gradient)) {
-    return index;
-  }
-  return SvdPath(data.jacobian, range, data.jacobian_derivatives, gradient);
+  if (DispatchCholeskyPath(data.jacobian, range, &index, gradient)) return index;
+  return SvdPath(data.jacobian, range, gradient);
 }
 
 SingularValues ComputeSingularValues(const Jacobian& jacobian, ManipulabilityRows rows) {

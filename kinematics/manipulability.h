@@ -29,7 +29,8 @@ using SingularValues = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor,
 double Manipulability(const Jacobian& jacobian, ManipulabilityRows rows);
 
 /// \brief The index and its gradient with respect to q (∂m/∂q_j, n values).
-/// Requires ComputeForwardKinematics and ComputeJacobianDerivatives on data. Allocation-free.
+/// Requires ComputeForwardKinematics on data; ∂J is not needed (the gradient contracts J's
+/// closed-form derivatives in O(n), docs/kinematics.md). Allocation-free.
 double ManipulabilityWithGradient(const KinematicsData& data, ManipulabilityRows rows,
                                   JointVector* gradient);
 

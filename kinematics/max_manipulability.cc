@@ -24,7 +24,6 @@ Eigen::VectorXd Clamp(const RobotModel& model, Eigen::VectorXd q) {
 double Ascend(const RobotModel& model, ManipulabilityRows rows, Eigen::VectorXd q,
               KinematicsData* data) {
   ComputeForwardKinematics(model, q, data);
-  ComputeJacobianDerivatives(model, data);
   JointVector gradient;
   double m = ManipulabilityWithGradient(*data, rows, &gradient);
   double step = 0.5;
@@ -33,7 +32,6 @@ double Ascend(const RobotModel& model, ManipulabilityRows rows, Eigen::VectorXd 
     if (!(norm > 1e-12)) break;
     const Eigen::VectorXd candidate = Clamp(model, q + (step / norm) * Eigen::VectorXd(gradient));
     ComputeForwardKinematics(model, candidate, data);
-    ComputeJacobianDerivatives(model, data);
     JointVector candidate_gradient;
     const double candidate_m = ManipulabilityWithGradient(*data, rows, &candidate_gradient);
     if (candidate_m > m) {

@@ -68,7 +68,6 @@ std::vector<std::string> StuckAtSingularityWarnings(const Trajectory& initial,
   JointVector gradient;
   for (int i = 0; i < initial.num_support_states(); ++i) {
     ComputeForwardKinematics(robot, initial.positions()[i], &data);
-    ComputeJacobianDerivatives(robot, &data);
     const double m = ManipulabilityWithGradient(data, rows, &gradient);
     if (m < 1e-12 && gradient.norm() < 1e-9) {
       warnings.push_back(Format("support state %.0f (t = %.3g s)", i, initial.times()[i]) +

@@ -14,7 +14,26 @@ inline std::string RobotPath(const std::string& stem) {
   return std::string(MANIPOPT_SOURCE_DIR) + "/configs/robots/" + stem + ".urdf";
 }
 
+/// A three-joint chain with a prismatic joint in the middle, to exercise those branches.
+inline RobotModel PrismaticArm() {
+  return RobotModel::FromUrdfString(R"(<robot name="rpr">
+  <link name="l0"/><link name="l1"/><link name="l2"/><link name="l3"/><link name="tip"/>
+  <joint name="r1" type="revolute"><parent link="l0"/><child link="l1"/>
+    <origin xyz="0 0 0.3" rpy="0.2 0 0"/><axis xyz="0 0 1"/>
+    <limit lower="-3" upper="3" velocity="1" effort="1"/></joint>
+  <joint name="p2" type="prismatic"><parent link="l1"/><child link="l2"/>
+    <origin xyz="0.1 0 0" rpy="0 0.4 0"/><axis xyz="1 0.5 0"/>
+    <limit lower="-1" upper="1" velocity="1" effort="1"/></joint>
+  <joint name="r3" type="continuous"><parent link="l2"/><child link="l3"/>
+    <origin xyz="0 0.2 0" rpy="0 0 0.3"/><axis xyz="0 1 1"/></joint>
+  <joint name="t" type="fixed"><parent link="l3"/><child link="tip"/>
+    <origin xyz="0.25 0 0.1"/></joint>
+</robot>)");
+}
+
+/// A bundled robot by file stem, or "prismatic" for PrismaticArm().
 inline RobotModel LoadRobot(const std::string& stem, const std::string& tip = "") {
+  if (stem == "prismatic") return PrismaticArm();
   return RobotModel::FromUrdfFile(RobotPath(stem), "", tip);
 }
 

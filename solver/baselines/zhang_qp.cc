@@ -18,7 +18,6 @@ ControllerRun RunZhangQp(const RobotModel& robot, const Eigen::VectorXd& start,
   H(n, n) = options.elastic_weight;
   return RunController(robot, start, target, options.loop,
                        [&](KinematicsData* data, const Eigen::Vector3d& error) {
-    ComputeJacobianDerivatives(robot, data);
     JointVector gradient;
     ManipulabilityWithGradient(*data, ManipulabilityRows::kAll, &gradient);
     Eigen::VectorXd g(n + 1), lower(n + 1), upper(n + 1);

@@ -26,8 +26,7 @@ double IndexAt(const RobotModel& model, const VectorXd& q, ManipulabilityRows ro
 JointVector GradientAt(const RobotModel& model, const VectorXd& q, ManipulabilityRows rows,
                        double* index) {
   KinematicsData data(model);
-  ComputeForwardKinematics(model, q, &data);
-  ComputeJacobianDerivatives(model, &data);
+  ComputeForwardKinematics(model, q, &data);  // the gradient needs no ∂J
   JointVector gradient;
   *index = ManipulabilityWithGradient(data, rows, &gradient);
   return gradient;
@@ -108,7 +107,7 @@ TEST_P(GradientTest, MatchesFiniteDifferencesAtRandomConfigurations) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Robots, GradientTest,
-                         ::testing::Values("ur10", "panda", "iiwa14", "planar3"));
+                         ::testing::Values("ur10", "panda", "iiwa14", "planar3", "prismatic"));
 
 // UR10 configurations: elbow straight (q3 = 0) is one singularity, wrist 2 at 0 (q5 = 0,
 // wrist 1 and wrist 3 axes parallel) another.

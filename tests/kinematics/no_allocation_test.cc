@@ -26,7 +26,7 @@ TEST(NoAllocationTest, FullGradientEvaluation) {
     for (const Eigen::VectorXd& q : configurations) {
       Eigen::internal::set_is_malloc_allowed(false);
       ComputeForwardKinematics(model, q, &data);
-      ComputeJacobianDerivatives(model, &data);
+      ComputeJacobianDerivatives(model, &data);  // still allocation-free, though unused below
       for (ManipulabilityRows rows : {ManipulabilityRows::kAll, ManipulabilityRows::kTranslational,
                                       ManipulabilityRows::kRotational}) {
         sum += ManipulabilityWithGradient(data, rows, &gradient);
