@@ -68,6 +68,9 @@ BENCHMARK_CAPTURE(BM_fig3_Plan, sparse_normal_cholesky,
 BENCHMARK_CAPTURE(BM_fig3_Plan, no_interpolation,
                   std::vector<std::string>{"trajectory.interpolated_per_interval=0"})
     ->Unit(benchmark::kMillisecond);
+// The paper's printed Qc (the scenario uses 1e-3; docs/results.md says why).
+BENCHMARK_CAPTURE(BM_fig3_Plan, paper_qc, std::vector<std::string>{"trajectory.qc=1e5"})
+    ->Unit(benchmark::kMillisecond);
 
 // Fig. 4 (docs/results.md): Plan() end to end, RRT-Connect initialisation included; the counters
 // give the phases and the quality figures of the last run.

@@ -8,7 +8,11 @@ trajectory:
   duration: 10.0
   support_states: 11
   interpolated_per_interval: 8     # 11 + 10*8 = 91 evaluation points (the paper: 89)
-  qc: 1.0e5
+  # The paper prints Qc = 1e5. Under the UR10's speed limits that prior is inert (1e-7 of the
+  # objective): every Σ_S leaves the singular start at the speed limit and Fig. 3d's smoothness
+  # trend does not appear. 1e-3 is the weakest decade at which no Σ_S of Fig. 3 reaches the
+  # limit, so smoothness and manipulability trade off as in the paper (docs/results.md).
+  qc: 1.0e-3
 start:
   position: [0.3, -1.2, 0.001, -1.9, -1.5707963, 0.4]
   velocity: [0, 0, 0, 0, 0, 0]

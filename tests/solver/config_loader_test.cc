@@ -47,7 +47,7 @@ TEST(ConfigLoaderTest, BundledScenarioLoads) {
       LoadProblem(std::string(MANIPOPT_SOURCE_DIR) + "/configs/scenarios/fig3_goal_config.yaml");
   EXPECT_EQ(p.robot->num_joints(), 6);
   EXPECT_EQ(p.spec.trajectory.support_states, 11);
-  EXPECT_DOUBLE_EQ(p.spec.trajectory.qc_scale, 1e5);
+  EXPECT_DOUBLE_EQ(p.spec.trajectory.qc_scale, 1e-3);
   EXPECT_DOUBLE_EQ(p.spec.manipulability.covariance, 1e-4);
   EXPECT_TRUE(std::isnan(p.spec.manipulability.m_max));
 }

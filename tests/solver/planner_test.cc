@@ -37,26 +37,27 @@ TEST(PlannerTest, Fig3RaisesManipulabilityAndMeetsEveryRequirement) {
   }
 }
 
-TEST(PlannerTest, SmallerManipulabilityCovarianceGivesHigherAverage) {
-  double previous = INFINITY;
+TEST(PlannerTest, SmallerCovarianceGivesHigherAverageAndHigherSmoothnessCost) {
+  // The paper's Fig. 3d trade-off, with every requirement (speed limits included) met.
+  double previous_m = INFINITY, previous_smoothness = INFINITY;
   for (const char* covariance : {"1e-4", "2e-4", "3e-4"}) {
     const PlanResult result = Solve({std::string("manipulability.covariance=") + covariance});
-    EXPECT_EQ(result.report.status, "solved");
-    EXPECT_LT(result.report.manipulability_optimized.avg, previous) << covariance;
-    previous = result.report.manipulability_optimized.avg;
+    EXPECT_EQ(result.report.status, "solved") << covariance;
+    EXPECT_LT(result.report.manipulability_optimized.avg, previous_m) << covariance;
+    EXPECT_LT(result.report.smoothness_optimized, previous_smoothness) << covariance;
+    previous_m = result.report.manipulability_optimized.avg;
+    previous_smoothness = result.report.smoothness_optimized;
   }
 }
 
-TEST(PlannerTest, SmallerCovarianceGivesHigherSmoothnessCostWhereSpeedLimitsDoNotBind) {
-  // The paper's Fig. 3d trend. With the UR10's speed limits on, every Σ_S rises at the limit and
-  // the smoothness cost is set by the limit, not by Σ_S (docs/results.md); without them the
-  // trade-off shows.
-  double previous = INFINITY;
+TEST(PlannerTest, AtThePapersQcEverySigmaSRisesAtTheSpeedLimit) {
+  // Why the scenario's Qc is 1e-3, not the paper's 1e5 (docs/results.md): at 1e5 the prior is
+  // inert, and every Σ_S leaves the singular start at the UR10's speed limit (π rad/s, less the
+  // 0.03 rad/s margin), so the limit, not Σ_S, sets the smoothness cost. At 1e-3 none does.
   for (const char* covariance : {"1e-4", "2e-4", "3e-4"}) {
-    const PlanResult result = Solve({std::string("manipulability.covariance=") + covariance,
-                                     "limits.velocity=false"});
-    EXPECT_LT(result.report.smoothness_optimized, previous) << covariance;
-    previous = result.report.smoothness_optimized;
+    const std::string sigma = std::string("manipulability.covariance=") + covariance;
+    EXPECT_GT(Solve({sigma, "trajectory.qc=1e5"}).report.max_joint_speed, M_PI - 0.04) << covariance;
+    EXPECT_LT(Solve({sigma}).report.max_joint_speed, M_PI - 0.3) << covariance;
   }
 }
 
