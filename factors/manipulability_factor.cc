@@ -1,6 +1,7 @@
 // ManipulabilityFactor: index and gradient from the shared kinematics of its point.
 #include "factors/manipulability_factor.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -18,7 +19,7 @@ ManipulabilityFactor::ManipulabilityFactor(std::shared_ptr<KinematicsCache> cach
                                            const ManipulabilityCost& cost)
     : PointFactor(cache->model().num_joints(), 1, std::move(points)),
       cache_(std::move(cache)), slots_(std::move(slots)), cost_(cost),
-      inverse_sqrt_covariance_(1.0 / std::sqrt(cost.covariance)) {
+      inverse_sqrt_covariance_(1.0 / std::sqrt(cost.covariance)), memos_(slots_.size()) {
   if (static_cast<int>(slots_.size()) != num_points()) {
     throw std::invalid_argument("ManipulabilityFactor: one cache slot per point");
   }
@@ -31,17 +32,19 @@ double ManipulabilityFactor::LogCost(double m, const ManipulabilityCost& cost) {
 bool ManipulabilityFactor::EvaluateState(int p, const double* position, const double*,
                                          double* residuals, double* d_position,
                                          double*) const {
-  const KinematicsData& data = cache_->Get(slots_[p], position);
-  if (!d_position) {
-    const double m = Manipulability(data.jacobian, cost_.rows);
-    residuals[0] = LogCost(m, cost_) * inverse_sqrt_covariance_;
-    return std::isfinite(residuals[0]);
+  const int n = num_joints();
+  Memo& memo = memos_[p];
+  if (!memo.valid || !std::equal(position, position + n, memo.theta.data())) {
+    const KinematicsData& data = cache_->Get(slots_[p], position);
+    memo.theta = Eigen::Map<const Eigen::VectorXd>(position, n);
+    memo.m = ManipulabilityWithGradient(data, cost_.rows, &memo.gradient);
+    memo.valid = true;
   }
-  JointVector gradient;
-  const double m = ManipulabilityWithGradient(data, cost_.rows, &gradient);
-  residuals[0] = LogCost(m, cost_) * inverse_sqrt_covariance_;
-  const double scale = -inverse_sqrt_covariance_ / (m + cost_.c);
-  for (int j = 0; j < num_joints(); ++j) d_position[j] = scale * gradient[j];
+  residuals[0] = LogCost(memo.m, cost_) * inverse_sqrt_covariance_;
+  if (d_position) {
+    const double scale = -inverse_sqrt_covariance_ / (memo.m + cost_.c);
+    for (int j = 0; j < n; ++j) d_position[j] = scale * memo.gradient[j];
+  }
   return std::isfinite(residuals[0]);
 }
 
