@@ -126,9 +126,11 @@ void BM_fig3_PhaseBuild(benchmark::State& state) {
 }
 BENCHMARK(BM_fig3_PhaseBuild)->Unit(benchmark::kMicrosecond);
 
-// The LM solve alone (build excluded): the figure the ≤ 2 ms target is about.
-void BM_fig3_PhaseSolve(benchmark::State& state) {
-  const LoadedProblem loaded = Fig3();
+// The LM solve alone (build excluded): the figure the ≤ 2 ms target is about. `ftol_1e-3`
+// stops LM at a relative cost change of 1e-3 instead of the default 1e-4 (docs/results.md: the
+// same trend, m avg 0.4 % lower).
+void BM_fig3_PhaseSolve(benchmark::State& state, std::vector<std::string> overrides) {
+  const LoadedProblem loaded = Fig3(overrides);
   const Trajectory initial = InitialTrajectory(loaded.spec);
   const double m_max = EstimateMaxManipulability(*loaded.robot, loaded.spec.manipulability.rows);
   int iterations = 0;
@@ -145,7 +147,11 @@ void BM_fig3_PhaseSolve(benchmark::State& state) {
   }
   state.counters["lm_iterations"] = iterations;
 }
-BENCHMARK(BM_fig3_PhaseSolve)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_fig3_PhaseSolve, default, std::vector<std::string>{})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_fig3_PhaseSolve, ftol_1e-3,
+                  std::vector<std::string>{"solver.function_tolerance=1e-3"})
+    ->Unit(benchmark::kMillisecond);
 
 // Replanning after the goal moved by 0.05 rad on two joints: cold (straight line) against warm
 // (from the previous plan), in the same process.
