@@ -38,7 +38,8 @@ int CheckedSize(const LimitHinge& hinge) {
 
 LimitFactor::LimitFactor(Quantity quantity, const LimitHinge& hinge,
                          std::vector<EvaluationPoint> points)
-    : PointFactor(CheckedSize(hinge), 1, std::move(points), quantity == Quantity::kPosition ? Rows::kPooled : Rows::kPerPoint),
+    : PointFactor(CheckedSize(hinge), 1, std::move(points),
+                  quantity == Quantity::kPosition ? Rows::kPooled : Rows::kPerPoint),
       quantity_(quantity), hinge_(hinge) {}
 
 bool LimitFactor::EvaluateState(int, const double* position, const double* velocity,
