@@ -72,6 +72,7 @@ add_library(manipopt
   kinematics/max_manipulability.cc
   kinematics/signed_distance.cc
   kinematics/collision_model.cc
+  kinematics/obstacle_tree.cc
   kinematics/inverse_kinematics.cc
   solver/json_writer.cc
   solver/problem_spec.cc

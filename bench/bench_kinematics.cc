@@ -1,13 +1,17 @@
 // Kinematics hot path per robot: FK+J, FK+J+index, and the full gradient evaluation
-// (FK, J, ∂J, index, gradient) that every manipulability factor performs once per point.
+// (FK, J, index, gradient) that every manipulability factor performs once per point; and the
+// obstacle factor's clearance query in a cluttered scene, scanning every obstacle or through
+// the ObstacleTree broadphase.
 // Run: build/bin/manipopt_bench_kinematics --benchmark_repetitions=10
 //        --benchmark_report_aggregates_only=true   (medians are the reported figures)
+#include <cmath>
 #include <random>
 #include <string>
 #include <vector>
 
 #include <benchmark/benchmark.h>
 
+#include "kinematics/collision_model.h"
 #include "kinematics/inverse_kinematics.h"
 #include "kinematics/kinematics.h"
 #include "kinematics/manipulability.h"
@@ -86,6 +90,38 @@ void PositionIk(benchmark::State& state, const std::string& stem) {
 void BM_ur10_PositionIk20(benchmark::State& s) { PositionIk(s, "ur10"); }
 void BM_panda_PositionIk20(benchmark::State& s) { PositionIk(s, "panda"); }
 
+// The UR10's bodies against a table (the Fig. 4 scene's top) and `state.range(0)` − 1 spheres of
+// 5–15 cm scattered 1.5–4 m from the base, at the factors' range ε = 0.05 m.
+void Clearances(benchmark::State& state, bool indexed) {
+  const RobotModel model = Load("ur10");
+  const std::vector<RobotBody> bodies = BodiesFromUrdf(model);
+  std::vector<Obstacle> obstacles;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = Eigen::Vector3d(0.95, 0.0, 0.15);
+  obstacles.emplace_back("table_top", Shape::Box(Eigen::Vector3d(0.7, 1.2, 0.05)), pose);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int k = 1; k < state.range(0); ++k) {
+    const double r = 1.5 + 2.5 * unit(rng), angle = 6.283185307 * unit(rng);
+    pose.translation() = Eigen::Vector3d(r * std::cos(angle), r * std::sin(angle), 2.0 * unit(rng));
+    obstacles.emplace_back("s", Shape::Sphere(0.05 + 0.1 * unit(rng)), pose);
+  }
+  const ObstacleTree tree(obstacles);
+  const std::vector<Eigen::VectorXd> configurations = Configurations(model);
+  KinematicsData data(model);
+  std::vector<BodyClearance> clearances;
+  size_t i = 0;
+  for (auto _ : state) {
+    ComputeForwardKinematics(model, configurations[i++ % configurations.size()], &data);
+    ComputeClearances(model, data, bodies, obstacles, 0.05, &clearances, indexed ? &tree : nullptr);
+    benchmark::DoNotOptimize(clearances.data());
+    benchmark::ClobberMemory();
+  }
+}
+void BM_ur10_Clearances_Scan(benchmark::State& s) { Clearances(s, false); }
+// (Below 100 obstacles ComputeClearances scans even when handed the tree.)
+void BM_ur10_Clearances_Tree(benchmark::State& s) { Clearances(s, true); }
+
 BENCHMARK(BM_ur10_FkJacobian);
 BENCHMARK(BM_ur10_FkJacobianIndex);
 BENCHMARK(BM_ur10_FullGradient);
@@ -94,6 +130,8 @@ BENCHMARK(BM_panda_FkJacobianIndex);
 BENCHMARK(BM_panda_FullGradient);
 BENCHMARK(BM_ur10_PositionIk20)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_panda_PositionIk20)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ur10_Clearances_Scan)->Arg(5)->Arg(40)->Arg(300)->Arg(3000);
+BENCHMARK(BM_ur10_Clearances_Tree)->Arg(5)->Arg(40)->Arg(300)->Arg(3000);
 
 }  // namespace
 }  // namespace manipopt

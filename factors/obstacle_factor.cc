@@ -29,7 +29,7 @@ bool ObstacleFactor::EvaluateState(int p, const double* position, const double*,
   const Eigen::Map<const Eigen::VectorXd> theta(position, n);
   if (!memo.valid || memo.theta != theta) {
     ComputeClearances(model, data, scene_->bodies, scene_->obstacles, hinge_.epsilon,
-                      &memo.clearances);
+                      &memo.clearances, &scene_->obstacle_tree);
     ComputePairClearances(model, data, scene_->bodies, scene_->self_pairs, hinge_.epsilon,
                           &memo.pairs);
     memo.theta = theta;

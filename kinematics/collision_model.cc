@@ -33,62 +33,86 @@ Eigen::Isometry3d BodyPose(const RobotModel& model, const KinematicsData& data,
   return LinkPose(model, data, body.link) * body.origin;
 }
 
+namespace {
+
+// Below this many obstacles a scan is cheaper than the tree's node tests
+// (manipopt_bench_kinematics, BM_ur10_Clearances_*: 980 against 1366 ns at 40 obstacles,
+// 4.2 against 2.2 µs at 300, 43 against 3.8 µs at 3000).
+constexpr int kTreeFrom = 100;
+
+// Calls visit(o) for the obstacles that may lie within the cutoff of a body (centre, radius):
+// those the tree finds when it indexes these obstacles (and there are many), else every one.
+// visit returns the cutoff for the rest.
+template <typename Visit>
+void ForNearbyObstacles(const std::vector<Obstacle>& obstacles, const ObstacleTree* tree,
+                        const Eigen::Vector3d& centre, double radius, double cutoff, Visit visit) {
+  if (tree && tree->size() == static_cast<int>(obstacles.size()) && tree->size() >= kTreeFrom) {
+    tree->Query(centre, radius, cutoff, visit);
+    return;
+  }
+  for (size_t o = 0; o < obstacles.size(); ++o) visit(static_cast<int>(o));
+}
+
+}  // namespace
+
 void ComputeClearances(const RobotModel& model, const KinematicsData& data,
                        const std::vector<RobotBody>& bodies,
                        const std::vector<Obstacle>& obstacles, double range,
-                       std::vector<BodyClearance>* clearances) {
+                       std::vector<BodyClearance>* clearances, const ObstacleTree* tree) {
   clearances->assign(bodies.size(), BodyClearance());
   for (size_t b = 0; b < bodies.size(); ++b) {
     const RobotBody& body = bodies[b];
     const Eigen::Isometry3d pose = BodyPose(model, data, body);
     const double body_radius = body.geometry.shape.BoundingRadius();
     BodyClearance& best = (*clearances)[b];
-    for (size_t o = 0; o < obstacles.size(); ++o) {
+    ForNearbyObstacles(obstacles, tree, pose.translation(), body_radius, range, [&](int o) {
       const Obstacle& obstacle = obstacles[o];
-      // The broadphase, two bounds from below: bounding spheres, then (tighter) the exact
-      // distance from the body's centre, less its bounding radius.
+      // Two bounds from below: bounding spheres, then (tighter) the exact distance from the
+      // body's centre, less its bounding radius.
       const double cutoff = std::min(range, best.distance);
       const double spheres = (pose.translation() - obstacle.pose.translation()).norm() -
                              body_radius - obstacle.bounding_radius;
-      if (spheres > cutoff) continue;
+      if (spheres > cutoff) return cutoff;
       Eigen::Vector3d unused;
       const double centre = PointSignedDistance(obstacle.geometry.shape,
                                                 obstacle.pose_inverse * pose.translation(), &unused);
-      if (centre - body_radius > cutoff) continue;
+      if (centre - body_radius > cutoff) return cutoff;
       const SignedDistance d =
           ComputeSignedDistance(body.geometry, pose, obstacle.geometry, obstacle.pose);
       if (d.distance < best.distance) {
         best.distance = d.distance;
-        best.obstacle = static_cast<int>(o);
+        best.obstacle = o;
         best.point = d.point;
         best.direction = d.direction;
       }
-    }
+      return std::min(range, best.distance);
+    });
   }
 }
 
 double LeastClearance(const RobotModel& model, const KinematicsData& data,
                       const std::vector<RobotBody>& bodies, const std::vector<Obstacle>& obstacles,
-                      int* body, int* obstacle) {
+                      int* body, int* obstacle, const ObstacleTree* tree) {
   double least = std::numeric_limits<double>::infinity();
   *body = *obstacle = -1;
   for (size_t b = 0; b < bodies.size(); ++b) {
     const Eigen::Isometry3d pose = BodyPose(model, data, bodies[b]);
     const double body_radius = bodies[b].geometry.shape.BoundingRadius();
-    for (size_t o = 0; o < obstacles.size(); ++o) {
+    ForNearbyObstacles(obstacles, tree, pose.translation(), body_radius, least, [&](int o) {
       const Obstacle& ob = obstacles[o];
       if ((pose.translation() - ob.pose.translation()).norm() - body_radius - ob.bounding_radius >
           least) {
-        continue;
+        return least;
       }
       const double d =
           ComputeSignedDistance(bodies[b].geometry, pose, ob.geometry, ob.pose).distance;
       if (d < least) {
         least = d;
         *body = static_cast<int>(b);
-        *obstacle = static_cast<int>(o);
+        *obstacle = o;
       }
-    }
+      return least;
+    });
   }
   return least;
 }

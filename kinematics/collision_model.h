@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "kinematics/kinematics.h"
+#include "kinematics/obstacle_tree.h"
 #include "kinematics/robot_model.h"
 #include "kinematics/signed_distance.h"
 
@@ -38,6 +39,9 @@ struct CollisionScene {
   std::vector<RobotBody> bodies;
   std::vector<Obstacle> obstacles;
   std::vector<std::pair<int, int>> self_pairs;  ///< body index pairs checked for self-collision
+  /// The broadphase over `obstacles` (MakeCollisionScene builds it; after changing `obstacles`
+  /// build it again). The clearance functions scan every obstacle when it is missing or stale.
+  ObstacleTree obstacle_tree;
 };
 
 /// Every collision body the URDF gives the chain's links, named "<link>" (or "<link>/<k>" for
@@ -55,19 +59,21 @@ struct BodyClearance {
 /// \brief The clearance of each body at the configuration in `data` (after
 /// ComputeForwardKinematics). Obstacles that cannot come within `range` of a body (its
 /// bounding sphere's centre is more than range + radius from them: the broadphase) are
-/// skipped; a body with none in range keeps distance +inf.
+/// skipped; a body with none in range keeps distance +inf. With `tree` (an ObstacleTree over
+/// these obstacles) and 100 obstacles or more, only those it finds within range are looked at.
 /// \param[out] clearances resized to bodies.size().
 void ComputeClearances(const RobotModel& model, const KinematicsData& data,
                        const std::vector<RobotBody>& bodies,
                        const std::vector<Obstacle>& obstacles, double range,
-                       std::vector<BodyClearance>* clearances);
+                       std::vector<BodyClearance>* clearances,
+                       const ObstacleTree* tree = nullptr);
 
 /// \brief The least clearance over all bodies and obstacles at the configuration in `data`
 /// (+inf without obstacles), and which pair has it. Pairs that cannot beat the least found so
 /// far are skipped, so this costs far fewer distance queries than ComputeClearances.
 double LeastClearance(const RobotModel& model, const KinematicsData& data,
                       const std::vector<RobotBody>& bodies, const std::vector<Obstacle>& obstacles,
-                      int* body, int* obstacle);
+                      int* body, int* obstacle, const ObstacleTree* tree = nullptr);
 
 /// \brief The clearance between two robot bodies (self-collision).
 struct PairClearance {

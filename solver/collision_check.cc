@@ -39,7 +39,8 @@ ClearanceCheck CheckClearance(const Trajectory& trajectory, const RobotModel& ro
     trajectory.Evaluate(t, &q, &v, &a);
     ComputeForwardKinematics(robot, q, &data);
     int body = -1, obstacle = -1;
-    const double nearest = LeastClearance(robot, data, scene.bodies, scene.obstacles, &body, &obstacle);
+    const double nearest = LeastClearance(robot, data, scene.bodies, scene.obstacles, &body,
+                                          &obstacle, &scene.obstacle_tree);
     ++check.samples;
     double least = kAll;
     auto update = [&](double distance, const std::string& body, const std::string& other) {

@@ -301,6 +301,7 @@ CollisionScene MakeCollisionScene(const ProblemSpec& spec, const RobotModel& rob
     }
   }
   for (const ObstacleSpec& o : spec.obstacles) scene.obstacles.emplace_back(o.name, o.shape, o.pose);
+  scene.obstacle_tree = ObstacleTree(scene.obstacles);
   for (const auto& [first, second] : spec.collision.self_pairs) {
     const int a = robot.LinkIndex(first), b = robot.LinkIndex(second);
     for (size_t i = 0; i < scene.bodies.size(); ++i) {

@@ -78,7 +78,8 @@ SampledPath Plan(const RobotModel& robot, const CollisionScene& scene,
   std::vector<PairClearance> pairs;
   auto valid = [&](const Eigen::VectorXd& q) {
     ComputeForwardKinematics(robot, q, &data);
-    ComputeClearances(robot, data, scene.bodies, scene.obstacles, options.clearance, &clearances);
+    ComputeClearances(robot, data, scene.bodies, scene.obstacles, options.clearance, &clearances,
+                      &scene.obstacle_tree);
     ComputePairClearances(robot, data, scene.bodies, scene.self_pairs, options.clearance, &pairs);
     for (const BodyClearance& c : clearances) {
       if (c.distance <= options.clearance) return false;

@@ -16,7 +16,8 @@ manipopt_test(kinematics_test
   kinematics/kinematics_test.cc
   kinematics/manipulability_test.cc
   kinematics/signed_distance_test.cc
-  kinematics/inverse_kinematics_test.cc)
+  kinematics/inverse_kinematics_test.cc
+  kinematics/obstacle_tree_test.cc)
 manipopt_test(core_test
   core/gp_prior_test.cc)
 manipopt_test(factors_test

@@ -30,7 +30,7 @@ inline void LoadConfig(const uint8_t* data, size_t size, const std::string& robo
     ComputeForwardKinematics(*loaded.robot, loaded.spec.start.position, &kinematics);
     std::vector<BodyClearance> clearances;
     ComputeClearances(*loaded.robot, kinematics, scene.bodies, scene.obstacles, INFINITY,
-                      &clearances);
+                      &clearances, &scene.obstacle_tree);
   } catch (const Error&) {
   }
 }

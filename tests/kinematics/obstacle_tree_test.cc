@@ -1,0 +1,125 @@
+// The broadphase: the tree finds every obstacle a brute-force scan finds within range, skips
+// the far ones, and the clearances computed through it equal those of a scan.
+#include "kinematics/obstacle_tree.h"
+
+#include <array>
+#include <cmath>
+#include <random>
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "kinematics/collision_model.h"
+#include "test_support.h"
+
+namespace manipopt {
+namespace {
+
+Eigen::Isometry3d At(const Eigen::Vector3d& p) {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = p;
+  return pose;
+}
+
+// Spheres, boxes and capsules scattered over a 6 m cube around the robot, seeded.
+std::vector<Obstacle> Clutter(int count, std::mt19937* rng) {
+  std::uniform_real_distribution<double> coordinate(-3.0, 3.0), size(0.02, 0.3);
+  std::vector<Obstacle> obstacles;
+  for (int i = 0; i < count; ++i) {
+    const Eigen::Vector3d p(coordinate(*rng), coordinate(*rng), coordinate(*rng));
+    const Shape shape = i % 3 == 0   ? Shape::Sphere(size(*rng))
+                        : i % 3 == 1 ? Shape::Box(Eigen::Vector3d(size(*rng), size(*rng), size(*rng)))
+                                     : Shape::Capsule(size(*rng), 2 * size(*rng));
+    obstacles.emplace_back("o" + std::to_string(i), shape, At(p));
+  }
+  return obstacles;
+}
+
+TEST(ObstacleTreeTest, FindsEveryObstacleWithinRangeAndSkipsFarOnes) {
+  std::mt19937 rng(5);
+  const std::vector<Obstacle> obstacles = Clutter(500, &rng);
+  const ObstacleTree tree(obstacles);
+  ASSERT_EQ(tree.size(), 500);
+  std::uniform_real_distribution<double> coordinate(-3.5, 3.5);
+  long visited = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const Eigen::Vector3d centre(coordinate(rng), coordinate(rng), coordinate(rng));
+    // Negative cutoffs too: a body deep inside an obstacle (the case a box around the spheres
+    // themselves would miss).
+    const double radius = 0.1, cutoff = std::array<double, 3>{0.05, 0.5, -0.15}[trial % 3];
+    std::set<int> found;
+    tree.Query(centre, radius, cutoff, [&](int o) {
+      found.insert(o);
+      return cutoff;
+    });
+    visited += static_cast<long>(found.size());
+    for (size_t o = 0; o < obstacles.size(); ++o) {
+      const double gap = (centre - obstacles[o].pose.translation()).norm() - radius -
+                         obstacles[o].bounding_radius;
+      if (gap <= cutoff) {
+        EXPECT_TRUE(found.count(static_cast<int>(o))) << trial << " " << o;
+      }
+    }
+  }
+  EXPECT_LT(visited, 200L * 500 / 10);  // far fewer than a scan of every obstacle
+}
+
+TEST(ObstacleTreeTest, EmptyAndShrinkingCutoffQueries) {
+  const ObstacleTree empty{std::vector<Obstacle>{}};
+  int calls = 0;
+  empty.Query(Eigen::Vector3d::Zero(), 1.0, INFINITY, [&](int) {
+    ++calls;
+    return double(INFINITY);
+  });
+  EXPECT_EQ(calls, 0);
+  // A cutoff that drops to −inf after the first visit ends the query with that first leaf.
+  std::mt19937 rng(6);
+  const std::vector<Obstacle> obstacles = Clutter(100, &rng);
+  const ObstacleTree tree(obstacles);
+  tree.Query(Eigen::Vector3d::Zero(), 0.1, INFINITY, [&](int) {
+    ++calls;
+    return -double(INFINITY);
+  });
+  EXPECT_GE(calls, 1);
+  EXPECT_LE(calls, 4);  // the leaf size
+  // A pose that is not finite leaves nothing indexed (the clearance functions then scan).
+  std::vector<Obstacle> broken = obstacles;
+  broken.emplace_back("nan", Shape::Sphere(0.1), At(Eigen::Vector3d(NAN, 0.0, 0.0)));
+  EXPECT_EQ(ObstacleTree(broken).size(), -1);
+}
+
+TEST(ObstacleTreeTest, ClearancesThroughTheTreeEqualAScan) {
+  const RobotModel robot = test::LoadRobot("ur10");
+  const std::vector<RobotBody> bodies = BodiesFromUrdf(robot);
+  ASSERT_FALSE(bodies.empty());
+  std::mt19937 rng(7);
+  std::vector<Obstacle> obstacles = Clutter(300, &rng);
+  const ObstacleTree tree(obstacles);
+  KinematicsData data(robot);
+  std::vector<BodyClearance> scanned, indexed;
+  for (int trial = 0; trial < 40; ++trial) {
+    ComputeForwardKinematics(robot, test::RandomConfiguration(robot, &rng), &data);
+    for (double range : {0.05, 0.5, double(INFINITY)}) {
+      ComputeClearances(robot, data, bodies, obstacles, range, &scanned);
+      ComputeClearances(robot, data, bodies, obstacles, range, &indexed, &tree);
+      for (size_t b = 0; b < bodies.size(); ++b) {
+        EXPECT_EQ(indexed[b].distance, scanned[b].distance) << trial << " " << range;
+        EXPECT_EQ(indexed[b].obstacle, scanned[b].obstacle);
+      }
+    }
+    int body_a, obstacle_a, body_b, obstacle_b;
+    const double least = LeastClearance(robot, data, bodies, obstacles, &body_a, &obstacle_a);
+    EXPECT_EQ(LeastClearance(robot, data, bodies, obstacles, &body_b, &obstacle_b, &tree), least);
+    EXPECT_EQ(body_b, body_a);
+    EXPECT_EQ(obstacle_b, obstacle_a);
+  }
+  // A tree over another list (stale after an edit) is not used: the scan's answer still comes.
+  obstacles.emplace_back("near", Shape::Sphere(0.2), At(Eigen::Vector3d(0.0, 0.0, 0.5)));
+  ComputeForwardKinematics(robot, Eigen::VectorXd::Zero(6), &data);
+  ComputeClearances(robot, data, bodies, obstacles, INFINITY, &scanned);
+  ComputeClearances(robot, data, bodies, obstacles, INFINITY, &indexed, &tree);
+  for (size_t b = 0; b < bodies.size(); ++b) EXPECT_EQ(indexed[b].distance, scanned[b].distance);
+}
+
+}  // namespace
+}  // namespace manipopt
