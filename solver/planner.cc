@@ -238,6 +238,11 @@ DenseSamples SampleDensely(const Trajectory& trajectory, const RobotModel& robot
                            ManipulabilityRows rows, double dt) {
   DenseSamples s;
   s.times = trajectory.SampleTimes(dt);
+  const size_t count = s.times.size();
+  for (auto* series : {&s.positions, &s.velocities, &s.accelerations}) series->reserve(count);
+  for (auto* series : {&s.manipulability, &s.sigma_min, &s.joint_speed_for_tip}) {
+    series->reserve(count);
+  }
   KinematicsData data(robot);
   Eigen::VectorXd q, v, a;
   for (double t : s.times) {

@@ -51,7 +51,8 @@ Trajectory Stretched(const Trajectory& trajectory, double factor);
 /// A trajectory sampled every dt: the dense view that outputs and the report use.
 struct DenseSamples {
   std::vector<double> times;
-  std::vector<Eigen::VectorXd> positions, velocities, accelerations;
+  /// Fixed-capacity vectors (n values each), so that sampling allocates nothing per sample.
+  std::vector<JointVector> positions, velocities, accelerations;
   std::vector<double> manipulability;  ///< the configured index (manipulability.rows)
   std::vector<double> sigma_min;       ///< smallest singular value of the full J
   /// ‖J⁺ẋ‖∞ for a 1 cm/s tip motion along base x (+inf where that motion is impossible).

@@ -110,7 +110,7 @@ TEST(PlannerTest, UnusualButValidConfigsSolveToFiniteResults) {
     EXPECT_NE(result.report.status, "failed") << result.report.termination;
     EXPECT_TRUE(std::isfinite(result.report.manipulability_optimized.avg));
     EXPECT_TRUE(std::isfinite(result.report.smoothness_optimized));
-    for (const Eigen::VectorXd& q : result.optimized_samples.positions) ASSERT_TRUE(q.allFinite());
+    for (const JointVector& q : result.optimized_samples.positions) ASSERT_TRUE(q.allFinite());
   }
 }
 

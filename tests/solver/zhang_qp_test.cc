@@ -90,14 +90,14 @@ TEST(BaselinePlannerTest, ConfigsRunEitherBaselineWithTheSameReport) {
     EXPECT_EQ(r.status, "solved") << method << ": " << r.termination;
     EXPECT_EQ(r.linear_solver, method);
     EXPECT_LT(r.tip_error, loaded.spec.requirements.tip_tolerance);
-    for (const Eigen::VectorXd& v : result.optimized_samples.velocities) {
+    for (const JointVector& v : result.optimized_samples.velocities) {
       for (int j = 0; j < v.size(); ++j) {
         ASSERT_LE(std::abs(v[j]), loaded.robot->joints()[j].max_velocity + 1e-9) << method;
       }
     }
     EXPECT_GT(r.manipulability_optimized.min, 0.0);
     ASSERT_GT(result.optimized_samples.times.size(), 10u);
-    for (const Eigen::VectorXd& q : result.optimized_samples.positions) ASSERT_TRUE(q.allFinite());
+    for (const JointVector& q : result.optimized_samples.positions) ASSERT_TRUE(q.allFinite());
   }
   // A joint goal works too: the target is that configuration's tip.
   const LoadedProblem joint_goal = LoadProblem(
