@@ -28,6 +28,36 @@ std::vector<RobotBody> BodiesFromUrdf(const RobotModel& model) {
   return bodies;
 }
 
+// f, the obstacle's point distance, is convex along the core (the obstacle is convex), so it lies
+// above its tangent lines at the core's ends; the bound is where they meet, or an end where f
+// rises or falls along the whole core.
+double DistanceLowerBound(const RobotBody& body, const Eigen::Isometry3d& pose,
+                          const Obstacle& obstacle) {
+  const Shape& shape = body.geometry.shape;
+  const Shape& other = obstacle.geometry.shape;
+  Eigen::Vector3d g0, g1;
+  if (shape.kind != Shape::Kind::kCapsule) {
+    return PointSignedDistance(other, obstacle.pose_inverse * pose.translation(), &g0) -
+           shape.radius;
+  }
+  const Eigen::Isometry3d to_obstacle = obstacle.pose_inverse * pose;
+  const Eigen::Vector3d half = to_obstacle.linear().col(2) * (0.5 * shape.length);
+  const Eigen::Vector3d a = to_obstacle.translation() - half, b = to_obstacle.translation() + half;
+  const double f0 = PointSignedDistance(other, a, &g0), f1 = PointSignedDistance(other, b, &g1);
+  const double s0 = g0.dot(b - a), s1 = g1.dot(b - a);  // slopes in t ∈ [0, 1] at the ends
+  double least;
+  if (s0 >= 0.0) {
+    least = f0;
+  } else if (s1 <= 0.0) {
+    least = f1;
+  } else {
+    const double t = std::clamp((f1 - s1 - f0) / (s0 - s1), 0.0, 1.0);
+    least = std::max(f0 + s0 * t, f1 + s1 * (t - 1.0));
+  }
+  // Less a margin for the rounding of f against FCL's exact distance.
+  return least - shape.radius - 1e-9;
+}
+
 Eigen::Isometry3d BodyPose(const RobotModel& model, const KinematicsData& data,
                            const RobotBody& body) {
   return LinkPose(model, data, body.link) * body.origin;
@@ -67,16 +97,12 @@ void ComputeClearances(const RobotModel& model, const KinematicsData& data,
     BodyClearance& best = (*clearances)[b];
     ForNearbyObstacles(obstacles, tree, pose.translation(), body_radius, range, [&](int o) {
       const Obstacle& obstacle = obstacles[o];
-      // Two bounds from below: bounding spheres, then (tighter) the exact distance from the
-      // body's centre, less its bounding radius.
+      // Two bounds from below before the exact query: bounding spheres, then (tighter) the
+      // tangent bound from the core's ends.
       const double cutoff = std::min(range, best.distance);
       const double spheres = (pose.translation() - obstacle.pose.translation()).norm() -
                              body_radius - obstacle.bounding_radius;
-      if (spheres > cutoff) return cutoff;
-      Eigen::Vector3d unused;
-      const double centre = PointSignedDistance(obstacle.geometry.shape,
-                                                obstacle.pose_inverse * pose.translation(), &unused);
-      if (centre - body_radius > cutoff) return cutoff;
+      if (spheres > cutoff || DistanceLowerBound(body, pose, obstacle) > cutoff) return cutoff;
       const SignedDistance d =
           ComputeSignedDistance(body.geometry, pose, obstacle.geometry, obstacle.pose);
       if (d.distance < best.distance) {
@@ -101,7 +127,8 @@ double LeastClearance(const RobotModel& model, const KinematicsData& data,
     ForNearbyObstacles(obstacles, tree, pose.translation(), body_radius, least, [&](int o) {
       const Obstacle& ob = obstacles[o];
       if ((pose.translation() - ob.pose.translation()).norm() - body_radius - ob.bounding_radius >
-          least) {
+              least ||
+          DistanceLowerBound(bodies[b], pose, ob) > least) {
         return least;
       }
       const double d =

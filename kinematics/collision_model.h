@@ -44,6 +44,13 @@ struct CollisionScene {
   ObstacleTree obstacle_tree;
 };
 
+/// \brief A lower bound on the signed distance between the body at `pose` and the obstacle,
+/// from closed-form point distances only: exact for a sphere, and for a capsule exact when its
+/// nearest point is an end of its core and close when the core lies along a face. The clearance
+/// functions skip the exact (GJK) query of a pair whose bound is beyond their cutoff.
+double DistanceLowerBound(const RobotBody& body, const Eigen::Isometry3d& pose,
+                          const Obstacle& obstacle);
+
 /// Every collision body the URDF gives the chain's links, named "<link>" (or "<link>/<k>" for
 /// a link's k-th body when it has several).
 std::vector<RobotBody> BodiesFromUrdf(const RobotModel& model);

@@ -2,6 +2,8 @@
 // increasing distance against finite differences, for every shape pair the planner uses.
 #include "kinematics/signed_distance.h"
 
+#include "kinematics/collision_model.h"
+
 #include <cmath>
 #include <random>
 #include <stdexcept>
@@ -228,6 +230,43 @@ TEST(SignedDistanceTest, ExtremeAndDegenerateInputsGiveFiniteResults) {
                                                     At(Vector3d::Zero()), &other);
     ASSERT_TRUE(std::isfinite(pair.distance) && pair.direction.allFinite()) << "trial " << trial;
   }
+}
+
+// The broadphase's bound: never above the exact distance (else a pair within range would be
+// skipped), exact for spheres, exact for a capsule lying along a box face.
+TEST(DistanceLowerBoundTest, NeverAboveTheDistanceAndExactWhereItShouldBe) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> position(-0.8, 0.8), angle(-M_PI, M_PI);
+  int tight = 0, samples = 0;
+  for (const Shape& body : {Shape::Sphere(0.1), Shape::Capsule(0.06, 0.4)}) {
+    const RobotBody robot_body("body", 0, Isometry3d::Identity(), body);
+    for (const Shape& shape : {Shape::Box(Vector3d(0.8, 0.6, 0.4)), Shape::Cylinder(0.2, 0.6),
+                               Shape::Capsule(0.1, 0.5), Shape::Sphere(0.25)}) {
+      const Obstacle obstacle("o", shape, At(Vector3d(0.1, -0.2, 0.05),
+                                             Eigen::AngleAxisd(0.3, Vector3d::UnitX())));
+      for (int k = 0; k < 400; ++k) {  // clear, near and penetrating poses
+        const Isometry3d pose =
+            At(Vector3d(position(rng), position(rng), position(rng)),
+               Eigen::AngleAxisd(angle(rng), Vector3d(position(rng), position(rng), 1).normalized()));
+        const double exact =
+            ComputeSignedDistance(robot_body.geometry, pose, obstacle.geometry, obstacle.pose)
+                .distance;
+        const double bound = DistanceLowerBound(robot_body, pose, obstacle);
+        ASSERT_LE(bound, exact + 1e-12) << ToString(body.kind) << "–" << ToString(shape.kind);
+        if (body.kind == Shape::Kind::kSphere) EXPECT_NEAR(bound, exact, 1e-8);
+        tight += exact - bound < 0.02;
+        ++samples;
+      }
+    }
+  }
+  // Mostly tight, or it would not spare many exact queries.
+  EXPECT_GT(tight, samples * 3 / 4);
+  // A capsule 0.1 m above a box face and parallel to it.
+  const RobotBody capsule("capsule", 0, Isometry3d::Identity(), Shape::Capsule(0.05, 0.4));
+  const Obstacle table("table", Shape::Box(Vector3d(1.0, 1.0, 0.1)), At(Vector3d::Zero()));
+  const Isometry3d above =
+      At(Vector3d(0.1, 0.0, 0.05 + 0.05 + 0.1), Eigen::AngleAxisd(M_PI / 2, Vector3d::UnitY()));
+  EXPECT_NEAR(DistanceLowerBound(capsule, above, table), 0.1, 1e-8);
 }
 
 TEST(ShapeTest, NamesRoundTripAndBoundingRadiusCoversTheShape) {
