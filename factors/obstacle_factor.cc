@@ -1,22 +1,34 @@
 // ObstacleFactor: hinge on each body's clearance, gradient through the witness point.
 #include "factors/obstacle_factor.h"
 
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numeric>
 #include <stdexcept>
 
 namespace manipopt {
+namespace {
+
+int NumHinges(const CollisionScene& scene) {
+  return static_cast<int>(scene.bodies.size() + scene.self_pairs.size());
+}
+
+}  // namespace
 
 ObstacleFactor::ObstacleFactor(std::shared_ptr<KinematicsCache> cache, std::vector<int> slots,
                                std::vector<EvaluationPoint> points,
                                std::shared_ptr<const CollisionScene> scene,
                                const ObstacleHinge& hinge)
     : PointFactor(cache->model().num_joints(),
-                  static_cast<int>(scene->bodies.size() + scene->self_pairs.size()),
-                  std::move(points)),
+                  std::min(NumHinges(*scene), kObstacleRowsPerPoint), std::move(points)),
       cache_(std::move(cache)), slots_(std::move(slots)), scene_(std::move(scene)),
-      hinge_(hinge), memos_(slots_.size()) {
+      hinge_(hinge), num_hinges_(NumHinges(*scene_)), memos_(slots_.size()) {
   if (static_cast<int>(slots_.size()) != num_points() || scene_->bodies.empty() ||
-      !(hinge.sigma > 0.0) || !(hinge.epsilon >= 0.0)) {
-    throw std::invalid_argument("ObstacleFactor: one slot per point, bodies, sigma > 0, epsilon >= 0");
+      num_hinges_ > kMaxResidualsPerPoint || !(hinge.sigma > 0.0) || !(hinge.epsilon >= 0.0)) {
+    throw std::invalid_argument(
+        "ObstacleFactor: one slot per point, 1 to kMaxResidualsPerPoint bodies and pairs, "
+        "sigma > 0, epsilon >= 0");
   }
 }
 
@@ -35,30 +47,59 @@ bool ObstacleFactor::EvaluateState(int p, const double* position, const double*,
     memo.theta = theta;
     memo.valid = true;
   }
+  // Every hinge (bodies, then pairs) and, where active and wanted, its gradient row.
+  std::array<double, kMaxResidualsPerPoint> hinges;
+  std::array<JointVector, kMaxResidualsPerPoint> rows;
   PointJacobian jacobian_a(3, n), jacobian_b(3, n);
   const size_t num_bodies = memo.clearances.size();
-  for (size_t b = 0; b < num_bodies; ++b) {
-    const BodyClearance& c = memo.clearances[b];
-    const double excess = hinge_.epsilon - c.distance;  // −inf when nothing is in range
-    residuals[b] = excess > 0.0 ? excess / hinge_.sigma : 0.0;
+  for (int h = 0; h < num_hinges_; ++h) {
+    const bool body = h < static_cast<int>(num_bodies);
+    const double distance = body ? memo.clearances[h].distance : memo.pairs[h - num_bodies].distance;
+    const double excess = hinge_.epsilon - distance;  // −inf when nothing is in range
+    hinges[h] = excess > 0.0 ? excess / hinge_.sigma : 0.0;
     if (!d_position || excess <= 0.0) continue;
-    ComputePointJacobian(model, data, scene_->bodies[b].link, c.point, &jacobian_a);
-    const JointVector row = -(c.direction.transpose() * jacobian_a).transpose() / hinge_.sigma;
-    for (int j = 0; j < n; ++j) d_position[b * n + j] = row[j];
+    if (body) {
+      const BodyClearance& c = memo.clearances[h];
+      ComputePointJacobian(model, data, scene_->bodies[h].link, c.point, &jacobian_a);
+      rows[h] = -(c.direction.transpose() * jacobian_a).transpose() / hinge_.sigma;
+    } else {
+      const PairClearance& c = memo.pairs[h - num_bodies];
+      const std::pair<int, int>& pair = scene_->self_pairs[h - num_bodies];
+      ComputePointJacobian(model, data, scene_->bodies[pair.first].link, c.point_a, &jacobian_a);
+      ComputePointJacobian(model, data, scene_->bodies[pair.second].link, c.point_b, &jacobian_b);
+      rows[h] = -(c.direction.transpose() * (jacobian_a - jacobian_b)).transpose() / hinge_.sigma;
+    }
   }
-  for (size_t k = 0; k < memo.pairs.size(); ++k) {
-    const PairClearance& c = memo.pairs[k];
-    const size_t r = num_bodies + k;
-    const double excess = hinge_.epsilon - c.distance;
-    residuals[r] = excess > 0.0 ? excess / hinge_.sigma : 0.0;
-    if (!d_position || excess <= 0.0) continue;
-    ComputePointJacobian(model, data, scene_->bodies[scene_->self_pairs[k].first].link, c.point_a,
-                         &jacobian_a);
-    ComputePointJacobian(model, data, scene_->bodies[scene_->self_pairs[k].second].link,
-                         c.point_b, &jacobian_b);
-    const JointVector row =
-        -(c.direction.transpose() * (jacobian_a - jacobian_b)).transpose() / hinge_.sigma;
-    for (int j = 0; j < n; ++j) d_position[r * n + j] = row[j];
+
+  // Hinges in row order: as they are when each has a row, else largest first.
+  const int num_rows = std::min(num_hinges_, kObstacleRowsPerPoint);
+  std::array<int, kMaxResidualsPerPoint> order;
+  std::iota(order.begin(), order.begin() + num_hinges_, 0);
+  if (num_hinges_ > num_rows) {
+    std::stable_sort(order.begin(), order.begin() + num_hinges_,
+                     [&](int a, int b) { return hinges[a] > hinges[b]; });
+  }
+  for (int k = 0; k < num_rows; ++k) {
+    const bool pooled_row = k == num_rows - 1 && num_hinges_ > num_rows;
+    if (!pooled_row) {
+      const int h = order[k];
+      residuals[k] = hinges[h];
+      if (d_position && hinges[h] > 0.0) {
+        for (int j = 0; j < n; ++j) d_position[k * n + j] = rows[h][j];
+      }
+      continue;
+    }
+    // The rest pooled: R = (Σ r²)^½, ∂R = Σ r ∂r / R.
+    double squares = 0.0;
+    for (int i = k; i < num_hinges_; ++i) squares += hinges[order[i]] * hinges[order[i]];
+    residuals[k] = std::sqrt(squares);
+    if (!d_position || residuals[k] == 0.0) continue;
+    for (int i = k; i < num_hinges_; ++i) {
+      const int h = order[i];
+      if (hinges[h] == 0.0) continue;
+      const double weight = hinges[h] / residuals[k];
+      for (int j = 0; j < n; ++j) d_position[k * n + j] += weight * rows[h][j];
+    }
   }
   return true;
 }

@@ -5,6 +5,11 @@
 // direction of increasing distance, J_p the translational Jacobian of w fixed to its link).
 // Then one residual per self-collision pair (a, b), the same hinge on their distance, with
 // ∂d/∂θ = nᵀ (J_p,a(w_a) − J_p,b(w_b)).
+//
+// Rows: a point has at most kObstacleRowsPerPoint rows. With more hinges than that, the largest
+// hinges get a row each and the last row pools the rest, R = (Σ r²)^½: the same cost and
+// gradient, and the Gauss–Newton curvature stays exact while no more hinges than rows are
+// active. Most hinges are zero at any time, and Ceres forms JᵀJ over every row, zero or not.
 #pragma once
 
 #include <memory>
@@ -15,6 +20,9 @@
 #include "kinematics/collision_model.h"
 
 namespace manipopt {
+
+/// Most Jacobian rows an obstacle factor gives one point (see above).
+constexpr int kObstacleRowsPerPoint = 3;
 
 struct ObstacleHinge {
   double epsilon = 0.1;  ///< ε ≥ 0: the clearance below which the hinge acts [m]
@@ -37,6 +45,7 @@ class ObstacleFactor : public PointFactor {
   std::vector<int> slots_;
   std::shared_ptr<const CollisionScene> scene_;
   ObstacleHinge hinge_;
+  int num_hinges_;  ///< bodies + self-collision pairs
   // Each point's clearances at the θ they were computed for: LM evaluates the residuals at a
   // trial point and, if it accepts it, the Jacobians at the same point, so this halves the
   // distance queries. Sized once.

@@ -1,6 +1,8 @@
 // Every factor's analytic Jacobian against numerical differentiation: at ordinary points, near
 // singular configurations, and on both sides of each hinge; plus what each residual means.
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <random>
 
@@ -296,6 +298,31 @@ class ObstacleFactorTest : public ::testing::Test {
     return -1;
   }
 
+  // Each body's hinge max(0, ε − d)/σ, from its clearance computed apart from the factor.
+  std::vector<double> BodyHinges(const CollisionScene& scene, const Eigen::VectorXd& q,
+                                 const ObstacleHinge& hinge) const {
+    KinematicsData data(*robot_);
+    ComputeForwardKinematics(*robot_, q, &data);
+    std::vector<BodyClearance> clearances;
+    ComputeClearances(*robot_, data, scene.bodies, scene.obstacles, hinge.epsilon, &clearances);
+    std::vector<double> hinges;
+    for (const BodyClearance& c : clearances) {
+      hinges.push_back(std::max(0.0, hinge.epsilon - c.distance) / hinge.sigma);
+    }
+    return hinges;
+  }
+  // Rows = the largest hinges, largest first, then the rest pooled as (Σ h²)^½.
+  static void ExpectRowsHoldTheHinges(const std::vector<double>& rows, std::vector<double> hinges) {
+    ASSERT_EQ(rows.size(), static_cast<size_t>(kObstacleRowsPerPoint));
+    std::sort(hinges.begin(), hinges.end(), std::greater<double>());
+    double rest = 0.0;
+    for (size_t k = kObstacleRowsPerPoint - 1; k < hinges.size(); ++k) rest += hinges[k] * hinges[k];
+    for (int k = 0; k + 1 < kObstacleRowsPerPoint; ++k) {
+      EXPECT_NEAR(rows[k], hinges[k], 1e-7 * (1.0 + hinges[k]));
+    }
+    EXPECT_NEAR(rows.back(), std::sqrt(rest), 1e-7 * (1.0 + std::sqrt(rest)));
+  }
+
   std::shared_ptr<const RobotModel> robot_ = Ur10();
   ObstacleHinge hinge_{0.1, 0.01};
 };
@@ -307,10 +334,32 @@ TEST_F(ObstacleFactorTest, HingeIsZeroWhenClearAndLinearInside) {
     const auto scene = SceneWithGap(q, gap);
     const ObstacleFactor factor(cache, {cache->AddSlot()}, {EvaluationPoint::Support()}, scene,
                                 hinge_);
-    ASSERT_EQ(factor.num_residuals(), static_cast<int>(scene->bodies.size()));
+    // The UR10's seven bodies in three rows: the two largest hinges, then the rest pooled.
+    ASSERT_EQ(factor.num_residuals(), kObstacleRowsPerPoint);
     const std::vector<double> r = Evaluate(factor, {State(q, Eigen::VectorXd::Zero(6))});
+    const std::vector<double> hinges = BodyHinges(*scene, q, hinge_);
     const double expected = gap < hinge_.epsilon ? (hinge_.epsilon - gap) / hinge_.sigma : 0.0;
-    EXPECT_NEAR(r[BodyIndex(*scene, "forearm_link")], expected, 1e-7) << "gap " << gap;
+    EXPECT_NEAR(hinges[BodyIndex(*scene, "forearm_link")], expected, 1e-7) << "gap " << gap;
+    ExpectRowsHoldTheHinges(r, hinges);
+  }
+}
+
+// More hinges act than there are rows (ε = 1.5 m reaches every body): the pooled row keeps the
+// cost, and its Jacobian is still the exact derivative.
+TEST_F(ObstacleFactorTest, PooledRowKeepsCostAndGradientWhenManyHingesAct) {
+  const ObstacleHinge wide{1.5, 0.01};
+  for (double elbow : {1.2, 1e-4}) {
+    const Eigen::VectorXd q = Ur10Q(elbow);
+    auto cache = std::make_shared<KinematicsCache>(robot_);
+    const auto scene = SceneWithGap(q, 0.02);
+    const ObstacleFactor factor(cache, {cache->AddSlot()}, {EvaluationPoint::Support()}, scene,
+                                wide);
+    const std::vector<double> hinges = BodyHinges(*scene, q, wide);
+    ASSERT_GE(std::count_if(hinges.begin(), hinges.end(), [](double h) { return h > 0.0; }),
+              kObstacleRowsPerPoint + 2);
+    SCOPED_TRACE(::testing::Message() << "elbow " << elbow);
+    ExpectRowsHoldTheHinges(Evaluate(factor, {State(q, Eigen::VectorXd::Zero(6))}), hinges);
+    ExpectJacobiansMatchNumeric(factor, {State(q, Eigen::VectorXd::Zero(6))}, 1e-6);
   }
 }
 
