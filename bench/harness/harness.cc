@@ -163,7 +163,7 @@ Outcome RunProblem(const ProblemSpec& spec, std::shared_ptr<const RobotModel> ro
   o.m_min = r.manipulability_optimized.min;
   o.m_max = r.manipulability_optimized.max;
   double speed_sum = 0.0;
-  for (const Eigen::VectorXd& v : s.velocities) {
+  for (const JointVector& v : s.velocities) {
     o.vel_max = std::max(o.vel_max, v.lpNorm<Eigen::Infinity>());
     speed_sum += v.cwiseAbs().mean();
   }
