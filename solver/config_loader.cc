@@ -574,7 +574,7 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
   if (const YAML::Node s = root["solver"]) {
     const std::string k = "solver";
     r.Keys(s, k, {"max_iterations", "function_tolerance", "gradient_tolerance",
-                  "parameter_tolerance", "linear_solver"});
+                  "parameter_tolerance", "initial_trust_region_radius", "linear_solver"});
     SolverSpec& o = spec.solver;
     if (s["max_iterations"]) o.max_iterations = r.Integer(s["max_iterations"], k + ".max_iterations");
     if (s["function_tolerance"]) {
@@ -585,6 +585,10 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
     }
     if (s["parameter_tolerance"]) {
       o.parameter_tolerance = r.Number(s["parameter_tolerance"], k + ".parameter_tolerance");
+    }
+    if (s["initial_trust_region_radius"]) {
+      o.initial_trust_region_radius =
+          r.Number(s["initial_trust_region_radius"], k + ".initial_trust_region_radius");
     }
     if (s["linear_solver"]) {
       const std::string name = r.String(s["linear_solver"], k + ".linear_solver");

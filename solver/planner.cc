@@ -171,6 +171,7 @@ ceres::Solver::Options MakeSolverOptions(const SolverSpec& solver, int num_param
   options.function_tolerance = solver.function_tolerance;
   options.gradient_tolerance = solver.gradient_tolerance;
   options.parameter_tolerance = solver.parameter_tolerance;
+  options.initial_trust_region_radius = solver.initial_trust_region_radius;
   // Damp every parameter by at least kMinLmDiagonal/radius in unscaled units (as GTSAM's λI
   // does) instead of Ceres' default Jacobi-scaled damping: support velocities are only weakly
   // determined (Qc = 1e5 makes the GP prior nearly flat), so scaled damping lets the first LM

@@ -129,6 +129,8 @@ struct SolverSpec {
   double function_tolerance = 1e-4;
   double gradient_tolerance = 1e-10;
   double parameter_tolerance = 1e-8;
+  /// LM's first trust-region radius (Ceres' default 1e4: a nearly Gauss–Newton first step).
+  double initial_trust_region_radius = 1e4;
   LinearSolver linear_solver = LinearSolver::kAuto;
 };
 

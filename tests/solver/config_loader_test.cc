@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "core/error.h"
+#include "solver/planner.h"
 #include "test_support.h"
 
 namespace manipopt {
@@ -59,7 +60,7 @@ TEST(ConfigLoaderTest, DefaultsApplyAndKeysParse) {
       "state_priors:\n  - {index: 3, mean: initial, covariance: 1e-2}\n"
       "limits: {max_velocity: 1.0, margin: 0.01}\n"
       "initialization: {method: waypoints, waypoints: [[0.5, -1.2, 0.5, -1.5, -1.57, 0.4]]}\n"
-      "solver: {linear_solver: sparse_normal_cholesky, max_iterations: 20}\n"
+      "solver: {linear_solver: sparse_normal_cholesky, max_iterations: 20, initial_trust_region_radius: 0.5}\n"
       "output: {dt: 0.05}\n"));
   EXPECT_EQ(p.spec.trajectory.support_states, 6);
   EXPECT_DOUBLE_EQ(p.spec.trajectory.qc(2, 2), 3.0);
@@ -69,6 +70,8 @@ TEST(ConfigLoaderTest, DefaultsApplyAndKeysParse) {
   EXPECT_EQ(p.spec.state_priors[0].index, 3);
   EXPECT_EQ(p.spec.initialization.kind, InitializationSpec::Kind::kWaypoints);
   EXPECT_EQ(p.spec.solver.linear_solver, SolverSpec::LinearSolver::kSparseNormalCholesky);
+  EXPECT_DOUBLE_EQ(p.spec.solver.initial_trust_region_radius, 0.5);
+  EXPECT_DOUBLE_EQ(MakeSolverOptions(p.spec.solver, 36).initial_trust_region_radius, 0.5);
   EXPECT_DOUBLE_EQ(p.spec.output.dt, 0.05);
   EXPECT_TRUE(p.spec.start.fixed);
 }
@@ -97,6 +100,8 @@ TEST(ConfigLoaderTest, ErrorsNameFileKeyAndLine) {
   ExpectError(Minimal("initialization: teleport\n"), {"test.yaml:7", "initialization", "straight_line, waypoints or planner"});
   ExpectError(Minimal("initialization: waypoints\n"), {"initialization.waypoints", "at least one"});
   ExpectError(Minimal("solver:\n  linear_solver: magic\n"), {"solver.linear_solver"});
+  ExpectError(Minimal("solver:\n  initial_trust_region_radius: 0\n"),
+              {"test.yaml:8", "solver.initial_trust_region_radius", "from 1e-06"});
   ExpectError(Minimal("limits:\n  max_velocity: [1, 2]\n"), {"test.yaml:8", "limits.max_velocity", "needs 6 values"});
   ExpectError(Minimal("trajectory:\n  qc: [[1, 0], [0, 1]]\n"), {"trajectory.qc", "6×6"});
   ExpectError(Minimal("trajectory:\n  qc: [[1, 2, 0, 0, 0, 0], [2, 1, 0, 0, 0, 0], [0, 0, 1, 0, 0, 0], [0, 0, 0, 1, 0, 0], [0, 0, 0, 0, 1, 0], [0, 0, 0, 0, 0, 1]]\n"),
