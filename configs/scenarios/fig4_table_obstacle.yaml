@@ -40,5 +40,12 @@ collision:
 initialization:
   method: planner
   planner: {seed: 1, max_iterations: 20000, clearance: 0.02, resolution: 0.01}
+# LM from a small first trust region: the hinges only act within epsilon, so Ceres' default
+# (1e4, a nearly Gauss-Newton first step) jumps through the table top, which the linearisation
+# does not see, and LM then spends ~100 iterations climbing back out (docs/results.md, Fig. 4).
+# The looser stopping rule ends the crawl along the table once the result has settled.
+solver:
+  initial_trust_region_radius: 0.5
+  function_tolerance: 3.0e-3
 output:
   dt: 0.01

@@ -41,5 +41,12 @@ initialization:
     - [0.7, -0.9, 0.6, -1.9, -1.5707963, 0.0]
     - [0.0, -0.4, 0.0005, -1.5, -1.5707963, 0.0]
     - [-0.7, -0.9, 0.6, -1.9, -1.5707963, 0.0]
+# LM from a small first trust region: the hinges only act within epsilon, so Ceres' default
+# (1e4, a nearly Gauss-Newton first step) jumps through the table top, which the linearisation
+# does not see, and LM then spends ~100 iterations climbing back out (docs/results.md, Fig. 4).
+# The looser stopping rule ends the crawl along the table once the result has settled.
+solver:
+  initial_trust_region_radius: 0.5
+  function_tolerance: 3.0e-3
 output:
   dt: 0.01
