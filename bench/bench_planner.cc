@@ -1,5 +1,6 @@
 // The Fig. 3 problem end to end and by phase (initialise, build, solve), and the linear solvers
-// side by side on it; the Fig. 4 problem with and without interpolated collision states. Run:
+// side by side on it; the Fig. 4 problem end to end and its solve alone, with and without
+// interpolated collision states. Run:
 //   build/bin/manipopt_bench_planner --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
 #include <string>
 
@@ -19,6 +20,24 @@ namespace {
 LoadedProblem Fig3(const std::vector<std::string>& overrides = {}) {
   return LoadProblem(std::string(MANIPOPT_SOURCE_DIR) + "/configs/scenarios/fig3_goal_config.yaml",
                      overrides);
+}
+
+// Times ceres::Solve alone: each run builds a fresh problem around `initial`, untimed.
+void TimeSolves(benchmark::State& state, const LoadedProblem& loaded, double m_max,
+                const Trajectory& initial) {
+  int iterations = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    ProblemBuilder builder(loaded.spec, loaded.robot, m_max);
+    builder.Build(initial);
+    const ceres::Solver::Options options =
+        MakeSolverOptions(loaded.spec.solver, builder.num_parameters());
+    state.ResumeTiming();
+    ceres::Solver::Summary summary;
+    ceres::Solve(options, &builder.problem(), &summary);
+    iterations = static_cast<int>(summary.iterations.size()) - 1;
+  }
+  state.counters["lm_iterations"] = iterations;
 }
 
 // Plan() end to end (m_max memoised after the first call, as in any process that plans twice).
@@ -105,6 +124,29 @@ BENCHMARK_CAPTURE(BM_fig4_Plan, waypoints_support_only, std::string("fig4_table_
                   std::vector<std::string>{"collision.interpolated=false"})
     ->Unit(benchmark::kMillisecond);
 
+// The Fig. 4 LM solve alone, from RRT-Connect's path (planned once, outside the timing): the
+// figure the issue's targets are about. `no_interpolation` drops every interpolated state, the
+// paper's "without interpolated states" reading.
+void BM_fig4_PhaseSolve(benchmark::State& state, std::vector<std::string> overrides) {
+  const LoadedProblem loaded = LoadProblem(
+      std::string(MANIPOPT_SOURCE_DIR) + "/configs/scenarios/fig4_table_obstacle.yaml", overrides);
+  const PlanResult planned = Planner(loaded.spec, loaded.robot).Plan();
+  TimeSolves(state, loaded, planned.report.m_max, planned.initial);
+}
+BENCHMARK_CAPTURE(BM_fig4_PhaseSolve, interpolated, std::vector<std::string>{})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_fig4_PhaseSolve, support_only,
+                  std::vector<std::string>{"collision.interpolated=false"})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_fig4_PhaseSolve, no_interpolation,
+                  std::vector<std::string>{"trajectory.interpolated_per_interval=0"})
+    ->Unit(benchmark::kMillisecond);
+// Ceres' default first trust region (1e4) and stopping rule (1e-4), for comparison.
+BENCHMARK_CAPTURE(BM_fig4_PhaseSolve, ceres_default_radius,
+                  std::vector<std::string>{"solver.initial_trust_region_radius=1e4",
+                                           "solver.function_tolerance=1e-4"})
+    ->Unit(benchmark::kMillisecond);
+
 void BM_fig3_PhaseInit(benchmark::State& state) {
   const LoadedProblem loaded = Fig3();
   for (auto _ : state) {
@@ -131,21 +173,9 @@ BENCHMARK(BM_fig3_PhaseBuild)->Unit(benchmark::kMicrosecond);
 // same trend, m avg 0.4 % lower).
 void BM_fig3_PhaseSolve(benchmark::State& state, std::vector<std::string> overrides) {
   const LoadedProblem loaded = Fig3(overrides);
-  const Trajectory initial = InitialTrajectory(loaded.spec);
-  const double m_max = EstimateMaxManipulability(*loaded.robot, loaded.spec.manipulability.rows);
-  int iterations = 0;
-  for (auto _ : state) {
-    state.PauseTiming();
-    ProblemBuilder builder(loaded.spec, loaded.robot, m_max);
-    builder.Build(initial);
-    const ceres::Solver::Options options =
-        MakeSolverOptions(loaded.spec.solver, builder.num_parameters());
-    state.ResumeTiming();
-    ceres::Solver::Summary summary;
-    ceres::Solve(options, &builder.problem(), &summary);
-    iterations = static_cast<int>(summary.iterations.size()) - 1;
-  }
-  state.counters["lm_iterations"] = iterations;
+  TimeSolves(state, loaded,
+             EstimateMaxManipulability(*loaded.robot, loaded.spec.manipulability.rows),
+             InitialTrajectory(loaded.spec));
 }
 BENCHMARK_CAPTURE(BM_fig3_PhaseSolve, default, std::vector<std::string>{})
     ->Unit(benchmark::kMillisecond);
