@@ -1,9 +1,9 @@
 // ObstacleFactor: the paper's obstacle hinge (method.md §6) at a support state or at the
-// interpolated states of one interval. One residual per robot body and point,
+// interpolated states of one interval. One hinge per robot body and point,
 // r_b = max(0, ε − d_b)/σ_obs with d_b the body's signed distance to its nearest obstacle, and
 // ∂r_b/∂θ = −nᵀ J_p(w)/σ_obs when the hinge is active (w the witness point on the body, n the
 // direction of increasing distance, J_p the translational Jacobian of w fixed to its link).
-// Then one residual per self-collision pair (a, b), the same hinge on their distance, with
+// Then one hinge per self-collision pair (a, b), the same hinge on their distance, with
 // ∂d/∂θ = nᵀ (J_p,a(w_a) − J_p,b(w_b)).
 //
 // Rows: a point has at most kObstacleRowsPerPoint rows. With more hinges than that, the largest
