@@ -2,6 +2,7 @@
 #include "kinematics/max_manipulability.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <map>
 #include <mutex>
 #include <random>
@@ -46,18 +47,37 @@ double Ascend(const RobotModel& model, ManipulabilityRows rows, Eigen::VectorXd 
   return m;
 }
 
+// Every number that enters the Jacobian, in hexadecimal floating point (exact).
+std::string KinematicFingerprint(const RobotModel& model) {
+  std::string key;
+  char number[32];
+  auto add = [&](double value) {
+    std::snprintf(number, sizeof(number), "|%a", value);
+    key += number;
+  };
+  auto add_pose = [&](const Eigen::Isometry3d& pose) {
+    for (int k = 0; k < 12; ++k) add(pose.matrix().data()[k]);
+  };
+  for (const Joint& joint : model.joints()) {
+    key += joint.type == JointType::kPrismatic ? "|P" : joint.type == JointType::kRevolute ? "|R" : "|C";
+    add_pose(joint.origin);
+    for (int k = 0; k < 3; ++k) add(joint.axis[k]);
+    add(Lower(joint));
+    add(Upper(joint));
+  }
+  add_pose(model.links().back().offset);
+  return key;
+}
+
 }  // namespace
 
 double EstimateMaxManipulability(const RobotModel& model, ManipulabilityRows rows) {
-  // Memoised: the planner asks once per solve, benchmarks and replanning loops many times.
+  // Memoised (the planner asks once per solve, benchmarks and replanning loops many times),
+  // keyed on everything m depends on, bit for bit: two models that differ in any joint origin,
+  // axis, type or limit, or in the tip's offset, never share an entry.
   static std::mutex mutex;
   static std::map<std::string, double> memo;
-  std::string key = std::string(ToString(rows)) + "|" + model.name() + "|" + model.base_link() +
-                    "|" + model.tip_link();
-  for (const Joint& joint : model.joints()) {
-    key += "|" + std::to_string(joint.origin.translation().norm()) + "," +
-           std::to_string(Lower(joint)) + "," + std::to_string(Upper(joint));
-  }
+  const std::string key = std::string(ToString(rows)) + KinematicFingerprint(model);
   {
     std::lock_guard<std::mutex> lock(mutex);
     const auto it = memo.find(key);
