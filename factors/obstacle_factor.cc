@@ -23,7 +23,7 @@ ObstacleFactor::ObstacleFactor(std::shared_ptr<KinematicsCache> cache, std::vect
     : PointFactor(cache->model().num_joints(),
                   std::min(NumHinges(*scene), kObstacleRowsPerPoint), std::move(points)),
       cache_(std::move(cache)), slots_(std::move(slots)), scene_(std::move(scene)),
-      hinge_(hinge), num_hinges_(NumHinges(*scene_)), memos_(slots_.size()) {
+      tree_(CurrentTree(*scene_)), hinge_(hinge), num_hinges_(NumHinges(*scene_)), memos_(slots_.size()) {
   if (static_cast<int>(slots_.size()) != num_points() || scene_->bodies.empty() ||
       num_hinges_ > kMaxResidualsPerPoint || !(hinge.sigma > 0.0) || !(hinge.epsilon >= 0.0)) {
     throw std::invalid_argument(
@@ -41,7 +41,7 @@ bool ObstacleFactor::EvaluateState(int p, const double* position, const double*,
   const Eigen::Map<const Eigen::VectorXd> theta(position, n);
   if (!memo.valid || memo.theta != theta) {
     ComputeClearances(model, data, scene_->bodies, scene_->obstacles, hinge_.epsilon,
-                      &memo.clearances, &scene_->obstacle_tree);
+                      &memo.clearances, tree_);
     ComputePairClearances(model, data, scene_->bodies, scene_->self_pairs, hinge_.epsilon,
                           &memo.pairs);
     memo.theta = theta;

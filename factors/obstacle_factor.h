@@ -44,6 +44,7 @@ class ObstacleFactor : public PointFactor {
   std::shared_ptr<KinematicsCache> cache_;
   std::vector<int> slots_;
   std::shared_ptr<const CollisionScene> scene_;
+  const ObstacleTree* tree_;  ///< CurrentTree(*scene_), checked once at construction
   ObstacleHinge hinge_;
   int num_hinges_;  ///< bodies + self-collision pairs
   // Each point's clearances at the θ they were computed for: LM evaluates the residuals at a

@@ -14,10 +14,14 @@ Obstacle::Obstacle(std::string obstacle_name, const Shape& shape, const Eigen::I
     : name(std::move(obstacle_name)), pose(at), pose_inverse(at.inverse()), geometry(shape),
       bounding_radius(shape.BoundingRadius()) {}
 
-std::vector<RobotBody> BodiesFromUrdf(const RobotModel& model) {
+std::vector<RobotBody> BodiesFromUrdf(const RobotModel& model,
+                                      const std::vector<std::string>& ignore_links) {
   std::vector<RobotBody> bodies;
   for (size_t l = 0; l < model.links().size(); ++l) {
     const Link& link = model.links()[l];
+    if (std::find(ignore_links.begin(), ignore_links.end(), link.name) != ignore_links.end()) {
+      continue;
+    }
     for (size_t k = 0; k < link.collisions.size(); ++k) {
       const std::string name =
           link.collisions.size() == 1 ? link.name : link.name + "/" + std::to_string(k);
@@ -56,6 +60,10 @@ double DistanceLowerBound(const RobotBody& body, const Eigen::Isometry3d& pose,
   }
   // Less a margin for the rounding of f against FCL's exact distance.
   return least - shape.radius - 1e-9;
+}
+
+const ObstacleTree* CurrentTree(const CollisionScene& scene) {
+  return scene.obstacle_tree.Indexes(scene.obstacles) ? &scene.obstacle_tree : nullptr;
 }
 
 Eigen::Isometry3d BodyPose(const RobotModel& model, const KinematicsData& data,

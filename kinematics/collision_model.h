@@ -40,9 +40,14 @@ struct CollisionScene {
   std::vector<Obstacle> obstacles;
   std::vector<std::pair<int, int>> self_pairs;  ///< body index pairs checked for self-collision
   /// The broadphase over `obstacles` (MakeCollisionScene builds it; after changing `obstacles`
-  /// build it again). The clearance functions scan every obstacle when it is missing or stale.
+  /// build it again). Consumers take it through CurrentTree(), which checks it exactly.
   ObstacleTree obstacle_tree;
 };
+
+/// \brief The scene's obstacle tree if it indexes the scene's obstacles exactly
+/// (ObstacleTree::Indexes, O(n)), else nullptr, so that clearances scan every obstacle and stay
+/// exact. Call it once per trajectory or solve, not per query.
+const ObstacleTree* CurrentTree(const CollisionScene& scene);
 
 /// \brief A lower bound on the signed distance between the body at `pose` and the obstacle,
 /// from closed-form point distances only: exact for a sphere, and for a capsule exact when its
@@ -52,8 +57,9 @@ double DistanceLowerBound(const RobotBody& body, const Eigen::Isometry3d& pose,
                           const Obstacle& obstacle);
 
 /// Every collision body the URDF gives the chain's links, named "<link>" (or "<link>/<k>" for
-/// a link's k-th body when it has several).
-std::vector<RobotBody> BodiesFromUrdf(const RobotModel& model);
+/// a link's k-th body when it has several), except those of the links in `ignore_links`.
+std::vector<RobotBody> BodiesFromUrdf(const RobotModel& model,
+                                      const std::vector<std::string>& ignore_links = {});
 
 /// \brief One body's clearance: the signed distance to its nearest obstacle.
 struct BodyClearance {

@@ -23,11 +23,23 @@ ObstacleTree::ObstacleTree(const std::vector<Obstacle>& obstacles)
     }
     centres.push_back(o.pose.translation());
     radii.push_back(o.bounding_radius);
+    indexed_.emplace_back(centres.back().x(), centres.back().y(), centres.back().z(),
+                          o.bounding_radius);
   }
   order_.resize(obstacles.size());
   std::iota(order_.begin(), order_.end(), 0);
   nodes_.reserve(2 * obstacles.size());
   Build(centres, radii, 0, size_);
+}
+
+bool ObstacleTree::Indexes(const std::vector<Obstacle>& obstacles) const {
+  if (size_ < 0 || static_cast<size_t>(size_) != obstacles.size()) return false;
+  for (size_t o = 0; o < obstacles.size(); ++o) {
+    const Eigen::Vector3d& c = obstacles[o].pose.translation();
+    const Eigen::Vector4d now(c.x(), c.y(), c.z(), obstacles[o].bounding_radius);
+    if (now != indexed_[o]) return false;
+  }
+  return true;
 }
 
 int ObstacleTree::Build(const std::vector<Eigen::Vector3d>& centres,

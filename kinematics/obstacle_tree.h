@@ -26,6 +26,11 @@ class ObstacleTree {
   /// meaningful for that same list.
   int size() const { return size_; }
 
+  /// \brief True when the tree indexes exactly these obstacles: the same count, centres and
+  /// bounding radii, compared bit for bit (O(n)). A scene whose obstacles were edited or
+  /// replaced after the tree was built fails it; CurrentTree() then falls back to a scan.
+  bool Indexes(const std::vector<Obstacle>& obstacles) const;
+
   /// \brief Calls `visit(o)` for (at least) every obstacle o whose bounding sphere's signed
   /// distance to the sphere (centre, radius) may be at most `cutoff`, leaf by leaf, nearer leaves
   /// first. `visit` returns the cutoff for the rest of the query (it may shrink as closer
@@ -51,6 +56,7 @@ class ObstacleTree {
 
   std::vector<Node> nodes_;
   std::vector<int> order_;
+  std::vector<Eigen::Vector4d> indexed_;  ///< each obstacle's centre and bounding radius
   int size_ = 0;
 };
 

@@ -74,12 +74,13 @@ SampledPath Plan(const RobotModel& robot, const CollisionScene& scene,
   og::SimpleSetup setup(space);
   const ob::SpaceInformationPtr si = setup.getSpaceInformation();
   KinematicsData data(robot);  // the checker's workspace, reused for every state
+  const ObstacleTree* tree = CurrentTree(scene);
   std::vector<BodyClearance> clearances;
   std::vector<PairClearance> pairs;
   auto valid = [&](const Eigen::VectorXd& q) {
     ComputeForwardKinematics(robot, q, &data);
     ComputeClearances(robot, data, scene.bodies, scene.obstacles, options.clearance, &clearances,
-                      &scene.obstacle_tree);
+                      tree);
     ComputePairClearances(robot, data, scene.bodies, scene.self_pairs, options.clearance, &pairs);
     for (const BodyClearance& c : clearances) {
       if (c.distance <= options.clearance) return false;
