@@ -103,6 +103,16 @@ Eigen::Isometry3d ToIsometry(const urdf::Pose& pose) {
 
 bool IsFinite(const Eigen::Isometry3d& t) { return t.matrix().allFinite(); }
 
+// Physical magnitudes (docs/kinematics.md): anything beyond them is a unit or typing mistake,
+// and would make the kinematics lose every digit (an origin of 1e300 m turns J into rounding).
+constexpr double kMaxLength = 1e3;          // [m]: origins, body sizes, prismatic limits
+constexpr double kMaxAngle = 1e3;           // [rad]: revolute limits
+constexpr double kMaxJointVelocity = 1e6;   // [rad/s or m/s]
+
+bool IsPhysical(const Eigen::Isometry3d& t) {
+  return IsFinite(t) && t.translation().cwiseAbs().maxCoeff() <= kMaxLength;
+}
+
 struct Leaf {
   urdf::LinkConstSharedPtr link;
   urdf::LinkConstSharedPtr anchor;  // nearest ancestor reached by a moving joint (or the base)
@@ -124,12 +134,20 @@ void CollectLeaves(const urdf::LinkConstSharedPtr& link, std::set<const urdf::Li
   for (const auto& child : link->child_links) CollectLeaves(child, visited, leaves, source);
 }
 
-// The link's URDF collision elements as robot bodies (see CollisionPrimitive).
+// The link's URDF collision elements as robot bodies (see CollisionPrimitive); those that give
+// none are described in *skipped.
 std::vector<CollisionPrimitive> ReadCollisions(const urdf::Link& link, const std::string& source,
-                                               const std::string& xml) {
+                                               const std::string& xml,
+                                               std::vector<std::string>* skipped) {
   std::vector<CollisionPrimitive> bodies;
+  const int line = LineOfElement(xml, "link", link.name);
   for (const urdf::CollisionSharedPtr& collision : link.collision_array) {
-    if (!collision || !collision->geometry) continue;
+    if (!collision) continue;
+    if (!collision->geometry) {
+      skipped->push_back("a <collision> element without geometry (link at line " +
+                         std::to_string(line) + ")");
+      continue;
+    }
     CollisionPrimitive body;
     body.origin = ToIsometry(collision->origin);
     const urdf::Geometry& g = *collision->geometry;
@@ -155,12 +173,22 @@ std::vector<CollisionPrimitive> ReadCollisions(const urdf::Link& link, const std
         radius = 0.5 * size.norm();
         break;
       }
-      default: continue;  // meshes: give spheres or capsules in the config instead
+      case urdf::Geometry::MESH:
+        skipped->push_back("mesh '" + static_cast<const urdf::Mesh&>(g).filename +
+                           "' (link at line " + std::to_string(line) + "): meshes are not "
+                           "supported as robot bodies");
+        continue;
+      default:
+        skipped->push_back("an unsupported geometry type (link at line " +
+                           std::to_string(line) + ")");
+        continue;
     }
-    if (!IsFinite(body.origin) || !std::isfinite(radius) || !std::isfinite(length) ||
-        radius <= 0.0 || length < 0.0) {
-      throw Error("collision geometry must be finite with a positive size", source, link.name,
-                  LineOfElement(xml, "link", link.name));
+    if (!IsPhysical(body.origin) || !std::isfinite(radius) || !std::isfinite(length) ||
+        radius <= 0.0 || length < 0.0 || radius > kMaxLength || length > kMaxLength) {
+      throw Error("collision geometry must have a positive size of at most 1e3 m, at most 1e3 m "
+                  "from the link frame",
+                  source, link.name,
+                  line);
     }
     body.shape = g.type == urdf::Geometry::SPHERE ? Shape::Sphere(radius)
                                                   : Shape::Capsule(radius, length);
@@ -253,21 +281,27 @@ RobotModel RobotModel::FromUrdfString(const std::string& xml, const std::string&
 
   RobotModel model;
   model.name_ = urdf->getName();
-  model.links_.push_back(Link{base_link->name, -1, Eigen::Isometry3d::Identity(),
-                              ReadCollisions(*base_link, source, xml)});
+  auto add_link = [&](const urdf::Link& link, int joint, const Eigen::Isometry3d& offset) {
+    Link added{link.name, joint, offset, {}, {}};
+    added.collisions = ReadCollisions(link, source, xml, &added.skipped_collisions);
+    model.links_.push_back(std::move(added));
+  };
+  add_link(*base_link, -1, Eigen::Isometry3d::Identity());
   Eigen::Isometry3d since_last_joint = Eigen::Isometry3d::Identity();
   for (size_t i = 1; i < chain.size(); ++i) {
     const urdf::JointConstSharedPtr& uj = chain[i]->parent_joint;
     const int line = LineOfElement(xml, "joint", uj->name);
     const Eigen::Isometry3d origin = ToIsometry(uj->parent_to_joint_origin_transform);
-    if (!IsFinite(origin)) throw Error("joint origin is not finite", source, uj->name, line);
+    if (!IsPhysical(origin)) {
+      throw Error("joint origin must be finite, at most 1e3 m from the parent frame", source,
+                  uj->name, line);
+    }
     if (uj->mimic) {
       throw Error("mimic joints are not supported on the chain", source, uj->name, line);
     }
     since_last_joint = since_last_joint * origin;
     if (uj->type == urdf::Joint::FIXED) {
-      model.links_.push_back(Link{chain[i]->name, model.num_joints() - 1, since_last_joint,
-                                  ReadCollisions(*chain[i], source, xml)});
+      add_link(*chain[i], model.num_joints() - 1, since_last_joint);
       continue;
     }
     Joint joint;
@@ -297,17 +331,21 @@ RobotModel RobotModel::FromUrdfString(const std::string& xml, const std::string&
     joint.max_velocity = kInf;
     if (uj->limits) {
       const double velocity = uj->limits->velocity;
-      if (!std::isfinite(velocity) || velocity <= 0.0) {
-        throw Error("joint velocity limit must be a positive number", source, uj->name, line);
+      if (!std::isfinite(velocity) || velocity <= 0.0 || velocity > kMaxJointVelocity) {
+        throw Error("joint velocity limit must be a positive number of at most 1e6", source,
+                    uj->name, line);
       }
       joint.max_velocity = velocity;
       if (joint.has_position_limits()) {
         joint.lower = uj->limits->lower;
         joint.upper = uj->limits->upper;
+        const double bound = joint.is_revolute() ? kMaxAngle : kMaxLength;
         if (!std::isfinite(joint.lower) || !std::isfinite(joint.upper) ||
-            joint.lower > joint.upper) {
-          throw Error("joint position limits must be finite with lower <= upper", source,
-                      uj->name, line);
+            joint.lower > joint.upper || std::abs(joint.lower) > bound ||
+            std::abs(joint.upper) > bound) {
+          throw Error("joint position limits must be finite with lower <= upper, within ±1e3 "
+                      "(rad or m)",
+                      source, uj->name, line);
         }
       }
     } else if (joint.has_position_limits()) {
@@ -320,8 +358,7 @@ RobotModel RobotModel::FromUrdfString(const std::string& xml, const std::string&
     }
     model.joints_.push_back(joint);
     since_last_joint = Eigen::Isometry3d::Identity();
-    model.links_.push_back(Link{chain[i]->name, model.num_joints() - 1, since_last_joint,
-                                ReadCollisions(*chain[i], source, xml)});
+    add_link(*chain[i], model.num_joints() - 1, since_last_joint);
   }
   if (model.joints_.empty()) {
     throw Error("the chain from '" + base_link->name + "' to '" + tip_link->name +

@@ -43,7 +43,9 @@ struct Joint {
 
 /// \brief A collision body of a link, from a URDF <collision> element: a sphere stays a
 /// sphere, a cylinder becomes the capsule around it, and a box the capsule around it along its
-/// longest side (robot bodies are spheres and capsules; docs/collision.md). Meshes are skipped.
+/// longest side (robot bodies are spheres and capsules; docs/collision.md). Meshes give no body:
+/// Link::skipped_collisions records them, and a problem with collision checking refuses a link
+/// that has any unless the config replaces or ignores it (docs/collision.md).
 struct CollisionPrimitive {
   Shape shape;
   Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  ///< in the link frame
@@ -57,6 +59,9 @@ struct Link {
   /// Pose of the link frame in that joint's frame (after its motion), or in the base frame.
   Eigen::Isometry3d offset = Eigen::Isometry3d::Identity();
   std::vector<CollisionPrimitive> collisions;
+  /// <collision> elements that gave no body, each described for the user (e.g. "mesh
+  /// 'meshes/upper_arm.stl' (line 40)").
+  std::vector<std::string> skipped_collisions;
 };
 
 /// \brief A serial chain from a URDF, validated on construction.
