@@ -38,11 +38,23 @@ std::string Arguments::Get(const std::string& flag, const std::string& fallback)
 
 Eigen::VectorXd ParseNumberList(const std::string& text, const std::string& file,
                                 const std::string& key, int line) {
+  // Values are separated by commas or whitespace; a comma with nothing before it, between it and
+  // the next one or after it is a missing value, not something to step over.
   std::vector<double> values;
+  bool after_comma = false, any = false;
   size_t i = 0;
+  auto missing = [&]() {
+    throw Error("a value is missing between commas (or before or after one)", file, key, line);
+  };
   while (i < text.size()) {
     const char c = text[i];
-    if (c == ',' || std::isspace(static_cast<unsigned char>(c))) {
+    if (std::isspace(static_cast<unsigned char>(c))) {
+      ++i;
+      continue;
+    }
+    if (c == ',') {
+      if (!any || after_comma) missing();
+      after_comma = true;
       ++i;
       continue;
     }
@@ -61,8 +73,11 @@ Eigen::VectorXd ParseNumberList(const std::string& text, const std::string& file
       throw Error("'" + token + "' is not a finite number", file, key, line);
     }
     values.push_back(value);
+    any = true;
+    after_comma = false;
     i = end;
   }
+  if (after_comma) missing();
   return Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
 }
 

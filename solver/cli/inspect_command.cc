@@ -1,13 +1,14 @@
 // `manipopt inspect`: kinematics and manipulability of given configurations, as a side-by-side
 // table (one column per configuration) or as JSON Lines.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <sstream>
 
 #include "core/error.h"
+#include "core/text_file.h"
 #include "kinematics/collision_model.h"
 #include "kinematics/inspection.h"
 #include "solver/config_loader.h"
@@ -55,18 +56,22 @@ std::vector<Configuration> ReadConfigurations(const Arguments& args, int n) {
     return configurations;
   }
   const std::string path = args.Get("--q-file");
-  std::ifstream in(path);
-  if (!in) throw Error("cannot read file", path, "--q-file");
   std::string text;
-  for (int line = 1; std::getline(in, text); ++line) {
-    const size_t comment = text.find('#');
-    if (comment != std::string::npos) text.resize(comment);
-    if (text.find_first_not_of(" \t\r,") == std::string::npos) continue;
-    Configuration c{ParseNumberList(text, path, "", line), line};
+  try {
+    text = ReadTextFile(path, "--q-file");  // a regular file only: /dev/zero or a FIFO never ends
+  } catch (const Error& e) {
+    throw Error(e.message(), path, "--q-file", e.line());
+  }
+  std::istringstream in(text);
+  std::string row;
+  for (int line = 1; std::getline(in, row); ++line) {
+    const size_t comment = row.find('#');
+    if (comment != std::string::npos) row.resize(comment);
+    if (row.find_first_not_of(" \t\r") == std::string::npos) continue;
+    Configuration c{ParseNumberList(row, path, "", line), line};
     check_count(c.q, path, "", line);
     configurations.push_back(c);
   }
-  if (in.bad()) throw Error("cannot read file", path, "--q-file");
   if (configurations.empty()) throw Error("holds no configuration", path, "--q-file");
   return configurations;
 }
@@ -81,6 +86,8 @@ std::string Number(double value) {
 // The bodies (and obstacles) `--collision` reports on, and the distance of every pair at q.
 struct CollisionView {
   CollisionScene scene;
+  // The URDF <collision> elements that gave no body: (link, why).
+  std::vector<std::pair<std::string, std::string>> skipped;
   // distances[c][b * obstacles + o] for configuration c.
   std::vector<std::vector<double>> distances;
 };
@@ -97,8 +104,24 @@ CollisionView ViewCollisions(const Arguments& args, const RobotModel& model,
       }
     }
     view.scene = MakeCollisionScene(loaded.spec, model);
+    const std::vector<std::string>& ignored = loaded.spec.collision.ignore_links;
+    for (const Link& link : model.links()) {
+      if (!loaded.spec.collision.bodies.empty()) {
+        if (!link.collisions.empty() || !link.skipped_collisions.empty()) {
+          view.skipped.emplace_back(link.name, "the URDF's collision geometry is replaced by "
+                                               "the config's collision.bodies");
+        }
+      } else if (std::find(ignored.begin(), ignored.end(), link.name) != ignored.end()) {
+        view.skipped.emplace_back(link.name, "left out by the config's collision.ignore_links");
+      } else {
+        for (const std::string& why : link.skipped_collisions) view.skipped.emplace_back(link.name, why);
+      }
+    }
   } else {
     view.scene.bodies = BodiesFromUrdf(model);
+    for (const Link& link : model.links()) {
+      for (const std::string& why : link.skipped_collisions) view.skipped.emplace_back(link.name, why);
+    }
   }
   KinematicsData data(model);
   for (const Configuration& c : configurations) {
@@ -177,6 +200,12 @@ void PrintTable(const RobotModel& model, const std::vector<Inspection>& results,
   for (const RobotBody& body : scene.bodies) {
     std::printf("  %-20s %s\n", body.name.c_str(), Describe(body, model).c_str());
   }
+  if (!collision->skipped.empty()) {
+    std::printf("\nskipped collision geometry (%zu), not checked:\n", collision->skipped.size());
+    for (const auto& [link, why] : collision->skipped) {
+      std::printf("  %-20s %s\n", link.c_str(), why.c_str());
+    }
+  }
   if (scene.obstacles.empty()) return;
   std::printf("\nsigned distance [m]\n");
   const size_t obstacles = scene.obstacles.size();
@@ -222,6 +251,11 @@ void PrintJson(const Inspection& r, const RobotModel& model, const CollisionView
       json.Key("shape").Value(std::string(ToString(shape.kind)));
       json.Key("radius").Value(shape.radius).Key("length").Value(shape.length);
       json.EndObject();
+    }
+    json.EndArray();
+    json.Key("skipped_collision_geometry").BeginArray();
+    for (const auto& [link, why] : collision->skipped) {
+      json.BeginObject().Key("link").Value(link).Key("reason").Value(why).EndObject();
     }
     json.EndArray();
     json.Key("signed_distances").BeginArray();
