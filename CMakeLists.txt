@@ -79,6 +79,7 @@ add_library(manipopt
   solver/config_loader.cc
   solver/problem_builder.cc
   solver/planner.cc
+  solver/result_evaluation.cc
   solver/collision_check.cc
   solver/sampling_planner.cc
   solver/baselines/active_set_qp.cc

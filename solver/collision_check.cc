@@ -29,6 +29,7 @@ ClearanceCheck CheckClearance(const Trajectory& trajectory, const RobotModel& ro
                               const CollisionScene& scene, const std::vector<double>& times,
                               double max_step) {
   ClearanceCheck check;
+  const ObstacleTree* tree = CurrentTree(scene);
   KinematicsData data(robot);
   std::vector<PairClearance> pairs;
   std::vector<Eigen::Vector3d> previous_points, points;
@@ -40,7 +41,7 @@ ClearanceCheck CheckClearance(const Trajectory& trajectory, const RobotModel& ro
     ComputeForwardKinematics(robot, q, &data);
     int body = -1, obstacle = -1;
     const double nearest = LeastClearance(robot, data, scene.bodies, scene.obstacles, &body,
-                                          &obstacle, &scene.obstacle_tree);
+                                          &obstacle, tree);
     ++check.samples;
     double least = kAll;
     auto update = [&](double distance, const std::string& body, const std::string& other) {
@@ -68,9 +69,17 @@ ClearanceCheck CheckClearance(const Trajectory& trajectory, const RobotModel& ro
       for (size_t i = 0; i < points.size(); ++i) {
         chord = std::max(chord, (points[i] - previous_points[i]).norm());
       }
-      // Bounded so that a pathological trajectory cannot stall the check.
-      const int pieces = static_cast<int>(std::min(1e4, std::ceil(chord / max_step)));
-      for (int i = 1; i < pieces; ++i) at(times[k - 1] + (times[k] - times[k - 1]) * i / pieces);
+      const double pieces = std::ceil(chord / max_step);
+      // A pathological trajectory must neither stall the check nor pass it unchecked: past the
+      // budget the sub-steps stop and the check says so (the collision requirement then fails);
+      // the samples at `times` are still taken, for the outputs' clearance column.
+      if (check.complete && !(check.samples + pieces <= kMaxCollisionCheckSamples)) {
+        check.complete = false;
+        check.incomplete_at = times[k - 1];
+      }
+      for (int i = 1; check.complete && i < pieces; ++i) {
+        at(times[k - 1] + (times[k] - times[k - 1]) * i / pieces);
+      }
       // `at` moved `data` on: the key points of times[k] are still in `points`.
     }
     previous_points.swap(points);

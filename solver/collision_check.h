@@ -12,6 +12,9 @@
 
 namespace manipopt {
 
+/// The most configurations one dense check visits (about 10–30 s of queries).
+constexpr double kMaxCollisionCheckSamples = 2e7;
+
 struct ClearanceCheck {
   double min_clearance = std::numeric_limits<double>::infinity();
   double time = 0.0;     ///< where the minimum is [s]
@@ -20,11 +23,16 @@ struct ClearanceCheck {
   long samples = 0;      ///< configurations checked
   /// The least clearance over bodies at each of `times`.
   std::vector<double> at_times;
+  /// False when the check stopped at kMaxCollisionCheckSamples (at incomplete_at [s]) before
+  /// reaching the end: the trajectory beyond it is unchecked, and nothing may call it
+  /// collision-free.
+  bool complete = true;
+  double incomplete_at = 0.0;
 };
 
 /// \brief Checks `trajectory` at `times` (ascending) and, between consecutive ones, at enough
 /// intermediate times that the chord of every body's key points (sphere centres, capsule end
-/// points) is at most `max_step` metres.
+/// points) is at most `max_step` metres, up to kMaxCollisionCheckSamples configurations.
 ClearanceCheck CheckClearance(const Trajectory& trajectory, const RobotModel& robot,
                               const CollisionScene& scene, const std::vector<double>& times,
                               double max_step);

@@ -205,7 +205,6 @@ BoundarySpec ParseBoundary(const Reader& r, const YAML::Node& node, const std::s
     r.Keys(node, key, {"position", "fixed", "velocity", "velocity_fixed", "covariance",
                        "velocity_covariance"});
   }
-  if (node["velocity_fixed"]) b.velocity_fixed = r.Bool(node["velocity_fixed"], key + ".velocity_fixed");
   if (goal && node["end_effector"]) {
     const Eigen::VectorXd p = r.Vector(node["end_effector"], key + ".end_effector");
     if (p.size() != 3) r.Fail(node["end_effector"], key + ".end_effector", "needs 3 values (x, y, z)");
@@ -224,19 +223,38 @@ BoundarySpec ParseBoundary(const Reader& r, const YAML::Node& node, const std::s
   }
   if (node["position"]) b.position = r.Vector(node["position"], key + ".position");
   if (node["fixed"]) b.fixed = r.Bool(node["fixed"], key + ".fixed");
+  // The velocity is held exactly unless `velocity: free`, or a velocity_covariance (or
+  // velocity_fixed: false) asks for a soft prior.
+  bool free = false;
   if (node["velocity"]) {
     const YAML::Node v = node["velocity"];
     if (v.IsScalar() && v.Scalar() == "free") {
-      b.velocity_free = true;
+      free = true;
     } else {
       b.velocity = r.Vector(v, key + ".velocity");
     }
   }
   if (node["covariance"]) b.covariance = r.Number(node["covariance"], key + ".covariance");
   b.velocity_covariance = b.covariance;
+  bool prior = false;
   if (node["velocity_covariance"]) {
     b.velocity_covariance = r.Number(node["velocity_covariance"], key + ".velocity_covariance");
+    prior = true;
   }
+  if (const YAML::Node f = node["velocity_fixed"]) {
+    const bool fixed = r.Bool(f, key + ".velocity_fixed");
+    if (fixed && (free || prior)) {
+      r.Fail(f, key + ".velocity_fixed",
+             free ? "contradicts velocity: free" : "contradicts velocity_covariance (a soft prior)");
+    }
+    prior = prior || !fixed;
+  }
+  if (free && prior) {
+    r.Fail(node["velocity"], key + ".velocity", "free contradicts a velocity prior");
+  }
+  b.velocity_hold = free    ? BoundarySpec::VelocityHold::kFree
+                    : prior ? BoundarySpec::VelocityHold::kPrior
+                            : BoundarySpec::VelocityHold::kExact;
   return b;
 }
 
@@ -486,7 +504,14 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
   if (const YAML::Node c = root["collision"]) {
     const std::string k = "collision";
     r.Keys(c, k, {"enabled", "epsilon", "covariance", "interpolated", "bodies", "check_step",
-                  "self_pairs"});
+                  "self_pairs", "ignore_links"});
+    if (const YAML::Node links = c["ignore_links"]) {
+      if (!links.IsSequence()) r.Fail(links, k + ".ignore_links", "must be a list of link names");
+      for (size_t i = 0; i < links.size(); ++i) {
+        spec.collision.ignore_links.push_back(
+            r.String(links[i], k + ".ignore_links." + std::to_string(i)));
+      }
+    }
     if (const YAML::Node pairs = c["self_pairs"]) {
       if (!pairs.IsSequence()) r.Fail(pairs, k + ".self_pairs", "must be a list of [link, link] pairs");
       for (size_t i = 0; i < pairs.size(); ++i) {
@@ -574,8 +599,10 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
   if (const YAML::Node s = root["solver"]) {
     const std::string k = "solver";
     r.Keys(s, k, {"max_iterations", "function_tolerance", "gradient_tolerance",
-                  "parameter_tolerance", "initial_trust_region_radius", "linear_solver"});
+                  "parameter_tolerance", "initial_trust_region_radius", "linear_solver",
+                  "accept_early_stop"});
     SolverSpec& o = spec.solver;
+    if (s["accept_early_stop"]) o.accept_early_stop = r.Bool(s["accept_early_stop"], k + ".accept_early_stop");
     if (s["max_iterations"]) o.max_iterations = r.Integer(s["max_iterations"], k + ".max_iterations");
     if (s["function_tolerance"]) {
       o.function_tolerance = r.Number(s["function_tolerance"], k + ".function_tolerance");
@@ -652,6 +679,9 @@ LoadedProblem LoadProblemFromString(const std::string& yaml_text, const std::str
   const Reader reader(source, overridden);
 
   LoadedProblem loaded;
+  loaded.source = source;
+  loaded.yaml_text = yaml_text;
+  loaded.overrides = overrides;
   try {
     loaded.spec = Parse(reader, root, base_dir);
   } catch (const YAML::Exception& e) {  // conversions are checked above; this is a safety net
@@ -671,6 +701,23 @@ LoadedProblem LoadProblemFromString(const std::string& yaml_text, const std::str
     reader.Fail(Reader::Find(root, e.key()), e.key(), e.message());
   }
   return loaded;
+}
+
+Error LocateError(const LoadedProblem& problem, const Error& error) {
+  if (!error.file().empty() || error.key().empty() || problem.source.empty()) return error;
+  try {
+    YAML::Node root = YAML::Load(problem.yaml_text);
+    std::vector<std::string> overridden;
+    for (const std::string& assignment : problem.overrides) {
+      ApplyOverride(root, assignment, &overridden);
+    }
+    Reader(problem.source, overridden).Fail(Reader::Find(root, error.key()), error.key(),
+                                            error.message());
+  } catch (const Error& located) {
+    return located;
+  } catch (const YAML::Exception&) {
+  }
+  return Error(error.message(), problem.source, error.key());
 }
 
 LoadedProblem LoadProblem(const std::string& yaml_path, const std::vector<std::string>& overrides) {

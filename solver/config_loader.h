@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/error.h"
 #include "kinematics/robot_model.h"
 #include "solver/problem_spec.h"
 
@@ -17,7 +18,15 @@ namespace manipopt {
 struct LoadedProblem {
   ProblemSpec spec;
   std::shared_ptr<const RobotModel> robot;
+  /// Where the spec came from, so that an error found later (e.g. while planning: no inverse-
+  /// kinematics solution for goal.end_effector) can name the file and line of its key.
+  std::string source, yaml_text;
+  std::vector<std::string> overrides;
 };
+
+/// \brief `error` with the config file and the line of its key filled in, when it names a key
+/// of this config but no file (errors the planner raises); otherwise `error` unchanged.
+Error LocateError(const LoadedProblem& problem, const Error& error);
 
 /// \brief Reads, overrides, parses, loads the robot and validates.
 /// \param[in] overrides "key.path=value" strings (the CLI's --set), applied before parsing;

@@ -1,7 +1,10 @@
 // Output writers.
 #include "solver/output_writers.h"
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -39,8 +42,11 @@ double RoundUp(double v) {
 }
 
 // One panel of the SVG: two series against time, from 0 (or below, for negative values).
-void Panel(std::ostream& out, double top, const std::string& label, const std::vector<double>& t,
-           const std::vector<double>& initial, const std::vector<double>& optimized) {
+// One panel: the initial series against its own times, the optimised one against its own (a
+// retimed optimum is longer than the initial trajectory); the time axis spans both.
+void Panel(std::ostream& out, double top, const std::string& label,
+           const std::vector<double>& initial_times, const std::vector<double>& initial,
+           const std::vector<double>& optimized_times, const std::vector<double>& optimized) {
   constexpr double kLeft = 80, kWidth = 620, kHeight = 200;
   double y_max = 0.0, y_min = 0.0;
   for (const auto* series : {&initial, &optimized}) {
@@ -52,7 +58,15 @@ void Panel(std::ostream& out, double top, const std::string& label, const std::v
   }
   y_max = y_max > 0.0 ? RoundUp(y_max) : (y_min < 0.0 ? 0.0 : 1.0);
   if (y_min < 0.0) y_min = -RoundUp(-y_min);
-  const double t0 = t.front(), t1 = std::max(t.back(), t0 + 1e-9);
+  double t0 = 0.0, t1 = 0.0;
+  bool any = false;
+  for (const auto* times : {&initial_times, &optimized_times}) {
+    if (times->empty()) continue;
+    t0 = any ? std::min(t0, times->front()) : times->front();
+    t1 = any ? std::max(t1, times->back()) : times->back();
+    any = true;
+  }
+  t1 = std::max(t1, t0 + 1e-9);
   auto x = [&](double time) { return kLeft + kWidth * (time - t0) / (t1 - t0); };
   auto y = [&](double v) {
     const double clamped = std::isfinite(v) ? std::clamp(v, y_min, y_max) : 0.0;
@@ -77,13 +91,15 @@ void Panel(std::ostream& out, double top, const std::string& label, const std::v
       << top + kHeight / 2 << ")'>" << label << "</text>\n";
   out << "<text x='" << kLeft + kWidth / 2 << "' y='" << top + kHeight + 32
       << "' font-size='12' text-anchor='middle'>time [s]</text>\n";
-  auto polyline = [&](const std::vector<double>& values, const char* style) {
+  auto polyline = [&](const std::vector<double>& times, const std::vector<double>& values,
+                      const char* style) {
     out << "<polyline fill='none' " << style << " points='";
-    for (size_t k = 0; k < values.size(); ++k) out << x(t[k]) << "," << y(values[k]) << " ";
+    const size_t count = std::min(times.size(), values.size());
+    for (size_t k = 0; k < count; ++k) out << x(times[k]) << "," << y(values[k]) << " ";
     out << "'/>\n";
   };
-  polyline(initial, "stroke='#d62728' stroke-width='1.5' stroke-dasharray='6 4'");
-  polyline(optimized, "stroke='#1f77b4' stroke-width='2'");
+  polyline(initial_times, initial, "stroke='#d62728' stroke-width='1.5' stroke-dasharray='6 4'");
+  polyline(optimized_times, optimized, "stroke='#1f77b4' stroke-width='2'");
 }
 
 
@@ -150,7 +166,8 @@ void WriteReportJson(const Report& r, std::ostream& out) {
   json.Key("retime_factor").Value(r.retime_factor);
   json.Key("timing_ms").BeginObject();
   json.Key("init").Value(r.timing_ms.init).Key("build").Value(r.timing_ms.build);
-  json.Key("solve").Value(r.timing_ms.solve).Key("total").Value(r.timing_ms.total);
+  json.Key("solve").Value(r.timing_ms.solve).Key("check").Value(r.timing_ms.check);
+  json.Key("report").Value(r.timing_ms.report).Key("total").Value(r.timing_ms.total);
   json.EndObject();
   json.Key("manipulability").BeginObject();
   WriteStatistic(json, "initial", r.manipulability_initial);
@@ -166,6 +183,8 @@ void WriteReportJson(const Report& r, std::ostream& out) {
   json.Key("max_joint_speed").Value(r.max_joint_speed);
   json.Key("start_error").Value(r.start_error);
   json.Key("goal_error").Value(r.goal_error);
+  json.Key("start_velocity_error").Value(r.start_velocity_error);
+  json.Key("goal_velocity_error").Value(r.goal_velocity_error);
   json.Key("tip_error").Value(r.tip_error);
   // null where a 1 cm/s tip motion along x is impossible (J has lost that direction).
   json.Key("max_joint_speed_for_tip_cm_per_s").BeginObject();
@@ -211,9 +230,11 @@ void WriteManipulabilitySvg(const PlanResult& result, const std::string& title, 
       << "' font-family='sans-serif'>\n<rect width='760' height='" << height
       << "' fill='white'/>\n";
   out << "<text x='390' y='24' font-size='15' text-anchor='middle'>" << XmlEscape(title) << "</text>\n";
-  Panel(out, 50, "manipulability m", a.times, a.manipulability, b.manipulability);
-  Panel(out, 320, "smallest singular value", a.times, a.sigma_min, b.sigma_min);
-  if (clearance) Panel(out, 590, "least clearance [m]", a.times, a.clearance, b.clearance);
+  Panel(out, 50, "manipulability m", a.times, a.manipulability, b.times, b.manipulability);
+  Panel(out, 320, "smallest singular value", a.times, a.sigma_min, b.times, b.sigma_min);
+  if (clearance) {
+    Panel(out, 590, "least clearance [m]", a.times, a.clearance, b.times, b.clearance);
+  }
   // Legend.
   const int legend = height - 34;
   out << "<line x1='480' x2='510' y1='" << legend << "' y2='" << legend
@@ -223,17 +244,43 @@ void WriteManipulabilitySvg(const PlanResult& result, const std::string& title, 
       << legend + 4 << "' font-size='12'>optimised</text>\n</svg>\n";
 }
 
+namespace {
+
+// "<path>.tmp.<pid>.<counter>": unique per process and call, in the target's folder (a rename
+// across file systems would not be atomic).
+std::string UniqueTemporaryPath(const std::string& path) {
+  static std::atomic<unsigned> counter{0};
+  return path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
+}
+
+}  // namespace
+
 void WriteOutputs(const PlanResult& result, const RobotModel& robot, const std::string& title,
                   const std::string& directory) {
   std::error_code error;
   std::filesystem::create_directories(directory, error);
   if (error) throw Error("cannot create output folder: " + error.message(), directory, "--out");
+  // Each file is written whole to a temporary file in the same folder and renamed over the
+  // old one (atomic on POSIX): a reader, a concurrent run or a full disk never sees half a file.
   auto write = [&](const std::string& name, auto writer) {
     const std::string path = directory + "/" + name;
-    std::ofstream out(path);
-    if (!out) throw Error("cannot write file", path, "--out");
-    writer(out);
-    if (!out) throw Error("cannot write file", path, "--out");
+    const std::string temporary = UniqueTemporaryPath(path);
+    {
+      std::ofstream out(temporary, std::ios::binary);
+      if (out) writer(out);
+      out.flush();
+      if (!out) {
+        out.close();
+        std::filesystem::remove(temporary, error);
+        throw Error("cannot write file", path, "--out");
+      }
+    }
+    std::filesystem::rename(temporary, path, error);
+    if (error) {
+      std::error_code ignored;
+      std::filesystem::remove(temporary, ignored);
+      throw Error("cannot write file: " + error.message(), path, "--out");
+    }
   };
   write("trajectory.csv", [&](std::ostream& o) { WriteTrajectoryCsv(result.optimized_samples, robot, o); });
   write("trajectory.json", [&](std::ostream& o) { WriteTrajectoryJson(result.optimized_samples, robot, o); });

@@ -5,8 +5,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 
 #include <ceres/solver.h>
+#include <glog/logging.h>
 
 #include "core/error.h"
 #include "kinematics/inverse_kinematics.h"
@@ -16,6 +18,7 @@
 #include "solver/baselines/run_baseline.h"
 #include "solver/collision_check.h"
 #include "solver/problem_builder.h"
+#include "solver/result_evaluation.h"
 #include "solver/sampling_planner.h"
 
 namespace manipopt {
@@ -48,14 +51,19 @@ ceres::LinearSolverType ChooseLinearSolver(SolverSpec::LinearSolver choice, int 
 
 constexpr double kMinLmDiagonal = 1e4;
 
+// Re-solving for a missed tip goal: each round divides the end-effector covariance by this,
+// down to the smallest covariance a config may give.
+constexpr double kTipStiffening = 100.0;
+constexpr double kMinTipCovariance = 1e-15;
+
+double TipDistance(const RobotModel& robot, const Eigen::VectorXd& q, const Eigen::Vector3d& goal) {
+  KinematicsData data(robot);
+  ComputeForwardKinematics(robot, q, &data);
+  return (data.tip_pose.translation() - goal).norm();
+}
+
 // 1 cm/s along base x, no rotation: the paper's Fig. 4 singularity example.
 const Twist kTipTwist = (Twist() << 0.01, 0, 0, 0, 0, 0).finished();
-
-double MaxOf(const std::vector<double>& values) {
-  double m = 0.0;
-  for (double v : values) m = std::max(m, v);
-  return m;
-}
 
 // Where m vanishes to second order (two singular values at once, or two singularities sharing
 // one singular direction, as the UR10's straight elbow with wrist 2 at 0), ∇m = 0: the log
@@ -86,8 +94,6 @@ ProblemSpec ReachingSpec(const ProblemSpec& spec, const Eigen::VectorXd& goal_co
   resolved.goal.reach = false;
   resolved.goal.fixed = false;
   resolved.goal.position = goal_configuration;
-  // The "zero final velocity": the tip arrives at rest, exactly (unless asked free).
-  resolved.goal.velocity_fixed = !spec.goal.velocity_free;
   resolved.end_effector.enabled = true;
   resolved.end_effector.position = spec.goal.end_effector;
   resolved.end_effector.index = -1;
@@ -185,6 +191,12 @@ ceres::Solver::Options MakeSolverOptions(const SolverSpec& solver, int num_param
   return options;
 }
 
+void SilenceBackendLogging() {
+  FLAGS_minloglevel = google::GLOG_FATAL;
+  FLAGS_stderrthreshold = google::GLOG_FATAL;
+  FLAGS_logtostderr = false;
+}
+
 double AutoDuration(const ProblemSpec& spec, const RobotModel& robot) {
   double duration = kAutoDurationMin;
   for (int j = 0; j < robot.num_joints(); ++j) {
@@ -202,27 +214,7 @@ double AutoDuration(const ProblemSpec& spec, const RobotModel& robot) {
 
 double SpeedLimitOvershoot(const Trajectory& trajectory, const ProblemSpec& spec,
                            const RobotModel& robot) {
-  // Exact, not sampled: on an interval the Hermite velocity is the quadratic
-  // v(s) = v0 + B·s + A·s², s ∈ [0, 1], with d = (q1 − q0)/Δ, B = 6d − 4v0 − 2v1,
-  // A = 3(v0 + v1) − 6d; its extremes are at the ends or at s* = −B/(2A).
-  double ratio = 0.0;
-  const std::vector<double>& times = trajectory.times();
-  for (size_t i = 0; i + 1 < times.size(); ++i) {
-    const double dt = times[i + 1] - times[i];
-    const Eigen::VectorXd& q0 = trajectory.positions()[i];
-    const Eigen::VectorXd& q1 = trajectory.positions()[i + 1];
-    const Eigen::VectorXd& v0 = trajectory.velocities()[i];
-    const Eigen::VectorXd& v1 = trajectory.velocities()[i + 1];
-    for (int j = 0; j < robot.num_joints(); ++j) {
-      const double d = (q1[j] - q0[j]) / dt;
-      const double b = 6 * d - 4 * v0[j] - 2 * v1[j], a = 3 * (v0[j] + v1[j]) - 6 * d;
-      double peak = std::max(std::abs(v0[j]), std::abs(v1[j]));
-      const double s = a != 0.0 ? -b / (2 * a) : -1.0;
-      if (s > 0.0 && s < 1.0) peak = std::max(peak, std::abs(v0[j] + s * (b + s * a)));
-      ratio = std::max(ratio, peak / spec.MaxVelocity(robot, j));
-    }
-  }
-  return ratio;
+  return ComputeLimitExtrema(trajectory, spec, robot).max_speed_ratio;
 }
 
 Trajectory Stretched(const Trajectory& trajectory, double factor) {
@@ -277,6 +269,7 @@ bool Report::all_requirements_met() const {
 
 Planner::Planner(ProblemSpec spec, std::shared_ptr<const RobotModel> robot)
     : spec_(std::move(spec)), robot_(std::move(robot)) {
+  if (!robot_) throw Error("the planner needs a robot model, got a null pointer", "", "robot");
   spec_.Validate(*robot_);
 }
 
@@ -302,7 +295,6 @@ PlanResult Planner::Solve(const Trajectory* warm_start) const {
     return PlanWithBaseline(spec_, *robot_);
   }
   const Clock::time_point start = Clock::now();
-  const int n = robot_->num_joints();
   PlanResult result;
   Report& report = result.report;
   // Reaching a tip position: choose the goal configuration first (a warm start brings its own);
@@ -346,149 +338,64 @@ PlanResult Planner::Solve(const Trajectory* warm_start) const {
     report.warnings = StuckAtSingularityWarnings(result.initial, *robot_, spec.manipulability.rows);
   }
 
-  ProblemBuilder builder(spec, robot_, report.m_max);
-  builder.Build(result.initial);
-  const Clock::time_point built = Clock::now();
-
-  const ceres::Solver::Options options =
-      MakeSolverOptions(spec.solver, builder.num_parameters());
+  // A tip goal is a request, not a preference: if the weights of the other factors pull the tip
+  // off it, the end-effector factor is stiffened ×kTipStiffening and the solve resumed from
+  // where it stopped, until the tip is within half the tolerance (or the weight is at its
+  // bound). The report counts every iteration.
+  ProblemSpec solve_spec = spec;
+  std::unique_ptr<ProblemBuilder> builder;
+  Trajectory start_from = result.initial;
+  ceres::Solver::Options options;
   ceres::Solver::Summary summary;
-  std::string invalid;
-  if (!options.IsValid(&invalid)) {
-    report.status = "failed";
-    report.termination = "invalid solver options: " + invalid;
-  } else {
-    ceres::Solve(options, &builder.problem(), &summary);
+  bool options_valid = true;
+  Clock::time_point built = Clock::now();
+  for (int round = 0;; ++round) {
+    builder = std::make_unique<ProblemBuilder>(solve_spec, robot_, report.m_max);
+    builder->Build(start_from);
+    if (round == 0) built = Clock::now();
+    options = MakeSolverOptions(solve_spec.solver, builder->num_parameters());
+    std::string invalid;
+    options_valid = options.IsValid(&invalid);
+    if (!options_valid) {
+      report.termination = "invalid solver options: " + invalid;
+      break;
+    }
+    ceres::Solve(options, &builder->problem(), &summary);
     report.termination = std::string(ceres::TerminationTypeToString(summary.termination_type)) +
                          ": " + summary.message;
+    report.iterations += std::max(0, static_cast<int>(summary.iterations.size()) - 1);
+    if (!solve_spec.end_effector.enabled || !summary.IsSolutionUsable()) break;
+    const Trajectory current = builder->CurrentTrajectory();
+    const double miss = TipDistance(*robot_, current.positions()[solve_spec.EndEffectorIndex()],
+                                    solve_spec.end_effector.position);
+    const double stiffer = solve_spec.end_effector.covariance / kTipStiffening;
+    if (!(miss > 0.5 * solve_spec.requirements.tip_tolerance) || stiffer < kMinTipCovariance) break;
+    report.warnings.push_back(Format("the tip ended %.3g m from its goal at end-effector "
+                                     "covariance %.3g; re-solved with the goal stiffened",
+                                     miss, solve_spec.end_effector.covariance));
+    solve_spec.end_effector.covariance = stiffer;
+    start_from = current;
   }
+  ProblemBuilder& final_builder = *builder;
   const Clock::time_point solved = Clock::now();
-  report.iterations = static_cast<int>(summary.iterations.size()) - 1;
-  if (report.iterations < 0) report.iterations = 0;
   report.linear_solver = ceres::LinearSolverTypeToString(options.linear_solver_type);
 
-  result.optimized = builder.CurrentTrajectory();
-  report.factor_costs = builder.FactorCosts();
-  if (spec.limits.velocity && spec.limits.retime) {
-    const double factor = SpeedLimitOvershoot(result.optimized, spec, *robot_) / kRetimeTarget;
-    const double stretched = factor * spec.trajectory.duration;
-    report.retime_factor = 1.0;
-    if (factor > 1.0 && stretched / spec.output.dt <= 2e5) {
-      report.retime_factor = factor;
-      result.optimized = Stretched(result.optimized, factor);
-      report.duration = result.optimized.end_time();
-      report.warnings.push_back(
-          Format("the optimum overshot a speed limit by a factor %.6g; its time was stretched "
-                 "by that factor to T = %.6g s (limits.retime)",
-                 factor, report.duration));
-    } else if (factor > 1.0 || std::isnan(factor)) {
-      // Not stretched into a huge (or undefined) duration: velocity_limits reports the excess.
-      report.warnings.push_back(Format("the optimum overshoots a speed limit by a factor %.6g, "
-                                       "beyond what retiming stretches (200000 output samples)",
-                                       factor));
-    }
-  }
-
-  // Figures over dense samples of both trajectories.
-  const double dt = spec.output.dt;
-  result.initial_samples = SampleDensely(result.initial, *robot_, spec.manipulability.rows, dt);
-  result.optimized_samples = SampleDensely(result.optimized, *robot_, spec.manipulability.rows, dt);
-  const DenseSamples& opt = result.optimized_samples;
-  report.manipulability_initial = Summarise(result.initial_samples.manipulability);
-  report.manipulability_optimized = Summarise(opt.manipulability);
-  report.sigma_min_initial = Summarise(result.initial_samples.sigma_min);
-  report.sigma_min_optimized = Summarise(opt.sigma_min);
-  const Eigen::MatrixXd qc = spec.QcMatrix(n);
-  report.smoothness_initial = result.initial.SmoothnessCost(qc);
-  report.smoothness_optimized = result.optimized.SmoothnessCost(qc);
-
-  bool finite = true;
-  double position_excess = 0.0, velocity_excess = 0.0;
-  std::string position_where, velocity_where;
-  for (size_t k = 0; k < opt.times.size(); ++k) {
-    finite = finite && opt.positions[k].allFinite() && opt.velocities[k].allFinite();
-    for (int j = 0; j < n; ++j) {
-      const Joint& joint = robot_->joints()[j];
-      const double speed = std::abs(opt.velocities[k][j]);
-      report.max_joint_speed = std::max(report.max_joint_speed, speed);
-      const double v_max = spec.MaxVelocity(*robot_, j);
-      const double q = opt.positions[k][j];
-      const double over = std::max(joint.lower - q, q - joint.upper);
-      if (over > position_excess) {
-        position_excess = over;
-        position_where = joint.name + Format(" at t = %.3f s", opt.times[k]);
-      }
-      if (speed - v_max > velocity_excess) {
-        velocity_excess = speed - v_max;
-        velocity_where = joint.name + Format(" at t = %.3f s", opt.times[k]);
-      }
-    }
-  }
-  report.start_error = (opt.positions.front() - spec.start.position).lpNorm<Eigen::Infinity>();
-  report.goal_error = (opt.positions.back() - spec.goal.position).lpNorm<Eigen::Infinity>();
-
-  report.tip_speed_joint_initial = MaxOf(result.initial_samples.joint_speed_for_tip);
-  report.tip_speed_joint_optimized = MaxOf(opt.joint_speed_for_tip);
-
-  ClearanceCheck clearance;
-  if (spec.CollisionActive()) {
-    const CollisionScene scene = MakeCollisionScene(spec, *robot_);
-    const double step = spec.collision.check_step;
-    const ClearanceCheck initial = CheckClearance(result.initial, *robot_, scene,
-                                                  result.initial_samples.times, step);
-    clearance = CheckClearance(result.optimized, *robot_, scene, opt.times, step);
-    result.initial_samples.clearance = initial.at_times;
-    result.optimized_samples.clearance = clearance.at_times;
-    report.collision_checked = true;
-    report.min_clearance_initial = initial.min_clearance;
-    report.min_clearance_optimized = clearance.min_clearance;
-    report.min_clearance_where = clearance.body + " to " + clearance.obstacle +
-                                 Format(" at t = %.3f s", clearance.time);
-    report.collision_samples = clearance.samples;
-  }
-
-  const double boundary = spec.requirements.boundary_tolerance;
-  const double limit = spec.requirements.limit_tolerance;
-  const bool usable = summary.IsSolutionUsable() && finite;
-  report.requirements = {
-      {"solver_usable", usable, report.termination},
-      // A boundary held with fixed: false is a soft prior the user chose: not a requirement.
-      {"start_kept", !spec.start.fixed || report.start_error <= boundary,
-       Format("max |q(0) - start| = %.3g (tolerance %.3g)", report.start_error, boundary)},
-      {"goal_kept", !spec.goal.fixed || report.goal_error <= boundary,
-       Format("max |q(T) - goal| = %.3g (tolerance %.3g)", report.goal_error, boundary)},
-      {"position_limits", position_excess <= limit,
-       position_excess > 0 ? Format("exceeded by %.3g", position_excess) + " (" + position_where + ")"
-                           : "within limits"},
-      {"velocity_limits", velocity_excess <= limit,
-       velocity_excess > 0 ? Format("exceeded by %.3g", velocity_excess) + " (" + velocity_where + ")"
-                           : "within limits"},
-  };
-  if (spec.initialization.kind == InitializationSpec::Kind::kPlanner) {
-    report.requirements.push_back(initial_path);
-  }
-  if (report.collision_checked) {
-    const double needed = spec.requirements.min_clearance;
-    report.requirements.push_back(
-        {"collision_free", clearance.min_clearance >= needed,
-         Format("least clearance %.3g m", clearance.min_clearance, 0) + " (" +
-             report.min_clearance_where + Format("; required %.3g m)", needed)});
-  }
-  if (spec.end_effector.enabled) {
-    KinematicsData data(*robot_);
-    ComputeForwardKinematics(*robot_, result.optimized.positions()[spec.EndEffectorIndex()], &data);
-    report.tip_error = (data.tip_pose.translation() - spec.end_effector.position).norm();
-    const double tolerance = spec.requirements.tip_tolerance;
-    report.requirements.push_back(
-        {"end_effector_reached", report.tip_error <= tolerance,
-         Format("tip %.3g m from the goal (tolerance %.3g m)", report.tip_error, tolerance)});
-  }
-  report.status = !usable ? "failed" : report.all_requirements_met() ? "solved"
-                                                                     : "requirements_not_met";
+  result.optimized = final_builder.CurrentTrajectory();
+  report.factor_costs = final_builder.FactorCosts();
+  RunOutcome outcome;
+  outcome.usable = summary.IsSolutionUsable() && options_valid;
+  outcome.converged = summary.termination_type == ceres::CONVERGENCE;
+  outcome.termination = report.termination;
+  outcome.tip_goal = spec.end_effector.enabled;
+  outcome.tip_target = spec.end_effector.position;
+  outcome.tip_state = spec.EndEffectorIndex();
+  outcome.initial_path_asked = spec.initialization.kind == InitializationSpec::Kind::kPlanner;
+  outcome.initial_path = initial_path;
+  EvaluateResult(spec, *robot_, outcome, &result);
   report.timing_ms.init = Milliseconds(start, initialised);
   report.timing_ms.build = Milliseconds(initialised, built);
   report.timing_ms.solve = Milliseconds(built, solved);
-  report.timing_ms.total = Milliseconds(start, solved);
+  report.timing_ms.total = Milliseconds(start, Clock::now());
   return result;
 }
 

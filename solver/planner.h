@@ -77,7 +77,9 @@ struct Requirement {
 };
 
 struct Report {
-  std::string status;       ///< "solved", "requirements_not_met" or "failed"
+  /// "solved" (every requirement met), "not_converged" (every one but `converged`: the solver
+  /// stopped at a limit), "requirements_not_met" or "failed" (no usable solution).
+  std::string status;
   int iterations = 0;
   std::string termination;  ///< Ceres' termination type and message
   std::string linear_solver;
@@ -86,15 +88,19 @@ struct Report {
   /// limits.retime: the factor the optimum's time was stretched by (1: it was within the speed
   /// limits; 0: retiming off).
   double retime_factor = 0.0;
+  /// Wall time [ms] of each phase: initialisation, building the problem, solving, the dense
+  /// collision checks, the report's figures (dense sampling, limits); total is all of the plan.
   struct {
-    double init = 0, build = 0, solve = 0, total = 0;
+    double init = 0, build = 0, solve = 0, check = 0, report = 0, total = 0;
   } timing_ms;
   Statistic manipulability_initial, manipulability_optimized;
   Statistic sigma_min_initial, sigma_min_optimized;
   double smoothness_initial = 0.0, smoothness_optimized = 0.0;
-  double max_joint_speed = 0.0;  ///< max |θ̇_j| over the dense samples and joints
+  double max_joint_speed = 0.0;  ///< max |θ̇_j| over the continuous trajectory and joints
   double start_error = 0.0;      ///< max |θ(0) − start| over joints
   double goal_error = 0.0;       ///< max |θ(T) − goal| over joints
+  double start_velocity_error = 0.0;  ///< max |θ̇(0) − start velocity| over joints
+  double goal_velocity_error = 0.0;   ///< max |θ̇(T) − goal velocity| over joints
   double tip_error = 0.0;        ///< tip distance to end_effector.position [m] (if enabled)
   /// max over time of ‖J⁺ẋ‖∞ for ẋ = 1 cm/s along x (the paper's singularity example).
   double tip_speed_joint_initial = 0.0, tip_speed_joint_optimized = 0.0;
@@ -122,9 +128,15 @@ struct PlanResult {
   Report report;
 };
 
+/// \brief Keeps the backends' own logging (Ceres through glog) off stderr: only fatal messages
+/// pass. Process-wide (glog's flags are); the CLI and the benchmark harness call it at start-up,
+/// an embedding application decides for itself.
+void SilenceBackendLogging();
+
 class Planner {
  public:
   /// \param[in] spec a spec that passed spec.Validate(*robot) (the constructor checks again).
+  /// Throws manipopt::Error for a null robot or a spec that fails Validate.
   Planner(ProblemSpec spec, std::shared_ptr<const RobotModel> robot);
 
   PlanResult Plan() const;

@@ -6,6 +6,8 @@
 
 #include <ceres/manifold.h>
 
+#include "core/error.h"
+
 #include "factors/end_effector_factor.h"
 #include "factors/gp_prior_factor.h"
 #include "factors/limit_factors.h"
@@ -37,9 +39,38 @@ Trajectory Polyline(const std::vector<Eigen::VectorXd>& points,
   return Trajectory(times, positions, velocities);
 }
 
+void RequireGoalConfiguration(const ProblemSpec& spec, const char* who) {
+  if (spec.goal.reach) {
+    throw Error(std::string(who) + " needs a goal configuration: goal.end_effector is resolved "
+                "to one by Planner::Plan (inverse kinematics), so plan through the Planner",
+                "", "goal.end_effector");
+  }
+  const Eigen::Index n = spec.start.position.size();
+  if (n == 0 || spec.goal.position.size() != n) {
+    throw Error(std::string(who) + ": start.position and goal.position need the same number of "
+                "values (one per joint)", "", "goal.position");
+  }
+  if (!spec.start.position.allFinite() || !spec.goal.position.allFinite()) {
+    throw Error(std::string(who) + ": start and goal positions must be finite", "", "start.position");
+  }
+  if (spec.trajectory.support_states < 2) {
+    throw Error(std::string(who) + " needs at least two support states", "",
+                "trajectory.support_states");
+  }
+  if (spec.initialization.kind == InitializationSpec::Kind::kWaypoints) {
+    for (const Eigen::VectorXd& w : spec.initialization.waypoints) {
+      if (w.size() != n) {
+        throw Error(std::string(who) + ": every waypoint needs one value per joint", "",
+                    "initialization.waypoints");
+      }
+    }
+  }
+}
+
 }  // namespace
 
 Trajectory InitialTrajectory(const ProblemSpec& spec) {
+  RequireGoalConfiguration(spec, "InitialTrajectory");
   // Piecewise linear in joint space through start, waypoints, goal, equal time per segment.
   std::vector<Eigen::VectorXd> points = {spec.start.position};
   if (spec.initialization.kind == InitializationSpec::Kind::kWaypoints) {
@@ -70,7 +101,15 @@ Trajectory TrajectoryAlongPath(const std::vector<Eigen::VectorXd>& points, int s
 
 ProblemBuilder::ProblemBuilder(const ProblemSpec& spec, std::shared_ptr<const RobotModel> robot,
                                double m_max)
-    : spec_(spec), robot_(std::move(robot)), m_max_(m_max) {}
+    : spec_(spec), robot_(std::move(robot)), m_max_(m_max) {
+  if (!robot_) throw Error("ProblemBuilder needs a robot model, got a null pointer", "", "robot");
+  RequireGoalConfiguration(spec_, "ProblemBuilder");
+  // Everything Build indexes or sizes by: a spec that passed Validate(robot) has it all.
+  spec_.Validate(*robot_);
+  if (!(m_max_ > 0.0) || !std::isfinite(m_max_)) {
+    throw Error("ProblemBuilder needs a finite m_max > 0", "", "manipulability.m_max");
+  }
+}
 
 int ProblemBuilder::num_parameters() const {
   return static_cast<int>(states_.size()) * 2 * robot_->num_joints();
@@ -90,6 +129,11 @@ void ProblemBuilder::Add(const std::string& group, ceres::CostFunction* cost, in
 void ProblemBuilder::Build(const Trajectory& initial) {
   const int n = robot_->num_joints();
   const int count = initial.num_support_states();
+  if (initial.num_joints() != n || count != spec_.trajectory.support_states) {
+    throw Error("the initial trajectory needs " + std::to_string(spec_.trajectory.support_states) +
+                    " support states of " + std::to_string(n) + " joints",
+                "", "initial");
+  }
   times_ = initial.times();
   states_.assign(count, std::vector<double>(2 * n));
   for (int i = 0; i < count; ++i) {
@@ -115,7 +159,8 @@ void ProblemBuilder::Build(const Trajectory& initial) {
     mean.head(n) = b.position;
     mean.tail(n) = b.velocity.size() ? b.velocity : Eigen::VectorXd::Zero(n);
     sigma.head(n).setConstant(b.fixed ? INFINITY : std::sqrt(b.covariance));
-    const bool velocity_prior = !b.velocity_free && !b.velocity_fixed;
+    const bool velocity_prior = b.velocity_hold == BoundarySpec::VelocityHold::kPrior;
+    const bool velocity_held = b.velocity_hold == BoundarySpec::VelocityHold::kExact;
     sigma.tail(n).setConstant(velocity_prior ? std::sqrt(b.velocity_covariance) : INFINITY);
     // Held components are set to their values and kept constant by a SubsetManifold.
     std::vector<int> constant;
@@ -123,7 +168,7 @@ void ProblemBuilder::Build(const Trajectory& initial) {
       Eigen::Map<Eigen::VectorXd>(states_[index].data(), n) = b.position;
       for (int j = 0; j < n; ++j) constant.push_back(j);
     }
-    if (b.velocity_fixed) {
+    if (velocity_held) {
       Eigen::Map<Eigen::VectorXd>(states_[index].data() + n, n) = mean.tail(n);
       for (int j = 0; j < n; ++j) constant.push_back(n + j);
     }

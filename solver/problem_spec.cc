@@ -1,9 +1,11 @@
 // ProblemSpec::Validate: one place for every semantic check, with the key path of each.
 #include "solver/problem_spec.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <unordered_set>
 
 #include <Eigen/Cholesky>
 
@@ -38,11 +40,21 @@ void RequireJointVector(const Eigen::VectorXd& v, int n, const std::string& key)
   Require(v.allFinite(), key, "values must be finite");
 }
 
+void RequireMagnitude(const Eigen::VectorXd& v, double bound, const std::string& key) {
+  char text[96];
+  std::snprintf(text, sizeof(text), "values must be at most %g in magnitude", bound);
+  Require(v.size() == 0 || v.cwiseAbs().maxCoeff() <= bound, key, text);
+}
+
+// Joint positions beyond this are no configuration (rad or m), speeds beyond it no motion.
+constexpr double kMaxJointValue = 1e4;
+constexpr double kMaxJointSpeed = 1e6;
+
 void ValidateBoundary(const BoundarySpec& b, int n, const std::string& key) {
-  Require(!(b.velocity_free && b.velocity_fixed), key + ".velocity_fixed",
-          "contradicts velocity: free");
   RequireJointVector(b.position, n, key + ".position");
+  RequireMagnitude(b.position, kMaxJointValue, key + ".position");
   if (b.velocity.size() > 0) RequireJointVector(b.velocity, n, key + ".velocity");
+  RequireMagnitude(b.velocity, kMaxJointSpeed, key + ".velocity");
   RequireCovariance(b.covariance, key + ".covariance");
   RequireCovariance(b.velocity_covariance, key + ".velocity_covariance");
 }
@@ -108,8 +120,6 @@ void ProblemSpec::Validate(const RobotModel& robot) const {
     Require(goal.end_effector.allFinite(), "goal.end_effector", "values must be finite");
     RequireCovariance(goal.end_effector_covariance, "goal.end_effector_covariance");
     if (goal.velocity.size() > 0) RequireJointVector(goal.velocity, n, "goal.velocity");
-    Require(!(goal.velocity_free && goal.velocity_fixed), "goal.velocity_fixed",
-            "contradicts velocity: free");
     RequireCovariance(goal.covariance, "goal.covariance");
     RequireCovariance(goal.velocity_covariance, "goal.velocity_covariance");
     Require(!end_effector.enabled, "end_effector",
@@ -179,14 +189,13 @@ void ProblemSpec::Validate(const RobotModel& robot) const {
     }
   }
 
+  std::unordered_set<std::string> obstacle_names;  // a set: linear in the number of obstacles
   for (size_t i = 0; i < obstacles.size(); ++i) {
     const std::string key = "obstacles." + std::to_string(i);
     ValidateShape(obstacles[i].shape, key);
     ValidatePose(obstacles[i].pose, key);
-    for (size_t k = 0; k < i; ++k) {
-      Require(obstacles[k].name != obstacles[i].name, key + ".name",
-              "'" + obstacles[i].name + "' names an earlier obstacle too");
-    }
+    Require(obstacle_names.insert(obstacles[i].name).second, key + ".name",
+            "'" + obstacles[i].name + "' names an earlier obstacle too");
   }
   RequireInRange(collision.epsilon, 0.0, 10.0, "collision.epsilon");
   RequireCovariance(collision.covariance, "collision.covariance");
@@ -219,9 +228,29 @@ void ProblemSpec::Validate(const RobotModel& robot) const {
                 (joints_apart == 0 ? "one rigid body" : "adjacent (one joint apart)") +
                 ": self-collision pairs must be at least two joints apart");
   }
+  for (size_t i = 0; i < collision.ignore_links.size(); ++i) {
+    const std::string& name = collision.ignore_links[i];
+    Require(robot.LinkIndex(name) >= 0, "collision.ignore_links." + std::to_string(i),
+            "'" + name + "' is not a link of the chain from '" + robot.base_link() + "' to '" +
+                robot.tip_link() + "'");
+  }
   if (CollisionActive() && collision.bodies.empty()) {
-    size_t urdf_bodies = 0;
-    for (const Link& link : robot.links()) urdf_bodies += link.collisions.size();
+    const std::string urdf_name = this->robot.urdf.empty() ? "the URDF" : this->robot.urdf;
+    // A link whose collision geometry gives no body would pass through obstacles unseen: refuse
+    // it unless the user replaces the bodies or opts the link out by name.
+    for (const Link& link : robot.links()) {
+      const std::vector<std::string>& ignored = collision.ignore_links;
+      if (link.skipped_collisions.empty() ||
+          std::find(ignored.begin(), ignored.end(), link.name) != ignored.end()) {
+        continue;
+      }
+      Require(false, "collision.bodies",
+              "link '" + link.name + "' of " + urdf_name + " has collision geometry " +
+                  "that gives no body (" + link.skipped_collisions.front() +
+                  "); give spheres or capsules for the robot in collision.bodies, or leave " +
+                  "the link out with collision.ignore_links: [" + link.name + "]");
+    }
+    size_t urdf_bodies = BodiesFromUrdf(robot, collision.ignore_links).size();
     Require(urdf_bodies > 0, "collision.bodies",
             "collision is on but the URDF gives the chain no collision geometry (spheres, "
             "boxes or cylinders); give bodies here or set collision.enabled: false");
@@ -264,6 +293,8 @@ void ProblemSpec::Validate(const RobotModel& robot) const {
                        "initialization.waypoints." + std::to_string(i));
   }
 
+  ValidateFeasibility(robot);
+
   const ZhangQpOptions& zhang = planner.zhang_qp;
   RequireInRange(zhang.kappa, 0.0, 1e6, "baselines.zhang_qp.kappa");
   RequireInRange(zhang.beta, 1e-6, 1e3, "baselines.zhang_qp.beta");
@@ -292,10 +323,92 @@ void ProblemSpec::Validate(const RobotModel& robot) const {
   RequireInRange(requirements.min_clearance, -10.0, 10.0, "requirements.min_clearance");
 }
 
+void ProblemSpec::ValidateFeasibility(const RobotModel& robot) const {
+  // What the requirements check after solving, checked before it where the input alone decides
+  // it: a start the limits or an obstacle already rule out can only fail.
+  const int n = robot.num_joints();
+  auto within_limits = [&](const Eigen::VectorXd& q, const std::string& key) {
+    for (int j = 0; j < n; ++j) {
+      const Joint& joint = robot.joints()[j];
+      if (!joint.has_position_limits()) continue;
+      const double lower = joint.lower + limits.margin, upper = joint.upper - limits.margin;
+      char text[240];
+      std::snprintf(text, sizeof(text),
+                    "joint '%s' at %.6g is outside its limits [%.6g, %.6g]%s", joint.name.c_str(),
+                    q[j], lower, upper, limits.margin > 0 ? " (moved in by limits.margin)" : "");
+      Require(q[j] >= lower - 1e-12 && q[j] <= upper + 1e-12, key, text);
+    }
+  };
+  auto within_speeds = [&](const BoundarySpec& b, const std::string& key) {
+    if (b.velocity.size() == 0 || b.velocity_hold == BoundarySpec::VelocityHold::kFree) return;
+    for (int j = 0; j < n; ++j) {
+      char text[200];
+      std::snprintf(text, sizeof(text), "joint '%s' at %.6g is above its speed limit %.6g",
+                    robot.joints()[j].name.c_str(), b.velocity[j], MaxVelocity(robot, j));
+      Require(std::abs(b.velocity[j]) <= MaxVelocity(robot, j), key, text);
+    }
+  };
+  within_limits(start.position, "start.position");
+  within_speeds(start, "start.velocity");
+  if (!goal.reach) within_limits(goal.position, "goal.position");
+  within_speeds(goal, "goal.velocity");
+  for (size_t i = 0; i < initialization.waypoints.size(); ++i) {
+    within_limits(initialization.waypoints[i], "initialization.waypoints." + std::to_string(i));
+  }
+  for (size_t i = 0; i < state_priors.size(); ++i) {
+    if (!state_priors[i].mean_from_initial) {
+      within_limits(state_priors[i].position, "state_priors." + std::to_string(i) + ".mean");
+    }
+  }
+  if (!CollisionActive()) return;
+  const CollisionScene scene = MakeCollisionScene(*this, robot);
+  KinematicsData data(robot);
+  std::vector<PairClearance> pairs;
+  auto collision_free = [&](const Eigen::VectorXd& q, const std::string& key) {
+    ComputeForwardKinematics(robot, q, &data);
+    int body = -1, obstacle = -1;
+    const double least = LeastClearance(robot, data, scene.bodies, scene.obstacles, &body,
+                                        &obstacle, CurrentTree(scene));
+    const double needed = requirements.min_clearance;
+    char text[300];
+    if (body >= 0) {
+      std::snprintf(text, sizeof(text),
+                    "is in collision: body '%s' is %.4g m from obstacle '%s' (required: %.4g m)",
+                    scene.bodies[body].name.c_str(), least, scene.obstacles[obstacle].name.c_str(),
+                    needed);
+      Require(least >= needed, key, text);
+    }
+    ComputePairClearances(robot, data, scene.bodies, scene.self_pairs, INFINITY, &pairs);
+    for (size_t k = 0; k < pairs.size(); ++k) {
+      std::snprintf(text, sizeof(text),
+                    "is in self-collision: bodies '%s' and '%s' are %.4g m apart (required: "
+                    "%.4g m)",
+                    scene.bodies[scene.self_pairs[k].first].name.c_str(),
+                    scene.bodies[scene.self_pairs[k].second].name.c_str(), pairs[k].distance,
+                    needed);
+      Require(pairs[k].distance >= needed, key, text);
+    }
+  };
+  collision_free(start.position, "start.position");
+  if (!goal.reach) collision_free(goal.position, "goal.position");
+}
+
+std::vector<std::string> ProblemSpec::Warnings(const RobotModel& robot) const {
+  std::vector<std::string> warnings;
+  for (int j = 0; j < robot.num_joints(); ++j) {
+    if (limits.velocity && std::isinf(MaxVelocity(robot, j))) {
+      warnings.push_back("joint '" + robot.joints()[j].name +
+                         "' has no speed limit (the URDF gives it no <limit>), so nothing bounds "
+                         "its speed; set limits.max_velocity (one value or one per joint)");
+    }
+  }
+  return warnings;
+}
+
 CollisionScene MakeCollisionScene(const ProblemSpec& spec, const RobotModel& robot) {
   CollisionScene scene;
   if (spec.collision.bodies.empty()) {
-    scene.bodies = BodiesFromUrdf(robot);
+    scene.bodies = BodiesFromUrdf(robot, spec.collision.ignore_links);
   } else {
     for (const CollisionBodySpec& b : spec.collision.bodies) {
       scene.bodies.emplace_back(b.name.empty() ? b.link : b.name, robot.LinkIndex(b.link),

@@ -46,11 +46,14 @@ struct BoundarySpec {
   /// Hold the position exactly (the default). Soft priors cannot hold a near-singular start
   /// against the manipulability factors at the paper's Σ_S (docs/config.md explains).
   bool fixed = true;
-  Eigen::VectorXd velocity;  ///< empty: zero
-  bool velocity_free = false;
-  bool velocity_fixed = false;  ///< hold the velocity exactly (e.g. at rest), no prior
+  Eigen::VectorXd velocity;  ///< empty: zero (at rest)
+  /// How the velocity is held: exactly (the default: a controller cannot follow a trajectory
+  /// that leaves or arrives at another speed than asked), by a soft prior of
+  /// velocity_covariance (opt-in), or not at all (`velocity: free`).
+  enum class VelocityHold { kExact, kPrior, kFree };
+  VelocityHold velocity_hold = VelocityHold::kExact;
   double covariance = 1e-3;           ///< of the position prior (σ² per joint) if not fixed
-  double velocity_covariance = 1e-3;  ///< of the velocity prior
+  double velocity_covariance = 1e-3;  ///< of the velocity prior (kPrior)
   /// Goal only: reach a tip position instead of a configuration (`goal.end_effector`). The
   /// planner then picks the goal configuration among inverse-kinematics solutions (method.md
   /// §8) and holds the tip there with an end-effector factor.
@@ -132,6 +135,9 @@ struct SolverSpec {
   /// LM's first trust-region radius (Ceres' default 1e4: a nearly Gauss–Newton first step).
   double initial_trust_region_radius = 1e4;
   LinearSolver linear_solver = LinearSolver::kAuto;
+  /// Accept a solve stopped by max_iterations (or another limit) before converging, e.g. for
+  /// real-time replanning: the `converged` requirement is then met (a warning still says so).
+  bool accept_early_stop = false;
 };
 
 struct OutputSpec {
@@ -162,6 +168,9 @@ struct CollisionSpec {
   bool interpolated = true;   ///< also on the interpolated states
   /// Bodies replacing the URDF's collision elements; empty: the URDF's.
   std::vector<CollisionBodySpec> bodies;
+  /// Chain links whose URDF collision geometry is left out on purpose (an explicit opt-out:
+  /// without it, a link whose <collision> elements give no body, e.g. meshes, is an error).
+  std::vector<std::string> ignore_links;
   /// Link pairs checked for self-collision (every body of one against every body of the
   /// other); the links must be moved by joints at least two apart.
   std::vector<std::pair<std::string, std::string>> self_pairs;
@@ -197,6 +206,11 @@ struct ProblemSpec {
   /// \brief Checks every value against its range and every vector against the robot's joint
   /// count. Throws manipopt::Error whose key() is the offending key path (e.g. "start.position").
   void Validate(const RobotModel& robot) const;
+  /// \brief The part of Validate that checks the problem can be solved at all: start, goal,
+  /// waypoints and prior means within the joint limits (moved in by limits.margin), given
+  /// start and goal velocities within the speed limits, start and goal configurations clear of
+  /// obstacles and of self-collision by requirements.min_clearance. Throws manipopt::Error.
+  void ValidateFeasibility(const RobotModel& robot) const;
 
   /// The support state the end-effector goal is on (resolving -1).
   int EndEffectorIndex() const {
@@ -207,6 +221,9 @@ struct ProblemSpec {
     if (limits.max_velocity.size() == 0) return robot.joints()[j].max_velocity;
     return limits.max_velocity.size() == 1 ? limits.max_velocity[0] : limits.max_velocity[j];
   }
+  /// Things a user should know about the problem that are not errors (e.g. a joint without a
+  /// speed limit); the report and `manipopt validate` print them.
+  std::vector<std::string> Warnings(const RobotModel& robot) const;
   /// True when obstacle factors and the collision check apply.
   bool CollisionActive() const {
     return collision.enabled && (!obstacles.empty() || !collision.self_pairs.empty());

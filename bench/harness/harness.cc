@@ -78,7 +78,11 @@ BaseProblem MakeBaseProblem(const BenchmarkOptions& options, Method method) {
   yaml << "robot: {urdf: '" << quoted << "'}\n"
        << "trajectory:\n  duration: auto\n  support_states: 50\n  qc: 1.0e6\n"
        << "  interpolated_per_interval: " << options.interpolated_per_interval << "\n"
-       << "start: {position: [" << zeros << "]}\n"
+       << "start: {position: [" << zeros << "]"
+       // The baselines are velocity controllers: they leave at their first command, not from
+       // rest (docs/baselines.md), as in the paper's Table I.
+       << (method == Method::kZhangQp || method == Method::kChiaveriniDls ? ", velocity: free" : "")
+       << "}\n"
        << "goal:\n  end_effector: [" << Number(options.goal.x()) << ", " << Number(options.goal.y())
        << ", " << Number(options.goal.z()) << "]\n  covariance: 1.0e-3\n"
        // σ = 10 µm: at Σ_S = 0.0013 the default 0.1 mm let the manipulability pull leave the
@@ -170,7 +174,7 @@ Outcome RunProblem(const ProblemSpec& spec, std::shared_ptr<const RobotModel> ro
   o.vel_avg = s.velocities.empty() ? 0.0 : speed_sum / s.velocities.size();
   const bool baseline = method == Method::kZhangQp || method == Method::kChiaveriniDls;
   o.time_init_s = baseline ? 0.0 : r.timing_ms.init / 1e3;
-  o.time_opt_s = baseline ? r.timing_ms.total / 1e3 : (r.timing_ms.build + r.timing_ms.solve) / 1e3;
+  o.time_opt_s = (baseline ? r.timing_ms.solve : r.timing_ms.build + r.timing_ms.solve) / 1e3;
   o.time_total_s = o.time_init_s + o.time_opt_s;
   o.duration_s = r.duration;
   o.tip_error = r.tip_error;

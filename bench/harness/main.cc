@@ -308,6 +308,7 @@ int RunSweep(const std::vector<std::string>& argv) {
 
 int main(int argc, char** argv) {
   using namespace manipopt::bench;
+  manipopt::SilenceBackendLogging();
   const std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty() || args[0] == "--help" || args[0] == "-h") {
     std::cout << kUsage;

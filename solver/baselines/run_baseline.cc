@@ -9,6 +9,7 @@
 #include "kinematics/kinematics.h"
 #include "solver/baselines/chiaverini_dls.h"
 #include "solver/baselines/zhang_qp.h"
+#include "solver/result_evaluation.h"
 
 namespace manipopt {
 
@@ -48,42 +49,37 @@ PlanResult PlanWithBaseline(const ProblemSpec& spec, const RobotModel& robot) {
     run.positions.push_back(run.positions.back());
     run.velocities.push_back(Eigen::VectorXd::Zero(n));
   }
-  result.optimized = Trajectory(times, run.positions, run.velocities);
+  // The controller holds θ̇ₖ over step k; the trajectory through its states is C¹ with each
+  // inner state's velocity the mean of the steps on either side. It leaves at its first command
+  // (a velocity controller does not start from rest: start_kept says so unless the config sets
+  // start.velocity: free) and stops at the last state (the command after the last step is 0).
+  std::vector<Eigen::VectorXd> velocities(run.positions.size(), Eigen::VectorXd::Zero(n));
+  velocities.front() = run.velocities.front();
+  for (size_t k = 1; k + 1 < run.positions.size(); ++k) {
+    velocities[k] = 0.5 * (run.velocities[k - 1] + run.velocities[k]);
+  }
+  result.optimized = Trajectory(times, run.positions, velocities);
   result.initial = result.optimized;
-  result.optimized_samples = SampleDensely(result.optimized, robot, spec.manipulability.rows, loop.dt);
-  result.initial_samples = result.optimized_samples;
 
   Report& r = result.report;
   r.iterations = static_cast<int>(run.positions.size()) - 1;
-  r.duration = times.back();
   r.linear_solver = ToString(spec.planner.kind);
-  r.termination = run.reached ? "tip reached" : "step budget used up";
-  r.manipulability_initial = r.manipulability_optimized = Summarise(result.optimized_samples.manipulability);
-  r.sigma_min_initial = r.sigma_min_optimized = Summarise(result.optimized_samples.sigma_min);
-  r.tip_error = run.tip_error;
-  r.smoothness_initial = r.smoothness_optimized = result.optimized.SmoothnessCost(spec.QcMatrix(n));
-  if (!spec.goal.reach) {
-    r.goal_error = (run.positions.back() - spec.goal.position).lpNorm<Eigen::Infinity>();
-  }
-  double excess = 0.0;
-  for (const Eigen::VectorXd& v : run.velocities) {
-    for (int j = 0; j < n; ++j) {
-      r.max_joint_speed = std::max(r.max_joint_speed, std::abs(v[j]));
-      excess = std::max(excess, std::abs(v[j]) - max_velocity[j]);
-    }
-  }
-  bool within = true;
-  for (const Eigen::VectorXd& q : run.positions) within = within && robot.WithinLimits(q);
   char detail[128];
-  std::snprintf(detail, sizeof(detail), "tip %.3g m from the goal after %d steps (tolerance %.3g m)",
-                run.tip_error, r.iterations, loop.tolerance);
-  r.requirements = {{"target_reached", run.reached, detail},
-                    {"velocity_limits", excess <= spec.requirements.limit_tolerance,
-                     excess > 0 ? "exceeded" : "within limits"},
-                    {"position_limits", within, within ? "within limits" : "exceeded"}};
-  r.status = r.all_requirements_met() ? "solved" : "requirements_not_met";
-  r.timing_ms.solve = r.timing_ms.total =
-      std::chrono::duration<double, std::milli>(solved - begin).count();
+  std::snprintf(detail, sizeof(detail), "tip %.3g m from the goal after %d steps", run.tip_error,
+                r.iterations);
+  RunOutcome outcome;
+  outcome.usable = true;
+  outcome.converged = run.reached;
+  outcome.termination = (run.reached ? "tip reached: " : "step budget used up: ") + std::string(detail);
+  outcome.goal_is_tip = true;
+  outcome.tip_goal = true;
+  outcome.tip_target = target;
+  outcome.tip_state = -1;
+  r.termination = outcome.termination;
+  r.timing_ms.solve = std::chrono::duration<double, std::milli>(solved - begin).count();
+  EvaluateResult(spec, robot, outcome, &result);
+  r.timing_ms.total =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count();
   return result;
 }
 

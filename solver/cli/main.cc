@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "solver/cli/commands.h"
+#include "solver/planner.h"
 
 namespace {
 
@@ -16,11 +17,14 @@ constexpr const char* kUsage =
     "  solve     plan a trajectory from a YAML config and write the results\n"
     "  validate  check a YAML config without solving\n"
     "  inspect   kinematics and manipulability of robot configurations\n"
+    "exit codes: 0 done (solve: every requirement met), 1 a requirement not met, 2 invalid\n"
+    "input, 3 internal error.\n"
     "run 'manipopt <command> --help' for a command's options.\n";
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  manipopt::SilenceBackendLogging();  // stderr carries our one-line errors, nothing else
   const std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty() || args[0] == "--help" || args[0] == "-h") {
     (args.empty() ? std::cerr : std::cout) << kUsage;

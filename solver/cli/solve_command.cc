@@ -20,7 +20,8 @@ const char* const kSolveUsage =
     "  --dt overrides output.dt; --set overrides any config key (docs/config.md), e.g.\n"
     "  --set manipulability.covariance=2e-4. --json prints report.json instead of the summary.\n"
     "  Exit codes: 0 solved with every requirement met, 1 a requirement not met (see the\n"
-    "  report), 2 invalid input.\n";
+    "  report; status not_converged: the solver stopped at a limit, e.g. max_iterations),\n"
+    "  2 invalid input (nothing solved).\n";
 
 const char* const kValidateUsage =
     "usage: manipopt validate CONFIG.yaml [--set key.path=value]...\n"
@@ -53,8 +54,9 @@ void PrintSummary(const Report& r, const std::string& out_dir) {
     std::printf("clearance        min %.4g -> %.4g m (%s)\n", r.min_clearance_initial,
                 r.min_clearance_optimized, r.min_clearance_where.c_str());
   }
-  std::printf("time             %.2f ms (init %.2f, build %.2f, solve %.2f)\n", r.timing_ms.total,
-              r.timing_ms.init, r.timing_ms.build, r.timing_ms.solve);
+  std::printf("time             %.2f ms (init %.2f, build %.2f, solve %.2f, check %.2f, report %.2f)\n",
+              r.timing_ms.total, r.timing_ms.init, r.timing_ms.build, r.timing_ms.solve,
+              r.timing_ms.check, r.timing_ms.report);
   for (const Requirement& q : r.requirements) {
     if (!q.met) std::printf("NOT MET: %s: %s\n", q.name.c_str(), q.detail.c_str());
   }
@@ -82,8 +84,12 @@ int RunSolve(const std::vector<std::string>& argv) {
   }
   const std::string config = ConfigPath(args);
   const LoadedProblem loaded = LoadProblem(config, overrides);
-  const Planner planner(loaded.spec, loaded.robot);
-  const PlanResult result = planner.Plan();
+  PlanResult result;
+  try {
+    result = Planner(loaded.spec, loaded.robot).Plan();
+  } catch (const Error& e) {
+    throw LocateError(loaded, e);  // e.g. goal.end_effector out of reach: name its line
+  }
   const std::string out_dir = args.Get("--out", "out");
   const std::string title = std::filesystem::path(config).filename().string() + ": m(t), " +
                             (result.report.collision_checked ? "σ_min(t) and clearance" : "σ_min(t)") +

@@ -1,9 +1,11 @@
 // The Fig. 4 scenario and the collision machinery around the planner: what the issue asks it to
 // show, asserted; the dense check; the RRT-Connect initialisation's determinism.
 #include <cmath>
+#include <sstream>
 
 #include <gtest/gtest.h>
 
+#include "core/error.h"
 #include "solver/collision_check.h"
 #include "solver/config_loader.h"
 #include "solver/planner.h"
@@ -12,6 +14,13 @@
 
 namespace manipopt {
 namespace {
+
+void ParseJointList(const std::string& text, Eigen::VectorXd* q) {
+  std::vector<double> values;
+  std::stringstream in(text.substr(1, text.size() - 2));
+  for (std::string item; std::getline(in, item, ',');) values.push_back(std::stod(item));
+  *q = Eigen::Map<Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
+}
 
 std::string Scenario(const std::string& name) {
   return std::string(MANIPOPT_SOURCE_DIR) + "/configs/scenarios/" + name + ".yaml";
@@ -113,31 +122,49 @@ TEST(CollisionPlannerTest, RrtConnectIsDeterministicWithinAProcessAndBySeed) {
   EXPECT_FALSE(same);
 }
 
-TEST(CollisionPlannerTest, PlannerReportsAStartInCollision) {
-  // A start with the forearm in the table top: no path, said so, and the solve goes on.
-  const PlanResult result = Solve("fig4_table_obstacle",
-                                  {"start.position=[0, -0.3, 1.2, -2.4, -1.5707963, 0]"});
-  const Requirement* q = Find(result.report, "initial_path_found");
-  ASSERT_NE(q, nullptr);
-  EXPECT_FALSE(q->met);
-  EXPECT_NE(q->detail.find("start"), std::string::npos) << q->detail;
-  EXPECT_EQ(result.report.status, "requirements_not_met");
+TEST(CollisionPlannerTest, AStartOrGoalInCollisionIsRefusedBeforeSolving) {
+  // The forearm in the table top: nothing to plan, said before solving, with the key and line.
+  for (const char* key : {"start.position", "goal.position"}) {
+    try {
+      LoadProblem(Scenario("fig4_table_obstacle"),
+                  {std::string(key) + "=[0, -0.3, 1.2, -2.4, -1.5707963, 0]"});
+      ADD_FAILURE() << key << " in collision was accepted";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.key(), key);
+      EXPECT_NE(e.message().find("table_top"), std::string::npos) << e.what();
+    }
+  }
+  // A clearance requirement the start cannot meet is refused too.
+  EXPECT_THROW(LoadProblem(Scenario("fig4_table_obstacle"), {"requirements.min_clearance=1.5"}),
+               Error);
 }
 
 TEST(CollisionPlannerTest, DenseCheckReportsSelfCollision) {
   // Folding the elbow all the way brings the forearm onto the shoulder: with that pair checked,
-  // the dense check finds the self-collision and names it.
+  // the dense check finds the self-collision on the way there and names it; a goal in
+  // self-collision is refused before solving.
   const std::string folded = "[0.3, -1.0, 3.1, -1.0, 1.2, 0.4]";
-  const LoadedProblem loaded = LoadProblem(
-      Scenario("fig3_goal_config"),
-      {"goal.position=" + folded, "collision.self_pairs=[[shoulder_link, forearm_link]]"});
-  const CollisionScene scene = MakeCollisionScene(loaded.spec, *loaded.robot);
-  const Trajectory line = InitialTrajectory(loaded.spec);
+  const std::vector<std::string> pair = {"collision.self_pairs=[[shoulder_link, forearm_link]]"};
+  std::vector<std::string> overrides = pair;
+  overrides.push_back("goal.position=" + folded);
+  try {
+    LoadProblem(Scenario("fig3_goal_config"), overrides);
+    ADD_FAILURE() << "a goal in self-collision was accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.key(), "goal.position");
+    EXPECT_NE(e.message().find("self-collision"), std::string::npos) << e.what();
+  }
+  const LoadedProblem loaded = LoadProblem(Scenario("fig3_goal_config"), pair);
+  ProblemSpec spec = loaded.spec;
+  ParseJointList(folded, &spec.goal.position);
+  const CollisionScene scene = MakeCollisionScene(spec, *loaded.robot);
+  const Trajectory line = InitialTrajectory(spec);
   const ClearanceCheck check = CheckClearance(line, *loaded.robot, scene, {0.0, 5.0, 10.0}, 0.005);
   EXPECT_LT(check.min_clearance, 0.0);
   EXPECT_EQ(check.body, "shoulder_link");
   EXPECT_EQ(check.obstacle, "forearm_link (self)");
   EXPECT_GT(check.time, 5.0);
+  EXPECT_TRUE(check.complete);
 }
 
 TEST(CollisionPlannerTest, DegenerateJointRangeIsAFailedSearchNotACrash) {

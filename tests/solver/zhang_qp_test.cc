@@ -84,7 +84,15 @@ TEST(BaselinePlannerTest, ConfigsRunEitherBaselineWithTheSameReport) {
   const std::string scenario =
       std::string(MANIPOPT_SOURCE_DIR) + "/configs/scenarios/ur10_reach_position.yaml";
   for (const char* method : {"zhang_qp", "chiaverini_dls"}) {
-    const LoadedProblem loaded = LoadProblem(scenario, {std::string("planner=") + method});
+    // Velocity controllers leave at their first command: only a free start velocity allows it.
+    const LoadedProblem held = LoadProblem(scenario, {std::string("planner=") + method});
+    const Report at_rest = Planner(held.spec, held.robot).Plan().report;
+    EXPECT_EQ(at_rest.status, "requirements_not_met") << method;
+    for (const Requirement& q : at_rest.requirements) {
+      EXPECT_EQ(q.met, q.name != "start_kept") << method << ": " << q.name << ": " << q.detail;
+    }
+    const LoadedProblem loaded =
+        LoadProblem(scenario, {std::string("planner=") + method, "start.velocity=free"});
     const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
     const Report& r = result.report;
     EXPECT_EQ(r.status, "solved") << method << ": " << r.termination;
@@ -101,7 +109,8 @@ TEST(BaselinePlannerTest, ConfigsRunEitherBaselineWithTheSameReport) {
   }
   // A joint goal works too: the target is that configuration's tip.
   const LoadedProblem joint_goal = LoadProblem(
-      std::string(MANIPOPT_SOURCE_DIR) + "/configs/scenarios/fig3_goal_config.yaml", {"planner=chiaverini_dls"});
+      std::string(MANIPOPT_SOURCE_DIR) + "/configs/scenarios/fig3_goal_config.yaml",
+      {"planner=chiaverini_dls", "start.velocity=free"});
   EXPECT_EQ(Planner(joint_goal.spec, joint_goal.robot).Plan().report.status, "solved");
   EXPECT_THROW(LoadProblem(scenario, {"planner=teleport"}), Error);
 }

@@ -1,0 +1,290 @@
+// EvaluateResult: the shared judgement of a planned trajectory.
+#include "solver/result_evaluation.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "kinematics/kinematics.h"
+#include "solver/collision_check.h"
+
+namespace manipopt {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double Milliseconds(Clock::time_point from, Clock::time_point to) {
+  return std::chrono::duration<double, std::milli>(to - from).count();
+}
+
+std::string Format(const char* format, double a, double b = 0.0, double c = 0.0) {
+  char buffer[200];
+  std::snprintf(buffer, sizeof(buffer), format, a, b, c);
+  return buffer;
+}
+
+double MaxOf(const std::vector<double>& values) {
+  double m = 0.0;
+  for (double v : values) m = std::max(m, v);
+  return m;
+}
+
+// Where on [0, 1] the quadratic a·s² + b·s + c vanishes, appended to *roots.
+void RootsInUnitInterval(double a, double b, double c, std::vector<double>* roots) {
+  roots->clear();
+  if (a == 0.0) {
+    if (b != 0.0) roots->push_back(-c / b);
+  } else {
+    const double discriminant = b * b - 4 * a * c;
+    if (discriminant >= 0.0) {
+      // The stable pair of roots (no cancellation).
+      const double q = -0.5 * (b + std::copysign(std::sqrt(discriminant), b));
+      roots->push_back(q / a);
+      if (q != 0.0) roots->push_back(c / q);
+    }
+  }
+  roots->erase(std::remove_if(roots->begin(), roots->end(),
+                              [](double s) { return !(s > 0.0 && s < 1.0); }),
+               roots->end());
+}
+
+std::string Where(const RobotModel& robot, int joint, double time) {
+  return robot.joints()[joint].name + Format(" at t = %.3f s", time);
+}
+
+}  // namespace
+
+LimitExtrema ComputeLimitExtrema(const Trajectory& trajectory, const ProblemSpec& spec,
+                                 const RobotModel& robot) {
+  // On an interval of length Δ, with s = (t − tᵢ)/Δ ∈ [0, 1] and d = (q₁ − q₀)/Δ, the Hermite
+  // velocity is v(s) = v₀ + B·s + A·s², B = 6d − 4v₀ − 2v₁, A = 3(v₀ + v₁) − 6d, and the
+  // position q(s) = q₀ + Δ(v₀s + Bs²/2 + As³/3): q's extremes are at the ends or where v = 0,
+  // v's at the ends or at s = −B/(2A).
+  LimitExtrema e;
+  const std::vector<double>& times = trajectory.times();
+  std::vector<double> roots;
+  roots.reserve(2);
+  auto position_check = [&](int j, double q, double t) {
+    const Joint& joint = robot.joints()[j];
+    const double over = std::max(joint.lower - q, q - joint.upper);
+    if (over > e.position_excess || (!std::isfinite(q) && e.position_joint < 0)) {
+      e.position_excess = std::isfinite(q) ? over : INFINITY;
+      e.position_time = t;
+      e.position_joint = j;
+    }
+  };
+  auto velocity_check = [&](int j, double v, double t) {
+    const double speed = std::abs(v), limit = spec.MaxVelocity(robot, j);
+    if (!std::isfinite(speed)) {
+      e.max_speed = e.max_speed_ratio = e.velocity_excess = INFINITY;
+      e.velocity_time = t;
+      e.velocity_joint = j;
+      return;
+    }
+    e.max_speed = std::max(e.max_speed, speed);
+    e.max_speed_ratio = std::max(e.max_speed_ratio, speed / limit);
+    if (speed - limit > e.velocity_excess) {
+      e.velocity_excess = speed - limit;
+      e.velocity_time = t;
+      e.velocity_joint = j;
+    }
+  };
+  for (size_t i = 0; i + 1 < times.size(); ++i) {
+    const double dt = times[i + 1] - times[i];
+    const Eigen::VectorXd& q0 = trajectory.positions()[i];
+    const Eigen::VectorXd& q1 = trajectory.positions()[i + 1];
+    const Eigen::VectorXd& v0 = trajectory.velocities()[i];
+    const Eigen::VectorXd& v1 = trajectory.velocities()[i + 1];
+    for (int j = 0; j < robot.num_joints(); ++j) {
+      const double d = (q1[j] - q0[j]) / dt;
+      const double b = 6 * d - 4 * v0[j] - 2 * v1[j], a = 3 * (v0[j] + v1[j]) - 6 * d;
+      position_check(j, q0[j], times[i]);
+      position_check(j, q1[j], times[i + 1]);
+      RootsInUnitInterval(a, b, v0[j], &roots);
+      for (double s : roots) {
+        position_check(j, q0[j] + dt * s * (v0[j] + s * (b / 2 + s * a / 3)), times[i] + s * dt);
+      }
+      velocity_check(j, v0[j], times[i]);
+      velocity_check(j, v1[j], times[i + 1]);
+      const double s = a != 0.0 ? -b / (2 * a) : -1.0;
+      if (s > 0.0 && s < 1.0) velocity_check(j, v0[j] + s * (b + s * a), times[i] + s * dt);
+    }
+  }
+  return e;
+}
+
+void EvaluateResult(const ProblemSpec& spec, const RobotModel& robot, const RunOutcome& outcome,
+                    PlanResult* result) {
+  const Clock::time_point begin = Clock::now();
+  Report& report = result->report;
+  const int n = robot.num_joints();
+  // limits.retime: where the trajectory overshoots a speed limit, the same path slower.
+  if (spec.limits.velocity && spec.limits.retime) {
+    const double factor =
+        ComputeLimitExtrema(result->optimized, spec, robot).max_speed_ratio / kRetimeTarget;
+    const double duration = result->optimized.end_time() - result->optimized.start_time();
+    report.retime_factor = 1.0;
+    if (factor > 1.0 && factor * duration / spec.output.dt <= 2e5) {
+      report.retime_factor = factor;
+      result->optimized = Stretched(result->optimized, factor);
+      report.warnings.push_back(
+          Format("the trajectory overshot a speed limit by a factor %.6g; its time was "
+                 "stretched by that factor to T = %.6g s (limits.retime)",
+                 factor, factor * duration));
+    } else if (factor > 1.0 || std::isnan(factor)) {
+      // Not stretched into a huge (or undefined) duration: velocity_limits reports the excess.
+      report.warnings.push_back(Format("the trajectory overshoots a speed limit by a factor "
+                                       "%.6g, beyond what retiming stretches (200000 output "
+                                       "samples)",
+                                       factor));
+    }
+  }
+  const double dt = spec.output.dt;
+  result->initial_samples = SampleDensely(result->initial, robot, spec.manipulability.rows, dt);
+  result->optimized_samples = SampleDensely(result->optimized, robot, spec.manipulability.rows, dt);
+  DenseSamples& opt = result->optimized_samples;
+  report.duration = result->optimized.end_time() - result->optimized.start_time();
+  report.manipulability_initial = Summarise(result->initial_samples.manipulability);
+  report.manipulability_optimized = Summarise(opt.manipulability);
+  report.sigma_min_initial = Summarise(result->initial_samples.sigma_min);
+  report.sigma_min_optimized = Summarise(opt.sigma_min);
+  const Eigen::MatrixXd qc = spec.QcMatrix(n);
+  report.smoothness_initial = result->initial.SmoothnessCost(qc);
+  report.smoothness_optimized = result->optimized.SmoothnessCost(qc);
+  report.tip_speed_joint_initial = MaxOf(result->initial_samples.joint_speed_for_tip);
+  report.tip_speed_joint_optimized = MaxOf(opt.joint_speed_for_tip);
+
+  bool finite = true;
+  for (size_t i = 0; i < result->optimized.times().size(); ++i) {
+    finite = finite && result->optimized.positions()[i].allFinite() &&
+             result->optimized.velocities()[i].allFinite();
+  }
+  // Limits of the continuous trajectory, not of the printed samples.
+  const LimitExtrema limits = ComputeLimitExtrema(result->optimized, spec, robot);
+  report.max_joint_speed = limits.max_speed;
+
+  // Boundary states: positions where held, velocities where held (the default).
+  Eigen::VectorXd q0, v0, q1, v1;
+  result->optimized.Evaluate(result->optimized.start_time(), &q0, &v0);
+  result->optimized.Evaluate(result->optimized.end_time(), &q1, &v1);
+  auto velocity_error = [n](const BoundarySpec& b, const Eigen::VectorXd& v) {
+    const Eigen::VectorXd wanted = b.velocity.size() ? b.velocity : Eigen::VectorXd::Zero(n);
+    return (v - wanted).lpNorm<Eigen::Infinity>();
+  };
+  report.start_error = (q0 - spec.start.position).lpNorm<Eigen::Infinity>();
+  report.start_velocity_error = velocity_error(spec.start, v0);
+  if (spec.goal.position.size() == n) {
+    report.goal_error = (q1 - spec.goal.position).lpNorm<Eigen::Infinity>();
+  }
+  report.goal_velocity_error = velocity_error(spec.goal, v1);
+  const double boundary = spec.requirements.boundary_tolerance;
+  auto boundary_requirement = [&](const char* name, const BoundarySpec& b, bool check_position,
+                                  double position_error, double velocity_error) {
+    const bool held_velocity = b.velocity_hold == BoundarySpec::VelocityHold::kExact;
+    const bool position_ok = !check_position || position_error <= boundary;
+    const bool velocity_ok = !held_velocity || velocity_error <= boundary;
+    std::string detail =
+        check_position ? Format("max |q - wanted| = %.3g", position_error) : "position not held";
+    detail += held_velocity ? Format(", max |qd - wanted| = %.3g", velocity_error)
+                            : ", velocity not held";
+    detail += Format(" (tolerance %.3g)", boundary);
+    return Requirement{name, position_ok && velocity_ok, detail};
+  };
+
+  report.requirements.clear();
+  report.requirements.push_back({"solver_usable", outcome.usable && finite,
+                                 finite ? outcome.termination
+                                        : outcome.termination + "; the trajectory is not finite"});
+  const bool accept_early = spec.solver.accept_early_stop;
+  report.requirements.push_back(
+      {"converged", outcome.converged || accept_early,
+       outcome.converged ? "converged"
+       : accept_early    ? "stopped before converging (accepted: solver.accept_early_stop)"
+                         : "stopped before converging: " + outcome.termination});
+  if (!outcome.converged) {
+    report.warnings.push_back("stopped before converging (" + outcome.termination +
+                              Format("; solver.max_iterations = %.0f)", spec.solver.max_iterations));
+  }
+  report.requirements.push_back(boundary_requirement("start_kept", spec.start, spec.start.fixed,
+                                                     report.start_error,
+                                                     report.start_velocity_error));
+  report.requirements.push_back(boundary_requirement(
+      "goal_kept", spec.goal, spec.goal.fixed && !outcome.goal_is_tip && !spec.goal.reach,
+      report.goal_error, report.goal_velocity_error));
+  const double limit = spec.requirements.limit_tolerance;
+  report.requirements.push_back(
+      {"position_limits", limits.position_excess <= limit,
+       limits.position_joint >= 0 ? Format("exceeded by %.3g", limits.position_excess) + " (" +
+                                        Where(robot, limits.position_joint, limits.position_time) +
+                                        ")"
+                                  : "within limits"});
+  report.requirements.push_back(
+      {"velocity_limits", limits.velocity_excess <= limit,
+       limits.velocity_joint >= 0 ? Format("exceeded by %.3g", limits.velocity_excess) + " (" +
+                                        Where(robot, limits.velocity_joint, limits.velocity_time) +
+                                        ")"
+                                  : "within limits"});
+  if (outcome.initial_path_asked) report.requirements.push_back(outcome.initial_path);
+
+  const Clock::time_point checked_limits = Clock::now();
+  if (spec.CollisionActive()) {
+    const CollisionScene scene = MakeCollisionScene(spec, robot);
+    const double step = spec.collision.check_step;
+    const ClearanceCheck initial = CheckClearance(result->initial, robot, scene,
+                                                  result->initial_samples.times, step);
+    const ClearanceCheck clearance = CheckClearance(result->optimized, robot, scene, opt.times, step);
+    result->initial_samples.clearance = initial.at_times;
+    opt.clearance = clearance.at_times;
+    report.collision_checked = true;
+    report.min_clearance_initial = initial.min_clearance;
+    report.min_clearance_optimized = clearance.min_clearance;
+    report.min_clearance_where =
+        clearance.body + " to " + clearance.obstacle + Format(" at t = %.3f s", clearance.time);
+    report.collision_samples = clearance.samples;
+    const double needed = spec.requirements.min_clearance;
+    std::string detail = Format("least clearance %.3g m", clearance.min_clearance) + " (" +
+                         report.min_clearance_where + Format("; required %.3g m)", needed);
+    if (!clearance.complete) {
+      detail = Format("the dense check stopped at %.0f configurations at t = %.3f s, before the "
+                      "end: the rest is unchecked; ",
+                      kMaxCollisionCheckSamples, clearance.incomplete_at) +
+               detail;
+      report.warnings.push_back("the dense collision check did not finish (" + detail + ")");
+    }
+    report.requirements.push_back(
+        {"collision_free", clearance.complete && clearance.min_clearance >= needed, detail});
+  }
+  const Clock::time_point checked = Clock::now();
+
+  if (outcome.tip_goal) {
+    KinematicsData data(robot);
+    const int state = outcome.tip_state < 0 ? result->optimized.num_support_states() - 1
+                                            : outcome.tip_state;
+    ComputeForwardKinematics(robot, result->optimized.positions()[state], &data);
+    report.tip_error = (data.tip_pose.translation() - outcome.tip_target).norm();
+    const double tolerance = spec.requirements.tip_tolerance;
+    report.requirements.push_back(
+        {"end_effector_reached", report.tip_error <= tolerance,
+         Format("tip %.3g m from the goal (tolerance %.3g m)", report.tip_error, tolerance)});
+  }
+  for (const std::string& warning : spec.Warnings(robot)) report.warnings.push_back(warning);
+
+  auto unmet = [&](const std::string& name) {
+    for (const Requirement& q : report.requirements) {
+      if (q.name == name) return !q.met;
+    }
+    return false;
+  };
+  int unmet_count = 0;
+  for (const Requirement& q : report.requirements) unmet_count += q.met ? 0 : 1;
+  report.status = unmet("solver_usable")                       ? "failed"
+                  : unmet_count == 0                           ? "solved"
+                  : unmet_count == 1 && unmet("converged")     ? "not_converged"
+                                                               : "requirements_not_met";
+  const Clock::time_point end = Clock::now();
+  report.timing_ms.check += Milliseconds(checked_limits, checked);
+  report.timing_ms.report += Milliseconds(begin, checked_limits) + Milliseconds(checked, end);
+}
+
+}  // namespace manipopt

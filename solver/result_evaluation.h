@@ -1,0 +1,61 @@
+// The one evaluation every planner's result goes through (the GP optimiser and the Table I
+// baselines alike): dense figures, the exact limit extrema of the continuous trajectory, the
+// boundary states, the dense collision check, the tip goal, and the requirement list that makes
+// the status. An exit code of 0 rests on this list.
+#pragma once
+
+#include <string>
+
+#include "core/trajectory.h"
+#include "kinematics/robot_model.h"
+#include "solver/planner.h"
+#include "solver/problem_spec.h"
+
+namespace manipopt {
+
+/// \brief The largest excess of the continuous trajectory over the position and speed limits
+/// (ranges moved in by nothing: the URDF's or limits.max_velocity), exactly: on each interval
+/// the Hermite position is a cubic and the velocity a quadratic, so their extremes are at the
+/// ends or at the roots of the next derivative (docs/method.md, "Limits of the continuous
+/// trajectory").
+struct LimitExtrema {
+  double position_excess = 0.0;  ///< max over t, j of max(lower_j − θ_j, θ_j − upper_j), ≥ 0
+  double position_time = 0.0;
+  int position_joint = -1;       ///< −1: within the limits everywhere
+  double velocity_excess = 0.0;  ///< max over t, j of |θ̇_j| − v_max,j, ≥ 0
+  double velocity_time = 0.0;
+  int velocity_joint = -1;
+  double max_speed = 0.0;        ///< max over t, j of |θ̇_j|
+  double max_speed_ratio = 0.0;  ///< max over t, j of |θ̇_j| / v_max,j
+};
+LimitExtrema ComputeLimitExtrema(const Trajectory& trajectory, const ProblemSpec& spec,
+                                 const RobotModel& robot);
+
+/// What the planner that produced the trajectory says about its own run.
+struct RunOutcome {
+  bool usable = true;        ///< a solution exists (Ceres: IsSolutionUsable; baselines: true)
+  bool converged = true;     ///< stopped by its convergence test, not by a limit
+  std::string termination;   ///< why it stopped, for the report
+  /// Baselines drive the tip to the goal's tip position, not the joints to the goal
+  /// configuration: goal_kept then checks the tip (and rest), not θ(T).
+  bool goal_is_tip = false;
+  /// Where the tip must end (goal.end_effector, end_effector.position or, for a baseline, the
+  /// goal configuration's tip); checked when tip_goal is set.
+  bool tip_goal = false;
+  Eigen::Vector3d tip_target = Eigen::Vector3d::Zero();
+  int tip_state = -1;        ///< the support state the tip goal is on (−1: the last)
+  /// initialization: planner only.
+  bool initial_path_asked = false;
+  Requirement initial_path;
+};
+
+/// \brief Retimes result->optimized first where it overshoots a speed limit (limits.retime),
+/// then fills result->report's figures, requirements, status and warnings from the
+/// trajectories in *result (initial, optimized) and `outcome`, and the dense samples. Adds the
+/// time it takes to timing_ms.check and timing_ms.report. The requirements, in this order:
+/// solver_usable, converged, start_kept, goal_kept, position_limits, velocity_limits,
+/// [initial_path_found], [collision_free], [end_effector_reached].
+void EvaluateResult(const ProblemSpec& spec, const RobotModel& robot, const RunOutcome& outcome,
+                    PlanResult* result);
+
+}  // namespace manipopt
