@@ -27,7 +27,7 @@ void KeyPoints(const RobotModel& robot, const KinematicsData& data, const Collis
 
 ClearanceCheck CheckClearance(const Trajectory& trajectory, const RobotModel& robot,
                               const CollisionScene& scene, const std::vector<double>& times,
-                              double max_step) {
+                              double max_step, double max_samples) {
   ClearanceCheck check;
   const ObstacleTree* tree = CurrentTree(scene);
   KinematicsData data(robot);
@@ -73,7 +73,7 @@ ClearanceCheck CheckClearance(const Trajectory& trajectory, const RobotModel& ro
       // A pathological trajectory must neither stall the check nor pass it unchecked: past the
       // budget the sub-steps stop and the check says so (the collision requirement then fails);
       // the samples at `times` are still taken, for the outputs' clearance column.
-      if (check.complete && !(check.samples + pieces <= kMaxCollisionCheckSamples)) {
+      if (check.complete && !(check.samples + pieces <= max_samples)) {
         check.complete = false;
         check.incomplete_at = times[k - 1];
       }

@@ -32,9 +32,10 @@ struct ClearanceCheck {
 
 /// \brief Checks `trajectory` at `times` (ascending) and, between consecutive ones, at enough
 /// intermediate times that the chord of every body's key points (sphere centres, capsule end
-/// points) is at most `max_step` metres, up to kMaxCollisionCheckSamples configurations.
+/// points) is at most `max_step` metres, up to `max_samples` configurations (then it says so:
+/// ClearanceCheck::complete).
 ClearanceCheck CheckClearance(const Trajectory& trajectory, const RobotModel& robot,
                               const CollisionScene& scene, const std::vector<double>& times,
-                              double max_step);
+                              double max_step, double max_samples = kMaxCollisionCheckSamples);
 
 }  // namespace manipopt

@@ -30,7 +30,8 @@ manipopt_test(solver_test
   solver/reaching_test.cc
   solver/chiaverini_dls_test.cc
   solver/active_set_qp_test.cc
-  solver/zhang_qp_test.cc)
+  solver/zhang_qp_test.cc
+  solver/safety_test.cc)
 
 # The kinematics hot path compiled with Eigen's allocation guard: any heap allocation aborts.
 add_executable(no_allocation_test kinematics/no_allocation_test.cc

@@ -1,0 +1,517 @@
+// "Solved" is a promise: collision-free with the robot's whole geometry, within every limit of
+// the continuous trajectory, at rest where asked, converged, at the tip goal. Each test holds one
+// way that promise was once broken, or one bad problem that must be refused before solving.
+#include <atomic>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <thread>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "kinematics/kinematics.h"
+#include "kinematics/max_manipulability.h"
+#include "solver/collision_check.h"
+#include "solver/config_loader.h"
+#include "solver/output_writers.h"
+#include "solver/planner.h"
+#include "solver/problem_builder.h"
+#include "solver/result_evaluation.h"
+#include "test_support.h"
+
+namespace manipopt {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::string Scenario(const std::string& name) {
+  return std::string(MANIPOPT_SOURCE_DIR) + "/configs/scenarios/" + name + ".yaml";
+}
+
+const Requirement* Find(const Report& r, const std::string& name) {
+  for (const Requirement& q : r.requirements) {
+    if (q.name == name) return &q;
+  }
+  return nullptr;
+}
+
+Report Solve(const std::string& scenario, const std::vector<std::string>& overrides = {}) {
+  const LoadedProblem loaded = LoadProblem(Scenario(scenario), overrides);
+  return Planner(loaded.spec, loaded.robot).Plan().report;
+}
+
+std::string WriteTemp(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + "/manipopt_safety_" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+// Expects the config (with overrides) to be refused with an error on `key`.
+void ExpectRefused(const std::string& scenario, const std::vector<std::string>& overrides,
+                   const std::string& key, const std::string& fragment = "") {
+  try {
+    LoadProblem(Scenario(scenario), overrides);
+    ADD_FAILURE() << "accepted: " << ::testing::PrintToString(overrides);
+  } catch (const Error& e) {
+    EXPECT_EQ(e.key(), key) << e.what();
+    EXPECT_THAT(e.message(), HasSubstr(fragment));
+  }
+}
+
+// A two-joint arm whose forearm has a mesh collision only (and the upper arm a primitive).
+std::string MixedMeshUrdf() {
+  return R"(<robot name="mixed">
+  <link name="base"/>
+  <link name="upper"><collision><origin xyz="0.25 0 0"/><geometry><cylinder radius="0.05" length="0.5"/></geometry></collision></link>
+  <link name="fore"><collision><geometry><mesh filename="package://mixed/meshes/fore.stl"/></geometry></collision></link>
+  <link name="tip"/>
+  <joint name="j1" type="revolute"><parent link="base"/><child link="upper"/><axis xyz="0 0 1"/>
+    <limit lower="-3" upper="3" velocity="2" effort="1"/></joint>
+  <joint name="j2" type="revolute"><parent link="upper"/><child link="fore"/><origin xyz="0.5 0 0"/><axis xyz="0 0 1"/>
+    <limit lower="-3" upper="3" velocity="2" effort="1"/></joint>
+  <joint name="t" type="fixed"><parent link="fore"/><child link="tip"/><origin xyz="0.5 0 0"/></joint>
+</robot>)";
+}
+
+std::string MixedMeshConfig(const std::string& urdf, const std::string& extra = "") {
+  return "robot: {urdf: " + urdf + "}\n"
+         "start: {position: [0, 0.5]}\ngoal: {position: [1.5, -0.5]}\n"
+         "obstacles: [{name: post, shape: sphere, radius: 0.1, position: [0, 0.8, 0]}]\n" + extra;
+}
+
+TEST(SafetyTest, AMeshOnlyLinkIsRefusedUnderCollisionCheckingWithAWayOut) {
+  const std::string urdf = WriteTemp("mixed.urdf", MixedMeshUrdf());
+  try {
+    LoadProblemFromString(MixedMeshConfig(urdf), "mixed.yaml", ".");
+    ADD_FAILURE() << "a mesh-only link was silently dropped";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.file(), "mixed.yaml");
+    EXPECT_EQ(e.key(), "collision.bodies");
+    for (const char* part : {"'fore'", "mixed.urdf", "fore.stl", "collision.bodies",
+                             "collision.ignore_links"}) {
+      EXPECT_THAT(e.message(), HasSubstr(part));
+    }
+  }
+  // The explicit opt-out, replacing the bodies, or no collision checking: all accepted.
+  EXPECT_NO_THROW(LoadProblemFromString(
+      MixedMeshConfig(urdf, "collision: {ignore_links: [fore]}\n"), "mixed.yaml", "."));
+  EXPECT_NO_THROW(LoadProblemFromString(
+      MixedMeshConfig(urdf, "collision: {bodies: [{link: fore, shape: capsule, radius: 0.05, "
+                            "length: 0.5, position: [0.25, 0, 0], rpy: [0, 1.5707963, 0]}]}\n"),
+      "mixed.yaml", "."));
+  EXPECT_NO_THROW(LoadProblemFromString(
+      MixedMeshConfig(urdf, "collision: {enabled: false}\n"), "mixed.yaml", "."));
+  EXPECT_THROW(LoadProblemFromString(
+      MixedMeshConfig(urdf, "collision: {ignore_links: [elbow]}\n"), "mixed.yaml", "."), Error);
+  // Without obstacles there is nothing to check, so nothing to refuse.
+  EXPECT_NO_THROW(LoadProblemFromString("robot: {urdf: " + urdf + "}\nstart: {position: [0, 0.5]}\n"
+                                        "goal: {position: [1.5, -0.5]}\n", "mixed.yaml", "."));
+  const RobotModel robot = RobotModel::FromUrdfFile(urdf);
+  ASSERT_EQ(robot.links()[2].name, "fore");
+  EXPECT_EQ(robot.links()[2].skipped_collisions.size(), 1u);
+  EXPECT_TRUE(robot.links()[1].skipped_collisions.empty());
+}
+
+TEST(SafetyTest, BaselinesAmongObstaclesGoThroughTheSameDenseCheck) {
+  const Report gp = Solve("fig4_table_obstacle");
+  std::vector<std::string> gp_names;
+  for (const Requirement& x : gp.requirements) {
+    if (x.name != "initial_path_found") gp_names.push_back(x.name);
+  }
+  gp_names.push_back("end_effector_reached");
+  for (const char* method : {"zhang_qp", "chiaverini_dls"}) {
+    // A ball on the baseline's own path, at the last wrist joint where that is farthest from
+    // where it is at the start and the goal: the controllers do not see obstacles, so the run
+    // goes through the ball, and the dense check must say so.
+    const std::vector<std::string> base = {std::string("planner=") + method, "start.velocity=free"};
+    const LoadedProblem free_space = LoadProblem(Scenario("fig3_goal_config"), base);
+    const PlanResult run = Planner(free_space.spec, free_space.robot).Plan();
+    ASSERT_EQ(run.report.status, "solved") << method;
+    KinematicsData data(*free_space.robot);
+    auto wrist_3_position = [&](const Eigen::VectorXd& q) {
+      ComputeForwardKinematics(*free_space.robot, q, &data);
+      return Eigen::Vector3d(data.joint_frames[5].translation());
+    };
+    const Eigen::Vector3d at_start = wrist_3_position(free_space.spec.start.position);
+    const Eigen::Vector3d at_goal = wrist_3_position(free_space.spec.goal.position);
+    Eigen::Vector3d wrist = at_start;
+    double best = -1.0;
+    for (const JointVector& q : run.optimized_samples.positions) {
+      const Eigen::Vector3d p = wrist_3_position(q);
+      const double apart = std::min((p - at_start).norm(), (p - at_goal).norm());
+      if (apart > best) {
+        best = apart;
+        wrist = p;
+      }
+    }
+    ASSERT_GT(best, 0.25) << method;
+    std::ostringstream ball;
+    ball << "obstacles=[{name: ball, shape: sphere, radius: 0.05, position: [" << wrist.x() << ", "
+         << wrist.y() << ", " << wrist.z() << "]}]";
+    std::vector<std::string> overrides = base;
+    overrides.push_back(ball.str());
+    const Report r = Solve("fig3_goal_config", overrides);
+    ASSERT_TRUE(r.collision_checked) << method;
+    const Requirement* q = Find(r, "collision_free");
+    ASSERT_NE(q, nullptr) << method;
+    EXPECT_FALSE(q->met) << method << ": " << q->detail;
+    EXPECT_THAT(q->detail, HasSubstr("ball"));
+    EXPECT_EQ(r.status, "requirements_not_met") << method;
+    // The same requirement list as the optimiser's, by name and order.
+    std::vector<std::string> names;
+    for (const Requirement& x : r.requirements) names.push_back(x.name);
+    EXPECT_EQ(names, gp_names) << method;
+  }
+}
+
+TEST(SafetyTest, LimitExtremaAreExactBetweenSamples) {
+  // One joint of the planar arm, one interval: θ̇(0) = θ̇(1) = 3 with θ(1) − θ(0) = 1 overshoots
+  // in between (the Hermite cubic peaks mid-interval); compare against brute-force sampling.
+  const RobotModel planar = test::LoadRobot("planar3");
+  ProblemSpec spec;
+  std::vector<Eigen::VectorXd> q = {Eigen::Vector3d(2.5, 0, 0), Eigen::Vector3d(3.0, 0, 0)};
+  std::vector<Eigen::VectorXd> v = {Eigen::Vector3d(3.0, 0, 0), Eigen::Vector3d(-3.0, 0, 0)};
+  const Trajectory t({0.0, 1.0}, q, v);
+  const LimitExtrema e = ComputeLimitExtrema(t, spec, planar);
+  double brute_position = 0.0, brute_speed = 0.0;
+  Eigen::VectorXd p, w;
+  for (int k = 0; k <= 200000; ++k) {
+    t.Evaluate(k / 200000.0, &p, &w);
+    brute_position = std::max(brute_position, p[0] - planar.joints()[0].upper);
+    brute_speed = std::max(brute_speed, std::abs(w[0]));
+  }
+  EXPECT_NEAR(e.position_excess, brute_position, 1e-9);
+  EXPECT_GT(e.position_excess, 0.1);
+  EXPECT_EQ(e.position_joint, 0);
+  EXPECT_NEAR(e.max_speed, brute_speed, 1e-9);
+  EXPECT_NEAR(e.velocity_excess, brute_speed - 2.0, 1e-9);
+  // Samples 1 s apart see only the ends, which are within the position limit.
+  EXPECT_LT(q[1][0], planar.joints()[0].upper);
+}
+
+TEST(SafetyTest, TheLimitVerdictDoesNotDependOnTheOutputStep) {
+  // Too fast for its duration, with neither speed hinges nor retiming: the speed limit is
+  // exceeded, and said so at every --dt.
+  const std::vector<std::string> fast = {"trajectory.duration=1", "limits.velocity=false"};
+  std::vector<std::string> verdicts;
+  for (const char* dt : {"0.01", "0.3", "0.9"}) {
+    std::vector<std::string> overrides = fast;
+    overrides.push_back(std::string("output.dt=") + dt);
+    const Report r = Solve("fig3_goal_config", overrides);
+    const Requirement* v = Find(r, "velocity_limits");
+    ASSERT_NE(v, nullptr);
+    EXPECT_FALSE(v->met) << dt;
+    verdicts.push_back(v->detail + " | " + r.status);
+  }
+  EXPECT_EQ(verdicts[0], verdicts[1]);
+  EXPECT_EQ(verdicts[0], verdicts[2]);
+}
+
+TEST(SafetyTest, StartAndGoalVelocitiesAreHeldExactlyByDefault) {
+  const LoadedProblem loaded = LoadProblem(Scenario("fig3_goal_config"));
+  const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
+  EXPECT_EQ(result.report.status, "solved");
+  Eigen::VectorXd q, v;
+  result.optimized.Evaluate(result.optimized.start_time(), &q, &v);
+  EXPECT_EQ(v.lpNorm<Eigen::Infinity>(), 0.0);
+  result.optimized.Evaluate(result.optimized.end_time(), &q, &v);
+  EXPECT_EQ(v.lpNorm<Eigen::Infinity>(), 0.0);
+  EXPECT_THAT(Find(result.report, "start_kept")->detail, HasSubstr("qd"));
+  // A soft prior is an opt-in, and then the velocity is not a requirement.
+  const Report soft = Solve("fig3_goal_config", {"start.velocity_covariance=1e-3"});
+  EXPECT_GT(soft.start_velocity_error, 0.1);
+  EXPECT_TRUE(Find(soft, "start_kept")->met);
+  EXPECT_THAT(Find(soft, "start_kept")->detail, HasSubstr("velocity not held"));
+  // A given non-zero velocity is held too.
+  const Report moving = Solve("fig3_goal_config", {"start.velocity=[0.2, 0, 0, 0, 0, 0]"});
+  EXPECT_LT(moving.start_velocity_error, 1e-12);
+  EXPECT_THROW(LoadProblem(Scenario("fig3_goal_config"),
+                           {"start.velocity_fixed=true", "start.velocity_covariance=1e-3"}),
+               Error);
+}
+
+TEST(SafetyTest, AReachableTipGoalHoldsOverTheDocumentedWeights) {
+  for (const char* covariance : {"1e-6", "1e-5", "1e-4", "1e-3", "1e-2"}) {
+    const Report r = Solve("ur10_reach_position",
+                           {std::string("manipulability.covariance=") + covariance});
+    const Requirement* q = Find(r, "end_effector_reached");
+    ASSERT_NE(q, nullptr);
+    EXPECT_TRUE(q->met) << covariance << ": " << q->detail;
+    EXPECT_EQ(r.status, "solved") << covariance;
+  }
+}
+
+TEST(SafetyTest, AnUnconvergedSolveIsNotACleanSuccess) {
+  const Report r = Solve("fig3_goal_config", {"solver.max_iterations=3"});
+  EXPECT_EQ(r.status, "not_converged");
+  ASSERT_NE(Find(r, "converged"), nullptr);
+  EXPECT_FALSE(Find(r, "converged")->met);
+  bool warned = false;
+  for (const std::string& w : r.warnings) warned = warned || w.find("max_iterations = 3") != std::string::npos;
+  EXPECT_TRUE(warned);
+  // Opting in to an early stop: solved, and still said.
+  const Report early = Solve("fig3_goal_config", {"solver.max_iterations=3",
+                                                  "solver.accept_early_stop=true"});
+  EXPECT_EQ(early.status, "solved");
+  EXPECT_FALSE(early.warnings.empty());
+  EXPECT_TRUE(Find(Solve("fig3_goal_config"), "converged")->met);
+}
+
+TEST(SafetyTest, AJointWithoutASpeedLimitIsWarnedAbout) {
+  const std::string urdf = WriteTemp("spinner.urdf", R"(<robot name="spinner">
+  <link name="base"/><link name="a"/><link name="b"/><link name="tip"/>
+  <joint name="c1" type="continuous"><parent link="base"/><child link="a"/><axis xyz="0 0 1"/></joint>
+  <joint name="c2" type="continuous"><parent link="a"/><child link="b"/><origin xyz="0.5 0 0"/><axis xyz="0 0 1"/></joint>
+  <joint name="t" type="fixed"><parent link="b"/><child link="tip"/><origin xyz="0.5 0 0"/></joint>
+</robot>)");
+  const LoadedProblem loaded = LoadProblemFromString(
+      "robot: {urdf: " + urdf + "}\nstart: {position: [0, 0.3]}\ngoal: {position: [3, -0.3]}\n"
+      "trajectory: {duration: 0.01}\noutput: {dt: 0.001}\n", "spin.yaml", ".");
+  const std::vector<std::string> warnings = loaded.spec.Warnings(*loaded.robot);
+  ASSERT_EQ(warnings.size(), 2u);
+  EXPECT_THAT(warnings[0], HasSubstr("limits.max_velocity"));
+  const Report r = Planner(loaded.spec, loaded.robot).Plan().report;
+  bool warned = false;
+  for (const std::string& w : r.warnings) warned = warned || w.find("'c1'") != std::string::npos;
+  EXPECT_TRUE(warned);
+  ProblemSpec limited = loaded.spec;
+  limited.limits.max_velocity = Eigen::VectorXd::Constant(1, 2.0);
+  EXPECT_TRUE(limited.Warnings(*loaded.robot).empty());
+}
+
+TEST(SafetyTest, InfeasibleBoundaryStatesAreRefusedBeforeSolving) {
+  ExpectRefused("fig3_goal_config", {"start.position=[7, -1.2, 0.001, -1.9, -1.5707963, 0.4]"},
+                "start.position", "shoulder_pan_joint");
+  ExpectRefused("fig3_goal_config", {"goal.position=[1.0, -1.4, 1.0, -1.2, -1.5707963, -6.5]"},
+                "goal.position", "wrist_3_joint");
+  ExpectRefused("fig3_goal_config", {"limits.margin=0.5",
+                                     "goal.position=[1.0, -1.4, 1.0, -1.2, -1.5707963, 6.0]"},
+                "goal.position", "limits.margin");
+  ExpectRefused("fig3_goal_config", {"start.velocity=[0, 0, 5, 0, 0, 0]"}, "start.velocity",
+                "speed limit");
+  ExpectRefused("fig3_goal_config", {"goal.velocity=[0, 0, 0, 0, 0, -3.5]"}, "goal.velocity",
+                "speed limit");
+  ExpectRefused("fig3_goal_config",
+                {"initialization={method: waypoints, waypoints: [[0, 0, 9, 0, 0, 0]]}"},
+                "initialization.waypoints.0", "elbow_joint");
+  ExpectRefused("fig3_goal_config", {"state_priors=[{index: 5, mean: [0, 0, 0, 0, 0, -9]}]"},
+                "state_priors.0.mean", "wrist_3_joint");
+  ExpectRefused("fig3_goal_config", {"start.position=[1e308, 0, 0, 0, 0, 0]"}, "start.position");
+  // A given velocity above the limit is harmless when the velocity is free.
+  EXPECT_NO_THROW(LoadProblem(Scenario("fig3_goal_config"), {"start.velocity=free"}));
+}
+
+TEST(SafetyTest, NonPhysicalUrdfMagnitudesAreRefusedWithTheElement) {
+  const std::string joint_origin = R"(<robot name="far"><link name="a"/><link name="b"/>
+  <joint name="j" type="revolute"><parent link="a"/><child link="b"/><origin xyz="1e300 0 0"/>
+  <axis xyz="0 0 1"/><limit lower="-1" upper="1" velocity="1" effort="1"/></joint></robot>)";
+  try {
+    RobotModel::FromUrdfString(joint_origin, "", "", "far.urdf");
+    ADD_FAILURE() << "an origin of 1e300 m was accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.file(), "far.urdf");
+    EXPECT_EQ(e.key(), "j");
+    EXPECT_EQ(e.line(), 2);
+  }
+  std::string huge_body = joint_origin;
+  huge_body.replace(huge_body.find("1e300"), 5, "0.1");
+  huge_body.replace(huge_body.find("<link name=\"b\"/>"), 16,
+                    "<link name=\"b\"><collision><geometry><sphere radius=\"1e9\"/></geometry>"
+                    "</collision></link>");
+  EXPECT_THROW(RobotModel::FromUrdfString(huge_body), Error);
+  std::string huge_limit = joint_origin;
+  huge_limit.replace(huge_limit.find("1e300"), 5, "0.1");
+  huge_limit.replace(huge_limit.find("upper=\"1\""), 9, "upper=\"1e9\"");
+  EXPECT_THROW(RobotModel::FromUrdfString(huge_limit), Error);
+}
+
+TEST(SafetyTest, ManyObstaclesValidateAndDuplicatesAreStillFound) {
+  std::ostringstream yaml;
+  yaml << "robot: {urdf: " << test::RobotPath("ur10") << "}\n"
+       << "start: {position: [0.3, -1.2, 0.001, -1.9, -1.5707963, 0.4]}\n"
+       << "goal: {position: [1.0, -1.4, 1.0, -1.2, -1.5707963, 0.5]}\nobstacles:\n";
+  for (int i = 0; i < 10000; ++i) {
+    yaml << "  - {name: o" << i << ", shape: sphere, radius: 0.01, position: [" << 5 + i % 100
+         << ", " << 5 + i / 100 << ", 0]}\n";
+  }
+  EXPECT_NO_THROW(LoadProblemFromString(yaml.str(), "many.yaml", "."));
+  yaml << "  - {name: o42, shape: sphere, radius: 0.01, position: [9, 9, 9]}\n";
+  try {
+    LoadProblemFromString(yaml.str(), "many.yaml", ".");
+    ADD_FAILURE();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.key(), "obstacles.10000.name");
+    EXPECT_EQ(e.line(), 10005);
+  }
+}
+
+TEST(SafetyTest, ConcurrentWritersNeverLeaveAHalfWrittenFile) {
+  const LoadedProblem loaded = LoadProblem(Scenario("fig3_goal_config"), {"output.dt=0.002"});
+  const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
+  const std::string out = ::testing::TempDir() + "/manipopt_safety_concurrent";
+  WriteOutputs(result, *loaded.robot, "t", out);
+  const std::string whole = [&] {
+    std::ifstream in(out + "/report.json");
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  }();
+  std::atomic<bool> done{false};
+  std::atomic<int> broken{0}, reads{0};
+  std::thread reader([&] {
+    while (!done) {
+      for (const char* name : {"/report.json", "/trajectory.csv"}) {
+        std::ifstream in(out + name);
+        std::stringstream s;
+        s << in.rdbuf();
+        const std::string text = s.str();
+        if (text.empty() || text.back() != '\n') ++broken;
+        if (std::string(name) == "/report.json" && text != whole) ++broken;
+        ++reads;
+      }
+    }
+  });
+  std::vector<std::thread> writers;
+  for (int w = 0; w < 2; ++w) {
+    writers.emplace_back([&] {
+      for (int round = 0; round < 6; ++round) WriteOutputs(result, *loaded.robot, "t", out);
+    });
+  }
+  for (std::thread& w : writers) w.join();
+  done = true;
+  reader.join();
+  EXPECT_EQ(broken, 0) << "of " << reads << " reads";
+  EXPECT_GT(reads, 0);
+  for (const auto& entry : std::filesystem::directory_iterator(out)) {
+    EXPECT_EQ(entry.path().string().find(".tmp."), std::string::npos) << entry.path();
+  }
+}
+
+TEST(SafetyTest, TotalTimeCoversEveryPhase) {
+  const Report r = Solve("fig4_table_obstacle");
+  EXPECT_GT(r.timing_ms.check, 0.0);
+  EXPECT_GT(r.timing_ms.report, 0.0);
+  EXPECT_GE(r.timing_ms.total, r.timing_ms.init + r.timing_ms.build + r.timing_ms.solve +
+                                   r.timing_ms.check + r.timing_ms.report);
+}
+
+TEST(SafetyTest, TheSvgOfARetimedTrajectoryPlotsEachSeriesOnItsOwnTimes) {
+  const LoadedProblem loaded = LoadProblem(Scenario("fig3_goal_config"),
+                                           {"trajectory.duration=2", "output.dt=0.05",
+                                            "limits.max_velocity=0.3"});
+  const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
+  ASSERT_GT(result.report.retime_factor, 1.0);
+  ASSERT_GT(result.optimized_samples.times.size(), result.initial_samples.times.size());
+  std::ostringstream svg;
+  WriteManipulabilitySvg(result, "retimed", svg);
+  const std::string text = svg.str();
+  // Every polyline point lies inside its panel (x from 80 to 700), and the optimised series has
+  // one point per optimised sample.
+  const std::regex polyline("<polyline[^>]*points='([^']*)'");
+  int lines = 0;
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), polyline);
+       it != std::sregex_iterator(); ++it, ++lines) {
+    std::istringstream points((*it)[1].str());
+    std::string point;
+    size_t count = 0;
+    while (points >> point) {
+      const double x = std::stod(point.substr(0, point.find(',')));
+      EXPECT_GE(x, 80.0 - 1e-9);
+      EXPECT_LE(x, 700.0 + 1e-9);
+      ++count;
+    }
+    const size_t expected = lines % 2 ? result.optimized_samples.times.size()
+                                      : result.initial_samples.times.size();
+    EXPECT_EQ(count, expected) << "polyline " << lines;
+  }
+  EXPECT_EQ(lines, 4);
+}
+
+TEST(SafetyTest, EveryEntryPointRefusesMisuseWithAnError) {
+  const LoadedProblem loaded = LoadProblem(Scenario("fig3_goal_config"));
+  EXPECT_THROW(Planner(loaded.spec, nullptr), Error);
+  ProblemSpec wrong_size = loaded.spec;
+  wrong_size.goal.position = Eigen::VectorXd::Zero(4);
+  EXPECT_THROW(Planner(wrong_size, loaded.robot), Error);
+  EXPECT_THROW(ProblemBuilder(wrong_size, loaded.robot, 0.36), Error);
+  EXPECT_THROW(InitialTrajectory(wrong_size), Error);
+  EXPECT_THROW(ProblemBuilder(loaded.spec, nullptr, 0.36), Error);
+  EXPECT_THROW(ProblemBuilder(loaded.spec, loaded.robot, NAN), Error);
+  // A reaching spec whose goal configuration only Planner::Plan resolves.
+  const LoadedProblem reach = LoadProblem(Scenario("ur10_reach_position"));
+  try {
+    ProblemBuilder(reach.spec, reach.robot, 0.36);
+    ADD_FAILURE();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.key(), "goal.end_effector");
+  }
+  EXPECT_THROW(InitialTrajectory(reach.spec), Error);
+  // Build with an initial trajectory of the wrong shape.
+  ProblemBuilder builder(loaded.spec, loaded.robot, 0.36);
+  const Trajectory short_one({0.0, 1.0}, {loaded.spec.start.position, loaded.spec.goal.position},
+                             {Eigen::VectorXd::Zero(6), Eigen::VectorXd::Zero(6)});
+  EXPECT_THROW(builder.Build(short_one), Error);
+}
+
+TEST(SafetyTest, TheDenseCheckSaysWhenItStopsAtItsBudget) {
+  const LoadedProblem loaded = LoadProblem(Scenario("fig4_table_obstacle"),
+                                           {"initialization=straight_line"});
+  const Trajectory line = InitialTrajectory(loaded.spec);
+  const CollisionScene scene = MakeCollisionScene(loaded.spec, *loaded.robot);
+  const std::vector<double> times = {0, 2, 4, 6, 8, 10};
+  const ClearanceCheck full = CheckClearance(line, *loaded.robot, scene, times, 0.005);
+  EXPECT_TRUE(full.complete);
+  const ClearanceCheck capped = CheckClearance(line, *loaded.robot, scene, times, 0.005, 50);
+  EXPECT_FALSE(capped.complete);
+  EXPECT_EQ(capped.at_times.size(), times.size());
+  EXPECT_LE(capped.samples, 50 + static_cast<long>(times.size()));
+}
+
+TEST(SafetyTest, AnObstacleMovedInPlaceIsNotHiddenByAStaleBroadphase) {
+  const RobotModel ur10 = test::LoadRobot("ur10");
+  CollisionScene scene;
+  scene.bodies = BodiesFromUrdf(ur10);
+  for (int i = 0; i < 200; ++i) {  // far away, enough for the tree to be used
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.translation() << 20.0 + i, 20.0, 0.0;
+    scene.obstacles.emplace_back("far_" + std::to_string(i), Shape::Sphere(0.1), pose);
+  }
+  scene.obstacle_tree = ObstacleTree(scene.obstacles);
+  EXPECT_EQ(CurrentTree(scene), &scene.obstacle_tree);
+  // Edited in place: same count, one obstacle now on the arm.
+  Eigen::Isometry3d on_arm = Eigen::Isometry3d::Identity();
+  on_arm.translation() << 0.0, 0.0, 0.3;
+  scene.obstacles[7] = Obstacle("moved", Shape::Sphere(0.1), on_arm);
+  EXPECT_EQ(CurrentTree(scene), nullptr);
+  const Eigen::VectorXd q = Eigen::VectorXd::Zero(6);
+  const Trajectory still({0.0, 1.0}, {q, q}, {q, q});
+  const ClearanceCheck check = CheckClearance(still, ur10, scene, {0.0, 1.0}, 0.005);
+  EXPECT_LT(check.min_clearance, 0.0);
+  EXPECT_EQ(check.obstacle, "moved");
+}
+
+TEST(SafetyTest, MaxManipulabilityIsNotSharedByRobotsThatDifferInOneAxis) {
+  std::ifstream in(test::RobotPath("planar3"));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string tilted = text.str();
+  // Joint 3's axis from z to y: same name, same lengths, same limits, other kinematics.
+  const size_t joint3 = tilted.find("<joint name=\"joint3\"");
+  tilted.replace(tilted.find("<axis xyz=\"0 0 1\"/>", joint3), 19, "<axis xyz=\"0 1 0\"/>");
+  const RobotModel planar = RobotModel::FromUrdfString(text.str());
+  const RobotModel other = RobotModel::FromUrdfString(tilted);
+  ASSERT_EQ(planar.name(), other.name());
+  for (ManipulabilityRows rows : {ManipulabilityRows::kAll, ManipulabilityRows::kTranslational}) {
+    const double a = EstimateMaxManipulability(planar, rows);
+    const double b = EstimateMaxManipulability(other, rows);
+    EXPECT_GT(std::abs(a - b), 1e-3 * std::max(a, b)) << a << " vs " << b;
+    EXPECT_EQ(EstimateMaxManipulability(other, rows), b);  // and the memo still answers
+  }
+}
+
+}  // namespace
+}  // namespace manipopt
