@@ -1,4 +1,4 @@
-// ObstacleFactor: the paper's obstacle hinge (method.md §6) at a support state or at the
+// ObstacleFactor: the paper's obstacle hinge (docs/method.md §6) at a support state or at the
 // interpolated states of one interval. One hinge per robot body and point,
 // r_b = max(0, ε − d_b)/σ_obs with d_b the body's signed distance to its nearest obstacle, and
 // ∂r_b/∂θ = −nᵀ J_p(w)/σ_obs when the hinge is active (w the witness point on the body, n the

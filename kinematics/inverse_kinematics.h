@@ -1,5 +1,5 @@
 // Inverse kinematics for a tip position: multi-start damped least squares within the joint
-// limits, seeded, returning distinct solutions (for the reaching initialisation, method.md §8).
+// limits, seeded, returning distinct solutions (for the reaching initialisation, docs/method.md §8).
 #pragma once
 
 #include <vector>

@@ -116,7 +116,7 @@ Trajectory OnSupportGrid(const Trajectory& initial, const TrajectorySpec& grid) 
   return Trajectory(times, positions, velocities);
 }
 
-// The reaching initialisation (method.md §8): inverse-kinematics solutions for the tip goal,
+// The reaching initialisation (docs/method.md §8): inverse-kinematics solutions for the tip goal,
 // each scored by the minimum manipulability along the straight line to it from the start; the
 // best becomes the goal configuration, held softly (goal covariance), with the tip held by an
 // end-effector factor on the last state.

@@ -55,7 +55,7 @@ struct BoundarySpec {
   double covariance = 1e-3;           ///< of the position prior (σ² per joint) if not fixed
   double velocity_covariance = 1e-3;  ///< of the velocity prior (kPrior)
   /// Goal only: reach a tip position instead of a configuration (`goal.end_effector`). The
-  /// planner then picks the goal configuration among inverse-kinematics solutions (method.md
+  /// planner then picks the goal configuration among inverse-kinematics solutions (docs/method.md
   /// §8) and holds the tip there with an end-effector factor.
   bool reach = false;
   Eigen::Vector3d end_effector = Eigen::Vector3d::Zero();  ///< [m], base frame

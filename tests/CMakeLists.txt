@@ -47,7 +47,7 @@ target_link_libraries(no_allocation_test PRIVATE Eigen3::Eigen urdfdom::urdfdom_
 gtest_discover_tests(no_allocation_test DISCOVERY_TIMEOUT 60)
 
 # The CLI, run as a user would: exit codes, stderr and output formats.
-manipopt_test(cli_test cli/inspect_cli_test.cc cli/solve_cli_test.cc)
+manipopt_test(cli_test cli/inspect_cli_test.cc cli/solve_cli_test.cc cli/safety_cli_test.cc)
 target_compile_definitions(cli_test PRIVATE MANIPOPT_CLI="$<TARGET_FILE:manipopt_cli>")
 add_dependencies(cli_test manipopt_cli)
 

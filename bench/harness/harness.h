@@ -25,7 +25,7 @@ const char* ToString(Method method);  ///< gp_no_interp, gp_interp, zhang_qp, ch
 /// Parses a method name; false if unknown.
 bool ParseMethod(const std::string& name, Method* method);
 
-/// What defines a benchmark run (the paper's Table I settings by default, method.md §9).
+/// What defines a benchmark run (the paper's Table I settings by default, docs/method.md §9).
 struct BenchmarkOptions {
   std::string urdf;                       ///< robot; empty: the bundled UR10
   Eigen::Vector3d goal{0.4, 0.3, 0.4};    ///< tip target [m], base frame

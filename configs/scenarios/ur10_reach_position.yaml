@@ -1,7 +1,7 @@
 # Reaching an end-effector position (the paper's Sec. V-C): the UR10 moves its tip to a target
 # position and stops there. The goal configuration is chosen among 20 inverse-kinematics
 # solutions: the one whose straight line from the start keeps the highest minimum
-# manipulability (method.md §8); the optimiser then keeps the tip on the target (σ = 0.1 mm)
+# manipulability (docs/method.md §8); the optimiser then keeps the tip on the target (σ = 0.1 mm)
 # with the goal configuration as a soft prior and the final velocity held at zero.
 description: UR10 reaching a tip position from the best of 20 IK solutions
 robot:

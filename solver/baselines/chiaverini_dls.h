@@ -1,6 +1,6 @@
 // Baseline of the paper's Table I: Chiaverini (1997) singularity-robust damped least squares
 // with numerical filtering, run as a velocity-level controller towards a tip position
-// (method.md §10). It lives in the library, not only in bench/, so that any scenario can be
+// (docs/method.md §10). It lives in the library, not only in bench/, so that any scenario can be
 // compared against it.
 #pragma once
 

@@ -1,5 +1,5 @@
 // The loop both Table I baselines share: a velocity-level controller stepped at T until the tip
-// is within tolerance of a target position or the step budget runs out (method.md §10).
+// is within tolerance of a target position or the step budget runs out (docs/method.md §10).
 #pragma once
 
 #include <functional>

@@ -1,5 +1,5 @@
 // Baseline of the paper's Table I: Zhang et al. (2016), a QP manipulability-maximising
-// velocity controller towards a tip position (method.md §10):
+// velocity controller towards a tip position (docs/method.md §10):
 //   min ½θ̇ᵀθ̇ − κ ∇m(θ)ᵀθ̇   s.t.   Jᵥ θ̇ = β (p_d − pₑ(θ)),   ξ⁻ ≤ θ̇ ≤ ξ⁺,
 //   ξ⁻ᵢ = max(−v_max,ᵢ, μ(θ⁻ᵢ − θᵢ)),   ξ⁺ᵢ = min(v_max,ᵢ, μ(θ⁺ᵢ − θᵢ)).
 // Where the commanded tip velocity is out of the bounds' reach the equality is relaxed to

@@ -116,6 +116,9 @@ int RunValidate(const std::vector<std::string>& argv) {
   std::printf("%s: valid (%s, %d joints, %d support states)\n", config.c_str(),
               loaded.robot->name().c_str(), loaded.robot->num_joints(),
               loaded.spec.trajectory.support_states);
+  for (const std::string& w : loaded.spec.Warnings(*loaded.robot)) {
+    std::printf("warning: %s\n", w.c_str());
+  }
   return 0;
 }
 

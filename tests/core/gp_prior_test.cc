@@ -1,4 +1,4 @@
-// GP prior matrices and interpolation: method.md check values and the identities they obey.
+// GP prior matrices and interpolation: docs/method.md check values and the identities they obey.
 #include "core/gp_prior.h"
 
 #include <cmath>
