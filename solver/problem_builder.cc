@@ -104,8 +104,10 @@ ProblemBuilder::ProblemBuilder(const ProblemSpec& spec, std::shared_ptr<const Ro
     : spec_(spec), robot_(std::move(robot)), m_max_(m_max) {
   if (!robot_) throw Error("ProblemBuilder needs a robot model, got a null pointer", "", "robot");
   RequireGoalConfiguration(spec_, "ProblemBuilder");
-  // Everything Build indexes or sizes by: a spec that passed Validate(robot) has it all.
-  spec_.Validate(*robot_);
+  // Everything Build indexes or sizes by. (Not the feasibility checks: a reaching spec's goal
+  // configuration is the planner's inverse-kinematics pick, held softly, and may lie in the
+  // limits' margin, which the limit hinges then leave.)
+  spec_.ValidateRanges(*robot_);
   if (!(m_max_ > 0.0) || !std::isfinite(m_max_)) {
     throw Error("ProblemBuilder needs a finite m_max > 0", "", "manipulability.m_max");
   }

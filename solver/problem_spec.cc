@@ -89,6 +89,11 @@ Eigen::MatrixXd ProblemSpec::QcMatrix(int num_joints) const {
 }
 
 void ProblemSpec::Validate(const RobotModel& robot) const {
+  ValidateRanges(robot);
+  ValidateFeasibility(robot);
+}
+
+void ProblemSpec::ValidateRanges(const RobotModel& robot) const {
   const int n = robot.num_joints();
   RequireInRange(trajectory.duration, 1e-3, 1e6, "trajectory.duration");
   Require(trajectory.support_states >= 2 && trajectory.support_states <= 10000,
@@ -292,8 +297,6 @@ void ProblemSpec::Validate(const RobotModel& robot) const {
     RequireJointVector(initialization.waypoints[i], n,
                        "initialization.waypoints." + std::to_string(i));
   }
-
-  ValidateFeasibility(robot);
 
   const ZhangQpOptions& zhang = planner.zhang_qp;
   RequireInRange(zhang.kappa, 0.0, 1e6, "baselines.zhang_qp.kappa");

@@ -206,6 +206,9 @@ struct ProblemSpec {
   /// \brief Checks every value against its range and every vector against the robot's joint
   /// count. Throws manipopt::Error whose key() is the offending key path (e.g. "start.position").
   void Validate(const RobotModel& robot) const;
+  /// \brief The part of Validate that checks values, ranges and sizes only (what every factor
+  /// and index relies on), without the feasibility checks below.
+  void ValidateRanges(const RobotModel& robot) const;
   /// \brief The part of Validate that checks the problem can be solved at all: start, goal,
   /// waypoints and prior means within the joint limits (moved in by limits.margin), given
   /// start and goal velocities within the speed limits, start and goal configurations clear of

@@ -68,17 +68,22 @@ bool ParseMethod(const std::string& name, Method* method) {
 BaseProblem MakeBaseProblem(const BenchmarkOptions& options, Method method) {
   const std::string urdf =
       options.urdf.empty() ? std::string(MANIPOPT_SOURCE_DIR) + "/configs/robots/ur10.urdf" : options.urdf;
-  // The joint count sizes the placeholder start; the loader then checks everything else.
-  const int n = RobotModel::FromUrdfFile(urdf).num_joints();
-  std::string zeros;
-  for (int j = 0; j < n; ++j) zeros += j ? ", 0" : "0";
+  // A placeholder start, replaced per problem: the middle of each joint's range (the loader
+  // refuses a start outside the limits).
+  const RobotModel robot = RobotModel::FromUrdfFile(urdf);
+  std::string placeholder;
+  for (int j = 0; j < robot.num_joints(); ++j) {
+    const Joint& joint = robot.joints()[j];
+    const double middle = joint.has_position_limits() ? 0.5 * (joint.lower + joint.upper) : 0.0;
+    placeholder += (j ? ", " : "") + Number(middle);
+  }
   std::string quoted;  // a YAML single-quoted scalar doubles its quotes
   for (char c : urdf) quoted += c == '\'' ? std::string("''") : std::string(1, c);
   std::ostringstream yaml;
   yaml << "robot: {urdf: '" << quoted << "'}\n"
        << "trajectory:\n  duration: auto\n  support_states: 50\n  qc: 1.0e6\n"
        << "  interpolated_per_interval: " << options.interpolated_per_interval << "\n"
-       << "start: {position: [" << zeros << "]"
+       << "start: {position: [" << placeholder << "]"
        // The baselines are velocity controllers: they leave at their first command, not from
        // rest (docs/baselines.md), as in the paper's Table I.
        << (method == Method::kZhangQp || method == Method::kChiaveriniDls ? ", velocity: free" : "")
@@ -96,6 +101,9 @@ BaseProblem MakeBaseProblem(const BenchmarkOptions& options, Method method) {
        // The limit hinges are soft: a small margin keeps their overshoot inside the limits.
        << "limits: {max_velocity: " << Number(M_PI / 3) << ", margin: 0.03}\n"
        << "initialization: {method: straight_line, ik_solutions: " << options.inits << "}\n"
+       // 200 LM iterations (the library's default) leave 5 of the 50 UR10 problems
+       // unconverged; 500 let every one converge (docs/results.md).
+       << "solver: {max_iterations: 500}\n"
        << "output: {dt: 0.02}\n";
   if (method == Method::kZhangQp) yaml << "planner: zhang_qp\n";
   if (method == Method::kChiaveriniDls) yaml << "planner: chiaverini_dls\n";

@@ -28,5 +28,7 @@ limits:
 initialization:
   method: straight_line
   ik_solutions: 20
+solver:
+  max_iterations: 500   # every one of the 50 problems converges within it (docs/results.md)
 output:
   dt: 0.02

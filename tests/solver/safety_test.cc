@@ -305,6 +305,20 @@ TEST(SafetyTest, InfeasibleBoundaryStatesAreRefusedBeforeSolving) {
   EXPECT_NO_THROW(LoadProblem(Scenario("fig3_goal_config"), {"start.velocity=free"}));
 }
 
+TEST(SafetyTest, APlannerChosenSoftGoalInTheMarginIsNotRefused) {
+  // A reaching spec's goal configuration is an inverse-kinematics pick, held softly: in the
+  // limits' margin it is the limit hinges' job to move it, not an input error. From a config
+  // the same goal is refused.
+  const LoadedProblem loaded = LoadProblem(Scenario("fig3_goal_config"), {"limits.margin=0.5"});
+  ProblemSpec spec = loaded.spec;
+  spec.goal.fixed = false;
+  spec.goal.position[5] = 6.0;  // within the URDF's ±2π, inside the 0.5 margin
+  EXPECT_THROW(spec.Validate(*loaded.robot), Error);
+  EXPECT_NO_THROW(spec.ValidateRanges(*loaded.robot));
+  ProblemBuilder builder(spec, loaded.robot, 0.36);
+  EXPECT_NO_THROW(builder.Build(InitialTrajectory(spec)));
+}
+
 TEST(SafetyTest, NonPhysicalUrdfMagnitudesAreRefusedWithTheElement) {
   const std::string joint_origin = R"(<robot name="far"><link name="a"/><link name="b"/>
   <joint name="j" type="revolute"><parent link="a"/><child link="b"/><origin xyz="1e300 0 0"/>
