@@ -125,7 +125,7 @@ BENCHMARK_CAPTURE(BM_fig4_Plan, waypoints_support_only, std::string("fig4_table_
     ->Unit(benchmark::kMillisecond);
 
 // The Fig. 4 LM solve alone, from RRT-Connect's path (planned once, outside the timing): the
-// figure the issue's targets are about. `no_interpolation` drops every interpolated state, the
+// figure the speed targets are about. `no_interpolation` drops every interpolated state, the
 // paper's "without interpolated states" reading.
 void BM_fig4_PhaseSolve(benchmark::State& state, std::vector<std::string> overrides) {
   const LoadedProblem loaded = LoadProblem(

@@ -2,7 +2,6 @@
 #include "kinematics/max_manipulability.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <map>
 #include <mutex>
 #include <random>
@@ -47,19 +46,16 @@ double Ascend(const RobotModel& model, ManipulabilityRows rows, Eigen::VectorXd 
   return m;
 }
 
-// Every number that enters the Jacobian, in hexadecimal floating point (exact).
+// Every number that enters the Jacobian, as its raw bytes (exact, and cheap to build).
 std::string KinematicFingerprint(const RobotModel& model) {
   std::string key;
-  char number[32];
-  auto add = [&](double value) {
-    std::snprintf(number, sizeof(number), "|%a", value);
-    key += number;
-  };
+  key.reserve(model.num_joints() * (1 + 17 * sizeof(double)) + 12 * sizeof(double));
+  auto add = [&](double value) { key.append(reinterpret_cast<const char*>(&value), sizeof(value)); };
   auto add_pose = [&](const Eigen::Isometry3d& pose) {
     for (int k = 0; k < 12; ++k) add(pose.matrix().data()[k]);
   };
   for (const Joint& joint : model.joints()) {
-    key += joint.type == JointType::kPrismatic ? "|P" : joint.type == JointType::kRevolute ? "|R" : "|C";
+    key += joint.type == JointType::kPrismatic ? 'P' : joint.type == JointType::kRevolute ? 'R' : 'C';
     add_pose(joint.origin);
     for (int k = 0; k < 3; ++k) add(joint.axis[k]);
     add(Lower(joint));

@@ -1,5 +1,5 @@
 // The Table I harness: seeded starts are feasible and reproducible; every method runs on the
-// same starts; the summaries follow the documented definitions; the CSVs have the issue's
+// same starts; the summaries follow the documented definitions; the CSVs have the documented
 // columns and never a "nan".
 #include "bench/harness/harness.h"
 

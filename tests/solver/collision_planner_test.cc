@@ -1,4 +1,4 @@
-// The Fig. 4 scenario and the collision machinery around the planner: what the issue asks it to
+// The Fig. 4 scenario and the collision machinery around the planner: what the paper's figure must
 // show, asserted; the dense check; the RRT-Connect initialisation's determinism.
 #include <cmath>
 #include <sstream>

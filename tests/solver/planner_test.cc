@@ -1,4 +1,4 @@
-// The planner on the Fig. 3 scenario: what the issue asks it to show, asserted.
+// The planner on the Fig. 3 scenario: what the paper's figure shows, asserted.
 #include "solver/planner.h"
 
 #include <cmath>
