@@ -1,5 +1,5 @@
 // The constant-velocity Gaussian-process prior (white noise on acceleration) between support
-// states x = [θ; θ̇] of a trajectory, and the interpolation it induces (docs/trajectory.md).
+// states x = [θ; θ̇] of a trajectory, and the interpolation it induces (docs/method.md §1–2).
 //
 // All state-space matrices are (2n)×(2n) with the position block first; they factor as a
 // 2×2 per-joint matrix ⊗ an n×n matrix of Qc, which is how they are built.

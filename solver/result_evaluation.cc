@@ -212,19 +212,16 @@ void EvaluateResult(const ProblemSpec& spec, const RobotModel& robot, const RunO
   report.requirements.push_back(boundary_requirement(
       "goal_kept", spec.goal, spec.goal.fixed && !outcome.goal_is_tip && !spec.goal.reach,
       report.goal_error, report.goal_velocity_error));
-  const double limit = spec.requirements.limit_tolerance;
-  report.requirements.push_back(
-      {"position_limits", limits.position_excess <= limit,
-       limits.position_joint >= 0 ? Format("exceeded by %.3g", limits.position_excess) + " (" +
-                                        Where(robot, limits.position_joint, limits.position_time) +
-                                        ")"
-                                  : "within limits"});
-  report.requirements.push_back(
-      {"velocity_limits", limits.velocity_excess <= limit,
-       limits.velocity_joint >= 0 ? Format("exceeded by %.3g", limits.velocity_excess) + " (" +
-                                        Where(robot, limits.velocity_joint, limits.velocity_time) +
-                                        ")"
-                                  : "within limits"});
+  auto limit_requirement = [&](const char* name, double excess, int joint, double time) {
+    const std::string by = std::isfinite(excess) ? Format("exceeded by %.3g", excess)
+                                                  : std::string("not finite");
+    return Requirement{name, excess <= spec.requirements.limit_tolerance,
+                       joint >= 0 ? by + " (" + Where(robot, joint, time) + ")" : "within limits"};
+  };
+  report.requirements.push_back(limit_requirement("position_limits", limits.position_excess,
+                                                  limits.position_joint, limits.position_time));
+  report.requirements.push_back(limit_requirement("velocity_limits", limits.velocity_excess,
+                                                  limits.velocity_joint, limits.velocity_time));
   if (outcome.initial_path_asked) report.requirements.push_back(outcome.initial_path);
 
   const Clock::time_point checked_limits = Clock::now();
