@@ -253,7 +253,9 @@ TEST(DistanceLowerBoundTest, NeverAboveTheDistanceAndExactWhereItShouldBe) {
                 .distance;
         const double bound = DistanceLowerBound(robot_body, pose, obstacle);
         ASSERT_LE(bound, exact + 1e-12) << ToString(body.kind) << "–" << ToString(shape.kind);
-        if (body.kind == Shape::Kind::kSphere) EXPECT_NEAR(bound, exact, 1e-8);
+        if (body.kind == Shape::Kind::kSphere) {
+          EXPECT_NEAR(bound, exact, 1e-8);
+        }
         tight += exact - bound < 0.02;
         ++samples;
       }
