@@ -222,7 +222,12 @@ void EvaluateResult(const ProblemSpec& spec, const RobotModel& robot, const RunO
                                                   limits.position_joint, limits.position_time));
   report.requirements.push_back(limit_requirement("velocity_limits", limits.velocity_excess,
                                                   limits.velocity_joint, limits.velocity_time));
-  if (outcome.initial_path_asked) report.requirements.push_back(outcome.initial_path);
+  // Every report lists the same nine requirements in the same order, whatever the planner or
+  // problem; one that does not apply is met and says why.
+  report.requirements.push_back(outcome.initial_path_asked
+                                    ? outcome.initial_path
+                                    : Requirement{"initial_path_found", true,
+                                                  "not asked for (initialization is not planner)"});
 
   const Clock::time_point checked_limits = Clock::now();
   if (spec.CollisionActive()) {
@@ -252,6 +257,12 @@ void EvaluateResult(const ProblemSpec& spec, const RobotModel& robot, const RunO
     report.requirements.push_back(
         {"collision_free", clearance.complete && clearance.min_clearance >= needed, detail});
   }
+  if (!spec.CollisionActive()) {
+    report.requirements.push_back(
+        {"collision_free", true,
+         spec.collision.enabled ? "no obstacles and no self-collision pairs: nothing to collide with"
+                                : "not checked: collision.enabled is false"});
+  }
   const Clock::time_point checked = Clock::now();
 
   if (outcome.tip_goal) {
@@ -264,7 +275,10 @@ void EvaluateResult(const ProblemSpec& spec, const RobotModel& robot, const RunO
     report.requirements.push_back(
         {"end_effector_reached", report.tip_error <= tolerance,
          Format("tip %.3g m from the goal (tolerance %.3g m)", report.tip_error, tolerance)});
+  } else {
+    report.requirements.push_back({"end_effector_reached", true, "no tip goal"});
   }
+
   for (const std::string& warning : spec.Warnings(robot)) report.warnings.push_back(warning);
 
   auto unmet = [&](const std::string& name) {

@@ -52,9 +52,10 @@ struct RunOutcome {
 /// \brief Retimes result->optimized first where it overshoots a speed limit (limits.retime),
 /// then fills result->report's figures, requirements, status and warnings from the
 /// trajectories in *result (initial, optimized) and `outcome`, and the dense samples. Adds the
-/// time it takes to timing_ms.check and timing_ms.report. The requirements, in this order:
-/// solver_usable, converged, start_kept, goal_kept, position_limits, velocity_limits,
-/// [initial_path_found], [collision_free], [end_effector_reached].
+/// time it takes to timing_ms.check and timing_ms.report. The requirements, always these nine in
+/// this order (one that does not apply is met and says so): solver_usable, converged,
+/// start_kept, goal_kept, position_limits, velocity_limits, initial_path_found, collision_free,
+/// end_effector_reached.
 void EvaluateResult(const ProblemSpec& spec, const RobotModel& robot, const RunOutcome& outcome,
                     PlanResult* result);
 

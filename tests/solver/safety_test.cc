@@ -117,12 +117,15 @@ TEST(SafetyTest, AMeshOnlyLinkIsRefusedUnderCollisionCheckingWithAWayOut) {
 }
 
 TEST(SafetyTest, BaselinesAmongObstaclesGoThroughTheSameDenseCheck) {
-  const Report gp = Solve("fig4_table_obstacle");
-  std::vector<std::string> gp_names;
-  for (const Requirement& x : gp.requirements) {
-    if (x.name != "initial_path_found") gp_names.push_back(x.name);
+  // Every report, whatever the planner or problem, has the same requirement list.
+  const std::vector<std::string> gp_names = {
+      "solver_usable", "converged", "start_kept", "goal_kept", "position_limits",
+      "velocity_limits", "initial_path_found", "collision_free", "end_effector_reached"};
+  for (const char* scenario : {"fig3_goal_config", "fig4_table_obstacle", "ur10_reach_position"}) {
+    std::vector<std::string> names;
+    for (const Requirement& x : Solve(scenario).requirements) names.push_back(x.name);
+    EXPECT_EQ(names, gp_names) << scenario;
   }
-  gp_names.push_back("end_effector_reached");
   for (const char* method : {"zhang_qp", "chiaverini_dls"}) {
     // A ball on the baseline's own path, at the last wrist joint where that is farthest from
     // where it is at the start and the goal: the controllers do not see obstacles, so the run
