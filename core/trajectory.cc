@@ -46,6 +46,8 @@ int Trajectory::IntervalAt(double t) const {
 
 void Trajectory::Evaluate(double t, Eigen::VectorXd* position, Eigen::VectorXd* velocity,
                           Eigen::VectorXd* acceleration) const {
+  if (times_.empty()) throw Error("cannot evaluate an empty trajectory");
+  if (!std::isfinite(t)) throw Error("a trajectory is evaluated at a finite time only");
   t = std::clamp(t, start_time(), end_time());
   const int i = IntervalAt(t);
   const double dt = times_[i + 1] - times_[i];
@@ -68,7 +70,11 @@ void Trajectory::Evaluate(double t, Eigen::VectorXd* position, Eigen::VectorXd* 
 
 std::vector<double> Trajectory::SampleTimes(double dt) const {
   std::vector<double> out;
+  if (times_.empty()) throw Error("cannot sample an empty trajectory");
   const double duration = end_time() - start_time();
+  if (!(dt > 0.0) || !(duration / dt <= 1e7)) {
+    throw Error("the sampling step must be > 0 and give at most 1e7 samples", "", "dt");
+  }
   const long count = static_cast<long>(std::floor(duration / dt + 1e-9));
   for (long k = 0; k <= count; ++k) out.push_back(start_time() + k * dt);
   if (end_time() - out.back() > 1e-9 * std::max(1.0, duration)) out.push_back(end_time());
@@ -78,6 +84,9 @@ std::vector<double> Trajectory::SampleTimes(double dt) const {
 
 double Trajectory::SmoothnessCost(const Eigen::MatrixXd& qc) const {
   const int n = num_joints();
+  if (qc.rows() != n || qc.cols() != n) {
+    throw Error("Qc must be " + std::to_string(n) + "×" + std::to_string(n), "", "trajectory.qc");
+  }
   double cost = 0.0;
   Eigen::VectorXd e(2 * n);
   for (int i = 0; i + 1 < num_support_states(); ++i) {

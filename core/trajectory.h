@@ -22,17 +22,21 @@ class Trajectory {
   const std::vector<double>& times() const { return times_; }
   const std::vector<Eigen::VectorXd>& positions() const { return positions_; }
   const std::vector<Eigen::VectorXd>& velocities() const { return velocities_; }
-  double start_time() const { return times_.front(); }
-  double end_time() const { return times_.back(); }
+  /// 0 for an empty (default-constructed) trajectory.
+  double start_time() const { return times_.empty() ? 0.0 : times_.front(); }
+  double end_time() const { return times_.empty() ? 0.0 : times_.back(); }
 
-  /// \brief θ, θ̇, θ̈ at time t (clamped to [start, end]); any output may be null.
+  /// \brief θ, θ̇, θ̈ at time t (clamped to [start, end]); any output may be null. Throws
+  /// manipopt::Error on an empty trajectory or a non-finite t.
   void Evaluate(double t, Eigen::VectorXd* position, Eigen::VectorXd* velocity = nullptr,
                 Eigen::VectorXd* acceleration = nullptr) const;
 
-  /// \brief start, start + dt, …, and always the end time.
+  /// \brief start, start + dt, …, and always the end time. Throws manipopt::Error unless
+  /// dt > 0 gives at most 1e7 samples.
   std::vector<double> SampleTimes(double dt) const;
 
   /// \brief Σᵢ ½ eᵢᵀ Q(Δᵢ)⁻¹ eᵢ, eᵢ = Φ(Δᵢ)xᵢ − xᵢ₊₁: the GP prior cost (the paper's Fig. 3d).
+  /// Throws manipopt::Error unless qc is n×n.
   double SmoothnessCost(const Eigen::MatrixXd& qc) const;
 
  private:

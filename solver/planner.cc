@@ -222,6 +222,9 @@ Trajectory Stretched(const Trajectory& trajectory, double factor) {
   // velocities by 1/s gives exactly θ(t/s), so every speed is divided by s and the path kept.
   std::vector<double> times = trajectory.times();
   std::vector<Eigen::VectorXd> velocities = trajectory.velocities();
+  if (!(factor > 0.0) || !std::isfinite(factor)) {
+    throw Error("a trajectory is stretched by a finite factor > 0");
+  }
   for (double& t : times) t = trajectory.start_time() + factor * (t - trajectory.start_time());
   for (Eigen::VectorXd& v : velocities) v /= factor;
   return Trajectory(times, trajectory.positions(), velocities);
@@ -238,6 +241,10 @@ DenseSamples SampleDensely(const Trajectory& trajectory, const RobotModel& robot
   }
   KinematicsData data(robot);
   Eigen::VectorXd q, v, a;
+  if (trajectory.num_joints() != robot.num_joints()) {
+    throw Error("the trajectory has " + std::to_string(trajectory.num_joints()) +
+                " joints, the robot " + std::to_string(robot.num_joints()));
+  }
   for (double t : s.times) {
     trajectory.Evaluate(t, &q, &v, &a);
     s.positions.push_back(q);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/error.h"
 #include "kinematics/kinematics.h"
 #include "solver/collision_check.h"
 
@@ -61,6 +62,10 @@ LimitExtrema ComputeLimitExtrema(const Trajectory& trajectory, const ProblemSpec
   // velocity is v(s) = v₀ + B·s + A·s², B = 6d − 4v₀ − 2v₁, A = 3(v₀ + v₁) − 6d, and the
   // position q(s) = q₀ + Δ(v₀s + Bs²/2 + As³/3): q's extremes are at the ends or where v = 0,
   // v's at the ends or at s = −B/(2A).
+  if (trajectory.num_joints() != robot.num_joints()) {
+    throw Error("the trajectory has " + std::to_string(trajectory.num_joints()) +
+                " joints, the robot " + std::to_string(robot.num_joints()));
+  }
   LimitExtrema e;
   const std::vector<double>& times = trajectory.times();
   std::vector<double> roots;

@@ -472,6 +472,19 @@ TEST(SafetyTest, EveryEntryPointRefusesMisuseWithAnError) {
   const Trajectory short_one({0.0, 1.0}, {loaded.spec.start.position, loaded.spec.goal.position},
                              {Eigen::VectorXd::Zero(6), Eigen::VectorXd::Zero(6)});
   EXPECT_THROW(builder.Build(short_one), Error);
+  // The trajectory and evaluation helpers: empty, mis-sized or degenerate input.
+  const Trajectory empty;
+  Eigen::VectorXd q;
+  EXPECT_THROW(empty.Evaluate(0.0, &q), Error);
+  EXPECT_THROW(empty.SampleTimes(0.1), Error);
+  EXPECT_THROW(short_one.SampleTimes(0.0), Error);
+  EXPECT_THROW(short_one.SampleTimes(NAN), Error);
+  EXPECT_THROW(short_one.Evaluate(NAN, &q), Error);
+  EXPECT_THROW(short_one.SmoothnessCost(Eigen::MatrixXd::Identity(2, 2)), Error);
+  EXPECT_THROW(Stretched(short_one, 0.0), Error);
+  const RobotModel planar = test::LoadRobot("planar3");
+  EXPECT_THROW(SampleDensely(short_one, planar, ManipulabilityRows::kAll, 0.1), Error);
+  EXPECT_THROW(ComputeLimitExtrema(short_one, loaded.spec, planar), Error);
 }
 
 TEST(SafetyTest, TheDenseCheckSaysWhenItStopsAtItsBudget) {
