@@ -57,6 +57,7 @@ add_library(manipopt
   core/gp_prior.cc
   core/text_file.cc
   core/trajectory.cc
+  core/version.cc
   factors/kinematics_cache.cc
   factors/point_factor.cc
   factors/gp_prior_factor.cc
@@ -98,6 +99,7 @@ target_link_libraries(manipopt
   PRIVATE urdfdom::urdfdom_model yaml-cpp fcl ${MANIPOPT_OMPL_LIBRARY})
 target_include_directories(manipopt SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 target_compile_options(manipopt PRIVATE ${MANIPOPT_WARNINGS})
+target_compile_definitions(manipopt PRIVATE MANIPOPT_VERSION="${PROJECT_VERSION}")
 set_target_properties(manipopt PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # ---------------------------------------------------------------------------- CLI

@@ -48,7 +48,8 @@ gtest_discover_tests(no_allocation_test DISCOVERY_TIMEOUT 60)
 
 # The CLI, run as a user would: exit codes, stderr and output formats.
 manipopt_test(cli_test cli/inspect_cli_test.cc cli/solve_cli_test.cc cli/safety_cli_test.cc)
-target_compile_definitions(cli_test PRIVATE MANIPOPT_CLI="$<TARGET_FILE:manipopt_cli>")
+target_compile_definitions(cli_test PRIVATE MANIPOPT_CLI="$<TARGET_FILE:manipopt_cli>"
+  MANIPOPT_PROJECT_VERSION="${PROJECT_VERSION}")
 add_dependencies(cli_test manipopt_cli)
 
 # A downstream project built against an install tree with find_package(manipopt).

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/version.h"
 #include "solver/cli/commands.h"
 #include "solver/planner.h"
 
@@ -13,6 +14,7 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: manipopt <command> [options]\n"
+    "       manipopt --version | help\n"
     "commands:\n"
     "  solve     plan a trajectory from a YAML config and write the results\n"
     "  validate  check a YAML config without solving\n"
@@ -26,9 +28,13 @@ constexpr const char* kUsage =
 int main(int argc, char** argv) {
   manipopt::SilenceBackendLogging();  // stderr carries our one-line errors, nothing else
   const std::vector<std::string> args(argv + 1, argv + argc);
-  if (args.empty() || args[0] == "--help" || args[0] == "-h") {
+  if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
     (args.empty() ? std::cerr : std::cout) << kUsage;
     return args.empty() ? 2 : 0;
+  }
+  if (args[0] == "--version") {
+    std::cout << "manipopt " << manipopt::Version() << '\n';
+    return 0;
   }
   const std::string command = args[0];
   const std::vector<std::string> rest(args.begin() + 1, args.end());

@@ -78,6 +78,21 @@ TEST(SolveCliTest, BadInputExitsTwoWithOneLine) {
   ExpectUsageError(Manipopt("validate " + bad), bad + ":4: start.position");
 }
 
+TEST(CliTest, VersionFromCMakeAndHelp) {
+  const CliRun version = Manipopt("--version");
+  EXPECT_EQ(version.exit_code, 0);
+  EXPECT_EQ(version.out, std::string("manipopt ") + MANIPOPT_PROJECT_VERSION + "\n");
+  for (const char* help : {"help", "--help"}) {
+    const CliRun run = Manipopt(help);
+    EXPECT_EQ(run.exit_code, 0) << help;
+    EXPECT_THAT(run.out, HasSubstr("usage: manipopt <command>"));
+    EXPECT_EQ(run.err, "");
+  }
+  const CliRun none = Manipopt("");
+  EXPECT_EQ(none.exit_code, 2);
+  EXPECT_THAT(none.err, HasSubstr("usage: manipopt"));
+}
+
 TEST(ValidateCliTest, AcceptsTheBundledScenario) {
   const CliRun run = Manipopt("validate " + kFig3);
   EXPECT_EQ(run.exit_code, 0) << run.err;

@@ -1,0 +1,8 @@
+// Version: MANIPOPT_VERSION comes from CMake (target_compile_definitions).
+#include "core/version.h"
+
+namespace manipopt {
+
+const char* Version() { return MANIPOPT_VERSION; }
+
+}  // namespace manipopt
