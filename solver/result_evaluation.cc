@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 
 #include "core/error.h"
 #include "kinematics/kinematics.h"
@@ -19,10 +20,19 @@ double Milliseconds(Clock::time_point from, Clock::time_point to) {
   return std::chrono::duration<double, std::milli>(to - from).count();
 }
 
+// printf of up to three numbers; a non-finite one reads "not finite" (a report never says nan).
 std::string Format(const char* format, double a, double b = 0.0, double c = 0.0) {
   char buffer[200];
   std::snprintf(buffer, sizeof(buffer), format, a, b, c);
-  return buffer;
+  std::string text = buffer;
+  if (std::isfinite(a) && std::isfinite(b) && std::isfinite(c)) return text;
+  for (const char* token : {"-nan", "nan", "-inf", "inf"}) {
+    for (size_t at = text.find(token); at != std::string::npos; at = text.find(token, at)) {
+      text.replace(at, std::strlen(token), "not finite");
+      at += 10;
+    }
+  }
+  return text;
 }
 
 double MaxOf(const std::vector<double>& values) {
@@ -208,8 +218,11 @@ void EvaluateResult(const ProblemSpec& spec, const RobotModel& robot, const RunO
        : accept_early    ? "stopped before converging (accepted: solver.accept_early_stop)"
                          : "stopped before converging: " + outcome.termination});
   if (!outcome.converged) {
-    report.warnings.push_back("stopped before converging (" + outcome.termination +
-                              Format("; solver.max_iterations = %.0f)", spec.solver.max_iterations));
+    const bool optimiser = spec.planner.kind == MethodSpec::Kind::kGpManipulability;
+    report.warnings.push_back(
+        "stopped before converging (" + outcome.termination +
+        (optimiser ? Format("; solver.max_iterations = %.0f)", spec.solver.max_iterations)
+                   : std::string(")")));
   }
   report.requirements.push_back(boundary_requirement("start_kept", spec.start, spec.start.fixed,
                                                      report.start_error,
@@ -235,7 +248,11 @@ void EvaluateResult(const ProblemSpec& spec, const RobotModel& robot, const RunO
                                                   "not asked for (initialization is not planner)"});
 
   const Clock::time_point checked_limits = Clock::now();
-  if (spec.CollisionActive()) {
+  if (spec.CollisionActive() && !finite) {
+    // No distance query on non-finite configurations (FCL asserts on them): said, not skipped.
+    report.requirements.push_back(
+        {"collision_free", false, "not checked: the trajectory is not finite"});
+  } else if (spec.CollisionActive()) {
     const CollisionScene scene = MakeCollisionScene(spec, robot);
     const double step = spec.collision.check_step;
     const ClearanceCheck initial = CheckClearance(result->initial, robot, scene,

@@ -487,6 +487,30 @@ TEST(SafetyTest, EveryEntryPointRefusesMisuseWithAnError) {
   EXPECT_THROW(ComputeLimitExtrema(short_one, loaded.spec, planar), Error);
 }
 
+TEST(SafetyTest, ANonFiniteResultFailsAndNoReportTextSaysNan) {
+  const LoadedProblem loaded = LoadProblem(Scenario("fig4_table_obstacle"));
+  PlanResult result;
+  const Eigen::VectorXd q = loaded.spec.start.position;
+  Eigen::VectorXd v = Eigen::VectorXd::Zero(6);
+  v[2] = NAN;
+  const Eigen::VectorXd rest = Eigen::VectorXd::Zero(6);
+  result.initial = Trajectory({0.0, 10.0}, {q, loaded.spec.goal.position}, {rest, rest});
+  result.optimized = Trajectory({0.0, 10.0}, {q, loaded.spec.goal.position}, {v, v});
+  RunOutcome outcome;
+  outcome.termination = "test";
+  EvaluateResult(loaded.spec, *loaded.robot, outcome, &result);
+  EXPECT_EQ(result.report.status, "failed");
+  EXPECT_THAT(result.report.requirements[7].detail, HasSubstr("not finite"));
+  EXPECT_FALSE(result.report.requirements[7].met);
+  for (const Requirement& r : result.report.requirements) {
+    EXPECT_EQ(r.detail.find("nan"), std::string::npos) << r.name << ": " << r.detail;
+    EXPECT_EQ(r.detail.find("inf"), std::string::npos) << r.name << ": " << r.detail;
+  }
+  for (const std::string& w : result.report.warnings) {
+    EXPECT_EQ(w.find("nan"), std::string::npos) << w;
+  }
+}
+
 TEST(SafetyTest, TheDenseCheckSaysWhenItStopsAtItsBudget) {
   const LoadedProblem loaded = LoadProblem(Scenario("fig4_table_obstacle"),
                                            {"initialization=straight_line"});
