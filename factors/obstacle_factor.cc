@@ -39,6 +39,9 @@ bool ObstacleFactor::EvaluateState(int p, const double* position, const double*,
   const KinematicsData& data = cache_->Get(slots_[p], position);
   Memo& memo = memos_[p];
   const Eigen::Map<const Eigen::VectorXd> theta(position, n);
+  // A non-finite trial point is a failed evaluation (Ceres then shrinks the step), never a
+  // distance query: FCL's GJK asserts on non-finite poses.
+  if (!theta.allFinite()) return false;
   if (!memo.valid || memo.theta != theta) {
     ComputeClearances(model, data, scene_->bodies, scene_->obstacles, hinge_.epsilon,
                       &memo.clearances, tree_);

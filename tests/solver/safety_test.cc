@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "core/error.h"
+#include "factors/obstacle_factor.h"
 #include "kinematics/kinematics.h"
 #include "kinematics/max_manipulability.h"
 #include "solver/collision_check.h"
@@ -509,6 +510,21 @@ TEST(SafetyTest, ANonFiniteResultFailsAndNoReportTextSaysNan) {
   for (const std::string& w : result.report.warnings) {
     EXPECT_EQ(w.find("nan"), std::string::npos) << w;
   }
+}
+
+TEST(SafetyTest, TheObstacleFactorRefusesANonFiniteTrialPoint) {
+  const LoadedProblem loaded = LoadProblem(Scenario("fig4_table_obstacle"));
+  auto cache = std::make_shared<KinematicsCache>(loaded.robot);
+  const int slot = cache->AddSlot();
+  auto scene = std::make_shared<const CollisionScene>(MakeCollisionScene(loaded.spec, *loaded.robot));
+  const ObstacleFactor factor(cache, {slot}, {EvaluationPoint::Support()}, scene, ObstacleHinge());
+  std::vector<double> state(12, 0.0);
+  for (int j = 0; j < 6; ++j) state[j] = loaded.spec.start.position[j];
+  const double* parameters[] = {state.data()};
+  std::vector<double> residuals(factor.num_residuals());
+  EXPECT_TRUE(factor.Evaluate(parameters, residuals.data(), nullptr));
+  state[2] = NAN;
+  EXPECT_FALSE(factor.Evaluate(parameters, residuals.data(), nullptr));
 }
 
 TEST(SafetyTest, TheDenseCheckSaysWhenItStopsAtItsBudget) {
