@@ -13,6 +13,8 @@ option(MANIPOPT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MANIPOPT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(MANIPOPT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MANIPOPT_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
+option(BUILD_SHARED_LIBS "Build libmanipopt as a shared library (OFF: static)" ON)
+option(MANIPOPT_WERROR "Treat compiler warnings as errors (CI)" OFF)
 
 # Every executable lands in <build>/bin/.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
@@ -43,14 +45,26 @@ find_package(Ceres 2.1 REQUIRED)
 find_package(urdfdom REQUIRED)  # its config has no version file
 find_package(ccd REQUIRED)
 find_package(fcl REQUIRED)
-find_package(ompl REQUIRED)  # RRT-Connect for `initialization: planner`
-# OMPL_LIBRARIES also names the Boost development libraries (.so links that Debian installs only
-# with libboost-*-dev); libompl itself carries its runtime dependencies, so link it alone.
-list(GET OMPL_LIBRARIES 0 MANIPOPT_OMPL_LIBRARY)
+include(cmake/manipoptOmpl.cmake)  # OMPL (RRT-Connect for `initialization: planner`)
 find_package(yaml-cpp REQUIRED)
 
 include(GNUInstallDirs)
 set(MANIPOPT_WARNINGS -Wall -Wextra)
+if(MANIPOPT_WERROR)
+  list(APPEND MANIPOPT_WARNINGS -Werror)
+endif()
+
+# Headers are spelled <manipopt/module/name.h> inside the project as outside it: the build tree
+# gets an include root whose manipopt/ folder links to the module folders, beside the generated
+# umbrella header <manipopt/manipopt.h>; the install tree copies the same layout.
+set(MANIPOPT_MODULES core factors kinematics solver)
+set(MANIPOPT_INCLUDE_ROOT ${PROJECT_BINARY_DIR}/include)
+file(MAKE_DIRECTORY ${MANIPOPT_INCLUDE_ROOT}/manipopt)
+foreach(module ${MANIPOPT_MODULES})
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${module} ${MANIPOPT_INCLUDE_ROOT}/manipopt/${module}
+    SYMBOLIC)
+endforeach()
+configure_file(cmake/manipopt.h.in ${MANIPOPT_INCLUDE_ROOT}/manipopt/manipopt.h @ONLY)
 
 # ---------------------------------------------------------------------------- library
 add_library(manipopt
@@ -86,53 +100,70 @@ add_library(manipopt
   solver/baselines/active_set_qp.cc
   solver/baselines/controller.cc
   solver/baselines/zhang_qp.cc
-  solver/baselines/run_baseline.cc
+  solver/run_baseline.cc
   solver/baselines/chiaverini_dls.cc
   solver/output_writers.cc
+  solver/receding_horizon.cc
+  solver/run_baseline.cc
 )
 add_library(manipopt::manipopt ALIAS manipopt)
 target_include_directories(manipopt PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/manipopt>)
+  $<BUILD_INTERFACE:${MANIPOPT_INCLUDE_ROOT}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# Only Eigen is part of the API; the backends stay behind it (an application that includes
+# factors/ or solver/problem_builder.h to build its own Ceres problem links Ceres itself).
 target_link_libraries(manipopt
-  PUBLIC Eigen3::Eigen Ceres::ceres
-  PRIVATE urdfdom::urdfdom_model yaml-cpp fcl ${MANIPOPT_OMPL_LIBRARY})
-target_include_directories(manipopt SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+  PUBLIC Eigen3::Eigen
+  PRIVATE Ceres::ceres urdfdom::urdfdom_model yaml-cpp fcl manipopt::ompl)
 target_compile_options(manipopt PRIVATE ${MANIPOPT_WARNINGS})
 target_compile_definitions(manipopt PRIVATE MANIPOPT_VERSION="${PROJECT_VERSION}")
-set_target_properties(manipopt PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(manipopt PROPERTIES POSITION_INDEPENDENT_CODE ON
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 
 # ---------------------------------------------------------------------------- CLI
+# Argument parsing, shared by `manipopt` and `manipopt-bench`.
+add_library(manipopt_arguments STATIC solver/cli/arguments.cc)
+target_link_libraries(manipopt_arguments PUBLIC manipopt)
+target_compile_options(manipopt_arguments PRIVATE ${MANIPOPT_WARNINGS})
+set_target_properties(manipopt_arguments PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
 add_executable(manipopt_cli
   solver/cli/main.cc
-  solver/cli/arguments.cc
   solver/cli/inspect_command.cc
   solver/cli/solve_command.cc
 )
-set_target_properties(manipopt_cli PROPERTIES OUTPUT_NAME manipopt)
-target_link_libraries(manipopt_cli PRIVATE manipopt)
+set_target_properties(manipopt_cli PROPERTIES OUTPUT_NAME manipopt
+  INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+target_link_libraries(manipopt_cli PRIVATE manipopt_arguments)
 target_compile_options(manipopt_cli PRIVATE ${MANIPOPT_WARNINGS})
 
-# ---------------------------------------------------------------------------- install
+# ---------------------------------------------------------------------------- install, export
 install(TARGETS manipopt manipopt_cli EXPORT manipoptTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-foreach(module core factors kinematics solver)
+foreach(module ${MANIPOPT_MODULES})
   install(DIRECTORY ${module}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/manipopt/${module}
     FILES_MATCHING PATTERN "*.h" PATTERN "cli" EXCLUDE)
 endforeach()
+install(FILES ${MANIPOPT_INCLUDE_ROOT}/manipopt/manipopt.h
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/manipopt)
 install(DIRECTORY configs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/manipopt/configs)
-install(EXPORT manipoptTargets NAMESPACE manipopt::
-  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/manipopt)
+set(MANIPOPT_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/manipopt)
+install(EXPORT manipoptTargets NAMESPACE manipopt:: DESTINATION ${MANIPOPT_CMAKE_DIR})
+# The same targets for find_package(manipopt) with -Dmanipopt_DIR=<build folder>.
+export(EXPORT manipoptTargets NAMESPACE manipopt::
+  FILE ${PROJECT_BINARY_DIR}/manipoptTargets.cmake)
 include(CMakePackageConfigHelpers)
 configure_package_config_file(cmake/manipoptConfig.cmake.in
-  ${CMAKE_BINARY_DIR}/manipoptConfig.cmake
-  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/manipopt)
-write_basic_package_version_file(${CMAKE_BINARY_DIR}/manipoptConfigVersion.cmake
+  ${PROJECT_BINARY_DIR}/manipoptConfig.cmake
+  INSTALL_DESTINATION ${MANIPOPT_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/manipoptConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
-install(FILES ${CMAKE_BINARY_DIR}/manipoptConfig.cmake ${CMAKE_BINARY_DIR}/manipoptConfigVersion.cmake
-  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/manipopt)
+configure_file(cmake/manipoptOmpl.cmake ${PROJECT_BINARY_DIR}/manipoptOmpl.cmake COPYONLY)
+install(FILES ${PROJECT_BINARY_DIR}/manipoptConfig.cmake
+  ${PROJECT_BINARY_DIR}/manipoptConfigVersion.cmake cmake/manipoptOmpl.cmake
+  DESTINATION ${MANIPOPT_CMAKE_DIR})
 
 # ---------------------------------------------------------------------------- tests, benchmarks
 if(MANIPOPT_BUILD_TESTS)

@@ -8,7 +8,7 @@ target_compile_definitions(manipopt_bench_kinematics PRIVATE
 target_compile_options(manipopt_bench_kinematics PRIVATE ${MANIPOPT_WARNINGS})
 
 add_executable(manipopt_bench_planner bench_planner.cc)
-target_link_libraries(manipopt_bench_planner PRIVATE manipopt benchmark::benchmark)
+target_link_libraries(manipopt_bench_planner PRIVATE manipopt Ceres::ceres benchmark::benchmark)
 target_compile_definitions(manipopt_bench_planner PRIVATE
   MANIPOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(manipopt_bench_planner PRIVATE ${MANIPOPT_WARNINGS})
@@ -16,9 +16,9 @@ target_compile_options(manipopt_bench_planner PRIVATE ${MANIPOPT_WARNINGS})
 # The Table I / Fig. 5 harness: a small library (tested in tests/bench) and manipopt-bench.
 add_library(manipopt_harness STATIC
   harness/harness.cc
-  harness/bar_chart.cc
-  ${PROJECT_SOURCE_DIR}/solver/cli/arguments.cc)
-target_link_libraries(manipopt_harness PUBLIC manipopt)
+  harness/bar_chart.cc)
+target_link_libraries(manipopt_harness PUBLIC manipopt manipopt_arguments)
+target_include_directories(manipopt_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(manipopt_harness PRIVATE MANIPOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(manipopt_harness PRIVATE ${MANIPOPT_WARNINGS})
 

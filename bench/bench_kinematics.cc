@@ -11,11 +11,11 @@
 
 #include <benchmark/benchmark.h>
 
-#include "kinematics/collision_model.h"
-#include "kinematics/inverse_kinematics.h"
-#include "kinematics/kinematics.h"
-#include "kinematics/manipulability.h"
-#include "kinematics/robot_model.h"
+#include <manipopt/kinematics/collision_model.h>
+#include <manipopt/kinematics/inverse_kinematics.h>
+#include <manipopt/kinematics/kinematics.h>
+#include <manipopt/kinematics/manipulability.h>
+#include <manipopt/kinematics/robot_model.h>
 
 namespace manipopt {
 namespace {

@@ -9,10 +9,10 @@
 #include <ceres/crs_matrix.h>
 #include <ceres/solver.h>
 
-#include "kinematics/max_manipulability.h"
-#include "solver/config_loader.h"
-#include "solver/planner.h"
-#include "solver/problem_builder.h"
+#include <manipopt/kinematics/max_manipulability.h>
+#include <manipopt/solver/config_loader.h>
+#include <manipopt/solver/planner.h>
+#include <manipopt/solver/problem_builder.h>
 
 namespace manipopt {
 namespace {
@@ -109,7 +109,7 @@ void BM_fig4_Plan(benchmark::State& state, std::string scenario,
   state.counters["clearance"] = report.min_clearance_optimized;
   state.counters["m_min"] = report.manipulability_optimized.min;
   state.counters["tip_speed_ratio"] = report.tip_speed_joint_initial / report.tip_speed_joint_optimized;
-  state.counters["solved"] = report.status == "solved";
+  state.counters["solved"] = report.status == PlanStatus::kSolved;
 }
 BENCHMARK_CAPTURE(BM_fig4_Plan, interpolated, std::string("fig4_table_obstacle"),
                   std::vector<std::string>{})

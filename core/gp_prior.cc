@@ -1,5 +1,5 @@
 // GP prior matrices and Hermite interpolation weights.
-#include "core/gp_prior.h"
+#include <manipopt/core/gp_prior.h>
 
 #include <cmath>
 

@@ -1,11 +1,11 @@
 // ReadTextFile.
-#include "core/text_file.h"
+#include <manipopt/core/text_file.h>
 
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
-#include "core/error.h"
+#include <manipopt/core/error.h>
 
 namespace manipopt {
 

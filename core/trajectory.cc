@@ -1,11 +1,11 @@
 // Trajectory evaluation and sampling.
-#include "core/trajectory.h"
+#include <manipopt/core/trajectory.h>
 
 #include <algorithm>
 #include <cmath>
 
-#include "core/error.h"
-#include "core/gp_prior.h"
+#include <manipopt/core/error.h>
+#include <manipopt/core/gp_prior.h>
 
 namespace manipopt {
 
@@ -66,6 +66,28 @@ void Trajectory::Evaluate(double t, Eigen::VectorXd* position, Eigen::VectorXd* 
     *acceleration = w.lambda_acceleration[0] * q0 + w.lambda_acceleration[1] * v0 +
                     w.psi_acceleration[0] * q1 + w.psi_acceleration[1] * v1;
   }
+}
+
+Trajectory Trajectory::From(double t) const {
+  if (times_.empty() || !(t >= start_time() && t < end_time())) {
+    throw Error("the rest of a trajectory starts at a time within [start, end)");
+  }
+  constexpr double kMergeWindow = 1e-9;  // [s]: closer support states would make Δ ≈ 0
+  std::vector<double> times{0.0};
+  std::vector<Eigen::VectorXd> positions(1), velocities(1);
+  Evaluate(t, &positions[0], &velocities[0]);
+  for (size_t i = 0; i < times_.size(); ++i) {
+    if (times_[i] <= t + kMergeWindow) continue;
+    times.push_back(times_[i] - t);
+    positions.push_back(positions_[i]);
+    velocities.push_back(velocities_[i]);
+  }
+  if (times.size() < 2) {  // t within the merge window before the end: the last state only
+    times.push_back(end_time() - t);
+    positions.push_back(positions_.back());
+    velocities.push_back(velocities_.back());
+  }
+  return Trajectory(times, positions, velocities);
 }
 
 std::vector<double> Trajectory::SampleTimes(double dt) const {

@@ -31,6 +31,11 @@ class Trajectory {
   void Evaluate(double t, Eigen::VectorXd* position, Eigen::VectorXd* velocity = nullptr,
                 Eigen::VectorXd* acceleration = nullptr) const;
 
+  /// \brief The rest of the trajectory from time t, shifted to start at 0: the state at t, then
+  /// every later support state. The same curve (Hermite interpolation of a cubic on a part of
+  /// its interval is the cubic itself); a support state within 1e-9 s after t is merged into
+  /// the state at t. Throws manipopt::Error unless start_time() ≤ t < end_time().
+  Trajectory From(double t) const;
   /// \brief start, start + dt, …, and always the end time. Throws manipopt::Error unless
   /// dt > 0 gives at most 1e7 samples.
   std::vector<double> SampleTimes(double dt) const;

@@ -1,5 +1,5 @@
 // Version: MANIPOPT_VERSION comes from CMake (target_compile_definitions).
-#include "core/version.h"
+#include <manipopt/core/version.h>
 
 namespace manipopt {
 

@@ -1,5 +1,5 @@
 // EndEffectorPositionFactor.
-#include "factors/end_effector_factor.h"
+#include <manipopt/factors/end_effector_factor.h>
 
 namespace manipopt {
 

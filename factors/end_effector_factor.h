@@ -6,8 +6,8 @@
 
 #include <Eigen/Core>
 
-#include "factors/kinematics_cache.h"
-#include "factors/point_factor.h"
+#include <manipopt/factors/kinematics_cache.h>
+#include <manipopt/factors/point_factor.h>
 
 namespace manipopt {
 

@@ -1,7 +1,7 @@
 // GpPriorFactor: precomputed whitening, then two matrix-vector products per evaluation.
-#include "factors/gp_prior_factor.h"
+#include <manipopt/factors/gp_prior_factor.h>
 
-#include "core/gp_prior.h"
+#include <manipopt/core/gp_prior.h>
 
 namespace manipopt {
 

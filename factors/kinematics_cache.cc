@@ -1,5 +1,5 @@
 // KinematicsCache: recompute a slot only when its θ changes.
-#include "factors/kinematics_cache.h"
+#include <manipopt/factors/kinematics_cache.h>
 
 #include <algorithm>
 

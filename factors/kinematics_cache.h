@@ -12,8 +12,8 @@
 #include <memory>
 #include <vector>
 
-#include "kinematics/kinematics.h"
-#include "kinematics/robot_model.h"
+#include <manipopt/kinematics/kinematics.h>
+#include <manipopt/kinematics/robot_model.h>
 
 namespace manipopt {
 

@@ -1,5 +1,5 @@
 // Limit hinges.
-#include "factors/limit_factors.h"
+#include <manipopt/factors/limit_factors.h>
 
 #include <cmath>
 #include <stdexcept>

@@ -18,7 +18,7 @@
 
 #include <vector>
 
-#include "factors/point_factor.h"
+#include <manipopt/factors/point_factor.h>
 
 namespace manipopt {
 

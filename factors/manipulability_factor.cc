@@ -1,5 +1,5 @@
 // ManipulabilityFactor: index and gradient from the shared kinematics of its point.
-#include "factors/manipulability_factor.h"
+#include <manipopt/factors/manipulability_factor.h>
 
 #include <algorithm>
 #include <cmath>

@@ -5,9 +5,9 @@
 #include <memory>
 #include <vector>
 
-#include "factors/kinematics_cache.h"
-#include "factors/point_factor.h"
-#include "kinematics/manipulability.h"
+#include <manipopt/factors/kinematics_cache.h>
+#include <manipopt/factors/point_factor.h>
+#include <manipopt/kinematics/manipulability.h>
 
 namespace manipopt {
 

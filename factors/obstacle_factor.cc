@@ -1,5 +1,5 @@
 // ObstacleFactor: hinge on each body's clearance, gradient through the witness point.
-#include "factors/obstacle_factor.h"
+#include <manipopt/factors/obstacle_factor.h>
 
 #include <algorithm>
 #include <array>

@@ -15,9 +15,9 @@
 #include <memory>
 #include <vector>
 
-#include "factors/kinematics_cache.h"
-#include "factors/point_factor.h"
-#include "kinematics/collision_model.h"
+#include <manipopt/factors/kinematics_cache.h>
+#include <manipopt/factors/point_factor.h>
+#include <manipopt/kinematics/collision_model.h>
 
 namespace manipopt {
 

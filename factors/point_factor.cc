@@ -1,12 +1,12 @@
 // PointFactor: interpolation of the state and the chain rule through Λ and Ψ, point by point.
-#include "factors/point_factor.h"
+#include <manipopt/factors/point_factor.h>
 
 #include <array>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
 
-#include "kinematics/robot_model.h"
+#include <manipopt/kinematics/robot_model.h>
 
 namespace manipopt {
 namespace {

@@ -13,7 +13,7 @@
 
 #include <ceres/cost_function.h>
 
-#include "core/gp_prior.h"
+#include <manipopt/core/gp_prior.h>
 
 namespace manipopt {
 

@@ -1,5 +1,5 @@
 // StatePriorFactor: one whitened residual per constrained component.
-#include "factors/state_prior_factor.h"
+#include <manipopt/factors/state_prior_factor.h>
 
 #include <algorithm>
 #include <cmath>

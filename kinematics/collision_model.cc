@@ -1,5 +1,5 @@
 // Robot bodies, obstacles and clearances.
-#include "kinematics/collision_model.h"
+#include <manipopt/kinematics/collision_model.h>
 
 #include <algorithm>
 #include <cmath>

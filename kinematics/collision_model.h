@@ -7,10 +7,10 @@
 #include <utility>
 #include <vector>
 
-#include "kinematics/kinematics.h"
-#include "kinematics/obstacle_tree.h"
-#include "kinematics/robot_model.h"
-#include "kinematics/signed_distance.h"
+#include <manipopt/kinematics/kinematics.h>
+#include <manipopt/kinematics/obstacle_tree.h>
+#include <manipopt/kinematics/robot_model.h>
+#include <manipopt/kinematics/signed_distance.h>
 
 namespace manipopt {
 

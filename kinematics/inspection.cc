@@ -1,5 +1,5 @@
 // Inspect(): one configuration's pose, indices and agility figures.
-#include "kinematics/inspection.h"
+#include <manipopt/kinematics/inspection.h>
 
 namespace manipopt {
 

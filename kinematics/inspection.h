@@ -7,9 +7,9 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "kinematics/kinematics.h"
-#include "kinematics/manipulability.h"
-#include "kinematics/robot_model.h"
+#include <manipopt/kinematics/kinematics.h>
+#include <manipopt/kinematics/manipulability.h>
+#include <manipopt/kinematics/robot_model.h>
 
 namespace manipopt {
 

@@ -1,5 +1,5 @@
 // Multi-start damped least squares for a tip position.
-#include "kinematics/inverse_kinematics.h"
+#include <manipopt/kinematics/inverse_kinematics.h>
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 
 #include <Eigen/Cholesky>
 
-#include "kinematics/kinematics.h"
+#include <manipopt/kinematics/kinematics.h>
 
 namespace manipopt {
 namespace {

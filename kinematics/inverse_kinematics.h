@@ -6,7 +6,7 @@
 
 #include <Eigen/Core>
 
-#include "kinematics/robot_model.h"
+#include <manipopt/kinematics/robot_model.h>
 
 namespace manipopt {
 

@@ -1,10 +1,10 @@
 // Forward kinematics and the closed-form Jacobian derivatives (docs/kinematics.md).
-#include "kinematics/kinematics.h"
+#include <manipopt/kinematics/kinematics.h>
 
 #include <cmath>
 #include <string>
 
-#include "core/error.h"
+#include <manipopt/core/error.h>
 
 namespace manipopt {
 namespace {

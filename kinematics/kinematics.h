@@ -8,7 +8,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "kinematics/robot_model.h"
+#include <manipopt/kinematics/robot_model.h>
 
 namespace manipopt {
 

@@ -1,5 +1,5 @@
 // Yoshikawa index and gradient: Cholesky fast path, SVD product form near singularities.
-#include "kinematics/manipulability.h"
+#include <manipopt/kinematics/manipulability.h>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
@@ -298,7 +298,11 @@ double JointSpeedForTipTwist(const Jacobian& jacobian, const Twist& twist) {
     if (llt.info() == Eigen::Success && llt.rcond() > 1e-8) {
       const Eigen::Matrix<double, 6, 1> y = llt.solve(twist);
       const JointVector speed = jacobian.transpose() * y;
-      return speed.lpNorm<Eigen::Infinity>();
+      // A plain loop rather than lpNorm<Infinity>: GCC 12 misreads the packet reads of the
+      // fixed-capacity vector as uninitialised (-Wmaybe-uninitialized); the value is the same.
+      double largest = 0.0;
+      for (Eigen::Index j = 0; j < speed.size(); ++j) largest = std::max(largest, std::abs(speed[j]));
+      return largest;
     }
   }
   const RowBlock a = jacobian;

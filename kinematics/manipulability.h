@@ -10,7 +10,7 @@
 
 #include <Eigen/Core>
 
-#include "kinematics/kinematics.h"
+#include <manipopt/kinematics/kinematics.h>
 
 namespace manipopt {
 

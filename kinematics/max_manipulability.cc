@@ -1,5 +1,5 @@
 // Sampling plus projected gradient ascent on m(q), with backtracking.
-#include "kinematics/max_manipulability.h"
+#include <manipopt/kinematics/max_manipulability.h>
 
 #include <algorithm>
 #include <map>

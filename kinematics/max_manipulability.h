@@ -2,8 +2,8 @@
 // factor when the config says `m_max: auto`.
 #pragma once
 
-#include "kinematics/manipulability.h"
-#include "kinematics/robot_model.h"
+#include <manipopt/kinematics/manipulability.h>
+#include <manipopt/kinematics/robot_model.h>
 
 namespace manipopt {
 

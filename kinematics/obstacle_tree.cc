@@ -1,11 +1,11 @@
 // ObstacleTree: median splits along the widest axis of the sphere centres.
-#include "kinematics/obstacle_tree.h"
+#include <manipopt/kinematics/obstacle_tree.h>
 
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 
-#include "kinematics/collision_model.h"
+#include <manipopt/kinematics/collision_model.h>
 
 namespace manipopt {
 

@@ -1,5 +1,5 @@
 // Reads a URDF with urdfdom and folds the base-to-tip chain into RobotModel.
-#include "kinematics/robot_model.h"
+#include <manipopt/kinematics/robot_model.h>
 
 #include <algorithm>
 #include <cctype>
@@ -11,8 +11,8 @@
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
-#include "core/error.h"
-#include "core/text_file.h"
+#include <manipopt/core/error.h>
+#include <manipopt/core/text_file.h>
 
 namespace manipopt {
 namespace {

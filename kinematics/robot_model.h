@@ -9,7 +9,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "kinematics/signed_distance.h"
+#include <manipopt/kinematics/signed_distance.h>
 
 namespace manipopt {
 

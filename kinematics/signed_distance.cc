@@ -1,5 +1,5 @@
 // Body–obstacle signed distance: FCL for separated cores, closed forms inside.
-#include "kinematics/signed_distance.h"
+#include <manipopt/kinematics/signed_distance.h>
 
 #include <algorithm>
 #include <cmath>

@@ -4,6 +4,6 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bash "$root/scripts/setup.sh"
-bash "$root/scripts/build.sh" >/dev/null
+bash "$root/scripts/build.sh" manipopt_cli >/dev/null  # the program only, no tests
 "$root/build/bin/manipopt" solve "$root/configs/scenarios/fig3_goal_config.yaml" \
   --out "$root/out/fig3" "$@"

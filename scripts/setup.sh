@@ -4,10 +4,11 @@
 set -euo pipefail
 
 # clang and its sanitizer/libFuzzer runtime (only recommended by clang, so named here) are for
-# CI's fuzzing stage; everything else builds with GCC. libompl-dev: RRT-Connect (OMPL, the
-# field's standard sampling-based planners) for `initialization: planner`.
+# CI's fuzzing stage, clang-format for its source check; everything else builds with GCC.
+# libompl-dev: RRT-Connect (OMPL, the field's standard sampling-based planners) for
+# `initialization: planner`.
 packages=(
-  build-essential cmake clang libclang-rt-14-dev
+  build-essential cmake clang clang-format libclang-rt-14-dev
   libceres-dev libeigen3-dev liburdfdom-dev libfcl-dev libccd-dev liboctomap-dev
   libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev libompl-dev
 )

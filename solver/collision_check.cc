@@ -1,11 +1,11 @@
 // Dense collision check.
-#include "solver/collision_check.h"
+#include <manipopt/solver/collision_check.h>
 
 #include <algorithm>
 #include <cmath>
 
-#include "kinematics/collision_model.h"
-#include "kinematics/kinematics.h"
+#include <manipopt/kinematics/collision_model.h>
+#include <manipopt/kinematics/kinematics.h>
 
 namespace manipopt {
 namespace {

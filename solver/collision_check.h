@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "core/trajectory.h"
-#include "kinematics/collision_model.h"
-#include "kinematics/robot_model.h"
+#include <manipopt/core/trajectory.h>
+#include <manipopt/kinematics/collision_model.h>
+#include <manipopt/kinematics/robot_model.h>
 
 namespace manipopt {
 

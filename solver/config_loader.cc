@@ -1,6 +1,6 @@
 // The YAML loader: type conversion and unknown keys here, with line numbers; semantic checks in
 // ProblemSpec::Validate, whose key paths are mapped back to lines.
-#include "solver/config_loader.h"
+#include <manipopt/solver/config_loader.h>
 
 #include <cmath>
 #include <initializer_list>
@@ -9,8 +9,8 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "core/error.h"
-#include "core/text_file.h"
+#include <manipopt/core/error.h>
+#include <manipopt/core/text_file.h>
 
 namespace manipopt {
 namespace {

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "core/error.h"
-#include "kinematics/robot_model.h"
-#include "solver/problem_spec.h"
+#include <manipopt/core/error.h>
+#include <manipopt/kinematics/robot_model.h>
+#include <manipopt/solver/problem_spec.h>
 
 namespace manipopt {
 

@@ -1,5 +1,5 @@
 // JsonWriter: comma bookkeeping, escaping and round-trip number formatting.
-#include "solver/json_writer.h"
+#include <manipopt/solver/json_writer.h>
 
 #include <charconv>
 #include <cmath>

@@ -1,5 +1,5 @@
 // Output writers.
-#include "solver/output_writers.h"
+#include <manipopt/solver/output_writers.h>
 
 #include <unistd.h>
 
@@ -11,8 +11,8 @@
 #include <fstream>
 #include <vector>
 
-#include "core/error.h"
-#include "solver/json_writer.h"
+#include <manipopt/core/error.h>
+#include <manipopt/solver/json_writer.h>
 
 namespace manipopt {
 namespace {
@@ -157,7 +157,8 @@ void WriteTrajectoryJson(const DenseSamples& s, const RobotModel& robot, std::os
 void WriteReportJson(const Report& r, std::ostream& out) {
   JsonWriter json(out);
   json.BeginObject();
-  json.Key("status").Value(r.status);
+  json.Key("status").Value(ToString(r.status));
+  json.Key("method").Value(r.method);
   json.Key("iterations").Value(r.iterations);
   json.Key("termination").Value(r.termination);
   json.Key("linear_solver").Value(r.linear_solver);

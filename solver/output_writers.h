@@ -5,7 +5,7 @@
 #include <ostream>
 #include <string>
 
-#include "solver/planner.h"
+#include <manipopt/solver/planner.h>
 
 namespace manipopt {
 

@@ -1,25 +1,26 @@
 // Planner::Plan and the report's figures.
-#include "solver/planner.h"
+#include <manipopt/solver/planner.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <ostream>
 
 #include <ceres/solver.h>
 #include <glog/logging.h>
 
-#include "core/error.h"
-#include "kinematics/inverse_kinematics.h"
-#include "kinematics/kinematics.h"
-#include "kinematics/manipulability.h"
-#include "kinematics/max_manipulability.h"
-#include "solver/baselines/run_baseline.h"
-#include "solver/collision_check.h"
-#include "solver/problem_builder.h"
-#include "solver/result_evaluation.h"
-#include "solver/sampling_planner.h"
+#include <manipopt/core/error.h>
+#include <manipopt/kinematics/inverse_kinematics.h>
+#include <manipopt/kinematics/kinematics.h>
+#include <manipopt/kinematics/manipulability.h>
+#include <manipopt/kinematics/max_manipulability.h>
+#include <manipopt/solver/run_baseline.h>
+#include <manipopt/solver/collision_check.h>
+#include <manipopt/solver/problem_builder.h>
+#include <manipopt/solver/result_evaluation.h>
+#include <manipopt/solver/sampling_planner.h>
 
 namespace manipopt {
 namespace {
@@ -35,21 +36,6 @@ std::string Format(const char* format, double a, double b = 0.0) {
   std::snprintf(buffer, sizeof(buffer), format, a, b);
   return buffer;
 }
-
-ceres::LinearSolverType ChooseLinearSolver(SolverSpec::LinearSolver choice, int num_parameters) {
-  switch (choice) {
-    case SolverSpec::LinearSolver::kDenseQr: return ceres::DENSE_QR;
-    case SolverSpec::LinearSolver::kDenseNormalCholesky: return ceres::DENSE_NORMAL_CHOLESKY;
-    case SolverSpec::LinearSolver::kSparseNormalCholesky: return ceres::SPARSE_NORMAL_CHOLESKY;
-    case SolverSpec::LinearSolver::kAuto: break;
-  }
-  // Measured with manipopt_bench_planner (docs/results.md): dense normal equations win for
-  // short chains, sparse Cholesky of the block-tridiagonal system for long ones.
-  return num_parameters <= kAutoDenseMaxParameters ? ceres::DENSE_NORMAL_CHOLESKY
-                                                   : ceres::SPARSE_NORMAL_CHOLESKY;
-}
-
-constexpr double kMinLmDiagonal = 1e4;
 
 // Re-solving for a missed tip goal: each round divides the end-effector covariance by this,
 // down to the smallest covariance a config may give.
@@ -168,28 +154,17 @@ ProblemSpec ResolveReachingGoal(const ProblemSpec& spec, const RobotModel& robot
 
 }  // namespace
 
-ceres::Solver::Options MakeSolverOptions(const SolverSpec& solver, int num_parameters) {
-  ceres::Solver::Options options;
-  options.minimizer_type = ceres::TRUST_REGION;
-  options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-  options.linear_solver_type = ChooseLinearSolver(solver.linear_solver, num_parameters);
-  options.max_num_iterations = solver.max_iterations;
-  options.function_tolerance = solver.function_tolerance;
-  options.gradient_tolerance = solver.gradient_tolerance;
-  options.parameter_tolerance = solver.parameter_tolerance;
-  options.initial_trust_region_radius = solver.initial_trust_region_radius;
-  // Damp every parameter by at least kMinLmDiagonal/radius in unscaled units (as GTSAM's λI
-  // does) instead of Ceres' default Jacobi-scaled damping: support velocities are only weakly
-  // determined (Qc = 1e5 makes the GP prior nearly flat), so scaled damping lets the first LM
-  // steps swing them by tens of rad/s into the velocity hinges, and the trust region then
-  // collapses (docs/results.md, "LM damping").
-  options.jacobi_scaling = false;
-  options.min_lm_diagonal = kMinLmDiagonal;
-  options.num_threads = 1;  // the kinematics cache is shared by the factors
-  options.logging_type = ceres::SILENT;
-  options.minimizer_progress_to_stdout = false;
-  return options;
+const char* ToString(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::kSolved: return "solved";
+    case PlanStatus::kNotConverged: return "not_converged";
+    case PlanStatus::kRequirementsNotMet: return "requirements_not_met";
+    case PlanStatus::kFailed: break;
+  }
+  return "failed";
 }
+
+std::ostream& operator<<(std::ostream& out, PlanStatus status) { return out << ToString(status); }
 
 void SilenceBackendLogging() {
   FLAGS_minloglevel = google::GLOG_FATAL;
@@ -304,6 +279,7 @@ PlanResult Planner::Solve(const Trajectory* warm_start) const {
   const Clock::time_point start = Clock::now();
   PlanResult result;
   Report& report = result.report;
+  report.method = ToString(spec_.planner.kind);
   // Reaching a tip position: choose the goal configuration first (a warm start brings its own);
   // the rest plans as usual.
   ProblemSpec spec = spec_;

@@ -2,25 +2,17 @@
 // what `manipopt solve` runs.
 #pragma once
 
+#include <iosfwd>
 #include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include <ceres/solver.h>
-
-#include "core/trajectory.h"
-#include "kinematics/robot_model.h"
-#include "solver/problem_spec.h"
+#include <manipopt/core/trajectory.h>
+#include <manipopt/kinematics/robot_model.h>
+#include <manipopt/solver/problem_spec.h>
 
 namespace manipopt {
-
-/// linear_solver: auto uses dense normal equations up to this many parameters, sparse Cholesky
-/// above (measured: docs/results.md).
-constexpr int kAutoDenseMaxParameters = 48;
-
-/// The Ceres options the planner solves with (LM, damping, tolerances, linear solver).
-ceres::Solver::Options MakeSolverOptions(const SolverSpec& solver, int num_parameters);
 
 /// `trajectory.duration: auto` plans each joint at no more than this fraction of its speed
 /// limit on average: the optimised trajectory starts and ends at rest, so its peak speed is
@@ -76,23 +68,39 @@ struct Requirement {
   std::string detail;
 };
 
+/// How a plan ended.
+enum class PlanStatus {
+  kSolved,              ///< every requirement met
+  kNotConverged,        ///< every one but `converged`: the solver stopped at a limit
+  kRequirementsNotMet,  ///< another requirement is not met
+  kFailed,              ///< no usable solution
+};
+/// "solved", "not_converged", "requirements_not_met", "failed" (report.json's `status`).
+const char* ToString(PlanStatus status);
+std::ostream& operator<<(std::ostream& out, PlanStatus status);
+
+/// Wall time [ms] of each phase of a plan.
+struct PlanTiming {
+  double init = 0;    ///< initialisation (straight line, waypoints, OMPL, inverse kinematics)
+  double build = 0;   ///< building the Ceres problem
+  double solve = 0;   ///< Levenberg–Marquardt
+  double check = 0;   ///< the dense collision checks
+  double report = 0;  ///< the report's figures (dense sampling, limits)
+  double total = 0;   ///< all of the plan
+};
+
 struct Report {
-  /// "solved" (every requirement met), "not_converged" (every one but `converged`: the solver
-  /// stopped at a limit), "requirements_not_met" or "failed" (no usable solution).
-  std::string status;
-  int iterations = 0;
+  PlanStatus status = PlanStatus::kFailed;
+  std::string method;  ///< the planner: gp_manipulability, zhang_qp or chiaverini_dls
+  int iterations = 0;  ///< LM iterations, or a controller's steps
   std::string termination;  ///< Ceres' termination type and message
-  std::string linear_solver;
+  std::string linear_solver;  ///< Ceres' linear solver; "none" for a controller
   double m_max = 0.0;
   double duration = 0.0;  ///< T [s] (as given, or from `duration: auto`, then retimed)
   /// limits.retime: the factor the optimum's time was stretched by (1: it was within the speed
   /// limits; 0: retiming off).
   double retime_factor = 0.0;
-  /// Wall time [ms] of each phase: initialisation, building the problem, solving, the dense
-  /// collision checks, the report's figures (dense sampling, limits); total is all of the plan.
-  struct {
-    double init = 0, build = 0, solve = 0, check = 0, report = 0, total = 0;
-  } timing_ms;
+  PlanTiming timing_ms;
   Statistic manipulability_initial, manipulability_optimized;
   Statistic sigma_min_initial, sigma_min_optimized;
   double smoothness_initial = 0.0, smoothness_optimized = 0.0;

@@ -1,20 +1,20 @@
 // ProblemBuilder: wires the factors to the support states.
-#include "solver/problem_builder.h"
+#include <manipopt/solver/problem_builder.h>
 
 #include <algorithm>
 #include <cmath>
 
 #include <ceres/manifold.h>
 
-#include "core/error.h"
+#include <manipopt/core/error.h>
 
-#include "factors/end_effector_factor.h"
-#include "factors/gp_prior_factor.h"
-#include "factors/limit_factors.h"
-#include "factors/manipulability_factor.h"
-#include "factors/obstacle_factor.h"
-#include "factors/point_factor.h"
-#include "factors/state_prior_factor.h"
+#include <manipopt/factors/end_effector_factor.h>
+#include <manipopt/factors/gp_prior_factor.h>
+#include <manipopt/factors/limit_factors.h>
+#include <manipopt/factors/manipulability_factor.h>
+#include <manipopt/factors/obstacle_factor.h>
+#include <manipopt/factors/point_factor.h>
+#include <manipopt/factors/state_prior_factor.h>
 
 namespace manipopt {
 
@@ -66,6 +66,21 @@ void RequireGoalConfiguration(const ProblemSpec& spec, const char* who) {
     }
   }
 }
+
+ceres::LinearSolverType ChooseLinearSolver(SolverSpec::LinearSolver choice, int num_parameters) {
+  switch (choice) {
+    case SolverSpec::LinearSolver::kDenseQr: return ceres::DENSE_QR;
+    case SolverSpec::LinearSolver::kDenseNormalCholesky: return ceres::DENSE_NORMAL_CHOLESKY;
+    case SolverSpec::LinearSolver::kSparseNormalCholesky: return ceres::SPARSE_NORMAL_CHOLESKY;
+    case SolverSpec::LinearSolver::kAuto: break;
+  }
+  // Measured with manipopt_bench_planner (docs/results.md): dense normal equations win for
+  // short chains, sparse Cholesky of the block-tridiagonal system for long ones.
+  return num_parameters <= kAutoDenseMaxParameters ? ceres::DENSE_NORMAL_CHOLESKY
+                                                   : ceres::SPARSE_NORMAL_CHOLESKY;
+}
+
+constexpr double kMinLmDiagonal = 1e4;
 
 }  // namespace
 
@@ -310,6 +325,29 @@ std::map<std::string, double> ProblemBuilder::FactorCosts() {
     costs[group] = cost;
   }
   return costs;
+}
+
+ceres::Solver::Options MakeSolverOptions(const SolverSpec& solver, int num_parameters) {
+  ceres::Solver::Options options;
+  options.minimizer_type = ceres::TRUST_REGION;
+  options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  options.linear_solver_type = ChooseLinearSolver(solver.linear_solver, num_parameters);
+  options.max_num_iterations = solver.max_iterations;
+  options.function_tolerance = solver.function_tolerance;
+  options.gradient_tolerance = solver.gradient_tolerance;
+  options.parameter_tolerance = solver.parameter_tolerance;
+  options.initial_trust_region_radius = solver.initial_trust_region_radius;
+  // Damp every parameter by at least kMinLmDiagonal/radius in unscaled units (as GTSAM's λI
+  // does) instead of Ceres' default Jacobi-scaled damping: support velocities are only weakly
+  // determined (Qc = 1e5 makes the GP prior nearly flat), so scaled damping lets the first LM
+  // steps swing them by tens of rad/s into the velocity hinges, and the trust region then
+  // collapses (docs/results.md, "LM damping").
+  options.jacobi_scaling = false;
+  options.min_lm_diagonal = kMinLmDiagonal;
+  options.num_threads = 1;  // the kinematics cache is shared by the factors
+  options.logging_type = ceres::SILENT;
+  options.minimizer_progress_to_stdout = false;
+  return options;
 }
 
 }  // namespace manipopt

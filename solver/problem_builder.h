@@ -9,13 +9,21 @@
 #include <vector>
 
 #include <ceres/problem.h>
+#include <ceres/solver.h>
 
-#include "core/trajectory.h"
-#include "factors/kinematics_cache.h"
-#include "kinematics/robot_model.h"
-#include "solver/problem_spec.h"
+#include <manipopt/core/trajectory.h>
+#include <manipopt/factors/kinematics_cache.h>
+#include <manipopt/kinematics/robot_model.h>
+#include <manipopt/solver/problem_spec.h>
 
 namespace manipopt {
+
+/// linear_solver: auto uses dense normal equations up to this many parameters, sparse Cholesky
+/// above (measured: docs/results.md).
+constexpr int kAutoDenseMaxParameters = 48;
+
+/// The Ceres options the planner solves with (LM, damping, tolerances, linear solver).
+ceres::Solver::Options MakeSolverOptions(const SolverSpec& solver, int num_parameters);
 
 class ProblemBuilder {
  public:

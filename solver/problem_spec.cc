@@ -1,5 +1,5 @@
 // ProblemSpec::Validate: one place for every semantic check, with the key path of each.
-#include "solver/problem_spec.h"
+#include <manipopt/solver/problem_spec.h>
 
 #include <algorithm>
 #include <cmath>
@@ -9,8 +9,8 @@
 
 #include <Eigen/Cholesky>
 
-#include "core/error.h"
-#include "factors/point_factor.h"
+#include <manipopt/core/error.h>
+#include <manipopt/factors/point_factor.h>
 
 namespace manipopt {
 namespace {

@@ -12,13 +12,13 @@
 
 #include <Eigen/Core>
 
-#include "kinematics/collision_model.h"
-#include "kinematics/manipulability.h"
-#include "kinematics/robot_model.h"
-#include "kinematics/signed_distance.h"
-#include "solver/baselines/chiaverini_dls.h"
-#include "solver/baselines/zhang_qp.h"
-#include "solver/sampling_planner.h"
+#include <manipopt/kinematics/collision_model.h>
+#include <manipopt/kinematics/manipulability.h>
+#include <manipopt/kinematics/robot_model.h>
+#include <manipopt/kinematics/signed_distance.h>
+#include <manipopt/solver/baselines/chiaverini_dls.h>
+#include <manipopt/solver/baselines/zhang_qp.h>
+#include <manipopt/solver/sampling_planner.h>
 
 namespace manipopt {
 

@@ -1,5 +1,5 @@
 // EvaluateResult: the shared judgement of a planned trajectory.
-#include "solver/result_evaluation.h"
+#include <manipopt/solver/result_evaluation.h>
 
 #include <algorithm>
 #include <chrono>
@@ -7,9 +7,9 @@
 #include <cstdio>
 #include <cstring>
 
-#include "core/error.h"
-#include "kinematics/kinematics.h"
-#include "solver/collision_check.h"
+#include <manipopt/core/error.h>
+#include <manipopt/kinematics/kinematics.h>
+#include <manipopt/solver/collision_check.h>
 
 namespace manipopt {
 namespace {
@@ -311,10 +311,10 @@ void EvaluateResult(const ProblemSpec& spec, const RobotModel& robot, const RunO
   };
   int unmet_count = 0;
   for (const Requirement& q : report.requirements) unmet_count += q.met ? 0 : 1;
-  report.status = unmet("solver_usable")                       ? "failed"
-                  : unmet_count == 0                           ? "solved"
-                  : unmet_count == 1 && unmet("converged")     ? "not_converged"
-                                                               : "requirements_not_met";
+  report.status = unmet("solver_usable")                   ? PlanStatus::kFailed
+                  : unmet_count == 0                       ? PlanStatus::kSolved
+                  : unmet_count == 1 && unmet("converged") ? PlanStatus::kNotConverged
+                                                           : PlanStatus::kRequirementsNotMet;
   const Clock::time_point end = Clock::now();
   report.timing_ms.check += Milliseconds(checked_limits, checked);
   report.timing_ms.report += Milliseconds(begin, checked_limits) + Milliseconds(checked, end);

@@ -6,10 +6,10 @@
 
 #include <string>
 
-#include "core/trajectory.h"
-#include "kinematics/robot_model.h"
-#include "solver/planner.h"
-#include "solver/problem_spec.h"
+#include <manipopt/core/trajectory.h>
+#include <manipopt/kinematics/robot_model.h>
+#include <manipopt/solver/planner.h>
+#include <manipopt/solver/problem_spec.h>
 
 namespace manipopt {
 

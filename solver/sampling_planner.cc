@@ -1,5 +1,5 @@
 // RRT-Connect through OMPL, made deterministic.
-#include "solver/sampling_planner.h"
+#include <manipopt/solver/sampling_planner.h>
 
 #include <algorithm>
 #include <cmath>
@@ -13,8 +13,8 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/Exception.h>
 
-#include "kinematics/collision_model.h"
-#include "kinematics/kinematics.h"
+#include <manipopt/kinematics/collision_model.h>
+#include <manipopt/kinematics/kinematics.h>
 
 namespace manipopt {
 namespace {

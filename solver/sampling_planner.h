@@ -10,8 +10,8 @@
 
 #include <Eigen/Core>
 
-#include "kinematics/collision_model.h"
-#include "kinematics/robot_model.h"
+#include <manipopt/kinematics/collision_model.h>
+#include <manipopt/kinematics/robot_model.h>
 
 namespace manipopt {
 

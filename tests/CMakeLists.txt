@@ -4,7 +4,8 @@ include(GoogleTest)
 
 function(manipopt_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE manipopt GTest::gtest_main)
+  # Tests reach below the API (factors, the builder), so they link the backends too.
+  target_link_libraries(${name} PRIVATE manipopt Ceres::ceres GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE MANIPOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_compile_options(${name} PRIVATE ${MANIPOPT_WARNINGS})
@@ -42,7 +43,7 @@ add_executable(no_allocation_test kinematics/no_allocation_test.cc
   ${PROJECT_SOURCE_DIR}/kinematics/manipulability.cc)
 target_compile_definitions(no_allocation_test PRIVATE EIGEN_RUNTIME_NO_MALLOC
   MANIPOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_include_directories(no_allocation_test PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(no_allocation_test PRIVATE ${MANIPOPT_INCLUDE_ROOT} ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(no_allocation_test PRIVATE Eigen3::Eigen urdfdom::urdfdom_model fcl GTest::gtest_main)
 gtest_discover_tests(no_allocation_test DISCOVERY_TIMEOUT 60)
 
@@ -52,13 +53,19 @@ target_compile_definitions(cli_test PRIVATE MANIPOPT_CLI="$<TARGET_FILE:manipopt
   MANIPOPT_PROJECT_VERSION="${PROJECT_VERSION}")
 add_dependencies(cli_test manipopt_cli)
 
-# A downstream project built against an install tree with find_package(manipopt).
+# Downstream projects built against the install tree and the build tree with
+# find_package(manipopt): the umbrella header and docs/examples (tests/downstream).
+if(MANIPOPT_SANITIZE)
+  set(MANIPOPT_DOWNSTREAM_FLAGS "-fsanitize=address,undefined ${MANIPOPT_SANITIZER_EIGEN_FIX}")
+endif()
+get_target_property(MANIPOPT_EIGEN_INCLUDE Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
 add_test(NAME downstream_find_package
   COMMAND ${CMAKE_COMMAND}
     -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR}
-    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/downstream
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/downstream -DCXX=${CMAKE_CXX_COMPILER}
+    -DEIGEN_INCLUDE=${MANIPOPT_EIGEN_INCLUDE} -DFLAGS=${MANIPOPT_DOWNSTREAM_FLAGS}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream/run_downstream_test.cmake)
-set_tests_properties(downstream_find_package PROPERTIES TIMEOUT 600 LABELS downstream)
+set_tests_properties(downstream_find_package PROPERTIES TIMEOUT 900 LABELS downstream)
 
 # Fuzzing: the regression test replays the seed corpus and saved crash inputs in every build;
 # the libFuzzer targets themselves need clang (MANIPOPT_BUILD_FUZZERS, run by .ci/run).
@@ -66,7 +73,7 @@ manipopt_test(fuzz_regression_test fuzz/fuzz_regression_test.cc)
 if(MANIPOPT_BUILD_FUZZERS)
   foreach(target fuzz_config_loader fuzz_urdf)
     add_executable(${target} fuzz/${target}.cc)
-    target_link_libraries(${target} PRIVATE manipopt)
+    target_link_libraries(${target} PRIVATE manipopt Ceres::ceres)
     target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_compile_definitions(${target} PRIVATE MANIPOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     target_link_options(${target} PRIVATE -fsanitize=fuzzer)

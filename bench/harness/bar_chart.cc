@@ -1,11 +1,11 @@
 // Grouped bar chart SVG: fixed layout, linear y from 0 to a rounded maximum.
-#include "bench/harness/bar_chart.h"
+#include "harness/bar_chart.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
-#include "solver/output_writers.h"
+#include <manipopt/solver/output_writers.h>
 
 namespace manipopt::bench {
 namespace {

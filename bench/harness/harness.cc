@@ -1,5 +1,5 @@
 // The Table I harness: problems, runs, outcomes and their summaries.
-#include "bench/harness/harness.h"
+#include "harness/harness.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,11 +8,11 @@
 #include <random>
 #include <sstream>
 
-#include "core/error.h"
-#include "kinematics/kinematics.h"
-#include "kinematics/manipulability.h"
-#include "kinematics/max_manipulability.h"
-#include "solver/config_loader.h"
+#include <manipopt/core/error.h>
+#include <manipopt/kinematics/kinematics.h>
+#include <manipopt/kinematics/manipulability.h>
+#include <manipopt/kinematics/max_manipulability.h>
+#include <manipopt/solver/config_loader.h>
 
 namespace manipopt::bench {
 namespace {

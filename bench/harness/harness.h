@@ -12,9 +12,9 @@
 
 #include <Eigen/Core>
 
-#include "kinematics/robot_model.h"
-#include "solver/planner.h"
-#include "solver/problem_spec.h"
+#include <manipopt/kinematics/robot_model.h>
+#include <manipopt/solver/planner.h>
+#include <manipopt/solver/problem_spec.h>
 
 namespace manipopt::bench {
 

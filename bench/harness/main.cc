@@ -10,11 +10,11 @@
 #include <string>
 #include <vector>
 
-#include "bench/harness/bar_chart.h"
-#include "bench/harness/harness.h"
-#include "core/error.h"
-#include "kinematics/inverse_kinematics.h"
-#include "solver/cli/arguments.h"
+#include "harness/bar_chart.h"
+#include "harness/harness.h"
+#include <manipopt/core/error.h>
+#include <manipopt/kinematics/inverse_kinematics.h>
+#include <manipopt/solver/cli/arguments.h>
 
 namespace manipopt::bench {
 namespace {

@@ -1,5 +1,5 @@
 // Primal active-set method with a working set of bounds; the equalities are always active.
-#include "solver/baselines/active_set_qp.h"
+#include <manipopt/solver/baselines/active_set_qp.h>
 
 #include <cmath>
 #include <limits>

@@ -1,12 +1,12 @@
 // Chiaverini's damped least squares with numerical filtering.
-#include "solver/baselines/chiaverini_dls.h"
+#include <manipopt/solver/baselines/chiaverini_dls.h>
 
 #include <algorithm>
 #include <cmath>
 
 #include <Eigen/SVD>
 
-#include "kinematics/kinematics.h"
+#include <manipopt/kinematics/kinematics.h>
 
 namespace manipopt {
 

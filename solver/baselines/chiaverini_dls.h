@@ -6,8 +6,8 @@
 
 #include <Eigen/Core>
 
-#include "kinematics/robot_model.h"
-#include "solver/baselines/controller.h"
+#include <manipopt/kinematics/robot_model.h>
+#include <manipopt/solver/baselines/controller.h>
 
 namespace manipopt {
 

@@ -1,5 +1,5 @@
 // The shared controller loop.
-#include "solver/baselines/controller.h"
+#include <manipopt/solver/baselines/controller.h>
 
 #include <algorithm>
 

@@ -7,8 +7,8 @@
 
 #include <Eigen/Core>
 
-#include "kinematics/kinematics.h"
-#include "kinematics/robot_model.h"
+#include <manipopt/kinematics/kinematics.h>
+#include <manipopt/kinematics/robot_model.h>
 
 namespace manipopt {
 

@@ -1,11 +1,11 @@
 // The Zhang et al. QP controller, one active-set QP per step.
-#include "solver/baselines/zhang_qp.h"
+#include <manipopt/solver/baselines/zhang_qp.h>
 
 #include <algorithm>
 #include <cmath>
 
-#include "kinematics/manipulability.h"
-#include "solver/baselines/active_set_qp.h"
+#include <manipopt/kinematics/manipulability.h>
+#include <manipopt/solver/baselines/active_set_qp.h>
 
 namespace manipopt {
 

@@ -1,12 +1,12 @@
 // Arguments and ParseNumberList.
-#include "solver/cli/arguments.h"
+#include <manipopt/solver/cli/arguments.h>
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
 
-#include "core/error.h"
+#include <manipopt/core/error.h>
 
 namespace manipopt::cli {
 

@@ -7,15 +7,15 @@
 #include <memory>
 #include <sstream>
 
-#include "core/error.h"
-#include "core/text_file.h"
-#include "kinematics/collision_model.h"
-#include "kinematics/inspection.h"
-#include "solver/config_loader.h"
-#include "solver/problem_spec.h"
-#include "solver/cli/arguments.h"
-#include "solver/cli/commands.h"
-#include "solver/json_writer.h"
+#include <manipopt/core/error.h>
+#include <manipopt/core/text_file.h>
+#include <manipopt/kinematics/collision_model.h>
+#include <manipopt/kinematics/inspection.h>
+#include <manipopt/solver/config_loader.h>
+#include <manipopt/solver/problem_spec.h>
+#include <manipopt/solver/cli/arguments.h>
+#include <manipopt/solver/cli/commands.h>
+#include <manipopt/solver/json_writer.h>
 
 namespace manipopt::cli {
 

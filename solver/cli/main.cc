@@ -5,10 +5,10 @@
 #include <string>
 #include <vector>
 
-#include "core/error.h"
-#include "core/version.h"
-#include "solver/cli/commands.h"
-#include "solver/planner.h"
+#include <manipopt/core/error.h>
+#include <manipopt/core/version.h>
+#include <manipopt/solver/cli/commands.h>
+#include <manipopt/solver/planner.h>
 
 namespace {
 

@@ -3,12 +3,12 @@
 #include <filesystem>
 #include <iostream>
 
-#include "core/error.h"
-#include "solver/cli/arguments.h"
-#include "solver/cli/commands.h"
-#include "solver/config_loader.h"
-#include "solver/output_writers.h"
-#include "solver/planner.h"
+#include <manipopt/core/error.h>
+#include <manipopt/solver/cli/arguments.h>
+#include <manipopt/solver/cli/commands.h>
+#include <manipopt/solver/config_loader.h>
+#include <manipopt/solver/output_writers.h>
+#include <manipopt/solver/planner.h>
 
 namespace manipopt::cli {
 
@@ -37,8 +37,13 @@ std::string ConfigPath(const Arguments& args) {
 void PrintSummary(const Report& r, const std::string& out_dir) {
   const Statistic& a = r.manipulability_initial;
   const Statistic& b = r.manipulability_optimized;
-  std::printf("status: %s (%d iterations, %s)\n", r.status.c_str(), r.iterations,
-              r.linear_solver.c_str());
+  if (r.linear_solver == "none") {  // a controller: its steps
+    std::printf("status: %s (%s, %d steps)\n", ToString(r.status), r.method.c_str(),
+                r.iterations);
+  } else {
+    std::printf("status: %s (%d iterations, %s)\n", ToString(r.status), r.iterations,
+                r.linear_solver.c_str());
+  }
   std::printf("manipulability   avg %.4g -> %.4g (x%.2f)   min %.4g -> %.4g   max %.4g -> %.4g\n",
               a.avg, b.avg, a.avg > 0 ? b.avg / a.avg : 0.0, a.min, b.min, a.max, b.max);
   std::printf("sigma_min        avg %.4g -> %.4g   min %.4g -> %.4g\n", r.sigma_min_initial.avg,
@@ -100,7 +105,7 @@ int RunSolve(const std::vector<std::string>& argv) {
   } else if (!args.Has("--quiet")) {
     PrintSummary(result.report, out_dir);
   }
-  return result.report.status == "solved" ? 0 : 1;
+  return result.report.status == PlanStatus::kSolved ? 0 : 1;
 }
 
 int RunValidate(const std::vector<std::string>& argv) {

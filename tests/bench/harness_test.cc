@@ -1,7 +1,7 @@
 // The Table I harness: seeded starts are feasible and reproducible; every method runs on the
 // same starts; the summaries follow the documented definitions; the CSVs have the documented
 // columns and never a "nan".
-#include "bench/harness/harness.h"
+#include "harness/harness.h"
 
 #include <algorithm>
 #include <limits>
@@ -11,9 +11,9 @@
 #include <gtest/gtest.h>
 
 #include "cli/cli_support.h"
-#include "core/error.h"
-#include "kinematics/kinematics.h"
-#include "solver/config_loader.h"
+#include <manipopt/core/error.h>
+#include <manipopt/kinematics/kinematics.h>
+#include <manipopt/solver/config_loader.h>
 
 namespace manipopt::bench {
 namespace {

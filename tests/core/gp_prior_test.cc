@@ -1,11 +1,11 @@
 // GP prior matrices and interpolation: docs/method.md check values and the identities they obey.
-#include "core/gp_prior.h"
+#include <manipopt/core/gp_prior.h>
 
 #include <cmath>
 
 #include <gtest/gtest.h>
 
-#include "core/trajectory.h"
+#include <manipopt/core/trajectory.h>
 
 namespace manipopt {
 namespace {

@@ -1,10 +1,11 @@
-# A project that uses manipopt the way an outside user would: find_package against an install,
-# building the smoke program and the documented library example.
+# A project that uses manipopt the way an outside user would: find_package against an install
+# or a build tree, building the umbrella-header smoke program and every docs/examples program.
 cmake_minimum_required(VERSION 3.16)
 project(manipopt_downstream LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 17)
-find_package(manipopt REQUIRED)
-add_executable(downstream main.cc)
-target_link_libraries(downstream PRIVATE manipopt::manipopt)
-add_executable(plan_in_code ${MANIPOPT_EXAMPLES_DIR}/plan_in_code.cc)
-target_link_libraries(plan_in_code PRIVATE manipopt::manipopt)
+find_package(manipopt 0.1 REQUIRED)
+add_executable(umbrella_only umbrella_only.cc)
+target_link_libraries(umbrella_only PRIVATE manipopt::manipopt)
+foreach(example plan_in_code replan_warm inspect_kinematics)
+  add_subdirectory(${MANIPOPT_EXAMPLES_DIR}/${example} ${example})
+endforeach()

@@ -8,14 +8,14 @@
 
 #include <gtest/gtest.h>
 
-#include "factors/end_effector_factor.h"
+#include <manipopt/factors/end_effector_factor.h>
 #include "factors/factor_test_support.h"
-#include "factors/gp_prior_factor.h"
-#include "factors/kinematics_cache.h"
-#include "factors/limit_factors.h"
-#include "factors/manipulability_factor.h"
-#include "factors/obstacle_factor.h"
-#include "factors/state_prior_factor.h"
+#include <manipopt/factors/gp_prior_factor.h>
+#include <manipopt/factors/kinematics_cache.h>
+#include <manipopt/factors/limit_factors.h>
+#include <manipopt/factors/manipulability_factor.h>
+#include <manipopt/factors/obstacle_factor.h>
+#include <manipopt/factors/state_prior_factor.h>
 #include "test_support.h"
 
 namespace manipopt {

@@ -9,11 +9,11 @@
 #include <string>
 #include <vector>
 
-#include "core/error.h"
-#include "kinematics/collision_model.h"
-#include "kinematics/robot_model.h"
-#include "solver/config_loader.h"
-#include "solver/problem_spec.h"
+#include <manipopt/core/error.h>
+#include <manipopt/kinematics/collision_model.h>
+#include <manipopt/kinematics/robot_model.h>
+#include <manipopt/solver/config_loader.h>
+#include <manipopt/solver/problem_spec.h>
 
 namespace manipopt::fuzz {
 

@@ -1,10 +1,10 @@
 // Position IK: every solution reaches the target within the limits, solutions are distinct,
 // the same seed gives the same solutions, and an unreachable target gives none.
-#include "kinematics/inverse_kinematics.h"
+#include <manipopt/kinematics/inverse_kinematics.h>
 
 #include <gtest/gtest.h>
 
-#include "kinematics/kinematics.h"
+#include <manipopt/kinematics/kinematics.h>
 #include "test_support.h"
 
 namespace manipopt {

@@ -1,13 +1,13 @@
 // Forward kinematics against independent DH computations from the published parameters, and
 // the Jacobian, its derivatives and point Jacobians against finite differences.
-#include "kinematics/kinematics.h"
+#include <manipopt/kinematics/kinematics.h>
 
 #include <cmath>
 #include <random>
 
 #include <gtest/gtest.h>
 
-#include "core/error.h"
+#include <manipopt/core/error.h>
 #include "test_support.h"
 
 namespace manipopt {

@@ -1,6 +1,6 @@
 // Manipulability indices against published check values, and their analytic gradients against
 // finite differences at ordinary, near-singular and exactly singular configurations.
-#include "kinematics/manipulability.h"
+#include <manipopt/kinematics/manipulability.h>
 
 #include <cmath>
 #include <random>

@@ -5,8 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include "kinematics/kinematics.h"
-#include "kinematics/manipulability.h"
+#include <manipopt/kinematics/kinematics.h>
+#include <manipopt/kinematics/manipulability.h>
 #include "test_support.h"
 
 namespace manipopt {

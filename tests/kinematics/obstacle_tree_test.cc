@@ -1,6 +1,6 @@
 // The broadphase: the tree finds every obstacle a brute-force scan finds within range, skips
 // the far ones, and the clearances computed through it equal those of a scan.
-#include "kinematics/obstacle_tree.h"
+#include <manipopt/kinematics/obstacle_tree.h>
 
 #include <array>
 #include <cmath>
@@ -9,7 +9,7 @@
 
 #include <gtest/gtest.h>
 
-#include "kinematics/collision_model.h"
+#include <manipopt/kinematics/collision_model.h>
 #include "test_support.h"
 
 namespace manipopt {

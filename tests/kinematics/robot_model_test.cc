@@ -1,6 +1,6 @@
 // RobotModel: the bundled robots load as documented, and every URDF error path gives a clear
 // manipopt::Error (never a crash).
-#include "kinematics/robot_model.h"
+#include <manipopt/kinematics/robot_model.h>
 
 #include <cmath>
 #include <string>
@@ -8,7 +8,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "core/error.h"
+#include <manipopt/core/error.h>
 #include "test_support.h"
 
 namespace manipopt {

@@ -1,8 +1,8 @@
 // Signed distances against closed forms, in and out of penetration, and the direction of
 // increasing distance against finite differences, for every shape pair the planner uses.
-#include "kinematics/signed_distance.h"
+#include <manipopt/kinematics/signed_distance.h>
 
-#include "kinematics/collision_model.h"
+#include <manipopt/kinematics/collision_model.h>
 
 #include <cmath>
 #include <random>

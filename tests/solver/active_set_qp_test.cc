@@ -1,6 +1,6 @@
 // The active-set QP solver against exhaustive enumeration of active sets on random small QPs,
 // and its refusal of an infeasible start.
-#include "solver/baselines/active_set_qp.h"
+#include <manipopt/solver/baselines/active_set_qp.h>
 
 #include <cmath>
 #include <random>

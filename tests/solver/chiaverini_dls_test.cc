@@ -1,12 +1,12 @@
 // The Chiaverini DLS baseline: its pseudo-inverse against the formula's limits, and the
 // controller reaching targets within the speed limit, from ordinary and singular starts.
-#include "solver/baselines/chiaverini_dls.h"
+#include <manipopt/solver/baselines/chiaverini_dls.h>
 
 #include <cmath>
 
 #include <gtest/gtest.h>
 
-#include "kinematics/kinematics.h"
+#include <manipopt/kinematics/kinematics.h>
 #include "test_support.h"
 
 namespace manipopt {

@@ -5,12 +5,12 @@
 
 #include <gtest/gtest.h>
 
-#include "core/error.h"
-#include "solver/collision_check.h"
-#include "solver/config_loader.h"
-#include "solver/planner.h"
-#include "solver/problem_builder.h"
-#include "solver/sampling_planner.h"
+#include <manipopt/core/error.h>
+#include <manipopt/solver/collision_check.h>
+#include <manipopt/solver/config_loader.h>
+#include <manipopt/solver/planner.h>
+#include <manipopt/solver/problem_builder.h>
+#include <manipopt/solver/sampling_planner.h>
 
 namespace manipopt {
 namespace {
@@ -41,7 +41,7 @@ const Requirement* Find(const Report& r, const std::string& name) {
 // What Fig. 4 must show: collision-free by the dense check, min m and min σ_min above the
 // initial's, and the joint speed for 1 cm/s tip motion cut at least tenfold at its worst.
 void ExpectFig4Behaviour(const Report& r) {
-  EXPECT_EQ(r.status, "solved") << r.termination;
+  EXPECT_EQ(r.status, PlanStatus::kSolved) << r.termination;
   for (const Requirement& q : r.requirements) EXPECT_TRUE(q.met) << q.name << ": " << q.detail;
   ASSERT_TRUE(r.collision_checked);
   EXPECT_GT(r.min_clearance_initial, 0.0);  // the initial path is collision-free too
@@ -77,7 +77,7 @@ TEST(CollisionPlannerTest, ACollidingResultFailsTheCollisionRequirement) {
   EXPECT_FALSE(q->met);
   EXPECT_LT(result.report.min_clearance_optimized, 0.0);
   EXPECT_NE(q->detail.find("table_top"), std::string::npos) << q->detail;
-  EXPECT_EQ(result.report.status, "requirements_not_met");
+  EXPECT_EQ(result.report.status, PlanStatus::kRequirementsNotMet);
 }
 
 TEST(CollisionPlannerTest, DenseCheckFindsAThinObstacleBetweenOutputSamples) {

@@ -1,14 +1,15 @@
 // The YAML loader: a valid scenario loads; every kind of bad input is an Error naming the file,
 // the key path and the line; --set overrides any key.
-#include "solver/config_loader.h"
+#include <manipopt/solver/config_loader.h>
 
 #include <fstream>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "core/error.h"
-#include "solver/planner.h"
+#include <manipopt/core/error.h>
+#include <manipopt/solver/planner.h>
+#include <manipopt/solver/problem_builder.h>
 #include "test_support.h"
 
 namespace manipopt {

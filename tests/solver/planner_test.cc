@@ -1,12 +1,12 @@
 // The planner on the Fig. 3 scenario: what the paper's figure shows, asserted.
-#include "solver/planner.h"
+#include <manipopt/solver/planner.h>
 
 #include <cmath>
 
 #include <gtest/gtest.h>
 
-#include "core/error.h"
-#include "solver/config_loader.h"
+#include <manipopt/core/error.h>
+#include <manipopt/solver/config_loader.h>
 #include "test_support.h"
 
 namespace manipopt {
@@ -23,7 +23,7 @@ PlanResult Solve(const std::vector<std::string>& overrides = {}) {
 TEST(PlannerTest, Fig3RaisesManipulabilityAndMeetsEveryRequirement) {
   const PlanResult result = Solve();
   const Report& r = result.report;
-  EXPECT_EQ(r.status, "solved") << r.termination;
+  EXPECT_EQ(r.status, PlanStatus::kSolved) << r.termination;
   EXPECT_LT(r.manipulability_initial.min, 1e-3);  // a near-singular start
   EXPECT_GE(r.manipulability_optimized.avg, 1.5 * r.manipulability_initial.avg);
   EXPECT_GT(r.sigma_min_optimized.avg, r.sigma_min_initial.avg);
@@ -42,7 +42,7 @@ TEST(PlannerTest, SmallerCovarianceGivesHigherAverageAndHigherSmoothnessCost) {
   double previous_m = INFINITY, previous_smoothness = INFINITY;
   for (const char* covariance : {"1e-4", "2e-4", "3e-4"}) {
     const PlanResult result = Solve({std::string("manipulability.covariance=") + covariance});
-    EXPECT_EQ(result.report.status, "solved") << covariance;
+    EXPECT_EQ(result.report.status, PlanStatus::kSolved) << covariance;
     EXPECT_LT(result.report.manipulability_optimized.avg, previous_m) << covariance;
     EXPECT_LT(result.report.smoothness_optimized, previous_smoothness) << covariance;
     previous_m = result.report.manipulability_optimized.avg;
@@ -72,7 +72,7 @@ TEST(PlannerTest, DeterministicForTheSameInput) {
 
 TEST(PlannerTest, WithoutManipulabilityTheStraightLineStays) {
   const PlanResult result = Solve({"manipulability.enabled=false"});
-  EXPECT_EQ(result.report.status, "solved");
+  EXPECT_EQ(result.report.status, PlanStatus::kSolved);
   EXPECT_NEAR(result.report.manipulability_optimized.avg, result.report.manipulability_initial.avg,
               1e-3);
 }
@@ -107,7 +107,7 @@ TEST(PlannerTest, UnusualButValidConfigsSolveToFiniteResults) {
     SCOPED_TRACE(yaml);
     const LoadedProblem loaded = LoadProblemFromString(yaml, "test.yaml", robots);
     const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
-    EXPECT_NE(result.report.status, "failed") << result.report.termination;
+    EXPECT_NE(result.report.status, PlanStatus::kFailed) << result.report.termination;
     EXPECT_TRUE(std::isfinite(result.report.manipulability_optimized.avg));
     EXPECT_TRUE(std::isfinite(result.report.smoothness_optimized));
     for (const JointVector& q : result.optimized_samples.positions) ASSERT_TRUE(q.allFinite());
@@ -125,7 +125,7 @@ TEST(PlannerTest, WarnsAboutAStartWhereTheGradientVanishes) {
 TEST(PlannerTest, EndEffectorGoalIsReachedWithAFreeGoalState) {
   // The goal configuration becomes a soft prior; the tip must end within 1 mm of the target.
   const PlanResult result = Solve({"goal.fixed=false", "end_effector={position: [0.30, 0.70, 0.75]}"});
-  EXPECT_EQ(result.report.status, "solved") << result.report.termination;
+  EXPECT_EQ(result.report.status, PlanStatus::kSolved) << result.report.termination;
   EXPECT_LT(result.report.tip_error, 1e-3);
   EXPECT_GT(result.report.goal_error, 0.01);  // the goal configuration gave way, as it may
   EXPECT_GT(result.report.factor_costs.count("end_effector"), 0u);
@@ -135,7 +135,7 @@ TEST(PlannerTest, PandaScenarioSolvesWithTheSameDefaults) {
   const LoadedProblem loaded = LoadProblem(std::string(MANIPOPT_SOURCE_DIR) +
                                            "/configs/scenarios/panda_goal_config.yaml");
   const Report report = Planner(loaded.spec, loaded.robot).Plan().report;
-  EXPECT_EQ(report.status, "solved") << report.termination;
+  EXPECT_EQ(report.status, PlanStatus::kSolved) << report.termination;
   for (const Requirement& q : report.requirements) EXPECT_TRUE(q.met) << q.name << ": " << q.detail;
   EXPECT_GT(report.manipulability_optimized.avg, 1.3 * report.manipulability_initial.avg);
   EXPECT_GT(report.sigma_min_optimized.min, 0.99 * report.sigma_min_initial.min);
@@ -146,7 +146,7 @@ TEST(PlannerTest, RetimingNeverStretchesBeyondTheSampleLimit) {
   const PlanResult result = Solve({"limits.max_velocity=1e-4", "limits.velocity_margin=0"});
   EXPECT_EQ(result.report.retime_factor, 1.0);
   EXPECT_DOUBLE_EQ(result.optimized.end_time(), 10.0);
-  EXPECT_EQ(result.report.status, "requirements_not_met");
+  EXPECT_EQ(result.report.status, PlanStatus::kRequirementsNotMet);
   bool warned = false;
   for (const std::string& w : result.report.warnings) warned = warned || w.find("beyond what retiming") != std::string::npos;
   EXPECT_TRUE(warned);
@@ -157,7 +157,7 @@ TEST(PlannerTest, UnmetRequirementIsReported) {
   // fighting the manipulability factor: without retiming, the report must say which
   // requirement failed.
   const PlanResult result = Solve({"limits.max_velocity=0.05", "limits.retime=false"});
-  EXPECT_EQ(result.report.status, "requirements_not_met");
+  EXPECT_EQ(result.report.status, PlanStatus::kRequirementsNotMet);
   bool velocity_flagged = false;
   for (const Requirement& q : result.report.requirements) {
     if (q.name == "velocity_limits") velocity_flagged = !q.met;
@@ -179,7 +179,7 @@ TEST(WarmStartTest, ReplanningFromThePreviousPlanIsFasterAndAsGood) {
   const Planner replanner(moved.spec, moved.robot);
   const PlanResult cold = replanner.Plan();
   const PlanResult warm = replanner.Plan(first.optimized);
-  EXPECT_EQ(warm.report.status, "solved") << warm.report.termination;
+  EXPECT_EQ(warm.report.status, PlanStatus::kSolved) << warm.report.termination;
   for (const Requirement& q : warm.report.requirements) EXPECT_TRUE(q.met) << q.name << ": " << q.detail;
   EXPECT_LT(warm.report.iterations, cold.report.iterations);
   EXPECT_NEAR(warm.report.manipulability_optimized.avg, cold.report.manipulability_optimized.avg,
@@ -193,7 +193,7 @@ TEST(WarmStartTest, ReplanningFromThePreviousPlanIsFasterAndAsGood) {
 
   // A warm start of another length is stretched onto the grid.
   const PlanResult stretched = Planner(loaded.spec, loaded.robot).Plan(Stretched(first.optimized, 2.0));
-  EXPECT_EQ(stretched.report.status, "solved");
+  EXPECT_EQ(stretched.report.status, PlanStatus::kSolved);
   EXPECT_DOUBLE_EQ(stretched.optimized.end_time(), loaded.spec.trajectory.duration);
 
   // Unusable warm starts are errors naming "initial".
@@ -218,7 +218,7 @@ TEST(WarmStartTest, ReachingKeepsTheWarmStartsGoalConfiguration) {
   const PlanResult first = Planner(loaded.spec, loaded.robot).Plan();
   const LoadedProblem moved = LoadProblem(scenario, {"goal.end_effector=[0.52, 0.6, 0.4]"});
   const PlanResult warm = Planner(moved.spec, moved.robot).Plan(first.optimized);
-  EXPECT_EQ(warm.report.status, "solved") << warm.report.termination;
+  EXPECT_EQ(warm.report.status, PlanStatus::kSolved) << warm.report.termination;
   EXPECT_EQ(warm.report.ik_solutions, 0);  // no inverse kinematics
   EXPECT_LT(warm.report.tip_error, moved.spec.requirements.tip_tolerance);
 }

@@ -5,10 +5,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "core/error.h"
-#include "kinematics/kinematics.h"
-#include "solver/config_loader.h"
-#include "solver/planner.h"
+#include <manipopt/core/error.h>
+#include <manipopt/kinematics/kinematics.h>
+#include <manipopt/solver/config_loader.h>
+#include <manipopt/solver/planner.h>
 #include "test_support.h"
 
 namespace manipopt {
@@ -30,7 +30,7 @@ TEST(ReachingTest, PlansToTheTipTargetFromTheBestIkLine) {
   const LoadedProblem loaded = Load(Reaching());
   const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
   const Report& r = result.report;
-  EXPECT_EQ(r.status, "solved") << r.termination;
+  EXPECT_EQ(r.status, PlanStatus::kSolved) << r.termination;
   for (const Requirement& q : r.requirements) EXPECT_TRUE(q.met) << q.name << ": " << q.detail;
   EXPECT_EQ(r.ik_solutions, 20);
   EXPECT_LT(r.tip_error, loaded.spec.requirements.tip_tolerance);
@@ -79,7 +79,7 @@ TEST(ReachingTest, AutoDurationAndRetimingKeepTheSpeedLimits) {
   // overshoot, which retiming removes by stretching time (never shrinking it).
   const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
   const Report& r = result.report;
-  EXPECT_EQ(r.status, "solved") << r.termination;
+  EXPECT_EQ(r.status, PlanStatus::kSolved) << r.termination;
   EXPECT_GE(r.retime_factor, 1.0);
   EXPECT_DOUBLE_EQ(result.optimized.times().back(), r.duration);
   EXPECT_LE(r.max_joint_speed, 1.0471976);

@@ -12,16 +12,16 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "core/error.h"
-#include "factors/obstacle_factor.h"
-#include "kinematics/kinematics.h"
-#include "kinematics/max_manipulability.h"
-#include "solver/collision_check.h"
-#include "solver/config_loader.h"
-#include "solver/output_writers.h"
-#include "solver/planner.h"
-#include "solver/problem_builder.h"
-#include "solver/result_evaluation.h"
+#include <manipopt/core/error.h>
+#include <manipopt/factors/obstacle_factor.h>
+#include <manipopt/kinematics/kinematics.h>
+#include <manipopt/kinematics/max_manipulability.h>
+#include <manipopt/solver/collision_check.h>
+#include <manipopt/solver/config_loader.h>
+#include <manipopt/solver/output_writers.h>
+#include <manipopt/solver/planner.h>
+#include <manipopt/solver/problem_builder.h>
+#include <manipopt/solver/result_evaluation.h>
 #include "test_support.h"
 
 namespace manipopt {
@@ -134,7 +134,7 @@ TEST(SafetyTest, BaselinesAmongObstaclesGoThroughTheSameDenseCheck) {
     const std::vector<std::string> base = {std::string("planner=") + method, "start.velocity=free"};
     const LoadedProblem free_space = LoadProblem(Scenario("fig3_goal_config"), base);
     const PlanResult run = Planner(free_space.spec, free_space.robot).Plan();
-    ASSERT_EQ(run.report.status, "solved") << method;
+    ASSERT_EQ(run.report.status, PlanStatus::kSolved) << method;
     KinematicsData data(*free_space.robot);
     auto wrist_3_position = [&](const Eigen::VectorXd& q) {
       ComputeForwardKinematics(*free_space.robot, q, &data);
@@ -164,7 +164,7 @@ TEST(SafetyTest, BaselinesAmongObstaclesGoThroughTheSameDenseCheck) {
     ASSERT_NE(q, nullptr) << method;
     EXPECT_FALSE(q->met) << method << ": " << q->detail;
     EXPECT_THAT(q->detail, HasSubstr("ball"));
-    EXPECT_EQ(r.status, "requirements_not_met") << method;
+    EXPECT_EQ(r.status, PlanStatus::kRequirementsNotMet) << method;
     // The same requirement list as the optimiser's, by name and order.
     std::vector<std::string> names;
     for (const Requirement& x : r.requirements) names.push_back(x.name);
@@ -209,7 +209,7 @@ TEST(SafetyTest, TheLimitVerdictDoesNotDependOnTheOutputStep) {
     const Requirement* v = Find(r, "velocity_limits");
     ASSERT_NE(v, nullptr);
     EXPECT_FALSE(v->met) << dt;
-    verdicts.push_back(v->detail + " | " + r.status);
+    verdicts.push_back(v->detail + " | " + ToString(r.status));
   }
   EXPECT_EQ(verdicts[0], verdicts[1]);
   EXPECT_EQ(verdicts[0], verdicts[2]);
@@ -218,7 +218,7 @@ TEST(SafetyTest, TheLimitVerdictDoesNotDependOnTheOutputStep) {
 TEST(SafetyTest, StartAndGoalVelocitiesAreHeldExactlyByDefault) {
   const LoadedProblem loaded = LoadProblem(Scenario("fig3_goal_config"));
   const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
-  EXPECT_EQ(result.report.status, "solved");
+  EXPECT_EQ(result.report.status, PlanStatus::kSolved);
   Eigen::VectorXd q, v;
   result.optimized.Evaluate(result.optimized.start_time(), &q, &v);
   EXPECT_EQ(v.lpNorm<Eigen::Infinity>(), 0.0);
@@ -245,13 +245,13 @@ TEST(SafetyTest, AReachableTipGoalHoldsOverTheDocumentedWeights) {
     const Requirement* q = Find(r, "end_effector_reached");
     ASSERT_NE(q, nullptr);
     EXPECT_TRUE(q->met) << covariance << ": " << q->detail;
-    EXPECT_EQ(r.status, "solved") << covariance;
+    EXPECT_EQ(r.status, PlanStatus::kSolved) << covariance;
   }
 }
 
 TEST(SafetyTest, AnUnconvergedSolveIsNotACleanSuccess) {
   const Report r = Solve("fig3_goal_config", {"solver.max_iterations=3"});
-  EXPECT_EQ(r.status, "not_converged");
+  EXPECT_EQ(r.status, PlanStatus::kNotConverged);
   ASSERT_NE(Find(r, "converged"), nullptr);
   EXPECT_FALSE(Find(r, "converged")->met);
   bool warned = false;
@@ -260,7 +260,7 @@ TEST(SafetyTest, AnUnconvergedSolveIsNotACleanSuccess) {
   // Opting in to an early stop: solved, and still said.
   const Report early = Solve("fig3_goal_config", {"solver.max_iterations=3",
                                                   "solver.accept_early_stop=true"});
-  EXPECT_EQ(early.status, "solved");
+  EXPECT_EQ(early.status, PlanStatus::kSolved);
   EXPECT_FALSE(early.warnings.empty());
   EXPECT_TRUE(Find(Solve("fig3_goal_config"), "converged")->met);
 }
@@ -500,7 +500,7 @@ TEST(SafetyTest, ANonFiniteResultFailsAndNoReportTextSaysNan) {
   RunOutcome outcome;
   outcome.termination = "test";
   EvaluateResult(loaded.spec, *loaded.robot, outcome, &result);
-  EXPECT_EQ(result.report.status, "failed");
+  EXPECT_EQ(result.report.status, PlanStatus::kFailed);
   EXPECT_THAT(result.report.requirements[7].detail, HasSubstr("not finite"));
   EXPECT_FALSE(result.report.requirements[7].met);
   for (const Requirement& r : result.report.requirements) {

@@ -1,17 +1,17 @@
 // The Zhang et al. QP baseline: reaches targets within the speed and joint limits, and its
 // manipulability term raises m along the way compared with κ = 0.
-#include "solver/baselines/zhang_qp.h"
+#include <manipopt/solver/baselines/zhang_qp.h>
 
 #include <cmath>
 
 #include <gtest/gtest.h>
 
-#include "core/error.h"
+#include <manipopt/core/error.h>
 
-#include "kinematics/kinematics.h"
-#include "kinematics/manipulability.h"
-#include "solver/config_loader.h"
-#include "solver/planner.h"
+#include <manipopt/kinematics/kinematics.h>
+#include <manipopt/kinematics/manipulability.h>
+#include <manipopt/solver/config_loader.h>
+#include <manipopt/solver/planner.h>
 #include "test_support.h"
 
 namespace manipopt {
@@ -87,7 +87,7 @@ TEST(BaselinePlannerTest, ConfigsRunEitherBaselineWithTheSameReport) {
     // Velocity controllers leave at their first command: only a free start velocity allows it.
     const LoadedProblem held = LoadProblem(scenario, {std::string("planner=") + method});
     const Report at_rest = Planner(held.spec, held.robot).Plan().report;
-    EXPECT_EQ(at_rest.status, "requirements_not_met") << method;
+    EXPECT_EQ(at_rest.status, PlanStatus::kRequirementsNotMet) << method;
     for (const Requirement& q : at_rest.requirements) {
       EXPECT_EQ(q.met, q.name != "start_kept") << method << ": " << q.name << ": " << q.detail;
     }
@@ -95,8 +95,9 @@ TEST(BaselinePlannerTest, ConfigsRunEitherBaselineWithTheSameReport) {
         LoadProblem(scenario, {std::string("planner=") + method, "start.velocity=free"});
     const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
     const Report& r = result.report;
-    EXPECT_EQ(r.status, "solved") << method << ": " << r.termination;
-    EXPECT_EQ(r.linear_solver, method);
+    EXPECT_EQ(r.status, PlanStatus::kSolved) << method << ": " << r.termination;
+    EXPECT_EQ(r.method, method);
+    EXPECT_EQ(r.linear_solver, "none");
     EXPECT_LT(r.tip_error, loaded.spec.requirements.tip_tolerance);
     for (const JointVector& v : result.optimized_samples.velocities) {
       for (int j = 0; j < v.size(); ++j) {
@@ -111,7 +112,7 @@ TEST(BaselinePlannerTest, ConfigsRunEitherBaselineWithTheSameReport) {
   const LoadedProblem joint_goal = LoadProblem(
       std::string(MANIPOPT_SOURCE_DIR) + "/configs/scenarios/fig3_goal_config.yaml",
       {"planner=chiaverini_dls", "start.velocity=free"});
-  EXPECT_EQ(Planner(joint_goal.spec, joint_goal.robot).Plan().report.status, "solved");
+  EXPECT_EQ(Planner(joint_goal.spec, joint_goal.robot).Plan().report.status, PlanStatus::kSolved);
   EXPECT_THROW(LoadProblem(scenario, {"planner=teleport"}), Error);
 }
 

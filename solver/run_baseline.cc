@@ -1,15 +1,15 @@
 // A baseline's run as a PlanResult.
-#include "solver/baselines/run_baseline.h"
+#include <manipopt/solver/run_baseline.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 
-#include "kinematics/kinematics.h"
-#include "solver/baselines/chiaverini_dls.h"
-#include "solver/baselines/zhang_qp.h"
-#include "solver/result_evaluation.h"
+#include <manipopt/kinematics/kinematics.h>
+#include <manipopt/solver/baselines/chiaverini_dls.h>
+#include <manipopt/solver/baselines/zhang_qp.h>
+#include <manipopt/solver/result_evaluation.h>
 
 namespace manipopt {
 
@@ -63,7 +63,8 @@ PlanResult PlanWithBaseline(const ProblemSpec& spec, const RobotModel& robot) {
 
   Report& r = result.report;
   r.iterations = static_cast<int>(run.positions.size()) - 1;
-  r.linear_solver = ToString(spec.planner.kind);
+  r.method = ToString(spec.planner.kind);
+  r.linear_solver = "none";
   char detail[128];
   std::snprintf(detail, sizeof(detail), "tip %.3g m from the goal after %d steps", run.tip_error,
                 r.iterations);

@@ -3,9 +3,7 @@
 #include <iostream>
 #include <memory>
 
-#include "core/error.h"
-#include "kinematics/robot_model.h"
-#include "solver/planner.h"
+#include <manipopt/manipopt.h>
 
 int main(int argc, char** argv) {
   if (argc != 2) {
@@ -40,21 +38,17 @@ int main(int argc, char** argv) {
       std::cout << "t = " << t << " s  q = " << q.transpose() << "\n";
     }
     const manipopt::Report& report = result.report;
-    std::cout << "status " << report.status << ", average manipulability "
+    std::cout << "status " << manipopt::ToString(report.status) << ", average manipulability "
               << report.manipulability_initial.avg << " -> " << report.manipulability_optimized.avg
               << " in " << report.timing_ms.total << " ms, least clearance "
               << report.min_clearance_optimized << " m\n";
     for (const manipopt::Requirement& requirement : report.requirements) {
-      if (!requirement.met) std::cout << "not met: " << requirement.name << ": " << requirement.detail << "\n";
+      if (!requirement.met) {
+        std::cout << "not met: " << requirement.name << ": " << requirement.detail << "\n";
+      }
     }
 
-    // Replanning online: the ball moved; plan again from the previous plan (a warm start).
-    spec.obstacles[0].pose.translation() << -0.55, -0.65, 0.35;
-    const manipopt::PlanResult replanned = manipopt::Planner(spec, robot).Plan(result.optimized);
-    std::cout << "replanned: status " << replanned.report.status << " in "
-              << replanned.report.iterations << " iterations (" << replanned.report.timing_ms.solve
-              << " ms solve), least clearance " << replanned.report.min_clearance_optimized << " m\n";
-    return report.status == "solved" && replanned.report.status == "solved" ? 0 : 1;
+    return report.status == manipopt::PlanStatus::kSolved ? 0 : 1;
   } catch (const manipopt::Error& e) {
     std::cerr << e.what() << "\n";
     return 2;

@@ -3,9 +3,9 @@
 // and its run becomes a PlanResult with the same report and outputs as the optimiser's.
 #pragma once
 
-#include "kinematics/robot_model.h"
-#include "solver/planner.h"
-#include "solver/problem_spec.h"
+#include <manipopt/kinematics/robot_model.h>
+#include <manipopt/solver/planner.h>
+#include <manipopt/solver/problem_spec.h>
 
 namespace manipopt {
 

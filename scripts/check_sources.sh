@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Source checks CI runs: every C++ file formatted by the project's .clang-format, and no include
+# cycle between folders (a folder depends on another when one of its files includes
+# <manipopt/that/folder/...>).
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$root"
+mapfile -t sources < <(git ls-files '*.h' '*.cc')
+
+echo "-- clang-format: ${#sources[@]} files"
+clang-format --dry-run -Werror "${sources[@]}"
+
+echo "-- include graph between folders"
+edges=$(for file in "${sources[@]}"; do
+  from=$(dirname "$file")
+  grep -oE '^#include <manipopt/[a-z_/]+/' "$file" | sed -E 's@#include <manipopt/@@; s@/$@@' |
+    while read -r to; do [ "$to" != "$from" ] && echo "$from $to"; done
+done | sort -u)
+echo "$edges" | sed 's/ / -> /; s/^/   /'
+if ! echo "$edges" | tsort >/dev/null 2>"$root/.tsort.err"; then
+  cat "$root/.tsort.err" >&2
+  rm -f "$root/.tsort.err"
+  echo "include cycle between folders (tsort lists the loop above)" >&2
+  exit 1
+fi
+rm -f "$root/.tsort.err"
+echo "-- sources ok"
