@@ -55,7 +55,8 @@ void Run(benchmark::State& state, const std::string& stem, Measure measure) {
     if (measure == Measure::kIndex) {
       benchmark::DoNotOptimize(Manipulability(data.jacobian, ManipulabilityRows::kAll));
     } else if (measure == Measure::kGradient) {
-      benchmark::DoNotOptimize(ManipulabilityWithGradient(data, ManipulabilityRows::kAll, &gradient));
+      benchmark::DoNotOptimize(
+          ManipulabilityWithGradient(data, ManipulabilityRows::kAll, &gradient));
     }
     benchmark::DoNotOptimize(data.jacobian.data());
     benchmark::ClobberMemory();
@@ -84,8 +85,10 @@ void PositionIk(benchmark::State& state, const std::string& stem) {
     solutions += static_cast<int>(result.solutions.size());
     benchmark::ClobberMemory();
   }
-  state.counters["attempts_per_run"] = benchmark::Counter(attempts, benchmark::Counter::kAvgIterations);
-  state.counters["solutions_per_run"] = benchmark::Counter(solutions, benchmark::Counter::kAvgIterations);
+  state.counters["attempts_per_run"] =
+      benchmark::Counter(attempts, benchmark::Counter::kAvgIterations);
+  state.counters["solutions_per_run"] =
+      benchmark::Counter(solutions, benchmark::Counter::kAvgIterations);
 }
 void BM_ur10_PositionIk20(benchmark::State& s) { PositionIk(s, "ur10"); }
 void BM_panda_PositionIk20(benchmark::State& s) { PositionIk(s, "panda"); }

@@ -1,7 +1,8 @@
 // The Fig. 3 problem end to end and by phase (initialise, build, solve), and the linear solvers
 // side by side on it; the Fig. 4 problem end to end and its solve alone, with and without
 // interpolated collision states. Run:
-//   build/bin/manipopt_bench_planner --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
+//   build/bin/manipopt_bench_planner --benchmark_repetitions=10
+//   --benchmark_report_aggregates_only=true
 #include <string>
 
 #include <benchmark/benchmark.h>
@@ -108,7 +109,8 @@ void BM_fig4_Plan(benchmark::State& state, std::string scenario,
   state.counters["lm_iterations"] = report.iterations;
   state.counters["clearance"] = report.min_clearance_optimized;
   state.counters["m_min"] = report.manipulability_optimized.min;
-  state.counters["tip_speed_ratio"] = report.tip_speed_joint_initial / report.tip_speed_joint_optimized;
+  state.counters["tip_speed_ratio"] =
+      report.tip_speed_joint_initial / report.tip_speed_joint_optimized;
   state.counters["solved"] = report.status == PlanStatus::kSolved;
 }
 BENCHMARK_CAPTURE(BM_fig4_Plan, interpolated, std::string("fig4_table_obstacle"),
@@ -117,10 +119,11 @@ BENCHMARK_CAPTURE(BM_fig4_Plan, interpolated, std::string("fig4_table_obstacle")
 BENCHMARK_CAPTURE(BM_fig4_Plan, support_only, std::string("fig4_table_obstacle"),
                   std::vector<std::string>{"collision.interpolated=false"})
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_fig4_Plan, waypoints_interpolated, std::string("fig4_table_obstacle_waypoints"),
-                  std::vector<std::string>{})
+BENCHMARK_CAPTURE(BM_fig4_Plan, waypoints_interpolated,
+                  std::string("fig4_table_obstacle_waypoints"), std::vector<std::string>{})
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_fig4_Plan, waypoints_support_only, std::string("fig4_table_obstacle_waypoints"),
+BENCHMARK_CAPTURE(BM_fig4_Plan, waypoints_support_only,
+                  std::string("fig4_table_obstacle_waypoints"),
                   std::vector<std::string>{"collision.interpolated=false"})
     ->Unit(benchmark::kMillisecond);
 
@@ -150,7 +153,8 @@ BENCHMARK_CAPTURE(BM_fig4_PhaseSolve, ceres_default_radius,
 void BM_fig3_PhaseInit(benchmark::State& state) {
   const LoadedProblem loaded = Fig3();
   for (auto _ : state) {
-    benchmark::DoNotOptimize(EstimateMaxManipulability(*loaded.robot, loaded.spec.manipulability.rows));
+    benchmark::DoNotOptimize(
+        EstimateMaxManipulability(*loaded.robot, loaded.spec.manipulability.rows));
     const Trajectory initial = InitialTrajectory(loaded.spec);
     benchmark::DoNotOptimize(initial.positions().data());
   }
@@ -179,7 +183,7 @@ void BM_fig3_PhaseSolve(benchmark::State& state, std::vector<std::string> overri
 }
 BENCHMARK_CAPTURE(BM_fig3_PhaseSolve, default, std::vector<std::string>{})
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_fig3_PhaseSolve, ftol_1e-3,
+BENCHMARK_CAPTURE(BM_fig3_PhaseSolve, ftol_1e - 3,
                   std::vector<std::string>{"solver.function_tolerance=1e-3"})
     ->Unit(benchmark::kMillisecond);
 

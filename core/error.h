@@ -19,7 +19,10 @@ class Error : public std::runtime_error {
   explicit Error(const std::string& message, const std::string& file = "",
                  const std::string& key = "", int line = 0)
       : std::runtime_error(Format(message, file, key, line)),
-        message_(message), file_(file), key_(key), line_(line) {}
+        message_(message),
+        file_(file),
+        key_(key),
+        line_(line) {}
 
   const std::string& message() const { return message_; }
   const std::string& file() const { return file_; }

@@ -55,10 +55,8 @@ Eigen::MatrixXd GpWhitening(double dt, const Eigen::MatrixXd& qc) {
 HermiteWeights ComputeHermiteWeights(double tau, double dt) {
   const double s = tau / dt, s2 = s * s, s3 = s2 * s;
   HermiteWeights h;
-  h.lambda << 1 - 3 * s2 + 2 * s3, dt * (s - 2 * s2 + s3),
-      6 * (s2 - s) / dt, 1 - 4 * s + 3 * s2;
-  h.psi << 3 * s2 - 2 * s3, dt * (s3 - s2),
-      6 * (s - s2) / dt, 3 * s2 - 2 * s;
+  h.lambda << 1 - 3 * s2 + 2 * s3, dt * (s - 2 * s2 + s3), 6 * (s2 - s) / dt, 1 - 4 * s + 3 * s2;
+  h.psi << 3 * s2 - 2 * s3, dt * (s3 - s2), 6 * (s - s2) / dt, 3 * s2 - 2 * s;
   h.lambda_acceleration << (12 * s - 6) / (dt * dt), (6 * s - 4) / dt;
   h.psi_acceleration << (6 - 12 * s) / (dt * dt), (6 * s - 2) / dt;
   return h;

@@ -24,8 +24,9 @@ std::string ReadTextFile(const std::string& path, const std::string& what) {
   if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) text.erase(0, 3);
   if (text.compare(0, 2, "\xFF\xFE") == 0 || text.compare(0, 2, "\xFE\xFF") == 0 ||
       text.compare(0, 4, std::string("\0\0\xFE\xFF", 4)) == 0) {
-    throw Error("the " + what + " file starts with a UTF-16 or UTF-32 byte-order mark; save it "
-                "as UTF-8",
+    throw Error("the " + what +
+                    " file starts with a UTF-16 or UTF-32 byte-order mark; save it "
+                    "as UTF-8",
                 path, "", 1);
   }
   return text;

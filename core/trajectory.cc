@@ -11,7 +11,8 @@ namespace manipopt {
 
 Trajectory::Trajectory(std::vector<double> times, std::vector<Eigen::VectorXd> positions,
                        std::vector<Eigen::VectorXd> velocities)
-    : times_(std::move(times)), positions_(std::move(positions)),
+    : times_(std::move(times)),
+      positions_(std::move(positions)),
       velocities_(std::move(velocities)) {
   if (times_.size() < 2) throw Error("a trajectory needs at least two support states");
   if (positions_.size() != times_.size() || velocities_.size() != times_.size()) {
@@ -99,8 +100,10 @@ std::vector<double> Trajectory::SampleTimes(double dt) const {
   }
   const long count = static_cast<long>(std::floor(duration / dt + 1e-9));
   for (long k = 0; k <= count; ++k) out.push_back(start_time() + k * dt);
-  if (end_time() - out.back() > 1e-9 * std::max(1.0, duration)) out.push_back(end_time());
-  else out.back() = end_time();
+  if (end_time() - out.back() > 1e-9 * std::max(1.0, duration))
+    out.push_back(end_time());
+  else
+    out.back() = end_time();
   return out;
 }
 

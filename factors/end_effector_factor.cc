@@ -7,7 +7,10 @@ EndEffectorPositionFactor::EndEffectorPositionFactor(std::shared_ptr<KinematicsC
                                                      int slot, const EvaluationPoint& point,
                                                      const Eigen::Vector3d& goal, double sigma)
     : PointFactor(cache->model().num_joints(), 3, {point}),
-      cache_(std::move(cache)), slot_(slot), goal_(goal), inverse_sigma_(1.0 / sigma) {}
+      cache_(std::move(cache)),
+      slot_(slot),
+      goal_(goal),
+      inverse_sigma_(1.0 / sigma) {}
 
 bool EndEffectorPositionFactor::EvaluateState(int, const double* position, const double*,
                                               double* residuals, double* d_position,

@@ -18,7 +18,7 @@ class GpPriorFactor : public ceres::CostFunction {
 
  private:
   using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-  RowMajor w_phi_;  // ∂r/∂xᵢ
+  RowMajor w_phi_;    // ∂r/∂xᵢ
   RowMajor minus_w_;  // ∂r/∂xᵢ₊₁
 };
 

@@ -40,7 +40,8 @@ LimitFactor::LimitFactor(Quantity quantity, const LimitHinge& hinge,
                          std::vector<EvaluationPoint> points)
     : PointFactor(CheckedSize(hinge), 1, std::move(points),
                   quantity == Quantity::kPosition ? Rows::kPooled : Rows::kPerPoint),
-      quantity_(quantity), hinge_(hinge) {}
+      quantity_(quantity),
+      hinge_(hinge) {}
 
 bool LimitFactor::EvaluateState(int, const double* position, const double* velocity,
                                 double* residuals, double* d_position, double* d_velocity) const {

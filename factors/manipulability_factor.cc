@@ -18,8 +18,11 @@ ManipulabilityFactor::ManipulabilityFactor(std::shared_ptr<KinematicsCache> cach
                                            std::vector<EvaluationPoint> points,
                                            const ManipulabilityCost& cost)
     : PointFactor(cache->model().num_joints(), 1, std::move(points)),
-      cache_(std::move(cache)), slots_(std::move(slots)), cost_(cost),
-      inverse_sqrt_covariance_(1.0 / std::sqrt(cost.covariance)), memos_(slots_.size()) {
+      cache_(std::move(cache)),
+      slots_(std::move(slots)),
+      cost_(cost),
+      inverse_sqrt_covariance_(1.0 / std::sqrt(cost.covariance)),
+      memos_(slots_.size()) {
   if (static_cast<int>(slots_.size()) != num_points()) {
     throw std::invalid_argument("ManipulabilityFactor: one cache slot per point");
   }
@@ -30,8 +33,7 @@ double ManipulabilityFactor::LogCost(double m, const ManipulabilityCost& cost) {
 }
 
 bool ManipulabilityFactor::EvaluateState(int p, const double* position, const double*,
-                                         double* residuals, double* d_position,
-                                         double*) const {
+                                         double* residuals, double* d_position, double*) const {
   const int n = num_joints();
   Memo& memo = memos_[p];
   if (!memo.valid || !std::equal(position, position + n, memo.theta.data())) {

@@ -13,9 +13,9 @@ namespace manipopt {
 
 struct ManipulabilityCost {
   ManipulabilityRows rows = ManipulabilityRows::kAll;
-  double m_max = 1.0;       ///< manipulability at which the cost vanishes
-  double c = 1e-3;          ///< > 0: caps the log's growth as m → 0
-  double covariance = 1e-4; ///< Σ_S > 0: smaller weights manipulability more
+  double m_max = 1.0;        ///< manipulability at which the cost vanishes
+  double c = 1e-3;           ///< > 0: caps the log's growth as m → 0
+  double covariance = 1e-4;  ///< Σ_S > 0: smaller weights manipulability more
 };
 
 class ManipulabilityFactor : public PointFactor {

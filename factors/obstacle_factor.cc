@@ -20,10 +20,15 @@ ObstacleFactor::ObstacleFactor(std::shared_ptr<KinematicsCache> cache, std::vect
                                std::vector<EvaluationPoint> points,
                                std::shared_ptr<const CollisionScene> scene,
                                const ObstacleHinge& hinge)
-    : PointFactor(cache->model().num_joints(),
-                  std::min(NumHinges(*scene), kObstacleRowsPerPoint), std::move(points)),
-      cache_(std::move(cache)), slots_(std::move(slots)), scene_(std::move(scene)),
-      tree_(CurrentTree(*scene_)), hinge_(hinge), num_hinges_(NumHinges(*scene_)), memos_(slots_.size()) {
+    : PointFactor(cache->model().num_joints(), std::min(NumHinges(*scene), kObstacleRowsPerPoint),
+                  std::move(points)),
+      cache_(std::move(cache)),
+      slots_(std::move(slots)),
+      scene_(std::move(scene)),
+      tree_(CurrentTree(*scene_)),
+      hinge_(hinge),
+      num_hinges_(NumHinges(*scene_)),
+      memos_(slots_.size()) {
   if (static_cast<int>(slots_.size()) != num_points() || scene_->bodies.empty() ||
       num_hinges_ > kMaxResidualsPerPoint || !(hinge.sigma > 0.0) || !(hinge.epsilon >= 0.0)) {
     throw std::invalid_argument(
@@ -32,8 +37,8 @@ ObstacleFactor::ObstacleFactor(std::shared_ptr<KinematicsCache> cache, std::vect
   }
 }
 
-bool ObstacleFactor::EvaluateState(int p, const double* position, const double*,
-                                   double* residuals, double* d_position, double*) const {
+bool ObstacleFactor::EvaluateState(int p, const double* position, const double*, double* residuals,
+                                   double* d_position, double*) const {
   const RobotModel& model = cache_->model();
   const int n = num_joints();
   const KinematicsData& data = cache_->Get(slots_[p], position);
@@ -57,7 +62,8 @@ bool ObstacleFactor::EvaluateState(int p, const double* position, const double*,
   const size_t num_bodies = memo.clearances.size();
   for (int h = 0; h < num_hinges_; ++h) {
     const bool body = h < static_cast<int>(num_bodies);
-    const double distance = body ? memo.clearances[h].distance : memo.pairs[h - num_bodies].distance;
+    const double distance =
+        body ? memo.clearances[h].distance : memo.pairs[h - num_bodies].distance;
     const double excess = hinge_.epsilon - distance;  // −inf when nothing is in range
     hinges[h] = excess > 0.0 ? excess / hinge_.sigma : 0.0;
     if (!d_position || excess <= 0.0) continue;

@@ -33,8 +33,8 @@ class ObstacleFactor : public PointFactor {
  public:
   /// \param[in] slots one cache slot per point (shared with the other factors on the point).
   ObstacleFactor(std::shared_ptr<KinematicsCache> cache, std::vector<int> slots,
-                 std::vector<EvaluationPoint> points,
-                 std::shared_ptr<const CollisionScene> scene, const ObstacleHinge& hinge);
+                 std::vector<EvaluationPoint> points, std::shared_ptr<const CollisionScene> scene,
+                 const ObstacleHinge& hinge);
 
  protected:
   bool EvaluateState(int p, const double* position, const double* velocity, double* residuals,

@@ -31,8 +31,10 @@ EvaluationPoint EvaluationPoint::Interpolated(double tau, double dt) {
 
 PointFactor::PointFactor(int num_joints, int residuals_per_point,
                          std::vector<EvaluationPoint> points, Rows rows)
-    : num_joints_(num_joints), residuals_per_point_(residuals_per_point),
-      points_(std::move(points)), rows_(rows) {
+    : num_joints_(num_joints),
+      residuals_per_point_(residuals_per_point),
+      points_(std::move(points)),
+      rows_(rows) {
   if (residuals_per_point > kMaxResidualsPerPoint || num_joints > kMaxJoints || points_.empty() ||
       (rows == Rows::kPooled && residuals_per_point != 1)) {
     throw std::invalid_argument(

@@ -48,8 +48,7 @@ class PointFactor : public ceres::CostFunction {
   PointFactor(int num_joints, int residuals_per_point, std::vector<EvaluationPoint> points,
               Rows rows = Rows::kPerPoint);
 
-  bool Evaluate(double const* const* parameters, double* residuals,
-                double** jacobians) const final;
+  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const final;
 
   int num_joints() const { return num_joints_; }
   int num_points() const { return static_cast<int>(points_.size()); }

@@ -11,7 +11,10 @@ RobotBody::RobotBody(std::string body_name, int body_link, const Eigen::Isometry
     : name(std::move(body_name)), link(body_link), origin(body_origin), geometry(shape) {}
 
 Obstacle::Obstacle(std::string obstacle_name, const Shape& shape, const Eigen::Isometry3d& at)
-    : name(std::move(obstacle_name)), pose(at), pose_inverse(at.inverse()), geometry(shape),
+    : name(std::move(obstacle_name)),
+      pose(at),
+      pose_inverse(at.inverse()),
+      geometry(shape),
       bounding_radius(shape.BoundingRadius()) {}
 
 std::vector<RobotBody> BodiesFromUrdf(const RobotModel& model,
@@ -94,9 +97,9 @@ void ForNearbyObstacles(const std::vector<Obstacle>& obstacles, const ObstacleTr
 }  // namespace
 
 void ComputeClearances(const RobotModel& model, const KinematicsData& data,
-                       const std::vector<RobotBody>& bodies,
-                       const std::vector<Obstacle>& obstacles, double range,
-                       std::vector<BodyClearance>* clearances, const ObstacleTree* tree) {
+                       const std::vector<RobotBody>& bodies, const std::vector<Obstacle>& obstacles,
+                       double range, std::vector<BodyClearance>* clearances,
+                       const ObstacleTree* tree) {
   clearances->assign(bodies.size(), BodyClearance());
   for (size_t b = 0; b < bodies.size(); ++b) {
     const RobotBody& body = bodies[b];
@@ -165,7 +168,8 @@ void ComputePairClearances(const RobotModel& model, const KinematicsData& data,
                            a.geometry.shape.BoundingRadius() - b.geometry.shape.BoundingRadius();
     if (spheres > range) continue;
     PairClearance& c = (*clearances)[k];
-    const SignedDistance d = ComputeBodyDistance(a.geometry, pose_a, b.geometry, pose_b, &c.point_b);
+    const SignedDistance d =
+        ComputeBodyDistance(a.geometry, pose_a, b.geometry, pose_b, &c.point_b);
     c.distance = d.distance;
     c.point_a = d.point;
     c.direction = d.direction;

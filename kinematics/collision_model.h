@@ -18,8 +18,8 @@ namespace manipopt {
 struct RobotBody {
   RobotBody(std::string name, int link, const Eigen::Isometry3d& origin, const Shape& shape);
   std::string name;
-  int link;                   ///< index into RobotModel::links()
-  Eigen::Isometry3d origin;   ///< in the link frame
+  int link;                  ///< index into RobotModel::links()
+  Eigen::Isometry3d origin;  ///< in the link frame
   BodyGeometry geometry;
 };
 
@@ -30,7 +30,7 @@ struct Obstacle {
   Eigen::Isometry3d pose;
   Eigen::Isometry3d pose_inverse;  ///< base frame → obstacle frame
   Geometry geometry;
-  double bounding_radius;          ///< of the shape about its origin
+  double bounding_radius;  ///< of the shape about its origin
 };
 
 /// \brief The robot's bodies, the obstacles and the self-collision pairs of a problem: what the
@@ -76,9 +76,8 @@ struct BodyClearance {
 /// these obstacles) and 100 obstacles or more, only those it finds within range are looked at.
 /// \param[out] clearances resized to bodies.size().
 void ComputeClearances(const RobotModel& model, const KinematicsData& data,
-                       const std::vector<RobotBody>& bodies,
-                       const std::vector<Obstacle>& obstacles, double range,
-                       std::vector<BodyClearance>* clearances,
+                       const std::vector<RobotBody>& bodies, const std::vector<Obstacle>& obstacles,
+                       double range, std::vector<BodyClearance>* clearances,
                        const ObstacleTree* tree = nullptr);
 
 /// \brief The least clearance over all bodies and obstacles at the configuration in `data`
@@ -91,8 +90,8 @@ double LeastClearance(const RobotModel& model, const KinematicsData& data,
 /// \brief The clearance between two robot bodies (self-collision).
 struct PairClearance {
   double distance = std::numeric_limits<double>::infinity();  ///< +inf: not within range
-  Eigen::Vector3d point_a = Eigen::Vector3d::Zero();    ///< witness on body a (world)
-  Eigen::Vector3d point_b = Eigen::Vector3d::Zero();    ///< witness on body b (world)
+  Eigen::Vector3d point_a = Eigen::Vector3d::Zero();          ///< witness on body a (world)
+  Eigen::Vector3d point_b = Eigen::Vector3d::Zero();          ///< witness on body b (world)
   Eigen::Vector3d direction = Eigen::Vector3d::Zero();  ///< moving a along it increases distance
 };
 

@@ -16,7 +16,8 @@ Inspection Inspect(const RobotModel& model, const Eigen::VectorXd& q) {
   JointVector gradient;
   out.manipulability_all = ManipulabilityWithGradient(data, ManipulabilityRows::kAll, &gradient);
   out.manipulability_gradient = gradient;
-  out.manipulability_translational = Manipulability(data.jacobian, ManipulabilityRows::kTranslational);
+  out.manipulability_translational =
+      Manipulability(data.jacobian, ManipulabilityRows::kTranslational);
   out.manipulability_rotational = Manipulability(data.jacobian, ManipulabilityRows::kRotational);
   out.singular_values = ComputeSingularValues(data.jacobian, ManipulabilityRows::kAll);
   out.inverse_condition = InverseCondition(data.jacobian, ManipulabilityRows::kAll);

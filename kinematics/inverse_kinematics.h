@@ -1,5 +1,6 @@
 // Inverse kinematics for a tip position: multi-start damped least squares within the joint
-// limits, seeded, returning distinct solutions (for the reaching initialisation, docs/method.md §8).
+// limits, seeded, returning distinct solutions (for the reaching initialisation, docs/method.md
+// §8).
 #pragma once
 
 #include <vector>
@@ -11,12 +12,12 @@
 namespace manipopt {
 
 struct PositionIkOptions {
-  int solutions = 20;             ///< stop after this many distinct solutions
-  int attempts = 400;             ///< random starts before giving up
-  unsigned seed = 1;              ///< the starts come from std::mt19937(seed): deterministic
-  int max_iterations = 100;       ///< damped Newton steps per start
-  double tolerance = 1e-6;        ///< tip position error that counts as solved [m]
-  double min_separation = 0.1;    ///< solutions closer than this in joint space (L2) are one
+  int solutions = 20;           ///< stop after this many distinct solutions
+  int attempts = 400;           ///< random starts before giving up
+  unsigned seed = 1;            ///< the starts come from std::mt19937(seed): deterministic
+  int max_iterations = 100;     ///< damped Newton steps per start
+  double tolerance = 1e-6;      ///< tip position error that counts as solved [m]
+  double min_separation = 0.1;  ///< solutions closer than this in joint space (L2) are one
 };
 
 struct PositionIkResult {

@@ -35,8 +35,7 @@ void ComputeForwardKinematics(const RobotModel& model, const Eigen::Ref<const Ei
                               KinematicsData* data) {
   const int n = model.num_joints();
   if (q.size() != n) {
-    throw Error("expected " + std::to_string(n) + " joint values, got " +
-                std::to_string(q.size()));
+    throw Error("expected " + std::to_string(n) + " joint values, got " + std::to_string(q.size()));
   }
   data->q = q;
   const std::vector<Joint>& joints = model.joints();
@@ -112,9 +111,10 @@ void ComputePointJacobian(const RobotModel& model, const KinematicsData& data, i
   jacobian->setZero(3, n);
   for (int k = 0; k <= last_joint; ++k) {
     const Eigen::Vector3d& z = data.joint_axes[k];
-    jacobian->col(k) = model.joints()[k].is_revolute()
-                           ? Eigen::Vector3d(z.cross(point_world - data.joint_frames[k].translation()))
-                           : z;
+    jacobian->col(k) =
+        model.joints()[k].is_revolute()
+            ? Eigen::Vector3d(z.cross(point_world - data.joint_frames[k].translation()))
+            : z;
   }
 }
 

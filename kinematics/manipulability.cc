@@ -12,10 +12,10 @@
 namespace manipopt {
 namespace {
 
-using RowBlock = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, 6,
-                               kMaxJoints>;
-using Gram = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxJoints,
-                           kMaxJoints>;
+using RowBlock =
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, 6, kMaxJoints>;
+using Gram =
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxJoints, kMaxJoints>;
 using Svd = Eigen::JacobiSVD<RowBlock>;
 
 // The Cholesky formulas lose digits in proportion to cond(G) = (σ_max/σ_min)², G the Gram
@@ -31,9 +31,12 @@ struct RowRange {
 
 RowRange Range(ManipulabilityRows rows) {
   switch (rows) {
-    case ManipulabilityRows::kTranslational: return {0, 3};
-    case ManipulabilityRows::kRotational: return {3, 3};
-    case ManipulabilityRows::kAll: break;
+    case ManipulabilityRows::kTranslational:
+      return {0, 3};
+    case ManipulabilityRows::kRotational:
+      return {3, 3};
+    case ManipulabilityRows::kAll:
+      break;
   }
   return {0, 6};
 }
@@ -94,8 +97,8 @@ Square LowerInverse(const Square& l) {
 // RowBlock otherwise. Returns false, leaving the SVD path to the caller, when G is too
 // ill-conditioned for it.
 template <typename Block, typename Gram, bool kWide>
-bool CholeskyPath(const Jacobian& jacobian, const RowRange& range,
-                  double* index, JointVector* gradient) {
+bool CholeskyPath(const Jacobian& jacobian, const RowRange& range, double* index,
+                  JointVector* gradient) {
   const Block a = jacobian.block(range.first, 0, range.count, jacobian.cols());
   Gram gram;
   if constexpr (kWide) {
@@ -223,9 +226,12 @@ double SvdPath(const Jacobian& jacobian, const RowRange& range, JointVector* gra
 
 const char* ToString(ManipulabilityRows rows) {
   switch (rows) {
-    case ManipulabilityRows::kTranslational: return "translational";
-    case ManipulabilityRows::kRotational: return "rotational";
-    case ManipulabilityRows::kAll: break;
+    case ManipulabilityRows::kTranslational:
+      return "translational";
+    case ManipulabilityRows::kRotational:
+      return "rotational";
+    case ManipulabilityRows::kAll:
+      break;
   }
   return "all";
 }
@@ -301,7 +307,8 @@ double JointSpeedForTipTwist(const Jacobian& jacobian, const Twist& twist) {
       // A plain loop rather than lpNorm<Infinity>: GCC 12 misreads the packet reads of the
       // fixed-capacity vector as uninitialised (-Wmaybe-uninitialized); the value is the same.
       double largest = 0.0;
-      for (Eigen::Index j = 0; j < speed.size(); ++j) largest = std::max(largest, std::abs(speed[j]));
+      for (Eigen::Index j = 0; j < speed.size(); ++j)
+        largest = std::max(largest, std::abs(speed[j]));
       return largest;
     }
   }

@@ -50,12 +50,16 @@ double Ascend(const RobotModel& model, ManipulabilityRows rows, Eigen::VectorXd 
 std::string KinematicFingerprint(const RobotModel& model) {
   std::string key;
   key.reserve(model.num_joints() * (1 + 17 * sizeof(double)) + 12 * sizeof(double));
-  auto add = [&](double value) { key.append(reinterpret_cast<const char*>(&value), sizeof(value)); };
+  auto add = [&](double value) {
+    key.append(reinterpret_cast<const char*>(&value), sizeof(value));
+  };
   auto add_pose = [&](const Eigen::Isometry3d& pose) {
     for (int k = 0; k < 12; ++k) add(pose.matrix().data()[k]);
   };
   for (const Joint& joint : model.joints()) {
-    key += joint.type == JointType::kPrismatic ? 'P' : joint.type == JointType::kRevolute ? 'R' : 'C';
+    key += joint.type == JointType::kPrismatic  ? 'P'
+           : joint.type == JointType::kRevolute ? 'R'
+                                                : 'C';
     add_pose(joint.origin);
     for (int k = 0; k < 3; ++k) add(joint.axis[k]);
     add(Lower(joint));

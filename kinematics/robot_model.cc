@@ -59,9 +59,14 @@ size_t FirstInvalidUtf8(const std::string& text) {
   const size_t size = text.size();
   for (size_t i = 0; i < size;) {
     const unsigned char lead = bytes[i];
-    const int length = lead == 0 ? 0 : lead < 0x80 ? 1 : (lead >> 5) == 0x6 ? 2
-                     : (lead >> 4) == 0xE ? 3 : (lead >> 3) == 0x1E ? 4 : 0;
-    if (length == 0 || i + length > size || (length == 2 && lead < 0xC2) || (length == 4 && lead > 0xF4)) {
+    const int length = lead == 0             ? 0
+                       : lead < 0x80         ? 1
+                       : (lead >> 5) == 0x6  ? 2
+                       : (lead >> 4) == 0xE  ? 3
+                       : (lead >> 3) == 0x1E ? 4
+                                             : 0;
+    if (length == 0 || i + length > size || (length == 2 && lead < 0xC2) ||
+        (length == 4 && lead > 0xF4)) {
       return i;
     }
     for (int k = 1; k < length; ++k) {
@@ -85,7 +90,8 @@ int LineOfElement(const std::string& xml, const std::string& tag, const std::str
     for (const char quote : {'"', '\''}) {
       const std::string attribute = "name=" + std::string(1, quote) + value + quote;
       const size_t found = element.find(attribute);
-      if (found != std::string::npos && std::isspace(static_cast<unsigned char>(element[found - 1]))) {
+      if (found != std::string::npos &&
+          std::isspace(static_cast<unsigned char>(element[found - 1]))) {
         return 1 + static_cast<int>(std::count(xml.begin(), xml.begin() + at, '\n'));
       }
     }
@@ -96,8 +102,10 @@ int LineOfElement(const std::string& xml, const std::string& tag, const std::str
 Eigen::Isometry3d ToIsometry(const urdf::Pose& pose) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   t.translation() << pose.position.x, pose.position.y, pose.position.z;
-  t.linear() = Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y,
-                                  pose.rotation.z).normalized().toRotationMatrix();
+  t.linear() =
+      Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z)
+          .normalized()
+          .toRotationMatrix();
   return t;
 }
 
@@ -105,9 +113,9 @@ bool IsFinite(const Eigen::Isometry3d& t) { return t.matrix().allFinite(); }
 
 // Physical magnitudes (docs/kinematics.md): anything beyond them is a unit or typing mistake,
 // and would make the kinematics lose every digit (an origin of 1e300 m turns J into rounding).
-constexpr double kMaxLength = 1e3;          // [m]: origins, body sizes, prismatic limits
-constexpr double kMaxAngle = 1e3;           // [rad]: revolute limits
-constexpr double kMaxJointVelocity = 1e6;   // [rad/s or m/s]
+constexpr double kMaxLength = 1e3;         // [m]: origins, body sizes, prismatic limits
+constexpr double kMaxAngle = 1e3;          // [rad]: revolute limits
+constexpr double kMaxJointVelocity = 1e6;  // [rad/s or m/s]
 
 bool IsPhysical(const Eigen::Isometry3d& t) {
   return IsFinite(t) && t.translation().cwiseAbs().maxCoeff() <= kMaxLength;
@@ -175,23 +183,24 @@ std::vector<CollisionPrimitive> ReadCollisions(const urdf::Link& link, const std
       }
       case urdf::Geometry::MESH:
         skipped->push_back("mesh '" + static_cast<const urdf::Mesh&>(g).filename +
-                           "' (link at line " + std::to_string(line) + "): meshes are not "
+                           "' (link at line " + std::to_string(line) +
+                           "): meshes are not "
                            "supported as robot bodies");
         continue;
       default:
-        skipped->push_back("an unsupported geometry type (link at line " +
-                           std::to_string(line) + ")");
+        skipped->push_back("an unsupported geometry type (link at line " + std::to_string(line) +
+                           ")");
         continue;
     }
     if (!IsPhysical(body.origin) || !std::isfinite(radius) || !std::isfinite(length) ||
         radius <= 0.0 || length < 0.0 || radius > kMaxLength || length > kMaxLength) {
-      throw Error("collision geometry must have a positive size of at most 1e3 m, at most 1e3 m "
-                  "from the link frame",
-                  source, link.name,
-                  line);
+      throw Error(
+          "collision geometry must have a positive size of at most 1e3 m, at most 1e3 m "
+          "from the link frame",
+          source, link.name, line);
     }
-    body.shape = g.type == urdf::Geometry::SPHERE ? Shape::Sphere(radius)
-                                                  : Shape::Capsule(radius, length);
+    body.shape =
+        g.type == urdf::Geometry::SPHERE ? Shape::Sphere(radius) : Shape::Capsule(radius, length);
     bodies.push_back(body);
   }
   return bodies;
@@ -267,16 +276,16 @@ RobotModel RobotModel::FromUrdfString(const std::string& xml, const std::string&
   std::set<const urdf::Link*> on_chain;
   for (urdf::LinkConstSharedPtr link = tip_link; link; link = link->getParent()) {
     if (!on_chain.insert(link.get()).second) {
-      throw Error("the URDF's kinematic tree has a cycle through link '" + link->name + "'",
-                  source, "tip");
+      throw Error("the URDF's kinematic tree has a cycle through link '" + link->name + "'", source,
+                  "tip");
     }
     chain.insert(chain.begin(), link);
     if (link == base_link) break;
   }
   if (chain.front() != base_link) {
-    throw Error("tip link '" + tip_link->name + "' is not below base link '" + base_link->name +
-                    "'",
-                source, "tip", LineOfElement(xml, "link", tip_link->name));
+    throw Error(
+        "tip link '" + tip_link->name + "' is not below base link '" + base_link->name + "'",
+        source, "tip", LineOfElement(xml, "link", tip_link->name));
   }
 
   RobotModel model;
@@ -307,9 +316,15 @@ RobotModel RobotModel::FromUrdfString(const std::string& xml, const std::string&
     Joint joint;
     joint.name = uj->name;
     switch (uj->type) {
-      case urdf::Joint::REVOLUTE: joint.type = JointType::kRevolute; break;
-      case urdf::Joint::CONTINUOUS: joint.type = JointType::kContinuous; break;
-      case urdf::Joint::PRISMATIC: joint.type = JointType::kPrismatic; break;
+      case urdf::Joint::REVOLUTE:
+        joint.type = JointType::kRevolute;
+        break;
+      case urdf::Joint::CONTINUOUS:
+        joint.type = JointType::kContinuous;
+        break;
+      case urdf::Joint::PRISMATIC:
+        joint.type = JointType::kPrismatic;
+        break;
       case urdf::Joint::FLOATING:
         throw Error("floating joints are not supported on the chain", source, uj->name, line);
       case urdf::Joint::PLANAR:
@@ -343,14 +358,14 @@ RobotModel RobotModel::FromUrdfString(const std::string& xml, const std::string&
         if (!std::isfinite(joint.lower) || !std::isfinite(joint.upper) ||
             joint.lower > joint.upper || std::abs(joint.lower) > bound ||
             std::abs(joint.upper) > bound) {
-          throw Error("joint position limits must be finite with lower <= upper, within ±1e3 "
-                      "(rad or m)",
-                      source, uj->name, line);
+          throw Error(
+              "joint position limits must be finite with lower <= upper, within ±1e3 "
+              "(rad or m)",
+              source, uj->name, line);
         }
       }
     } else if (joint.has_position_limits()) {
-      throw Error("revolute and prismatic joints need a <limit> element", source, uj->name,
-                  line);
+      throw Error("revolute and prismatic joints need a <limit> element", source, uj->name, line);
     }
     if (model.num_joints() == kMaxJoints) {
       throw Error("the chain has more than " + std::to_string(kMaxJoints) + " moving joints",
@@ -361,9 +376,9 @@ RobotModel RobotModel::FromUrdfString(const std::string& xml, const std::string&
     add_link(*chain[i], model.num_joints() - 1, since_last_joint);
   }
   if (model.joints_.empty()) {
-    throw Error("the chain from '" + base_link->name + "' to '" + tip_link->name +
-                    "' has no moving joint",
-                source, "tip");
+    throw Error(
+        "the chain from '" + base_link->name + "' to '" + tip_link->name + "' has no moving joint",
+        source, "tip");
   }
   return model;
 }

@@ -43,27 +43,35 @@ Shape Shape::Capsule(double radius, double length) {
 
 double Shape::BoundingRadius() const {
   switch (kind) {
-    case Kind::kSphere: return radius;
-    case Kind::kBox: return 0.5 * size.norm();
-    case Kind::kCylinder: return std::hypot(radius, 0.5 * length);
-    case Kind::kCapsule: break;
+    case Kind::kSphere:
+      return radius;
+    case Kind::kBox:
+      return 0.5 * size.norm();
+    case Kind::kCylinder:
+      return std::hypot(radius, 0.5 * length);
+    case Kind::kCapsule:
+      break;
   }
   return radius + 0.5 * length;
 }
 
 const char* ToString(Shape::Kind kind) {
   switch (kind) {
-    case Shape::Kind::kSphere: return "sphere";
-    case Shape::Kind::kBox: return "box";
-    case Shape::Kind::kCylinder: return "cylinder";
-    case Shape::Kind::kCapsule: break;
+    case Shape::Kind::kSphere:
+      return "sphere";
+    case Shape::Kind::kBox:
+      return "box";
+    case Shape::Kind::kCylinder:
+      return "cylinder";
+    case Shape::Kind::kCapsule:
+      break;
   }
   return "capsule";
 }
 
 bool ParseShapeKind(const std::string& text, Shape::Kind* kind) {
-  for (Shape::Kind k : {Shape::Kind::kSphere, Shape::Kind::kBox, Shape::Kind::kCylinder,
-                        Shape::Kind::kCapsule}) {
+  for (Shape::Kind k :
+       {Shape::Kind::kSphere, Shape::Kind::kBox, Shape::Kind::kCylinder, Shape::Kind::kCapsule}) {
     if (text == ToString(k)) {
       *kind = k;
       return true;
@@ -76,11 +84,14 @@ namespace {
 
 std::shared_ptr<const fcl::CollisionGeometry<double>> MakeFcl(const Shape& shape) {
   switch (shape.kind) {
-    case Shape::Kind::kSphere: return std::make_shared<fcl::Sphered>(shape.radius);
+    case Shape::Kind::kSphere:
+      return std::make_shared<fcl::Sphered>(shape.radius);
     case Shape::Kind::kBox:
       return std::make_shared<fcl::Boxd>(shape.size.x(), shape.size.y(), shape.size.z());
-    case Shape::Kind::kCylinder: return std::make_shared<fcl::Cylinderd>(shape.radius, shape.length);
-    case Shape::Kind::kCapsule: break;
+    case Shape::Kind::kCylinder:
+      return std::make_shared<fcl::Cylinderd>(shape.radius, shape.length);
+    case Shape::Kind::kCapsule:
+      break;
   }
   return std::make_shared<fcl::Capsuled>(shape.radius, shape.length);
 }
@@ -101,8 +112,8 @@ Eigen::Vector3d UnitOr(const Eigen::Vector3d& v, const Eigen::Vector3d& fallback
 // cylinder: radial and axial), with its gradient in those axes, signed by the point's side.
 // Outside, the distance to the nearest surface point; inside, minus the depth to the nearest face.
 template <int N>
-double FromExcess(const Eigen::Matrix<double, N, 1>& excess, const Eigen::Matrix<double, N, 1>& side,
-                  Eigen::Matrix<double, N, 1>* gradient) {
+double FromExcess(const Eigen::Matrix<double, N, 1>& excess,
+                  const Eigen::Matrix<double, N, 1>& side, Eigen::Matrix<double, N, 1>* gradient) {
   if (excess.maxCoeff() > 0.0) {
     const Eigen::Matrix<double, N, 1> outside = excess.cwiseMax(0.0);
     *gradient = outside.normalized().cwiseProduct(side);
@@ -141,10 +152,11 @@ double PointSignedDistance(const Shape& shape, const Eigen::Vector3d& p,
       const Eigen::Vector2d radial(p.x(), p.y());
       const double rho = radial.norm();
       Eigen::Vector2d g;
-      const double d = FromExcess<2>(
-          Eigen::Vector2d(rho - shape.radius, std::abs(p.z()) - 0.5 * shape.length),
-          Eigen::Vector2d(1.0, Side(p.z())), &g);
-      const Eigen::Vector2d out = rho > 0.0 ? Eigen::Vector2d(radial / rho) : Eigen::Vector2d::UnitX();
+      const double d =
+          FromExcess<2>(Eigen::Vector2d(rho - shape.radius, std::abs(p.z()) - 0.5 * shape.length),
+                        Eigen::Vector2d(1.0, Side(p.z())), &g);
+      const Eigen::Vector2d out =
+          rho > 0.0 ? Eigen::Vector2d(radial / rho) : Eigen::Vector2d::UnitX();
       *gradient = Eigen::Vector3d(g[0] * out.x(), g[0] * out.y(), g[1]);
       return d;
     }
@@ -176,7 +188,8 @@ SignedDistance ComputeBodyDistance(const BodyGeometry& a, const Eigen::Isometry3
   d.distance = core - a.shape.radius - b.shape.radius;
   d.point = result.nearest_points[0];
   *point_b = result.nearest_points[1];
-  d.direction = core > 1e-9 ? Eigen::Vector3d((d.point - *point_b) / core) : Eigen::Vector3d::Zero();
+  d.direction =
+      core > 1e-9 ? Eigen::Vector3d((d.point - *point_b) / core) : Eigen::Vector3d::Zero();
   return d;
 }
 
@@ -185,21 +198,24 @@ SignedDistance ComputeSignedDistance(const BodyGeometry& body, const Eigen::Isom
                                      const Eigen::Isometry3d& obstacle_pose) {
   const double radius = body.shape.radius;
   fcl::DistanceResultd result;
-  fcl::distance(body.core.fcl.get(), body_pose, obstacle.fcl.get(), obstacle_pose,
-                PreciseRequest(), result);
+  fcl::distance(body.core.fcl.get(), body_pose, obstacle.fcl.get(), obstacle_pose, PreciseRequest(),
+                result);
   SignedDistance d;
   // Separated by more than rounding: FCL's distance and witness points are exact.
   if (result.min_distance > 1e-9) {
     d.distance = result.min_distance - radius;
     d.point = result.nearest_points[0];
-    d.direction = UnitOr(result.nearest_points[0] - result.nearest_points[1], Eigen::Vector3d::Zero());
+    d.direction =
+        UnitOr(result.nearest_points[0] - result.nearest_points[1], Eigen::Vector3d::Zero());
     return d;
   }
   // The core touches or enters the obstacle. The signed distance to a convex set is convex, so
   // along a segment core it has a single minimum: golden-section search on t ∈ [0, 1].
   const Eigen::Isometry3d to_obstacle = obstacle_pose.inverse() * body_pose;
   const double half = body.shape.kind == Shape::Kind::kCapsule ? 0.5 * body.shape.length : 0.0;
-  auto at = [&](double t) { return Eigen::Vector3d(to_obstacle * Eigen::Vector3d(0, 0, (2 * t - 1) * half)); };
+  auto at = [&](double t) {
+    return Eigen::Vector3d(to_obstacle * Eigen::Vector3d(0, 0, (2 * t - 1) * half));
+  };
   Eigen::Vector3d gradient;
   auto f = [&](double t) { return PointSignedDistance(obstacle.shape, at(t), &gradient); };
   double t = 0.5;

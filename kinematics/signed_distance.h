@@ -28,9 +28,9 @@ namespace manipopt {
 struct Shape {
   enum class Kind { kSphere, kBox, kCylinder, kCapsule };
   Kind kind = Kind::kSphere;
-  double radius = 0.0;                              ///< sphere, cylinder, capsule
-  double length = 0.0;                              ///< cylinder, capsule
-  Eigen::Vector3d size = Eigen::Vector3d::Zero();   ///< box side lengths
+  double radius = 0.0;                             ///< sphere, cylinder, capsule
+  double length = 0.0;                             ///< cylinder, capsule
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();  ///< box side lengths
 
   static Shape Sphere(double radius);
   static Shape Box(const Eigen::Vector3d& size);

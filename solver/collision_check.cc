@@ -16,8 +16,8 @@ void KeyPoints(const RobotModel& robot, const KinematicsData& data, const Collis
   points->clear();
   for (const RobotBody& body : scene.bodies) {
     const Eigen::Isometry3d pose = BodyPose(robot, data, body);
-    const double half = body.geometry.shape.kind == Shape::Kind::kCapsule
-                            ? 0.5 * body.geometry.shape.length : 0.0;
+    const double half =
+        body.geometry.shape.kind == Shape::Kind::kCapsule ? 0.5 * body.geometry.shape.length : 0.0;
     points->push_back(pose * Eigen::Vector3d(0, 0, -half));
     points->push_back(pose * Eigen::Vector3d(0, 0, half));
   }
@@ -40,8 +40,8 @@ ClearanceCheck CheckClearance(const Trajectory& trajectory, const RobotModel& ro
     trajectory.Evaluate(t, &q, &v, &a);
     ComputeForwardKinematics(robot, q, &data);
     int body = -1, obstacle = -1;
-    const double nearest = LeastClearance(robot, data, scene.bodies, scene.obstacles, &body,
-                                          &obstacle, tree);
+    const double nearest =
+        LeastClearance(robot, data, scene.bodies, scene.obstacles, &body, &obstacle, tree);
     ++check.samples;
     double least = kAll;
     auto update = [&](double distance, const std::string& body, const std::string& other) {

@@ -123,7 +123,8 @@ class Reader {
     node.reset(root);
     for (const std::string& part : SplitPath(path)) {
       YAML::Node child;
-      if (node.IsMap() && node[part]) child = node[part];
+      if (node.IsMap() && node[part])
+        child = node[part];
       else if (node.IsSequence() && IsIndex(part) && std::stoul(part) < node.size())
         child = node[std::stoul(part)];
       else
@@ -199,15 +200,18 @@ BoundarySpec ParseBoundary(const Reader& r, const YAML::Node& node, const std::s
                            BoundarySpec b) {
   const bool goal = key == "goal";
   if (goal) {
-    r.Keys(node, key, {"position", "fixed", "velocity", "velocity_fixed", "covariance",
-                       "velocity_covariance", "end_effector", "end_effector_covariance"});
+    r.Keys(node, key,
+           {"position", "fixed", "velocity", "velocity_fixed", "covariance", "velocity_covariance",
+            "end_effector", "end_effector_covariance"});
   } else {
-    r.Keys(node, key, {"position", "fixed", "velocity", "velocity_fixed", "covariance",
-                       "velocity_covariance"});
+    r.Keys(
+        node, key,
+        {"position", "fixed", "velocity", "velocity_fixed", "covariance", "velocity_covariance"});
   }
   if (goal && node["end_effector"]) {
     const Eigen::VectorXd p = r.Vector(node["end_effector"], key + ".end_effector");
-    if (p.size() != 3) r.Fail(node["end_effector"], key + ".end_effector", "needs 3 values (x, y, z)");
+    if (p.size() != 3)
+      r.Fail(node["end_effector"], key + ".end_effector", "needs 3 values (x, y, z)");
     b.reach = true;
     b.end_effector = p;
     if (node["end_effector_covariance"]) {
@@ -244,8 +248,9 @@ BoundarySpec ParseBoundary(const Reader& r, const YAML::Node& node, const std::s
   if (const YAML::Node f = node["velocity_fixed"]) {
     const bool fixed = r.Bool(f, key + ".velocity_fixed");
     if (fixed && (free || prior)) {
-      r.Fail(f, key + ".velocity_fixed",
-             free ? "contradicts velocity: free" : "contradicts velocity_covariance (a soft prior)");
+      r.Fail(
+          f, key + ".velocity_fixed",
+          free ? "contradicts velocity: free" : "contradicts velocity_covariance (a soft prior)");
     }
     prior = prior || !fixed;
   }
@@ -280,7 +285,8 @@ Eigen::Isometry3d ParsePose(const Reader& r, const YAML::Node& node, const std::
   }
   if (node["quaternion"]) {
     const Eigen::VectorXd q = r.Vector(node["quaternion"], key + ".quaternion");
-    if (q.size() != 4) r.Fail(node["quaternion"], key + ".quaternion", "needs 4 values (x, y, z, w)");
+    if (q.size() != 4)
+      r.Fail(node["quaternion"], key + ".quaternion", "needs 4 values (x, y, z, w)");
     if (!(q.norm() > 1e-9)) r.Fail(node["quaternion"], key + ".quaternion", "must not be zero");
     pose.linear() = Eigen::Quaterniond(q[3], q[0], q[1], q[2]).normalized().toRotationMatrix();
   }
@@ -290,15 +296,15 @@ Eigen::Isometry3d ParsePose(const Reader& r, const YAML::Node& node, const std::
 // `shape` and its sizes: sphere (radius), box (size [x, y, z]), cylinder and capsule (radius,
 // length along z). Ranges are checked by Validate.
 Shape ParseShape(const Reader& r, const YAML::Node& node, const std::string& key) {
-  if (!node["shape"]) r.Fail(node, key + ".shape", "is required (sphere, box, cylinder or capsule)");
+  if (!node["shape"])
+    r.Fail(node, key + ".shape", "is required (sphere, box, cylinder or capsule)");
   Shape shape;
   if (!ParseShapeKind(r.String(node["shape"], key + ".shape"), &shape.kind)) {
     r.Fail(node["shape"], key + ".shape", "must be sphere, box, cylinder or capsule");
   }
   auto require = [&](const char* name) {
     if (!node[name]) {
-      r.Fail(node, key + "." + name,
-             std::string("is required for a ") + ToString(shape.kind));
+      r.Fail(node, key + "." + name, std::string("is required for a ") + ToString(shape.kind));
     }
     return node[name];
   };
@@ -328,9 +334,10 @@ Shape ParseShape(const Reader& r, const YAML::Node& node, const std::string& key
 
 ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& base_dir) {
   ProblemSpec spec;
-  r.Keys(root, "", {"description", "robot", "trajectory", "start", "goal", "manipulability",
-                    "state_priors", "end_effector", "limits", "obstacles", "collision",
-                    "initialization", "planner", "baselines", "solver", "output", "requirements"});
+  r.Keys(root, "",
+         {"description", "robot", "trajectory", "start", "goal", "manipulability", "state_priors",
+          "end_effector", "limits", "obstacles", "collision", "initialization", "planner",
+          "baselines", "solver", "output", "requirements"});
   if (const YAML::Node p = root["planner"]) {
     const std::string name = r.String(p, "planner");
     bool found = false;
@@ -466,13 +473,15 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
     spec.end_effector.enabled = true;
     spec.end_effector.position = p;
     if (e["index"]) spec.end_effector.index = r.Integer(e["index"], k + ".index");
-    if (e["covariance"]) spec.end_effector.covariance = r.Number(e["covariance"], k + ".covariance");
+    if (e["covariance"])
+      spec.end_effector.covariance = r.Number(e["covariance"], k + ".covariance");
   }
 
   if (const YAML::Node l = root["limits"]) {
     const std::string k = "limits";
-    r.Keys(l, k, {"position", "velocity", "interpolated", "covariance", "margin", "velocity_margin",
-                  "max_velocity", "retime"});
+    r.Keys(l, k,
+           {"position", "velocity", "interpolated", "covariance", "margin", "velocity_margin",
+            "max_velocity", "retime"});
     LimitsSpec& s = spec.limits;
     if (l["retime"]) s.retime = r.Bool(l["retime"], k + ".retime");
     if (l["position"]) s.position = r.Bool(l["position"], k + ".position");
@@ -480,7 +489,8 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
     if (l["interpolated"]) s.interpolated = r.Bool(l["interpolated"], k + ".interpolated");
     if (l["covariance"]) s.covariance = r.Number(l["covariance"], k + ".covariance");
     if (l["margin"]) s.margin = r.Number(l["margin"], k + ".margin");
-    if (l["velocity_margin"]) s.velocity_margin = r.Number(l["velocity_margin"], k + ".velocity_margin");
+    if (l["velocity_margin"])
+      s.velocity_margin = r.Number(l["velocity_margin"], k + ".velocity_margin");
     if (const YAML::Node v = l["max_velocity"]) {
       s.max_velocity = v.IsScalar() ? Eigen::VectorXd::Constant(1, r.Number(v, k + ".max_velocity"))
                                     : r.Vector(v, k + ".max_velocity");
@@ -494,7 +504,8 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
       const YAML::Node o = list[i];
       r.Keys(o, k, {"name", "shape", "radius", "length", "size", "position", "rpy", "quaternion"});
       ObstacleSpec obstacle;
-      obstacle.name = o["name"] ? r.String(o["name"], k + ".name") : "obstacle_" + std::to_string(i);
+      obstacle.name =
+          o["name"] ? r.String(o["name"], k + ".name") : "obstacle_" + std::to_string(i);
       obstacle.shape = ParseShape(r, o, k);
       obstacle.pose = ParsePose(r, o, k);
       spec.obstacles.push_back(obstacle);
@@ -503,8 +514,9 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
 
   if (const YAML::Node c = root["collision"]) {
     const std::string k = "collision";
-    r.Keys(c, k, {"enabled", "epsilon", "covariance", "interpolated", "bodies", "check_step",
-                  "self_pairs", "ignore_links"});
+    r.Keys(c, k,
+           {"enabled", "epsilon", "covariance", "interpolated", "bodies", "check_step",
+            "self_pairs", "ignore_links"});
     if (const YAML::Node links = c["ignore_links"]) {
       if (!links.IsSequence()) r.Fail(links, k + ".ignore_links", "must be a list of link names");
       for (size_t i = 0; i < links.size(); ++i) {
@@ -513,7 +525,8 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
       }
     }
     if (const YAML::Node pairs = c["self_pairs"]) {
-      if (!pairs.IsSequence()) r.Fail(pairs, k + ".self_pairs", "must be a list of [link, link] pairs");
+      if (!pairs.IsSequence())
+        r.Fail(pairs, k + ".self_pairs", "must be a list of [link, link] pairs");
       for (size_t i = 0; i < pairs.size(); ++i) {
         const std::string pk = k + ".self_pairs." + std::to_string(i);
         if (!pairs[i].IsSequence() || pairs[i].size() != 2) {
@@ -534,7 +547,8 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
       for (size_t i = 0; i < bodies.size(); ++i) {
         const std::string bk = k + ".bodies." + std::to_string(i);
         const YAML::Node b = bodies[i];
-        r.Keys(b, bk, {"name", "link", "shape", "radius", "length", "position", "rpy", "quaternion"});
+        r.Keys(b, bk,
+               {"name", "link", "shape", "radius", "length", "position", "rpy", "quaternion"});
         CollisionBodySpec body;
         if (!b["link"]) r.Fail(b, bk + ".link", "is required");
         body.link = r.String(b["link"], bk + ".link");
@@ -569,7 +583,8 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
           if (seed < 0) r.Fail(p["seed"], pk + ".seed", "must be an integer >= 0");
           o.seed = static_cast<unsigned>(seed);
         }
-        if (p["max_iterations"]) o.max_iterations = r.Integer(p["max_iterations"], pk + ".max_iterations");
+        if (p["max_iterations"])
+          o.max_iterations = r.Integer(p["max_iterations"], pk + ".max_iterations");
         if (p["clearance"]) o.clearance = r.Number(p["clearance"], pk + ".clearance");
         if (p["resolution"]) o.resolution = r.Number(p["resolution"], pk + ".resolution");
       }
@@ -598,12 +613,14 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
 
   if (const YAML::Node s = root["solver"]) {
     const std::string k = "solver";
-    r.Keys(s, k, {"max_iterations", "function_tolerance", "gradient_tolerance",
-                  "parameter_tolerance", "initial_trust_region_radius", "linear_solver",
-                  "accept_early_stop"});
+    r.Keys(s, k,
+           {"max_iterations", "function_tolerance", "gradient_tolerance", "parameter_tolerance",
+            "initial_trust_region_radius", "linear_solver", "accept_early_stop"});
     SolverSpec& o = spec.solver;
-    if (s["accept_early_stop"]) o.accept_early_stop = r.Bool(s["accept_early_stop"], k + ".accept_early_stop");
-    if (s["max_iterations"]) o.max_iterations = r.Integer(s["max_iterations"], k + ".max_iterations");
+    if (s["accept_early_stop"])
+      o.accept_early_stop = r.Bool(s["accept_early_stop"], k + ".accept_early_stop");
+    if (s["max_iterations"])
+      o.max_iterations = r.Integer(s["max_iterations"], k + ".max_iterations");
     if (s["function_tolerance"]) {
       o.function_tolerance = r.Number(s["function_tolerance"], k + ".function_tolerance");
     }
@@ -692,7 +709,8 @@ LoadedProblem LoadProblemFromString(const std::string& yaml_text, const std::str
     loaded.robot = std::make_shared<const RobotModel>(RobotModel::FromUrdfFile(
         loaded.spec.robot.urdf, loaded.spec.robot.base, loaded.spec.robot.tip));
   } catch (const Error& e) {
-    const std::string key = e.key() == "base" || e.key() == "tip" ? "robot." + e.key() : "robot.urdf";
+    const std::string key =
+        e.key() == "base" || e.key() == "tip" ? "robot." + e.key() : "robot.urdf";
     reader.Fail(Reader::Find(root, key), key, e.what());
   }
   try {
@@ -711,8 +729,8 @@ Error LocateError(const LoadedProblem& problem, const Error& error) {
     for (const std::string& assignment : problem.overrides) {
       ApplyOverride(root, assignment, &overridden);
     }
-    Reader(problem.source, overridden).Fail(Reader::Find(root, error.key()), error.key(),
-                                            error.message());
+    Reader(problem.source, overridden)
+        .Fail(Reader::Find(root, error.key()), error.key(), error.message());
   } catch (const Error& located) {
     return located;
   } catch (const YAML::Exception&) {

@@ -18,7 +18,9 @@ namespace manipopt {
 namespace {
 
 // CSV cells: shortest round-trip text, and 0 in place of a non-finite value (never printed).
-std::string Cell(double value) { return JsonWriter::FormatNumber(std::isfinite(value) ? value : 0.0); }
+std::string Cell(double value) {
+  return JsonWriter::FormatNumber(std::isfinite(value) ? value : 0.0);
+}
 
 void WriteStatistic(JsonWriter& json, const char* key, const Statistic& s) {
   json.Key(key).BeginObject();
@@ -102,17 +104,21 @@ void Panel(std::ostream& out, double top, const std::string& label,
   polyline(optimized_times, optimized, "stroke='#1f77b4' stroke-width='2'");
 }
 
-
 }  // namespace
 
 std::string XmlEscape(const std::string& text) {
   std::string out;
   for (char c : text) {
-    if (c == '&') out += "&amp;";
-    else if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '\'') out += "&apos;";
-    else out += c;
+    if (c == '&')
+      out += "&amp;";
+    else if (c == '<')
+      out += "&lt;";
+    else if (c == '>')
+      out += "&gt;";
+    else if (c == '\'')
+      out += "&apos;";
+    else
+      out += c;
   }
   return out;
 }
@@ -230,7 +236,8 @@ void WriteManipulabilitySvg(const PlanResult& result, const std::string& title, 
   out << "<svg xmlns='http://www.w3.org/2000/svg' width='760' height='" << height
       << "' font-family='sans-serif'>\n<rect width='760' height='" << height
       << "' fill='white'/>\n";
-  out << "<text x='390' y='24' font-size='15' text-anchor='middle'>" << XmlEscape(title) << "</text>\n";
+  out << "<text x='390' y='24' font-size='15' text-anchor='middle'>" << XmlEscape(title)
+      << "</text>\n";
   Panel(out, 50, "manipulability m", a.times, a.manipulability, b.times, b.manipulability);
   Panel(out, 320, "smallest singular value", a.times, a.sigma_min, b.times, b.sigma_min);
   if (clearance) {
@@ -283,8 +290,10 @@ void WriteOutputs(const PlanResult& result, const RobotModel& robot, const std::
       throw Error("cannot write file: " + error.message(), path, "--out");
     }
   };
-  write("trajectory.csv", [&](std::ostream& o) { WriteTrajectoryCsv(result.optimized_samples, robot, o); });
-  write("trajectory.json", [&](std::ostream& o) { WriteTrajectoryJson(result.optimized_samples, robot, o); });
+  write("trajectory.csv",
+        [&](std::ostream& o) { WriteTrajectoryCsv(result.optimized_samples, robot, o); });
+  write("trajectory.json",
+        [&](std::ostream& o) { WriteTrajectoryJson(result.optimized_samples, robot, o); });
   write("report.json", [&](std::ostream& o) { WriteReportJson(result.report, o); });
   write("manipulability.svg", [&](std::ostream& o) { WriteManipulabilitySvg(result, title, o); });
 }

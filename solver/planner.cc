@@ -16,10 +16,10 @@
 #include <manipopt/kinematics/kinematics.h>
 #include <manipopt/kinematics/manipulability.h>
 #include <manipopt/kinematics/max_manipulability.h>
-#include <manipopt/solver/run_baseline.h>
 #include <manipopt/solver/collision_check.h>
 #include <manipopt/solver/problem_builder.h>
 #include <manipopt/solver/result_evaluation.h>
+#include <manipopt/solver/run_baseline.h>
 #include <manipopt/solver/sampling_planner.h>
 
 namespace manipopt {
@@ -156,10 +156,14 @@ ProblemSpec ResolveReachingGoal(const ProblemSpec& spec, const RobotModel& robot
 
 const char* ToString(PlanStatus status) {
   switch (status) {
-    case PlanStatus::kSolved: return "solved";
-    case PlanStatus::kNotConverged: return "not_converged";
-    case PlanStatus::kRequirementsNotMet: return "requirements_not_met";
-    case PlanStatus::kFailed: break;
+    case PlanStatus::kSolved:
+      return "solved";
+    case PlanStatus::kNotConverged:
+      return "not_converged";
+    case PlanStatus::kRequirementsNotMet:
+      return "requirements_not_met";
+    case PlanStatus::kFailed:
+      break;
   }
   return "failed";
 }
@@ -176,12 +180,14 @@ double AutoDuration(const ProblemSpec& spec, const RobotModel& robot) {
   double duration = kAutoDurationMin;
   for (int j = 0; j < robot.num_joints(); ++j) {
     const double distance = std::abs(spec.goal.position[j] - spec.start.position[j]);
-    duration = std::max(duration, distance / (kAutoDurationSpeedFraction * spec.MaxVelocity(robot, j)));
+    duration =
+        std::max(duration, distance / (kAutoDurationSpeedFraction * spec.MaxVelocity(robot, j)));
   }
   const double steps = std::ceil(duration / spec.output.dt - 1e-9);
   if (!(steps <= 2e5)) {
     throw Error(Format("auto gives T = %.6g s, more than 200000 output samples; set a duration or "
-                       "a larger output.dt", duration),
+                       "a larger output.dt",
+                       duration),
                 "", "trajectory.duration");
   }
   return steps * spec.output.dt;
@@ -311,7 +317,8 @@ PlanResult Planner::Solve(const Trajectory* warm_start) const {
     } else {
       // Optimise from the straight line all the same: the result may still be usable.
       result.initial = InitialTrajectory(spec);
-      initial_path = {"initial_path_found", false, path.message + "; started from the straight line"};
+      initial_path = {"initial_path_found", false,
+                      path.message + "; started from the straight line"};
     }
   } else {
     result.initial = InitialTrajectory(spec);
@@ -353,9 +360,10 @@ PlanResult Planner::Solve(const Trajectory* warm_start) const {
                                     solve_spec.end_effector.position);
     const double stiffer = solve_spec.end_effector.covariance / kTipStiffening;
     if (!(miss > 0.5 * solve_spec.requirements.tip_tolerance) || stiffer < kMinTipCovariance) break;
-    report.warnings.push_back(Format("the tip ended %.3g m from its goal at end-effector "
-                                     "covariance %.3g; re-solved with the goal stiffened",
-                                     miss, solve_spec.end_effector.covariance));
+    report.warnings.push_back(
+        Format("the tip ended %.3g m from its goal at end-effector "
+               "covariance %.3g; re-solved with the goal stiffened",
+               miss, solve_spec.end_effector.covariance));
     solve_spec.end_effector.covariance = stiffer;
     start_from = current;
   }

@@ -91,9 +91,9 @@ struct PlanTiming {
 
 struct Report {
   PlanStatus status = PlanStatus::kFailed;
-  std::string method;  ///< the planner: gp_manipulability, zhang_qp or chiaverini_dls
-  int iterations = 0;  ///< LM iterations, or a controller's steps
-  std::string termination;  ///< Ceres' termination type and message
+  std::string method;         ///< the planner: gp_manipulability, zhang_qp or chiaverini_dls
+  int iterations = 0;         ///< LM iterations, or a controller's steps
+  std::string termination;    ///< Ceres' termination type and message
   std::string linear_solver;  ///< Ceres' linear solver; "none" for a controller
   double m_max = 0.0;
   double duration = 0.0;  ///< T [s] (as given, or from `duration: auto`, then retimed)
@@ -104,19 +104,19 @@ struct Report {
   Statistic manipulability_initial, manipulability_optimized;
   Statistic sigma_min_initial, sigma_min_optimized;
   double smoothness_initial = 0.0, smoothness_optimized = 0.0;
-  double max_joint_speed = 0.0;  ///< max |θ̇_j| over the continuous trajectory and joints
-  double start_error = 0.0;      ///< max |θ(0) − start| over joints
-  double goal_error = 0.0;       ///< max |θ(T) − goal| over joints
+  double max_joint_speed = 0.0;       ///< max |θ̇_j| over the continuous trajectory and joints
+  double start_error = 0.0;           ///< max |θ(0) − start| over joints
+  double goal_error = 0.0;            ///< max |θ(T) − goal| over joints
   double start_velocity_error = 0.0;  ///< max |θ̇(0) − start velocity| over joints
   double goal_velocity_error = 0.0;   ///< max |θ̇(T) − goal velocity| over joints
-  double tip_error = 0.0;        ///< tip distance to end_effector.position [m] (if enabled)
+  double tip_error = 0.0;             ///< tip distance to end_effector.position [m] (if enabled)
   /// max over time of ‖J⁺ẋ‖∞ for ẋ = 1 cm/s along x (the paper's singularity example).
   double tip_speed_joint_initial = 0.0, tip_speed_joint_optimized = 0.0;
   /// With obstacles: the dense check's least clearance [m], and where the optimised one is.
   bool collision_checked = false;
   double min_clearance_initial = 0.0, min_clearance_optimized = 0.0;
   std::string min_clearance_where;
-  long collision_samples = 0;    ///< configurations the optimised trajectory's check visited
+  long collision_samples = 0;  ///< configurations the optimised trajectory's check visited
   /// Reaching a tip position: the IK solutions scored, and the best straight line's minimum m.
   int ik_solutions = 0;
   double ik_best_min_manipulability = 0.0;

@@ -41,17 +41,21 @@ Trajectory Polyline(const std::vector<Eigen::VectorXd>& points,
 
 void RequireGoalConfiguration(const ProblemSpec& spec, const char* who) {
   if (spec.goal.reach) {
-    throw Error(std::string(who) + " needs a goal configuration: goal.end_effector is resolved "
-                "to one by Planner::Plan (inverse kinematics), so plan through the Planner",
+    throw Error(std::string(who) +
+                    " needs a goal configuration: goal.end_effector is resolved "
+                    "to one by Planner::Plan (inverse kinematics), so plan through the Planner",
                 "", "goal.end_effector");
   }
   const Eigen::Index n = spec.start.position.size();
   if (n == 0 || spec.goal.position.size() != n) {
-    throw Error(std::string(who) + ": start.position and goal.position need the same number of "
-                "values (one per joint)", "", "goal.position");
+    throw Error(std::string(who) +
+                    ": start.position and goal.position need the same number of "
+                    "values (one per joint)",
+                "", "goal.position");
   }
   if (!spec.start.position.allFinite() || !spec.goal.position.allFinite()) {
-    throw Error(std::string(who) + ": start and goal positions must be finite", "", "start.position");
+    throw Error(std::string(who) + ": start and goal positions must be finite", "",
+                "start.position");
   }
   if (spec.trajectory.support_states < 2) {
     throw Error(std::string(who) + " needs at least two support states", "",
@@ -69,10 +73,14 @@ void RequireGoalConfiguration(const ProblemSpec& spec, const char* who) {
 
 ceres::LinearSolverType ChooseLinearSolver(SolverSpec::LinearSolver choice, int num_parameters) {
   switch (choice) {
-    case SolverSpec::LinearSolver::kDenseQr: return ceres::DENSE_QR;
-    case SolverSpec::LinearSolver::kDenseNormalCholesky: return ceres::DENSE_NORMAL_CHOLESKY;
-    case SolverSpec::LinearSolver::kSparseNormalCholesky: return ceres::SPARSE_NORMAL_CHOLESKY;
-    case SolverSpec::LinearSolver::kAuto: break;
+    case SolverSpec::LinearSolver::kDenseQr:
+      return ceres::DENSE_QR;
+    case SolverSpec::LinearSolver::kDenseNormalCholesky:
+      return ceres::DENSE_NORMAL_CHOLESKY;
+    case SolverSpec::LinearSolver::kSparseNormalCholesky:
+      return ceres::SPARSE_NORMAL_CHOLESKY;
+    case SolverSpec::LinearSolver::kAuto:
+      break;
   }
   // Measured with manipopt_bench_planner (docs/results.md): dense normal equations win for
   // short chains, sparse Cholesky of the block-tridiagonal system for long ones.
@@ -109,7 +117,8 @@ Trajectory TrajectoryAlongPath(const std::vector<Eigen::VectorXd>& points, int s
   // Zero-length segments (repeated points) get a sliver of time, never a division by zero.
   std::vector<double> segment_times;
   for (double l : lengths) {
-    segment_times.push_back(duration * (total > 0.0 ? std::max(l / total, 1e-9) : 1.0 / lengths.size()));
+    segment_times.push_back(duration *
+                            (total > 0.0 ? std::max(l / total, 1e-9) : 1.0 / lengths.size()));
   }
   return Polyline(points, segment_times, support_states, duration);
 }
@@ -219,11 +228,10 @@ void ProblemBuilder::Build(const Trajectory& initial) {
 
   // End-effector position goal.
   if (spec_.end_effector.enabled) {
-    Add("end_effector", new EndEffectorPositionFactor(cache_,
-                                                      support_slots[spec_.EndEffectorIndex()],
-                                                      EvaluationPoint::Support(),
-                                                      spec_.end_effector.position,
-                                                      std::sqrt(spec_.end_effector.covariance)),
+    Add("end_effector",
+        new EndEffectorPositionFactor(cache_, support_slots[spec_.EndEffectorIndex()],
+                                      EvaluationPoint::Support(), spec_.end_effector.position,
+                                      std::sqrt(spec_.end_effector.covariance)),
         spec_.EndEffectorIndex());
   }
 
@@ -270,13 +278,16 @@ void ProblemBuilder::Build(const Trajectory& initial) {
           new ManipulabilityFactor(cache_, support_slots[i], support[0], manipulability), i);
     }
     if (collision_on && !fixed_position(i)) {
-      Add("obstacles", new ObstacleFactor(cache_, {support_slots[i]}, support, scene, obstacle_hinge), i);
+      Add("obstacles",
+          new ObstacleFactor(cache_, {support_slots[i]}, support, scene, obstacle_hinge), i);
     }
     if (spec_.limits.position && !fixed_position(i)) {
-      Add("joint_limits", new LimitFactor(LimitFactor::Quantity::kPosition, position_hinge, support), i);
+      Add("joint_limits",
+          new LimitFactor(LimitFactor::Quantity::kPosition, position_hinge, support), i);
     }
     if (spec_.limits.velocity) {
-      Add("velocity_limits", new LimitFactor(LimitFactor::Quantity::kVelocity, velocity_hinge, support), i);
+      Add("velocity_limits",
+          new LimitFactor(LimitFactor::Quantity::kVelocity, velocity_hinge, support), i);
     }
   }
   // Interpolated states: each kind bundles the points of one interval into one residual block
@@ -296,10 +307,12 @@ void ProblemBuilder::Build(const Trajectory& initial) {
           i, true);
     }
     if (spec_.limits.interpolated && spec_.limits.position) {
-      Add("joint_limits", new LimitFactor(LimitFactor::Quantity::kPosition, position_hinge, points), i, true);
+      Add("joint_limits", new LimitFactor(LimitFactor::Quantity::kPosition, position_hinge, points),
+          i, true);
     }
     if (spec_.limits.interpolated && spec_.limits.velocity) {
-      Add("velocity_limits", new LimitFactor(LimitFactor::Quantity::kVelocity, velocity_hinge, points), i, true);
+      Add("velocity_limits",
+          new LimitFactor(LimitFactor::Quantity::kVelocity, velocity_hinge, points), i, true);
     }
   }
 }

@@ -35,8 +35,9 @@ void RequireCovariance(double value, const std::string& key) {
 }
 
 void RequireJointVector(const Eigen::VectorXd& v, int n, const std::string& key) {
-  Require(v.size() == n, key,
-          "needs " + std::to_string(n) + " values (one per joint), got " + std::to_string(v.size()));
+  Require(
+      v.size() == n, key,
+      "needs " + std::to_string(n) + " values (one per joint), got " + std::to_string(v.size()));
   Require(v.allFinite(), key, "values must be finite");
 }
 
@@ -62,7 +63,9 @@ void ValidateBoundary(const BoundarySpec& b, int n, const std::string& key) {
 // Sizes in metres: positive and at most 1 km (anything larger is a unit mistake).
 void ValidateShape(const Shape& shape, const std::string& key) {
   switch (shape.kind) {
-    case Shape::Kind::kSphere: RequireInRange(shape.radius, 1e-6, 1e3, key + ".radius"); break;
+    case Shape::Kind::kSphere:
+      RequireInRange(shape.radius, 1e-6, 1e3, key + ".radius");
+      break;
     case Shape::Kind::kBox:
       for (int k = 0; k < 3; ++k) RequireInRange(shape.size[k], 1e-6, 1e3, key + ".size");
       break;
@@ -100,8 +103,9 @@ void ProblemSpec::ValidateRanges(const RobotModel& robot) const {
           "trajectory.support_states", "must be an integer from 2 to 10000");
   Require(trajectory.interpolated_per_interval >= 0 && trajectory.interpolated_per_interval <= 1000,
           "trajectory.interpolated_per_interval", "must be an integer from 0 to 1000");
-  const double points = double(trajectory.support_states) +
-                        double(trajectory.support_states - 1) * trajectory.interpolated_per_interval;
+  const double points =
+      double(trajectory.support_states) +
+      double(trajectory.support_states - 1) * trajectory.interpolated_per_interval;
   Require(points <= 100000, "trajectory.interpolated_per_interval",
           "gives more than 100000 evaluation points in all (support_states + intervals × "
           "interpolated_per_interval)");
@@ -147,9 +151,9 @@ void ProblemSpec::ValidateRanges(const RobotModel& robot) const {
   for (size_t i = 0; i < state_priors.size(); ++i) {
     const StatePriorSpec& p = state_priors[i];
     const std::string key = "state_priors." + std::to_string(i);
-    Require(p.index >= 0 && p.index < trajectory.support_states, key + ".index",
-            "must be a support state index from 0 to " +
-                std::to_string(trajectory.support_states - 1));
+    Require(
+        p.index >= 0 && p.index < trajectory.support_states, key + ".index",
+        "must be a support state index from 0 to " + std::to_string(trajectory.support_states - 1));
     if (!p.mean_from_initial) RequireJointVector(p.position, n, key + ".mean");
     RequireCovariance(p.covariance, key + ".covariance");
     if (!std::isnan(p.velocity_covariance)) {
@@ -165,10 +169,11 @@ void ProblemSpec::ValidateRanges(const RobotModel& robot) const {
                 std::to_string(trajectory.support_states - 1));
     RequireCovariance(end_effector.covariance, "end_effector.covariance");
     const int index = EndEffectorIndex();
-    Require(!((index == 0 && start.fixed) || (index == trajectory.support_states - 1 && goal.fixed)),
-            "end_effector.index",
-            "is on a state whose position is fixed, where the goal can have no effect; set "
-            "goal.fixed (or start.fixed) to false");
+    Require(
+        !((index == 0 && start.fixed) || (index == trajectory.support_states - 1 && goal.fixed)),
+        "end_effector.index",
+        "is on a state whose position is fixed, where the goal can have no effect; set "
+        "goal.fixed (or start.fixed) to false");
   }
 
   RequireCovariance(limits.covariance, "limits.covariance");
@@ -273,8 +278,9 @@ void ProblemSpec::ValidateRanges(const RobotModel& robot) const {
     for (size_t i = 0; i < collision.self_pairs.size(); ++i) {
       bool paired = false;
       for (const auto& [a, b] : scene.self_pairs) {
-        paired = paired || (scene.bodies[a].link == robot.LinkIndex(collision.self_pairs[i].first) &&
-                            scene.bodies[b].link == robot.LinkIndex(collision.self_pairs[i].second));
+        paired =
+            paired || (scene.bodies[a].link == robot.LinkIndex(collision.self_pairs[i].first) &&
+                       scene.bodies[b].link == robot.LinkIndex(collision.self_pairs[i].second));
       }
       Require(paired, "collision.self_pairs." + std::to_string(i),
               "a link of this pair has no collision body");
@@ -336,9 +342,9 @@ void ProblemSpec::ValidateFeasibility(const RobotModel& robot) const {
       if (!joint.has_position_limits()) continue;
       const double lower = joint.lower + limits.margin, upper = joint.upper - limits.margin;
       char text[240];
-      std::snprintf(text, sizeof(text),
-                    "joint '%s' at %.6g is outside its limits [%.6g, %.6g]%s", joint.name.c_str(),
-                    q[j], lower, upper, limits.margin > 0 ? " (moved in by limits.margin)" : "");
+      std::snprintf(text, sizeof(text), "joint '%s' at %.6g is outside its limits [%.6g, %.6g]%s",
+                    joint.name.c_str(), q[j], lower, upper,
+                    limits.margin > 0 ? " (moved in by limits.margin)" : "");
       Require(q[j] >= lower - 1e-12 && q[j] <= upper + 1e-12, key, text);
     }
   };
@@ -414,11 +420,12 @@ CollisionScene MakeCollisionScene(const ProblemSpec& spec, const RobotModel& rob
     scene.bodies = BodiesFromUrdf(robot, spec.collision.ignore_links);
   } else {
     for (const CollisionBodySpec& b : spec.collision.bodies) {
-      scene.bodies.emplace_back(b.name.empty() ? b.link : b.name, robot.LinkIndex(b.link),
-                                b.origin, b.shape);
+      scene.bodies.emplace_back(b.name.empty() ? b.link : b.name, robot.LinkIndex(b.link), b.origin,
+                                b.shape);
     }
   }
-  for (const ObstacleSpec& o : spec.obstacles) scene.obstacles.emplace_back(o.name, o.shape, o.pose);
+  for (const ObstacleSpec& o : spec.obstacles)
+    scene.obstacles.emplace_back(o.name, o.shape, o.pose);
   scene.obstacle_tree = ObstacleTree(scene.obstacles);
   for (const auto& [first, second] : spec.collision.self_pairs) {
     const int a = robot.LinkIndex(first), b = robot.LinkIndex(second);
@@ -435,28 +442,38 @@ CollisionScene MakeCollisionScene(const ProblemSpec& spec, const RobotModel& rob
 
 const char* ToString(SolverSpec::LinearSolver solver) {
   switch (solver) {
-    case SolverSpec::LinearSolver::kDenseQr: return "dense_qr";
-    case SolverSpec::LinearSolver::kDenseNormalCholesky: return "dense_normal_cholesky";
-    case SolverSpec::LinearSolver::kSparseNormalCholesky: return "sparse_normal_cholesky";
-    case SolverSpec::LinearSolver::kAuto: break;
+    case SolverSpec::LinearSolver::kDenseQr:
+      return "dense_qr";
+    case SolverSpec::LinearSolver::kDenseNormalCholesky:
+      return "dense_normal_cholesky";
+    case SolverSpec::LinearSolver::kSparseNormalCholesky:
+      return "sparse_normal_cholesky";
+    case SolverSpec::LinearSolver::kAuto:
+      break;
   }
   return "auto";
 }
 
 const char* ToString(MethodSpec::Kind kind) {
   switch (kind) {
-    case MethodSpec::Kind::kZhangQp: return "zhang_qp";
-    case MethodSpec::Kind::kChiaveriniDls: return "chiaverini_dls";
-    case MethodSpec::Kind::kGpManipulability: break;
+    case MethodSpec::Kind::kZhangQp:
+      return "zhang_qp";
+    case MethodSpec::Kind::kChiaveriniDls:
+      return "chiaverini_dls";
+    case MethodSpec::Kind::kGpManipulability:
+      break;
   }
   return "gp_manipulability";
 }
 
 const char* ToString(InitializationSpec::Kind kind) {
   switch (kind) {
-    case InitializationSpec::Kind::kWaypoints: return "waypoints";
-    case InitializationSpec::Kind::kPlanner: return "planner";
-    case InitializationSpec::Kind::kStraightLine: break;
+    case InitializationSpec::Kind::kWaypoints:
+      return "waypoints";
+    case InitializationSpec::Kind::kPlanner:
+      return "planner";
+    case InitializationSpec::Kind::kStraightLine:
+      break;
   }
   return "straight_line";
 }

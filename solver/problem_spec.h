@@ -29,7 +29,7 @@ struct RobotSpec {
 };
 
 struct TrajectorySpec {
-  double duration = 10.0;             ///< T > 0 [s]
+  double duration = 10.0;  ///< T > 0 [s]
   /// `duration: auto`: the planner sets T from the start and (resolved) goal so that the speed
   /// limits are feasible (AutoDuration in solver/planner.h); `duration` is ignored until then.
   bool auto_duration = false;
@@ -85,8 +85,8 @@ struct StatePriorSpec {
 struct EndEffectorSpec {
   bool enabled = false;
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
-  int index = -1;             ///< support state; -1 means the last
-  double covariance = 1e-8;   ///< σ² [m²]: σ = 0.1 mm, stiff against the manipulability pull
+  int index = -1;            ///< support state; -1 means the last
+  double covariance = 1e-8;  ///< σ² [m²]: σ = 0.1 mm, stiff against the manipulability pull
 };
 
 struct LimitsSpec {
@@ -163,9 +163,9 @@ struct CollisionBodySpec {
 /// The obstacle hinge factors (active when there are obstacles) and the dense check.
 struct CollisionSpec {
   bool enabled = true;
-  double epsilon = 0.05;      ///< ε: the clearance the hinge asks for [m]
-  double covariance = 1e-6;   ///< Σ_obs (σ² [m²]): stiff, as the limit hinges
-  bool interpolated = true;   ///< also on the interpolated states
+  double epsilon = 0.05;     ///< ε: the clearance the hinge asks for [m]
+  double covariance = 1e-6;  ///< Σ_obs (σ² [m²]): stiff, as the limit hinges
+  bool interpolated = true;  ///< also on the interpolated states
   /// Bodies replacing the URDF's collision elements; empty: the URDF's.
   std::vector<CollisionBodySpec> bodies;
   /// Chain links whose URDF collision geometry is left out on purpose (an explicit opt-out:

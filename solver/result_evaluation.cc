@@ -55,9 +55,9 @@ void RootsInUnitInterval(double a, double b, double c, std::vector<double>* root
       if (q != 0.0) roots->push_back(c / q);
     }
   }
-  roots->erase(std::remove_if(roots->begin(), roots->end(),
-                              [](double s) { return !(s > 0.0 && s < 1.0); }),
-               roots->end());
+  roots->erase(
+      std::remove_if(roots->begin(), roots->end(), [](double s) { return !(s > 0.0 && s < 1.0); }),
+      roots->end());
 }
 
 std::string Where(const RobotModel& robot, int joint, double time) {
@@ -149,10 +149,11 @@ void EvaluateResult(const ProblemSpec& spec, const RobotModel& robot, const RunO
                  factor, factor * duration));
     } else if (factor > 1.0 || std::isnan(factor)) {
       // Not stretched into a huge (or undefined) duration: velocity_limits reports the excess.
-      report.warnings.push_back(Format("the trajectory overshoots a speed limit by a factor "
-                                       "%.6g, beyond what retiming stretches (200000 output "
-                                       "samples)",
-                                       factor));
+      report.warnings.push_back(
+          Format("the trajectory overshoots a speed limit by a factor "
+                 "%.6g, beyond what retiming stretches (200000 output "
+                 "samples)",
+                 factor));
     }
   }
   const double dt = spec.output.dt;
@@ -208,9 +209,9 @@ void EvaluateResult(const ProblemSpec& spec, const RobotModel& robot, const RunO
   };
 
   report.requirements.clear();
-  report.requirements.push_back({"solver_usable", outcome.usable && finite,
-                                 finite ? outcome.termination
-                                        : outcome.termination + "; the trajectory is not finite"});
+  report.requirements.push_back(
+      {"solver_usable", outcome.usable && finite,
+       finite ? outcome.termination : outcome.termination + "; the trajectory is not finite"});
   const bool accept_early = spec.solver.accept_early_stop;
   report.requirements.push_back(
       {"converged", outcome.converged || accept_early,
@@ -224,15 +225,14 @@ void EvaluateResult(const ProblemSpec& spec, const RobotModel& robot, const RunO
         (optimiser ? Format("; solver.max_iterations = %.0f)", spec.solver.max_iterations)
                    : std::string(")")));
   }
-  report.requirements.push_back(boundary_requirement("start_kept", spec.start, spec.start.fixed,
-                                                     report.start_error,
-                                                     report.start_velocity_error));
+  report.requirements.push_back(boundary_requirement(
+      "start_kept", spec.start, spec.start.fixed, report.start_error, report.start_velocity_error));
   report.requirements.push_back(boundary_requirement(
       "goal_kept", spec.goal, spec.goal.fixed && !outcome.goal_is_tip && !spec.goal.reach,
       report.goal_error, report.goal_velocity_error));
   auto limit_requirement = [&](const char* name, double excess, int joint, double time) {
-    const std::string by = std::isfinite(excess) ? Format("exceeded by %.3g", excess)
-                                                  : std::string("not finite");
+    const std::string by =
+        std::isfinite(excess) ? Format("exceeded by %.3g", excess) : std::string("not finite");
     return Requirement{name, excess <= spec.requirements.limit_tolerance,
                        joint >= 0 ? by + " (" + Where(robot, joint, time) + ")" : "within limits"};
   };
@@ -255,9 +255,10 @@ void EvaluateResult(const ProblemSpec& spec, const RobotModel& robot, const RunO
   } else if (spec.CollisionActive()) {
     const CollisionScene scene = MakeCollisionScene(spec, robot);
     const double step = spec.collision.check_step;
-    const ClearanceCheck initial = CheckClearance(result->initial, robot, scene,
-                                                  result->initial_samples.times, step);
-    const ClearanceCheck clearance = CheckClearance(result->optimized, robot, scene, opt.times, step);
+    const ClearanceCheck initial =
+        CheckClearance(result->initial, robot, scene, result->initial_samples.times, step);
+    const ClearanceCheck clearance =
+        CheckClearance(result->optimized, robot, scene, opt.times, step);
     result->initial_samples.clearance = initial.at_times;
     opt.clearance = clearance.at_times;
     report.collision_checked = true;
@@ -270,9 +271,10 @@ void EvaluateResult(const ProblemSpec& spec, const RobotModel& robot, const RunO
     std::string detail = Format("least clearance %.3g m", clearance.min_clearance) + " (" +
                          report.min_clearance_where + Format("; required %.3g m)", needed);
     if (!clearance.complete) {
-      detail = Format("the dense check stopped at %.0f configurations at t = %.3f s, before the "
-                      "end: the rest is unchecked; ",
-                      kMaxCollisionCheckSamples, clearance.incomplete_at) +
+      detail = Format(
+                   "the dense check stopped at %.0f configurations at t = %.3f s, before the "
+                   "end: the rest is unchecked; ",
+                   kMaxCollisionCheckSamples, clearance.incomplete_at) +
                detail;
       report.warnings.push_back("the dense collision check did not finish (" + detail + ")");
     }
@@ -282,15 +284,16 @@ void EvaluateResult(const ProblemSpec& spec, const RobotModel& robot, const RunO
   if (!spec.CollisionActive()) {
     report.requirements.push_back(
         {"collision_free", true,
-         spec.collision.enabled ? "no obstacles and no self-collision pairs: nothing to collide with"
-                                : "not checked: collision.enabled is false"});
+         spec.collision.enabled
+             ? "no obstacles and no self-collision pairs: nothing to collide with"
+             : "not checked: collision.enabled is false"});
   }
   const Clock::time_point checked = Clock::now();
 
   if (outcome.tip_goal) {
     KinematicsData data(robot);
-    const int state = outcome.tip_state < 0 ? result->optimized.num_support_states() - 1
-                                            : outcome.tip_state;
+    const int state =
+        outcome.tip_state < 0 ? result->optimized.num_support_states() - 1 : outcome.tip_state;
     ComputeForwardKinematics(robot, result->optimized.positions()[state], &data);
     report.tip_error = (data.tip_pose.translation() - outcome.tip_target).norm();
     const double tolerance = spec.requirements.tip_tolerance;

@@ -33,9 +33,9 @@ LimitExtrema ComputeLimitExtrema(const Trajectory& trajectory, const ProblemSpec
 
 /// What the planner that produced the trajectory says about its own run.
 struct RunOutcome {
-  bool usable = true;        ///< a solution exists (Ceres: IsSolutionUsable; baselines: true)
-  bool converged = true;     ///< stopped by its convergence test, not by a limit
-  std::string termination;   ///< why it stopped, for the report
+  bool usable = true;       ///< a solution exists (Ceres: IsSolutionUsable; baselines: true)
+  bool converged = true;    ///< stopped by its convergence test, not by a limit
+  std::string termination;  ///< why it stopped, for the report
   /// Baselines drive the tip to the goal's tip position, not the joints to the goal
   /// configuration: goal_kept then checks the tip (and rest), not θ(T).
   bool goal_is_tip = false;
@@ -43,7 +43,7 @@ struct RunOutcome {
   /// goal configuration's tip); checked when tip_goal is set.
   bool tip_goal = false;
   Eigen::Vector3d tip_target = Eigen::Vector3d::Zero();
-  int tip_state = -1;        ///< the support state the tip goal is on (−1: the last)
+  int tip_state = -1;  ///< the support state the tip goal is on (−1: the last)
   /// initialization: planner only.
   bool initial_path_asked = false;
   Requirement initial_path;

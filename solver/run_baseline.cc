@@ -27,7 +27,8 @@ PlanResult PlanWithBaseline(const ProblemSpec& spec, const RobotModel& robot) {
   ControllerLoop loop;
   loop.dt = spec.output.dt;
   loop.tolerance = spec.requirements.tip_tolerance;
-  const double budget = spec.trajectory.auto_duration ? 50.0 : std::max(50.0, 5 * spec.trajectory.duration);
+  const double budget =
+      spec.trajectory.auto_duration ? 50.0 : std::max(50.0, 5 * spec.trajectory.duration);
   loop.max_steps = static_cast<int>(std::ceil(budget / loop.dt));
   ControllerRun run;
   if (spec.planner.kind == MethodSpec::Kind::kZhangQp) {
@@ -71,7 +72,8 @@ PlanResult PlanWithBaseline(const ProblemSpec& spec, const RobotModel& robot) {
   RunOutcome outcome;
   outcome.usable = true;
   outcome.converged = run.reached;
-  outcome.termination = (run.reached ? "tip reached: " : "step budget used up: ") + std::string(detail);
+  outcome.termination =
+      (run.reached ? "tip reached: " : "step budget used up: ") + std::string(detail);
   outcome.goal_is_tip = true;
   outcome.tip_goal = true;
   outcome.tip_target = target;

@@ -53,9 +53,8 @@ Eigen::VectorXd ToVector(const ob::State* state, int n) {
 
 namespace {
 
-SampledPath Plan(const RobotModel& robot, const CollisionScene& scene,
-                 const Eigen::VectorXd& start, const Eigen::VectorXd& goal,
-                 const SamplingPlannerOptions& options) {
+SampledPath Plan(const RobotModel& robot, const CollisionScene& scene, const Eigen::VectorXd& start,
+                 const Eigen::VectorXd& goal, const SamplingPlannerOptions& options) {
   // OMPL logs planner progress at INFO level on stderr; a library must stay quiet.
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
   const int n = robot.num_joints();

@@ -1,8 +1,8 @@
 // A collision-free joint-space path from OMPL's RRT-Connect, with the robot's collision bodies,
-// the scene's obstacles and its self-collision pairs (FCL distances) as the validity checker, simplified by OMPL's
-// path simplifier. Seeded and deterministic: every random number generator involved is seeded
-// from the config, the tree uses exact nearest neighbours, and the planner stops after a fixed
-// number of iterations rather than a time.
+// the scene's obstacles and its self-collision pairs (FCL distances) as the validity checker,
+// simplified by OMPL's path simplifier. Seeded and deterministic: every random number generator
+// involved is seeded from the config, the tree uses exact nearest neighbours, and the planner stops
+// after a fixed number of iterations rather than a time.
 #pragma once
 
 #include <string>

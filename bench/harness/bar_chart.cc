@@ -20,7 +20,6 @@ std::string Fixed(double v, int digits = 1) {
   return text;
 }
 
-
 // 1, 2 or 5 times a power of ten, at least `value`.
 double NiceCeiling(double value) {
   if (!(value > 0)) return 1.0;
@@ -35,7 +34,8 @@ double NiceCeiling(double value) {
 
 void WriteBarChartSvg(const BarChart& chart, std::ostream& out) {
   const double plot_width = kWidth - kLeft - kRight;
-  const double height = kTop + chart.panels.size() * (kPanelHeight + kPanelGap) - kPanelGap + kBottom;
+  const double height =
+      kTop + chart.panels.size() * (kPanelHeight + kPanelGap) - kPanelGap + kBottom;
   out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << kWidth << "\" height=\""
       << Fixed(height) << "\" font-family=\"sans-serif\" font-size=\"12\">\n"
       << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
@@ -61,11 +61,15 @@ void WriteBarChartSvg(const BarChart& chart, std::ostream& out) {
       out << "<line x1=\"" << kLeft << "\" x2=\"" << kLeft + plot_width << "\" y1=\"" << Fixed(y(v))
           << "\" y2=\"" << Fixed(y(v)) << "\" stroke=\"#ddd\"/>\n"
           << "<text x=\"" << kLeft - 6 << "\" y=\"" << Fixed(y(v) + 4) << "\" text-anchor=\"end\">"
-          << Fixed(v, y_max < 0.1 ? 3 : y_max < 10 ? 2 : 0) << "</text>\n";
+          << Fixed(v, y_max < 0.1  ? 3
+                      : y_max < 10 ? 2
+                                   : 0)
+          << "</text>\n";
     }
-    out << "<line x1=\"" << kLeft << "\" x2=\"" << kLeft << "\" y1=\"" << top << "\" y2=\"" << bottom
-        << "\" stroke=\"black\"/>\n<line x1=\"" << kLeft << "\" x2=\"" << kLeft + plot_width
-        << "\" y1=\"" << bottom << "\" y2=\"" << bottom << "\" stroke=\"black\"/>\n"
+    out << "<line x1=\"" << kLeft << "\" x2=\"" << kLeft << "\" y1=\"" << top << "\" y2=\""
+        << bottom << "\" stroke=\"black\"/>\n<line x1=\"" << kLeft << "\" x2=\""
+        << kLeft + plot_width << "\" y1=\"" << bottom << "\" y2=\"" << bottom
+        << "\" stroke=\"black\"/>\n"
         << "<text transform=\"translate(20," << Fixed((top + bottom) / 2)
         << ") rotate(-90)\" text-anchor=\"middle\">" << XmlEscape(panel.y_label) << "</text>\n";
     for (size_t g = 0; g < groups; ++g) {
@@ -73,9 +77,9 @@ void WriteBarChartSvg(const BarChart& chart, std::ostream& out) {
       for (size_t s = 0; s < series && s < panel.values.size(); ++s) {
         if (g >= panel.values[s].size() || !std::isfinite(panel.values[s][g])) continue;
         const double v = panel.values[s][g];
-        out << "<rect x=\"" << Fixed(x0 + s * bar_width) << "\" y=\"" << Fixed(y(v)) << "\" width=\""
-            << Fixed(bar_width - 2) << "\" height=\"" << Fixed(bottom - y(v)) << "\" fill=\""
-            << kColours[s % 5] << "\"><title>" << XmlEscape(chart.series[s]) << ", "
+        out << "<rect x=\"" << Fixed(x0 + s * bar_width) << "\" y=\"" << Fixed(y(v))
+            << "\" width=\"" << Fixed(bar_width - 2) << "\" height=\"" << Fixed(bottom - y(v))
+            << "\" fill=\"" << kColours[s % 5] << "\"><title>" << XmlEscape(chart.series[s]) << ", "
             << XmlEscape(chart.groups[g]) << ": " << v << "</title></rect>\n";
       }
       out << "<text x=\"" << Fixed(kLeft + (g + 0.5) * group_width) << "\" y=\"" << bottom + 16
@@ -86,9 +90,10 @@ void WriteBarChartSvg(const BarChart& chart, std::ostream& out) {
   }
   for (size_t s = 0; s < series; ++s) {
     const double ly = kTop + 10 + 20 * s;
-    out << "<rect x=\"" << kWidth - kRight + 15 << "\" y=\"" << ly - 10 << "\" width=\"12\" height=\"12\" fill=\""
-        << kColours[s % 5] << "\"/>\n<text x=\"" << kWidth - kRight + 32 << "\" y=\"" << ly
-        << "\">" << XmlEscape(chart.series[s]) << "</text>\n";
+    out << "<rect x=\"" << kWidth - kRight + 15 << "\" y=\"" << ly - 10
+        << "\" width=\"12\" height=\"12\" fill=\"" << kColours[s % 5] << "\"/>\n<text x=\""
+        << kWidth - kRight + 32 << "\" y=\"" << ly << "\">" << XmlEscape(chart.series[s])
+        << "</text>\n";
   }
   out << "</svg>\n";
 }

@@ -20,10 +20,10 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // Start acceptance (RandomFeasibleStarts).
-constexpr double kMinHeight = 0.05;           // [m] above the base plane
-constexpr double kMinGoalDistance = 0.2;      // [m] tip to goal
+constexpr double kMinHeight = 0.05;       // [m] above the base plane
+constexpr double kMinGoalDistance = 0.2;  // [m] tip to goal
 constexpr double kMinRelativeManipulability = 1e-3;
-constexpr double kLimitClearance = 0.05;      // [rad or m] inside each position limit
+constexpr double kLimitClearance = 0.05;  // [rad or m] inside each position limit
 
 std::string Number(double value) {
   char text[32];
@@ -47,10 +47,14 @@ const std::vector<Method>& AllMethods() {
 
 const char* ToString(Method method) {
   switch (method) {
-    case Method::kGpNoInterp: return "gp_no_interp";
-    case Method::kGpInterp: return "gp_interp";
-    case Method::kZhangQp: return "zhang_qp";
-    case Method::kChiaveriniDls: break;
+    case Method::kGpNoInterp:
+      return "gp_no_interp";
+    case Method::kGpInterp:
+      return "gp_interp";
+    case Method::kZhangQp:
+      return "zhang_qp";
+    case Method::kChiaveriniDls:
+      break;
   }
   return "chiaverini_dls";
 }
@@ -66,8 +70,9 @@ bool ParseMethod(const std::string& name, Method* method) {
 }
 
 BaseProblem MakeBaseProblem(const BenchmarkOptions& options, Method method) {
-  const std::string urdf =
-      options.urdf.empty() ? std::string(MANIPOPT_SOURCE_DIR) + "/configs/robots/ur10.urdf" : options.urdf;
+  const std::string urdf = options.urdf.empty()
+                               ? std::string(MANIPOPT_SOURCE_DIR) + "/configs/robots/ur10.urdf"
+                               : options.urdf;
   // A placeholder start, replaced per problem: the middle of each joint's range (the loader
   // refuses a start outside the limits).
   const RobotModel robot = RobotModel::FromUrdfFile(urdf);
@@ -83,13 +88,15 @@ BaseProblem MakeBaseProblem(const BenchmarkOptions& options, Method method) {
   yaml << "robot: {urdf: '" << quoted << "'}\n"
        << "trajectory:\n  duration: auto\n  support_states: 50\n  qc: 1.0e6\n"
        << "  interpolated_per_interval: " << options.interpolated_per_interval << "\n"
-       << "start: {position: [" << placeholder << "]"
+       << "start: {position: [" << placeholder
+       << "]"
        // The baselines are velocity controllers: they leave at their first command, not from
        // rest (docs/baselines.md), as in the paper's Table I.
        << (method == Method::kZhangQp || method == Method::kChiaveriniDls ? ", velocity: free" : "")
        << "}\n"
        << "goal:\n  end_effector: [" << Number(options.goal.x()) << ", " << Number(options.goal.y())
-       << ", " << Number(options.goal.z()) << "]\n  covariance: 1.0e-3\n"
+       << ", " << Number(options.goal.z())
+       << "]\n  covariance: 1.0e-3\n"
        // σ = 10 µm: at Σ_S = 0.0013 the default 0.1 mm let the manipulability pull leave the
        // tip up to 1.3 mm off (the success test allows 1 mm).
        << "  end_effector_covariance: 1.0e-10\n"
@@ -97,10 +104,12 @@ BaseProblem MakeBaseProblem(const BenchmarkOptions& options, Method method) {
        // speed and joint limits stay on the interpolated states, else nothing bounds the speed
        // between support states (docs/benchmarks.md).
        << "manipulability: {covariance: 0.0013, m_max: auto, interpolated: "
-       << (method == Method::kGpNoInterp ? "false" : "true") << "}\n"
+       << (method == Method::kGpNoInterp ? "false" : "true")
+       << "}\n"
        // The limit hinges are soft: a small margin keeps their overshoot inside the limits.
        << "limits: {max_velocity: " << Number(M_PI / 3) << ", margin: 0.03}\n"
-       << "initialization: {method: straight_line, ik_solutions: " << options.inits << "}\n"
+       << "initialization: {method: straight_line, ik_solutions: " << options.inits
+       << "}\n"
        // 200 LM iterations (the library's default) leave 5 of the 50 UR10 problems
        // unconverged; 500 let every one converge (docs/results.md).
        << "solver: {max_iterations: 500}\n"
@@ -124,7 +133,8 @@ StartSampling RandomFeasibleStarts(const RobotModel& robot, const Eigen::Vector3
   while (static_cast<int>(sampling.starts.size()) < count) {
     if (sampling.draws >= max_draws) {
       throw Error("only " + std::to_string(sampling.starts.size()) + " feasible starts in " +
-                      std::to_string(sampling.draws) + " draws: is the goal reachable and the robot upright?",
+                      std::to_string(sampling.draws) +
+                      " draws: is the goal reachable and the robot upright?",
                   "", "--goal");
     }
     ++sampling.draws;
@@ -237,8 +247,10 @@ Summary Summarise(Method method, const std::vector<Outcome>& outcomes) {
   return s;
 }
 
-std::vector<Outcome> RunBenchmark(const BenchmarkOptions& options, const std::vector<Method>& methods,
-                                  const std::vector<Eigen::VectorXd>& starts, const Progress& progress) {
+std::vector<Outcome> RunBenchmark(const BenchmarkOptions& options,
+                                  const std::vector<Method>& methods,
+                                  const std::vector<Eigen::VectorXd>& starts,
+                                  const Progress& progress) {
   std::vector<BaseProblem> bases;
   for (Method m : methods) bases.push_back(MakeBaseProblem(options, m));
   // m_max is estimated once per robot and memoised: do it before the clock runs.
@@ -251,16 +263,19 @@ std::vector<Outcome> RunBenchmark(const BenchmarkOptions& options, const std::ve
       ProblemSpec spec = bases[k].spec;
       spec.start.position = starts[p];
       by_method[k].push_back(RunProblem(spec, bases[k].robot, methods[k], static_cast<int>(p)));
-      if (progress) progress(++done, runs, std::string(ToString(methods[k])) + " #" + std::to_string(p));
+      if (progress)
+        progress(++done, runs, std::string(ToString(methods[k])) + " #" + std::to_string(p));
     }
   }
   std::vector<Outcome> outcomes;
-  for (const std::vector<Outcome>& m : by_method) outcomes.insert(outcomes.end(), m.begin(), m.end());
+  for (const std::vector<Outcome>& m : by_method)
+    outcomes.insert(outcomes.end(), m.begin(), m.end());
   return outcomes;
 }
 
 void WriteSummaryCsv(const std::vector<Summary>& rows, std::ostream& out) {
-  out << "method,m_avg,m_min,m_max,vel_max,vel_avg,time_total_s,time_opt_s,time_init_s,solved,problems\n";
+  out << "method,m_avg,m_min,m_max,vel_max,vel_avg,time_total_s,time_opt_s,time_init_s,solved,"
+         "problems\n";
   for (const Summary& s : rows) {
     // A method that solved nothing has no quality figures: empty fields, never "nan".
     const auto field = CsvNumber;
@@ -288,12 +303,14 @@ void WriteOutcomesCsv(const std::vector<Outcome>& outcomes,
         << field(o.m_avg) << ',' << field(o.m_min) << ',' << field(o.m_max) << ','
         << field(o.vel_max) << ',' << field(o.vel_avg) << ',' << field(o.time_total_s) << ','
         << field(o.time_opt_s) << ',' << field(o.time_init_s) << ',' << field(o.duration_s) << ','
-        << field(o.tip_error) << ',' << o.iterations << ",\"" << start << "\",\"" << failure << "\"\n";
+        << field(o.tip_error) << ',' << o.iterations << ",\"" << start << "\",\"" << failure
+        << "\"\n";
   }
 }
 
 void WriteMarkdownTable(const std::vector<Summary>& rows, std::ostream& out) {
-  out << "| method | m avg | m min | m max | vel max | vel avg | total s | opt s | init s | solved |\n"
+  out << "| method | m avg | m min | m max | vel max | vel avg | total s | opt s | init s | solved "
+         "|\n"
          "|---|---|---|---|---|---|---|---|---|---|\n";
   auto cell = [](double v) {
     char text[32];

@@ -27,20 +27,20 @@ bool ParseMethod(const std::string& name, Method* method);
 
 /// What defines a benchmark run (the paper's Table I settings by default, docs/method.md §9).
 struct BenchmarkOptions {
-  std::string urdf;                       ///< robot; empty: the bundled UR10
-  Eigen::Vector3d goal{0.4, 0.3, 0.4};    ///< tip target [m], base frame
+  std::string urdf;                     ///< robot; empty: the bundled UR10
+  Eigen::Vector3d goal{0.4, 0.3, 0.4};  ///< tip target [m], base frame
   int problems = 50;
-  std::uint64_t seed = 1;                 ///< of the start configurations
-  int inits = 20;                         ///< IK solutions scored (initialization.ik_solutions)
-  int interpolated_per_interval = 2;      ///< of gp_interp (gp_no_interp has none)
+  std::uint64_t seed = 1;             ///< of the start configurations
+  int inits = 20;                     ///< IK solutions scored (initialization.ik_solutions)
+  int interpolated_per_interval = 2;  ///< of gp_interp (gp_no_interp has none)
   /// Extra `key=value` config overrides applied to every method (as manipopt solve --set).
   std::vector<std::string> overrides;
 };
 
 /// \brief The base problem every method plans: the paper's Table I parameters (50 support
 /// states, Qc = 1e6·I, Σ_S = 0.0013, Σ_θ = 1e-3, output every 0.02 s, |θ̇| ≤ π/3,
-/// duration: auto, a 0.03 rad limit margin) for one method, with a placeholder start. Errors (bad URDF, bad override)
-/// are manipopt::Error.
+/// duration: auto, a 0.03 rad limit margin) for one method, with a placeholder start. Errors (bad
+/// URDF, bad override) are manipopt::Error.
 struct BaseProblem {
   ProblemSpec spec;
   std::shared_ptr<const RobotModel> robot;
@@ -54,11 +54,11 @@ struct StartSampling {
 };
 
 /// \brief `count` start configurations drawn uniformly within the joint limits (clipped to
-/// [−π, π], 0.05 rad inside each limit) from a 64-bit Mersenne Twister seeded with `seed`, keeping a draw only if every
-/// joint frame and the tip are at least 5 cm above the base plane (no floor contact), the tip
-/// is at least 0.2 m from `goal` and m(q) ≥ 1e-3·m_max (not already at a singularity). The
-/// same seed gives the same starts on every platform (no std:: distributions). Throws
-/// manipopt::Error if 1000·count draws do not give enough.
+/// [−π, π], 0.05 rad inside each limit) from a 64-bit Mersenne Twister seeded with `seed`, keeping
+/// a draw only if every joint frame and the tip are at least 5 cm above the base plane (no floor
+/// contact), the tip is at least 0.2 m from `goal` and m(q) ≥ 1e-3·m_max (not already at a
+/// singularity). The same seed gives the same starts on every platform (no std:: distributions).
+/// Throws manipopt::Error if 1000·count draws do not give enough.
 StartSampling RandomFeasibleStarts(const RobotModel& robot, const Eigen::Vector3d& goal, int count,
                                    std::uint64_t seed);
 
@@ -69,8 +69,8 @@ struct Outcome {
   bool solved = false;
   std::string failure;  ///< the unmet requirements (or the error), empty when solved
   double m_avg = 0, m_min = 0, m_max = 0;
-  double vel_max = 0;   ///< max over samples and joints of |θ̇ⱼ| [rad/s]
-  double vel_avg = 0;   ///< time mean over samples of the mean over joints of |θ̇ⱼ| [rad/s]
+  double vel_max = 0;  ///< max over samples and joints of |θ̇ⱼ| [rad/s]
+  double vel_avg = 0;  ///< time mean over samples of the mean over joints of |θ̇ⱼ| [rad/s]
   double time_total_s = 0, time_opt_s = 0, time_init_s = 0;
   double duration_s = 0;  ///< the trajectory's (or the controller run's) length [s]
   double tip_error = 0;   ///< [m]
@@ -105,8 +105,10 @@ using Progress = std::function<void(int, int, const std::string&)>;
 
 /// \brief Every method of `methods` on every start (same starts for all), in problem-major
 /// order. Outcomes are returned method by method, problem by problem.
-std::vector<Outcome> RunBenchmark(const BenchmarkOptions& options, const std::vector<Method>& methods,
-                                  const std::vector<Eigen::VectorXd>& starts, const Progress& progress);
+std::vector<Outcome> RunBenchmark(const BenchmarkOptions& options,
+                                  const std::vector<Method>& methods,
+                                  const std::vector<Eigen::VectorXd>& starts,
+                                  const Progress& progress);
 
 /// table1.csv: method, m_avg, m_min, m_max, vel_max, vel_avg, time_total_s, time_opt_s,
 /// time_init_s, solved, problems.

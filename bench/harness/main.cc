@@ -10,11 +10,11 @@
 #include <string>
 #include <vector>
 
-#include "harness/bar_chart.h"
-#include "harness/harness.h"
 #include <manipopt/core/error.h>
 #include <manipopt/kinematics/inverse_kinematics.h>
 #include <manipopt/solver/cli/arguments.h>
+#include "harness/bar_chart.h"
+#include "harness/harness.h"
 
 namespace manipopt::bench {
 namespace {
@@ -61,7 +61,8 @@ Common ParseCommon(std::vector<std::string> argv, const std::vector<std::string>
                    const std::string& default_out, cli::Arguments* parsed) {
   Common c;
   c.options.overrides = cli::TakeRepeated(&argv, "--set");
-  std::vector<std::string> valued = {"--robot", "--problems", "--seed", "--goal", "--interp", "--out"};
+  std::vector<std::string> valued = {"--robot", "--problems", "--seed",
+                                     "--goal",  "--interp",   "--out"};
   valued.insert(valued.end(), extra_valued.begin(), extra_valued.end());
   *parsed = cli::Arguments(argv, valued, {"--help"});
   const cli::Arguments& args = *parsed;
@@ -87,7 +88,9 @@ void SampleStarts(Common* c) {
     throw Error("no inverse-kinematics solution within the joint limits: the goal is out of reach",
                 "", "--goal");
   }
-  c->starts = RandomFeasibleStarts(*base.robot, c->options.goal, c->options.problems, c->options.seed).starts;
+  c->starts =
+      RandomFeasibleStarts(*base.robot, c->options.goal, c->options.problems, c->options.seed)
+          .starts;
 }
 
 // A figure for stdout: "–" where there is none (nothing solved, a zero time).
@@ -129,8 +132,9 @@ int RunTable1(const std::vector<std::string>& argv) {
     for (std::string name; std::getline(list, name, ',');) {
       Method m;
       if (!ParseMethod(name, &m)) {
-        throw Error("unknown method " + name + " (gp_no_interp, gp_interp, zhang_qp, chiaverini_dls)",
-                    "", "--methods");
+        throw Error(
+            "unknown method " + name + " (gp_no_interp, gp_interp, zhang_qp, chiaverini_dls)", "",
+            "--methods");
       }
       methods.push_back(m);
     }
@@ -190,7 +194,8 @@ int RunFig5(const std::vector<std::string>& argv) {
     inits.clear();
     const Eigen::VectorXd list = cli::ParseNumberList(args.Get("--inits"), "", "--inits");
     for (double k : list) {
-      if (k != std::floor(k) || k < 1 || k > 1000) throw Error("values must be integers from 1 to 1000", "", "--inits");
+      if (k != std::floor(k) || k < 1 || k > 1000)
+        throw Error("values must be integers from 1 to 1000", "", "--inits");
       inits.push_back(static_cast<int>(k));
     }
     if (inits.empty()) throw Error("needs at least one number", "", "--inits");
@@ -204,13 +209,14 @@ int RunFig5(const std::vector<std::string>& argv) {
   chart.title = "Average manipulability and time against IK initialisations";
   chart.x_label = "number of initialisations (IK solutions scored)";
   chart.series = {"gp_no_interp", "gp_interp"};
-  chart.panels = {{"average manipulability", {{}, {}}}, {"median total time per problem [ms]", {{}, {}}}};
+  chart.panels = {{"average manipulability", {{}, {}}},
+                  {"median total time per problem [ms]", {{}, {}}}};
   std::cout << "| inits | method | m avg | m min | total s | solved |\n|---|---|---|---|---|---|\n";
   for (int k : inits) {
     c.options.inits = k;
     chart.groups.push_back(std::to_string(k));
-    const std::vector<Outcome> outcomes = RunBenchmark(c.options, methods, c.starts,
-        [k](int done, int total, const std::string& what) {
+    const std::vector<Outcome> outcomes = RunBenchmark(
+        c.options, methods, c.starts, [k](int done, int total, const std::string& what) {
           ShowProgress(done, total, "inits " + std::to_string(k) + " " + what);
         });
     for (size_t s = 0; s < methods.size(); ++s) {
@@ -280,17 +286,20 @@ int RunSweep(const std::vector<std::string>& argv) {
     for (const auto& [name, value] : grid[g]) {
       char text[64];
       std::snprintf(text, sizeof(text), "%g", value);
-      options.overrides.push_back("baselines." + std::string(ToString(method)) + "." + name + "=" + text);
+      options.overrides.push_back("baselines." + std::string(ToString(method)) + "." + name + "=" +
+                                  text);
       setting += name + "=" + text + " ";
     }
     const std::vector<Outcome> outcomes = RunBenchmark(options, {method}, c.starts, nullptr);
     const Summary row = Summarise(method, outcomes);
     ShowProgress(static_cast<int>(g + 1), static_cast<int>(grid.size()), setting);
     for (const auto& entry : grid[g]) csv << Figure(entry.second, "%g") << ',';  // as set
-    csv << CsvNumber(row.m_avg) << ',' << CsvNumber(row.m_min) << ',' << CsvNumber(row.worst_vel_max)
-        << ',' << CsvNumber(row.time_total_s) << ',' << row.solved << ',' << row.problems << '\n';
+    csv << CsvNumber(row.m_avg) << ',' << CsvNumber(row.m_min) << ','
+        << CsvNumber(row.worst_vel_max) << ',' << CsvNumber(row.time_total_s) << ',' << row.solved
+        << ',' << row.problems << '\n';
     // Most problems solved first, then the highest average manipulability.
-    if (row.solved > best_row.solved || (row.solved == best_row.solved && row.m_avg > best_row.m_avg)) {
+    if (row.solved > best_row.solved ||
+        (row.solved == best_row.solved && row.m_avg > best_row.m_avg)) {
       best_row = row;
       best = grid[g];
     }

@@ -56,8 +56,9 @@ QpResult SolveBoundedQp(const Eigen::MatrixXd& H, const Eigen::VectorXd& g,
         g_free[r] = gradient[free[r]];
       }
       const Eigen::VectorXd lambda =
-          m > 0 && f > 0 ? Eigen::VectorXd(a_free.transpose().completeOrthogonalDecomposition().solve(g_free))
-                         : Eigen::VectorXd::Zero(m);
+          m > 0 && f > 0
+              ? Eigen::VectorXd(a_free.transpose().completeOrthogonalDecomposition().solve(g_free))
+              : Eigen::VectorXd::Zero(m);
       const Eigen::VectorXd reduced = gradient - A.transpose() * lambda;
       int release = -1;
       double worst = -kTolerance;

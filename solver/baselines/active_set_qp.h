@@ -9,7 +9,7 @@
 namespace manipopt {
 
 struct QpResult {
-  bool solved = false;     ///< converged to a KKT point
+  bool solved = false;  ///< converged to a KKT point
   Eigen::VectorXd x;
   int iterations = 0;
 };

@@ -18,9 +18,9 @@ Eigen::MatrixXd FilteredDampedPseudoInverse(const Eigen::MatrixXd& jacobian,
   const double beta2 = options.beta * options.beta;
   const double smallest = sigma[k - 1];
   const double ratio = smallest / options.epsilon;
-  const double lambda2 =
-      smallest >= options.epsilon ? 0.0
-                                  : (1.0 - ratio * ratio) * options.lambda_max * options.lambda_max;
+  const double lambda2 = smallest >= options.epsilon
+                             ? 0.0
+                             : (1.0 - ratio * ratio) * options.lambda_max * options.lambda_max;
   Eigen::VectorXd weights(k);
   for (int i = 0; i < k; ++i) {
     const double damping = beta2 + (i == k - 1 ? lambda2 : 0.0);
@@ -37,13 +37,15 @@ ControllerRun RunChiaveriniDls(const RobotModel& robot, const Eigen::VectorXd& s
   const int n = robot.num_joints();
   return RunController(robot, start, target, options.loop,
                        [&](KinematicsData* data, const Eigen::Vector3d& error) {
-    const Eigen::MatrixXd jv = data->jacobian.topRows<3>();
-    Eigen::VectorXd velocity = FilteredDampedPseudoInverse(jv, options) * (options.gain * error);
-    // Uniform scaling keeps the direction of the joint motion.
-    double scale = 1.0;
-    for (int j = 0; j < n; ++j) scale = std::max(scale, std::abs(velocity[j]) / max_velocity[j]);
-    return Eigen::VectorXd(velocity / scale);
-  });
+                         const Eigen::MatrixXd jv = data->jacobian.topRows<3>();
+                         Eigen::VectorXd velocity =
+                             FilteredDampedPseudoInverse(jv, options) * (options.gain * error);
+                         // Uniform scaling keeps the direction of the joint motion.
+                         double scale = 1.0;
+                         for (int j = 0; j < n; ++j)
+                           scale = std::max(scale, std::abs(velocity[j]) / max_velocity[j]);
+                         return Eigen::VectorXd(velocity / scale);
+                       });
 }
 
 }  // namespace manipopt

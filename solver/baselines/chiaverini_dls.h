@@ -12,19 +12,20 @@
 namespace manipopt {
 
 struct DlsOptions {
-  ControllerLoop loop;        ///< T, step budget, tolerance
+  ControllerLoop loop;  ///< T, step budget, tolerance
   // Defaults: the best of the Table I sweep (docs/baselines.md).
-  double gain = 0.25;         ///< K_p [1/s] on the tip position error
-  double beta = 0.0;          ///< β: damping on every singular value
-  double epsilon = 0.2;       ///< ε: below this the smallest singular value is filtered
-  double lambda_max = 0.2;    ///< λ_max: the filter's largest damping
+  double gain = 0.25;       ///< K_p [1/s] on the tip position error
+  double beta = 0.0;        ///< β: damping on every singular value
+  double epsilon = 0.2;     ///< ε: below this the smallest singular value is filtered
+  double lambda_max = 0.2;  ///< λ_max: the filter's largest damping
 };
 
 /// \brief The damped least-squares pseudo-inverse of a k×n Jacobian block (k ≤ n) with
 /// Chiaverini's filter on its smallest singular value:
 /// J# = Σ_{i<k} σᵢ/(σᵢ² + β²) vᵢuᵢᵀ + σ_k/(σ_k² + β² + λ²) v_k u_kᵀ,
 /// λ² = 0 if σ_k ≥ ε, else (1 − (σ_k/ε)²)·λ²_max.
-Eigen::MatrixXd FilteredDampedPseudoInverse(const Eigen::MatrixXd& jacobian, const DlsOptions& options);
+Eigen::MatrixXd FilteredDampedPseudoInverse(const Eigen::MatrixXd& jacobian,
+                                            const DlsOptions& options);
 
 /// \brief Drives the tip from `start` to `target` (base frame): θ̇ = J# K_p (p_d − pₑ) on the
 /// translational rows, scaled down uniformly to respect `max_velocity` (one value per joint).

@@ -27,8 +27,8 @@ struct ControllerLoop {
 
 /// The joint velocity for one step, from the kinematics at θ (FK done; the law may add ∂J in
 /// place) and the tip error.
-using VelocityLaw = std::function<Eigen::VectorXd(KinematicsData* data,
-                                                  const Eigen::Vector3d& error)>;
+using VelocityLaw =
+    std::function<Eigen::VectorXd(KinematicsData* data, const Eigen::Vector3d& error)>;
 
 /// \brief Steps θ from `start` with `law` until the tip reaches `target`; each step is clamped
 /// to the joint limits.

@@ -18,31 +18,31 @@ ControllerRun RunZhangQp(const RobotModel& robot, const Eigen::VectorXd& start,
   H(n, n) = options.elastic_weight;
   return RunController(robot, start, target, options.loop,
                        [&](KinematicsData* data, const Eigen::Vector3d& error) {
-    JointVector gradient;
-    ManipulabilityWithGradient(*data, ManipulabilityRows::kAll, &gradient);
-    Eigen::VectorXd g(n + 1), lower(n + 1), upper(n + 1);
-    g.head(n) = -options.kappa * gradient;
-    g[n] = -options.elastic_weight;
-    Eigen::MatrixXd A(3, n + 1);
-    A.leftCols(n) = data->jacobian.topRows<3>();
-    A.col(n) = -options.beta * error;
-    for (int j = 0; j < n; ++j) {
-      const Joint& joint = robot.joints()[j];
-      const double q = data->q[j];
-      lower[j] = -max_velocity[j];
-      upper[j] = max_velocity[j];
-      if (joint.has_position_limits()) {
-        lower[j] = std::max(lower[j], options.mu * (joint.lower - q));
-        upper[j] = std::min(upper[j], options.mu * (joint.upper - q));
-      }
-    }
-    lower[n] = 0.0;
-    upper[n] = 1.0;
-    // θ̇ = 0, s = 0 is feasible: θ is within its limits, so ξ⁻ ≤ 0 ≤ ξ⁺.
-    const QpResult qp = SolveBoundedQp(H, g, A, Eigen::Vector3d::Zero(), lower, upper,
-                                       Eigen::VectorXd::Zero(n + 1));
-    return Eigen::VectorXd(qp.x.head(n));
-  });
+                         JointVector gradient;
+                         ManipulabilityWithGradient(*data, ManipulabilityRows::kAll, &gradient);
+                         Eigen::VectorXd g(n + 1), lower(n + 1), upper(n + 1);
+                         g.head(n) = -options.kappa * gradient;
+                         g[n] = -options.elastic_weight;
+                         Eigen::MatrixXd A(3, n + 1);
+                         A.leftCols(n) = data->jacobian.topRows<3>();
+                         A.col(n) = -options.beta * error;
+                         for (int j = 0; j < n; ++j) {
+                           const Joint& joint = robot.joints()[j];
+                           const double q = data->q[j];
+                           lower[j] = -max_velocity[j];
+                           upper[j] = max_velocity[j];
+                           if (joint.has_position_limits()) {
+                             lower[j] = std::max(lower[j], options.mu * (joint.lower - q));
+                             upper[j] = std::min(upper[j], options.mu * (joint.upper - q));
+                           }
+                         }
+                         lower[n] = 0.0;
+                         upper[n] = 1.0;
+                         // θ̇ = 0, s = 0 is feasible: θ is within its limits, so ξ⁻ ≤ 0 ≤ ξ⁺.
+                         const QpResult qp = SolveBoundedQp(H, g, A, Eigen::Vector3d::Zero(), lower,
+                                                            upper, Eigen::VectorXd::Zero(n + 1));
+                         return Eigen::VectorXd(qp.x.head(n));
+                       });
 }
 
 }  // namespace manipopt

@@ -15,11 +15,11 @@
 namespace manipopt {
 
 struct ZhangQpOptions {
-  ControllerLoop loop;       ///< T, step budget, tolerance
+  ControllerLoop loop;  ///< T, step budget, tolerance
   // Defaults: the best of the Table I sweep (docs/baselines.md).
-  double kappa = 200.0;      ///< κ: weight of the manipulability gradient [rad/s per unit ∇m]
-  double beta = 0.5;         ///< β [1/s]: tip position gain
-  double mu = 5.0;           ///< μ [1/s]: joint-limit gain
+  double kappa = 200.0;         ///< κ: weight of the manipulability gradient [rad/s per unit ∇m]
+  double beta = 0.5;            ///< β [1/s]: tip position gain
+  double mu = 5.0;              ///< μ [1/s]: joint-limit gain
   double elastic_weight = 1e6;  ///< W: the price of not commanding the full tip velocity
 };
 

@@ -11,11 +11,11 @@
 #include <manipopt/core/text_file.h>
 #include <manipopt/kinematics/collision_model.h>
 #include <manipopt/kinematics/inspection.h>
-#include <manipopt/solver/config_loader.h>
-#include <manipopt/solver/problem_spec.h>
 #include <manipopt/solver/cli/arguments.h>
 #include <manipopt/solver/cli/commands.h>
+#include <manipopt/solver/config_loader.h>
 #include <manipopt/solver/json_writer.h>
+#include <manipopt/solver/problem_spec.h>
 
 namespace manipopt::cli {
 
@@ -44,9 +44,9 @@ std::vector<Configuration> ReadConfigurations(const Arguments& args, int n) {
   auto check_count = [n](const Eigen::VectorXd& q, const std::string& file, const std::string& key,
                          int line) {
     if (q.size() != n) {
-      throw Error("expected " + std::to_string(n) + " joint values, got " +
-                      std::to_string(q.size()),
-                  file, key, line);
+      throw Error(
+          "expected " + std::to_string(n) + " joint values, got " + std::to_string(q.size()), file,
+          key, line);
     }
   };
   if (args.Has("--q")) {
@@ -108,19 +108,22 @@ CollisionView ViewCollisions(const Arguments& args, const RobotModel& model,
     for (const Link& link : model.links()) {
       if (!loaded.spec.collision.bodies.empty()) {
         if (!link.collisions.empty() || !link.skipped_collisions.empty()) {
-          view.skipped.emplace_back(link.name, "the URDF's collision geometry is replaced by "
-                                               "the config's collision.bodies");
+          view.skipped.emplace_back(link.name,
+                                    "the URDF's collision geometry is replaced by "
+                                    "the config's collision.bodies");
         }
       } else if (std::find(ignored.begin(), ignored.end(), link.name) != ignored.end()) {
         view.skipped.emplace_back(link.name, "left out by the config's collision.ignore_links");
       } else {
-        for (const std::string& why : link.skipped_collisions) view.skipped.emplace_back(link.name, why);
+        for (const std::string& why : link.skipped_collisions)
+          view.skipped.emplace_back(link.name, why);
       }
     }
   } else {
     view.scene.bodies = BodiesFromUrdf(model);
     for (const Link& link : model.links()) {
-      for (const std::string& why : link.skipped_collisions) view.skipped.emplace_back(link.name, why);
+      for (const std::string& why : link.skipped_collisions)
+        view.skipped.emplace_back(link.name, why);
     }
   }
   KinematicsData data(model);
@@ -167,7 +170,8 @@ void PrintTable(const RobotModel& model, const std::vector<Inspection>& results,
     row("  " + model.joints()[j].name + (revolute ? " [rad]" : " [m]"),
         [j](const Inspection& r) { return Number(r.q[j]); });
   }
-  row("within limits", [](const Inspection& r) { return std::string(r.within_limits ? "yes" : "NO"); });
+  row("within limits",
+      [](const Inspection& r) { return std::string(r.within_limits ? "yes" : "NO"); });
   const char* axes = "xyz";
   for (int i = 0; i < 3; ++i) {
     row(std::string("tip position ") + axes[i] + " [m]",
@@ -178,7 +182,8 @@ void PrintTable(const RobotModel& model, const std::vector<Inspection>& results,
     row(std::string("tip quaternion ") + quaternion[i],
         [i](const Inspection& r) { return Number(r.tip_orientation.coeffs()[i]); });
   }
-  row("manipulability (all rows)", [](const Inspection& r) { return Number(r.manipulability_all); });
+  row("manipulability (all rows)",
+      [](const Inspection& r) { return Number(r.manipulability_all); });
   row("manipulability (translational)",
       [](const Inspection& r) { return Number(r.manipulability_translational); });
   row("manipulability (rotational)",

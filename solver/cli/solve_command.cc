@@ -38,8 +38,7 @@ void PrintSummary(const Report& r, const std::string& out_dir) {
   const Statistic& a = r.manipulability_initial;
   const Statistic& b = r.manipulability_optimized;
   if (r.linear_solver == "none") {  // a controller: its steps
-    std::printf("status: %s (%s, %d steps)\n", ToString(r.status), r.method.c_str(),
-                r.iterations);
+    std::printf("status: %s (%s, %d steps)\n", ToString(r.status), r.method.c_str(), r.iterations);
   } else {
     std::printf("status: %s (%d iterations, %s)\n", ToString(r.status), r.iterations,
                 r.linear_solver.c_str());
@@ -49,19 +48,23 @@ void PrintSummary(const Report& r, const std::string& out_dir) {
   std::printf("sigma_min        avg %.4g -> %.4g   min %.4g -> %.4g\n", r.sigma_min_initial.avg,
               r.sigma_min_optimized.avg, r.sigma_min_initial.min, r.sigma_min_optimized.min);
   std::printf("smoothness cost  %.4g -> %.4g\n", r.smoothness_initial, r.smoothness_optimized);
-  std::printf("max joint speed  %.4g rad/s   start error %.2g   goal error %.2g   duration %.4g s\n",
-              r.max_joint_speed, r.start_error, r.goal_error, r.duration);
+  std::printf(
+      "max joint speed  %.4g rad/s   start error %.2g   goal error %.2g   duration %.4g s\n",
+      r.max_joint_speed, r.start_error, r.goal_error, r.duration);
   if (r.ik_solutions > 0) {
-    std::printf("reaching         %d IK solutions scored; best straight line's min m %.4g; tip error %.2g m\n",
-                r.ik_solutions, r.ik_best_min_manipulability, r.tip_error);
+    std::printf(
+        "reaching         %d IK solutions scored; best straight line's min m %.4g; tip error %.2g "
+        "m\n",
+        r.ik_solutions, r.ik_best_min_manipulability, r.tip_error);
   }
   if (r.collision_checked) {
     std::printf("clearance        min %.4g -> %.4g m (%s)\n", r.min_clearance_initial,
                 r.min_clearance_optimized, r.min_clearance_where.c_str());
   }
-  std::printf("time             %.2f ms (init %.2f, build %.2f, solve %.2f, check %.2f, report %.2f)\n",
-              r.timing_ms.total, r.timing_ms.init, r.timing_ms.build, r.timing_ms.solve,
-              r.timing_ms.check, r.timing_ms.report);
+  std::printf(
+      "time             %.2f ms (init %.2f, build %.2f, solve %.2f, check %.2f, report %.2f)\n",
+      r.timing_ms.total, r.timing_ms.init, r.timing_ms.build, r.timing_ms.solve, r.timing_ms.check,
+      r.timing_ms.report);
   for (const Requirement& q : r.requirements) {
     if (!q.met) std::printf("NOT MET: %s: %s\n", q.name.c_str(), q.detail.c_str());
   }
@@ -96,9 +99,10 @@ int RunSolve(const std::vector<std::string>& argv) {
     throw LocateError(loaded, e);  // e.g. goal.end_effector out of reach: name its line
   }
   const std::string out_dir = args.Get("--out", "out");
-  const std::string title = std::filesystem::path(config).filename().string() + ": m(t), " +
-                            (result.report.collision_checked ? "σ_min(t) and clearance" : "σ_min(t)") +
-                            ", initial and optimised";
+  const std::string title =
+      std::filesystem::path(config).filename().string() + ": m(t), " +
+      (result.report.collision_checked ? "σ_min(t) and clearance" : "σ_min(t)") +
+      ", initial and optimised";
   WriteOutputs(result, *loaded.robot, title, out_dir);
   if (args.Has("--json")) {
     WriteReportJson(result.report, std::cout);

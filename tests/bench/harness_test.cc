@@ -10,10 +10,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "cli/cli_support.h"
 #include <manipopt/core/error.h>
 #include <manipopt/kinematics/kinematics.h>
 #include <manipopt/solver/config_loader.h>
+#include "cli/cli_support.h"
 
 namespace manipopt::bench {
 namespace {
@@ -57,7 +57,8 @@ TEST(HarnessTest, BaseProblemsCarryTheTableISettings) {
   EXPECT_EQ(interp.initialization.ik_solutions, 7);
   EXPECT_TRUE(interp.manipulability.interpolated);
   EXPECT_FALSE(no_interp.manipulability.interpolated);
-  EXPECT_EQ(MakeBaseProblem(options, Method::kZhangQp).spec.planner.kind, MethodSpec::Kind::kZhangQp);
+  EXPECT_EQ(MakeBaseProblem(options, Method::kZhangQp).spec.planner.kind,
+            MethodSpec::Kind::kZhangQp);
   EXPECT_EQ(MakeBaseProblem(options, Method::kChiaveriniDls).spec.planner.kind,
             MethodSpec::Kind::kChiaveriniDls);
   // Overrides reach every method, and bad ones are errors naming the key.
@@ -78,8 +79,8 @@ TEST(HarnessTest, EveryMethodRunsOnTheSameStartsAndIsSummarised) {
   const std::vector<Eigen::VectorXd> starts =
       RandomFeasibleStarts(*base.robot, options.goal, options.problems, options.seed).starts;
   int calls = 0;
-  const std::vector<Outcome> outcomes = RunBenchmark(
-      options, AllMethods(), starts, [&](int done, int total, const std::string&) {
+  const std::vector<Outcome> outcomes =
+      RunBenchmark(options, AllMethods(), starts, [&](int done, int total, const std::string&) {
         EXPECT_EQ(done, ++calls);
         EXPECT_EQ(total, 12);
       });
@@ -119,7 +120,8 @@ TEST(HarnessTest, EveryMethodRunsOnTheSameStartsAndIsSummarised) {
   WriteOutcomesCsv(outcomes, starts, problems);
   WriteMarkdownTable(rows, markdown);
   EXPECT_EQ(table.str().substr(0, table.str().find('\n')),
-            "method,m_avg,m_min,m_max,vel_max,vel_avg,time_total_s,time_opt_s,time_init_s,solved,problems");
+            "method,m_avg,m_min,m_max,vel_max,vel_avg,time_total_s,time_opt_s,time_init_s,solved,"
+            "problems");
   for (const char* name : {"gp_no_interp,", "gp_interp,", "zhang_qp,", "chiaverini_dls,"}) {
     EXPECT_THAT(table.str(), HasSubstr(std::string("\n") + name));
   }
@@ -170,9 +172,11 @@ TEST(HarnessTest, UnsolvedRowsHaveEmptyFieldsNotNan) {
 
 TEST(HarnessCliTest, Table1WritesTheTableAndBadInputExitsTwo) {
   const std::string out = TempPath("out");
-  const CliRun run = RunBinary(MANIPOPT_BENCH, "table1 --problems 2 --inits 3 --methods gp_interp,zhang_qp --out " + out);
+  const CliRun run = RunBinary(
+      MANIPOPT_BENCH, "table1 --problems 2 --inits 3 --methods gp_interp,zhang_qp --out " + out);
   ASSERT_EQ(run.exit_code, 0) << run.err;
-  EXPECT_THAT(run.out, HasSubstr("| method | m avg | m min | m max | vel max | vel avg | total s | opt s | init s | solved |"));
+  EXPECT_THAT(run.out, HasSubstr("| method | m avg | m min | m max | vel max | vel avg | total s | "
+                                 "opt s | init s | solved |"));
   EXPECT_THAT(run.out, HasSubstr("median total time zhang_qp / gp_interp = "));
   EXPECT_THAT(run.err, HasSubstr("4/4"));  // the progress bar
   const std::string table = ReadAll(out + "/table1.csv");

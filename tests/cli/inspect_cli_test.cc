@@ -47,11 +47,11 @@ TEST(InspectCliTest, JsonHasOneObjectPerConfigurationWithAllKeys) {
   int count = 0;
   while (std::getline(lines, line)) {
     ++count;
-    for (const char* key : {"\"q\":", "\"within_limits\":", "\"tip_position\":",
-                            "\"tip_quaternion_xyzw\":", "\"manipulability\":{\"all\":",
-                            "\"translational\":", "\"rotational\":", "\"singular_values\":",
-                            "\"inverse_condition\":", "\"jacobian\":[[",
-                            "\"manipulability_gradient\":"}) {
+    for (const char* key :
+         {"\"q\":", "\"within_limits\":", "\"tip_position\":", "\"tip_quaternion_xyzw\":",
+          "\"manipulability\":{\"all\":", "\"translational\":", "\"rotational\":",
+          "\"singular_values\":", "\"inverse_condition\":", "\"jacobian\":[[",
+          "\"manipulability_gradient\":"}) {
       EXPECT_THAT(line, HasSubstr(key)) << "configuration " << count;
     }
     EXPECT_THAT(line, Not(HasSubstr("nan")));
@@ -65,7 +65,7 @@ TEST(InspectCliTest, JsonHasOneObjectPerConfigurationWithAllKeys) {
 
 TEST(InspectCliTest, PandaReadyPoseWithTcp) {
   const CliRun run = Manipopt("inspect --robot " + test::RobotPath("panda") +
-                           " --tip panda_hand_tcp --q 0,-0.3,0,-2.2,0,2.0,0.785398163 --json");
+                              " --tip panda_hand_tcp --q 0,-0.3,0,-2.2,0,2.0,0.785398163 --json");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_THAT(run.out, HasSubstr("\"all\":0.08375"));
   EXPECT_THAT(run.out, HasSubstr("\"translational\":0.14384"));
@@ -111,27 +111,34 @@ TEST(InspectCliTest, HelpExitsZero) {
 }
 
 TEST(InspectCliTest, CollisionListsBodiesAndSignedDistancesToAConfigsObstacles) {
-  const std::string scene = std::string(MANIPOPT_SOURCE_DIR) + "/configs/scenarios/fig4_table_obstacle.yaml";
+  const std::string scene =
+      std::string(MANIPOPT_SOURCE_DIR) + "/configs/scenarios/fig4_table_obstacle.yaml";
   // The forearm lies in the table top at pan 0 (its core in the 5 cm top: −(0.06 + 0.025)).
   const std::string q = " --q 0,-0.3,1.2,-2.4,-1.5707963,0";
-  const CliRun table = Manipopt("inspect --robot " + Ur10() + q + " --collision --obstacles " + scene);
+  const CliRun table =
+      Manipopt("inspect --robot " + Ur10() + q + " --collision --obstacles " + scene);
   ASSERT_EQ(table.exit_code, 0) << table.err;
   EXPECT_THAT(table.out, HasSubstr("collision bodies (6)"));
   EXPECT_THAT(table.out, HasSubstr("capsule on forearm_link, r 0.06 m"));
   EXPECT_THAT(table.out, HasSubstr("forearm_link - table_top"));
   EXPECT_THAT(table.out, HasSubstr("-0.085"));
-  const CliRun json = Manipopt("inspect --robot " + Ur10() + q + " --collision --obstacles " + scene + " --json");
+  const CliRun json =
+      Manipopt("inspect --robot " + Ur10() + q + " --collision --obstacles " + scene + " --json");
   ASSERT_EQ(json.exit_code, 0) << json.err;
   EXPECT_THAT(json.out, HasSubstr("\"collision_bodies\":[{\"name\":\"shoulder_link\""));
-  EXPECT_THAT(json.out, HasSubstr("{\"body\":\"forearm_link\",\"obstacle\":\"table_top\",\"distance\":-0.08499999"));
+  EXPECT_THAT(
+      json.out,
+      HasSubstr("{\"body\":\"forearm_link\",\"obstacle\":\"table_top\",\"distance\":-0.08499999"));
   // Bodies alone, without a scene.
   const CliRun bodies = Manipopt("inspect --robot " + Ur10() + q + " --collision");
   ASSERT_EQ(bodies.exit_code, 0) << bodies.err;
   EXPECT_THAT(bodies.out, HasSubstr("sphere on wrist_3_link"));
   EXPECT_THAT(bodies.out, Not(HasSubstr("signed distance")));
-  ExpectUsageError(Manipopt("inspect --robot " + Ur10() + q + " --obstacles " + scene), "needs --collision");
-  ExpectUsageError(Manipopt("inspect --robot " + Ur10() + q + " --collision --obstacles /nowhere.yaml"),
-                   "/nowhere.yaml");
+  ExpectUsageError(Manipopt("inspect --robot " + Ur10() + q + " --obstacles " + scene),
+                   "needs --collision");
+  ExpectUsageError(
+      Manipopt("inspect --robot " + Ur10() + q + " --collision --obstacles /nowhere.yaml"),
+      "/nowhere.yaml");
 }
 
 }  // namespace

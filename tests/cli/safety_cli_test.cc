@@ -59,9 +59,10 @@ TEST(SafetyCliTest, AMeshOnlyLinkIsAnErrorAndInspectSaysWhatItSkipped) {
   <joint name="j2" type="revolute"><parent link="upper"/><child link="fore"/><origin xyz="0.5 0 0"/><axis xyz="0 0 1"/><limit lower="-3" upper="3" velocity="2" effort="1"/></joint>
 </robot>)";
   const std::string config = TempPath("mixed.yaml");
-  std::ofstream(config) << "robot: {urdf: " << urdf << "}\nstart: {position: [0, 0.5]}\n"
-                        << "goal: {position: [1.5, -0.5]}\n"
-                        << "obstacles: [{name: post, shape: sphere, radius: 0.1, position: [0, 0.8, 0]}]\n";
+  std::ofstream(config)
+      << "robot: {urdf: " << urdf << "}\nstart: {position: [0, 0.5]}\n"
+      << "goal: {position: [1.5, -0.5]}\n"
+      << "obstacles: [{name: post, shape: sphere, radius: 0.1, position: [0, 0.8, 0]}]\n";
   for (const std::string& command :
        {"validate " + config, "solve " + config + " --out " + TempPath("out")}) {
     const CliRun run = Manipopt(command);
@@ -84,7 +85,8 @@ TEST(SafetyCliTest, TheVerdictIsTheSameAtEveryOutputStep) {
   for (const char* dt : {"0.01", "4"}) {
     const CliRun run = Manipopt("solve " + kFig3 + " --out " + TempPath("out") +
                                 " --set limits.velocity=false --set trajectory.duration=1"
-                                " --set output.dt=" + dt);
+                                " --set output.dt=" +
+                                dt);
     codes.push_back(run.exit_code);
     verdicts.push_back(run.out.substr(run.out.find("NOT MET")).substr(0, 60));
   }
@@ -110,15 +112,19 @@ TEST(SafetyCliTest, HostileQFilesAndListsAreRefused) {
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   ExpectUsageError(Manipopt("inspect --robot " + kUr10 + " --q-file " + fifo), fifo);
   ::unlink(fifo.c_str());
-  ExpectUsageError(Manipopt("inspect --robot " + kUr10 + " --q \"1,,2,3,4,5,6\""), "--q: a value is missing");
-  ExpectUsageError(Manipopt("inspect --robot " + kUr10 + " --q \"1,2,3,4,5,6,\""), "--q: a value is missing");
+  ExpectUsageError(Manipopt("inspect --robot " + kUr10 + " --q \"1,,2,3,4,5,6\""),
+                   "--q: a value is missing");
+  ExpectUsageError(Manipopt("inspect --robot " + kUr10 + " --q \"1,2,3,4,5,6,\""),
+                   "--q: a value is missing");
   const std::string bom = TempPath("bom.txt");
-  std::ofstream(bom) << "\xEF\xBB\xBF" << "0.3 -1.2 0.5 -1.9 -1.57 0.4\n";
+  std::ofstream(bom) << "\xEF\xBB\xBF"
+                     << "0.3 -1.2 0.5 -1.9 -1.57 0.4\n";
   const CliRun ok = Manipopt("inspect --robot " + kUr10 + " --q-file " + bom + " --json");
   EXPECT_EQ(ok.exit_code, 0) << ok.err;
   EXPECT_THAT(ok.out, HasSubstr("\"q\":[0.3,"));
   const std::string utf16 = TempPath("utf16.txt");
-  std::ofstream(utf16) << "\xFF\xFE" << "0";
+  std::ofstream(utf16) << "\xFF\xFE"
+                       << "0";
   ExpectUsageError(Manipopt("inspect --robot " + kUr10 + " --q-file " + utf16), "UTF-16");
 }
 

@@ -34,11 +34,11 @@ TEST(SolveCliTest, WritesEveryOutputAndExitsZero) {
   EXPECT_THAT(json, HasSubstr("\"joint_names\":[\"shoulder_pan_joint\""));
   EXPECT_THAT(json, HasSubstr("\"time_from_start\":10"));
   const std::string report = ReadAll(out + "/report.json");
-  for (const char* key : {"\"status\":\"solved\"", "\"iterations\":", "\"termination\":",
-                          "\"timing_ms\":{\"init\":", "\"manipulability\":{\"initial\":{\"avg\":",
-                          "\"sigma_min\":", "\"smoothness_cost\":", "\"max_joint_speed\":",
-                          "\"goal_error\":", "\"factor_costs\":{", "\"gp_prior\":",
-                          "\"manipulability\":", "\"requirements\":["}) {
+  for (const char* key :
+       {"\"status\":\"solved\"", "\"iterations\":", "\"termination\":", "\"timing_ms\":{\"init\":",
+        "\"manipulability\":{\"initial\":{\"avg\":", "\"sigma_min\":", "\"smoothness_cost\":",
+        "\"max_joint_speed\":", "\"goal_error\":", "\"factor_costs\":{",
+        "\"gp_prior\":", "\"manipulability\":", "\"requirements\":["}) {
     EXPECT_THAT(report, HasSubstr(key));
   }
   const std::string svg = ReadAll(out + "/manipulability.svg");

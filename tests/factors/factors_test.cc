@@ -9,13 +9,13 @@
 #include <gtest/gtest.h>
 
 #include <manipopt/factors/end_effector_factor.h>
-#include "factors/factor_test_support.h"
 #include <manipopt/factors/gp_prior_factor.h>
 #include <manipopt/factors/kinematics_cache.h>
 #include <manipopt/factors/limit_factors.h>
 #include <manipopt/factors/manipulability_factor.h>
 #include <manipopt/factors/obstacle_factor.h>
 #include <manipopt/factors/state_prior_factor.h>
+#include "factors/factor_test_support.h"
 #include "test_support.h"
 
 namespace manipopt {
@@ -126,8 +126,10 @@ TEST_F(ManipulabilityFactorTest, InterpolatedJacobianChainsThroughBothStates) {
                                          State(q1, -0.2 * Eigen::VectorXd::Ones(6))});
   }
   // Both ends near the elbow singularity.
-  ExpectJacobiansMatchNumeric(factor, {State(Ur10Q(1e-3), Eigen::VectorXd::Zero(6)),
-                                       State(Ur10Q(-1e-3), Eigen::VectorXd::Zero(6))}, 1e-6);
+  ExpectJacobiansMatchNumeric(
+      factor,
+      {State(Ur10Q(1e-3), Eigen::VectorXd::Zero(6)), State(Ur10Q(-1e-3), Eigen::VectorXd::Zero(6))},
+      1e-6);
 }
 
 TEST_F(ManipulabilityFactorTest, BundledPointsEqualSeparateFactors) {
@@ -223,7 +225,8 @@ TEST(LimitFactorTest, JointHingeOnBothSidesAndInside) {
 }
 
 TEST(LimitFactorTest, VelocityHingeOnBothSidesAndInterpolated) {
-  const LimitFactor support(LimitFactor::Quantity::kVelocity, Hinge(), {EvaluationPoint::Support()});
+  const LimitFactor support(LimitFactor::Quantity::kVelocity, Hinge(),
+                            {EvaluationPoint::Support()});
   const std::vector<double> fast = {0, 0, 0, 1.5, -2.5, 7.0};
   const std::vector<double> r = Evaluate(support, {fast});
   EXPECT_NEAR(r[0], std::hypot(0.6, 0.6) / 0.01, 1e-9);
@@ -231,9 +234,9 @@ TEST(LimitFactorTest, VelocityHingeOnBothSidesAndInterpolated) {
   ExpectJacobiansMatchNumeric(support, {std::vector<double>{0, 0, 0, 0.2, -0.3, 1.0}});
 
   const LimitFactor interpolated(LimitFactor::Quantity::kVelocity, Hinge(),
-                                   {EvaluationPoint::Interpolated(0.4, 1.0)});
+                                 {EvaluationPoint::Interpolated(0.4, 1.0)});
   const LimitFactor joint_interpolated(LimitFactor::Quantity::kPosition, Hinge(),
-                                         {EvaluationPoint::Interpolated(0.4, 1.0)});
+                                       {EvaluationPoint::Interpolated(0.4, 1.0)});
   const std::vector<double> x0 = {-2.0, 1.0, 0.0, 3.0, -1.0, 0.0};
   const std::vector<double> x1 = {2.0, 0.0, 1.0, -3.0, 2.0, 0.5};
   ExpectJacobiansMatchNumeric(interpolated, {x0, x1});
@@ -258,8 +261,8 @@ TEST(LimitFactorTest, PooledPointsKeepThePerPointCost) {
     double squares = 0.0;
     int active = 0;
     for (const EvaluationPoint& p : points) {
-      const double r = Evaluate(LimitFactor(LimitFactor::Quantity::kPosition, Hinge(), {p}),
-                                blocks)[0];
+      const double r =
+          Evaluate(LimitFactor(LimitFactor::Quantity::kPosition, Hinge(), {p}), blocks)[0];
       squares += r * r;
       active += r > 0.0;
     }
@@ -316,7 +319,8 @@ class ObstacleFactorTest : public ::testing::Test {
     ASSERT_EQ(rows.size(), static_cast<size_t>(kObstacleRowsPerPoint));
     std::sort(hinges.begin(), hinges.end(), std::greater<double>());
     double rest = 0.0;
-    for (size_t k = kObstacleRowsPerPoint - 1; k < hinges.size(); ++k) rest += hinges[k] * hinges[k];
+    for (size_t k = kObstacleRowsPerPoint - 1; k < hinges.size(); ++k)
+      rest += hinges[k] * hinges[k];
     for (int k = 0; k + 1 < kObstacleRowsPerPoint; ++k) {
       EXPECT_NEAR(rows[k], hinges[k], 1e-7 * (1.0 + hinges[k]));
     }
@@ -384,8 +388,8 @@ TEST_F(ObstacleFactorTest, InterpolatedJacobianChainsThroughBothStates) {
   Eigen::VectorXd middle(6);
   const HermiteWeights w = ComputeHermiteWeights(0.5 * dt, dt);
   for (int j = 0; j < 6; ++j) {
-    middle[j] = w.lambda(0, 0) * q0[j] + w.lambda(0, 1) * v0[j] + w.psi(0, 0) * q1[j] +
-                w.psi(0, 1) * v1[j];
+    middle[j] =
+        w.lambda(0, 0) * q0[j] + w.lambda(0, 1) * v0[j] + w.psi(0, 0) * q1[j] + w.psi(0, 1) * v1[j];
   }
   auto cache = std::make_shared<KinematicsCache>(robot_);
   std::vector<int> slots;
@@ -412,7 +416,8 @@ class SelfCollisionFactorTest : public ::testing::Test {
   }
   // The scene whose wrist sphere is `gap` from the upper-arm capsule at q (radius 0.075).
   std::shared_ptr<const CollisionScene> SceneWithGap(const Eigen::VectorXd& q, double gap) {
-    const int upper_arm = robot_->LinkIndex("upper_arm_link"), wrist = robot_->LinkIndex("wrist_3_link");
+    const int upper_arm = robot_->LinkIndex("upper_arm_link"),
+              wrist = robot_->LinkIndex("wrist_3_link");
     Eigen::Isometry3d along = Eigen::Isometry3d::Identity();
     along.translation() << -0.306, 0, 0;
     along.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
@@ -423,7 +428,8 @@ class SelfCollisionFactorTest : public ::testing::Test {
     const RobotBody probe("probe", wrist, Eigen::Isometry3d::Identity(), Shape::Sphere(0.0));
     const double core = ComputeBodyDistance(probe.geometry, BodyPose(*robot_, data, probe),
                                             arm.geometry, BodyPose(*robot_, data, arm), &unused)
-                            .distance + 0.075;
+                            .distance +
+                        0.075;
     auto scene = std::make_shared<CollisionScene>();
     scene->bodies = {arm, RobotBody("wrist", wrist, Eigen::Isometry3d::Identity(),
                                     Shape::Sphere(core - 0.075 - gap))};

@@ -117,9 +117,7 @@ Vector3d RotationDifference(const Matrix3d& after, const Matrix3d& before) {
 
 class JacobianTest : public ::testing::TestWithParam<std::string> {
  protected:
-  RobotModel Model() const {
-    return test::LoadRobot(GetParam());
-  }
+  RobotModel Model() const { return test::LoadRobot(GetParam()); }
 };
 
 TEST_P(JacobianTest, JacobianMatchesFiniteDifferencesOfFk) {
@@ -137,7 +135,8 @@ TEST_P(JacobianTest, JacobianMatchesFiniteDifferencesOfFk) {
       ComputeForwardKinematics(model, qp, &plus);
       ComputeForwardKinematics(model, qm, &minus);
       const Vector3d v = (plus.tip_pose.translation() - minus.tip_pose.translation()) / (2 * h);
-      const Vector3d w = RotationDifference(plus.tip_pose.linear(), minus.tip_pose.linear()) / (2 * h);
+      const Vector3d w =
+          RotationDifference(plus.tip_pose.linear(), minus.tip_pose.linear()) / (2 * h);
       EXPECT_LT((data.jacobian.col(j).head<3>() - v).norm(), 1e-8) << "joint " << j;
       EXPECT_LT((data.jacobian.col(j).tail<3>() - w).norm(), 1e-8) << "joint " << j;
     }

@@ -142,8 +142,8 @@ TEST(GradientNearSingularityTest, AccurateAcrossTheInverseToSvdSwitch) {
     const VectorXd analytic = GradientAt(ur10, q, ManipulabilityRows::kAll, &m);
     KinematicsData data(ur10);
     ComputeForwardKinematics(ur10, q, &data);
-    EXPECT_NEAR(m, ComputeSingularValues(data.jacobian, ManipulabilityRows::kAll).prod(),
-                1e-9 * m) << "offset " << offset;
+    EXPECT_NEAR(m, ComputeSingularValues(data.jacobian, ManipulabilityRows::kAll).prod(), 1e-9 * m)
+        << "offset " << offset;
     const VectorXd numeric = CentralDifference(ur10, q, ManipulabilityRows::kAll, offset * 1e-4);
     EXPECT_LT((analytic - numeric).norm(), 1e-5 * numeric.norm()) << "offset " << offset;
   }

@@ -17,7 +17,8 @@ TEST(NoAllocationTest, FullGradientEvaluation) {
     const RobotModel model = test::LoadRobot(stem);
     KinematicsData data(model);
     std::mt19937 rng(7);
-    // Near-singular points take the SVD path, ordinary ones the inverse or Cholesky path: cover both.
+    // Near-singular points take the SVD path, ordinary ones the inverse or Cholesky path: cover
+    // both.
     std::vector<Eigen::VectorXd> configurations;
     for (int i = 0; i < 10; ++i) configurations.push_back(test::RandomConfiguration(model, &rng));
     configurations.push_back(Eigen::VectorXd::Zero(model.num_joints()));

@@ -27,9 +27,10 @@ std::vector<Obstacle> Clutter(int count, std::mt19937* rng) {
   std::vector<Obstacle> obstacles;
   for (int i = 0; i < count; ++i) {
     const Eigen::Vector3d p(coordinate(*rng), coordinate(*rng), coordinate(*rng));
-    const Shape shape = i % 3 == 0   ? Shape::Sphere(size(*rng))
-                        : i % 3 == 1 ? Shape::Box(Eigen::Vector3d(size(*rng), size(*rng), size(*rng)))
-                                     : Shape::Capsule(size(*rng), 2 * size(*rng));
+    const Shape shape = i % 3 == 0 ? Shape::Sphere(size(*rng))
+                        : i % 3 == 1
+                            ? Shape::Box(Eigen::Vector3d(size(*rng), size(*rng), size(*rng)))
+                            : Shape::Capsule(size(*rng), 2 * size(*rng));
     obstacles.emplace_back("o" + std::to_string(i), shape, At(p));
   }
   return obstacles;
@@ -54,8 +55,8 @@ TEST(ObstacleTreeTest, FindsEveryObstacleWithinRangeAndSkipsFarOnes) {
     });
     visited += static_cast<long>(found.size());
     for (size_t o = 0; o < obstacles.size(); ++o) {
-      const double gap = (centre - obstacles[o].pose.translation()).norm() - radius -
-                         obstacles[o].bounding_radius;
+      const double gap =
+          (centre - obstacles[o].pose.translation()).norm() - radius - obstacles[o].bounding_radius;
       if (gap <= cutoff) {
         EXPECT_TRUE(found.count(static_cast<int>(o))) << trial << " " << o;
       }

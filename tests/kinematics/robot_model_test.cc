@@ -14,8 +14,8 @@
 namespace manipopt {
 namespace {
 
-using ::testing::HasSubstr;
 using test::LoadRobot;
+using ::testing::HasSubstr;
 
 TEST(RobotModelTest, BundledRobotsHaveDocumentedChains) {
   const RobotModel ur10 = LoadRobot("ur10");
@@ -154,10 +154,11 @@ TEST(RobotModelErrorTest, NoMovingJoint) {
 }
 
 TEST(RobotModelErrorTest, UnsupportedJointsNameTheJointAndLine) {
-  const std::string mimic = Robot(
-      kTwoLinks + RevoluteJoint("j_mimic", "a", "b",
-                                "    <limit lower=\"-1\" upper=\"1\" velocity=\"1\" effort=\"1\"/>\n"
-                                "    <mimic joint=\"j_mimic\"/>\n"));
+  const std::string mimic =
+      Robot(kTwoLinks +
+            RevoluteJoint("j_mimic", "a", "b",
+                          "    <limit lower=\"-1\" upper=\"1\" velocity=\"1\" effort=\"1\"/>\n"
+                          "    <mimic joint=\"j_mimic\"/>\n"));
   // The joint element starts on line 5 (after the XML header, robot and two links).
   ExpectUrdfError(mimic, {"robot.urdf:5", "j_mimic", "mimic"});
   const std::string floating = Robot(kTwoLinks +
@@ -171,19 +172,27 @@ TEST(RobotModelErrorTest, UnsupportedJointsNameTheJointAndLine) {
 }
 
 TEST(RobotModelErrorTest, BadLimitsAndAxes) {
-  ExpectUrdfError(Robot(kTwoLinks + RevoluteJoint("j", "a", "b", "    <limit lower=\"1\" upper=\"-1\" velocity=\"1\" effort=\"1\"/>\n")),
-                  {"j", "lower <= upper"});
-  ExpectUrdfError(Robot(kTwoLinks + RevoluteJoint("j", "a", "b", "    <limit lower=\"-1\" upper=\"1\" velocity=\"0\" effort=\"1\"/>\n")),
-                  {"j", "velocity"});
-  const std::string zero_axis = Robot(
-      kTwoLinks + "  <joint name=\"j\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/>"
-                  "<axis xyz=\"0 0 0\"/><limit lower=\"-1\" upper=\"1\" velocity=\"1\" "
-                  "effort=\"1\"/></joint>\n");
+  ExpectUrdfError(
+      Robot(kTwoLinks +
+            RevoluteJoint("j", "a", "b",
+                          "    <limit lower=\"1\" upper=\"-1\" velocity=\"1\" effort=\"1\"/>\n")),
+      {"j", "lower <= upper"});
+  ExpectUrdfError(
+      Robot(kTwoLinks +
+            RevoluteJoint("j", "a", "b",
+                          "    <limit lower=\"-1\" upper=\"1\" velocity=\"0\" effort=\"1\"/>\n")),
+      {"j", "velocity"});
+  const std::string zero_axis =
+      Robot(kTwoLinks +
+            "  <joint name=\"j\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/>"
+            "<axis xyz=\"0 0 0\"/><limit lower=\"-1\" upper=\"1\" velocity=\"1\" "
+            "effort=\"1\"/></joint>\n");
   ExpectUrdfError(zero_axis, {"j", "axis"});
-  const std::string nan_origin = Robot(
-      kTwoLinks + "  <joint name=\"j\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/>"
-                  "<origin xyz=\"nan 0 0\"/><axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\" "
-                  "velocity=\"1\" effort=\"1\"/></joint>\n");
+  const std::string nan_origin =
+      Robot(kTwoLinks +
+            "  <joint name=\"j\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/>"
+            "<origin xyz=\"nan 0 0\"/><axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\" "
+            "velocity=\"1\" effort=\"1\"/></joint>\n");
   try {
     RobotModel::FromUrdfString(nan_origin, "", "", "robot.urdf");
     FAIL() << "a NaN origin was accepted";
@@ -193,9 +202,9 @@ TEST(RobotModelErrorTest, BadLimitsAndAxes) {
 }
 
 TEST(RobotModelErrorTest, ContinuousJointsNeedNoLimits) {
-  const std::string xml = Robot(
-      kTwoLinks + "  <joint name=\"spin\" type=\"continuous\"><parent link=\"a\"/>"
-                  "<child link=\"b\"/><axis xyz=\"0 0 1\"/></joint>\n");
+  const std::string xml = Robot(kTwoLinks +
+                                "  <joint name=\"spin\" type=\"continuous\"><parent link=\"a\"/>"
+                                "<child link=\"b\"/><axis xyz=\"0 0 1\"/></joint>\n");
   const RobotModel model = RobotModel::FromUrdfString(xml);
   EXPECT_FALSE(model.joints()[0].has_position_limits());
   EXPECT_TRUE(std::isinf(model.joints()[0].max_velocity));

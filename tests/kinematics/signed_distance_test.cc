@@ -65,9 +65,9 @@ TEST(SignedDistanceTest, SphereBoxInAndOut) {
   const double r = 0.1;
   // Above the face, near an edge, near a corner, and penetrating the face (centre outside and
   // inside the box).
-  for (const Vector3d& c : {Vector3d(0.1, 0.0, 0.5), Vector3d(0.5, 0.0, 0.3),
-                            Vector3d(0.45, 0.35, 0.25), Vector3d(0.0, 0.1, 0.25),
-                            Vector3d(0.0, 0.1, 0.15)}) {
+  for (const Vector3d& c :
+       {Vector3d(0.1, 0.0, 0.5), Vector3d(0.5, 0.0, 0.3), Vector3d(0.45, 0.35, 0.25),
+        Vector3d(0.0, 0.1, 0.25), Vector3d(0.0, 0.1, 0.15)}) {
     const double expected = PointToBox(c, half) - r;
     EXPECT_NEAR(Distance(Shape::Sphere(r), At(c), box, At(Vector3d::Zero())), expected, 1e-6)
         << c.transpose();
@@ -80,7 +80,8 @@ TEST(SignedDistanceTest, CapsuleBoxInAndOut) {
   const Shape capsule = Shape::Capsule(r, 0.6);
   // Lying flat above the top: its lowest line is at height z − r.
   for (double z : {0.5, 0.16, 0.12, 0.08}) {
-    const Isometry3d pose = At(Vector3d(0.1, 0.0, z), Eigen::AngleAxisd(M_PI / 2, Vector3d::UnitY()));
+    const Isometry3d pose =
+        At(Vector3d(0.1, 0.0, z), Eigen::AngleAxisd(M_PI / 2, Vector3d::UnitY()));
     EXPECT_NEAR(Distance(capsule, pose, box, At(Vector3d::Zero())), z - 0.1 - r, 1e-6) << z;
   }
   // Tilted: the lower end point is the closest.
@@ -99,10 +100,12 @@ TEST(SignedDistanceTest, CapsuleCapsuleInAndOut) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   int penetrating = 0;
   for (int trial = 0; trial < 30; ++trial) {
-    const Isometry3d pa = At(Vector3d(u(rng), u(rng), u(rng)) * 0.3,
-                             Eigen::AngleAxisd(3 * u(rng), Vector3d(u(rng), u(rng), u(rng)).normalized()));
-    const Isometry3d pb = At(Vector3d::Zero(),
-                             Eigen::AngleAxisd(3 * u(rng), Vector3d(u(rng), u(rng), u(rng)).normalized()));
+    const Isometry3d pa =
+        At(Vector3d(u(rng), u(rng), u(rng)) * 0.3,
+           Eigen::AngleAxisd(3 * u(rng), Vector3d(u(rng), u(rng), u(rng)).normalized()));
+    const Isometry3d pb =
+        At(Vector3d::Zero(),
+           Eigen::AngleAxisd(3 * u(rng), Vector3d(u(rng), u(rng), u(rng)).normalized()));
     const double axes = SegmentToSegment(pa * Vector3d(0, 0, -0.25), pa * Vector3d(0, 0, 0.25),
                                          pb * Vector3d(0, 0, -0.35), pb * Vector3d(0, 0, 0.35));
     const double expected = axes - ra - rb;
@@ -126,11 +129,12 @@ void ExpectDirectionMatchesFiniteDifferences(const Shape& a, const Isometry3d& p
     plus.translation()[k] += h;
     minus.translation()[k] -= h;
     numeric[k] = (ComputeSignedDistance(body, plus, obstacle, pb).distance -
-                  ComputeSignedDistance(body, minus, obstacle, pb).distance) / (2 * h);
+                  ComputeSignedDistance(body, minus, obstacle, pb).distance) /
+                 (2 * h);
   }
   EXPECT_NEAR((d.direction - numeric).norm(), 0.0, 1e-5)
-      << ToString(a.kind) << "–" << ToString(b.kind) << " d = " << d.distance
-      << " analytic " << d.direction.transpose() << " numeric " << numeric.transpose();
+      << ToString(a.kind) << "–" << ToString(b.kind) << " d = " << d.distance << " analytic "
+      << d.direction.transpose() << " numeric " << numeric.transpose();
 }
 
 TEST(SignedDistanceTest, DirectionMatchesFiniteDifferencesInAndOut) {
@@ -157,7 +161,8 @@ TEST(SignedDistanceTest, DeepPenetrationIsExactAndNeverAborts) {
                                 Shape::Capsule(0.2, 0.5), Shape::Sphere(0.3)}) {
     for (int trial = 0; trial < 50; ++trial) {
       const Vector3d c = 0.1 * Vector3d(u(rng), u(rng), u(rng));  // inside every obstacle
-      const Isometry3d pose = At(c, Eigen::AngleAxisd(3 * u(rng), Vector3d(u(rng), u(rng), 1).normalized()));
+      const Isometry3d pose =
+          At(c, Eigen::AngleAxisd(3 * u(rng), Vector3d(u(rng), u(rng), 1).normalized()));
       double oracle = INFINITY;
       Vector3d unused;
       for (int i = 0; i <= 2000; ++i) {
@@ -192,9 +197,11 @@ TEST(PointSignedDistanceTest, GradientMatchesFiniteDifferencesInsideAndOutside) 
         Vector3d e = Vector3d::Zero();
         e[k] = 1e-7;
         numeric[k] = (PointSignedDistance(shape, p + e, &unused) -
-                      PointSignedDistance(shape, p - e, &unused)) / 2e-7;
+                      PointSignedDistance(shape, p - e, &unused)) /
+                     2e-7;
       }
-      EXPECT_NEAR((gradient - numeric).norm(), 0.0, 1e-5) << ToString(shape.kind) << " at " << p.transpose();
+      EXPECT_NEAR((gradient - numeric).norm(), 0.0, 1e-5)
+          << ToString(shape.kind) << " at " << p.transpose();
     }
     EXPECT_GT(inside, 3) << ToString(shape.kind);
   }
@@ -211,10 +218,18 @@ TEST(SignedDistanceTest, ExtremeAndDegenerateInputsGiveFiniteResults) {
     const Shape body = trial % 2 ? Shape::Sphere(size()) : Shape::Capsule(size(), size());
     Shape obstacle;
     switch (trial % 4) {
-      case 0: obstacle = Shape::Box(Vector3d(size(), size(), size())); break;
-      case 1: obstacle = Shape::Cylinder(size(), size()); break;
-      case 2: obstacle = Shape::Capsule(size(), size()); break;
-      default: obstacle = Shape::Sphere(size()); break;
+      case 0:
+        obstacle = Shape::Box(Vector3d(size(), size(), size()));
+        break;
+      case 1:
+        obstacle = Shape::Cylinder(size(), size());
+        break;
+      case 2:
+        obstacle = Shape::Capsule(size(), size());
+        break;
+      default:
+        obstacle = Shape::Sphere(size());
+        break;
     }
     const double scale = trial % 3 == 0 ? 0.0 : size();  // coincident origins a third of the time
     const Isometry3d pa = At(scale * Vector3d(u(rng), u(rng), u(rng)),
@@ -242,12 +257,12 @@ TEST(DistanceLowerBoundTest, NeverAboveTheDistanceAndExactWhereItShouldBe) {
     const RobotBody robot_body("body", 0, Isometry3d::Identity(), body);
     for (const Shape& shape : {Shape::Box(Vector3d(0.8, 0.6, 0.4)), Shape::Cylinder(0.2, 0.6),
                                Shape::Capsule(0.1, 0.5), Shape::Sphere(0.25)}) {
-      const Obstacle obstacle("o", shape, At(Vector3d(0.1, -0.2, 0.05),
-                                             Eigen::AngleAxisd(0.3, Vector3d::UnitX())));
+      const Obstacle obstacle(
+          "o", shape, At(Vector3d(0.1, -0.2, 0.05), Eigen::AngleAxisd(0.3, Vector3d::UnitX())));
       for (int k = 0; k < 400; ++k) {  // clear, near and penetrating poses
-        const Isometry3d pose =
-            At(Vector3d(position(rng), position(rng), position(rng)),
-               Eigen::AngleAxisd(angle(rng), Vector3d(position(rng), position(rng), 1).normalized()));
+        const Isometry3d pose = At(
+            Vector3d(position(rng), position(rng), position(rng)),
+            Eigen::AngleAxisd(angle(rng), Vector3d(position(rng), position(rng), 1).normalized()));
         const double exact =
             ComputeSignedDistance(robot_body.geometry, pose, obstacle.geometry, obstacle.pose)
                 .distance;
@@ -272,8 +287,8 @@ TEST(DistanceLowerBoundTest, NeverAboveTheDistanceAndExactWhereItShouldBe) {
 }
 
 TEST(ShapeTest, NamesRoundTripAndBoundingRadiusCoversTheShape) {
-  for (Shape::Kind k : {Shape::Kind::kSphere, Shape::Kind::kBox, Shape::Kind::kCylinder,
-                        Shape::Kind::kCapsule}) {
+  for (Shape::Kind k :
+       {Shape::Kind::kSphere, Shape::Kind::kBox, Shape::Kind::kCylinder, Shape::Kind::kCapsule}) {
     Shape::Kind parsed;
     ASSERT_TRUE(ParseShapeKind(ToString(k), &parsed));
     EXPECT_EQ(parsed, k);

@@ -12,8 +12,9 @@ namespace manipopt {
 namespace {
 
 // The best feasible KKT point over every assignment of free / at-lower / at-upper (3ⁿ of them).
-double BruteForceMinimum(const Eigen::MatrixXd& H, const Eigen::VectorXd& g, const Eigen::MatrixXd& A,
-                         const Eigen::VectorXd& b, const Eigen::VectorXd& l, const Eigen::VectorXd& u) {
+double BruteForceMinimum(const Eigen::MatrixXd& H, const Eigen::VectorXd& g,
+                         const Eigen::MatrixXd& A, const Eigen::VectorXd& b,
+                         const Eigen::VectorXd& l, const Eigen::VectorXd& u) {
   const int n = static_cast<int>(g.size()), m = static_cast<int>(A.rows());
   int combinations = 1;
   for (int i = 0; i < n; ++i) combinations *= 3;
@@ -22,8 +23,10 @@ double BruteForceMinimum(const Eigen::MatrixXd& H, const Eigen::VectorXd& g, con
     Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
     std::vector<int> free;
     for (int i = 0, c = code; i < n; ++i, c /= 3) {
-      if (c % 3 == 0) free.push_back(i);
-      else x[i] = c % 3 == 1 ? l[i] : u[i];
+      if (c % 3 == 0)
+        free.push_back(i);
+      else
+        x[i] = c % 3 == 1 ? l[i] : u[i];
     }
     const int f = static_cast<int>(free.size());
     Eigen::MatrixXd kkt = Eigen::MatrixXd::Zero(f + m, f + m);
@@ -83,8 +86,10 @@ TEST(ActiveSetQpTest, RefusesAnInfeasibleStart) {
   const Eigen::MatrixXd A = Eigen::MatrixXd::Ones(1, 2);
   const Eigen::VectorXd b = Eigen::VectorXd::Constant(1, 1.0);
   const Eigen::VectorXd lower = -Eigen::VectorXd::Ones(2), upper = Eigen::VectorXd::Ones(2);
-  EXPECT_FALSE(SolveBoundedQp(H, g, A, b, lower, upper, Eigen::VectorXd::Zero(2)).solved);  // Ax ≠ b
-  EXPECT_FALSE(SolveBoundedQp(H, g, A, b, lower, upper, Eigen::Vector2d(2.0, -1.0)).solved);  // out of bounds
+  EXPECT_FALSE(
+      SolveBoundedQp(H, g, A, b, lower, upper, Eigen::VectorXd::Zero(2)).solved);  // Ax ≠ b
+  EXPECT_FALSE(SolveBoundedQp(H, g, A, b, lower, upper, Eigen::Vector2d(2.0, -1.0))
+                   .solved);  // out of bounds
   const QpResult ok = SolveBoundedQp(H, g, A, b, lower, upper, Eigen::Vector2d(1.0, 0.0));
   ASSERT_TRUE(ok.solved);
   EXPECT_NEAR(ok.x[0], 0.5, 1e-12);  // the projection of 0 onto x₁ + x₂ = 1

@@ -47,7 +47,8 @@ TEST(ChiaveriniDlsTest, ReachesTargetsWithinTheSpeedLimitFromOrdinaryAndSingular
   singular << 0.3, -1.2, 0.0, -1.9, -1.5707963, 0.4;  // elbow straight
   const DlsOptions options;
   for (const Eigen::VectorXd& start : {ordinary, singular}) {
-    const ControllerRun run = RunChiaveriniDls(ur10, start, Eigen::Vector3d(0.5, 0.6, 0.4), v_max, options);
+    const ControllerRun run =
+        RunChiaveriniDls(ur10, start, Eigen::Vector3d(0.5, 0.6, 0.4), v_max, options);
     EXPECT_TRUE(run.reached) << "tip error " << run.tip_error;
     EXPECT_EQ(run.positions.size(), run.velocities.size());
     for (const Eigen::VectorXd& v : run.velocities) {
@@ -56,13 +57,15 @@ TEST(ChiaveriniDlsTest, ReachesTargetsWithinTheSpeedLimitFromOrdinaryAndSingular
     }
     for (const Eigen::VectorXd& q : run.positions) ASSERT_TRUE(ur10.WithinLimits(q));
     // Deterministic.
-    const ControllerRun again = RunChiaveriniDls(ur10, start, Eigen::Vector3d(0.5, 0.6, 0.4), v_max, options);
+    const ControllerRun again =
+        RunChiaveriniDls(ur10, start, Eigen::Vector3d(0.5, 0.6, 0.4), v_max, options);
     EXPECT_EQ(again.positions.back(), run.positions.back());
   }
   // An unreachable target uses up the budget and says so.
   DlsOptions short_budget = options;
   short_budget.loop.max_steps = 50;
-  const ControllerRun far = RunChiaveriniDls(ur10, ordinary, Eigen::Vector3d(3, 0, 0.5), v_max, short_budget);
+  const ControllerRun far =
+      RunChiaveriniDls(ur10, ordinary, Eigen::Vector3d(3, 0, 0.5), v_max, short_budget);
   EXPECT_FALSE(far.reached);
   EXPECT_EQ(far.positions.size(), 51u);
 }

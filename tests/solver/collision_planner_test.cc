@@ -70,8 +70,8 @@ TEST(CollisionPlannerTest, Fig4FromHandMadePathIsCollisionFreeAndLeavesTheSingul
 
 TEST(CollisionPlannerTest, ACollidingResultFailsTheCollisionRequirement) {
   // Without obstacle factors and from the straight line, the forearm sweeps through the table.
-  const PlanResult result = Solve("fig4_table_obstacle", {"initialization=straight_line",
-                                                          "collision.covariance=1e15"});
+  const PlanResult result =
+      Solve("fig4_table_obstacle", {"initialization=straight_line", "collision.covariance=1e15"});
   const Requirement* q = Find(result.report, "collision_free");
   ASSERT_NE(q, nullptr);
   EXPECT_FALSE(q->met);
@@ -83,8 +83,8 @@ TEST(CollisionPlannerTest, ACollidingResultFailsTheCollisionRequirement) {
 TEST(CollisionPlannerTest, DenseCheckFindsAThinObstacleBetweenOutputSamples) {
   // A straight line whose forearm crosses the 5 cm table top: with output samples 1 s apart the
   // crossing falls between them, and only the step-bounded refinement sees it.
-  const LoadedProblem loaded = LoadProblem(Scenario("fig4_table_obstacle"),
-                                           {"initialization=straight_line"});
+  const LoadedProblem loaded =
+      LoadProblem(Scenario("fig4_table_obstacle"), {"initialization=straight_line"});
   const Trajectory line = InitialTrajectory(loaded.spec);
   const CollisionScene scene = MakeCollisionScene(loaded.spec, *loaded.robot);
   std::vector<double> coarse;

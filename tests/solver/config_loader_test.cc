@@ -56,12 +56,14 @@ TEST(ConfigLoaderTest, BundledScenarioLoads) {
 
 TEST(ConfigLoaderTest, DefaultsApplyAndKeysParse) {
   const LoadedProblem p = Load(Minimal(
-      "trajectory: {duration: 5, support_states: 6, interpolated_per_interval: 2, qc: [1, 2, 3, 4, 5, 6]}\n"
+      "trajectory: {duration: 5, support_states: 6, interpolated_per_interval: 2, qc: [1, 2, 3, 4, "
+      "5, 6]}\n"
       "manipulability: {rows: translational, m_max: 0.5, c: 0.1, interpolated: false}\n"
       "state_priors:\n  - {index: 3, mean: initial, covariance: 1e-2}\n"
       "limits: {max_velocity: 1.0, margin: 0.01}\n"
       "initialization: {method: waypoints, waypoints: [[0.5, -1.2, 0.5, -1.5, -1.57, 0.4]]}\n"
-      "solver: {linear_solver: sparse_normal_cholesky, max_iterations: 20, initial_trust_region_radius: 0.5}\n"
+      "solver: {linear_solver: sparse_normal_cholesky, max_iterations: 20, "
+      "initial_trust_region_radius: 0.5}\n"
       "output: {dt: 0.05}\n"));
   EXPECT_EQ(p.spec.trajectory.support_states, 6);
   EXPECT_DOUBLE_EQ(p.spec.trajectory.qc(2, 2), 3.0);
@@ -78,56 +80,78 @@ TEST(ConfigLoaderTest, DefaultsApplyAndKeysParse) {
 }
 
 TEST(ConfigLoaderTest, ErrorsNameFileKeyAndLine) {
-  ExpectError(Minimal("trajectory:\n  duraton: 3\n"), {"test.yaml:8", "trajectory.duraton", "unknown key"});
+  ExpectError(Minimal("trajectory:\n  duraton: 3\n"),
+              {"test.yaml:8", "trajectory.duraton", "unknown key"});
   ExpectError(Minimal("colour: red\n"), {"test.yaml:7", "colour", "unknown key"});
-  ExpectError(Minimal("trajectory:\n  duration: fast\n"), {"test.yaml:8", "trajectory.duration", "must be a number"});
-  ExpectError(Minimal("trajectory:\n  duration: -1\n"), {"test.yaml:8", "trajectory.duration", "from 0.001 to 1e+06"});
+  ExpectError(Minimal("trajectory:\n  duration: fast\n"),
+              {"test.yaml:8", "trajectory.duration", "must be a number"});
+  ExpectError(Minimal("trajectory:\n  duration: -1\n"),
+              {"test.yaml:8", "trajectory.duration", "from 0.001 to 1e+06"});
   ExpectError(Minimal("trajectory:\n  duration: .inf\n"), {"trajectory.duration", "finite"});
-  ExpectError(Minimal("trajectory:\n  support_states: 2.5\n"), {"trajectory.support_states", "integer"});
-  ExpectError(Minimal("trajectory:\n  support_states: 1\n"), {"trajectory.support_states", "from 2"});
-  ExpectError(Minimal("manipulability:\n  rows: diagonal\n"), {"test.yaml:8", "manipulability.rows"});
+  ExpectError(Minimal("trajectory:\n  support_states: 2.5\n"),
+              {"trajectory.support_states", "integer"});
+  ExpectError(Minimal("trajectory:\n  support_states: 1\n"),
+              {"trajectory.support_states", "from 2"});
+  ExpectError(Minimal("manipulability:\n  rows: diagonal\n"),
+              {"test.yaml:8", "manipulability.rows"});
   ExpectError(Minimal("manipulability:\n  c: 0\n"), {"manipulability.c", "from 1e-12"});
-  ExpectError(Minimal("manipulability:\n  covariance: 1e-300\n"), {"manipulability.covariance", "from 1e-15"});
+  ExpectError(Minimal("manipulability:\n  covariance: 1e-300\n"),
+              {"manipulability.covariance", "from 1e-15"});
   ExpectError(Minimal("trajectory:\n  qc: 1e300\n"), {"trajectory.qc", "to 1e+12"});
   ExpectError(Minimal("trajectory:\n  support_states: 10000\n  interpolated_per_interval: 1000\n"),
               {"trajectory.interpolated_per_interval", "100000 evaluation points"});
   ExpectError(Minimal("output:\n  dt: 1e-9\n"), {"output.dt", "200000 samples"});
-  ExpectError(Minimal("manipulability:\n  interpolated: maybe\n"), {"manipulability.interpolated", "true or false"});
-  ExpectError(Minimal("state_priors:\n  - {index: 11, covariance: 1e-3}\n"), {"test.yaml:8", "state_priors.0.index"});
-  ExpectError(Minimal("state_priors:\n  - {covariance: 1e-3}\n"), {"state_priors.0.index", "required"});
-  ExpectError(Minimal("end_effector:\n  position: [1, 2]\n"), {"test.yaml:8", "end_effector.position", "3 values"});
-  ExpectError(Minimal("end_effector:\n  position: [0.3, 0.7, 0.75]\n"), {"end_effector.index", "fixed"});
-  ExpectError(Minimal("limits:\n  velocity_margin: 5\n"), {"limits.velocity_margin", "speed limit"});
-  ExpectError(Minimal("initialization: teleport\n"), {"test.yaml:7", "initialization", "straight_line, waypoints or planner"});
+  ExpectError(Minimal("manipulability:\n  interpolated: maybe\n"),
+              {"manipulability.interpolated", "true or false"});
+  ExpectError(Minimal("state_priors:\n  - {index: 11, covariance: 1e-3}\n"),
+              {"test.yaml:8", "state_priors.0.index"});
+  ExpectError(Minimal("state_priors:\n  - {covariance: 1e-3}\n"),
+              {"state_priors.0.index", "required"});
+  ExpectError(Minimal("end_effector:\n  position: [1, 2]\n"),
+              {"test.yaml:8", "end_effector.position", "3 values"});
+  ExpectError(Minimal("end_effector:\n  position: [0.3, 0.7, 0.75]\n"),
+              {"end_effector.index", "fixed"});
+  ExpectError(Minimal("limits:\n  velocity_margin: 5\n"),
+              {"limits.velocity_margin", "speed limit"});
+  ExpectError(Minimal("initialization: teleport\n"),
+              {"test.yaml:7", "initialization", "straight_line, waypoints or planner"});
   ExpectError(Minimal("initialization: waypoints\n"), {"initialization.waypoints", "at least one"});
   ExpectError(Minimal("solver:\n  linear_solver: magic\n"), {"solver.linear_solver"});
   ExpectError(Minimal("solver:\n  initial_trust_region_radius: 0\n"),
               {"test.yaml:8", "solver.initial_trust_region_radius", "from 1e-06"});
-  ExpectError(Minimal("limits:\n  max_velocity: [1, 2]\n"), {"test.yaml:8", "limits.max_velocity", "needs 6 values"});
+  ExpectError(Minimal("limits:\n  max_velocity: [1, 2]\n"),
+              {"test.yaml:8", "limits.max_velocity", "needs 6 values"});
   ExpectError(Minimal("trajectory:\n  qc: [[1, 0], [0, 1]]\n"), {"trajectory.qc", "6×6"});
-  ExpectError(Minimal("trajectory:\n  qc: [[1, 2, 0, 0, 0, 0], [2, 1, 0, 0, 0, 0], [0, 0, 1, 0, 0, 0], [0, 0, 0, 1, 0, 0], [0, 0, 0, 0, 1, 0], [0, 0, 0, 0, 0, 1]]\n"),
+  ExpectError(Minimal("trajectory:\n  qc: [[1, 2, 0, 0, 0, 0], [2, 1, 0, 0, 0, 0], [0, 0, 1, 0, 0, "
+                      "0], [0, 0, 0, 1, 0, 0], [0, 0, 0, 0, 1, 0], [0, 0, 0, 0, 0, 1]]\n"),
               {"trajectory.qc", "positive definite"});
 }
 
 TEST(ConfigLoaderTest, ObstaclesCollisionAndPlannerKeysParse) {
-  const LoadedProblem p = Load(Minimal(
-      "obstacles:\n"
-      "  - {name: top, shape: box, size: [1, 2, 0.1], position: [1, 0, 0.5], rpy: [0, 0, 1.5707963]}\n"
-      "  - {shape: capsule, radius: 0.1, length: 0.4, quaternion: [0, 0, 0, 2]}\n"
-      "collision:\n"
-      "  epsilon: 0.1\n"
-      "  covariance: 1e-4\n"
-      "  interpolated: false\n"
-      "  bodies:\n"
-      "    - {link: forearm_link, shape: capsule, radius: 0.06, length: 0.5, position: [-0.3, 0, 0], rpy: [0, 1.5707963, 0]}\n"
-      "initialization: {method: planner, planner: {seed: 4, max_iterations: 500, clearance: 0.01}}\n"
-      "requirements: {min_clearance: 0.01}\n"));
+  const LoadedProblem p =
+      Load(Minimal("obstacles:\n"
+                   "  - {name: top, shape: box, size: [1, 2, 0.1], position: [1, 0, 0.5], rpy: [0, "
+                   "0, 1.5707963]}\n"
+                   "  - {shape: capsule, radius: 0.1, length: 0.4, quaternion: [0, 0, 0, 2]}\n"
+                   "collision:\n"
+                   "  epsilon: 0.1\n"
+                   "  covariance: 1e-4\n"
+                   "  interpolated: false\n"
+                   "  bodies:\n"
+                   "    - {link: forearm_link, shape: capsule, radius: 0.06, length: 0.5, "
+                   "position: [-0.3, 0, 0], rpy: [0, 1.5707963, 0]}\n"
+                   "initialization: {method: planner, planner: {seed: 4, max_iterations: 500, "
+                   "clearance: 0.01}}\n"
+                   "requirements: {min_clearance: 0.01}\n"));
   ASSERT_EQ(p.spec.obstacles.size(), 2u);
   EXPECT_EQ(p.spec.obstacles[0].name, "top");
   EXPECT_EQ(p.spec.obstacles[1].name, "obstacle_1");  // the default name
   EXPECT_EQ(p.spec.obstacles[0].shape.kind, Shape::Kind::kBox);
   // rpy is URDF's: yaw π/2 turns x onto y.
-  EXPECT_NEAR((p.spec.obstacles[0].pose.linear() * Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitY()).norm(), 0.0, 1e-7);
+  EXPECT_NEAR(
+      (p.spec.obstacles[0].pose.linear() * Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitY())
+          .norm(),
+      0.0, 1e-7);
   EXPECT_TRUE(p.spec.obstacles[1].pose.linear().isIdentity(1e-12));  // normalised quaternion
   EXPECT_DOUBLE_EQ(p.spec.collision.epsilon, 0.1);
   EXPECT_FALSE(p.spec.collision.interpolated);
@@ -144,23 +168,35 @@ TEST(ConfigLoaderTest, ObstaclesCollisionAndPlannerKeysParse) {
 }
 
 TEST(ConfigLoaderTest, ObstacleAndCollisionErrorsNameTheKey) {
-  ExpectError(Minimal("obstacles:\n  - {shape: cone, radius: 1}\n"), {"test.yaml:8", "obstacles.0.shape", "sphere, box"});
-  ExpectError(Minimal("obstacles:\n  - {shape: sphere}\n"), {"obstacles.0.radius", "required for a sphere"});
-  ExpectError(Minimal("obstacles:\n  - {shape: sphere, radius: 1, size: [1, 1, 1]}\n"), {"obstacles.0.size", "does not apply"});
-  ExpectError(Minimal("obstacles:\n  - {shape: box, size: [1, 1]}\n"), {"obstacles.0.size", "3 side lengths"});
-  ExpectError(Minimal("obstacles:\n  - {shape: box, size: [1, 0, 1]}\n"), {"obstacles.0.size", "from 1e-06"});
-  ExpectError(Minimal("obstacles:\n  - {shape: sphere, radius: 1, rpy: [0, 0, 0], quaternion: [0, 0, 0, 1]}\n"),
-              {"obstacles.0.quaternion", "not both"});
-  ExpectError(Minimal("obstacles:\n  - {shape: sphere, radius: 1, quaternion: [0, 0, 0, 0]}\n"), {"obstacles.0.quaternion", "zero"});
-  ExpectError(Minimal("obstacles:\n  - {shape: sphere, radius: 1, position: [0, 1]}\n"), {"obstacles.0.position", "3 values"});
-  ExpectError(Minimal("obstacles:\n  - {name: a, shape: sphere, radius: 1}\n  - {name: a, shape: sphere, radius: 2}\n"),
+  ExpectError(Minimal("obstacles:\n  - {shape: cone, radius: 1}\n"),
+              {"test.yaml:8", "obstacles.0.shape", "sphere, box"});
+  ExpectError(Minimal("obstacles:\n  - {shape: sphere}\n"),
+              {"obstacles.0.radius", "required for a sphere"});
+  ExpectError(Minimal("obstacles:\n  - {shape: sphere, radius: 1, size: [1, 1, 1]}\n"),
+              {"obstacles.0.size", "does not apply"});
+  ExpectError(Minimal("obstacles:\n  - {shape: box, size: [1, 1]}\n"),
+              {"obstacles.0.size", "3 side lengths"});
+  ExpectError(Minimal("obstacles:\n  - {shape: box, size: [1, 0, 1]}\n"),
+              {"obstacles.0.size", "from 1e-06"});
+  ExpectError(
+      Minimal(
+          "obstacles:\n  - {shape: sphere, radius: 1, rpy: [0, 0, 0], quaternion: [0, 0, 0, 1]}\n"),
+      {"obstacles.0.quaternion", "not both"});
+  ExpectError(Minimal("obstacles:\n  - {shape: sphere, radius: 1, quaternion: [0, 0, 0, 0]}\n"),
+              {"obstacles.0.quaternion", "zero"});
+  ExpectError(Minimal("obstacles:\n  - {shape: sphere, radius: 1, position: [0, 1]}\n"),
+              {"obstacles.0.position", "3 values"});
+  ExpectError(Minimal("obstacles:\n  - {name: a, shape: sphere, radius: 1}\n  - {name: a, shape: "
+                      "sphere, radius: 2}\n"),
               {"obstacles.1.name", "earlier"});
-  ExpectError(Minimal("obstacles:\n  - {shape: sphere, radius: 1, colour: red}\n"), {"obstacles.0.colour", "unknown key"});
+  ExpectError(Minimal("obstacles:\n  - {shape: sphere, radius: 1, colour: red}\n"),
+              {"obstacles.0.colour", "unknown key"});
   ExpectError(Minimal("obstacles: {shape: sphere}\n"), {"obstacles", "must be a list"});
   ExpectError(Minimal("collision:\n  epsilon: -1\n"), {"collision.epsilon", "from 0"});
   ExpectError(Minimal("collision:\n  bodies:\n    - {link: nowhere, shape: sphere, radius: 0.1}\n"),
               {"test.yaml:9", "collision.bodies.0.link", "not a link of the chain"});
-  ExpectError(Minimal("collision:\n  bodies:\n    - {link: forearm_link, shape: cylinder, radius: 0.1, length: 0.2}\n"),
+  ExpectError(Minimal("collision:\n  bodies:\n    - {link: forearm_link, shape: cylinder, radius: "
+                      "0.1, length: 0.2}\n"),
               {"collision.bodies.0.shape", "spheres or capsules"});
   ExpectError(Minimal("initialization: planner\n"), {"initialization.method", "has none"});
   ExpectError(Minimal("obstacles:\n  - {shape: sphere, radius: 0.1, position: [2, 2, 2]}\n"
@@ -171,7 +207,9 @@ TEST(ConfigLoaderTest, ObstacleAndCollisionErrorsNameTheKey) {
 }
 
 TEST(ConfigLoaderTest, SelfCollisionPairsParseAndAreChecked) {
-  const LoadedProblem p = Load(Minimal("collision:\n  self_pairs: [[shoulder_link, forearm_link], [upper_arm_link, wrist_3_link]]\n"));
+  const LoadedProblem p =
+      Load(Minimal("collision:\n  self_pairs: [[shoulder_link, forearm_link], [upper_arm_link, "
+                   "wrist_3_link]]\n"));
   ASSERT_EQ(p.spec.collision.self_pairs.size(), 2u);
   EXPECT_EQ(p.spec.collision.self_pairs[1].second, "wrist_3_link");
   EXPECT_TRUE(p.spec.CollisionActive());  // self pairs alone turn collision on
@@ -192,22 +230,29 @@ TEST(ConfigLoaderTest, SelfCollisionPairsParseAndAreChecked) {
 
 TEST(ConfigLoaderTest, ObstaclesNeedCollisionGeometry) {
   // The planar arm's URDF has no collision elements: obstacles without bodies are an error.
-  ExpectError("robot: {urdf: planar3.urdf}\nstart: {position: [0, 0, 0]}\ngoal: {position: [1, 0, 0]}\n"
-              "obstacles:\n  - {shape: sphere, radius: 0.1, position: [2, 2, 2]}\n",
-              {"collision.bodies", "no collision geometry"});
+  ExpectError(
+      "robot: {urdf: planar3.urdf}\nstart: {position: [0, 0, 0]}\ngoal: {position: [1, 0, 0]}\n"
+      "obstacles:\n  - {shape: sphere, radius: 0.1, position: [2, 2, 2]}\n",
+      {"collision.bodies", "no collision geometry"});
 }
 
 TEST(ConfigLoaderTest, WrongLengthsAndMissingPieces) {
-  ExpectError("robot:\n  urdf: ur10.urdf\nstart:\n  position: [1, 2, 3]\ngoal:\n  position: [0, 0, 0, 0, 0, 0]\n",
-              {"test.yaml:4", "start.position", "needs 6 values", "got 3"});
-  ExpectError("robot:\n  urdf: ur10.urdf\nstart:\n  position: [0, 0, 0, 0, 0, 0]\n", {"goal", "required"});
-  ExpectError("robot:\n  urdf: ur10.urdf\nstart:\n  velocity: [0, 0, 0, 0, 0, 0]\ngoal:\n  position: [0, 0, 0, 0, 0, 0]\n",
-              {"test.yaml:4", "start.position", "required"});
+  ExpectError(
+      "robot:\n  urdf: ur10.urdf\nstart:\n  position: [1, 2, 3]\ngoal:\n  position: [0, 0, 0, 0, "
+      "0, 0]\n",
+      {"test.yaml:4", "start.position", "needs 6 values", "got 3"});
+  ExpectError("robot:\n  urdf: ur10.urdf\nstart:\n  position: [0, 0, 0, 0, 0, 0]\n",
+              {"goal", "required"});
+  ExpectError(
+      "robot:\n  urdf: ur10.urdf\nstart:\n  velocity: [0, 0, 0, 0, 0, 0]\ngoal:\n  position: [0, "
+      "0, 0, 0, 0, 0]\n",
+      {"test.yaml:4", "start.position", "required"});
   ExpectError("start:\n  position: [0]\n", {"robot", "required"});
   ExpectError("robot:\n  urdf: nowhere.urdf\nstart: {position: [0]}\ngoal: {position: [0]}\n",
               {"test.yaml:2", "robot.urdf", "cannot read URDF"});
-  ExpectError("robot:\n  urdf: ur10.urdf\n  tip: nowhere\nstart: {position: [0]}\ngoal: {position: [0]}\n",
-              {"test.yaml:3", "robot.tip", "no link named"});
+  ExpectError(
+      "robot:\n  urdf: ur10.urdf\n  tip: nowhere\nstart: {position: [0]}\ngoal: {position: [0]}\n",
+      {"test.yaml:3", "robot.tip", "no link named"});
 }
 
 TEST(ConfigLoaderTest, BrokenYamlAndEmptyFiles) {
@@ -224,11 +269,11 @@ TEST(ConfigLoaderTest, BrokenYamlAndEmptyFiles) {
 }
 
 TEST(ConfigLoaderTest, BaselineGainsParseAndAreChecked) {
-  const LoadedProblem p = Load(Minimal(
-      "planner: zhang_qp\n"
-      "baselines:\n"
-      "  zhang_qp: {kappa: 4, beta: 2, mu: 3}\n"
-      "  chiaverini_dls: {gain: 2, beta: 0.01, epsilon: 0.1, lambda_max: 0.2}\n"));
+  const LoadedProblem p =
+      Load(Minimal("planner: zhang_qp\n"
+                   "baselines:\n"
+                   "  zhang_qp: {kappa: 4, beta: 2, mu: 3}\n"
+                   "  chiaverini_dls: {gain: 2, beta: 0.01, epsilon: 0.1, lambda_max: 0.2}\n"));
   EXPECT_EQ(p.spec.planner.kind, MethodSpec::Kind::kZhangQp);
   EXPECT_DOUBLE_EQ(p.spec.planner.zhang_qp.kappa, 4);
   EXPECT_DOUBLE_EQ(p.spec.planner.zhang_qp.beta, 2);
@@ -242,14 +287,15 @@ TEST(ConfigLoaderTest, BaselineGainsParseAndAreChecked) {
   ExpectError(Minimal("baselines:\n  chiaverini_dls: {epsilon: 0}\n"),
               {"test.yaml:8", "baselines.chiaverini_dls.epsilon"});
   ExpectError(Minimal("baselines: {qp: {}}\n"), {"baselines.qp", "unknown key"});
-  ExpectError(Minimal("baselines: {zhang_qp: {gain: 1}}\n"), {"baselines.zhang_qp.gain", "unknown key"});
+  ExpectError(Minimal("baselines: {zhang_qp: {gain: 1}}\n"),
+              {"baselines.zhang_qp.gain", "unknown key"});
 }
 
 TEST(ConfigLoaderTest, SetOverridesAnyKey) {
-  const LoadedProblem p = Load(Minimal("state_priors:\n  - {index: 2}\n"),
-                               {"manipulability.covariance=2e-4", "trajectory.qc=[1,1,1,1,1,1]",
-                                "state_priors.0.index=4", "output.dt=0.1",
-                                "manipulability.m_max=auto"});
+  const LoadedProblem p =
+      Load(Minimal("state_priors:\n  - {index: 2}\n"),
+           {"manipulability.covariance=2e-4", "trajectory.qc=[1,1,1,1,1,1]",
+            "state_priors.0.index=4", "output.dt=0.1", "manipulability.m_max=auto"});
   EXPECT_DOUBLE_EQ(p.spec.manipulability.covariance, 2e-4);
   EXPECT_DOUBLE_EQ(p.spec.trajectory.qc(5, 5), 1.0);
   EXPECT_EQ(p.spec.state_priors[0].index, 4);

@@ -56,7 +56,8 @@ TEST(PlannerTest, AtThePapersQcEverySigmaSRisesAtTheSpeedLimit) {
   // 0.03 rad/s margin), so the limit, not Σ_S, sets the smoothness cost. At 1e-3 none does.
   for (const char* covariance : {"1e-4", "2e-4", "3e-4"}) {
     const std::string sigma = std::string("manipulability.covariance=") + covariance;
-    EXPECT_GT(Solve({sigma, "trajectory.qc=1e5"}).report.max_joint_speed, M_PI - 0.04) << covariance;
+    EXPECT_GT(Solve({sigma, "trajectory.qc=1e5"}).report.max_joint_speed, M_PI - 0.04)
+        << covariance;
     EXPECT_LT(Solve({sigma}).report.max_joint_speed, M_PI - 0.3) << covariance;
   }
 }
@@ -84,7 +85,8 @@ TEST(PlannerTest, UnusualButValidConfigsSolveToFiniteResults) {
   const std::string robots = std::string(MANIPOPT_SOURCE_DIR) + "/configs/robots";
   const std::vector<std::string> configs = {
       "robot: {urdf: planar3.urdf}\n"
-      "trajectory: {duration: 4, support_states: 5, interpolated_per_interval: 2, qc: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}\n"
+      "trajectory: {duration: 4, support_states: 5, interpolated_per_interval: 2, qc: [[1, 0, 0], "
+      "[0, 1, 0], [0, 0, 1]]}\n"
       "start: {position: [0, 0.5, 0.5], fixed: false, velocity: free}\n"
       "goal: {position: [1, 0.5, -0.5], velocity_covariance: 1e-2}\n"
       "manipulability: {covariance: 1e-3, c: 0.1, rows: translational, interpolated: false}\n"
@@ -124,7 +126,8 @@ TEST(PlannerTest, WarnsAboutAStartWhereTheGradientVanishes) {
 
 TEST(PlannerTest, EndEffectorGoalIsReachedWithAFreeGoalState) {
   // The goal configuration becomes a soft prior; the tip must end within 1 mm of the target.
-  const PlanResult result = Solve({"goal.fixed=false", "end_effector={position: [0.30, 0.70, 0.75]}"});
+  const PlanResult result =
+      Solve({"goal.fixed=false", "end_effector={position: [0.30, 0.70, 0.75]}"});
   EXPECT_EQ(result.report.status, PlanStatus::kSolved) << result.report.termination;
   EXPECT_LT(result.report.tip_error, 1e-3);
   EXPECT_GT(result.report.goal_error, 0.01);  // the goal configuration gave way, as it may
@@ -132,8 +135,8 @@ TEST(PlannerTest, EndEffectorGoalIsReachedWithAFreeGoalState) {
 }
 
 TEST(PlannerTest, PandaScenarioSolvesWithTheSameDefaults) {
-  const LoadedProblem loaded = LoadProblem(std::string(MANIPOPT_SOURCE_DIR) +
-                                           "/configs/scenarios/panda_goal_config.yaml");
+  const LoadedProblem loaded =
+      LoadProblem(std::string(MANIPOPT_SOURCE_DIR) + "/configs/scenarios/panda_goal_config.yaml");
   const Report report = Planner(loaded.spec, loaded.robot).Plan().report;
   EXPECT_EQ(report.status, PlanStatus::kSolved) << report.termination;
   for (const Requirement& q : report.requirements) EXPECT_TRUE(q.met) << q.name << ": " << q.detail;
@@ -148,7 +151,8 @@ TEST(PlannerTest, RetimingNeverStretchesBeyondTheSampleLimit) {
   EXPECT_DOUBLE_EQ(result.optimized.end_time(), 10.0);
   EXPECT_EQ(result.report.status, PlanStatus::kRequirementsNotMet);
   bool warned = false;
-  for (const std::string& w : result.report.warnings) warned = warned || w.find("beyond what retiming") != std::string::npos;
+  for (const std::string& w : result.report.warnings)
+    warned = warned || w.find("beyond what retiming") != std::string::npos;
   EXPECT_TRUE(warned);
 }
 
@@ -175,12 +179,14 @@ TEST(WarmStartTest, ReplanningFromThePreviousPlanIsFasterAndAsGood) {
   const LoadedProblem loaded = LoadProblem(kFig3);
   const PlanResult first = Planner(loaded.spec, loaded.robot).Plan();
   // The goal moves by 0.05 rad on two joints: replan cold and from the previous plan.
-  const LoadedProblem moved = LoadProblem(kFig3, {"goal.position=[1.05, -1.4, 0.95, -1.2, -1.5707963, 0.5]"});
+  const LoadedProblem moved =
+      LoadProblem(kFig3, {"goal.position=[1.05, -1.4, 0.95, -1.2, -1.5707963, 0.5]"});
   const Planner replanner(moved.spec, moved.robot);
   const PlanResult cold = replanner.Plan();
   const PlanResult warm = replanner.Plan(first.optimized);
   EXPECT_EQ(warm.report.status, PlanStatus::kSolved) << warm.report.termination;
-  for (const Requirement& q : warm.report.requirements) EXPECT_TRUE(q.met) << q.name << ": " << q.detail;
+  for (const Requirement& q : warm.report.requirements)
+    EXPECT_TRUE(q.met) << q.name << ": " << q.detail;
   EXPECT_LT(warm.report.iterations, cold.report.iterations);
   EXPECT_NEAR(warm.report.manipulability_optimized.avg, cold.report.manipulability_optimized.avg,
               0.02 * cold.report.manipulability_optimized.avg);
@@ -189,18 +195,21 @@ TEST(WarmStartTest, ReplanningFromThePreviousPlanIsFasterAndAsGood) {
   // From its own optimum a plan stays there.
   const PlanResult again = Planner(loaded.spec, loaded.robot).Plan(first.optimized);
   EXPECT_LT(again.report.iterations, first.report.iterations);
-  EXPECT_GE(again.report.manipulability_optimized.avg, first.report.manipulability_optimized.avg - 1e-4);
+  EXPECT_GE(again.report.manipulability_optimized.avg,
+            first.report.manipulability_optimized.avg - 1e-4);
 
   // A warm start of another length is stretched onto the grid.
-  const PlanResult stretched = Planner(loaded.spec, loaded.robot).Plan(Stretched(first.optimized, 2.0));
+  const PlanResult stretched =
+      Planner(loaded.spec, loaded.robot).Plan(Stretched(first.optimized, 2.0));
   EXPECT_EQ(stretched.report.status, PlanStatus::kSolved);
   EXPECT_DOUBLE_EQ(stretched.optimized.end_time(), loaded.spec.trajectory.duration);
 
   // Unusable warm starts are errors naming "initial".
   const Planner planner(loaded.spec, loaded.robot);
   for (const Trajectory& bad :
-       {Trajectory(), Trajectory({0.0, 1.0}, {Eigen::VectorXd::Zero(3), Eigen::VectorXd::Zero(3)},
-                                 {Eigen::VectorXd::Zero(3), Eigen::VectorXd::Zero(3)}),
+       {Trajectory(),
+        Trajectory({0.0, 1.0}, {Eigen::VectorXd::Zero(3), Eigen::VectorXd::Zero(3)},
+                   {Eigen::VectorXd::Zero(3), Eigen::VectorXd::Zero(3)}),
         Trajectory({0.0, 1.0}, {Eigen::VectorXd::Zero(6), Eigen::VectorXd::Constant(6, NAN)},
                    {Eigen::VectorXd::Zero(6), Eigen::VectorXd::Zero(6)})}) {
     try {
@@ -213,7 +222,8 @@ TEST(WarmStartTest, ReplanningFromThePreviousPlanIsFasterAndAsGood) {
 }
 
 TEST(WarmStartTest, ReachingKeepsTheWarmStartsGoalConfiguration) {
-  const std::string scenario = std::string(MANIPOPT_SOURCE_DIR) + "/configs/scenarios/ur10_reach_position.yaml";
+  const std::string scenario =
+      std::string(MANIPOPT_SOURCE_DIR) + "/configs/scenarios/ur10_reach_position.yaml";
   const LoadedProblem loaded = LoadProblem(scenario);
   const PlanResult first = Planner(loaded.spec, loaded.robot).Plan();
   const LoadedProblem moved = LoadProblem(scenario, {"goal.end_effector=[0.52, 0.6, 0.4]"});

@@ -19,11 +19,13 @@ using ::testing::HasSubstr;
 std::string Reaching(const std::string& extra = "") {
   return "robot: {urdf: ur10.urdf}\n"
          "start: {position: [0.3, -1.2, 1.0, -1.9, -1.5707963, 0.4]}\n"
-         "goal: {end_effector: [0.5, 0.6, 0.4]}\n" + extra;
+         "goal: {end_effector: [0.5, 0.6, 0.4]}\n" +
+         extra;
 }
 
 LoadedProblem Load(const std::string& yaml, const std::vector<std::string>& overrides = {}) {
-  return LoadProblemFromString(yaml, "reach.yaml", std::string(MANIPOPT_SOURCE_DIR) + "/configs/robots", overrides);
+  return LoadProblemFromString(yaml, "reach.yaml",
+                               std::string(MANIPOPT_SOURCE_DIR) + "/configs/robots", overrides);
 }
 
 TEST(ReachingTest, PlansToTheTipTargetFromTheBestIkLine) {
@@ -51,8 +53,9 @@ TEST(ReachingTest, MoreIkSolutionsNeverGiveAWorseStartingLine) {
   // minimum manipulability can only rise with K (the paper's Fig. 5 trend starts here).
   double previous = -1.0;
   for (int k : {1, 5, 20}) {
-    const LoadedProblem loaded = Load(Reaching(), {"initialization.method=straight_line",
-                                                   "initialization.ik_solutions=" + std::to_string(k)});
+    const LoadedProblem loaded =
+        Load(Reaching(), {"initialization.method=straight_line",
+                          "initialization.ik_solutions=" + std::to_string(k)});
     const Report r = Planner(loaded.spec, loaded.robot).Plan().report;
     EXPECT_EQ(r.ik_solutions, k);
     EXPECT_GE(r.ik_best_min_manipulability, previous) << "K = " << k;
@@ -63,8 +66,9 @@ TEST(ReachingTest, MoreIkSolutionsNeverGiveAWorseStartingLine) {
 TEST(ReachingTest, AutoDurationAndRetimingKeepTheSpeedLimits) {
   // The rule: T = max(1 s, max_j |Δθ_j| / (kAutoDurationSpeedFraction · v_max,j)), on the
   // output grid.
-  const LoadedProblem loaded = Load(Reaching("trajectory: {duration: auto}\n"
-                                             "limits: {max_velocity: 1.0471976}\noutput: {dt: 0.02}\n"));
+  const LoadedProblem loaded =
+      Load(Reaching("trajectory: {duration: auto}\n"
+                    "limits: {max_velocity: 1.0471976}\noutput: {dt: 0.02}\n"));
   ASSERT_TRUE(loaded.spec.trajectory.auto_duration);
   ProblemSpec joint_goal = loaded.spec;
   joint_goal.goal.position = joint_goal.start.position;
@@ -94,7 +98,8 @@ TEST(ReachingTest, AutoDurationAndRetimingKeepTheSpeedLimits) {
     EXPECT_LT((q2 - q).norm(), 1e-12);
     EXPECT_LT((2.0 * v2 - v).norm(), 1e-12);
   }
-  EXPECT_EQ(Planner(loaded.spec, loaded.robot).Plan().report.duration, r.duration);  // deterministic
+  EXPECT_EQ(Planner(loaded.spec, loaded.robot).Plan().report.duration,
+            r.duration);  // deterministic
 
   // The overshoot is the exact peak speed ratio: never below a fine sampling, and equal to it
   // in the limit.
@@ -132,23 +137,31 @@ TEST(ReachingTest, BadReachingInputIsAnErrorNamingTheKey) {
       EXPECT_THAT(e.what(), HasSubstr(fragment)) << yaml;
     }
   };
-  expect_error("robot: {urdf: ur10.urdf}\nstart: {position: [0, 0, 0, 0, 0, 0]}\n"
-               "goal: {position: [0, 0, 0, 0, 0, 0], end_effector: [0.5, 0.6, 0.4]}\n",
-               "not both");
-  expect_error("robot: {urdf: ur10.urdf}\nstart: {position: [0, 0, 0, 0, 0, 0]}\ngoal: {end_effector: [1, 2]}\n",
-               "goal.end_effector: needs 3 values");
-  expect_error("robot: {urdf: ur10.urdf}\nstart: {position: [0, 0, 0, 0, 0, 0], end_effector: [1, 2, 3]}\n"
-               "goal: {position: [0, 0, 0, 0, 0, 0]}\n",
-               "start.end_effector: unknown key");
-  expect_error("robot: {urdf: ur10.urdf}\nstart: {position: [0, 0, 0, 0, 0, 0]}\ngoal: {fixed: true}\n",
-               "goal.position: is required (or goal.end_effector)");
-  expect_error(Reaching("end_effector: {position: [0.5, 0.6, 0.4]}\ngoal_unused: 1\n"), "unknown key");
-  expect_error(Reaching("end_effector: {position: [0.5, 0.6, 0.4], index: 5}\n"), "already sets the tip goal");
+  expect_error(
+      "robot: {urdf: ur10.urdf}\nstart: {position: [0, 0, 0, 0, 0, 0]}\n"
+      "goal: {position: [0, 0, 0, 0, 0, 0], end_effector: [0.5, 0.6, 0.4]}\n",
+      "not both");
+  expect_error(
+      "robot: {urdf: ur10.urdf}\nstart: {position: [0, 0, 0, 0, 0, 0]}\ngoal: {end_effector: [1, "
+      "2]}\n",
+      "goal.end_effector: needs 3 values");
+  expect_error(
+      "robot: {urdf: ur10.urdf}\nstart: {position: [0, 0, 0, 0, 0, 0], end_effector: [1, 2, 3]}\n"
+      "goal: {position: [0, 0, 0, 0, 0, 0]}\n",
+      "start.end_effector: unknown key");
+  expect_error(
+      "robot: {urdf: ur10.urdf}\nstart: {position: [0, 0, 0, 0, 0, 0]}\ngoal: {fixed: true}\n",
+      "goal.position: is required (or goal.end_effector)");
+  expect_error(Reaching("end_effector: {position: [0.5, 0.6, 0.4]}\ngoal_unused: 1\n"),
+               "unknown key");
+  expect_error(Reaching("end_effector: {position: [0.5, 0.6, 0.4], index: 5}\n"),
+               "already sets the tip goal");
   expect_error(Reaching("initialization: {method: waypoints, waypoints: [[0, 0, 0, 0, 0, 0]]}\n"),
                "straight lines to inverse-kinematics solutions");
   expect_error(Reaching("initialization: {method: straight_line, ik_solutions: 0}\n"),
                "initialization.ik_solutions");
-  expect_error(Reaching("trajectory: {duration: soon}\n"), "trajectory.duration: must be a number [s] or auto");
+  expect_error(Reaching("trajectory: {duration: soon}\n"),
+               "trajectory.duration: must be a number [s] or auto");
   // Out of reach: the plan says so (the CLI's exit code 2), naming the key.
   const LoadedProblem far = Load(Reaching(), {"goal.end_effector=[4, 0, 0.5]"});
   try {

@@ -79,9 +79,11 @@ std::string MixedMeshUrdf() {
 }
 
 std::string MixedMeshConfig(const std::string& urdf, const std::string& extra = "") {
-  return "robot: {urdf: " + urdf + "}\n"
+  return "robot: {urdf: " + urdf +
+         "}\n"
          "start: {position: [0, 0.5]}\ngoal: {position: [1.5, -0.5]}\n"
-         "obstacles: [{name: post, shape: sphere, radius: 0.1, position: [0, 0.8, 0]}]\n" + extra;
+         "obstacles: [{name: post, shape: sphere, radius: 0.1, position: [0, 0.8, 0]}]\n" +
+         extra;
 }
 
 TEST(SafetyTest, AMeshOnlyLinkIsRefusedUnderCollisionCheckingWithAWayOut) {
@@ -92,8 +94,8 @@ TEST(SafetyTest, AMeshOnlyLinkIsRefusedUnderCollisionCheckingWithAWayOut) {
   } catch (const Error& e) {
     EXPECT_EQ(e.file(), "mixed.yaml");
     EXPECT_EQ(e.key(), "collision.bodies");
-    for (const char* part : {"'fore'", "mixed.urdf", "fore.stl", "collision.bodies",
-                             "collision.ignore_links"}) {
+    for (const char* part :
+         {"'fore'", "mixed.urdf", "fore.stl", "collision.bodies", "collision.ignore_links"}) {
       EXPECT_THAT(e.message(), HasSubstr(part));
     }
   }
@@ -101,16 +103,20 @@ TEST(SafetyTest, AMeshOnlyLinkIsRefusedUnderCollisionCheckingWithAWayOut) {
   EXPECT_NO_THROW(LoadProblemFromString(
       MixedMeshConfig(urdf, "collision: {ignore_links: [fore]}\n"), "mixed.yaml", "."));
   EXPECT_NO_THROW(LoadProblemFromString(
-      MixedMeshConfig(urdf, "collision: {bodies: [{link: fore, shape: capsule, radius: 0.05, "
-                            "length: 0.5, position: [0.25, 0, 0], rpy: [0, 1.5707963, 0]}]}\n"),
+      MixedMeshConfig(urdf,
+                      "collision: {bodies: [{link: fore, shape: capsule, radius: 0.05, "
+                      "length: 0.5, position: [0.25, 0, 0], rpy: [0, 1.5707963, 0]}]}\n"),
       "mixed.yaml", "."));
-  EXPECT_NO_THROW(LoadProblemFromString(
-      MixedMeshConfig(urdf, "collision: {enabled: false}\n"), "mixed.yaml", "."));
-  EXPECT_THROW(LoadProblemFromString(
-      MixedMeshConfig(urdf, "collision: {ignore_links: [elbow]}\n"), "mixed.yaml", "."), Error);
+  EXPECT_NO_THROW(LoadProblemFromString(MixedMeshConfig(urdf, "collision: {enabled: false}\n"),
+                                        "mixed.yaml", "."));
+  EXPECT_THROW(LoadProblemFromString(MixedMeshConfig(urdf, "collision: {ignore_links: [elbow]}\n"),
+                                     "mixed.yaml", "."),
+               Error);
   // Without obstacles there is nothing to check, so nothing to refuse.
-  EXPECT_NO_THROW(LoadProblemFromString("robot: {urdf: " + urdf + "}\nstart: {position: [0, 0.5]}\n"
-                                        "goal: {position: [1.5, -0.5]}\n", "mixed.yaml", "."));
+  EXPECT_NO_THROW(LoadProblemFromString("robot: {urdf: " + urdf +
+                                            "}\nstart: {position: [0, 0.5]}\n"
+                                            "goal: {position: [1.5, -0.5]}\n",
+                                        "mixed.yaml", "."));
   const RobotModel robot = RobotModel::FromUrdfFile(urdf);
   ASSERT_EQ(robot.links()[2].name, "fore");
   EXPECT_EQ(robot.links()[2].skipped_collisions.size(), 1u);
@@ -120,8 +126,9 @@ TEST(SafetyTest, AMeshOnlyLinkIsRefusedUnderCollisionCheckingWithAWayOut) {
 TEST(SafetyTest, BaselinesAmongObstaclesGoThroughTheSameDenseCheck) {
   // Every report, whatever the planner or problem, has the same requirement list.
   const std::vector<std::string> gp_names = {
-      "solver_usable", "converged", "start_kept", "goal_kept", "position_limits",
-      "velocity_limits", "initial_path_found", "collision_free", "end_effector_reached"};
+      "solver_usable",      "converged",       "start_kept",
+      "goal_kept",          "position_limits", "velocity_limits",
+      "initial_path_found", "collision_free",  "end_effector_reached"};
   for (const char* scenario : {"fig3_goal_config", "fig4_table_obstacle", "ur10_reach_position"}) {
     std::vector<std::string> names;
     for (const Requirement& x : Solve(scenario).requirements) names.push_back(x.name);
@@ -240,8 +247,8 @@ TEST(SafetyTest, StartAndGoalVelocitiesAreHeldExactlyByDefault) {
 
 TEST(SafetyTest, AReachableTipGoalHoldsOverTheDocumentedWeights) {
   for (const char* covariance : {"1e-6", "1e-5", "1e-4", "1e-3", "1e-2"}) {
-    const Report r = Solve("ur10_reach_position",
-                           {std::string("manipulability.covariance=") + covariance});
+    const Report r =
+        Solve("ur10_reach_position", {std::string("manipulability.covariance=") + covariance});
     const Requirement* q = Find(r, "end_effector_reached");
     ASSERT_NE(q, nullptr);
     EXPECT_TRUE(q->met) << covariance << ": " << q->detail;
@@ -255,11 +262,12 @@ TEST(SafetyTest, AnUnconvergedSolveIsNotACleanSuccess) {
   ASSERT_NE(Find(r, "converged"), nullptr);
   EXPECT_FALSE(Find(r, "converged")->met);
   bool warned = false;
-  for (const std::string& w : r.warnings) warned = warned || w.find("max_iterations = 3") != std::string::npos;
+  for (const std::string& w : r.warnings)
+    warned = warned || w.find("max_iterations = 3") != std::string::npos;
   EXPECT_TRUE(warned);
   // Opting in to an early stop: solved, and still said.
-  const Report early = Solve("fig3_goal_config", {"solver.max_iterations=3",
-                                                  "solver.accept_early_stop=true"});
+  const Report early =
+      Solve("fig3_goal_config", {"solver.max_iterations=3", "solver.accept_early_stop=true"});
   EXPECT_EQ(early.status, PlanStatus::kSolved);
   EXPECT_FALSE(early.warnings.empty());
   EXPECT_TRUE(Find(Solve("fig3_goal_config"), "converged")->met);
@@ -272,9 +280,11 @@ TEST(SafetyTest, AJointWithoutASpeedLimitIsWarnedAbout) {
   <joint name="c2" type="continuous"><parent link="a"/><child link="b"/><origin xyz="0.5 0 0"/><axis xyz="0 0 1"/></joint>
   <joint name="t" type="fixed"><parent link="b"/><child link="tip"/><origin xyz="0.5 0 0"/></joint>
 </robot>)");
-  const LoadedProblem loaded = LoadProblemFromString(
-      "robot: {urdf: " + urdf + "}\nstart: {position: [0, 0.3]}\ngoal: {position: [3, -0.3]}\n"
-      "trajectory: {duration: 0.01}\noutput: {dt: 0.001}\n", "spin.yaml", ".");
+  const LoadedProblem loaded =
+      LoadProblemFromString("robot: {urdf: " + urdf +
+                                "}\nstart: {position: [0, 0.3]}\ngoal: {position: [3, -0.3]}\n"
+                                "trajectory: {duration: 0.01}\noutput: {dt: 0.001}\n",
+                            "spin.yaml", ".");
   const std::vector<std::string> warnings = loaded.spec.Warnings(*loaded.robot);
   ASSERT_EQ(warnings.size(), 2u);
   EXPECT_THAT(warnings[0], HasSubstr("limits.max_velocity"));
@@ -292,8 +302,8 @@ TEST(SafetyTest, InfeasibleBoundaryStatesAreRefusedBeforeSolving) {
                 "start.position", "shoulder_pan_joint");
   ExpectRefused("fig3_goal_config", {"goal.position=[1.0, -1.4, 1.0, -1.2, -1.5707963, -6.5]"},
                 "goal.position", "wrist_3_joint");
-  ExpectRefused("fig3_goal_config", {"limits.margin=0.5",
-                                     "goal.position=[1.0, -1.4, 1.0, -1.2, -1.5707963, 6.0]"},
+  ExpectRefused("fig3_goal_config",
+                {"limits.margin=0.5", "goal.position=[1.0, -1.4, 1.0, -1.2, -1.5707963, 6.0]"},
                 "goal.position", "limits.margin");
   ExpectRefused("fig3_goal_config", {"start.velocity=[0, 0, 5, 0, 0, 0]"}, "start.velocity",
                 "speed limit");
@@ -418,9 +428,9 @@ TEST(SafetyTest, TotalTimeCoversEveryPhase) {
 }
 
 TEST(SafetyTest, TheSvgOfARetimedTrajectoryPlotsEachSeriesOnItsOwnTimes) {
-  const LoadedProblem loaded = LoadProblem(Scenario("fig3_goal_config"),
-                                           {"trajectory.duration=2", "output.dt=0.05",
-                                            "limits.max_velocity=0.3"});
+  const LoadedProblem loaded =
+      LoadProblem(Scenario("fig3_goal_config"),
+                  {"trajectory.duration=2", "output.dt=0.05", "limits.max_velocity=0.3"});
   const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
   ASSERT_GT(result.report.retime_factor, 1.0);
   ASSERT_GT(result.optimized_samples.times.size(), result.initial_samples.times.size());
@@ -442,8 +452,8 @@ TEST(SafetyTest, TheSvgOfARetimedTrajectoryPlotsEachSeriesOnItsOwnTimes) {
       EXPECT_LE(x, 700.0 + 1e-9);
       ++count;
     }
-    const size_t expected = lines % 2 ? result.optimized_samples.times.size()
-                                      : result.initial_samples.times.size();
+    const size_t expected =
+        lines % 2 ? result.optimized_samples.times.size() : result.initial_samples.times.size();
     EXPECT_EQ(count, expected) << "polyline " << lines;
   }
   EXPECT_EQ(lines, 4);
@@ -516,7 +526,8 @@ TEST(SafetyTest, TheObstacleFactorRefusesANonFiniteTrialPoint) {
   const LoadedProblem loaded = LoadProblem(Scenario("fig4_table_obstacle"));
   auto cache = std::make_shared<KinematicsCache>(loaded.robot);
   const int slot = cache->AddSlot();
-  auto scene = std::make_shared<const CollisionScene>(MakeCollisionScene(loaded.spec, *loaded.robot));
+  auto scene =
+      std::make_shared<const CollisionScene>(MakeCollisionScene(loaded.spec, *loaded.robot));
   const ObstacleFactor factor(cache, {slot}, {EvaluationPoint::Support()}, scene, ObstacleHinge());
   std::vector<double> state(12, 0.0);
   for (int j = 0; j < 6; ++j) state[j] = loaded.spec.start.position[j];
@@ -528,8 +539,8 @@ TEST(SafetyTest, TheObstacleFactorRefusesANonFiniteTrialPoint) {
 }
 
 TEST(SafetyTest, TheDenseCheckSaysWhenItStopsAtItsBudget) {
-  const LoadedProblem loaded = LoadProblem(Scenario("fig4_table_obstacle"),
-                                           {"initialization=straight_line"});
+  const LoadedProblem loaded =
+      LoadProblem(Scenario("fig4_table_obstacle"), {"initialization=straight_line"});
   const Trajectory line = InitialTrajectory(loaded.spec);
   const CollisionScene scene = MakeCollisionScene(loaded.spec, *loaded.robot);
   const std::vector<double> times = {0, 2, 4, 6, 8, 10};

@@ -60,10 +60,12 @@ TEST(ZhangQpTest, FarTargetsSaturateInsteadOfFailing) {
   ZhangQpOptions options;
   options.beta = 20.0;
   options.loop.max_steps = 400;
-  const ControllerRun run = RunZhangQp(ur10, start, Eigen::Vector3d(-0.6, -0.7, 0.5), v_max, options);
+  const ControllerRun run =
+      RunZhangQp(ur10, start, Eigen::Vector3d(-0.6, -0.7, 0.5), v_max, options);
   EXPECT_TRUE(run.reached) << run.tip_error;
   double fastest = 0.0;
-  for (const Eigen::VectorXd& v : run.velocities) fastest = std::max(fastest, v.lpNorm<Eigen::Infinity>());
+  for (const Eigen::VectorXd& v : run.velocities)
+    fastest = std::max(fastest, v.lpNorm<Eigen::Infinity>());
   EXPECT_NEAR(fastest, M_PI / 3, 1e-6);
 }
 
@@ -73,10 +75,12 @@ TEST(ZhangQpTest, PandaJointLimitsHoldThroughTheMuBounds) {
   const Eigen::VectorXd v_max = Eigen::VectorXd::Constant(7, M_PI / 3);
   Eigen::VectorXd ready(7);
   ready << 0, -0.3, 0, -2.2, 0, 2.0, 0.785398;
-  for (const Eigen::Vector3d& target : {Eigen::Vector3d(0.6, 0.2, 0.3), Eigen::Vector3d(0.2, -0.5, 0.7)}) {
+  for (const Eigen::Vector3d& target :
+       {Eigen::Vector3d(0.6, 0.2, 0.3), Eigen::Vector3d(0.2, -0.5, 0.7)}) {
     const ControllerRun run = RunZhangQp(panda, ready, target, v_max, ZhangQpOptions());
     EXPECT_TRUE(run.reached) << "tip error " << run.tip_error;
-    for (const Eigen::VectorXd& q : run.positions) ASSERT_TRUE(panda.WithinLimits(q)) << q.transpose();
+    for (const Eigen::VectorXd& q : run.positions)
+      ASSERT_TRUE(panda.WithinLimits(q)) << q.transpose();
   }
 }
 
@@ -109,9 +113,9 @@ TEST(BaselinePlannerTest, ConfigsRunEitherBaselineWithTheSameReport) {
     for (const JointVector& q : result.optimized_samples.positions) ASSERT_TRUE(q.allFinite());
   }
   // A joint goal works too: the target is that configuration's tip.
-  const LoadedProblem joint_goal = LoadProblem(
-      std::string(MANIPOPT_SOURCE_DIR) + "/configs/scenarios/fig3_goal_config.yaml",
-      {"planner=chiaverini_dls", "start.velocity=free"});
+  const LoadedProblem joint_goal =
+      LoadProblem(std::string(MANIPOPT_SOURCE_DIR) + "/configs/scenarios/fig3_goal_config.yaml",
+                  {"planner=chiaverini_dls", "start.velocity=free"});
   EXPECT_EQ(Planner(joint_goal.spec, joint_goal.robot).Plan().report.status, PlanStatus::kSolved);
   EXPECT_THROW(LoadProblem(scenario, {"planner=teleport"}), Error);
 }

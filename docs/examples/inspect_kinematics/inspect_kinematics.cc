@@ -20,7 +20,9 @@ int main(int argc, char** argv) {
     for (int j = 0; j < n; ++j) {
       const manipopt::Joint& joint = model.joints()[j];
       const bool bounded = std::isfinite(joint.lower) && std::isfinite(joint.upper);
-      q[j] = argc == 2 + n ? std::atof(argv[2 + j]) : bounded ? 0.5 * (joint.lower + joint.upper) : 0.0;
+      q[j] = argc == 2 + n ? std::atof(argv[2 + j])
+             : bounded     ? 0.5 * (joint.lower + joint.upper)
+                           : 0.0;
     }
     if (argc != 2 && argc != 2 + n) {
       std::cerr << model.tip_link() << " chain has " << n << " joints: give all " << n << "\n";
@@ -30,12 +32,13 @@ int main(int argc, char** argv) {
     manipopt::KinematicsData data(model);  // allocated once, reused by every call
     manipopt::ComputeForwardKinematics(model, q, &data);
     manipopt::JointVector gradient;
-    const double m = manipopt::ManipulabilityWithGradient(data, manipopt::ManipulabilityRows::kAll,
-                                                          &gradient);
+    const double m =
+        manipopt::ManipulabilityWithGradient(data, manipopt::ManipulabilityRows::kAll, &gradient);
     std::cout << n << " joints, tip " << model.tip_link() << "\n"
               << "q        = " << q.transpose() << "\n"
               << "tip      = " << data.tip_pose.translation().transpose() << " m\n"
-              << "J (6x" << n << ", linear rows first) =\n" << data.jacobian << "\n"
+              << "J (6x" << n << ", linear rows first) =\n"
+              << data.jacobian << "\n"
               << "m        = " << m << "\n"
               << "dm/dq    = " << gradient.transpose() << "\n";
 

@@ -11,8 +11,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    auto robot = std::make_shared<const manipopt::RobotModel>(
-        manipopt::RobotModel::FromUrdfFile(argv[1]));
+    auto robot =
+        std::make_shared<const manipopt::RobotModel>(manipopt::RobotModel::FromUrdfFile(argv[1]));
 
     manipopt::ProblemSpec spec;  // defaults: 10 s, 11 support states, Qc = 1e5·I, Σ_S = 1e-4
     spec.robot.urdf = argv[1];

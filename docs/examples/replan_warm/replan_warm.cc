@@ -28,10 +28,10 @@ int main(int argc, char** argv) {
       replan.spec.goal.position[0] += 0.05;
       const manipopt::PlanResult next =
           manipopt::Planner(replan.spec, problem.robot).Plan(replan.warm_start);
-      std::cout << "replan " << round << " at t = " << now << " s: "
-                << manipopt::ToString(next.report.status) << ", " << next.report.iterations
-                << " iterations, " << next.report.timing_ms.total << " ms, "
-                << next.optimized.end_time() << " s left\n";
+      std::cout << "replan " << round << " at t = " << now
+                << " s: " << manipopt::ToString(next.report.status) << ", "
+                << next.report.iterations << " iterations, " << next.report.timing_ms.total
+                << " ms, " << next.optimized.end_time() << " s left\n";
       all_solved = next.report.status == manipopt::PlanStatus::kSolved;
       spec = replan.spec;
       plan = next;
