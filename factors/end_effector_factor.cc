@@ -1,16 +1,23 @@
 // EndEffectorPositionFactor.
 #include <manipopt/factors/end_effector_factor.h>
 
+#include <cmath>
+#include <stdexcept>
+
 namespace manipopt {
 
 EndEffectorPositionFactor::EndEffectorPositionFactor(std::shared_ptr<KinematicsCache> cache,
                                                      int slot, const EvaluationPoint& point,
                                                      const Eigen::Vector3d& goal, double sigma)
-    : PointFactor(cache->model().num_joints(), 3, {point}),
+    : PointFactor(CheckedJointCount(cache, {slot}, "EndEffectorPositionFactor"), 3, {point}),
       cache_(std::move(cache)),
       slot_(slot),
       goal_(goal),
-      inverse_sigma_(1.0 / sigma) {}
+      inverse_sigma_(1.0 / sigma) {
+  if (!(sigma > 0.0) || !std::isfinite(sigma) || !goal.allFinite()) {
+    throw std::invalid_argument("EndEffectorPositionFactor: sigma > 0 and a finite goal");
+  }
+}
 
 bool EndEffectorPositionFactor::EvaluateState(int, const double* position, const double*,
                                               double* residuals, double* d_position,

@@ -1,12 +1,21 @@
 // GpPriorFactor: precomputed whitening, then two matrix-vector products per evaluation.
 #include <manipopt/factors/gp_prior_factor.h>
 
+#include <cmath>
+#include <stdexcept>
+
+#include <Eigen/Cholesky>
+
 #include <manipopt/core/gp_prior.h>
 
 namespace manipopt {
 
 GpPriorFactor::GpPriorFactor(double dt, const Eigen::MatrixXd& qc) {
   const int n = static_cast<int>(qc.rows());
+  if (!(dt > 0.0) || !std::isfinite(dt) || n == 0 || qc.cols() != n || !qc.allFinite() ||
+      !qc.isApprox(qc.transpose()) || Eigen::LLT<Eigen::MatrixXd>(qc).info() != Eigen::Success) {
+    throw std::invalid_argument("GpPriorFactor: dt > 0 and a symmetric positive definite Qc");
+  }
   const Eigen::MatrixXd w = GpWhitening(dt, qc);
   w_phi_ = w * GpTransition(dt, n);
   minus_w_ = -w;

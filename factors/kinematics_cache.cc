@@ -2,6 +2,8 @@
 #include <manipopt/factors/kinematics_cache.h>
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
 namespace manipopt {
 
@@ -23,6 +25,19 @@ const KinematicsData& KinematicsCache::Get(int slot, const double* theta) {
     ++computations_;
   }
   return s.data;
+}
+
+int CheckedJointCount(const std::shared_ptr<KinematicsCache>& cache, const std::vector<int>& slots,
+                      const char* factor) {
+  if (!cache) throw std::invalid_argument(std::string(factor) + ": null kinematics cache");
+  for (int slot : slots) {
+    if (slot < 0 || slot >= cache->num_slots()) {
+      throw std::invalid_argument(std::string(factor) + ": slot " + std::to_string(slot) +
+                                  " is not one of the cache's " +
+                                  std::to_string(cache->num_slots()));
+    }
+  }
+  return cache->model().num_joints();
 }
 
 }  // namespace manipopt

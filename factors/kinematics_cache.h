@@ -43,4 +43,9 @@ class KinematicsCache {
   long computations_ = 0;
 };
 
+/// \brief The joint count of `cache`'s model, for a factor's constructor. Throws
+/// std::invalid_argument naming `factor` for a null cache or a slot that is not the cache's.
+int CheckedJointCount(const std::shared_ptr<KinematicsCache>& cache, const std::vector<int>& slots,
+                      const char* factor);
+
 }  // namespace manipopt

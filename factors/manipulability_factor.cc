@@ -17,7 +17,7 @@ ManipulabilityFactor::ManipulabilityFactor(std::shared_ptr<KinematicsCache> cach
                                            std::vector<int> slots,
                                            std::vector<EvaluationPoint> points,
                                            const ManipulabilityCost& cost)
-    : PointFactor(cache->model().num_joints(), 1, std::move(points)),
+    : PointFactor(CheckedJointCount(cache, slots, "ManipulabilityFactor"), 1, std::move(points)),
       cache_(std::move(cache)),
       slots_(std::move(slots)),
       cost_(cost),
@@ -25,6 +25,10 @@ ManipulabilityFactor::ManipulabilityFactor(std::shared_ptr<KinematicsCache> cach
       memos_(slots_.size()) {
   if (static_cast<int>(slots_.size()) != num_points()) {
     throw std::invalid_argument("ManipulabilityFactor: one cache slot per point");
+  }
+  const auto positive = [](double x) { return x > 0.0 && std::isfinite(x); };
+  if (!positive(cost.covariance) || !positive(cost.m_max) || !positive(cost.c)) {
+    throw std::invalid_argument("ManipulabilityFactor: covariance, m_max and c must be > 0");
   }
 }
 

@@ -10,8 +10,9 @@
 namespace manipopt {
 namespace {
 
-int NumHinges(const CollisionScene& scene) {
-  return static_cast<int>(scene.bodies.size() + scene.self_pairs.size());
+int NumHinges(const std::shared_ptr<const CollisionScene>& scene) {
+  if (!scene) throw std::invalid_argument("ObstacleFactor: null collision scene");
+  return static_cast<int>(scene->bodies.size() + scene->self_pairs.size());
 }
 
 }  // namespace
@@ -20,14 +21,14 @@ ObstacleFactor::ObstacleFactor(std::shared_ptr<KinematicsCache> cache, std::vect
                                std::vector<EvaluationPoint> points,
                                std::shared_ptr<const CollisionScene> scene,
                                const ObstacleHinge& hinge)
-    : PointFactor(cache->model().num_joints(), std::min(NumHinges(*scene), kObstacleRowsPerPoint),
-                  std::move(points)),
+    : PointFactor(CheckedJointCount(cache, slots, "ObstacleFactor"),
+                  std::min(NumHinges(scene), kObstacleRowsPerPoint), std::move(points)),
       cache_(std::move(cache)),
       slots_(std::move(slots)),
       scene_(std::move(scene)),
       tree_(CurrentTree(*scene_)),
       hinge_(hinge),
-      num_hinges_(NumHinges(*scene_)),
+      num_hinges_(NumHinges(scene_)),
       memos_(slots_.size()) {
   if (static_cast<int>(slots_.size()) != num_points() || scene_->bodies.empty() ||
       num_hinges_ > kMaxResidualsPerPoint || !(hinge.sigma > 0.0) || !(hinge.epsilon >= 0.0)) {

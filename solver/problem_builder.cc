@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include <ceres/manifold.h>
 
@@ -141,7 +142,19 @@ int ProblemBuilder::num_parameters() const {
   return static_cast<int>(states_.size()) * 2 * robot_->num_joints();
 }
 
-int ProblemBuilder::num_residual_blocks() const { return problem_->NumResidualBlocks(); }
+int ProblemBuilder::num_residual_blocks() const {
+  return problem_ ? problem_->NumResidualBlocks() : 0;
+}
+
+ceres::Problem& ProblemBuilder::problem() {
+  if (!problem_) throw std::logic_error("ProblemBuilder::problem() before Build()");
+  return *problem_;
+}
+
+int ProblemBuilder::num_residual_blocks(const std::string& group) const {
+  const auto found = groups_.find(group);
+  return found == groups_.end() ? 0 : static_cast<int>(found->second.size());
+}
 
 void ProblemBuilder::Add(const std::string& group, ceres::CostFunction* cost, int first_state,
                          bool two_states) {

@@ -33,7 +33,10 @@ class ProblemBuilder {
   /// \brief Creates the problem around a copy of `initial`'s support states.
   void Build(const Trajectory& initial);
 
-  ceres::Problem& problem() { return *problem_; }
+  /// The problem Build made. Precondition: Build was called (else std::logic_error).
+  ceres::Problem& problem();
+  /// The parameter block [θᵢ; θ̇ᵢ] of support state i (0 ≤ i < support_states, after Build).
+  double* state_block(int i) { return states_.at(i).data(); }
   /// The support states as the solver leaves them.
   Trajectory CurrentTrajectory() const;
   /// ½Σ‖r‖² of each factor type ("gp_prior", "start_prior", "goal_prior", "state_prior",
@@ -42,12 +45,14 @@ class ProblemBuilder {
   std::map<std::string, double> FactorCosts();
   int num_parameters() const;
   int num_residual_blocks() const;
+  /// Residual blocks of one factor type (a name FactorCosts uses; 0 for one not added).
+  int num_residual_blocks(const std::string& group) const;
 
  private:
   void Add(const std::string& group, ceres::CostFunction* cost, int first_state,
            bool two_states = false);
 
-  const ProblemSpec& spec_;
+  ProblemSpec spec_;  // a copy: the builder may outlive the spec it was given
   std::shared_ptr<const RobotModel> robot_;
   double m_max_;
   std::vector<double> times_;

@@ -1,0 +1,148 @@
+// ProblemBuilder: which residual blocks each key adds, how held boundary states enter the
+// problem, and that the per-factor costs add up to the total.
+#include <manipopt/solver/problem_builder.h>
+
+#include <numeric>
+
+#include <ceres/problem.h>
+#include <gtest/gtest.h>
+
+#include <manipopt/core/error.h>
+#include <manipopt/kinematics/max_manipulability.h>
+#include <manipopt/solver/config_loader.h>
+
+namespace manipopt {
+namespace {
+
+std::string Scenario(const std::string& name) {
+  return std::string(MANIPOPT_SOURCE_DIR) + "/configs/scenarios/" + name + ".yaml";
+}
+
+// A built problem of a scenario with overrides, from its straight-line initialisation.
+struct Built {
+  LoadedProblem loaded;
+  std::unique_ptr<ProblemBuilder> builder;
+};
+Built Build(const std::string& scenario, const std::vector<std::string>& overrides) {
+  Built b{LoadProblem(Scenario(scenario), overrides), nullptr};
+  const double m_max = EstimateMaxManipulability(*b.loaded.robot, ManipulabilityRows::kAll);
+  b.builder = std::make_unique<ProblemBuilder>(b.loaded.spec, b.loaded.robot, m_max);
+  b.builder->Build(InitialTrajectory(b.loaded.spec));
+  return b;
+}
+
+double TotalCost(ProblemBuilder* builder) {
+  double cost = 0.0;
+  builder->problem().Evaluate(ceres::Problem::EvaluateOptions(), &cost, nullptr, nullptr, nullptr);
+  return cost;
+}
+
+TEST(ProblemBuilderTest, EachKeyAddsItsResidualBlocks) {
+  // Fig. 3 without interpolated points: 11 support states, start and goal held.
+  const std::vector<std::string> base = {"trajectory.interpolated_per_interval=0"};
+  Built b = Build("fig3_goal_config", base);
+  const int count = b.loaded.spec.trajectory.support_states;
+  ProblemBuilder& builder = *b.builder;
+  EXPECT_EQ(builder.num_residual_blocks("gp_prior"), count - 1);
+  EXPECT_EQ(builder.num_residual_blocks("start_prior"), 0);  // held: no factor
+  EXPECT_EQ(builder.num_residual_blocks("goal_prior"), 0);
+  // Position-only factors skip the two held positions; velocity limits apply everywhere.
+  EXPECT_EQ(builder.num_residual_blocks("manipulability"), count - 2);
+  EXPECT_EQ(builder.num_residual_blocks("joint_limits"), count - 2);
+  EXPECT_EQ(builder.num_residual_blocks("velocity_limits"), count);
+  EXPECT_EQ(builder.num_residual_blocks("obstacles"), 0);
+  EXPECT_EQ(builder.num_residual_blocks("state_prior"), 0);
+  EXPECT_EQ(builder.num_residual_blocks("end_effector"), 0);
+  EXPECT_EQ(builder.num_residual_blocks(),
+            3 * count - 4 + count - 1);  // the sum of the groups above
+  EXPECT_EQ(builder.num_parameters(), count * 12);
+
+  // Interpolated points: one more block per interval and kind.
+  Built interpolated = Build("fig3_goal_config", {});
+  EXPECT_EQ(interpolated.builder->num_residual_blocks("manipulability"), 2 * count - 3);
+  EXPECT_EQ(interpolated.builder->num_residual_blocks("velocity_limits"), 2 * count - 1);
+  // Keys that switch factors off or on.
+  EXPECT_EQ(Build("fig3_goal_config",
+                  {"trajectory.interpolated_per_interval=0", "manipulability.enabled=false"})
+                .builder->num_residual_blocks("manipulability"),
+            0);
+  EXPECT_EQ(
+      Build("fig3_goal_config", {"trajectory.interpolated_per_interval=0", "limits.velocity=false"})
+          .builder->num_residual_blocks("velocity_limits"),
+      0);
+  Built priors = Build("fig3_goal_config", {"trajectory.interpolated_per_interval=0",
+                                            "state_priors=[{index: 3}, {index: 7}]"});
+  EXPECT_EQ(priors.builder->num_residual_blocks("state_prior"), 2);
+  Built soft = Build("fig3_goal_config", {"trajectory.interpolated_per_interval=0",
+                                          "start.fixed=false", "goal.velocity_fixed=false"});
+  EXPECT_EQ(soft.builder->num_residual_blocks("start_prior"), 1);
+  EXPECT_EQ(soft.builder->num_residual_blocks("goal_prior"), 1);
+  EXPECT_EQ(soft.builder->num_residual_blocks("manipulability"), count - 1);  // start free
+  Built table = Build("fig4_table_obstacle_waypoints", {"trajectory.interpolated_per_interval=0"});
+  EXPECT_EQ(table.builder->num_residual_blocks("obstacles"), count - 2);
+}
+
+// Free directions of each support state's block, start to goal.
+std::vector<int> TangentSizes(ProblemBuilder* builder, int count) {
+  std::vector<int> sizes;
+  for (int i = 0; i < count; ++i) {
+    sizes.push_back(builder->problem().ParameterBlockTangentSize(builder->state_block(i)));
+  }
+  return sizes;
+}
+
+TEST(ProblemBuilderTest, HeldStatesAreConstantComponents) {
+  Built b = Build("fig3_goal_config", {});
+  const ProblemSpec& spec = b.loaded.spec;
+  const int count = spec.trajectory.support_states;
+  // Start and goal at rest, held: no free direction is left in their blocks, and they carry
+  // the spec's values exactly.
+  std::vector<int> sizes = TangentSizes(b.builder.get(), count);
+  EXPECT_EQ(sizes.front(), 0);
+  EXPECT_EQ(sizes.back(), 0);
+  for (int i = 1; i + 1 < count; ++i) EXPECT_EQ(sizes[i], 12) << i;
+  const Trajectory current = b.builder->CurrentTrajectory();
+  EXPECT_EQ(current.positions().front(), spec.start.position);
+  EXPECT_EQ(current.positions().back(), spec.goal.position);
+  EXPECT_TRUE(current.velocities().front().isZero(0.0));
+  // A free start velocity leaves its 6 directions; a soft start position all 12.
+  Built velocity_free = Build("fig3_goal_config", {"start.velocity=free"});
+  EXPECT_EQ(TangentSizes(velocity_free.builder.get(), count).front(), 6);
+  Built soft = Build("fig3_goal_config", {"start.fixed=false", "start.velocity=free"});
+  EXPECT_EQ(TangentSizes(soft.builder.get(), count).front(), 12);
+  EXPECT_EQ(TangentSizes(soft.builder.get(), count).back(), 0);
+}
+
+TEST(ProblemBuilderTest, FactorCostsSumToTheTotalCost) {
+  for (const std::string scenario : {"fig3_goal_config", "fig4_table_obstacle_waypoints"}) {
+    Built b = Build(scenario, {"state_priors=[{index: 3, covariance: 1e-3}]"});
+    const std::map<std::string, double> costs = b.builder->FactorCosts();
+    double sum = 0.0;
+    for (const auto& [group, cost] : costs) {
+      EXPECT_GE(cost, 0.0) << group;
+      sum += cost;
+    }
+    const double total = TotalCost(b.builder.get());
+    EXPECT_GT(total, 0.0) << scenario;
+    EXPECT_NEAR(sum, total, 1e-12 * total) << scenario;
+  }
+}
+
+TEST(ProblemBuilderTest, RefusesMisuse) {
+  const LoadedProblem loaded = LoadProblem(Scenario("fig3_goal_config"));
+  EXPECT_THROW(ProblemBuilder(loaded.spec, nullptr, 0.3), Error);
+  EXPECT_THROW(ProblemBuilder(loaded.spec, loaded.robot, 0.0), Error);
+  EXPECT_THROW(ProblemBuilder(loaded.spec, loaded.robot, std::nan("")), Error);
+  ProblemBuilder builder(loaded.spec, loaded.robot, 0.3);
+  EXPECT_EQ(builder.num_residual_blocks(), 0);
+  EXPECT_THROW(builder.problem(), std::logic_error);
+  ProblemSpec short_spec = loaded.spec;
+  short_spec.trajectory.support_states = 5;
+  EXPECT_THROW(builder.Build(InitialTrajectory(short_spec)), Error);
+  // A reaching spec whose goal configuration was never resolved (Plan does that).
+  const LoadedProblem reach = LoadProblem(Scenario("ur10_reach_position"));
+  EXPECT_THROW(ProblemBuilder(reach.spec, reach.robot, 0.3), Error);
+}
+
+}  // namespace
+}  // namespace manipopt
