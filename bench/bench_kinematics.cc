@@ -11,6 +11,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <manipopt/core/random.h>
 #include <manipopt/kinematics/collision_model.h>
 #include <manipopt/kinematics/inverse_kinematics.h>
 #include <manipopt/kinematics/kinematics.h>
@@ -28,8 +29,7 @@ std::vector<Eigen::VectorXd> Configurations(const RobotModel& model) {
   for (int i = 0; i < 64; ++i) {
     Eigen::VectorXd q(model.num_joints());
     for (int j = 0; j < model.num_joints(); ++j) {
-      q[j] = std::uniform_real_distribution<double>(model.joints()[j].lower,
-                                                    model.joints()[j].upper)(rng);
+      q[j] = UniformReal(model.joints()[j].lower, model.joints()[j].upper)(rng);
     }
     out.push_back(q);
   }
@@ -75,7 +75,7 @@ void BM_panda_FullGradient(benchmark::State& s) { Run(s, "panda", Measure::kGrad
 void PositionIk(benchmark::State& state, const std::string& stem) {
   const RobotModel model = Load(stem);
   std::mt19937 rng(7);
-  std::uniform_real_distribution<double> u(-0.6, 0.6);
+  UniformReal u(-0.6, 0.6);
   PositionIkOptions options;
   int attempts = 0, solutions = 0;
   for (auto _ : state) {
@@ -103,7 +103,7 @@ void Clearances(benchmark::State& state, bool indexed) {
   pose.translation() = Eigen::Vector3d(0.95, 0.0, 0.15);
   obstacles.emplace_back("table_top", Shape::Box(Eigen::Vector3d(0.7, 1.2, 0.05)), pose);
   std::mt19937 rng(3);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  UniformReal unit(0.0, 1.0);
   for (int k = 1; k < state.range(0); ++k) {
     const double r = 1.5 + 2.5 * unit(rng), angle = 6.283185307 * unit(rng);
     pose.translation() = Eigen::Vector3d(r * std::cos(angle), r * std::sin(angle), 2.0 * unit(rng));

@@ -7,13 +7,11 @@
 
 #include <Eigen/Cholesky>
 
+#include <manipopt/core/random.h>
 #include <manipopt/kinematics/kinematics.h>
 
 namespace manipopt {
 namespace {
-
-double Lower(const Joint& j) { return j.has_position_limits() ? j.lower : -M_PI; }
-double Upper(const Joint& j) { return j.has_position_limits() ? j.upper : M_PI; }
 
 // One LM descent from q (changed in place); true if the tip reaches the target.
 bool Descend(const RobotModel& robot, const Eigen::Vector3d& target,
@@ -29,7 +27,8 @@ bool Descend(const RobotModel& robot, const Eigen::Vector3d& target,
     const Eigen::Matrix3d damped = jv * jv.transpose() + lambda * Eigen::Matrix3d::Identity();
     trial = *q + jv.transpose() * damped.llt().solve(error);
     for (int j = 0; j < n; ++j) {
-      trial[j] = std::clamp(trial[j], Lower(robot.joints()[j]), Upper(robot.joints()[j]));
+      trial[j] = std::clamp(trial[j], robot.joints()[j].sampling_lower(),
+                            robot.joints()[j].sampling_upper());
     }
     ComputeForwardKinematics(robot, trial, data);
     const Eigen::Vector3d trial_error = target - data->tip_pose.translation();
@@ -59,7 +58,7 @@ PositionIkResult SolvePositionIk(const RobotModel& robot, const Eigen::Vector3d&
          static_cast<int>(result.solutions.size()) < options.solutions) {
     ++result.attempts;
     for (int j = 0; j < n; ++j) {
-      std::uniform_real_distribution<double> u(Lower(robot.joints()[j]), Upper(robot.joints()[j]));
+      UniformReal u(robot.joints()[j].sampling_lower(), robot.joints()[j].sampling_upper());
       q[j] = u(rng);
     }
     if (!Descend(robot, target, options, &data, &q)) continue;

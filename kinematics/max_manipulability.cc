@@ -8,15 +8,14 @@
 #include <string>
 #include <utility>
 
+#include <manipopt/core/random.h>
+
 namespace manipopt {
 namespace {
 
-double Lower(const Joint& joint) { return joint.has_position_limits() ? joint.lower : -M_PI; }
-double Upper(const Joint& joint) { return joint.has_position_limits() ? joint.upper : M_PI; }
-
 Eigen::VectorXd Clamp(const RobotModel& model, Eigen::VectorXd q) {
   for (int j = 0; j < model.num_joints(); ++j) {
-    q[j] = std::clamp(q[j], Lower(model.joints()[j]), Upper(model.joints()[j]));
+    q[j] = std::clamp(q[j], model.joints()[j].sampling_lower(), model.joints()[j].sampling_upper());
   }
   return q;
 }
@@ -62,8 +61,8 @@ std::string KinematicFingerprint(const RobotModel& model) {
                                                 : 'C';
     add_pose(joint.origin);
     for (int k = 0; k < 3; ++k) add(joint.axis[k]);
-    add(Lower(joint));
-    add(Upper(joint));
+    add(joint.sampling_lower());
+    add(joint.sampling_upper());
   }
   add_pose(model.links().back().offset);
   return key;
@@ -90,8 +89,8 @@ double EstimateMaxManipulability(const RobotModel& model, ManipulabilityRows row
   for (int i = 0; i < 256; ++i) {
     Eigen::VectorXd q(model.num_joints());
     for (int j = 0; j < model.num_joints(); ++j) {
-      q[j] = std::uniform_real_distribution<double>(Lower(model.joints()[j]),
-                                                    Upper(model.joints()[j]))(rng);
+      q[j] =
+          UniformReal(model.joints()[j].sampling_lower(), model.joints()[j].sampling_upper())(rng);
     }
     ComputeForwardKinematics(model, q, &data);
     samples.emplace_back(Manipulability(data.jacobian, rows), q);

@@ -39,6 +39,12 @@ struct Joint {
 
   bool is_revolute() const { return type != JointType::kPrismatic; }
   bool has_position_limits() const { return type != JointType::kContinuous; }
+  /// The range samplers draw from (random starts, inverse kinematics, RRT-Connect): the limits,
+  /// or one turn, [−π, π], for a continuous joint.
+  double sampling_lower() const { return has_position_limits() ? lower : -kPi; }
+  double sampling_upper() const { return has_position_limits() ? upper : kPi; }
+
+  static constexpr double kPi = 3.14159265358979323846;
 };
 
 /// \brief A collision body of a link, from a URDF <collision> element: a sphere stays a

@@ -35,10 +35,10 @@ class Reader {
 
   [[noreturn]] void Fail(const YAML::Node& node, const std::string& key,
                          const std::string& message) const {
-    // A key set (or created) by --set, or inside or above one, has no line in the file.
+    // A key set (or created) by an override, or inside or above one, has no line in the file.
     for (const std::string& path : overridden_) {
       if (key == path || key.rfind(path + ".", 0) == 0 || path.rfind(key + ".", 0) == 0) {
-        throw Error(message, "--set", key);
+        throw Error(message, kOverrideSource, key);
       }
     }
     const int line = node.IsDefined() && node.Mark().line >= 0 ? node.Mark().line + 1 : 0;
@@ -148,19 +148,19 @@ void ApplyOverride(YAML::Node root, const std::string& assignment,
                    std::vector<std::string>* overridden) {
   const size_t equals = assignment.find('=');
   if (equals == std::string::npos || equals == 0) {
-    throw Error("expected key.path=value, got '" + assignment + "'", "", "--set");
+    throw Error("expected key.path=value, got '" + assignment + "'", "", kOverrideSource);
   }
   const std::string path = assignment.substr(0, equals);
   YAML::Node value;
   try {
     value = YAML::Load(assignment.substr(equals + 1));
   } catch (const YAML::Exception& e) {
-    throw Error("value is not valid YAML: " + e.msg, "--set", path);
+    throw Error("value is not valid YAML: " + e.msg, kOverrideSource, path);
   }
   const std::vector<std::string> parts = SplitPath(path);
-  if (parts.empty() || path.back() == '.') throw Error("empty key path", "--set", path);
+  if (parts.empty() || path.back() == '.') throw Error("empty key path", kOverrideSource, path);
   for (const std::string& part : parts) {
-    if (part.empty()) throw Error("empty component in key path", "--set", path);
+    if (part.empty()) throw Error("empty component in key path", kOverrideSource, path);
   }
   YAML::Node node;
   node.reset(root);
@@ -168,10 +168,11 @@ void ApplyOverride(YAML::Node root, const std::string& assignment,
     YAML::Node child;
     if (node.IsSequence() && IsIndex(parts[i])) {
       const size_t index = std::stoul(parts[i]);
-      if (index >= node.size()) throw Error("list index out of range", "--set", path);
+      if (index >= node.size()) throw Error("list index out of range", kOverrideSource, path);
       child = node[index];
     } else {
-      if (node.IsSequence()) throw Error("'" + parts[i] + "' is not a list index", "--set", path);
+      if (node.IsSequence())
+        throw Error("'" + parts[i] + "' is not a list index", kOverrideSource, path);
       if (!node[parts[i]] || !node[parts[i]].IsMap()) {
         if (node[parts[i]] && node[parts[i]].IsSequence() && IsIndex(parts[i + 1])) {
           child = node[parts[i]];
@@ -187,7 +188,7 @@ void ApplyOverride(YAML::Node root, const std::string& assignment,
   const std::string& last = parts.back();
   if (node.IsSequence()) {
     if (!IsIndex(last) || std::stoul(last) >= node.size()) {
-      throw Error("list index out of range", "--set", path);
+      throw Error("list index out of range", kOverrideSource, path);
     }
     node[std::stoul(last)] = value;
   } else {

@@ -28,6 +28,9 @@ struct LoadedProblem {
 /// of this config but no file (errors the planner raises); otherwise `error` unchanged.
 Error LocateError(const LoadedProblem& problem, const Error& error);
 
+/// What errors in an override ("key.path=value") name as their source (the CLI says --set).
+inline constexpr char kOverrideSource[] = "override";
+
 /// \brief Reads, overrides, parses, loads the robot and validates.
 /// \param[in] overrides "key.path=value" strings (the CLI's --set), applied before parsing;
 /// value is YAML ("2e-4", "[0, 1.2, 0]", "auto"). List items are addressed by index

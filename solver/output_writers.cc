@@ -267,7 +267,7 @@ void WriteOutputs(const PlanResult& result, const RobotModel& robot, const std::
                   const std::string& directory) {
   std::error_code error;
   std::filesystem::create_directories(directory, error);
-  if (error) throw Error("cannot create output folder: " + error.message(), directory, "--out");
+  if (error) throw Error("cannot create output folder: " + error.message(), directory);
   // Each file is written whole to a temporary file in the same folder and renamed over the
   // old one (atomic on POSIX): a reader, a concurrent run or a full disk never sees half a file.
   auto write = [&](const std::string& name, auto writer) {
@@ -280,14 +280,14 @@ void WriteOutputs(const PlanResult& result, const RobotModel& robot, const std::
       if (!out) {
         out.close();
         std::filesystem::remove(temporary, error);
-        throw Error("cannot write file", path, "--out");
+        throw Error("cannot write file", path);
       }
     }
     std::filesystem::rename(temporary, path, error);
     if (error) {
       std::error_code ignored;
       std::filesystem::remove(temporary, ignored);
-      throw Error("cannot write file: " + error.message(), path, "--out");
+      throw Error("cannot write file: " + error.message(), path);
     }
   };
   write("trajectory.csv",

@@ -184,10 +184,10 @@ double AutoDuration(const ProblemSpec& spec, const RobotModel& robot) {
         std::max(duration, distance / (kAutoDurationSpeedFraction * spec.MaxVelocity(robot, j)));
   }
   const double steps = std::ceil(duration / spec.output.dt - 1e-9);
-  if (!(steps <= 2e5)) {
-    throw Error(Format("auto gives T = %.6g s, more than 200000 output samples; set a duration or "
+  if (!(steps <= kMaxOutputSamples)) {
+    throw Error(Format("auto gives T = %.6g s, more than %.0f output samples; set a duration or "
                        "a larger output.dt",
-                       duration),
+                       duration, kMaxOutputSamples),
                 "", "trajectory.duration");
   }
   return steps * spec.output.dt;

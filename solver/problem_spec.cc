@@ -323,8 +323,9 @@ void ProblemSpec::ValidateRanges(const RobotModel& robot) const {
                  "solver.initial_trust_region_radius");
 
   RequirePositive(output.dt, "output.dt");
-  Require(trajectory.duration / output.dt <= 2e5, "output.dt",
-          "gives more than 200000 samples over the duration");
+  Require(trajectory.duration / output.dt <= kMaxOutputSamples, "output.dt",
+          "gives more than " + std::to_string(static_cast<long>(kMaxOutputSamples)) +
+              " samples over the duration");
   RequirePositive(requirements.boundary_tolerance, "requirements.boundary_tolerance");
   Require(std::isfinite(requirements.limit_tolerance) && requirements.limit_tolerance >= 0.0,
           "requirements.limit_tolerance", "must be a finite number >= 0");

@@ -140,6 +140,10 @@ struct SolverSpec {
   bool accept_early_stop = false;
 };
 
+/// The most samples an output (trajectory.csv, the dense report) may have over the duration:
+/// what output.dt, `duration: auto` and retiming are held to.
+constexpr double kMaxOutputSamples = 200000;
+
 struct OutputSpec {
   double dt = 0.02;  ///< dense sampling step of the outputs [s]
 };

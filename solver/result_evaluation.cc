@@ -140,7 +140,7 @@ void EvaluateResult(const ProblemSpec& spec, const RobotModel& robot, const RunO
         ComputeLimitExtrema(result->optimized, spec, robot).max_speed_ratio / kRetimeTarget;
     const double duration = result->optimized.end_time() - result->optimized.start_time();
     report.retime_factor = 1.0;
-    if (factor > 1.0 && factor * duration / spec.output.dt <= 2e5) {
+    if (factor > 1.0 && factor * duration / spec.output.dt <= kMaxOutputSamples) {
       report.retime_factor = factor;
       result->optimized = Stretched(result->optimized, factor);
       report.warnings.push_back(
@@ -150,10 +150,9 @@ void EvaluateResult(const ProblemSpec& spec, const RobotModel& robot, const RunO
     } else if (factor > 1.0 || std::isnan(factor)) {
       // Not stretched into a huge (or undefined) duration: velocity_limits reports the excess.
       report.warnings.push_back(
-          Format("the trajectory overshoots a speed limit by a factor "
-                 "%.6g, beyond what retiming stretches (200000 output "
-                 "samples)",
-                 factor));
+          Format("the trajectory overshoots a speed limit by a factor %.6g, beyond what "
+                 "retiming stretches (%.0f output samples)",
+                 factor, kMaxOutputSamples));
     }
   }
   const double dt = spec.output.dt;

@@ -62,8 +62,8 @@ SampledPath Plan(const RobotModel& robot, const CollisionScene& scene, const Eig
   ob::RealVectorBounds bounds(n);
   for (int j = 0; j < n; ++j) {
     const Joint& joint = robot.joints()[j];
-    bounds.setLow(j, joint.has_position_limits() ? joint.lower : -M_PI);
-    bounds.setHigh(j, joint.has_position_limits() ? joint.upper : M_PI);
+    bounds.setLow(j, joint.sampling_lower());
+    bounds.setHigh(j, joint.sampling_upper());
   }
   space->setBounds(bounds);
   const unsigned seed = options.seed;

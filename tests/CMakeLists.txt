@@ -22,7 +22,8 @@ manipopt_test(kinematics_test
 manipopt_test(core_test
   core/gp_prior_test.cc)
 manipopt_test(factors_test
-  factors/factors_test.cc)
+  factors/factors_test.cc
+  factors/factor_contract_test.cc)
 manipopt_test(solver_test
   solver/json_writer_test.cc
   solver/config_loader_test.cc
@@ -32,7 +33,9 @@ manipopt_test(solver_test
   solver/chiaverini_dls_test.cc
   solver/active_set_qp_test.cc
   solver/zhang_qp_test.cc
-  solver/safety_test.cc)
+  solver/safety_test.cc
+  solver/problem_builder_test.cc
+  solver/receding_horizon_test.cc)
 
 # The kinematics hot path compiled with Eigen's allocation guard: any heap allocation aborts.
 add_executable(no_allocation_test kinematics/no_allocation_test.cc

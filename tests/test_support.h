@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include <manipopt/core/random.h>
 #include <manipopt/kinematics/robot_model.h>
 
 namespace manipopt::test {
@@ -42,9 +43,9 @@ inline Eigen::VectorXd RandomConfiguration(const RobotModel& model, std::mt19937
   Eigen::VectorXd q(model.num_joints());
   for (int j = 0; j < model.num_joints(); ++j) {
     const Joint& joint = model.joints()[j];
-    const double lo = joint.has_position_limits() ? joint.lower : -3.14159;
-    const double hi = joint.has_position_limits() ? joint.upper : 3.14159;
-    q[j] = std::uniform_real_distribution<double>(lo, hi)(*rng);
+    const double lo = joint.sampling_lower();
+    const double hi = joint.sampling_upper();
+    q[j] = UniformReal(lo, hi)(*rng);
   }
   return q;
 }

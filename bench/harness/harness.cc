@@ -140,8 +140,8 @@ StartSampling RandomFeasibleStarts(const RobotModel& robot, const Eigen::Vector3
     ++sampling.draws;
     for (int j = 0; j < n; ++j) {
       const Joint& joint = robot.joints()[j];
-      double lo = joint.has_position_limits() ? joint.lower : -M_PI;
-      double hi = joint.has_position_limits() ? joint.upper : M_PI;
+      double lo = joint.sampling_lower();
+      double hi = joint.sampling_upper();
       if (joint.is_revolute()) {
         lo = std::max(lo, -M_PI);
         hi = std::min(hi, M_PI);

@@ -331,7 +331,8 @@ int main(int argc, char** argv) {
     std::cerr << "manipopt-bench: unknown command " << args[0] << " (table1, fig5, sweep)\n";
     return 2;
   } catch (const manipopt::Error& e) {
-    std::cerr << "manipopt-bench " << args[0] << ": " << e.what() << '\n';
+    std::cerr << "manipopt-bench " << args[0] << ": " << manipopt::cli::InCommandLineTerms(e).what()
+              << '\n';
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "manipopt-bench " << args[0] << ": internal error: " << e.what() << '\n';

@@ -7,6 +7,7 @@
 #include <cstdlib>
 
 #include <manipopt/core/error.h>
+#include <manipopt/solver/config_loader.h>
 
 namespace manipopt::cli {
 
@@ -93,6 +94,13 @@ std::vector<std::string> TakeRepeated(std::vector<std::string>* args, const std:
   }
   *args = rest;
   return values;
+}
+
+Error InCommandLineTerms(const Error& error) {
+  const auto flag = [](const std::string& name) {
+    return name == kOverrideSource ? std::string("--set") : name;
+  };
+  return Error(error.message(), flag(error.file()), flag(error.key()), error.line());
 }
 
 }  // namespace manipopt::cli

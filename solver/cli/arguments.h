@@ -8,6 +8,8 @@
 
 #include <Eigen/Core>
 
+#include <manipopt/core/error.h>
+
 namespace manipopt::cli {
 
 /// \brief Parsed "--flag value" and "--switch" arguments of one subcommand.
@@ -37,5 +39,9 @@ std::vector<std::string> TakeRepeated(std::vector<std::string>* args, const std:
 /// by file, key (e.g. "--q") and line where given.
 Eigen::VectorXd ParseNumberList(const std::string& text, const std::string& file,
                                 const std::string& key, int line = 0);
+
+/// \brief `error` in the command line's terms: what the library names an override (the
+/// config_loader's kOverrideSource) is the --set flag here.
+Error InCommandLineTerms(const Error& error);
 
 }  // namespace manipopt::cli

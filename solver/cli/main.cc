@@ -7,6 +7,7 @@
 
 #include <manipopt/core/error.h>
 #include <manipopt/core/version.h>
+#include <manipopt/solver/cli/arguments.h>
 #include <manipopt/solver/cli/commands.h>
 #include <manipopt/solver/planner.h>
 
@@ -44,7 +45,8 @@ int main(int argc, char** argv) {
     if (command == "validate") return manipopt::cli::RunValidate(rest);
     throw manipopt::Error("unknown command '" + command + "' (see manipopt --help)");
   } catch (const manipopt::Error& e) {
-    std::cerr << "manipopt " << command << ": " << e.what() << '\n';
+    std::cerr << "manipopt " << command << ": " << manipopt::cli::InCommandLineTerms(e).what()
+              << '\n';
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "manipopt " << command << ": internal error: " << e.what() << '\n';

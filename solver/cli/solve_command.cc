@@ -103,7 +103,11 @@ int RunSolve(const std::vector<std::string>& argv) {
       std::filesystem::path(config).filename().string() + ": m(t), " +
       (result.report.collision_checked ? "σ_min(t) and clearance" : "σ_min(t)") +
       ", initial and optimised";
-  WriteOutputs(result, *loaded.robot, title, out_dir);
+  try {
+    WriteOutputs(result, *loaded.robot, title, out_dir);
+  } catch (const Error& e) {
+    throw Error(e.message(), e.file(), "--out", e.line());
+  }
   if (args.Has("--json")) {
     WriteReportJson(result.report, std::cout);
   } else if (!args.Has("--quiet")) {

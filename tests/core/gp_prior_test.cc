@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <manipopt/core/error.h>
 #include <manipopt/core/trajectory.h>
 
 namespace manipopt {
@@ -116,6 +117,37 @@ TEST(TrajectoryTest, SmoothnessCostIsZeroForConstantVelocity) {
   const Trajectory bent({0.0, 1.0, 2.0}, {Vec({0}), Vec({1.0}), Vec({1.0})},
                         {Vec({0.5}), Vec({0.5}), Vec({0.5})});
   EXPECT_GT(bent.SmoothnessCost(Eigen::MatrixXd::Identity(1, 1)), 1.0);
+}
+
+TEST(TrajectoryTest, FromIsTheSameCurveShiftedToZero) {
+  // Random support states: the rest from t is the same curve at t + s, on a partial interval
+  // as on whole ones, and a support state just after t is merged into the state at t.
+  std::vector<double> times{0.0, 1.0, 2.5, 4.0};
+  std::vector<Eigen::VectorXd> q{Vec({0.1, -1}), Vec({0.7, 0.2}), Vec({-0.4, 0.9}), Vec({1, 0})};
+  std::vector<Eigen::VectorXd> v{Vec({0, 0.3}), Vec({1.2, -0.5}), Vec({0.4, 0.8}), Vec({0, 0})};
+  const Trajectory trajectory(times, q, v);
+  for (double from : {0.0, 0.4, 1.0, 2.5 - 1e-10, 3.9}) {
+    const Trajectory rest = trajectory.From(from);
+    EXPECT_EQ(rest.start_time(), 0.0);
+    EXPECT_NEAR(rest.end_time(), 4.0 - from, 1e-15) << from;
+    const bool merged = from == 2.5 - 1e-10;  // the knot at 2.5 is gone: O(1e-10) apart
+    const double tolerance = merged ? 1e-8 : 1e-12;
+    Eigen::VectorXd a, ad, add, b, bd, bdd;
+    for (double s = 0.0; s <= rest.end_time(); s += 0.05) {
+      trajectory.Evaluate(from + s, &a, &ad, &add);
+      rest.Evaluate(s, &b, &bd, &bdd);
+      ASSERT_LT((a - b).lpNorm<Eigen::Infinity>(), tolerance) << from << " " << s;
+      ASSERT_LT((ad - bd).lpNorm<Eigen::Infinity>(), tolerance) << from << " " << s;
+      if (!merged) {
+        ASSERT_LT((add - bdd).lpNorm<Eigen::Infinity>(), 1e-10) << from << " " << s;
+      }
+    }
+  }
+  EXPECT_EQ(trajectory.From(2.5 - 1e-10).num_support_states(), 2);  // 2.5 merged
+  EXPECT_THROW(trajectory.From(4.0), Error);
+  EXPECT_THROW(trajectory.From(-0.1), Error);
+  EXPECT_THROW(trajectory.From(std::nan("")), Error);
+  EXPECT_THROW(Trajectory().From(0.0), Error);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <manipopt/core/random.h>
 #include <manipopt/kinematics/collision_model.h>
 #include "test_support.h"
 
@@ -23,7 +24,7 @@ Eigen::Isometry3d At(const Eigen::Vector3d& p) {
 
 // Spheres, boxes and capsules scattered over a 6 m cube around the robot, seeded.
 std::vector<Obstacle> Clutter(int count, std::mt19937* rng) {
-  std::uniform_real_distribution<double> coordinate(-3.0, 3.0), size(0.02, 0.3);
+  UniformReal coordinate(-3.0, 3.0), size(0.02, 0.3);
   std::vector<Obstacle> obstacles;
   for (int i = 0; i < count; ++i) {
     const Eigen::Vector3d p(coordinate(*rng), coordinate(*rng), coordinate(*rng));
@@ -41,7 +42,7 @@ TEST(ObstacleTreeTest, FindsEveryObstacleWithinRangeAndSkipsFarOnes) {
   const std::vector<Obstacle> obstacles = Clutter(500, &rng);
   const ObstacleTree tree(obstacles);
   ASSERT_EQ(tree.size(), 500);
-  std::uniform_real_distribution<double> coordinate(-3.5, 3.5);
+  UniformReal coordinate(-3.5, 3.5);
   long visited = 0;
   for (int trial = 0; trial < 200; ++trial) {
     const Eigen::Vector3d centre(coordinate(rng), coordinate(rng), coordinate(rng));

@@ -2,6 +2,7 @@
 // increasing distance against finite differences, for every shape pair the planner uses.
 #include <manipopt/kinematics/signed_distance.h>
 
+#include <manipopt/core/random.h>
 #include <manipopt/kinematics/collision_model.h>
 
 #include <cmath>
@@ -97,7 +98,7 @@ TEST(SignedDistanceTest, CapsuleCapsuleInAndOut) {
   const double ra = 0.05, rb = 0.08;
   const Shape a = Shape::Capsule(ra, 0.5), b = Shape::Capsule(rb, 0.7);
   std::mt19937 rng(3);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  UniformReal u(-1.0, 1.0);
   int penetrating = 0;
   for (int trial = 0; trial < 30; ++trial) {
     const Isometry3d pa =
@@ -155,7 +156,7 @@ TEST(SignedDistanceTest, DeepPenetrationIsExactAndNeverAborts) {
   // Cores deep inside every obstacle kind: the closed forms, not FCL's EPA (which aborts).
   // The oracle: the minimum of the point distance over dense samples of the core.
   std::mt19937 rng(5);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  UniformReal u(-1.0, 1.0);
   const Shape capsule = Shape::Capsule(0.05, 0.3);
   for (const Shape& obstacle : {Shape::Box(Vector3d(0.8, 0.6, 0.4)), Shape::Cylinder(0.3, 0.6),
                                 Shape::Capsule(0.2, 0.5), Shape::Sphere(0.3)}) {
@@ -183,7 +184,7 @@ TEST(SignedDistanceTest, DeepPenetrationIsExactAndNeverAborts) {
 
 TEST(PointSignedDistanceTest, GradientMatchesFiniteDifferencesInsideAndOutside) {
   std::mt19937 rng(6);
-  std::uniform_real_distribution<double> u(-0.5, 0.5);
+  UniformReal u(-0.5, 0.5);
   for (const Shape& shape : {Shape::Box(Vector3d(0.8, 0.6, 0.4)), Shape::Cylinder(0.2, 0.6),
                              Shape::Capsule(0.2, 0.5), Shape::Sphere(0.25)}) {
     int inside = 0;
@@ -211,8 +212,8 @@ TEST(SignedDistanceTest, ExtremeAndDegenerateInputsGiveFiniteResults) {
   // Sizes across the config's whole range, poses on top of each other, cores on faces, edges
   // and axes: every query returns finite values (no FCL assertion, no NaN).
   std::mt19937 rng(8);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  std::uniform_real_distribution<double> exponent(-6.0, 3.0);
+  UniformReal u(-1.0, 1.0);
+  UniformReal exponent(-6.0, 3.0);
   auto size = [&] { return std::pow(10.0, exponent(rng)); };
   for (int trial = 0; trial < 400; ++trial) {
     const Shape body = trial % 2 ? Shape::Sphere(size()) : Shape::Capsule(size(), size());
@@ -251,7 +252,7 @@ TEST(SignedDistanceTest, ExtremeAndDegenerateInputsGiveFiniteResults) {
 // skipped), exact for spheres, exact for a capsule lying along a box face.
 TEST(DistanceLowerBoundTest, NeverAboveTheDistanceAndExactWhereItShouldBe) {
   std::mt19937 rng(7);
-  std::uniform_real_distribution<double> position(-0.8, 0.8), angle(-M_PI, M_PI);
+  UniformReal position(-0.8, 0.8), angle(-M_PI, M_PI);
   int tight = 0, samples = 0;
   for (const Shape& body : {Shape::Sphere(0.1), Shape::Capsule(0.06, 0.4)}) {
     const RobotBody robot_body("body", 0, Isometry3d::Identity(), body);

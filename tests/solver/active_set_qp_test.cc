@@ -8,6 +8,8 @@
 #include <Eigen/QR>
 #include <gtest/gtest.h>
 
+#include <manipopt/core/random.h>
+
 namespace manipopt {
 namespace {
 
@@ -52,7 +54,7 @@ double BruteForceMinimum(const Eigen::MatrixXd& H, const Eigen::VectorXd& g,
 
 TEST(ActiveSetQpTest, MatchesExhaustiveEnumerationOnRandomProblems) {
   std::mt19937 rng(21);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  UniformReal u(-1.0, 1.0);
   int active_at_optimum = 0;
   for (int trial = 0; trial < 200; ++trial) {
     const int n = 2 + trial % 4, m = trial % 3 == 0 ? 0 : 1 + trial % 2;

@@ -301,13 +301,14 @@ TEST(ConfigLoaderTest, SetOverridesAnyKey) {
   EXPECT_EQ(p.spec.state_priors[0].index, 4);
   EXPECT_DOUBLE_EQ(p.spec.output.dt, 0.1);
   // Errors in overridden values name --set, not a line of the file.
-  ExpectError(Minimal(), {"--set", "manipulability.covariance"}, {"manipulability.covariance=-1"});
-  ExpectError(Minimal(), {"--set", "unknown key"}, {"manipulability.colour=1"});
-  ExpectError(Minimal(), {"--set", "key.path=value"}, {"no_equals_sign"});
-  ExpectError(Minimal(), {"--set", "state_priors"}, {"state_priors.3.index=1"});
-  ExpectError(Minimal("state_priors:\n  - {index: 2}\n"), {"--set", "out of range"},
+  ExpectError(Minimal(), {kOverrideSource, "manipulability.covariance"},
+              {"manipulability.covariance=-1"});
+  ExpectError(Minimal(), {kOverrideSource, "unknown key"}, {"manipulability.colour=1"});
+  ExpectError(Minimal(), {kOverrideSource, "key.path=value"}, {"no_equals_sign"});
+  ExpectError(Minimal(), {kOverrideSource, "state_priors"}, {"state_priors.3.index=1"});
+  ExpectError(Minimal("state_priors:\n  - {index: 2}\n"), {kOverrideSource, "out of range"},
               {"state_priors.3.index=1"});
-  ExpectError(Minimal(), {"--set", "empty"}, {"a..b=1"});
+  ExpectError(Minimal(), {kOverrideSource, "empty"}, {"a..b=1"});
 }
 
 }  // namespace
