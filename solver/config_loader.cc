@@ -426,7 +426,7 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
     if (m["c"]) s.c = r.Number(m["c"], k + ".c");
     if (m["m_max"]) {
       if (m["m_max"].IsScalar() && m["m_max"].Scalar() == "auto") {
-        s.m_max = std::numeric_limits<double>::quiet_NaN();
+        s.m_max.reset();
       } else {
         s.m_max = r.Number(m["m_max"], k + ".m_max");
       }

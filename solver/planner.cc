@@ -299,9 +299,9 @@ PlanResult Planner::Solve(const Trajectory* warm_start) const {
   }
   report.duration = spec.trajectory.duration;
 
-  report.m_max = std::isnan(spec.manipulability.m_max)
-                     ? EstimateMaxManipulability(*robot_, spec.manipulability.rows)
-                     : spec.manipulability.m_max;
+  report.m_max = spec.manipulability.m_max
+                     ? *spec.manipulability.m_max
+                     : EstimateMaxManipulability(*robot_, spec.manipulability.rows);
   Requirement initial_path{"initial_path_found", true, "not asked for"};
   if (warm_start) {
     result.initial = OnSupportGrid(*warm_start, spec.trajectory);

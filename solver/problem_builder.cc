@@ -225,8 +225,7 @@ void ProblemBuilder::Build(const Trajectory& initial) {
     mean.head(n) = p.mean_from_initial ? initial.positions()[p.index] : p.position;
     mean.tail(n) = initial.velocities()[p.index];
     sigma.head(n).setConstant(std::sqrt(p.covariance));
-    sigma.tail(n).setConstant(std::isnan(p.velocity_covariance) ? INFINITY
-                                                                : std::sqrt(p.velocity_covariance));
+    sigma.tail(n).setConstant(p.velocity_covariance ? std::sqrt(*p.velocity_covariance) : INFINITY);
     Add("state_prior", new StatePriorFactor(mean, sigma), p.index);
   }
 

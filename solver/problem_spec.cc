@@ -144,8 +144,8 @@ void ProblemSpec::ValidateRanges(const RobotModel& robot) const {
 
   RequireCovariance(manipulability.covariance, "manipulability.covariance");
   RequireInRange(manipulability.c, 1e-12, 1e6, "manipulability.c");
-  if (!std::isnan(manipulability.m_max)) {
-    RequireInRange(manipulability.m_max, 1e-12, 1e6, "manipulability.m_max");
+  if (manipulability.m_max) {
+    RequireInRange(*manipulability.m_max, 1e-12, 1e6, "manipulability.m_max");
   }
 
   for (size_t i = 0; i < state_priors.size(); ++i) {
@@ -156,8 +156,8 @@ void ProblemSpec::ValidateRanges(const RobotModel& robot) const {
         "must be a support state index from 0 to " + std::to_string(trajectory.support_states - 1));
     if (!p.mean_from_initial) RequireJointVector(p.position, n, key + ".mean");
     RequireCovariance(p.covariance, key + ".covariance");
-    if (!std::isnan(p.velocity_covariance)) {
-      RequireCovariance(p.velocity_covariance, key + ".velocity_covariance");
+    if (p.velocity_covariance) {
+      RequireCovariance(*p.velocity_covariance, key + ".velocity_covariance");
     }
   }
 

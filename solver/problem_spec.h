@@ -66,8 +66,8 @@ struct ManipulabilitySpec {
   bool enabled = true;
   double covariance = 1e-4;  ///< Σ_S
   double c = 3e-2;           ///< see docs/config.md for the choice
-  /// m_max; NaN means estimate it for the robot (EstimateMaxManipulability).
-  double m_max = std::numeric_limits<double>::quiet_NaN();
+  /// m_max; none (`auto`): estimate it for the robot (EstimateMaxManipulability).
+  std::optional<double> m_max;
   ManipulabilityRows rows = ManipulabilityRows::kAll;
   bool interpolated = true;  ///< also on the interpolated states
 };
@@ -77,8 +77,8 @@ struct StatePriorSpec {
   bool mean_from_initial = true;  ///< else `position`
   Eigen::VectorXd position;
   double covariance = 1e-3;
-  /// Velocity prior covariance; NaN for no velocity prior.
-  double velocity_covariance = std::numeric_limits<double>::quiet_NaN();
+  /// Velocity prior covariance; none: no velocity prior.
+  std::optional<double> velocity_covariance;
 };
 
 /// An end-effector position goal on one support state (the tip origin, base frame).

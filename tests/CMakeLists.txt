@@ -37,17 +37,31 @@ manipopt_test(solver_test
   solver/problem_builder_test.cc
   solver/receding_horizon_test.cc)
 
-# The kinematics hot path compiled with Eigen's allocation guard: any heap allocation aborts.
+# The kinematics and factor hot paths compiled with Eigen's allocation guard: any heap
+# allocation while a test has switched it off aborts.
 add_executable(no_allocation_test kinematics/no_allocation_test.cc
+  factors/no_allocation_factors_test.cc
+  ${PROJECT_SOURCE_DIR}/core/gp_prior.cc
+  ${PROJECT_SOURCE_DIR}/core/text_file.cc
   ${PROJECT_SOURCE_DIR}/kinematics/robot_model.cc
   ${PROJECT_SOURCE_DIR}/kinematics/signed_distance.cc
-  ${PROJECT_SOURCE_DIR}/core/text_file.cc
   ${PROJECT_SOURCE_DIR}/kinematics/kinematics.cc
-  ${PROJECT_SOURCE_DIR}/kinematics/manipulability.cc)
+  ${PROJECT_SOURCE_DIR}/kinematics/manipulability.cc
+  ${PROJECT_SOURCE_DIR}/kinematics/collision_model.cc
+  ${PROJECT_SOURCE_DIR}/kinematics/obstacle_tree.cc
+  ${PROJECT_SOURCE_DIR}/factors/kinematics_cache.cc
+  ${PROJECT_SOURCE_DIR}/factors/point_factor.cc
+  ${PROJECT_SOURCE_DIR}/factors/gp_prior_factor.cc
+  ${PROJECT_SOURCE_DIR}/factors/state_prior_factor.cc
+  ${PROJECT_SOURCE_DIR}/factors/manipulability_factor.cc
+  ${PROJECT_SOURCE_DIR}/factors/limit_factors.cc
+  ${PROJECT_SOURCE_DIR}/factors/end_effector_factor.cc
+  ${PROJECT_SOURCE_DIR}/factors/obstacle_factor.cc)
 target_compile_definitions(no_allocation_test PRIVATE EIGEN_RUNTIME_NO_MALLOC
   MANIPOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(no_allocation_test PRIVATE ${MANIPOPT_INCLUDE_ROOT} ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(no_allocation_test PRIVATE Eigen3::Eigen urdfdom::urdfdom_model fcl GTest::gtest_main)
+target_link_libraries(no_allocation_test PRIVATE Eigen3::Eigen Ceres::ceres urdfdom::urdfdom_model fcl
+  GTest::gtest_main)
 gtest_discover_tests(no_allocation_test DISCOVERY_TIMEOUT 60)
 
 # The CLI, run as a user would: exit codes, stderr and output formats.

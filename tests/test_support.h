@@ -1,12 +1,14 @@
 // Shared helpers for the test suite: bundled robot paths and seeded random configurations.
 #pragma once
 
+#include <memory>
 #include <random>
 #include <string>
 
 #include <Eigen/Core>
 
 #include <manipopt/core/random.h>
+#include <manipopt/kinematics/collision_model.h>
 #include <manipopt/kinematics/robot_model.h>
 
 namespace manipopt::test {
@@ -48,6 +50,17 @@ inline Eigen::VectorXd RandomConfiguration(const RobotModel& model, std::mt19937
     q[j] = UniformReal(lo, hi)(*rng);
   }
   return q;
+}
+
+/// The robot's URDF bodies and one sphere (radius 0.3 m) at (0.5, 0.3, 0.4) in the base frame:
+/// near the UR10's forearm in ordinary configurations, so that obstacle hinges act.
+inline std::shared_ptr<const CollisionScene> BallScene(const RobotModel& robot) {
+  auto scene = std::make_shared<CollisionScene>();
+  scene->bodies = BodiesFromUrdf(robot);
+  Eigen::Isometry3d at = Eigen::Isometry3d::Identity();
+  at.translation() << 0.5, 0.3, 0.4;
+  scene->obstacles.emplace_back("ball", Shape::Sphere(0.3), at);
+  return scene;
 }
 
 }  // namespace manipopt::test

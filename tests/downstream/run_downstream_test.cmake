@@ -56,7 +56,8 @@ foreach(tree install build)
   endif()
   set(out ${WORK_DIR}/against_${tree}_tree)
   run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/downstream -B ${out} ${find}
-      -DCMAKE_BUILD_TYPE=Release -DMANIPOPT_EXAMPLES_DIR=${SOURCE_DIR}/docs/examples
+      -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=${CXX}
+      -DMANIPOPT_EXAMPLES_DIR=${SOURCE_DIR}/docs/examples
       "-DCMAKE_CXX_FLAGS=${FLAGS}" "-DCMAKE_EXE_LINKER_FLAGS=${FLAGS}")
   run(${CMAKE_COMMAND} --build ${out} -j2)
   run(${out}/umbrella_only ${urdf})

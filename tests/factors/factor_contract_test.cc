@@ -95,14 +95,7 @@ class FactorContractTest : public ::testing::Test {
     hinge.sigma = 0.01;
     return hinge;
   }
-  std::shared_ptr<const CollisionScene> Scene() const {
-    auto scene = std::make_shared<CollisionScene>();
-    scene->bodies = BodiesFromUrdf(*robot_);
-    Eigen::Isometry3d at = Eigen::Isometry3d::Identity();
-    at.translation() << 0.5, 0.3, 0.4;
-    scene->obstacles.emplace_back("ball", Shape::Sphere(0.3), at);
-    return scene;
-  }
+  std::shared_ptr<const CollisionScene> Scene() const { return test::BallScene(*robot_); }
 };
 
 TEST_F(FactorContractTest, EveryFactorServesAnySubsetOfJacobianBlocks) {

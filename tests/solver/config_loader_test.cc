@@ -51,7 +51,7 @@ TEST(ConfigLoaderTest, BundledScenarioLoads) {
   EXPECT_EQ(p.spec.trajectory.support_states, 11);
   EXPECT_DOUBLE_EQ(p.spec.trajectory.qc_scale, 1e-3);
   EXPECT_DOUBLE_EQ(p.spec.manipulability.covariance, 1e-4);
-  EXPECT_TRUE(std::isnan(p.spec.manipulability.m_max));
+  EXPECT_FALSE(p.spec.manipulability.m_max.has_value());
 }
 
 TEST(ConfigLoaderTest, DefaultsApplyAndKeysParse) {
@@ -68,7 +68,7 @@ TEST(ConfigLoaderTest, DefaultsApplyAndKeysParse) {
   EXPECT_EQ(p.spec.trajectory.support_states, 6);
   EXPECT_DOUBLE_EQ(p.spec.trajectory.qc(2, 2), 3.0);
   EXPECT_EQ(p.spec.manipulability.rows, ManipulabilityRows::kTranslational);
-  EXPECT_DOUBLE_EQ(p.spec.manipulability.m_max, 0.5);
+  EXPECT_DOUBLE_EQ(p.spec.manipulability.m_max.value(), 0.5);
   ASSERT_EQ(p.spec.state_priors.size(), 1u);
   EXPECT_EQ(p.spec.state_priors[0].index, 3);
   EXPECT_EQ(p.spec.initialization.kind, InitializationSpec::Kind::kWaypoints);
