@@ -100,7 +100,6 @@ add_library(manipopt
   solver/baselines/active_set_qp.cc
   solver/baselines/controller.cc
   solver/baselines/zhang_qp.cc
-  solver/run_baseline.cc
   solver/baselines/chiaverini_dls.cc
   solver/output_writers.cc
   solver/receding_horizon.cc
