@@ -162,37 +162,51 @@ void ApplyOverride(YAML::Node root, const std::string& assignment,
   for (const std::string& part : parts) {
     if (part.empty()) throw Error("empty component in key path", kOverrideSource, path);
   }
+  // Walk down, creating what is missing: a map for a name, a list for an index. In a list,
+  // the index one past the end appends an item (`state_priors.0.index=4` on a config without
+  // priors creates the list and its first prior).
+  auto out_of_range = [&](size_t size) {
+    return Error("list index out of range: the list has " + std::to_string(size) +
+                     " items (index " + std::to_string(size) + " appends one)",
+                 kOverrideSource, path);
+  };
   YAML::Node node;
   node.reset(root);
-  for (size_t i = 0; i + 1 < parts.size(); ++i) {
-    YAML::Node child;
-    if (node.IsSequence() && IsIndex(parts[i])) {
-      const size_t index = std::stoul(parts[i]);
-      if (index >= node.size()) throw Error("list index out of range", kOverrideSource, path);
-      child = node[index];
-    } else {
-      if (node.IsSequence())
+  for (size_t i = 0; i < parts.size(); ++i) {
+    const bool last = i + 1 == parts.size();
+    const bool next_is_index = !last && IsIndex(parts[i + 1]);
+    if (node.IsSequence()) {
+      if (!IsIndex(parts[i])) {
         throw Error("'" + parts[i] + "' is not a list index", kOverrideSource, path);
-      if (!node[parts[i]] || !node[parts[i]].IsMap()) {
-        if (node[parts[i]] && node[parts[i]].IsSequence() && IsIndex(parts[i + 1])) {
-          child = node[parts[i]];
-          node.reset(child);
-          continue;
-        }
-        node[parts[i]] = YAML::Node(YAML::NodeType::Map);
       }
-      child = node[parts[i]];
+      const size_t index = std::stoul(parts[i]);
+      if (index > node.size()) throw out_of_range(node.size());
+      if (last) {
+        if (index == node.size()) {
+          node.push_back(value);
+        } else {
+          node[index] = value;
+        }
+        break;
+      }
+      if (index == node.size()) {
+        node.push_back(YAML::Node(next_is_index ? YAML::NodeType::Sequence : YAML::NodeType::Map));
+      }
+      YAML::Node child = node[index];
+      node.reset(child);
+      continue;
     }
+    if (last) {
+      node[parts[i]] = value;
+      break;
+    }
+    YAML::Node existing = node[parts[i]];
+    const bool usable = existing && (existing.IsMap() || (existing.IsSequence() && next_is_index));
+    if (!usable) {
+      node[parts[i]] = YAML::Node(next_is_index ? YAML::NodeType::Sequence : YAML::NodeType::Map);
+    }
+    YAML::Node child = node[parts[i]];
     node.reset(child);
-  }
-  const std::string& last = parts.back();
-  if (node.IsSequence()) {
-    if (!IsIndex(last) || std::stoul(last) >= node.size()) {
-      throw Error("list index out of range", kOverrideSource, path);
-    }
-    node[std::stoul(last)] = value;
-  } else {
-    node[last] = value;
   }
   overridden->push_back(path);
 }

@@ -300,7 +300,7 @@ TEST(ConfigLoaderTest, SetOverridesAnyKey) {
   EXPECT_DOUBLE_EQ(p.spec.trajectory.qc(5, 5), 1.0);
   EXPECT_EQ(p.spec.state_priors[0].index, 4);
   EXPECT_DOUBLE_EQ(p.spec.output.dt, 0.1);
-  // Errors in overridden values name --set, not a line of the file.
+  // Errors in overridden values name the override (the CLI's --set), not a line of the file.
   ExpectError(Minimal(), {kOverrideSource, "manipulability.covariance"},
               {"manipulability.covariance=-1"});
   ExpectError(Minimal(), {kOverrideSource, "unknown key"}, {"manipulability.colour=1"});
@@ -309,6 +309,28 @@ TEST(ConfigLoaderTest, SetOverridesAnyKey) {
   ExpectError(Minimal("state_priors:\n  - {index: 2}\n"), {kOverrideSource, "out of range"},
               {"state_priors.3.index=1"});
   ExpectError(Minimal(), {kOverrideSource, "empty"}, {"a..b=1"});
+}
+
+TEST(ConfigLoaderTest, SetAppendsListItems) {
+  // Index K of a K-item list appends an item; a missing list is created.
+  const LoadedProblem created =
+      Load(Minimal(), {"state_priors.0.index=4", "state_priors.0.covariance=1e-2",
+                       "state_priors.1.index=6", "obstacles.0.shape=sphere",
+                       "obstacles.0.radius=0.1", "obstacles.0.position=[2, 0, 0]"});
+  ASSERT_EQ(created.spec.state_priors.size(), 2u);
+  EXPECT_EQ(created.spec.state_priors[0].index, 4);
+  EXPECT_DOUBLE_EQ(created.spec.state_priors[0].covariance, 1e-2);
+  EXPECT_EQ(created.spec.state_priors[1].index, 6);
+  ASSERT_EQ(created.spec.obstacles.size(), 1u);
+  EXPECT_DOUBLE_EQ(created.spec.obstacles[0].pose.translation().x(), 2.0);
+  const LoadedProblem appended =
+      Load(Minimal("state_priors:\n  - {index: 2}\n"), {"state_priors.1={index: 5}"});
+  ASSERT_EQ(appended.spec.state_priors.size(), 2u);
+  EXPECT_EQ(appended.spec.state_priors[0].index, 2);
+  EXPECT_EQ(appended.spec.state_priors[1].index, 5);
+  // Past the end is still an error, naming how many items there are.
+  ExpectError(Minimal("state_priors:\n  - {index: 2}\n"), {kOverrideSource, "has 1 items"},
+              {"state_priors.2.index=1"});
 }
 
 }  // namespace
