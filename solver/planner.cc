@@ -152,6 +152,130 @@ ProblemSpec ResolveReachingGoal(const ProblemSpec& spec, const RobotModel& robot
   return resolved;
 }
 
+// Phase 1, resolving the problem: with goal.end_effector, the goal configuration (the IK
+// pick, or a warm start's last state); `duration: auto`; m_max (the spec's, or the estimate).
+ProblemSpec ResolveProblem(const ProblemSpec& given, const RobotModel& robot,
+                           const Trajectory* warm_start, Report* report) {
+  ProblemSpec spec = given;
+  if (given.goal.reach) {
+    spec = warm_start ? ReachingSpec(given, warm_start->positions().back())
+                      : ResolveReachingGoal(given, robot, report);
+  }
+  if (spec.trajectory.auto_duration) {
+    spec.trajectory.duration = AutoDuration(spec, robot);
+    spec.trajectory.auto_duration = false;
+  }
+  report->duration = spec.trajectory.duration;
+  report->m_max = spec.manipulability.m_max
+                      ? *spec.manipulability.m_max
+                      : EstimateMaxManipulability(robot, spec.manipulability.rows);
+  return spec;
+}
+
+// Phase 2, the initial trajectory: a warm start on the support grid, RRT-Connect's path, or
+// the straight line (or waypoints).
+struct Initialisation {
+  Trajectory trajectory;
+  Requirement path{"initial_path_found", true, "not asked for"};
+};
+Initialisation Initialise(const ProblemSpec& spec, const RobotModel& robot,
+                          const CollisionScene* scene, const Trajectory* warm_start) {
+  Initialisation initial;
+  if (warm_start) {
+    initial.trajectory = OnSupportGrid(*warm_start, spec.trajectory);
+  } else if (spec.initialization.kind == InitializationSpec::Kind::kPlanner) {
+    const SampledPath path = PlanCollisionFreePath(robot, *scene, spec.start.position,
+                                                   spec.goal.position, spec.initialization.planner);
+    if (path.found) {
+      initial.trajectory = TrajectoryAlongPath(path.points, spec.trajectory.support_states,
+                                               spec.trajectory.duration);
+      initial.path.detail = "RRT-Connect path with " + std::to_string(path.points.size()) +
+                            " waypoints after simplification";
+    } else {
+      // Optimise from the straight line all the same: the result may still be usable.
+      initial.trajectory = InitialTrajectory(spec);
+      initial.path = {"initial_path_found", false,
+                      path.message + "; started from the straight line"};
+    }
+  } else {
+    initial.trajectory = InitialTrajectory(spec);
+  }
+  return initial;
+}
+
+// Phases 3 and 4, building and optimising. A tip goal is a request, not a preference: if the
+// weights of the other factors pull the tip off it, the end-effector factor is stiffened
+// ×kTipStiffening and the solve resumed from where it stopped, until the tip is within half
+// the tolerance (or the weight is at its bound). The report counts every iteration.
+struct Optimisation {
+  Trajectory trajectory;
+  bool usable = false, converged = false;
+  Clock::time_point built, solved;
+};
+Optimisation Optimise(const ProblemSpec& spec, const std::shared_ptr<const RobotModel>& robot,
+                      const std::shared_ptr<const CollisionScene>& scene, const Trajectory& initial,
+                      Report* report) {
+  Optimisation optimisation;
+  ProblemSpec solve_spec = spec;
+  std::unique_ptr<ProblemBuilder> builder;
+  Trajectory start_from = initial;
+  ceres::Solver::Options options;
+  ceres::Solver::Summary summary;
+  bool options_valid = true;
+  optimisation.built = Clock::now();
+  for (int round = 0;; ++round) {
+    builder = std::make_unique<ProblemBuilder>(solve_spec, robot, report->m_max, scene);
+    builder->Build(start_from);
+    if (round == 0) optimisation.built = Clock::now();
+    options = MakeSolverOptions(solve_spec.solver, builder->num_parameters());
+    std::string invalid;
+    options_valid = options.IsValid(&invalid);
+    if (!options_valid) {
+      report->termination = "invalid solver options: " + invalid;
+      break;
+    }
+    ceres::Solve(options, &builder->problem(), &summary);
+    report->termination = std::string(ceres::TerminationTypeToString(summary.termination_type)) +
+                          ": " + summary.message;
+    report->iterations += std::max(0, static_cast<int>(summary.iterations.size()) - 1);
+    if (!solve_spec.end_effector.enabled || !summary.IsSolutionUsable()) break;
+    const Trajectory current = builder->CurrentTrajectory();
+    const double miss = TipDistance(*robot, current.positions()[solve_spec.EndEffectorIndex()],
+                                    solve_spec.end_effector.position);
+    const double stiffer = solve_spec.end_effector.covariance / kTipStiffening;
+    if (!(miss > 0.5 * solve_spec.requirements.tip_tolerance) || stiffer < kMinTipCovariance) break;
+    report->warnings.push_back(
+        Format("the tip ended %.3g m from its goal at end-effector "
+               "covariance %.3g; re-solved with the goal stiffened",
+               miss, solve_spec.end_effector.covariance));
+    solve_spec.end_effector.covariance = stiffer;
+    start_from = current;
+  }
+  optimisation.solved = Clock::now();
+  report->linear_solver = ceres::LinearSolverTypeToString(options.linear_solver_type);
+  optimisation.trajectory = builder->CurrentTrajectory();
+  report->factor_costs = builder->FactorCosts();
+  optimisation.usable = summary.IsSolutionUsable() && options_valid;
+  optimisation.converged = summary.termination_type == ceres::CONVERGENCE;
+  return optimisation;
+}
+
+// What the optimiser says about its run, for the shared evaluation (phase 5: retiming and the
+// requirements).
+RunOutcome Outcome(const ProblemSpec& spec, const Optimisation& optimised,
+                   const Initialisation& initial, const std::string& termination) {
+  RunOutcome outcome;
+  outcome.usable = optimised.usable;
+  outcome.converged = optimised.converged;
+  outcome.termination = termination;
+  outcome.tip_goal = spec.end_effector.enabled;
+  outcome.tip_target = spec.end_effector.position;
+  outcome.tip_state = spec.EndEffectorIndex();
+  outcome.initial_path_asked = spec.initialization.kind == InitializationSpec::Kind::kPlanner;
+  outcome.initial_path = initial.path;
+  return outcome;
+}
+
 }  // namespace
 
 const char* ToString(PlanStatus status) {
@@ -258,7 +382,11 @@ bool Report::all_requirements_met() const {
 Planner::Planner(ProblemSpec spec, std::shared_ptr<const RobotModel> robot)
     : spec_(std::move(spec)), robot_(std::move(robot)) {
   if (!robot_) throw Error("the planner needs a robot model, got a null pointer", "", "robot");
-  spec_.Validate(*robot_);
+  spec_.ValidateRanges(*robot_);
+  if (spec_.CollisionActive()) {
+    scene_ = std::make_shared<const CollisionScene>(MakeCollisionScene(spec_, *robot_));
+  }
+  spec_.ValidateFeasibility(*robot_, scene_.get());
 }
 
 PlanResult Planner::Plan() const { return Solve(nullptr); }
@@ -280,112 +408,26 @@ PlanResult Planner::Plan(const Trajectory& initial) const {
 
 PlanResult Planner::Solve(const Trajectory* warm_start) const {
   if (spec_.planner.kind != MethodSpec::Kind::kGpManipulability) {
-    return PlanWithBaseline(spec_, *robot_);
+    return PlanWithBaseline(spec_, *robot_, scene_.get());
   }
   const Clock::time_point start = Clock::now();
   PlanResult result;
   Report& report = result.report;
   report.method = ToString(spec_.planner.kind);
-  // Reaching a tip position: choose the goal configuration first (a warm start brings its own);
-  // the rest plans as usual.
-  ProblemSpec spec = spec_;
-  if (spec_.goal.reach) {
-    spec = warm_start ? ReachingSpec(spec_, warm_start->positions().back())
-                      : ResolveReachingGoal(spec_, *robot_, &report);
-  }
-  if (spec.trajectory.auto_duration) {
-    spec.trajectory.duration = AutoDuration(spec, *robot_);
-    spec.trajectory.auto_duration = false;
-  }
-  report.duration = spec.trajectory.duration;
-
-  report.m_max = spec.manipulability.m_max
-                     ? *spec.manipulability.m_max
-                     : EstimateMaxManipulability(*robot_, spec.manipulability.rows);
-  Requirement initial_path{"initial_path_found", true, "not asked for"};
-  if (warm_start) {
-    result.initial = OnSupportGrid(*warm_start, spec.trajectory);
-  } else if (spec.initialization.kind == InitializationSpec::Kind::kPlanner) {
-    const SampledPath path =
-        PlanCollisionFreePath(*robot_, MakeCollisionScene(spec, *robot_), spec.start.position,
-                              spec.goal.position, spec.initialization.planner);
-    if (path.found) {
-      result.initial = TrajectoryAlongPath(path.points, spec.trajectory.support_states,
-                                           spec.trajectory.duration);
-      initial_path.detail = "RRT-Connect path with " + std::to_string(path.points.size()) +
-                            " waypoints after simplification";
-    } else {
-      // Optimise from the straight line all the same: the result may still be usable.
-      result.initial = InitialTrajectory(spec);
-      initial_path = {"initial_path_found", false,
-                      path.message + "; started from the straight line"};
-    }
-  } else {
-    result.initial = InitialTrajectory(spec);
-  }
+  const ProblemSpec spec = ResolveProblem(spec_, *robot_, warm_start, &report);
+  const Initialisation initial = Initialise(spec, *robot_, scene_.get(), warm_start);
+  result.initial = initial.trajectory;
   const Clock::time_point initialised = Clock::now();
   if (spec.manipulability.enabled) {
     report.warnings = StuckAtSingularityWarnings(result.initial, *robot_, spec.manipulability.rows);
   }
-
-  // A tip goal is a request, not a preference: if the weights of the other factors pull the tip
-  // off it, the end-effector factor is stiffened ×kTipStiffening and the solve resumed from
-  // where it stopped, until the tip is within half the tolerance (or the weight is at its
-  // bound). The report counts every iteration.
-  ProblemSpec solve_spec = spec;
-  std::unique_ptr<ProblemBuilder> builder;
-  Trajectory start_from = result.initial;
-  ceres::Solver::Options options;
-  ceres::Solver::Summary summary;
-  bool options_valid = true;
-  Clock::time_point built = Clock::now();
-  for (int round = 0;; ++round) {
-    builder = std::make_unique<ProblemBuilder>(solve_spec, robot_, report.m_max);
-    builder->Build(start_from);
-    if (round == 0) built = Clock::now();
-    options = MakeSolverOptions(solve_spec.solver, builder->num_parameters());
-    std::string invalid;
-    options_valid = options.IsValid(&invalid);
-    if (!options_valid) {
-      report.termination = "invalid solver options: " + invalid;
-      break;
-    }
-    ceres::Solve(options, &builder->problem(), &summary);
-    report.termination = std::string(ceres::TerminationTypeToString(summary.termination_type)) +
-                         ": " + summary.message;
-    report.iterations += std::max(0, static_cast<int>(summary.iterations.size()) - 1);
-    if (!solve_spec.end_effector.enabled || !summary.IsSolutionUsable()) break;
-    const Trajectory current = builder->CurrentTrajectory();
-    const double miss = TipDistance(*robot_, current.positions()[solve_spec.EndEffectorIndex()],
-                                    solve_spec.end_effector.position);
-    const double stiffer = solve_spec.end_effector.covariance / kTipStiffening;
-    if (!(miss > 0.5 * solve_spec.requirements.tip_tolerance) || stiffer < kMinTipCovariance) break;
-    report.warnings.push_back(
-        Format("the tip ended %.3g m from its goal at end-effector "
-               "covariance %.3g; re-solved with the goal stiffened",
-               miss, solve_spec.end_effector.covariance));
-    solve_spec.end_effector.covariance = stiffer;
-    start_from = current;
-  }
-  ProblemBuilder& final_builder = *builder;
-  const Clock::time_point solved = Clock::now();
-  report.linear_solver = ceres::LinearSolverTypeToString(options.linear_solver_type);
-
-  result.optimized = final_builder.CurrentTrajectory();
-  report.factor_costs = final_builder.FactorCosts();
-  RunOutcome outcome;
-  outcome.usable = summary.IsSolutionUsable() && options_valid;
-  outcome.converged = summary.termination_type == ceres::CONVERGENCE;
-  outcome.termination = report.termination;
-  outcome.tip_goal = spec.end_effector.enabled;
-  outcome.tip_target = spec.end_effector.position;
-  outcome.tip_state = spec.EndEffectorIndex();
-  outcome.initial_path_asked = spec.initialization.kind == InitializationSpec::Kind::kPlanner;
-  outcome.initial_path = initial_path;
-  EvaluateResult(spec, *robot_, outcome, &result);
+  const Optimisation optimised = Optimise(spec, robot_, scene_, result.initial, &report);
+  result.optimized = optimised.trajectory;
+  EvaluateResult(spec, *robot_, Outcome(spec, optimised, initial, report.termination), &result,
+                 scene_.get());
   report.timing_ms.init = Milliseconds(start, initialised);
-  report.timing_ms.build = Milliseconds(initialised, built);
-  report.timing_ms.solve = Milliseconds(built, solved);
+  report.timing_ms.build = Milliseconds(initialised, optimised.built);
+  report.timing_ms.solve = Milliseconds(optimised.built, optimised.solved);
   report.timing_ms.total = Milliseconds(start, Clock::now());
   return result;
 }

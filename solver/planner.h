@@ -14,6 +14,8 @@
 
 namespace manipopt {
 
+struct CollisionScene;
+
 /// `trajectory.duration: auto` plans each joint at no more than this fraction of its speed
 /// limit on average: the optimised trajectory starts and ends at rest, so its peak speed is
 /// about 1.5× its average (a cubic rest-to-rest profile), and the manipulability detour adds
@@ -144,7 +146,8 @@ void SilenceBackendLogging();
 class Planner {
  public:
   /// \param[in] spec a spec that passed spec.Validate(*robot) (the constructor checks again).
-  /// Throws manipopt::Error for a null robot or a spec that fails Validate.
+  /// Throws manipopt::Error for a null robot or a spec that fails Validate. The collision scene
+  /// (robot bodies and obstacles) is made here, once, and shared by every plan.
   Planner(ProblemSpec spec, std::shared_ptr<const RobotModel> robot);
 
   PlanResult Plan() const;
@@ -165,6 +168,7 @@ class Planner {
 
   ProblemSpec spec_;
   std::shared_ptr<const RobotModel> robot_;
+  std::shared_ptr<const CollisionScene> scene_;  ///< null when collision is not active
 };
 
 }  // namespace manipopt

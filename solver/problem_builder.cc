@@ -125,8 +125,8 @@ Trajectory TrajectoryAlongPath(const std::vector<Eigen::VectorXd>& points, int s
 }
 
 ProblemBuilder::ProblemBuilder(const ProblemSpec& spec, std::shared_ptr<const RobotModel> robot,
-                               double m_max)
-    : spec_(spec), robot_(std::move(robot)), m_max_(m_max) {
+                               double m_max, std::shared_ptr<const CollisionScene> scene)
+    : spec_(spec), robot_(std::move(robot)), m_max_(m_max), scene_(std::move(scene)) {
   if (!robot_) throw Error("ProblemBuilder needs a robot model, got a null pointer", "", "robot");
   RequireGoalConfiguration(spec_, "ProblemBuilder");
   // Everything Build indexes or sizes by. (Not the feasibility checks: a reaching spec's goal
@@ -275,10 +275,10 @@ void ProblemBuilder::Build(const Trajectory& initial) {
   };
   const bool manipulability_on = spec_.manipulability.enabled;
   const bool collision_on = spec_.CollisionActive();
-  std::shared_ptr<const CollisionScene> scene;
+  std::shared_ptr<const CollisionScene> scene = scene_;
   ObstacleHinge obstacle_hinge;
   if (collision_on) {
-    scene = std::make_shared<const CollisionScene>(MakeCollisionScene(spec_, *robot_));
+    if (!scene) scene = std::make_shared<const CollisionScene>(MakeCollisionScene(spec_, *robot_));
     obstacle_hinge.epsilon = spec_.collision.epsilon;
     obstacle_hinge.sigma = std::sqrt(spec_.collision.covariance);
   }

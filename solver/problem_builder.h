@@ -28,7 +28,9 @@ ceres::Solver::Options MakeSolverOptions(const SolverSpec& solver, int num_param
 class ProblemBuilder {
  public:
   /// \param[in] m_max the resolved manipulability bound (the spec's, or the estimate).
-  ProblemBuilder(const ProblemSpec& spec, std::shared_ptr<const RobotModel> robot, double m_max);
+  /// \param[in] scene the spec's MakeCollisionScene, shared (null: made here when needed).
+  ProblemBuilder(const ProblemSpec& spec, std::shared_ptr<const RobotModel> robot, double m_max,
+                 std::shared_ptr<const CollisionScene> scene = nullptr);
 
   /// \brief Creates the problem around a copy of `initial`'s support states.
   void Build(const Trajectory& initial);
@@ -55,6 +57,7 @@ class ProblemBuilder {
   ProblemSpec spec_;  // a copy: the builder may outlive the spec it was given
   std::shared_ptr<const RobotModel> robot_;
   double m_max_;
+  std::shared_ptr<const CollisionScene> scene_;
   std::vector<double> times_;
   std::vector<std::vector<double>> states_;
   std::shared_ptr<KinematicsCache> cache_;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <unordered_set>
 
@@ -333,7 +334,8 @@ void ProblemSpec::ValidateRanges(const RobotModel& robot) const {
   RequireInRange(requirements.min_clearance, -10.0, 10.0, "requirements.min_clearance");
 }
 
-void ProblemSpec::ValidateFeasibility(const RobotModel& robot) const {
+void ProblemSpec::ValidateFeasibility(const RobotModel& robot,
+                                      const CollisionScene* given_scene) const {
   // What the requirements check after solving, checked before it where the input alone decides
   // it: a start the limits or an obstacle already rule out can only fail.
   const int n = robot.num_joints();
@@ -371,7 +373,9 @@ void ProblemSpec::ValidateFeasibility(const RobotModel& robot) const {
     }
   }
   if (!CollisionActive()) return;
-  const CollisionScene scene = MakeCollisionScene(*this, robot);
+  std::optional<CollisionScene> made;
+  if (!given_scene) made = MakeCollisionScene(*this, robot);
+  const CollisionScene& scene = given_scene ? *given_scene : *made;
   KinematicsData data(robot);
   std::vector<PairClearance> pairs;
   auto collision_free = [&](const Eigen::VectorXd& q, const std::string& key) {

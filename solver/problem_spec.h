@@ -217,7 +217,8 @@ struct ProblemSpec {
   /// waypoints and prior means within the joint limits (moved in by limits.margin), given
   /// start and goal velocities within the speed limits, start and goal configurations clear of
   /// obstacles and of self-collision by requirements.min_clearance. Throws manipopt::Error.
-  void ValidateFeasibility(const RobotModel& robot) const;
+  /// `scene`: the problem's MakeCollisionScene when the caller has it (else made here).
+  void ValidateFeasibility(const RobotModel& robot, const CollisionScene* scene = nullptr) const;
 
   /// The support state the end-effector goal is on (resolving -1).
   int EndEffectorIndex() const {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <optional>
 
 #include <manipopt/core/error.h>
 #include <manipopt/kinematics/kinematics.h>
@@ -130,7 +131,7 @@ LimitExtrema ComputeLimitExtrema(const Trajectory& trajectory, const ProblemSpec
 }
 
 void EvaluateResult(const ProblemSpec& spec, const RobotModel& robot, const RunOutcome& outcome,
-                    PlanResult* result) {
+                    PlanResult* result, const CollisionScene* given_scene) {
   const Clock::time_point begin = Clock::now();
   Report& report = result->report;
   const int n = robot.num_joints();
@@ -252,7 +253,9 @@ void EvaluateResult(const ProblemSpec& spec, const RobotModel& robot, const RunO
     report.requirements.push_back(
         {"collision_free", false, "not checked: the trajectory is not finite"});
   } else if (spec.CollisionActive()) {
-    const CollisionScene scene = MakeCollisionScene(spec, robot);
+    std::optional<CollisionScene> made;
+    if (!given_scene) made = MakeCollisionScene(spec, robot);
+    const CollisionScene& scene = given_scene ? *given_scene : *made;
     const double step = spec.collision.check_step;
     const ClearanceCheck initial =
         CheckClearance(result->initial, robot, scene, result->initial_samples.times, step);

@@ -13,7 +13,8 @@
 
 namespace manipopt {
 
-PlanResult PlanWithBaseline(const ProblemSpec& spec, const RobotModel& robot) {
+PlanResult PlanWithBaseline(const ProblemSpec& spec, const RobotModel& robot,
+                            const CollisionScene* scene) {
   const auto begin = std::chrono::steady_clock::now();
   const int n = robot.num_joints();
   Eigen::Vector3d target = spec.goal.end_effector;
@@ -80,7 +81,7 @@ PlanResult PlanWithBaseline(const ProblemSpec& spec, const RobotModel& robot) {
   outcome.tip_state = -1;
   r.termination = outcome.termination;
   r.timing_ms.solve = std::chrono::duration<double, std::milli>(solved - begin).count();
-  EvaluateResult(spec, robot, outcome, &result);
+  EvaluateResult(spec, robot, outcome, &result, scene);
   r.timing_ms.total =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count();
   return result;

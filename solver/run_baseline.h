@@ -12,6 +12,8 @@ namespace manipopt {
 /// \brief The controller's steps at output.dt from the start, as the optimised trajectory (and,
 /// there being no other, as the initial one too). Requirements: target_reached (tip within
 /// requirements.tip_tolerance), velocity_limits, position_limits.
-PlanResult PlanWithBaseline(const ProblemSpec& spec, const RobotModel& robot);
+/// `scene`: the spec's MakeCollisionScene when the caller has it (else made when needed).
+PlanResult PlanWithBaseline(const ProblemSpec& spec, const RobotModel& robot,
+                            const CollisionScene* scene = nullptr);
 
 }  // namespace manipopt
