@@ -92,6 +92,7 @@ add_library(manipopt
   solver/json_writer.cc
   solver/problem_spec.cc
   solver/config_loader.cc
+  solver/config_schema.cc
   solver/problem_builder.cc
   solver/planner.cc
   solver/result_evaluation.cc

@@ -11,6 +11,7 @@
 
 #include <manipopt/core/error.h>
 #include <manipopt/core/text_file.h>
+#include <manipopt/solver/config_schema.h>
 
 namespace manipopt {
 namespace {
@@ -45,8 +46,9 @@ class Reader {
     throw Error(message, source_, key, line);
   }
 
+  // `allowed`: AllowedKeys of the mapping's schema section.
   void Keys(const YAML::Node& map, const std::string& path,
-            std::initializer_list<const char*> allowed) const {
+            const std::vector<std::string>& allowed) const {
     if (!map.IsMap()) Fail(map, path, "must be a mapping of keys to values");
     std::set<std::string> seen;
     for (const auto& entry : map) {
@@ -55,9 +57,9 @@ class Reader {
       if (!seen.insert(key).second) Fail(entry.first, Join(path, key), "key given twice");
       bool known = false;
       std::string list;
-      for (const char* a : allowed) {
+      for (const std::string& a : allowed) {
         known = known || key == a;
-        list += (list.empty() ? "" : ", ") + std::string(a);
+        list += (list.empty() ? "" : ", ") + a;
       }
       if (!known) {
         Fail(entry.first, Join(path, key), "unknown key (allowed here: " + list + ")");
@@ -215,13 +217,9 @@ BoundarySpec ParseBoundary(const Reader& r, const YAML::Node& node, const std::s
                            BoundarySpec b) {
   const bool goal = key == "goal";
   if (goal) {
-    r.Keys(node, key,
-           {"position", "fixed", "velocity", "velocity_fixed", "covariance", "velocity_covariance",
-            "end_effector", "end_effector_covariance"});
+    r.Keys(node, key, AllowedKeys("goal"));
   } else {
-    r.Keys(
-        node, key,
-        {"position", "fixed", "velocity", "velocity_fixed", "covariance", "velocity_covariance"});
+    r.Keys(node, key, AllowedKeys("start"));
   }
   if (goal && node["end_effector"]) {
     const Eigen::VectorXd p = r.Vector(node["end_effector"], key + ".end_effector");
@@ -349,10 +347,7 @@ Shape ParseShape(const Reader& r, const YAML::Node& node, const std::string& key
 
 ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& base_dir) {
   ProblemSpec spec;
-  r.Keys(root, "",
-         {"description", "robot", "trajectory", "start", "goal", "manipulability", "state_priors",
-          "end_effector", "limits", "obstacles", "collision", "initialization", "planner",
-          "baselines", "solver", "output", "requirements"});
+  r.Keys(root, "", AllowedKeys(""));
   if (const YAML::Node p = root["planner"]) {
     const std::string name = r.String(p, "planner");
     bool found = false;
@@ -366,10 +361,10 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
     if (!found) r.Fail(p, "planner", "must be gp_manipulability, zhang_qp or chiaverini_dls");
   }
   if (const YAML::Node b = root["baselines"]) {
-    r.Keys(b, "baselines", {"zhang_qp", "chiaverini_dls"});
+    r.Keys(b, "baselines", AllowedKeys("baselines"));
     if (const YAML::Node z = b["zhang_qp"]) {
       const std::string k = "baselines.zhang_qp";
-      r.Keys(z, k, {"kappa", "beta", "mu"});
+      r.Keys(z, k, AllowedKeys("baselines.zhang_qp"));
       ZhangQpOptions& o = spec.planner.zhang_qp;
       if (z["kappa"]) o.kappa = r.Number(z["kappa"], k + ".kappa");
       if (z["beta"]) o.beta = r.Number(z["beta"], k + ".beta");
@@ -377,7 +372,7 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
     }
     if (const YAML::Node d = b["chiaverini_dls"]) {
       const std::string k = "baselines.chiaverini_dls";
-      r.Keys(d, k, {"gain", "beta", "epsilon", "lambda_max"});
+      r.Keys(d, k, AllowedKeys("baselines.chiaverini_dls"));
       DlsOptions& o = spec.planner.chiaverini_dls;
       if (d["gain"]) o.gain = r.Number(d["gain"], k + ".gain");
       if (d["beta"]) o.beta = r.Number(d["beta"], k + ".beta");
@@ -389,14 +384,14 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
 
   if (!root["robot"]) r.Fail(root, "robot", "is required");
   const YAML::Node robot = root["robot"];
-  r.Keys(robot, "robot", {"urdf", "base", "tip"});
+  r.Keys(robot, "robot", AllowedKeys("robot"));
   if (!robot["urdf"]) r.Fail(robot, "robot.urdf", "is required");
   spec.robot.urdf = Resolve(r.String(robot["urdf"], "robot.urdf"), base_dir);
   if (robot["base"]) spec.robot.base = r.String(robot["base"], "robot.base");
   if (robot["tip"]) spec.robot.tip = r.String(robot["tip"], "robot.tip");
 
   if (const YAML::Node t = root["trajectory"]) {
-    r.Keys(t, "trajectory", {"duration", "support_states", "interpolated_per_interval", "qc"});
+    r.Keys(t, "trajectory", AllowedKeys("trajectory"));
     if (const YAML::Node d = t["duration"]) {
       if (d.IsScalar() && d.Scalar() == "auto") {
         spec.trajectory.auto_duration = true;
@@ -433,7 +428,7 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
 
   if (const YAML::Node m = root["manipulability"]) {
     const std::string k = "manipulability";
-    r.Keys(m, k, {"enabled", "covariance", "c", "m_max", "rows", "interpolated"});
+    r.Keys(m, k, AllowedKeys("manipulability"));
     ManipulabilitySpec& s = spec.manipulability;
     if (m["enabled"]) s.enabled = r.Bool(m["enabled"], k + ".enabled");
     if (m["covariance"]) s.covariance = r.Number(m["covariance"], k + ".covariance");
@@ -459,7 +454,7 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
     for (size_t i = 0; i < priors.size(); ++i) {
       const std::string k = "state_priors." + std::to_string(i);
       const YAML::Node p = priors[i];
-      r.Keys(p, k, {"index", "mean", "covariance", "velocity_covariance"});
+      r.Keys(p, k, AllowedKeys("state_priors.K"));
       StatePriorSpec prior;
       if (!p["index"]) r.Fail(p, k + ".index", "is required");
       prior.index = r.Integer(p["index"], k + ".index");
@@ -481,7 +476,7 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
 
   if (const YAML::Node e = root["end_effector"]) {
     const std::string k = "end_effector";
-    r.Keys(e, k, {"position", "index", "covariance"});
+    r.Keys(e, k, AllowedKeys("end_effector"));
     if (!e["position"]) r.Fail(e, k + ".position", "is required");
     const Eigen::VectorXd p = r.Vector(e["position"], k + ".position");
     if (p.size() != 3) r.Fail(e["position"], k + ".position", "needs 3 values (x, y, z)");
@@ -494,9 +489,7 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
 
   if (const YAML::Node l = root["limits"]) {
     const std::string k = "limits";
-    r.Keys(l, k,
-           {"position", "velocity", "interpolated", "covariance", "margin", "velocity_margin",
-            "max_velocity", "retime"});
+    r.Keys(l, k, AllowedKeys("limits"));
     LimitsSpec& s = spec.limits;
     if (l["retime"]) s.retime = r.Bool(l["retime"], k + ".retime");
     if (l["position"]) s.position = r.Bool(l["position"], k + ".position");
@@ -517,7 +510,7 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
     for (size_t i = 0; i < list.size(); ++i) {
       const std::string k = "obstacles." + std::to_string(i);
       const YAML::Node o = list[i];
-      r.Keys(o, k, {"name", "shape", "radius", "length", "size", "position", "rpy", "quaternion"});
+      r.Keys(o, k, AllowedKeys("obstacles.K"));
       ObstacleSpec obstacle;
       obstacle.name =
           o["name"] ? r.String(o["name"], k + ".name") : "obstacle_" + std::to_string(i);
@@ -529,9 +522,7 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
 
   if (const YAML::Node c = root["collision"]) {
     const std::string k = "collision";
-    r.Keys(c, k,
-           {"enabled", "epsilon", "covariance", "interpolated", "bodies", "check_step",
-            "self_pairs", "ignore_links"});
+    r.Keys(c, k, AllowedKeys("collision"));
     if (const YAML::Node links = c["ignore_links"]) {
       if (!links.IsSequence()) r.Fail(links, k + ".ignore_links", "must be a list of link names");
       for (size_t i = 0; i < links.size(); ++i) {
@@ -562,8 +553,7 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
       for (size_t i = 0; i < bodies.size(); ++i) {
         const std::string bk = k + ".bodies." + std::to_string(i);
         const YAML::Node b = bodies[i];
-        r.Keys(b, bk,
-               {"name", "link", "shape", "radius", "length", "position", "rpy", "quaternion"});
+        r.Keys(b, bk, AllowedKeys("collision.bodies.K"));
         CollisionBodySpec body;
         if (!b["link"]) r.Fail(b, bk + ".link", "is required");
         body.link = r.String(b["link"], bk + ".link");
@@ -580,7 +570,7 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
     YAML::Node method;
     method.reset(init);
     if (init.IsMap()) {
-      r.Keys(init, k, {"method", "waypoints", "planner", "ik_solutions", "ik_seed"});
+      r.Keys(init, k, AllowedKeys("initialization"));
       if (init["ik_solutions"]) {
         spec.initialization.ik_solutions = r.Integer(init["ik_solutions"], k + ".ik_solutions");
       }
@@ -591,7 +581,7 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
       }
       if (const YAML::Node p = init["planner"]) {
         const std::string pk = k + ".planner";
-        r.Keys(p, pk, {"seed", "max_iterations", "clearance", "resolution"});
+        r.Keys(p, pk, AllowedKeys("initialization.planner"));
         SamplingPlannerOptions& o = spec.initialization.planner;
         if (p["seed"]) {
           const int seed = r.Integer(p["seed"], pk + ".seed");
@@ -628,9 +618,7 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
 
   if (const YAML::Node s = root["solver"]) {
     const std::string k = "solver";
-    r.Keys(s, k,
-           {"max_iterations", "function_tolerance", "gradient_tolerance", "parameter_tolerance",
-            "initial_trust_region_radius", "linear_solver", "accept_early_stop"});
+    r.Keys(s, k, AllowedKeys("solver"));
     SolverSpec& o = spec.solver;
     if (s["accept_early_stop"])
       o.accept_early_stop = r.Bool(s["accept_early_stop"], k + ".accept_early_stop");
@@ -668,12 +656,11 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
   }
 
   if (const YAML::Node o = root["output"]) {
-    r.Keys(o, "output", {"dt"});
+    r.Keys(o, "output", AllowedKeys("output"));
     if (o["dt"]) spec.output.dt = r.Number(o["dt"], "output.dt");
   }
   if (const YAML::Node q = root["requirements"]) {
-    r.Keys(q, "requirements",
-           {"boundary_tolerance", "limit_tolerance", "tip_tolerance", "min_clearance"});
+    r.Keys(q, "requirements", AllowedKeys("requirements"));
     if (q["min_clearance"]) {
       spec.requirements.min_clearance = r.Number(q["min_clearance"], "requirements.min_clearance");
     }

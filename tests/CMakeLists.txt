@@ -18,11 +18,17 @@ manipopt_test(kinematics_test
   kinematics/manipulability_test.cc
   kinematics/signed_distance_test.cc
   kinematics/inverse_kinematics_test.cc
-  kinematics/obstacle_tree_test.cc)
+  kinematics/obstacle_tree_test.cc
+  kinematics/max_manipulability_test.cc)
 manipopt_test(core_test
   core/gp_prior_test.cc)
 manipopt_test(factors_test
-  factors/factors_test.cc
+  factors/gp_prior_factor_test.cc
+  factors/state_prior_factor_test.cc
+  factors/manipulability_factor_test.cc
+  factors/end_effector_factor_test.cc
+  factors/limit_factors_test.cc
+  factors/obstacle_factor_test.cc
   factors/factor_contract_test.cc)
 manipopt_test(solver_test
   solver/json_writer_test.cc
@@ -35,7 +41,10 @@ manipopt_test(solver_test
   solver/zhang_qp_test.cc
   solver/safety_test.cc
   solver/problem_builder_test.cc
-  solver/receding_horizon_test.cc)
+  solver/receding_horizon_test.cc
+  solver/output_writers_test.cc
+  solver/config_schema_test.cc)
+target_link_libraries(solver_test PRIVATE yaml-cpp)  # reads the JSON outputs back
 
 # The kinematics and factor hot paths compiled with Eigen's allocation guard: any heap
 # allocation while a test has switched it off aborts.

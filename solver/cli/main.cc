@@ -9,6 +9,7 @@
 #include <manipopt/core/version.h>
 #include <manipopt/solver/cli/arguments.h>
 #include <manipopt/solver/cli/commands.h>
+#include <manipopt/solver/config_schema.h>
 #include <manipopt/solver/planner.h>
 
 namespace {
@@ -20,6 +21,7 @@ constexpr const char* kUsage =
     "  solve     plan a trajectory from a YAML config and write the results\n"
     "  validate  check a YAML config without solving\n"
     "  inspect   kinematics and manipulability of robot configurations\n"
+    "  keys      every config key with its default and meaning (a Markdown table)\n"
     "exit codes: 0 done (solve: every requirement met), 1 a requirement not met, 2 invalid\n"
     "input, 3 internal error.\n"
     "run 'manipopt <command> --help' for a command's options.\n";
@@ -35,6 +37,10 @@ int main(int argc, char** argv) {
   }
   if (args[0] == "--version") {
     std::cout << "manipopt " << manipopt::Version() << '\n';
+    return 0;
+  }
+  if (args[0] == "keys") {
+    std::cout << manipopt::ConfigKeyTable();
     return 0;
   }
   const std::string command = args[0];

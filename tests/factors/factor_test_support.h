@@ -1,13 +1,18 @@
-// Jacobian checks for factors: every analytic Jacobian against Ceres' numerical derivatives.
+// Shared by the factor tests: the Jacobian check of every analytic Jacobian against Ceres'
+// numerical derivatives, and small helpers (parameter blocks, the UR10).
 #pragma once
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <vector>
 
 #include <ceres/gradient_checker.h>
 #include <ceres/manifold.h>
 #include <gtest/gtest.h>
+
+#include <manipopt/kinematics/robot_model.h>
+#include "test_support.h"
 
 namespace manipopt::test {
 
@@ -40,6 +45,34 @@ inline void ExpectJacobiansMatchNumeric(const ceres::CostFunction& cost,
     }
     EXPECT_LE(error, precision * scale) << "block " << b << "\n" << results.error_log;
   }
+}
+
+/// [θ; θ̇] as one parameter block.
+inline std::vector<double> State(const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
+  std::vector<double> x(q.data(), q.data() + q.size());
+  x.insert(x.end(), v.data(), v.data() + v.size());
+  return x;
+}
+
+/// The residuals of `cost` at `blocks` (no Jacobians).
+inline std::vector<double> Evaluate(const ceres::CostFunction& cost,
+                                    const std::vector<std::vector<double>>& blocks) {
+  std::vector<const double*> pointers;
+  for (const auto& b : blocks) pointers.push_back(b.data());
+  std::vector<double> r(cost.num_residuals());
+  EXPECT_TRUE(cost.Evaluate(pointers.data(), r.data(), nullptr));
+  return r;
+}
+
+/// The bundled UR10, and a configuration of it with the elbow angle given (0: singular).
+inline std::shared_ptr<const RobotModel> Ur10() {
+  return std::make_shared<const RobotModel>(LoadRobot("ur10"));
+}
+
+inline Eigen::VectorXd Ur10Q(double elbow) {
+  Eigen::VectorXd q(6);
+  q << 0.4, -1.1, elbow, -1.3, 1.2, 0.7;
+  return q;
 }
 
 }  // namespace manipopt::test

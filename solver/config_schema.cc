@@ -1,0 +1,283 @@
+// The config schema: every key of a scenario YAML, with its default and meaning, in the order
+// of docs/config.md's key table (which is generated from it: `manipopt keys`).
+#include <manipopt/solver/config_schema.h>
+
+#include <algorithm>
+
+namespace manipopt {
+
+const std::vector<ConfigKey>& ConfigSchema() {
+  static const std::vector<ConfigKey> keys = {
+      {"description", "—", "free text"},
+      {"robot", "", "", ConfigKey::Kind::kSection},
+      {"robot.urdf", "required", "URDF file"},
+      {"robot.base", "URDF root", "base link of the chain"},
+      {"robot.tip", "default tip (docs/kinematics.md)", "tip link of the chain"},
+      {"trajectory", "", "", ConfigKey::Kind::kSection},
+      {"trajectory.duration", "10",
+       R"md(T [s], 1e-3 … 1e6; or `auto`: T = max(1 s, max_j \|θ_goal,j − θ_start,j\| / (0.25·v_max,j)), rounded up to a whole output step, from the goal configuration (with `goal.end_effector`, the chosen IK solution). The quarter leaves room for the rest-to-rest profile (peak ≈ 1.5× average) and the manipulability detour; more than 200000 output samples is an error)md"},
+      {"trajectory.support_states", "11", "N+1 support states (2 … 10000), equally spaced in time"},
+      {"trajectory.interpolated_per_interval", "8",
+       "interpolated evaluation points inside each interval (0 … 1000; at most 100000 evaluation "
+       "points in all); they carry the manipulability and limit factors"},
+      {"trajectory.qc", "1e5",
+       "GP power-spectral density Qc: a number (·I), a list of n (diagonal) or an n×n SPD matrix. "
+       "Larger is a weaker smoothness prior. Scale 1e-12 … 1e12. The default is the paper's; "
+       "against a strong manipulability factor (small Σ_S) it is nearly inert, and the Fig. 3 "
+       "scenario uses 1e-3 so that smoothness and manipulability trade off (docs/results.md)"},
+      {"start", "", "the first support state (its rows below); `goal` is the last",
+       ConfigKey::Kind::kSection},
+      {"start.position", "required", "θ(0), n values"},
+      {"start.fixed", "true",
+       "hold the position exactly (see below); `false` uses a Gaussian prior with `covariance`"},
+      {"start.velocity", "zeros",
+       "θ̇(0): n values (held exactly by default: at rest unless given), or `free` to leave it to "
+       "the optimiser. A given velocity above a joint's speed limit is refused before solving"},
+      {"start.covariance", "1e-3", "position prior variance when `fixed: false`"},
+      {"start.velocity_covariance", "none",
+       "giving it turns the held velocity into a soft Gaussian prior of this variance (an opt-in: "
+       "`start_kept` then does not check the velocity)"},
+      {"start.velocity_fixed", "true",
+       "hold the velocity exactly at `velocity`; `false` is a soft prior (of "
+       "`velocity_covariance`, default `covariance`); contradicts `velocity: free` and "
+       "`velocity_covariance` when true"},
+      {"goal", "", "the last support state", ConfigKey::Kind::kSection},
+      {"goal.*", "as `start.*`", "the same for the last support state", ConfigKey::Kind::kSameAs,
+       "start"},
+      {"goal.end_effector", "none",
+       "reach a tip position [x, y, z] (base frame, m) instead of a configuration; `goal.position` "
+       "is then not given. The goal configuration is the inverse-kinematics solution (of "
+       "`initialization.ik_solutions`) whose straight line from the start has the highest minimum "
+       "manipulability over the support and interpolated states (at least 8 per interval); it "
+       "becomes a soft prior (`goal.covariance`), an end-effector factor holds the tip, and the "
+       "final velocity is held at zero (unless `velocity: free` or a `velocity_covariance`). When "
+       "the other factors pull the tip more than half `requirements.tip_tolerance` off the target, "
+       "the end-effector factor is stiffened ×100 and the solve resumed, until it holds "
+       "(docs/method.md §8). Initialisation must be `straight_line`. A target no IK start reaches "
+       "is an error (exit 2)"},
+      {"goal.end_effector_covariance", "1e-8", "σ² [m²] of that end-effector factor (σ = 0.1 mm)"},
+      {"manipulability", "",
+       "the paper's log-manipulability factor h = log((m_max+c)/(m+c)), residual h/√Σ_S",
+       ConfigKey::Kind::kSection},
+      {"manipulability.enabled", "true", "add the factor"},
+      {"manipulability.covariance", "1e-4", "Σ_S > 0; smaller weights manipulability more"},
+      {"manipulability.c", "0.03", "c > 0; caps the log's growth as m → 0 (see below)"},
+      {"manipulability.m_max", "`auto`",
+       "a number > 0, or `auto`: estimated for the robot (below)"},
+      {"manipulability.rows", "`all`",
+       "`all` (the paper's), `translational` or `rotational` rows of J"},
+      {"manipulability.interpolated", "true", "also on the interpolated states"},
+      {"state_priors", "[]", "list of priors on intermediate support states",
+       ConfigKey::Kind::kSection},
+      {"state_priors.K.index", "required", "support state 0 … N"},
+      {"state_priors.K.mean", "`initial`",
+       "n values, or `initial`: the initial trajectory's position there"},
+      {"state_priors.K.covariance", "1e-3", "position prior variance"},
+      {"state_priors.K.velocity_covariance", "none",
+       "adds a prior on the initial trajectory's velocity there"},
+      {"end_effector", "none", "a tip position goal on one support state: r = (p_tip − p_goal)/σ",
+       ConfigKey::Kind::kSection},
+      {"end_effector.position", "required", "[x, y, z] in the base frame [m]"},
+      {"end_effector.index", "-1",
+       "support state (−1: the last); its position must not be `fixed` (set `goal.fixed: false`, "
+       "the goal configuration then acts as a soft prior)"},
+      {"end_effector.covariance", "1e-8",
+       "σ² [m²] (σ = 0.1 mm: stiff against the manipulability pull)"},
+      {"limits", "", "GPMP2-style hinges on support and interpolated states",
+       ConfigKey::Kind::kSection},
+      {"limits.position", "true", "joint position hinges (URDF limits)"},
+      {"limits.velocity", "true", "joint speed hinges"},
+      {"limits.interpolated", "true", "also on the interpolated states"},
+      {"limits.covariance", "1e-6", "hinge variance (σ = 1e-3: stiff)"},
+      {"limits.margin", "0", "μ ≥ 0 moved inside the position limits"},
+      {"limits.velocity_margin", "0.03",
+       "moved inside the speed limits [rad/s]: the hinge is soft, and between evaluation points "
+       "the speed may overshoot it by up to 0.02 rad/s (measured on the Panda scenario; 0.01 was "
+       "not enough there)"},
+      {"limits.max_velocity", "URDF",
+       "one number for all joints, or n values [rad/s]. Set it for joints whose URDF gives no "
+       "`<limit>` (continuous joints may omit it): their speed is otherwise unbounded, and the "
+       "report and `validate` warn"},
+      {"limits.retime", "true",
+       "where the optimum still overshoots a speed limit (the hinges are soft), stretch its time "
+       "uniformly by the overshoot ratio (the peak speed found exactly: the Hermite velocity is "
+       "quadratic between support states): the path and m along it are unchanged, every speed is "
+       "divided by the factor (exact for the GP's Hermite interpolation), T grows. The report "
+       "gives `retime_factor` and a warning. A stretch past 200000 output samples is not made (a "
+       "warning says so, and `velocity_limits` fails). `false` keeps the optimum as it is and "
+       "fails `velocity_limits` instead"},
+      {"obstacles", "[]",
+       "static obstacles in the base frame (docs/collision.md); a composite (a table: top and "
+       "legs) is several entries",
+       ConfigKey::Kind::kSection},
+      {"obstacles.K.name", "`obstacle_K`",
+       "unique; named in the report where the clearance is least"},
+      {"obstacles.K.shape", "required",
+       "`sphere` (`radius`), `box` (`size: [x, y, z]`, side lengths, centred), `cylinder` or "
+       "`capsule` (`radius`, `length` along local z, centred; a capsule adds hemispheres at the "
+       "ends). Sizes 1e-6 … 1e3 m"},
+      {"obstacles.K.radius", "—", "sphere, cylinder, capsule: radius [m]"},
+      {"obstacles.K.length", "—", "cylinder, capsule: length along local z [m]"},
+      {"obstacles.K.size", "—", "box: side lengths [x, y, z] [m]"},
+      {"obstacles.K.position", "[0, 0, 0]", "centre [m]"},
+      {"obstacles.K.rpy", "[0, 0, 0]",
+       "orientation, URDF convention R = Rz(yaw)·Ry(pitch)·Rx(roll) [rad]; or `quaternion: [x, y, "
+       "z, w]` (normalised), not both"},
+      {"obstacles.K.quaternion", "—", "orientation [x, y, z, w] (normalised), instead of `rpy`"},
+      {"collision", "",
+       "hinge factors max(0, ε − d)/σ per robot body (to its nearest obstacle) and per "
+       "self-collision pair, active when there are obstacles or `self_pairs`",
+       ConfigKey::Kind::kSection},
+      {"collision.enabled", "true",
+       "add the factors and the dense check (when there are obstacles or self pairs)"},
+      {"collision.epsilon", "0.05", "ε [m], 0 … 10: the clearance the hinge asks for"},
+      {"collision.covariance", "1e-6",
+       "Σ_obs = σ² [m²] (σ = 1 mm, as stiff as the limit hinges; softer hinges let thin obstacles "
+       "be tunnelled through, docs/results.md)"},
+      {"collision.interpolated", "true",
+       "also on the interpolated states (without them an arm can pass through a thin obstacle "
+       "between support states)"},
+      {"collision.self_pairs", "[]",
+       "self-collision: `[[link, link], …]`, every body of one link against every body of the "
+       "other; the links must be moved by joints at least two apart. Turns collision on without "
+       "obstacles too. At most 32 bodies plus body pairs"},
+      {"collision.check_step", "0.005",
+       "the dense check samples so that no body's key point moves farther than this between "
+       "samples [m]; it visits at most 2e7 configurations, and if it stops there, `collision_free` "
+       "is not met and a warning says where it stopped"},
+      {"collision.ignore_links", "[]",
+       "chain links whose URDF collision geometry is left out on purpose. A link whose "
+       "`<collision>` elements give no body (meshes: not supported yet) is an error naming the "
+       "link and the URDF while collision is active, unless it is listed here or "
+       "`collision.bodies` replaces the URDF's bodies"},
+      {"collision.bodies", "the URDF's",
+       R"md(robot bodies replacing the URDF's collision elements: a list of `{link, shape: sphere \| capsule, radius, length, position, rpy \| quaternion, name}` in the link frame (at most 32))md"},
+      {"collision.bodies.K.link", "required", "the chain link the body moves with"},
+      {"collision.bodies.K.shape", "required", "`sphere` or `capsule`"},
+      {"collision.bodies.K.radius", "required", "[m]"},
+      {"collision.bodies.K.length", "0", "capsule: length along local z [m]"},
+      {"collision.bodies.K.position", "[0, 0, 0]", "centre in the link frame [m]"},
+      {"collision.bodies.K.rpy", "[0, 0, 0]", "orientation in the link frame [rad]"},
+      {"collision.bodies.K.quaternion", "—", "orientation [x, y, z, w], instead of `rpy`"},
+      {"collision.bodies.K.name", "the link", "named in the report where the clearance is least"},
+      {"initialization", "`straight_line`",
+       "`straight_line` (θ̇ = (θ_goal − θ_start)/T); `{method: waypoints, waypoints: [[…], …]}`: "
+       "piecewise linear through the interior joint-space waypoints, equal time per segment; or "
+       "`{method: planner}`: a collision-free path from OMPL's RRT-Connect (needs `obstacles`), "
+       "simplified, timed by joint-space arc length",
+       ConfigKey::Kind::kSection},
+      {"initialization.method", "`straight_line`",
+       "`straight_line`, `waypoints` or `planner` (the forms above); `initialization: "
+       "straight_line` is short for `{method: straight_line}`"},
+      {"initialization.waypoints", "—",
+       "with `method: waypoints`: the interior joint-space waypoints, a list of n-vectors"},
+      {"initialization.ik_solutions", "20",
+       "with `goal.end_effector`: the distinct IK solutions to score (1 … 1000; multi-start damped "
+       "least squares within the joint limits, at most 20 starts per solution, solutions at least "
+       "0.1 rad apart)"},
+      {"initialization.ik_seed", "1",
+       "seeds the IK starts: the same seed gives the same solutions, and the first K of K' > K"},
+      {"initialization.planner.seed", "1",
+       "seeds every random generator of the planner and simplifier: the same seed gives the same "
+       "path"},
+      {"initialization.planner.max_iterations", "20000",
+       "RRT-Connect iterations before giving up (a count, not a time, so that the result does not "
+       "depend on the machine)"},
+      {"initialization.planner.clearance", "0.02",
+       "a configuration is valid when every body is farther than this from every obstacle [m]"},
+      {"initialization.planner.resolution", "0.01",
+       "joint-space step (L2, rad) between the states checked along an edge; with the clearance it "
+       "bounds what an edge can cut (0.01 rad moves a point 1.3 m out by 1.3 cm)"},
+      {"baselines", "",
+       "gains of the Table I baselines (docs/baselines.md); the defaults are the best of the Table "
+       "I sweep",
+       ConfigKey::Kind::kSection},
+      {"baselines.zhang_qp.kappa", "200", "the Zhang QP gain κ ≥ 0"},
+      {"baselines.zhang_qp.beta", "0.5", "the Zhang QP gain β [1/s]"},
+      {"baselines.zhang_qp.mu", "5", "the Zhang QP gain μ [1/s]"},
+      {"baselines.chiaverini_dls.gain", "0.25", "the DLS gain K_p [1/s]"},
+      {"baselines.chiaverini_dls.beta", "0", "the DLS gain β"},
+      {"baselines.chiaverini_dls.epsilon", "0.2", "the DLS singular-value threshold ε"},
+      {"baselines.chiaverini_dls.lambda_max", "0.2", "the DLS largest damping λ_max"},
+      {"planner", "`gp_manipulability`",
+       R"md(`gp_manipulability` (this library's optimiser), or a Table I baseline, `zhang_qp` or `chiaverini_dls` (docs/baselines.md): a velocity controller stepped at `output.dt` from the start until the tip is within `requirements.tip_tolerance` of the goal (`goal.end_effector`, or the goal configuration's tip) or 5·duration (at least 50 s) has passed, with the same speed limits. Its run is the output trajectory (and the report's "initial" too), judged by the same requirements as the optimiser's (docs/method.md §13): the tip goal is `end_effector_reached`, and `converged` means the tip was reached within the step budget. Obstacles are not seen by the baselines, but the dense check is applied to their runs all the same. A velocity controller leaves at its first command, so a baseline needs `start.velocity: free`)md",
+       ConfigKey::Kind::kSection},
+      {"solver", "", "Ceres Levenberg–Marquardt", ConfigKey::Kind::kSection},
+      {"solver.max_iterations", "200",
+       "stopping here before convergence fails the `converged` requirement (status "
+       "`not_converged`, exit 1, and a warning)"},
+      {"solver.accept_early_stop", "false",
+       "`true` accepts a solve stopped at `max_iterations` (or another limit) as converged, e.g. "
+       "for real-time replanning with a small budget; the warning stays"},
+      {"solver.function_tolerance", "1e-4",
+       "relative cost change that stops the solver. The speed–quality knob: on Fig. 3, 1e-3 takes "
+       "the solve from 2.3 to 1.8 ms for a 0.4 % lower m avg; on Table I, 3e-3 takes 57 → 19 ms "
+       "for 0.2473 → 0.2039 (docs/results.md)"},
+      {"solver.gradient_tolerance", "1e-10",
+       "Ceres' gradient tolerance: the solver stops when the largest component of the (projected) "
+       "gradient is below it"},
+      {"solver.parameter_tolerance", "1e-8",
+       "Ceres' parameter tolerance: the solver stops when a step is shorter than this relative to "
+       "the parameters' size"},
+      {"solver.initial_trust_region_radius", "1e4",
+       "LM's first trust-region radius, 1e-6 to 1e16 (the first damping is its inverse). Ceres' "
+       "default 1e4 makes the first step nearly Gauss–Newton. Obstacle hinges only act within ε, "
+       "so from a planner's collision-free path that step can jump through an obstacle that the "
+       "linearisation does not see; Fig. 4 starts at 0.5 (docs/results.md)"},
+      {"solver.linear_solver", "`auto`",
+       "`auto`, `dense_qr`, `dense_normal_cholesky`, `sparse_normal_cholesky`. `auto`: dense "
+       "normal equations up to 48 parameters, sparse Cholesky above (measured below)"},
+      {"output", "", "", ConfigKey::Kind::kSection},
+      {"output.dt", "0.02",
+       "step of the dense samples in the outputs and report [s] (`--dt` overrides); at most 200000 "
+       "samples"},
+      {"requirements", "",
+       "checked after solving; any unmet one is exit code 1 (the list and the status rule: "
+       "docs/method.md §13)",
+       ConfigKey::Kind::kSection},
+      {"requirements.boundary_tolerance", "0.01",
+       R"md(max \|θ(0) − start\| and \|θ(T) − goal\| for `fixed` positions, and max \|θ̇(0) − start.velocity\|, \|θ̇(T) − goal.velocity\| for held velocities (a soft prior or `free` is the user's choice))md"},
+      {"requirements.tip_tolerance", "0.001", "max tip distance to `end_effector.position` [m]"},
+      {"requirements.limit_tolerance", "0.001",
+       "allowed excess over position and speed limits, at the exact extremes of the continuous "
+       "trajectory (docs/method.md §12), whatever `output.dt`"},
+      {"requirements.min_clearance", "0",
+       "with obstacles: the least clearance the dense check must find [m] (`collision_free`); a "
+       "start or goal configuration closer than this to an obstacle (or a self-collision pair) is "
+       "refused before solving"},
+  };
+  return keys;
+}
+
+std::vector<std::string> AllowedKeys(const std::string& section) {
+  const std::string prefix = section.empty() ? "" : section + ".";
+  std::vector<std::string> names;
+  auto add = [&](const std::string& name) {
+    if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
+  };
+  for (const ConfigKey& key : ConfigSchema()) {
+    if (key.path.compare(0, prefix.size(), prefix) != 0) continue;
+    const std::string rest = key.path.substr(prefix.size());
+    if (rest == "*") {
+      for (const std::string& name : AllowedKeys(key.same_as)) add(name);
+    } else if (!rest.empty()) {
+      add(rest.substr(0, rest.find('.')));
+    }
+  }
+  return names;
+}
+
+std::string ConfigKeyTable() {
+  std::string table = "| key | default | meaning |\n|---|---|---|\n";
+  for (const ConfigKey& key : ConfigSchema()) {
+    const std::string name =
+        key.kind == ConfigKey::Kind::kSection ? "**" + key.path + "**" : "`" + key.path + "`";
+    const std::string value =
+        key.kind == ConfigKey::Kind::kSameAs ? "as `" + key.same_as + ".*`" : key.default_text;
+    const auto cell = [](const std::string& text) { return text.empty() ? " " : " " + text + " "; };
+    table += "|" + cell(name) + "|" + cell(value) + "|" + cell(key.doc) + "|\n";
+  }
+  return table;
+}
+
+}  // namespace manipopt

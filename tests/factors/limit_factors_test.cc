@@ -1,0 +1,100 @@
+// LimitFactor: joint position and speed hinges on both sides and inside, pooled points.
+#include <manipopt/factors/limit_factors.h>
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "factors/factor_test_support.h"
+#include "test_support.h"
+
+// In manipopt::test, beside the shared helpers (factor_test_support.h).
+namespace manipopt::test {
+namespace {
+
+LimitHinge Hinge() {
+  LimitHinge h;
+  h.lower = {-1.0, -2.0, -INFINITY};
+  h.upper = {1.0, 0.5, INFINITY};
+  h.margin = 0.1;
+  h.sigma = 0.01;
+  return h;
+}
+
+TEST(LimitFactorTest, JointHingeOnBothSidesAndInside) {
+  const LimitFactor factor(LimitFactor::Quantity::kPosition, Hinge(), {EvaluationPoint::Support()});
+  // Joint 1 below lo+μ, joint 2 above hi−μ, joint 3 unlimited.
+  // One residual: ‖c‖/σ, so the cost is Σ_j ½c_j²/σ² as with one residual per joint.
+  EXPECT_EQ(factor.num_residuals(), 1);
+  const std::vector<double> outside = {-0.95, 0.45, 100.0, 5, 5, 5};
+  std::vector<double> r = Evaluate(factor, {outside});
+  EXPECT_NEAR(r[0], std::hypot(0.05, 0.05) / 0.01, 1e-9);
+  ExpectJacobiansMatchNumeric(factor, {outside});
+  const std::vector<double> below_only = {-0.95, 0.0, 0.0, 5, 5, 5};
+  EXPECT_NEAR(Evaluate(factor, {below_only})[0], 0.05 / 0.01, 1e-9);
+  ExpectJacobiansMatchNumeric(factor, {below_only});
+  const std::vector<double> above_only = {0.0, 0.45, 0.0, 5, 5, 5};
+  EXPECT_NEAR(Evaluate(factor, {above_only})[0], 0.05 / 0.01, 1e-9);
+  ExpectJacobiansMatchNumeric(factor, {above_only});
+  const std::vector<double> inside = {0.2, -1.0, 3.0, 5, 5, 5};
+  r = Evaluate(factor, {inside});
+  EXPECT_EQ(r[0], 0.0);
+  ExpectJacobiansMatchNumeric(factor, {inside});
+  const std::vector<double> far_below = {-3.0, -5.0, 0.0, 0, 0, 0};
+  ExpectJacobiansMatchNumeric(factor, {far_below});
+}
+
+TEST(LimitFactorTest, VelocityHingeOnBothSidesAndInterpolated) {
+  const LimitFactor support(LimitFactor::Quantity::kVelocity, Hinge(),
+                            {EvaluationPoint::Support()});
+  const std::vector<double> fast = {0, 0, 0, 1.5, -2.5, 7.0};
+  const std::vector<double> r = Evaluate(support, {fast});
+  EXPECT_NEAR(r[0], std::hypot(0.6, 0.6) / 0.01, 1e-9);
+  ExpectJacobiansMatchNumeric(support, {fast});
+  ExpectJacobiansMatchNumeric(support, {std::vector<double>{0, 0, 0, 0.2, -0.3, 1.0}});
+
+  const LimitFactor interpolated(LimitFactor::Quantity::kVelocity, Hinge(),
+                                 {EvaluationPoint::Interpolated(0.4, 1.0)});
+  const LimitFactor joint_interpolated(LimitFactor::Quantity::kPosition, Hinge(),
+                                       {EvaluationPoint::Interpolated(0.4, 1.0)});
+  const std::vector<double> x0 = {-2.0, 1.0, 0.0, 3.0, -1.0, 0.0};
+  const std::vector<double> x1 = {2.0, 0.0, 1.0, -3.0, 2.0, 0.5};
+  ExpectJacobiansMatchNumeric(interpolated, {x0, x1});
+  ExpectJacobiansMatchNumeric(joint_interpolated, {x0, x1});
+  const std::vector<double> slow0 = {0.1, 0.1, 0.0, 0.1, 0.1, 0.0};
+  ExpectJacobiansMatchNumeric(interpolated, {slow0, slow0});
+}
+
+TEST(LimitFactorTest, PooledPointsKeepThePerPointCost) {
+  // Joint limits pool an interval's points into one residual R, with ½R² = Σ_p ½r_p² of
+  // single-point factors. Three interpolated points of a rest-to-rest interval θ: 0 → P on
+  // joint 1 (limits ±0.9 with the margin): inside (R = 0), one point over, all three below.
+  std::vector<EvaluationPoint> points;
+  for (double tau : {0.2, 0.5, 0.8}) points.push_back(EvaluationPoint::Interpolated(tau, 1.0));
+  const LimitFactor pooled(LimitFactor::Quantity::kPosition, Hinge(), points);
+  ASSERT_EQ(pooled.num_residuals(), 1);
+  const std::vector<int> expected_active = {0, 1, 3};
+  const std::vector<double> ends = {0.5, 1.5, -10.0};
+  for (size_t k = 0; k < ends.size(); ++k) {
+    const std::vector<std::vector<double>> blocks = {std::vector<double>(6, 0.0),
+                                                     {ends[k], 0.0, 0.0, 0.0, 0.0, 0.0}};
+    double squares = 0.0;
+    int active = 0;
+    for (const EvaluationPoint& p : points) {
+      const double r =
+          Evaluate(LimitFactor(LimitFactor::Quantity::kPosition, Hinge(), {p}), blocks)[0];
+      squares += r * r;
+      active += r > 0.0;
+    }
+    EXPECT_EQ(active, expected_active[k]);
+    EXPECT_NEAR(Evaluate(pooled, blocks)[0], std::sqrt(squares), 1e-9 * (1.0 + squares));
+    ExpectJacobiansMatchNumeric(pooled, blocks);
+  }
+  // Speed limits keep one row per point.
+  EXPECT_EQ(LimitFactor(LimitFactor::Quantity::kVelocity, Hinge(), points).num_residuals(), 3);
+}
+
+// Obstacle hinge: a sphere placed beside the forearm capsule at a chosen clearance.
+
+}  // namespace
+}  // namespace manipopt::test
