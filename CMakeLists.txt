@@ -72,39 +72,41 @@ add_library(manipopt
   core/text_file.cc
   core/trajectory.cc
   core/version.cc
-  factors/kinematics_cache.cc
-  factors/point_factor.cc
-  factors/gp_prior_factor.cc
-  factors/state_prior_factor.cc
-  factors/manipulability_factor.cc
-  factors/limit_factors.cc
-  factors/end_effector_factor.cc
-  factors/obstacle_factor.cc
-  kinematics/robot_model.cc
+  kinematics/collision_check.cc
+  kinematics/collision_model.cc
+  kinematics/inspection.cc
+  kinematics/inverse_kinematics.cc
   kinematics/kinematics.cc
   kinematics/manipulability.cc
-  kinematics/inspection.cc
   kinematics/max_manipulability.cc
-  kinematics/signed_distance.cc
-  kinematics/collision_model.cc
   kinematics/obstacle_tree.cc
-  kinematics/inverse_kinematics.cc
-  solver/json_writer.cc
-  solver/problem_spec.cc
+  kinematics/robot_model.cc
+  kinematics/signed_distance.cc
+  factors/end_effector_factor.cc
+  factors/gp_prior_factor.cc
+  factors/kinematics_cache.cc
+  factors/limit_factors.cc
+  factors/manipulability_factor.cc
+  factors/obstacle_factor.cc
+  factors/point_factor.cc
+  factors/state_prior_factor.cc
   solver/config_loader.cc
   solver/config_schema.cc
-  solver/problem_builder.cc
+  solver/initialization.cc
   solver/planner.cc
+  solver/problem_builder.cc
+  solver/problem_spec.cc
+  solver/receding_horizon.cc
   solver/result_evaluation.cc
-  solver/collision_check.cc
+  solver/run_baseline.cc
   solver/sampling_planner.cc
   solver/baselines/active_set_qp.cc
+  solver/baselines/chiaverini_dls.cc
   solver/baselines/controller.cc
   solver/baselines/zhang_qp.cc
-  solver/baselines/chiaverini_dls.cc
-  solver/output_writers.cc
-  solver/receding_horizon.cc
-  solver/run_baseline.cc
+  solver/io/inspection_json.cc
+  solver/io/json_writer.cc
+  solver/io/output_writers.cc
 )
 add_library(manipopt::manipopt ALIAS manipopt)
 target_include_directories(manipopt PUBLIC

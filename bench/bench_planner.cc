@@ -12,6 +12,7 @@
 
 #include <manipopt/kinematics/max_manipulability.h>
 #include <manipopt/solver/config_loader.h>
+#include <manipopt/solver/initialization.h>
 #include <manipopt/solver/planner.h>
 #include <manipopt/solver/problem_builder.h>
 

@@ -12,11 +12,12 @@
 #include <glog/logging.h>
 
 #include <manipopt/core/error.h>
+#include <manipopt/kinematics/collision_check.h>
 #include <manipopt/kinematics/inverse_kinematics.h>
 #include <manipopt/kinematics/kinematics.h>
 #include <manipopt/kinematics/manipulability.h>
 #include <manipopt/kinematics/max_manipulability.h>
-#include <manipopt/solver/collision_check.h>
+#include <manipopt/solver/initialization.h>
 #include <manipopt/solver/problem_builder.h>
 #include <manipopt/solver/result_evaluation.h>
 #include <manipopt/solver/run_baseline.h>
@@ -87,21 +88,6 @@ ProblemSpec ReachingSpec(const ProblemSpec& spec, const Eigen::VectorXd& goal_co
   return resolved;
 }
 
-// A warm start on the spec's support grid: `initial` stretched over the duration (positions
-// interpolated, velocities scaled by the stretch).
-Trajectory OnSupportGrid(const Trajectory& initial, const TrajectorySpec& grid) {
-  const int count = grid.support_states;
-  const double scale = (initial.end_time() - initial.start_time()) / grid.duration;
-  std::vector<double> times;
-  std::vector<Eigen::VectorXd> positions(count), velocities(count);
-  for (int i = 0; i < count; ++i) {
-    times.push_back(grid.duration * i / (count - 1));
-    initial.Evaluate(initial.start_time() + scale * times.back(), &positions[i], &velocities[i]);
-    velocities[i] *= scale;
-  }
-  return Trajectory(times, positions, velocities);
-}
-
 // The reaching initialisation (docs/method.md §8): inverse-kinematics solutions for the tip goal,
 // each scored by the minimum manipulability along the straight line to it from the start; the
 // best becomes the goal configuration, held softly (goal covariance), with the tip held by an
@@ -170,37 +156,6 @@ ProblemSpec ResolveProblem(const ProblemSpec& given, const RobotModel& robot,
                       ? *spec.manipulability.m_max
                       : EstimateMaxManipulability(robot, spec.manipulability.rows);
   return spec;
-}
-
-// Phase 2, the initial trajectory: a warm start on the support grid, RRT-Connect's path, or
-// the straight line (or waypoints).
-struct Initialisation {
-  Trajectory trajectory;
-  Requirement path{"initial_path_found", true, "not asked for"};
-};
-Initialisation Initialise(const ProblemSpec& spec, const RobotModel& robot,
-                          const CollisionScene* scene, const Trajectory* warm_start) {
-  Initialisation initial;
-  if (warm_start) {
-    initial.trajectory = OnSupportGrid(*warm_start, spec.trajectory);
-  } else if (spec.initialization.kind == InitializationSpec::Kind::kPlanner) {
-    const SampledPath path = PlanCollisionFreePath(robot, *scene, spec.start.position,
-                                                   spec.goal.position, spec.initialization.planner);
-    if (path.found) {
-      initial.trajectory = TrajectoryAlongPath(path.points, spec.trajectory.support_states,
-                                               spec.trajectory.duration);
-      initial.path.detail = "RRT-Connect path with " + std::to_string(path.points.size()) +
-                            " waypoints after simplification";
-    } else {
-      // Optimise from the straight line all the same: the result may still be usable.
-      initial.trajectory = InitialTrajectory(spec);
-      initial.path = {"initial_path_found", false,
-                      path.message + "; started from the straight line"};
-    }
-  } else {
-    initial.trajectory = InitialTrajectory(spec);
-  }
-  return initial;
 }
 
 // Phases 3 and 4, building and optimising. A tip goal is a request, not a preference: if the

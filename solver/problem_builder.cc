@@ -16,61 +16,11 @@
 #include <manipopt/factors/obstacle_factor.h>
 #include <manipopt/factors/point_factor.h>
 #include <manipopt/factors/state_prior_factor.h>
+#include <manipopt/solver/initialization.h>
 
 namespace manipopt {
 
 namespace {
-
-// Support states on the polyline through `points`, segment s taking segment_times[s].
-Trajectory Polyline(const std::vector<Eigen::VectorXd>& points,
-                    const std::vector<double>& segment_times, int count, double duration) {
-  std::vector<double> times;
-  std::vector<Eigen::VectorXd> positions, velocities;
-  int s = 0;
-  double segment_start = 0.0;
-  const int last = static_cast<int>(segment_times.size()) - 1;
-  for (int i = 0; i < count; ++i) {
-    const double t = duration * i / (count - 1);
-    while (s < last && t >= segment_start + segment_times[s]) segment_start += segment_times[s++];
-    const double u = std::clamp((t - segment_start) / segment_times[s], 0.0, 1.0);
-    times.push_back(t);
-    positions.push_back(points[s] + u * (points[s + 1] - points[s]));
-    velocities.push_back((points[s + 1] - points[s]) / segment_times[s]);
-  }
-  return Trajectory(times, positions, velocities);
-}
-
-void RequireGoalConfiguration(const ProblemSpec& spec, const char* who) {
-  if (spec.goal.reach) {
-    throw Error(std::string(who) +
-                    " needs a goal configuration: goal.end_effector is resolved "
-                    "to one by Planner::Plan (inverse kinematics), so plan through the Planner",
-                "", "goal.end_effector");
-  }
-  const Eigen::Index n = spec.start.position.size();
-  if (n == 0 || spec.goal.position.size() != n) {
-    throw Error(std::string(who) +
-                    ": start.position and goal.position need the same number of "
-                    "values (one per joint)",
-                "", "goal.position");
-  }
-  if (!spec.start.position.allFinite() || !spec.goal.position.allFinite()) {
-    throw Error(std::string(who) + ": start and goal positions must be finite", "",
-                "start.position");
-  }
-  if (spec.trajectory.support_states < 2) {
-    throw Error(std::string(who) + " needs at least two support states", "",
-                "trajectory.support_states");
-  }
-  if (spec.initialization.kind == InitializationSpec::Kind::kWaypoints) {
-    for (const Eigen::VectorXd& w : spec.initialization.waypoints) {
-      if (w.size() != n) {
-        throw Error(std::string(who) + ": every waypoint needs one value per joint", "",
-                    "initialization.waypoints");
-      }
-    }
-  }
-}
 
 ceres::LinearSolverType ChooseLinearSolver(SolverSpec::LinearSolver choice, int num_parameters) {
   switch (choice) {
@@ -92,37 +42,6 @@ ceres::LinearSolverType ChooseLinearSolver(SolverSpec::LinearSolver choice, int 
 constexpr double kMinLmDiagonal = 1e4;
 
 }  // namespace
-
-Trajectory InitialTrajectory(const ProblemSpec& spec) {
-  RequireGoalConfiguration(spec, "InitialTrajectory");
-  // Piecewise linear in joint space through start, waypoints, goal, equal time per segment.
-  std::vector<Eigen::VectorXd> points = {spec.start.position};
-  if (spec.initialization.kind == InitializationSpec::Kind::kWaypoints) {
-    points.insert(points.end(), spec.initialization.waypoints.begin(),
-                  spec.initialization.waypoints.end());
-  }
-  points.push_back(spec.goal.position);
-  const double duration = spec.trajectory.duration;
-  const std::vector<double> segment_times(points.size() - 1, duration / (points.size() - 1));
-  return Polyline(points, segment_times, spec.trajectory.support_states, duration);
-}
-
-Trajectory TrajectoryAlongPath(const std::vector<Eigen::VectorXd>& points, int support_states,
-                               double duration) {
-  std::vector<double> lengths;
-  double total = 0.0;
-  for (size_t i = 0; i + 1 < points.size(); ++i) {
-    lengths.push_back((points[i + 1] - points[i]).norm());
-    total += lengths.back();
-  }
-  // Zero-length segments (repeated points) get a sliver of time, never a division by zero.
-  std::vector<double> segment_times;
-  for (double l : lengths) {
-    segment_times.push_back(duration *
-                            (total > 0.0 ? std::max(l / total, 1e-9) : 1.0 / lengths.size()));
-  }
-  return Polyline(points, segment_times, support_states, duration);
-}
 
 ProblemBuilder::ProblemBuilder(const ProblemSpec& spec, std::shared_ptr<const RobotModel> robot,
                                double m_max, std::shared_ptr<const CollisionScene> scene)

@@ -65,13 +65,4 @@ class ProblemBuilder {
   std::map<std::string, std::vector<ceres::ResidualBlockId>> groups_;
 };
 
-/// Initial support states for a straight-line or waypoints spec (equal time per segment).
-/// (`planner` initialisation needs the robot and the scene: Planner::Plan runs it.)
-Trajectory InitialTrajectory(const ProblemSpec& spec);
-
-/// Support states along a joint-space polyline, each segment timed in proportion to its
-/// length, moving at constant speed along it.
-Trajectory TrajectoryAlongPath(const std::vector<Eigen::VectorXd>& points, int support_states,
-                               double duration);
-
 }  // namespace manipopt

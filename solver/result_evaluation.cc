@@ -9,8 +9,8 @@
 #include <optional>
 
 #include <manipopt/core/error.h>
+#include <manipopt/kinematics/collision_check.h>
 #include <manipopt/kinematics/kinematics.h>
-#include <manipopt/solver/collision_check.h>
 
 namespace manipopt {
 namespace {

@@ -31,7 +31,7 @@ manipopt_test(factors_test
   factors/obstacle_factor_test.cc
   factors/factor_contract_test.cc)
 manipopt_test(solver_test
-  solver/json_writer_test.cc
+  solver/io/json_writer_test.cc
   solver/config_loader_test.cc
   solver/planner_test.cc
   solver/collision_planner_test.cc
@@ -42,7 +42,7 @@ manipopt_test(solver_test
   solver/safety_test.cc
   solver/problem_builder_test.cc
   solver/receding_horizon_test.cc
-  solver/output_writers_test.cc
+  solver/io/output_writers_test.cc
   solver/config_schema_test.cc)
 target_link_libraries(solver_test PRIVATE yaml-cpp)  # reads the JSON outputs back
 

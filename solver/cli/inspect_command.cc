@@ -14,7 +14,7 @@
 #include <manipopt/solver/cli/arguments.h>
 #include <manipopt/solver/cli/commands.h>
 #include <manipopt/solver/config_loader.h>
-#include <manipopt/solver/json_writer.h>
+#include <manipopt/solver/io/inspection_json.h>
 #include <manipopt/solver/problem_spec.h>
 
 namespace manipopt::cli {
@@ -224,57 +224,15 @@ void PrintTable(const RobotModel& model, const std::vector<Inspection>& results,
   }
 }
 
-void PrintJson(const Inspection& r, const RobotModel& model, const CollisionView* collision,
+void PrintJson(const Inspection& r, const RobotModel& model, const CollisionView* view,
                size_t index) {
   std::ostringstream out;
-  JsonWriter json(out);
-  json.BeginObject();
-  json.Key("q").Array(r.q);
-  json.Key("within_limits").Value(r.within_limits);
-  json.Key("tip_position").Array(r.tip_position);
-  json.Key("tip_quaternion_xyzw").Array(r.tip_orientation.coeffs());
-  json.Key("manipulability").BeginObject();
-  json.Key("all").Value(r.manipulability_all);
-  json.Key("translational").Value(r.manipulability_translational);
-  json.Key("rotational").Value(r.manipulability_rotational);
-  json.EndObject();
-  json.Key("singular_values").Array(r.singular_values);
-  json.Key("inverse_condition").Value(r.inverse_condition);
-  json.Key("jacobian").BeginArray();
-  for (int i = 0; i < 6; ++i) json.Array(r.jacobian.row(i));
-  json.EndArray();
-  json.Key("manipulability_gradient").Array(r.manipulability_gradient);
-  // null where the motion is impossible (the direction leaves the range of J).
-  json.Key("joint_speed_for_1cm_per_s").Array(r.joint_speed_for_1cm_per_s);
-  if (collision) {
-    const CollisionScene& scene = collision->scene;
-    json.Key("collision_bodies").BeginArray();
-    for (const RobotBody& body : scene.bodies) {
-      const Shape& shape = body.geometry.shape;
-      json.BeginObject().Key("name").Value(body.name);
-      json.Key("link").Value(model.links()[body.link].name);
-      json.Key("shape").Value(std::string(ToString(shape.kind)));
-      json.Key("radius").Value(shape.radius).Key("length").Value(shape.length);
-      json.EndObject();
-    }
-    json.EndArray();
-    json.Key("skipped_collision_geometry").BeginArray();
-    for (const auto& [link, why] : collision->skipped) {
-      json.BeginObject().Key("link").Value(link).Key("reason").Value(why).EndObject();
-    }
-    json.EndArray();
-    json.Key("signed_distances").BeginArray();
-    const size_t obstacles = scene.obstacles.size();
-    for (size_t b = 0; b < scene.bodies.size(); ++b) {
-      for (size_t o = 0; o < obstacles; ++o) {
-        json.BeginObject().Key("body").Value(scene.bodies[b].name);
-        json.Key("obstacle").Value(scene.obstacles[o].name);
-        json.Key("distance").Value(collision->distances[index][b * obstacles + o]).EndObject();
-      }
-    }
-    json.EndArray();
+  if (view) {
+    const CollisionInspection collision{view->scene, view->skipped, view->distances[index]};
+    WriteInspectionJson(r, model, &collision, out);
+  } else {
+    WriteInspectionJson(r, model, nullptr, out);
   }
-  json.EndObject();
   std::cout << out.str() << '\n';
 }
 

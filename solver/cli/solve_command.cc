@@ -7,7 +7,7 @@
 #include <manipopt/solver/cli/arguments.h>
 #include <manipopt/solver/cli/commands.h>
 #include <manipopt/solver/config_loader.h>
-#include <manipopt/solver/output_writers.h>
+#include <manipopt/solver/io/output_writers.h>
 #include <manipopt/solver/planner.h>
 
 namespace manipopt::cli {

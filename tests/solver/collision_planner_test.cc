@@ -6,8 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <manipopt/core/error.h>
-#include <manipopt/solver/collision_check.h>
+#include <manipopt/kinematics/collision_check.h>
 #include <manipopt/solver/config_loader.h>
+#include <manipopt/solver/initialization.h>
 #include <manipopt/solver/planner.h>
 #include <manipopt/solver/problem_builder.h>
 #include <manipopt/solver/sampling_planner.h>

@@ -10,6 +10,7 @@
 #include <manipopt/core/error.h>
 #include <manipopt/kinematics/max_manipulability.h>
 #include <manipopt/solver/config_loader.h>
+#include <manipopt/solver/initialization.h>
 
 namespace manipopt {
 namespace {

@@ -1,6 +1,6 @@
 // The writers on their own, not only through the CLI: trajectory.csv, trajectory.json,
 // report.json and manipulability.svg from one Fig. 3 plan.
-#include <manipopt/solver/output_writers.h>
+#include <manipopt/solver/io/output_writers.h>
 
 #include <sstream>
 #include <string>

@@ -1,5 +1,5 @@
 // Output writers.
-#include <manipopt/solver/output_writers.h>
+#include <manipopt/solver/io/output_writers.h>
 
 #include <unistd.h>
 
@@ -12,7 +12,7 @@
 #include <vector>
 
 #include <manipopt/core/error.h>
-#include <manipopt/solver/json_writer.h>
+#include <manipopt/solver/io/json_writer.h>
 
 namespace manipopt {
 namespace {

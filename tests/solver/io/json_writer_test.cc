@@ -1,5 +1,5 @@
 // JsonWriter: structure, escaping, round-trip numbers, and null for non-finite values.
-#include <manipopt/solver/json_writer.h>
+#include <manipopt/solver/io/json_writer.h>
 
 #include <cmath>
 #include <limits>

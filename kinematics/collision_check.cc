@@ -1,5 +1,5 @@
 // Dense collision check.
-#include <manipopt/solver/collision_check.h>
+#include <manipopt/kinematics/collision_check.h>
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
 // JsonWriter: comma bookkeeping, escaping and round-trip number formatting.
-#include <manipopt/solver/json_writer.h>
+#include <manipopt/solver/io/json_writer.h>
 
 #include <charconv>
 #include <cmath>

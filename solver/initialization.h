@@ -1,0 +1,47 @@
+// The initial trajectory, in one place: the straight line or waypoints (equal time per
+// segment), RRT-Connect's collision-free path (OMPL: solver/sampling_planner.h) timed by arc
+// length, or a warm start moved onto the support grid.
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include <manipopt/core/trajectory.h>
+#include <manipopt/kinematics/collision_model.h>
+#include <manipopt/kinematics/robot_model.h>
+#include <manipopt/solver/planner.h>
+#include <manipopt/solver/problem_spec.h>
+
+namespace manipopt {
+
+/// \brief Throws manipopt::Error (naming `who`) unless `spec` has a goal configuration: a
+/// goal.end_effector spec gets one from Planner::Plan (inverse kinematics), and start, goal
+/// and waypoints need one value per joint.
+void RequireGoalConfiguration(const ProblemSpec& spec, const char* who);
+
+/// Initial support states for a straight-line or waypoints spec (equal time per segment).
+Trajectory InitialTrajectory(const ProblemSpec& spec);
+
+/// Support states along a joint-space polyline, each segment timed in proportion to its
+/// length, moving at constant speed along it.
+Trajectory TrajectoryAlongPath(const std::vector<Eigen::VectorXd>& points, int support_states,
+                               double duration);
+
+/// A warm start on the spec's support grid: `initial` stretched over the duration (positions
+/// interpolated, velocities scaled by the stretch).
+Trajectory OnSupportGrid(const Trajectory& initial, const TrajectorySpec& grid);
+
+/// The initial trajectory a plan starts from, and whether the asked-for path was found.
+struct Initialisation {
+  Trajectory trajectory;
+  Requirement path{"initial_path_found", true, "not asked for"};
+};
+
+/// \brief A warm start on the support grid; else, for `initialization: planner`, RRT-Connect's
+/// path in `scene` (the straight line, and an unmet initial_path_found, when none is found);
+/// else the straight line or waypoints.
+Initialisation Initialise(const ProblemSpec& spec, const RobotModel& robot,
+                          const CollisionScene* scene, const Trajectory* warm_start);
+
+}  // namespace manipopt
