@@ -9,9 +9,7 @@ namespace manipopt {
 EndEffectorPositionFactor::EndEffectorPositionFactor(std::shared_ptr<KinematicsCache> cache,
                                                      int slot, const EvaluationPoint& point,
                                                      const Eigen::Vector3d& goal, double sigma)
-    : PointFactor(CheckedJointCount(cache, {slot}, "EndEffectorPositionFactor"), 3, {point}),
-      cache_(std::move(cache)),
-      slot_(slot),
+    : KinematicPointFactor("EndEffectorPositionFactor", std::move(cache), {slot}, 3, {point}),
       goal_(goal),
       inverse_sigma_(1.0 / sigma) {
   if (!(sigma > 0.0) || !std::isfinite(sigma) || !goal.allFinite()) {
@@ -22,7 +20,7 @@ EndEffectorPositionFactor::EndEffectorPositionFactor(std::shared_ptr<KinematicsC
 bool EndEffectorPositionFactor::EvaluateState(int, const double* position, const double*,
                                               double* residuals, double* d_position,
                                               double*) const {
-  const KinematicsData& data = cache_->Get(slot_, position);
+  const KinematicsData& data = Kinematics(0, position);
   const Eigen::Vector3d r = (data.tip_pose.translation() - goal_) * inverse_sigma_;
   for (int i = 0; i < 3; ++i) residuals[i] = r[i];
   if (d_position) {

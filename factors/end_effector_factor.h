@@ -6,12 +6,13 @@
 
 #include <Eigen/Core>
 
+#include <manipopt/factors/kinematic_point_factor.h>
 #include <manipopt/factors/kinematics_cache.h>
 #include <manipopt/factors/point_factor.h>
 
 namespace manipopt {
 
-class EndEffectorPositionFactor : public PointFactor {
+class EndEffectorPositionFactor : public KinematicPointFactor<> {
  public:
   EndEffectorPositionFactor(std::shared_ptr<KinematicsCache> cache, int slot,
                             const EvaluationPoint& point, const Eigen::Vector3d& goal,
@@ -22,8 +23,6 @@ class EndEffectorPositionFactor : public PointFactor {
                      double* d_position, double* d_velocity) const override;
 
  private:
-  std::shared_ptr<KinematicsCache> cache_;
-  int slot_;
   Eigen::Vector3d goal_;
   double inverse_sigma_;
 };

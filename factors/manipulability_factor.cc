@@ -17,15 +17,10 @@ ManipulabilityFactor::ManipulabilityFactor(std::shared_ptr<KinematicsCache> cach
                                            std::vector<int> slots,
                                            std::vector<EvaluationPoint> points,
                                            const ManipulabilityCost& cost)
-    : PointFactor(CheckedJointCount(cache, slots, "ManipulabilityFactor"), 1, std::move(points)),
-      cache_(std::move(cache)),
-      slots_(std::move(slots)),
+    : KinematicPointFactor("ManipulabilityFactor", std::move(cache), std::move(slots), 1,
+                           std::move(points)),
       cost_(cost),
-      inverse_sqrt_covariance_(1.0 / std::sqrt(cost.covariance)),
-      memos_(slots_.size()) {
-  if (static_cast<int>(slots_.size()) != num_points()) {
-    throw std::invalid_argument("ManipulabilityFactor: one cache slot per point");
-  }
+      inverse_sqrt_covariance_(1.0 / std::sqrt(cost.covariance)) {
   const auto positive = [](double x) { return x > 0.0 && std::isfinite(x); };
   if (!positive(cost.covariance) || !positive(cost.m_max) || !positive(cost.c)) {
     throw std::invalid_argument("ManipulabilityFactor: covariance, m_max and c must be > 0");
@@ -39,12 +34,10 @@ double ManipulabilityFactor::LogCost(double m, const ManipulabilityCost& cost) {
 bool ManipulabilityFactor::EvaluateState(int p, const double* position, const double*,
                                          double* residuals, double* d_position, double*) const {
   const int n = num_joints();
-  Memo& memo = memos_[p];
-  if (!memo.valid || !std::equal(position, position + n, memo.theta.data())) {
-    const KinematicsData& data = cache_->Get(slots_[p], position);
-    memo.theta = Eigen::Map<const Eigen::VectorXd>(position, n);
-    memo.m = ManipulabilityWithGradient(data, cost_.rows, &memo.gradient);
-    memo.valid = true;
+  bool current = false;
+  ManipulabilityMemo& memo = MemoAt(p, position, &current);
+  if (!current) {
+    memo.m = ManipulabilityWithGradient(Kinematics(p, position), cost_.rows, &memo.gradient);
   }
   residuals[0] = LogCost(memo.m, cost_) * inverse_sqrt_covariance_;
   if (d_position) {

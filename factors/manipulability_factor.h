@@ -5,6 +5,7 @@
 #include <memory>
 #include <vector>
 
+#include <manipopt/factors/kinematic_point_factor.h>
 #include <manipopt/factors/kinematics_cache.h>
 #include <manipopt/factors/point_factor.h>
 #include <manipopt/kinematics/manipulability.h>
@@ -18,7 +19,15 @@ struct ManipulabilityCost {
   double covariance = 1e-4;  ///< Σ_S > 0: smaller weights manipulability more
 };
 
-class ManipulabilityFactor : public PointFactor {
+// Each point's m and ∇m at the θ they were computed for: the gradient costs little once the
+// index's elimination is done, so both are kept from the residual evaluation and the Jacobian
+// evaluation at the same θ skips the elimination (Fig. 3's solve −4 %).
+struct ManipulabilityMemo {
+  double m = 0.0;
+  JointVector gradient;
+};
+
+class ManipulabilityFactor : public KinematicPointFactor<ManipulabilityMemo> {
  public:
   /// \param[in] slot this point's slot in cache (KinematicsCache::AddSlot).
   ManipulabilityFactor(std::shared_ptr<KinematicsCache> cache, int slot,
@@ -35,21 +44,8 @@ class ManipulabilityFactor : public PointFactor {
                      double* d_position, double* d_velocity) const override;
 
  private:
-  std::shared_ptr<KinematicsCache> cache_;
-  std::vector<int> slots_;
   ManipulabilityCost cost_;
   double inverse_sqrt_covariance_;
-  // Each point's m and ∇m at the θ they were computed for. LM evaluates the residuals at a
-  // trial point and, if it accepts it, the Jacobians at the same point: the gradient costs
-  // little once the index's elimination is done, so both are kept from the first evaluation and
-  // the second one skips the elimination (Fig. 3's solve −4 %). Sized once.
-  struct Memo {
-    JointVector theta;
-    bool valid = false;
-    double m = 0.0;
-    JointVector gradient;
-  };
-  mutable std::vector<Memo> memos_;
 };
 
 }  // namespace manipopt

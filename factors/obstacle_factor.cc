@@ -21,40 +21,34 @@ ObstacleFactor::ObstacleFactor(std::shared_ptr<KinematicsCache> cache, std::vect
                                std::vector<EvaluationPoint> points,
                                std::shared_ptr<const CollisionScene> scene,
                                const ObstacleHinge& hinge)
-    : PointFactor(CheckedJointCount(cache, slots, "ObstacleFactor"),
-                  std::min(NumHinges(scene), kObstacleRowsPerPoint), std::move(points)),
-      cache_(std::move(cache)),
-      slots_(std::move(slots)),
+    : KinematicPointFactor("ObstacleFactor", std::move(cache), std::move(slots),
+                           std::min(NumHinges(scene), kObstacleRowsPerPoint), std::move(points)),
       scene_(std::move(scene)),
       tree_(CurrentTree(*scene_)),
       hinge_(hinge),
-      num_hinges_(NumHinges(scene_)),
-      memos_(slots_.size()) {
-  if (static_cast<int>(slots_.size()) != num_points() || scene_->bodies.empty() ||
-      num_hinges_ > kMaxResidualsPerPoint || !(hinge.sigma > 0.0) || !(hinge.epsilon >= 0.0)) {
+      num_hinges_(NumHinges(scene_)) {
+  if (scene_->bodies.empty() || num_hinges_ > kMaxResidualsPerPoint || !(hinge.sigma > 0.0) ||
+      !(hinge.epsilon >= 0.0)) {
     throw std::invalid_argument(
-        "ObstacleFactor: one slot per point, 1 to kMaxResidualsPerPoint bodies and pairs, "
-        "sigma > 0, epsilon >= 0");
+        "ObstacleFactor: 1 to kMaxResidualsPerPoint bodies and pairs, sigma > 0, epsilon >= 0");
   }
 }
 
 bool ObstacleFactor::EvaluateState(int p, const double* position, const double*, double* residuals,
                                    double* d_position, double*) const {
-  const RobotModel& model = cache_->model();
+  const RobotModel& model = this->model();
   const int n = num_joints();
-  const KinematicsData& data = cache_->Get(slots_[p], position);
-  Memo& memo = memos_[p];
-  const Eigen::Map<const Eigen::VectorXd> theta(position, n);
+  const KinematicsData& data = Kinematics(p, position);
   // A non-finite trial point is a failed evaluation (Ceres then shrinks the step), never a
   // distance query: FCL's GJK asserts on non-finite poses.
-  if (!theta.allFinite()) return false;
-  if (!memo.valid || memo.theta != theta) {
+  if (!Eigen::Map<const Eigen::VectorXd>(position, n).allFinite()) return false;
+  bool current = false;
+  ObstacleMemo& memo = MemoAt(p, position, &current);
+  if (!current) {
     ComputeClearances(model, data, scene_->bodies, scene_->obstacles, hinge_.epsilon,
                       &memo.clearances, tree_);
     ComputePairClearances(model, data, scene_->bodies, scene_->self_pairs, hinge_.epsilon,
                           &memo.pairs);
-    memo.theta = theta;
-    memo.valid = true;
   }
   // Every hinge (bodies, then pairs) and, where active and wanted, its gradient row.
   std::array<double, kMaxResidualsPerPoint> hinges;

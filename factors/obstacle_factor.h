@@ -15,6 +15,7 @@
 #include <memory>
 #include <vector>
 
+#include <manipopt/factors/kinematic_point_factor.h>
 #include <manipopt/factors/kinematics_cache.h>
 #include <manipopt/factors/point_factor.h>
 #include <manipopt/kinematics/collision_model.h>
@@ -29,7 +30,13 @@ struct ObstacleHinge {
   double sigma = 1e-2;   ///< σ_obs > 0
 };
 
-class ObstacleFactor : public PointFactor {
+// Each point's clearances at the θ they were computed for: this halves the distance queries.
+struct ObstacleMemo {
+  std::vector<BodyClearance> clearances;
+  std::vector<PairClearance> pairs;
+};
+
+class ObstacleFactor : public KinematicPointFactor<ObstacleMemo> {
  public:
   /// \param[in] slots one cache slot per point (shared with the other factors on the point).
   ObstacleFactor(std::shared_ptr<KinematicsCache> cache, std::vector<int> slots,
@@ -41,22 +48,10 @@ class ObstacleFactor : public PointFactor {
                      double* d_position, double* d_velocity) const override;
 
  private:
-  std::shared_ptr<KinematicsCache> cache_;
-  std::vector<int> slots_;
   std::shared_ptr<const CollisionScene> scene_;
   const ObstacleTree* tree_;  ///< CurrentTree(*scene_), checked once at construction
   ObstacleHinge hinge_;
   int num_hinges_;  ///< bodies + self-collision pairs
-  // Each point's clearances at the θ they were computed for: LM evaluates the residuals at a
-  // trial point and, if it accepts it, the Jacobians at the same point, so this halves the
-  // distance queries. Sized once.
-  struct Memo {
-    JointVector theta;
-    bool valid = false;
-    std::vector<BodyClearance> clearances;
-    std::vector<PairClearance> pairs;
-  };
-  mutable std::vector<Memo> memos_;
 };
 
 }  // namespace manipopt
