@@ -69,6 +69,26 @@ const char* ToString(Shape::Kind kind) {
   return "capsule";
 }
 
+ShapeSizes SizesOf(Shape::Kind kind) {
+  ShapeSizes sizes;
+  switch (kind) {
+    case Shape::Kind::kSphere:
+      sizes.radius = true;
+      break;
+    case Shape::Kind::kBox:
+      sizes.size = true;
+      break;
+    case Shape::Kind::kCylinder:
+      sizes.radius = sizes.length = true;
+      sizes.min_length = 1e-6;
+      break;
+    case Shape::Kind::kCapsule:
+      sizes.radius = sizes.length = true;
+      break;
+  }
+  return sizes;
+}
+
 bool ParseShapeKind(const std::string& text, Shape::Kind* kind) {
   for (Shape::Kind k :
        {Shape::Kind::kSphere, Shape::Kind::kBox, Shape::Kind::kCylinder, Shape::Kind::kCapsule}) {

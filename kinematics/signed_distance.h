@@ -44,6 +44,15 @@ struct Shape {
 const char* ToString(Shape::Kind kind);
 bool ParseShapeKind(const std::string& text, Shape::Kind* kind);
 
+/// \brief The sizes a kind of shape takes (the config's keys `radius`, `length`, `size`) and
+/// the least length it allows: what the config parser asks for and validation checks, so that
+/// a new kind of shape is described here and in this file's distance code only.
+struct ShapeSizes {
+  bool radius = false, length = false, size = false;
+  double min_length = 0.0;  ///< [m]: a capsule may be a sphere (0), a cylinder may not
+};
+ShapeSizes SizesOf(Shape::Kind kind);
+
 /// \brief A shape with its FCL geometry, made once and reused for every query.
 struct Geometry {
   explicit Geometry(const Shape& shape);

@@ -327,21 +327,18 @@ Shape ParseShape(const Reader& r, const YAML::Node& node, const std::string& key
              std::string("does not apply to a ") + ToString(shape.kind));
     }
   };
-  if (shape.kind == Shape::Kind::kBox) {
+  // The sizes this kind takes are required, the others refused (SizesOf).
+  const ShapeSizes sizes = SizesOf(shape.kind);
+  if (sizes.size) {
     const Eigen::VectorXd size = r.Vector(require("size"), key + ".size");
     if (size.size() != 3) r.Fail(node["size"], key + ".size", "needs 3 side lengths (x, y, z)");
     shape.size = size;
-    forbid("radius");
-    forbid("length");
-  } else {
-    shape.radius = r.Number(require("radius"), key + ".radius");
-    forbid("size");
-    if (shape.kind == Shape::Kind::kSphere) {
-      forbid("length");
-    } else {
-      shape.length = r.Number(require("length"), key + ".length");
-    }
   }
+  if (sizes.radius) shape.radius = r.Number(require("radius"), key + ".radius");
+  if (!sizes.radius) forbid("radius");
+  if (!sizes.size) forbid("size");
+  if (sizes.length) shape.length = r.Number(require("length"), key + ".length");
+  if (!sizes.length) forbid("length");
   return shape;
 }
 

@@ -63,20 +63,12 @@ void ValidateBoundary(const BoundarySpec& b, int n, const std::string& key) {
 
 // Sizes in metres: positive and at most 1 km (anything larger is a unit mistake).
 void ValidateShape(const Shape& shape, const std::string& key) {
-  switch (shape.kind) {
-    case Shape::Kind::kSphere:
-      RequireInRange(shape.radius, 1e-6, 1e3, key + ".radius");
-      break;
-    case Shape::Kind::kBox:
-      for (int k = 0; k < 3; ++k) RequireInRange(shape.size[k], 1e-6, 1e3, key + ".size");
-      break;
-    case Shape::Kind::kCylinder:
-    case Shape::Kind::kCapsule:
-      RequireInRange(shape.radius, 1e-6, 1e3, key + ".radius");
-      RequireInRange(shape.length, shape.kind == Shape::Kind::kCapsule ? 0.0 : 1e-6, 1e3,
-                     key + ".length");
-      break;
+  const ShapeSizes sizes = SizesOf(shape.kind);
+  if (sizes.size) {
+    for (int k = 0; k < 3; ++k) RequireInRange(shape.size[k], 1e-6, 1e3, key + ".size");
   }
+  if (sizes.radius) RequireInRange(shape.radius, 1e-6, 1e3, key + ".radius");
+  if (sizes.length) RequireInRange(shape.length, sizes.min_length, 1e3, key + ".length");
 }
 
 void ValidatePose(const Eigen::Isometry3d& pose, const std::string& key) {
