@@ -25,11 +25,11 @@ std::vector<RobotBody> BodiesFromUrdf(const RobotModel& model,
     if (std::find(ignore_links.begin(), ignore_links.end(), link.name) != ignore_links.end()) {
       continue;
     }
-    for (size_t k = 0; k < link.collisions.size(); ++k) {
+    const std::vector<CollisionPrimitive>& collisions = model.geometry().links[l].collisions;
+    for (size_t k = 0; k < collisions.size(); ++k) {
       const std::string name =
-          link.collisions.size() == 1 ? link.name : link.name + "/" + std::to_string(k);
-      bodies.emplace_back(name, static_cast<int>(l), link.collisions[k].origin,
-                          link.collisions[k].shape);
+          collisions.size() == 1 ? link.name : link.name + "/" + std::to_string(k);
+      bodies.emplace_back(name, static_cast<int>(l), collisions[k].origin, collisions[k].shape);
     }
   }
   return bodies;

@@ -291,9 +291,10 @@ RobotModel RobotModel::FromUrdfString(const std::string& xml, const std::string&
   RobotModel model;
   model.name_ = urdf->getName();
   auto add_link = [&](const urdf::Link& link, int joint, const Eigen::Isometry3d& offset) {
-    Link added{link.name, joint, offset, {}, {}};
-    added.collisions = ReadCollisions(link, source, xml, &added.skipped_collisions);
-    model.links_.push_back(std::move(added));
+    model.links_.push_back(Link{link.name, joint, offset});
+    LinkGeometry geometry;
+    geometry.collisions = ReadCollisions(link, source, xml, &geometry.skipped);
+    model.geometry_.links.push_back(std::move(geometry));
   };
   add_link(*base_link, -1, Eigen::Isometry3d::Identity());
   Eigen::Isometry3d since_last_joint = Eigen::Isometry3d::Identity();

@@ -9,7 +9,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include <manipopt/kinematics/signed_distance.h>
+#include <manipopt/kinematics/robot_geometry.h>
 
 namespace manipopt {
 
@@ -47,16 +47,6 @@ struct Joint {
   static constexpr double kPi = 3.14159265358979323846;
 };
 
-/// \brief A collision body of a link, from a URDF <collision> element: a sphere stays a
-/// sphere, a cylinder becomes the capsule around it, and a box the capsule around it along its
-/// longest side (robot bodies are spheres and capsules; docs/collision.md). Meshes give no body:
-/// Link::skipped_collisions records them, and a problem with collision checking refuses a link
-/// that has any unless the config replaces or ignores it (docs/collision.md).
-struct CollisionPrimitive {
-  Shape shape;
-  Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  ///< in the link frame
-};
-
 /// \brief A link on the chain, located relative to the moving joint that carries it.
 struct Link {
   std::string name;
@@ -64,10 +54,6 @@ struct Link {
   int joint = -1;
   /// Pose of the link frame in that joint's frame (after its motion), or in the base frame.
   Eigen::Isometry3d offset = Eigen::Isometry3d::Identity();
-  std::vector<CollisionPrimitive> collisions;
-  /// <collision> elements that gave no body, each described for the user (e.g. "mesh
-  /// 'meshes/upper_arm.stl' (line 40)").
-  std::vector<std::string> skipped_collisions;
 };
 
 /// \brief A serial chain from a URDF, validated on construction.
@@ -96,6 +82,9 @@ class RobotModel {
   std::vector<std::string> joint_names() const;
   /// Index into links(), or -1 if the link is not on the chain.
   int LinkIndex(const std::string& link_name) const;
+  /// The links' collision geometry from the same URDF, beside the kinematics (which never use
+  /// it); geometry().links[i] belongs to links()[i].
+  const RobotGeometry& geometry() const { return geometry_; }
   /// True if every position lies within its limits (to 1e-12).
   bool WithinLimits(const Eigen::Ref<const Eigen::VectorXd>& q) const;
 
@@ -104,6 +93,7 @@ class RobotModel {
   std::string name_;
   std::vector<Joint> joints_;
   std::vector<Link> links_;
+  RobotGeometry geometry_;
 };
 
 }  // namespace manipopt

@@ -241,15 +241,17 @@ void ProblemSpec::ValidateRanges(const RobotModel& robot) const {
     const std::string urdf_name = this->robot.urdf.empty() ? "the URDF" : this->robot.urdf;
     // A link whose collision geometry gives no body would pass through obstacles unseen: refuse
     // it unless the user replaces the bodies or opts the link out by name.
-    for (const Link& link : robot.links()) {
+    for (size_t l = 0; l < robot.links().size(); ++l) {
+      const Link& link = robot.links()[l];
+      const std::vector<std::string>& skipped = robot.geometry().links[l].skipped;
       const std::vector<std::string>& ignored = collision.ignore_links;
-      if (link.skipped_collisions.empty() ||
+      if (skipped.empty() ||
           std::find(ignored.begin(), ignored.end(), link.name) != ignored.end()) {
         continue;
       }
       Require(false, "collision.bodies",
               "link '" + link.name + "' of " + urdf_name + " has collision geometry " +
-                  "that gives no body (" + link.skipped_collisions.front() +
+                  "that gives no body (" + skipped.front() +
                   "); give spheres or capsules for the robot in collision.bodies, or leave " +
                   "the link out with collision.ignore_links: [" + link.name + "]");
     }

@@ -105,9 +105,11 @@ CollisionView ViewCollisions(const Arguments& args, const RobotModel& model,
     }
     view.scene = MakeCollisionScene(loaded.spec, model);
     const std::vector<std::string>& ignored = loaded.spec.collision.ignore_links;
-    for (const Link& link : model.links()) {
+    for (size_t l = 0; l < model.links().size(); ++l) {
+      const Link& link = model.links()[l];
+      const LinkGeometry& geometry = model.geometry().links[l];
       if (!loaded.spec.collision.bodies.empty()) {
-        if (!link.collisions.empty() || !link.skipped_collisions.empty()) {
+        if (!geometry.collisions.empty() || !geometry.skipped.empty()) {
           view.skipped.emplace_back(link.name,
                                     "the URDF's collision geometry is replaced by "
                                     "the config's collision.bodies");
@@ -115,15 +117,15 @@ CollisionView ViewCollisions(const Arguments& args, const RobotModel& model,
       } else if (std::find(ignored.begin(), ignored.end(), link.name) != ignored.end()) {
         view.skipped.emplace_back(link.name, "left out by the config's collision.ignore_links");
       } else {
-        for (const std::string& why : link.skipped_collisions)
-          view.skipped.emplace_back(link.name, why);
+        for (const std::string& why : geometry.skipped) view.skipped.emplace_back(link.name, why);
       }
     }
   } else {
     view.scene.bodies = BodiesFromUrdf(model);
-    for (const Link& link : model.links()) {
-      for (const std::string& why : link.skipped_collisions)
-        view.skipped.emplace_back(link.name, why);
+    for (size_t l = 0; l < model.links().size(); ++l) {
+      for (const std::string& why : model.geometry().links[l].skipped) {
+        view.skipped.emplace_back(model.links()[l].name, why);
+      }
     }
   }
   KinematicsData data(model);

@@ -120,8 +120,8 @@ TEST(SafetyTest, AMeshOnlyLinkIsRefusedUnderCollisionCheckingWithAWayOut) {
                                         "mixed.yaml", "."));
   const RobotModel robot = RobotModel::FromUrdfFile(urdf);
   ASSERT_EQ(robot.links()[2].name, "fore");
-  EXPECT_EQ(robot.links()[2].skipped_collisions.size(), 1u);
-  EXPECT_TRUE(robot.links()[1].skipped_collisions.empty());
+  EXPECT_EQ(robot.geometry().links[2].skipped.size(), 1u);
+  EXPECT_TRUE(robot.geometry().links[1].skipped.empty());
 }
 
 TEST(SafetyTest, BaselinesAmongObstaclesGoThroughTheSameDenseCheck) {
