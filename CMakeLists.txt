@@ -47,6 +47,8 @@ find_package(ccd REQUIRED)
 find_package(fcl REQUIRED)
 include(cmake/manipoptOmpl.cmake)  # OMPL (RRT-Connect for `initialization: planner`)
 find_package(yaml-cpp REQUIRED)
+find_package(assimp REQUIRED)  # collision meshes (STL, OBJ, COLLADA, PLY)
+find_package(Qhull REQUIRED)   # convex hulls of meshes (its reentrant C library)
 
 include(GNUInstallDirs)
 set(MANIPOPT_WARNINGS -Wall -Wextra)
@@ -73,13 +75,16 @@ add_library(manipopt
   core/trajectory.cc
   core/version.cc
   kinematics/collision_check.cc
+  kinematics/body_fit.cc
   kinematics/collision_model.cc
   kinematics/inspection.cc
   kinematics/inverse_kinematics.cc
   kinematics/kinematics.cc
   kinematics/manipulability.cc
   kinematics/max_manipulability.cc
+  kinematics/mesh.cc
   kinematics/obstacle_tree.cc
+  kinematics/resource_locator.cc
   kinematics/robot_model.cc
   kinematics/signed_distance.cc
   factors/end_effector_factor.cc
@@ -116,7 +121,8 @@ target_include_directories(manipopt PUBLIC
 # factors/ or solver/problem_builder.h to build its own Ceres problem links Ceres itself).
 target_link_libraries(manipopt
   PUBLIC Eigen3::Eigen
-  PRIVATE Ceres::ceres urdfdom::urdfdom_model yaml-cpp fcl manipopt::ompl)
+  PRIVATE Ceres::ceres urdfdom::urdfdom_model yaml-cpp fcl manipopt::ompl assimp::assimp
+    Qhull::qhull_r)
 target_compile_options(manipopt PRIVATE ${MANIPOPT_WARNINGS})
 target_compile_definitions(manipopt PRIVATE MANIPOPT_VERSION="${PROJECT_VERSION}")
 set_target_properties(manipopt PROPERTIES POSITION_INDEPENDENT_CODE ON

@@ -18,11 +18,13 @@ Obstacle::Obstacle(std::string obstacle_name, const Shape& shape, const Eigen::I
       bounding_radius(shape.BoundingRadius()) {}
 
 std::vector<RobotBody> BodiesFromUrdf(const RobotModel& model,
-                                      const std::vector<std::string>& ignore_links) {
+                                      const std::vector<std::string>& ignore_links,
+                                      bool fixed_to_base) {
   std::vector<RobotBody> bodies;
   for (size_t l = 0; l < model.links().size(); ++l) {
     const Link& link = model.links()[l];
-    if (std::find(ignore_links.begin(), ignore_links.end(), link.name) != ignore_links.end()) {
+    if (std::find(ignore_links.begin(), ignore_links.end(), link.name) != ignore_links.end() ||
+        (link.joint < 0 && !fixed_to_base)) {
       continue;
     }
     const std::vector<CollisionPrimitive>& collisions = model.geometry().links[l].collisions;

@@ -56,10 +56,13 @@ const ObstacleTree* CurrentTree(const CollisionScene& scene);
 double DistanceLowerBound(const RobotBody& body, const Eigen::Isometry3d& pose,
                           const Obstacle& obstacle);
 
-/// Every collision body the URDF gives the chain's links, named "<link>" (or "<link>/<k>" for
-/// a link's k-th body when it has several), except those of the links in `ignore_links`.
+/// Every collision body the URDF gives the chain's links (its primitives and the bodies fitted
+/// to its meshes), named "<link>" (or "<link>/<k>" for a link's k-th body when it has several),
+/// except those of the links in `ignore_links` and, unless `fixed_to_base`, those of links no
+/// joint moves (their clearance cannot change; docs/collision.md).
 std::vector<RobotBody> BodiesFromUrdf(const RobotModel& model,
-                                      const std::vector<std::string>& ignore_links = {});
+                                      const std::vector<std::string>& ignore_links = {},
+                                      bool fixed_to_base = false);
 
 /// \brief One body's clearance: the signed distance to its nearest obstacle.
 struct BodyClearance {

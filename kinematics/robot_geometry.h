@@ -3,31 +3,58 @@
 // factors never read it; the collision scene is made from it (kinematics/collision_model.h).
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <Eigen/Geometry>
 
+#include <manipopt/kinematics/body_fit.h>
+#include <manipopt/kinematics/mesh.h>
+#include <manipopt/kinematics/resource_locator.h>
 #include <manipopt/kinematics/signed_distance.h>
 
 namespace manipopt {
 
 /// \brief A collision body of a link, from a URDF <collision> element: a sphere stays a
 /// sphere, a cylinder becomes the capsule around it, and a box the capsule around it along its
-/// longest side (robot bodies are spheres and capsules; docs/collision.md). Meshes give no body:
-/// LinkGeometry::skipped records them, and a problem with collision checking refuses a link
-/// that has any unless the config replaces or ignores it (docs/collision.md).
+/// longest side (robot bodies are spheres and capsules; docs/collision.md). A link's meshes
+/// give the bodies fitted to them (kinematics/body_fit.h), marked `fitted`.
 struct CollisionPrimitive {
   Shape shape;
   Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  ///< in the link frame
+  bool fitted = false;  ///< fitted to the link's meshes (else a URDF primitive)
+};
+
+/// A <collision> mesh of a link, loaded.
+struct LinkMesh {
+  std::string uri;   ///< as the URDF writes it (package://…, a path)
+  std::string path;  ///< the file it was found at
+  int line = 0;      ///< of the link element in the URDF
+  /// The mesh in the link frame (the element's origin and scale applied).
+  std::shared_ptr<const TriangleMesh> mesh;
 };
 
 /// The collision geometry of one link of the chain.
 struct LinkGeometry {
   std::vector<CollisionPrimitive> collisions;
+  std::vector<LinkMesh> meshes;
+  /// How the fitted bodies (those of `collisions` marked fitted) fit `meshes`, all together.
+  BodyFit fit;
   /// <collision> elements that gave no body, each described for the user (e.g. "mesh
-  /// 'meshes/upper_arm.stl' (line 40)").
+  /// 'meshes/upper_arm.stl' (line 40): not loaded").
   std::vector<std::string> skipped;
+};
+
+/// How a URDF's collision meshes are found and turned into bodies.
+struct GeometryOptions {
+  /// Load and fit <collision> meshes. Off: they are listed in LinkGeometry::skipped (for
+  /// kinematics only, or when nothing is checked for collision).
+  bool load_meshes = true;
+  /// Links whose meshes are not loaded (the config's collision.ignore_links).
+  std::vector<std::string> ignore_links;
+  PackageSearch packages;  ///< where package:// URIs are looked for
+  FitOptions fit;
 };
 
 /// One LinkGeometry per link of the chain, in RobotModel::links() order.

@@ -2,8 +2,10 @@
 #include <manipopt/kinematics/robot_model.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <mutex>
 #include <set>
@@ -142,12 +144,44 @@ void CollectLeaves(const urdf::LinkConstSharedPtr& link, std::set<const urdf::Li
   for (const auto& child : link->child_links) CollectLeaves(child, visited, leaves, source);
 }
 
-// The link's URDF collision elements as robot bodies (see CollisionPrimitive); those that give
-// none are described in *skipped.
-std::vector<CollisionPrimitive> ReadCollisions(const urdf::Link& link, const std::string& source,
-                                               const std::string& xml,
-                                               std::vector<std::string>* skipped) {
-  std::vector<CollisionPrimitive> bodies;
+// The <collision> mesh of a link, found, read and put in the link frame.
+LinkMesh ReadLinkMesh(const urdf::Link& link, const urdf::Mesh& mesh,
+                      const Eigen::Isometry3d& origin, int line, const std::string& source,
+                      const GeometryOptions& options) {
+  LinkMesh loaded;
+  loaded.uri = mesh.filename;
+  loaded.line = line;
+  const std::string element = "<collision> mesh '" + mesh.filename + "'";
+  const Eigen::Vector3d scale(mesh.scale.x, mesh.scale.y, mesh.scale.z);
+  if (!scale.allFinite() || scale.cwiseAbs().minCoeff() < 1e-6 ||
+      scale.cwiseAbs().maxCoeff() > 1e6) {
+    throw Error(element + ": scale must be finite, 1e-6 to 1e6 in size", source, link.name, line);
+  }
+  std::string why;
+  const std::string base_dir = std::filesystem::path(source).parent_path().string();
+  loaded.path = ResolveUri(mesh.filename, base_dir, options.packages, &why);
+  if (loaded.path.empty()) throw Error(element + ": " + why, source, link.name, line);
+  try {
+    loaded.mesh =
+        std::make_shared<const TriangleMesh>(ReadMesh(loaded.path).Transformed(origin, scale));
+  } catch (const Error& e) {
+    throw Error(element + ": " + e.what(), source, link.name, line);
+  }
+  for (const Eigen::Vector3d& v : loaded.mesh->vertices) {
+    if (v.cwiseAbs().maxCoeff() > kMaxLength) {
+      throw Error(element + ": a vertex is more than 1e3 m from the link frame (units?)", source,
+                  link.name, line);
+    }
+  }
+  return loaded;
+}
+
+// The link's URDF collision elements as robot bodies (see CollisionPrimitive) and its meshes
+// with the bodies fitted to them; elements that give none are described in geometry->skipped.
+void ReadCollisions(const urdf::Link& link, const std::string& source, const std::string& xml,
+                    const GeometryOptions& options, LinkGeometry* geometry) {
+  std::vector<CollisionPrimitive>& bodies = geometry->collisions;
+  std::vector<std::string>* skipped = &geometry->skipped;
   const int line = LineOfElement(xml, "link", link.name);
   for (const urdf::CollisionSharedPtr& collision : link.collision_array) {
     if (!collision) continue;
@@ -182,10 +216,15 @@ std::vector<CollisionPrimitive> ReadCollisions(const urdf::Link& link, const std
         break;
       }
       case urdf::Geometry::MESH:
-        skipped->push_back("mesh '" + static_cast<const urdf::Mesh&>(g).filename +
-                           "' (link at line " + std::to_string(line) +
-                           "): meshes are not "
-                           "supported as robot bodies");
+        if (options.load_meshes &&
+            std::find(options.ignore_links.begin(), options.ignore_links.end(), link.name) ==
+                options.ignore_links.end()) {
+          geometry->meshes.push_back(ReadLinkMesh(link, static_cast<const urdf::Mesh&>(g),
+                                                  body.origin, line, source, options));
+        } else {
+          skipped->push_back("mesh '" + static_cast<const urdf::Mesh&>(g).filename +
+                             "' (link at line " + std::to_string(line) + "): not loaded");
+        }
         continue;
       default:
         skipped->push_back("an unsupported geometry type (link at line " + std::to_string(line) +
@@ -203,18 +242,37 @@ std::vector<CollisionPrimitive> ReadCollisions(const urdf::Link& link, const std
         g.type == urdf::Geometry::SPHERE ? Shape::Sphere(radius) : Shape::Capsule(radius, length);
     bodies.push_back(body);
   }
-  return bodies;
+  if (geometry->meshes.empty()) return;
+  // One fit over all the link's meshes: housings of one link often come as several files.
+  TriangleMesh all;
+  for (const LinkMesh& m : geometry->meshes) {
+    const int offset = static_cast<int>(all.vertices.size());
+    all.vertices.insert(all.vertices.end(), m.mesh->vertices.begin(), m.mesh->vertices.end());
+    for (std::array<int, 3> t : m.mesh->triangles) {
+      for (int& v : t) v += offset;
+      all.triangles.push_back(t);
+    }
+  }
+  geometry->fit = FitBodies(all, options.fit);
+  for (const FittedBody& fitted : geometry->fit.bodies) {
+    CollisionPrimitive body;
+    body.shape = fitted.shape;
+    body.origin = fitted.origin;
+    body.fitted = true;
+    bodies.push_back(body);
+  }
 }
 
 }  // namespace
 
 RobotModel RobotModel::FromUrdfFile(const std::string& path, const std::string& base,
-                                    const std::string& tip) {
-  return FromUrdfString(ReadTextFile(path, "URDF"), base, tip, path);
+                                    const std::string& tip, const GeometryOptions& geometry) {
+  return FromUrdfString(ReadTextFile(path, "URDF"), base, tip, path, geometry);
 }
 
 RobotModel RobotModel::FromUrdfString(const std::string& xml, const std::string& base,
-                                      const std::string& tip, const std::string& source) {
+                                      const std::string& tip, const std::string& source,
+                                      const GeometryOptions& geometry_options) {
   if (const size_t bad = FirstInvalidUtf8(xml); bad != std::string::npos) {
     throw Error("the URDF is not UTF-8 text (byte " + std::to_string(bad) + ")", source, "",
                 1 + static_cast<int>(std::count(xml.begin(), xml.begin() + bad, '\n')));
@@ -293,7 +351,7 @@ RobotModel RobotModel::FromUrdfString(const std::string& xml, const std::string&
   auto add_link = [&](const urdf::Link& link, int joint, const Eigen::Isometry3d& offset) {
     model.links_.push_back(Link{link.name, joint, offset});
     LinkGeometry geometry;
-    geometry.collisions = ReadCollisions(link, source, xml, &geometry.skipped);
+    ReadCollisions(link, source, xml, geometry_options, &geometry);
     model.geometry_.links.push_back(std::move(geometry));
   };
   add_link(*base_link, -1, Eigen::Isometry3d::Identity());

@@ -65,12 +65,15 @@ class RobotModel {
   /// \param[in] path URDF file.
   /// \param[in] base base link name; empty means the URDF root link.
   /// \param[in] tip tip link name; empty means the default tip (see docs/kinematics.md).
+  /// \param[in] geometry how collision meshes are found and fitted (docs/robots.md).
   static RobotModel FromUrdfFile(const std::string& path, const std::string& base = "",
-                                 const std::string& tip = "");
-  /// \param[in] source_name how errors name the source (a file name or "<string>").
+                                 const std::string& tip = "", const GeometryOptions& geometry = {});
+  /// \param[in] source_name how errors name the source (a file name or "<string>"); relative
+  /// mesh paths are resolved against its folder.
   static RobotModel FromUrdfString(const std::string& xml, const std::string& base = "",
                                    const std::string& tip = "",
-                                   const std::string& source_name = "<string>");
+                                   const std::string& source_name = "<string>",
+                                   const GeometryOptions& geometry = {});
 
   const std::string& name() const { return name_; }
   int num_joints() const { return static_cast<int>(joints_.size()); }

@@ -6,11 +6,13 @@ set -euo pipefail
 # clang and its sanitizer/libFuzzer runtime (only recommended by clang, so named here) are for
 # CI's fuzzing stage, clang-format for its source check; everything else builds with GCC.
 # libompl-dev: RRT-Connect (OMPL, the field's standard sampling-based planners) for
-# `initialization: planner`.
+# `initialization: planner`. libassimp-dev: reading collision meshes (STL, OBJ, COLLADA, PLY),
+# as MoveIt and Tesseract do; libqhull-dev: their convex hulls (Qhull, as geometric_shapes).
 packages=(
   build-essential cmake clang clang-format libclang-rt-14-dev
   libceres-dev libeigen3-dev liburdfdom-dev libfcl-dev libccd-dev liboctomap-dev
   libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev libompl-dev
+  libassimp-dev libqhull-dev
 )
 
 missing=()

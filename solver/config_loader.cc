@@ -386,6 +386,13 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
   spec.robot.urdf = Resolve(r.String(robot["urdf"], "robot.urdf"), base_dir);
   if (robot["base"]) spec.robot.base = r.String(robot["base"], "robot.base");
   if (robot["tip"]) spec.robot.tip = r.String(robot["tip"], "robot.tip");
+  if (const YAML::Node paths = robot["package_paths"]) {
+    if (!paths.IsSequence()) r.Fail(paths, "robot.package_paths", "must be a list of folders");
+    for (size_t i = 0; i < paths.size(); ++i) {
+      spec.robot.package_paths.push_back(
+          Resolve(r.String(paths[i], "robot.package_paths." + std::to_string(i)), base_dir));
+    }
+  }
 
   if (const YAML::Node t = root["trajectory"]) {
     r.Keys(t, "trajectory", AllowedKeys("trajectory"));
@@ -545,6 +552,14 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
     if (c["covariance"]) s.covariance = r.Number(c["covariance"], k + ".covariance");
     if (c["interpolated"]) s.interpolated = r.Bool(c["interpolated"], k + ".interpolated");
     if (c["check_step"]) s.check_step = r.Number(c["check_step"], k + ".check_step");
+    if (const YAML::Node fit = c["fit"]) {
+      r.Keys(fit, k + ".fit", AllowedKeys("collision.fit"));
+      if (fit["max_bodies"]) s.fit.max_bodies = r.Integer(fit["max_bodies"], k + ".fit.max_bodies");
+      if (fit["volume_ratio"]) {
+        s.fit.volume_ratio = r.Number(fit["volume_ratio"], k + ".fit.volume_ratio");
+      }
+      if (fit["padding"]) s.fit.padding = r.Number(fit["padding"], k + ".fit.padding");
+    }
     if (const YAML::Node bodies = c["bodies"]) {
       if (!bodies.IsSequence()) r.Fail(bodies, k + ".bodies", "must be a list");
       for (size_t i = 0; i < bodies.size(); ++i) {
@@ -680,7 +695,8 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
 
 LoadedProblem LoadProblemFromString(const std::string& yaml_text, const std::string& source,
                                     const std::string& base_dir,
-                                    const std::vector<std::string>& overrides) {
+                                    const std::vector<std::string>& overrides,
+                                    const std::vector<std::string>& package_paths) {
   YAML::Node root;
   try {
     root = YAML::Load(yaml_text);
@@ -705,8 +721,17 @@ LoadedProblem LoadProblemFromString(const std::string& yaml_text, const std::str
                 e.mark.line >= 0 ? e.mark.line + 1 : 0);
   }
   try {
+    // Meshes are read and fitted only when something is checked against them.
+    GeometryOptions geometry;
+    geometry.load_meshes = loaded.spec.CollisionActive() && loaded.spec.collision.bodies.empty();
+    geometry.ignore_links = loaded.spec.collision.ignore_links;
+    geometry.packages.package_paths = package_paths;
+    for (const std::string& folder : loaded.spec.robot.package_paths) {
+      geometry.packages.package_paths.push_back(folder);
+    }
+    geometry.fit = loaded.spec.collision.fit;
     loaded.robot = std::make_shared<const RobotModel>(RobotModel::FromUrdfFile(
-        loaded.spec.robot.urdf, loaded.spec.robot.base, loaded.spec.robot.tip));
+        loaded.spec.robot.urdf, loaded.spec.robot.base, loaded.spec.robot.tip, geometry));
   } catch (const Error& e) {
     const std::string key =
         e.key() == "base" || e.key() == "tip" ? "robot." + e.key() : "robot.urdf";
@@ -737,11 +762,12 @@ Error LocateError(const LoadedProblem& problem, const Error& error) {
   return Error(error.message(), problem.source, error.key());
 }
 
-LoadedProblem LoadProblem(const std::string& yaml_path, const std::vector<std::string>& overrides) {
+LoadedProblem LoadProblem(const std::string& yaml_path, const std::vector<std::string>& overrides,
+                          const std::vector<std::string>& package_paths) {
   const std::string text = ReadTextFile(yaml_path, "config");
   const size_t slash = yaml_path.find_last_of('/');
   const std::string base_dir = slash == std::string::npos ? "." : yaml_path.substr(0, slash);
-  return LoadProblemFromString(text, yaml_path, base_dir, overrides);
+  return LoadProblemFromString(text, yaml_path, base_dir, overrides, package_paths);
 }
 
 }  // namespace manipopt

@@ -35,13 +35,17 @@ inline constexpr char kOverrideSource[] = "override";
 /// \param[in] overrides "key.path=value" strings (the CLI's --set), applied before parsing;
 /// value is YAML ("2e-4", "[0, 1.2, 0]", "auto"). List items are addressed by index
 /// ("state_priors.0.index=4").
+/// \param[in] package_paths folders searched for package:// URIs before robot.package_paths
+/// (the CLI's --package-path; docs/robots.md).
 LoadedProblem LoadProblem(const std::string& yaml_path,
-                          const std::vector<std::string>& overrides = {});
+                          const std::vector<std::string>& overrides = {},
+                          const std::vector<std::string>& package_paths = {});
 
 /// \brief The same from YAML text; `source` names it in errors and `base_dir` resolves
 /// relative paths.
 LoadedProblem LoadProblemFromString(const std::string& yaml_text, const std::string& source,
                                     const std::string& base_dir,
-                                    const std::vector<std::string>& overrides = {});
+                                    const std::vector<std::string>& overrides = {},
+                                    const std::vector<std::string>& package_paths = {});
 
 }  // namespace manipopt

@@ -13,6 +13,10 @@ const std::vector<ConfigKey>& ConfigSchema() {
       {"robot.urdf", "required", "URDF file"},
       {"robot.base", "URDF root", "base link of the chain"},
       {"robot.tip", "default tip (docs/kinematics.md)", "tip link of the chain"},
+      {"robot.package_paths", "[]",
+       "folders searched for the URDF's `package://PKG/…` meshes, before `ROS_PACKAGE_PATH` and "
+       "`AMENT_PREFIX_PATH` (relative to this file; docs/robots.md). The CLI's `--package-path` "
+       "adds to them"},
       {"trajectory", "", "", ConfigKey::Kind::kSection},
       {"trajectory.duration", "10",
        R"md(T [s], 1e-3 … 1e6; or `auto`: T = max(1 s, max_j \|θ_goal,j − θ_start,j\| / (0.25·v_max,j)), rounded up to a whole output step, from the goal configuration (with `goal.end_effector`, the chosen IK solution). The quarter leaves room for the rest-to-rest profile (peak ≈ 1.5× average) and the manipulability detour; more than 200000 output samples is an error)md"},
@@ -147,9 +151,18 @@ const std::vector<ConfigKey>& ConfigSchema() {
        "is not met and a warning says where it stopped"},
       {"collision.ignore_links", "[]",
        "chain links whose URDF collision geometry is left out on purpose. A link whose "
-       "`<collision>` elements give no body (meshes: not supported yet) is an error naming the "
-       "link and the URDF while collision is active, unless it is listed here or "
-       "`collision.bodies` replaces the URDF's bodies"},
+       "`<collision>` elements give no body is an error naming the link and the URDF while "
+       "collision is active, unless it is listed here or `collision.bodies` replaces the URDF's "
+       "bodies"},
+      {"collision.fit", "",
+       "spheres and capsules fitted to each link's `<collision>` meshes: every mesh vertex inside "
+       "their union (docs/collision.md)",
+       ConfigKey::Kind::kSection},
+      {"collision.fit.max_bodies", "4", "bodies per link, 1 … 8"},
+      {"collision.fit.volume_ratio", "1.5",
+       "stop splitting a link's bodies once their volume is within this multiple of the mesh's, "
+       "1 … 100"},
+      {"collision.fit.padding", "0", "added to every fitted radius [m], 0 … 0.1"},
       {"collision.bodies", "the URDF's",
        R"md(robot bodies replacing the URDF's collision elements: a list of `{link, shape: sphere \| capsule, radius, length, position, rpy \| quaternion, name}` in the link frame (at most 32))md"},
       {"collision.bodies.K.link", "required", "the chain link the body moves with"},

@@ -203,6 +203,10 @@ void ProblemSpec::ValidateRanges(const RobotModel& robot) const {
   RequireInRange(collision.epsilon, 0.0, 10.0, "collision.epsilon");
   RequireCovariance(collision.covariance, "collision.covariance");
   RequireInRange(collision.check_step, 1e-5, 1.0, "collision.check_step");
+  Require(collision.fit.max_bodies >= 1 && collision.fit.max_bodies <= 8,
+          "collision.fit.max_bodies", "must be an integer from 1 to 8");
+  RequireInRange(collision.fit.volume_ratio, 1.0, 100.0, "collision.fit.volume_ratio");
+  RequireInRange(collision.fit.padding, 0.0, 0.1, "collision.fit.padding");
   for (size_t i = 0; i < collision.bodies.size(); ++i) {
     const CollisionBodySpec& b = collision.bodies[i];
     const std::string key = "collision.bodies." + std::to_string(i);

@@ -26,6 +26,9 @@ struct RobotSpec {
   std::string urdf;  ///< path (relative paths in YAML are resolved against the YAML file)
   std::string base;  ///< empty: the URDF root
   std::string tip;   ///< empty: the default tip
+  /// Folders searched for the URDF's package:// URIs before ROS_PACKAGE_PATH and
+  /// AMENT_PREFIX_PATH (docs/robots.md).
+  std::vector<std::string> package_paths;
 };
 
 struct TrajectorySpec {
@@ -180,6 +183,8 @@ struct CollisionSpec {
   std::vector<std::pair<std::string, std::string>> self_pairs;
   /// The dense check samples finely enough that no body point moves farther than this [m].
   double check_step = 0.005;
+  /// How bodies are fitted to the URDF's collision meshes (docs/collision.md).
+  FitOptions fit;
 };
 
 /// Hard requirements checked after solving (exit code 1 if one fails).

@@ -53,6 +53,9 @@ add_executable(no_allocation_test kinematics/no_allocation_test.cc
   ${PROJECT_SOURCE_DIR}/core/gp_prior.cc
   ${PROJECT_SOURCE_DIR}/core/text_file.cc
   ${PROJECT_SOURCE_DIR}/kinematics/robot_model.cc
+  ${PROJECT_SOURCE_DIR}/kinematics/resource_locator.cc
+  ${PROJECT_SOURCE_DIR}/kinematics/mesh.cc
+  ${PROJECT_SOURCE_DIR}/kinematics/body_fit.cc
   ${PROJECT_SOURCE_DIR}/kinematics/signed_distance.cc
   ${PROJECT_SOURCE_DIR}/kinematics/kinematics.cc
   ${PROJECT_SOURCE_DIR}/kinematics/manipulability.cc
@@ -70,7 +73,7 @@ target_compile_definitions(no_allocation_test PRIVATE EIGEN_RUNTIME_NO_MALLOC
   MANIPOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(no_allocation_test PRIVATE ${MANIPOPT_INCLUDE_ROOT} ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(no_allocation_test PRIVATE Eigen3::Eigen Ceres::ceres urdfdom::urdfdom_model fcl
-  GTest::gtest_main)
+  assimp::assimp Qhull::qhull_r GTest::gtest_main)
 gtest_discover_tests(no_allocation_test DISCOVERY_TIMEOUT 60)
 
 # The CLI, run as a user would: exit codes, stderr and output formats.

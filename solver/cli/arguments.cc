@@ -5,6 +5,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 
 #include <manipopt/core/error.h>
 #include <manipopt/solver/config_loader.h>
@@ -101,6 +102,16 @@ Error InCommandLineTerms(const Error& error) {
     return name == kOverrideSource ? std::string("--set") : name;
   };
   return Error(error.message(), flag(error.file()), flag(error.key()), error.line());
+}
+
+std::vector<std::string> PackagePaths(std::vector<std::string>* args) {
+  std::vector<std::string> folders = TakeRepeated(args, "--package-path");
+  for (std::string& folder : folders) {
+    std::error_code error;
+    const std::filesystem::path absolute = std::filesystem::absolute(folder, error);
+    if (!error) folder = absolute.string();
+  }
+  return folders;
 }
 
 }  // namespace manipopt::cli

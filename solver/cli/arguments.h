@@ -35,6 +35,10 @@ class Arguments {
 /// that may repeat, such as --set).
 std::vector<std::string> TakeRepeated(std::vector<std::string>* args, const std::string& flag);
 
+/// \brief Takes every `--package-path DIR` (a folder searched for package:// URIs) from args,
+/// made absolute against the working directory.
+std::vector<std::string> PackagePaths(std::vector<std::string>* args);
+
 /// \brief Parses finite numbers separated by commas and/or whitespace; errors name the source
 /// by file, key (e.g. "--q") and line where given.
 Eigen::VectorXd ParseNumberList(const std::string& text, const std::string& file,

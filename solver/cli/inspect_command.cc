@@ -22,7 +22,7 @@ namespace manipopt::cli {
 const char* const kInspectUsage =
     "usage: manipopt inspect --robot URDF [--base LINK] [--tip LINK]\n"
     "                        (--q \"v1,v2,...\" | --q-file FILE) [--json]\n"
-    "                        [--collision [--obstacles CONFIG.yaml]]\n"
+    "                        [--collision [--obstacles CONFIG.yaml]] [--package-path DIR]...\n"
     "  Prints the tip pose, manipulability indices (all, translational, rotational rows),\n"
     "  singular values, inverse condition number, whether q is within limits, and the joint\n"
     "  speed needed for a 1 cm/s tip motion along x, y and z (||J+ xdot||inf).\n"
@@ -30,7 +30,9 @@ const char* const kInspectUsage =
     "  by commas or spaces. --json: one JSON object per configuration, in input order.\n"
     "  --collision: also lists the robot's collision bodies (the URDF's, or the config's\n"
     "  collision.bodies) and, with --obstacles, the signed distance [m] of each body to each\n"
-    "  obstacle of that config at each q (negative in penetration).\n";
+    "  obstacle of that config at each q (negative in penetration). The URDF's collision\n"
+    "  meshes are read and fitted (package:// through --package-path, ROS_PACKAGE_PATH and\n"
+    "  AMENT_PREFIX_PATH); the listing shows each link's meshes, fitted bodies and their fit.\n";
 
 namespace {
 
@@ -92,11 +94,12 @@ struct CollisionView {
   std::vector<std::vector<double>> distances;
 };
 
-CollisionView ViewCollisions(const Arguments& args, const RobotModel& model,
+CollisionView ViewCollisions(const Arguments& args, const std::vector<std::string>& package_paths,
+                             const RobotModel& model,
                              const std::vector<Configuration>& configurations) {
   CollisionView view;
   if (args.Has("--obstacles")) {
-    const LoadedProblem loaded = LoadProblem(args.Get("--obstacles"));
+    const LoadedProblem loaded = LoadProblem(args.Get("--obstacles"), {}, package_paths);
     for (const CollisionBodySpec& b : loaded.spec.collision.bodies) {
       if (model.LinkIndex(b.link) < 0) {
         throw Error("collision body link '" + b.link + "' is not on the --robot chain",
@@ -120,8 +123,12 @@ CollisionView ViewCollisions(const Arguments& args, const RobotModel& model,
         for (const std::string& why : geometry.skipped) view.skipped.emplace_back(link.name, why);
       }
     }
+    if (loaded.spec.collision.bodies.empty()) {
+      // Also the bodies of links fixed to the base, which planning leaves out: all are listed.
+      view.scene.bodies = BodiesFromUrdf(model, ignored, /*fixed_to_base=*/true);
+    }
   } else {
-    view.scene.bodies = BodiesFromUrdf(model);
+    view.scene.bodies = BodiesFromUrdf(model, {}, /*fixed_to_base=*/true);
     for (size_t l = 0; l < model.links().size(); ++l) {
       for (const std::string& why : model.geometry().links[l].skipped) {
         view.skipped.emplace_back(model.links()[l].name, why);
@@ -145,9 +152,10 @@ CollisionView ViewCollisions(const Arguments& args, const RobotModel& model,
 
 std::string Describe(const RobotBody& body, const RobotModel& model) {
   const Shape& s = body.geometry.shape;
-  char text[160];
-  std::snprintf(text, sizeof(text), "%s on %s, r %.4g m", ToString(s.kind),
-                model.links()[body.link].name.c_str(), s.radius);
+  const Eigen::Vector3d at = body.origin.translation();
+  char text[200];
+  std::snprintf(text, sizeof(text), "%s on %s, r %.4g m at (%.4g, %.4g, %.4g)", ToString(s.kind),
+                model.links()[body.link].name.c_str(), s.radius, at.x(), at.y(), at.z());
   std::string out = text;
   if (s.kind == Shape::Kind::kCapsule) out += ", length " + Number(s.length) + " m";
   return out;
@@ -207,6 +215,24 @@ void PrintTable(const RobotModel& model, const std::vector<Inspection>& results,
   for (const RobotBody& body : scene.bodies) {
     std::printf("  %-20s %s\n", body.name.c_str(), Describe(body, model).c_str());
   }
+  bool any_mesh = false;
+  for (size_t l = 0; l < model.links().size(); ++l) {
+    const LinkGeometry& geometry = model.geometry().links[l];
+    if (geometry.meshes.empty()) continue;
+    if (!any_mesh) std::printf("\ncollision meshes and the bodies fitted to them:\n");
+    any_mesh = true;
+    const BodyFit& fit = geometry.fit;
+    std::printf(
+        "  %-20s %zu bodies; vertices outside them: %s m at most; volume %.4g m3 "
+        "against the %s's %.4g m3 (x%.2f)\n",
+        model.links()[l].name.c_str(), fit.bodies.size(), Number(fit.max_outside).c_str(),
+        fit.bodies_volume, fit.mesh_closed ? "mesh" : "mesh hull", fit.mesh_volume,
+        fit.volume_ratio());
+    for (const LinkMesh& mesh : geometry.meshes) {
+      std::printf("  %-20s   %s (%zu vertices, %zu triangles) at %s\n", "", mesh.uri.c_str(),
+                  mesh.mesh->vertices.size(), mesh.mesh->triangles.size(), mesh.path.c_str());
+    }
+  }
   if (!collision->skipped.empty()) {
     std::printf("\nskipped collision geometry (%zu), not checked:\n", collision->skipped.size());
     for (const auto& [link, why] : collision->skipped) {
@@ -241,7 +267,9 @@ void PrintJson(const Inspection& r, const RobotModel& model, const CollisionView
 }  // namespace
 
 int RunInspect(const std::vector<std::string>& argv) {
-  const Arguments args(argv, {"--robot", "--base", "--tip", "--q", "--q-file", "--obstacles"},
+  std::vector<std::string> rest = argv;
+  const std::vector<std::string> package_paths = PackagePaths(&rest);
+  const Arguments args(rest, {"--robot", "--base", "--tip", "--q", "--q-file", "--obstacles"},
                        {"--json", "--help", "--collision"});
   if (args.Has("--help")) {
     std::cout << kInspectUsage;
@@ -250,8 +278,11 @@ int RunInspect(const std::vector<std::string>& argv) {
   if (!args.positional().empty()) throw Error("unexpected argument '" + args.positional()[0] + "'");
   if (!args.Has("--robot")) throw Error("is required", "", "--robot");
   if (args.Has("--q") == args.Has("--q-file")) throw Error("give exactly one of --q and --q-file");
-  const RobotModel model =
-      RobotModel::FromUrdfFile(args.Get("--robot"), args.Get("--base"), args.Get("--tip"));
+  GeometryOptions geometry;
+  geometry.load_meshes = args.Has("--collision");
+  geometry.packages.package_paths = package_paths;
+  const RobotModel model = RobotModel::FromUrdfFile(args.Get("--robot"), args.Get("--base"),
+                                                    args.Get("--tip"), geometry);
   if (args.Has("--obstacles") && !args.Has("--collision")) {
     throw Error("needs --collision", "", "--obstacles");
   }
@@ -260,7 +291,8 @@ int RunInspect(const std::vector<std::string>& argv) {
   for (const Configuration& c : configurations) results.push_back(Inspect(model, c.q));
   std::unique_ptr<CollisionView> collision;
   if (args.Has("--collision")) {
-    collision = std::make_unique<CollisionView>(ViewCollisions(args, model, configurations));
+    collision =
+        std::make_unique<CollisionView>(ViewCollisions(args, package_paths, model, configurations));
   }
   if (args.Has("--json")) {
     for (size_t i = 0; i < results.size(); ++i) PrintJson(results[i], model, collision.get(), i);

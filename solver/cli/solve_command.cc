@@ -14,17 +14,18 @@ namespace manipopt::cli {
 
 const char* const kSolveUsage =
     "usage: manipopt solve CONFIG.yaml [--out DIR] [--dt S] [--set key.path=value]...\n"
-    "                      [--json] [--quiet]\n"
+    "                      [--package-path DIR]... [--json] [--quiet]\n"
     "  Plans the trajectory the config describes and writes DIR (default out/):\n"
     "  trajectory.csv, trajectory.json, report.json, manipulability.svg.\n"
     "  --dt overrides output.dt; --set overrides any config key (docs/config.md), e.g.\n"
     "  --set manipulability.covariance=2e-4. --json prints report.json instead of the summary.\n"
+    "  --package-path DIR: a folder searched for the URDF's package:// meshes (docs/robots.md).\n"
     "  Exit codes: 0 solved with every requirement met, 1 a requirement not met (see the\n"
     "  report; status not_converged: the solver stopped at a limit, e.g. max_iterations),\n"
     "  2 invalid input (nothing solved).\n";
 
 const char* const kValidateUsage =
-    "usage: manipopt validate CONFIG.yaml [--set key.path=value]...\n"
+    "usage: manipopt validate CONFIG.yaml [--set key.path=value]... [--package-path DIR]...\n"
     "  Checks a config (keys, types, ranges, robot, vector lengths) without solving.\n";
 
 namespace {
@@ -79,6 +80,7 @@ int RunSolve(const std::vector<std::string>& argv) {
   std::vector<std::string> rest = argv;
   // --set may repeat: collect every occurrence before the generic parser sees the rest.
   const std::vector<std::string> overrides_in = TakeRepeated(&rest, "--set");
+  const std::vector<std::string> package_paths = PackagePaths(&rest);
   const Arguments args(rest, {"--out", "--dt"}, {"--json", "--quiet", "--help"});
   if (args.Has("--help")) {
     std::cout << kSolveUsage;
@@ -91,7 +93,7 @@ int RunSolve(const std::vector<std::string>& argv) {
     overrides.push_back("output.dt=" + args.Get("--dt"));
   }
   const std::string config = ConfigPath(args);
-  const LoadedProblem loaded = LoadProblem(config, overrides);
+  const LoadedProblem loaded = LoadProblem(config, overrides, package_paths);
   PlanResult result;
   try {
     result = Planner(loaded.spec, loaded.robot).Plan();
@@ -119,13 +121,14 @@ int RunSolve(const std::vector<std::string>& argv) {
 int RunValidate(const std::vector<std::string>& argv) {
   std::vector<std::string> rest = argv;
   const std::vector<std::string> overrides = TakeRepeated(&rest, "--set");
+  const std::vector<std::string> package_paths = PackagePaths(&rest);
   const Arguments args(rest, {}, {"--help"});
   if (args.Has("--help")) {
     std::cout << kValidateUsage;
     return 0;
   }
   const std::string config = ConfigPath(args);
-  const LoadedProblem loaded = LoadProblem(config, overrides);
+  const LoadedProblem loaded = LoadProblem(config, overrides, package_paths);
   std::printf("%s: valid (%s, %d joints, %d support states)\n", config.c_str(),
               loaded.robot->name().c_str(), loaded.robot->num_joints(),
               loaded.spec.trajectory.support_states);

@@ -35,6 +35,32 @@ void WriteInspectionJson(const Inspection& r, const RobotModel& model,
       json.Key("link").Value(model.links()[body.link].name);
       json.Key("shape").Value(std::string(ToString(shape.kind)));
       json.Key("radius").Value(shape.radius).Key("length").Value(shape.length);
+      json.Key("position").Array(body.origin.translation());
+      json.Key("quaternion_xyzw").Array(Eigen::Quaterniond(body.origin.linear()).coeffs());
+      json.EndObject();
+    }
+    json.EndArray();
+    // Each link's meshes and how its fitted bodies cover them.
+    json.Key("collision_meshes").BeginArray();
+    for (size_t l = 0; l < model.links().size(); ++l) {
+      const LinkGeometry& geometry = model.geometry().links[l];
+      if (geometry.meshes.empty()) continue;
+      json.BeginObject().Key("link").Value(model.links()[l].name);
+      json.Key("meshes").BeginArray();
+      for (const LinkMesh& mesh : geometry.meshes) {
+        json.BeginObject().Key("uri").Value(mesh.uri).Key("path").Value(mesh.path);
+        json.Key("vertices").Value(static_cast<double>(mesh.mesh->vertices.size()));
+        json.Key("triangles").Value(static_cast<double>(mesh.mesh->triangles.size()));
+        json.EndObject();
+      }
+      json.EndArray();
+      const BodyFit& fit = geometry.fit;
+      json.Key("fitted_bodies").Value(static_cast<double>(fit.bodies.size()));
+      json.Key("max_vertex_outside").Value(fit.max_outside);
+      json.Key("mesh_volume").Value(fit.mesh_volume);
+      json.Key("mesh_closed").Value(fit.mesh_closed);
+      json.Key("bodies_volume").Value(fit.bodies_volume);
+      json.Key("volume_ratio").Value(fit.volume_ratio());
       json.EndObject();
     }
     json.EndArray();

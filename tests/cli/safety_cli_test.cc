@@ -49,7 +49,7 @@ TEST(SafetyCliTest, AnUnreachableTipTargetNamesTheFileLineAndKey) {
                    far + ":4: goal.end_effector: no inverse-kinematics solution");
 }
 
-TEST(SafetyCliTest, AMeshOnlyLinkIsAnErrorAndInspectSaysWhatItSkipped) {
+TEST(SafetyCliTest, AMeshThatCannotBeFoundIsAnErrorNamingTheUri) {
   const std::string urdf = TempPath("mixed.urdf");
   std::ofstream(urdf) << R"(<robot name="mixed">
   <link name="base"/>
@@ -66,17 +66,16 @@ TEST(SafetyCliTest, AMeshOnlyLinkIsAnErrorAndInspectSaysWhatItSkipped) {
   for (const std::string& command :
        {"validate " + config, "solve " + config + " --out " + TempPath("out")}) {
     const CliRun run = Manipopt(command);
-    ExpectUsageError(run, "link 'fore' of " + urdf);
-    EXPECT_THAT(run.err, HasSubstr("collision.ignore_links"));
+    ExpectUsageError(run, "package://mixed/meshes/fore.stl");
+    EXPECT_THAT(run.err, HasSubstr("package 'mixed' was not found"));
   }
   const CliRun ignored = Manipopt("validate " + config + " --set 'collision.ignore_links=[fore]'");
   EXPECT_EQ(ignored.exit_code, 0) << ignored.err;
-  const CliRun inspect = Manipopt("inspect --robot " + urdf + " --q 0,0 --collision");
-  EXPECT_EQ(inspect.exit_code, 0) << inspect.err;
-  EXPECT_THAT(inspect.out, HasSubstr("skipped collision geometry (1)"));
-  EXPECT_THAT(inspect.out, HasSubstr("fore.stl"));
-  const CliRun json = Manipopt("inspect --robot " + urdf + " --q 0,0 --collision --json");
-  EXPECT_THAT(json.out, HasSubstr("\"skipped_collision_geometry\":[{\"link\":\"fore\""));
+  // inspect --collision reads the meshes too: the same error, one line, exit 2.
+  ExpectUsageError(Manipopt("inspect --robot " + urdf + " --q 0,0 --collision"),
+                   "package://mixed/meshes/fore.stl");
+  // Kinematics alone do not need the meshes.
+  EXPECT_EQ(Manipopt("inspect --robot " + urdf + " --q 0,0").exit_code, 0);
 }
 
 TEST(SafetyCliTest, TheVerdictIsTheSameAtEveryOutputStep) {

@@ -87,16 +87,17 @@ std::string MixedMeshConfig(const std::string& urdf, const std::string& extra = 
          extra;
 }
 
-TEST(SafetyTest, AMeshOnlyLinkIsRefusedUnderCollisionCheckingWithAWayOut) {
+TEST(SafetyTest, AMeshThatCannotBeFoundIsAnErrorUnderCollisionCheckingWithAWayOut) {
   const std::string urdf = WriteTemp("mixed.urdf", MixedMeshUrdf());
   try {
     LoadProblemFromString(MixedMeshConfig(urdf), "mixed.yaml", ".");
-    ADD_FAILURE() << "a mesh-only link was silently dropped";
+    ADD_FAILURE() << "a link whose mesh cannot be found was silently dropped";
   } catch (const Error& e) {
     EXPECT_EQ(e.file(), "mixed.yaml");
-    EXPECT_EQ(e.key(), "collision.bodies");
-    for (const char* part :
-         {"'fore'", "mixed.urdf", "fore.stl", "collision.bodies", "collision.ignore_links"}) {
+    EXPECT_EQ(e.key(), "robot.urdf");
+    // The URDF element, the URI and the folders searched.
+    for (const char* part : {"mixed.urdf", "fore", "package://mixed/meshes/fore.stl", "not found",
+                             "searched", "ROS_PACKAGE_PATH"}) {
       EXPECT_THAT(e.message(), HasSubstr(part));
     }
   }
@@ -113,15 +114,18 @@ TEST(SafetyTest, AMeshOnlyLinkIsRefusedUnderCollisionCheckingWithAWayOut) {
   EXPECT_THROW(LoadProblemFromString(MixedMeshConfig(urdf, "collision: {ignore_links: [elbow]}\n"),
                                      "mixed.yaml", "."),
                Error);
-  // Without obstacles there is nothing to check, so nothing to refuse.
+  // Without obstacles there is nothing to check, so nothing to load.
   EXPECT_NO_THROW(LoadProblemFromString("robot: {urdf: " + urdf +
                                             "}\nstart: {position: [0, 0.5]}\n"
                                             "goal: {position: [1.5, -0.5]}\n",
                                         "mixed.yaml", "."));
-  const RobotModel robot = RobotModel::FromUrdfFile(urdf);
+  GeometryOptions kinematics_only;
+  kinematics_only.load_meshes = false;
+  const RobotModel robot = RobotModel::FromUrdfFile(urdf, "", "", kinematics_only);
   ASSERT_EQ(robot.links()[2].name, "fore");
   EXPECT_EQ(robot.geometry().links[2].skipped.size(), 1u);
   EXPECT_TRUE(robot.geometry().links[1].skipped.empty());
+  EXPECT_THROW(RobotModel::FromUrdfFile(urdf), Error);
 }
 
 TEST(SafetyTest, BaselinesAmongObstaclesGoThroughTheSameDenseCheck) {
