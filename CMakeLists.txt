@@ -83,7 +83,9 @@ add_library(manipopt
   kinematics/manipulability.cc
   kinematics/max_manipulability.cc
   kinematics/mesh.cc
+  kinematics/obstacle_geometry.cc
   kinematics/obstacle_tree.cc
+  kinematics/point_cloud.cc
   kinematics/resource_locator.cc
   kinematics/robot_model.cc
   kinematics/signed_distance.cc

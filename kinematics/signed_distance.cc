@@ -2,11 +2,13 @@
 #include <manipopt/kinematics/signed_distance.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/capsule.h>
+#include <fcl/geometry/shape/convex.h>
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/distance.h>
@@ -41,6 +43,13 @@ Shape Shape::Capsule(double radius, double length) {
   return s;
 }
 
+Shape Shape::Convex(std::shared_ptr<const ConvexPolytope> polytope) {
+  Shape s;
+  s.kind = Kind::kConvex;
+  s.convex = std::move(polytope);
+  return s;
+}
+
 double Shape::BoundingRadius() const {
   switch (kind) {
     case Kind::kSphere:
@@ -49,6 +58,11 @@ double Shape::BoundingRadius() const {
       return 0.5 * size.norm();
     case Kind::kCylinder:
       return std::hypot(radius, 0.5 * length);
+    case Kind::kConvex: {
+      double most = 0.0;
+      for (const Eigen::Vector3d& v : convex->vertices) most = std::max(most, v.norm());
+      return most;
+    }
     case Kind::kCapsule:
       break;
   }
@@ -63,6 +77,8 @@ const char* ToString(Shape::Kind kind) {
       return "box";
     case Shape::Kind::kCylinder:
       return "cylinder";
+    case Shape::Kind::kConvex:
+      return "convex";
     case Shape::Kind::kCapsule:
       break;
   }
@@ -84,6 +100,8 @@ ShapeSizes SizesOf(Shape::Kind kind) {
       break;
     case Shape::Kind::kCapsule:
       sizes.radius = sizes.length = true;
+      break;
+    case Shape::Kind::kConvex:  // sized by its vertices
       break;
   }
   return sizes;
@@ -110,6 +128,16 @@ std::shared_ptr<const fcl::CollisionGeometry<double>> MakeFcl(const Shape& shape
       return std::make_shared<fcl::Boxd>(shape.size.x(), shape.size.y(), shape.size.z());
     case Shape::Kind::kCylinder:
       return std::make_shared<fcl::Cylinderd>(shape.radius, shape.length);
+    case Shape::Kind::kConvex: {
+      // FCL's face list: the vertex count, then the indices, per face.
+      auto faces = std::make_shared<std::vector<int>>();
+      for (const std::array<int, 3>& t : shape.convex->triangles) {
+        faces->insert(faces->end(), {3, t[0], t[1], t[2]});
+      }
+      return std::make_shared<fcl::Convexd>(
+          std::make_shared<const std::vector<Eigen::Vector3d>>(shape.convex->vertices),
+          static_cast<int>(shape.convex->triangles.size()), std::move(faces));
+    }
     case Shape::Kind::kCapsule:
       break;
   }
@@ -180,6 +208,8 @@ double PointSignedDistance(const Shape& shape, const Eigen::Vector3d& p,
       *gradient = Eigen::Vector3d(g[0] * out.x(), g[0] * out.y(), g[1]);
       return d;
     }
+    case Shape::Kind::kConvex:
+      return shape.convex->SignedDistance(p, gradient);
   }
   return 0.0;
 }

@@ -15,6 +15,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <manipopt/kinematics/mesh.h>
+
 namespace fcl {
 template <typename S>
 class CollisionGeometry;
@@ -22,26 +24,29 @@ class CollisionGeometry;
 
 namespace manipopt {
 
-/// \brief A convex primitive in its own frame: a sphere at the origin, a box centred on it,
-/// and a cylinder or capsule centred on it along z (`length` is the cylinder part; a capsule
-/// adds a hemisphere of `radius` at each end).
+/// \brief A convex shape in its own frame: a sphere at the origin, a box centred on it,
+/// a cylinder or capsule centred on it along z (`length` is the cylinder part; a capsule adds a
+/// hemisphere of `radius` at each end), or a convex polytope (a piece of a mesh obstacle).
 struct Shape {
-  enum class Kind { kSphere, kBox, kCylinder, kCapsule };
+  enum class Kind { kSphere, kBox, kCylinder, kCapsule, kConvex };
   Kind kind = Kind::kSphere;
   double radius = 0.0;                             ///< sphere, cylinder, capsule
   double length = 0.0;                             ///< cylinder, capsule
   Eigen::Vector3d size = Eigen::Vector3d::Zero();  ///< box side lengths
+  std::shared_ptr<const ConvexPolytope> convex;    ///< kConvex: its hull (shared, immutable)
 
   static Shape Sphere(double radius);
   static Shape Box(const Eigen::Vector3d& size);
   static Shape Cylinder(double radius, double length);
   static Shape Capsule(double radius, double length);
+  static Shape Convex(std::shared_ptr<const ConvexPolytope> polytope);
   /// Radius of a sphere about the origin that contains the shape.
   double BoundingRadius() const;
 };
 
-/// "sphere", "box", "cylinder" or "capsule".
+/// "sphere", "box", "cylinder", "capsule" or "convex".
 const char* ToString(Shape::Kind kind);
+/// The primitive kinds only (a config writes them; convex pieces come from mesh files).
 bool ParseShapeKind(const std::string& text, Shape::Kind* kind);
 
 /// \brief The sizes a kind of shape takes (the config's keys `radius`, `length`, `size`) and

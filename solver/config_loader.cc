@@ -342,6 +342,53 @@ Shape ParseShape(const Reader& r, const YAML::Node& node, const std::string& key
   return shape;
 }
 
+// `shape: mesh` (file, scale) or `shape: point_cloud` (file, resolution), read now: an error
+// in the file is an error of this key.
+ObstacleSpec ParseFileObstacle(const Reader& r, const YAML::Node& node, const std::string& key,
+                               const ObstacleSpec& given, const std::string& base_dir) {
+  const bool mesh = node["shape"].Scalar() == "mesh";
+  for (const char* name : {"radius", "length", "size"}) {
+    if (node[name])
+      r.Fail(node[name], key + "." + name, "does not apply to a " + node["shape"].Scalar());
+  }
+  if (mesh && node["resolution"]) {
+    r.Fail(node["resolution"], key + ".resolution", "applies to a point_cloud only");
+  }
+  if (!mesh && node["scale"]) r.Fail(node["scale"], key + ".scale", "applies to a mesh only");
+  if (!node["file"]) r.Fail(node, key + ".file", "is required for a " + node["shape"].Scalar());
+  const std::string path = Resolve(r.String(node["file"], key + ".file"), base_dir);
+  try {
+    if (mesh) {
+      Eigen::Vector3d scale = Eigen::Vector3d::Ones();
+      if (node["scale"]) {
+        const Eigen::VectorXd s = r.Vector(node["scale"], key + ".scale");
+        if (s.size() == 1) {
+          scale.setConstant(s[0]);
+        } else if (s.size() == 3) {
+          scale = s;
+        } else {
+          r.Fail(node["scale"], key + ".scale", "must be one number or three [x, y, z]");
+        }
+        if (!(scale.cwiseAbs().minCoeff() >= 1e-6 && scale.cwiseAbs().maxCoeff() <= 1e6)) {
+          r.Fail(node["scale"], key + ".scale", "must be 1e-6 to 1e6 in size");
+        }
+      }
+      return MeshObstacle(given.name, path, given.pose, scale);
+    }
+    if (!node["resolution"]) r.Fail(node, key + ".resolution", "is required for a point_cloud [m]");
+    const double resolution = r.Number(node["resolution"], key + ".resolution");
+    if (!(resolution >= 1e-3 && resolution <= 1.0)) {
+      r.Fail(node["resolution"], key + ".resolution", "must be from 0.001 to 1 [m]");
+    }
+    return PointCloudObstacle(given.name, path, resolution, given.pose);
+  } catch (const Error& e) {
+    if (e.key() == key + ".resolution" || e.key() == key + ".scale" || e.key() == key + ".file")
+      throw;
+    r.Fail(node["file"], key + ".file", e.what());
+  }
+  return given;
+}
+
 ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& base_dir) {
   ProblemSpec spec;
   r.Keys(root, "", AllowedKeys(""));
@@ -518,8 +565,16 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
       ObstacleSpec obstacle;
       obstacle.name =
           o["name"] ? r.String(o["name"], k + ".name") : "obstacle_" + std::to_string(i);
-      obstacle.shape = ParseShape(r, o, k);
       obstacle.pose = ParsePose(r, o, k);
+      if (o["shape"] && o["shape"].IsScalar() &&
+          (o["shape"].Scalar() == "mesh" || o["shape"].Scalar() == "point_cloud")) {
+        obstacle = ParseFileObstacle(r, o, k, obstacle, base_dir);
+      } else {
+        for (const char* key : {"file", "scale", "resolution"}) {
+          if (o[key]) r.Fail(o[key], k + "." + key, "applies to a mesh or point_cloud only");
+        }
+        obstacle.shape = ParseShape(r, o, k);
+      }
       spec.obstacles.push_back(obstacle);
     }
   }

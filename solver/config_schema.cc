@@ -119,7 +119,14 @@ const std::vector<ConfigKey>& ConfigSchema() {
       {"obstacles.K.shape", "required",
        "`sphere` (`radius`), `box` (`size: [x, y, z]`, side lengths, centred), `cylinder` or "
        "`capsule` (`radius`, `length` along local z, centred; a capsule adds hemispheres at the "
-       "ends). Sizes 1e-6 … 1e3 m"},
+       "ends). Sizes 1e-6 … 1e3 m. Or `mesh` (`file`, `scale`) or `point_cloud` (`file`, "
+       "`resolution`): docs/collision.md, \"Mesh and point-cloud obstacles\""},
+      {"obstacles.K.file", "—",
+       "mesh: STL, OBJ, COLLADA (.dae) or PLY; point_cloud: `.xyz` (x y z per line), `.ply` or "
+       "`.pcd` (ASCII or binary). Relative to this file; at most 512 MB"},
+      {"obstacles.K.scale", "1", "mesh: one factor or `[x, y, z]` applied to its vertices"},
+      {"obstacles.K.resolution", "required for a point_cloud",
+       "voxel side [m], 0.001 … 1: every cell holding a point becomes occupied"},
       {"obstacles.K.radius", "—", "sphere, cylinder, capsule: radius [m]"},
       {"obstacles.K.length", "—", "cylinder, capsule: length along local z [m]"},
       {"obstacles.K.size", "—", "box: side lengths [x, y, z] [m]"},

@@ -12,6 +12,7 @@
 
 #include <manipopt/core/error.h>
 #include <manipopt/factors/point_factor.h>
+#include <manipopt/kinematics/point_cloud.h>
 
 namespace manipopt {
 namespace {
@@ -195,7 +196,11 @@ void ProblemSpec::ValidateRanges(const RobotModel& robot) const {
   std::unordered_set<std::string> obstacle_names;  // a set: linear in the number of obstacles
   for (size_t i = 0; i < obstacles.size(); ++i) {
     const std::string key = "obstacles." + std::to_string(i);
-    ValidateShape(obstacles[i].shape, key);
+    if (obstacles[i].parts) {
+      Require(!obstacles[i].parts->empty(), key + ".file", "the obstacle has no parts");
+    } else {
+      ValidateShape(obstacles[i].shape, key);
+    }
     ValidatePose(obstacles[i].pose, key);
     Require(obstacle_names.insert(obstacles[i].name).second, key + ".name",
             "'" + obstacles[i].name + "' names an earlier obstacle too");
@@ -427,8 +432,16 @@ CollisionScene MakeCollisionScene(const ProblemSpec& spec, const RobotModel& rob
                                 b.shape);
     }
   }
-  for (const ObstacleSpec& o : spec.obstacles)
-    scene.obstacles.emplace_back(o.name, o.shape, o.pose);
+  for (const ObstacleSpec& o : spec.obstacles) {
+    if (!o.parts) {
+      scene.obstacles.emplace_back(o.name, o.shape, o.pose);
+      continue;
+    }
+    // Every part carries the obstacle's name: the report names the obstacle, not a voxel.
+    for (const ObstaclePart& part : *o.parts) {
+      scene.obstacles.emplace_back(o.name, part.shape, o.pose * part.offset);
+    }
+  }
   scene.obstacle_tree = ObstacleTree(scene.obstacles);
   for (const auto& [first, second] : spec.collision.self_pairs) {
     const int a = robot.LinkIndex(first), b = robot.LinkIndex(second);
@@ -441,6 +454,41 @@ CollisionScene MakeCollisionScene(const ProblemSpec& spec, const RobotModel& rob
     }
   }
   return scene;
+}
+
+ObstacleSpec MeshObstacle(const std::string& name, const std::string& path,
+                          const Eigen::Isometry3d& pose, const Eigen::Vector3d& scale) {
+  ObstacleSpec obstacle;
+  obstacle.name = name;
+  obstacle.pose = pose;
+  obstacle.file = path;
+  const TriangleMesh mesh =
+      ReadMesh(path, "obstacle mesh").Transformed(Eigen::Isometry3d::Identity(), scale);
+  try {
+    obstacle.parts = std::make_shared<const std::vector<ObstaclePart>>(MeshObstacleParts(mesh));
+  } catch (const Error& e) {
+    throw Error(e.message(), path);
+  }
+  return obstacle;
+}
+
+ObstacleSpec PointCloudObstacle(const std::string& name, const std::string& path, double resolution,
+                                const Eigen::Isometry3d& pose) {
+  if (!(resolution >= 1e-3 && resolution <= 1.0)) {
+    throw Error("the resolution must be from 0.001 to 1 m", path);
+  }
+  ObstacleSpec obstacle;
+  obstacle.name = name;
+  obstacle.pose = pose;
+  obstacle.file = path;
+  const std::vector<Eigen::Vector3d> points = ReadPointCloud(path);
+  try {
+    obstacle.parts =
+        std::make_shared<const std::vector<ObstaclePart>>(VoxelObstacleParts(points, resolution));
+  } catch (const Error& e) {
+    throw Error(e.message(), path);
+  }
+  return obstacle;
 }
 
 const char* ToString(SolverSpec::LinearSolver solver) {

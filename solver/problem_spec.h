@@ -5,6 +5,7 @@
 #pragma once
 
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -14,6 +15,7 @@
 
 #include <manipopt/kinematics/collision_model.h>
 #include <manipopt/kinematics/manipulability.h>
+#include <manipopt/kinematics/obstacle_geometry.h>
 #include <manipopt/kinematics/robot_model.h>
 #include <manipopt/kinematics/signed_distance.h>
 #include <manipopt/solver/baselines/chiaverini_dls.h>
@@ -151,12 +153,28 @@ struct OutputSpec {
   double dt = 0.02;  ///< dense sampling step of the outputs [s]
 };
 
-/// A static obstacle: a box, sphere, cylinder or capsule at a pose in the base frame.
+/// A static obstacle at a pose in the base frame: a box, sphere, cylinder or capsule, or a mesh
+/// or point cloud read from a file (MeshObstacle, PointCloudObstacle).
 struct ObstacleSpec {
   std::string name;
-  Shape shape;
+  Shape shape;  ///< a primitive's
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  /// A mesh or point-cloud obstacle: the file it was read from and the convex parts it was made
+  /// into, in the obstacle's frame (kinematics/obstacle_geometry.h). Null for a primitive.
+  std::string file;
+  std::shared_ptr<const std::vector<ObstaclePart>> parts;
 };
+
+/// \brief A mesh obstacle (STL, OBJ, COLLADA, PLY): the convex hulls of the file's connected
+/// pieces, scaled, at `pose`. Throws manipopt::Error naming the file.
+ObstacleSpec MeshObstacle(const std::string& name, const std::string& path,
+                          const Eigen::Isometry3d& pose,
+                          const Eigen::Vector3d& scale = Eigen::Vector3d::Ones());
+
+/// \brief A point-cloud obstacle (.xyz, .ply, .pcd): the occupied voxels of `resolution` [m]
+/// in the cloud's frame, at `pose`. Throws manipopt::Error naming the file.
+ObstacleSpec PointCloudObstacle(const std::string& name, const std::string& path, double resolution,
+                                const Eigen::Isometry3d& pose);
 
 /// A robot collision body given in the config (overriding the URDF's): a sphere or capsule
 /// fixed to a link.
