@@ -100,14 +100,43 @@ TriangleMesh ReadMesh(const std::string& path, const std::string& what) {
   return mesh;
 }
 
-double EnclosedVolume(const TriangleMesh& mesh) {
-  double six_volume = 0.0;
-  const Eigen::Vector3d origin = mesh.vertices.empty() ? Eigen::Vector3d::Zero() : mesh.vertices[0];
+namespace {
+
+// Union-find root of v, halving paths.
+int Root(std::vector<int>* parent, int v) {
+  while ((*parent)[v] != v) v = (*parent)[v] = (*parent)[(*parent)[v]];
+  return v;
+}
+
+// The root of each vertex's connected piece (vertices joined by triangles).
+std::vector<int> PieceRoots(const TriangleMesh& mesh) {
+  std::vector<int> parent(mesh.vertices.size());
+  std::iota(parent.begin(), parent.end(), 0);
   for (const std::array<int, 3>& t : mesh.triangles) {
-    six_volume += (mesh.vertices[t[0]] - origin)
-                      .dot((mesh.vertices[t[1]] - origin).cross(mesh.vertices[t[2]] - origin));
+    for (int k = 1; k < 3; ++k) {
+      const int a = Root(&parent, t[0]), b = Root(&parent, t[k]);
+      if (a != b) parent[std::max(a, b)] = std::min(a, b);
+    }
   }
-  return std::abs(six_volume) / 6.0;
+  for (size_t v = 0; v < parent.size(); ++v) Root(&parent, static_cast<int>(v));
+  return parent;
+}
+
+}  // namespace
+
+double EnclosedVolume(const TriangleMesh& mesh) {
+  // Per piece, so that pieces wound the other way round do not cancel.
+  const std::vector<int> root = PieceRoots(mesh);
+  std::map<int, double> six_volume;
+  for (const std::array<int, 3>& t : mesh.triangles) {
+    const Eigen::Vector3d& origin = mesh.vertices[root[t[0]]];
+    six_volume[root[t[0]]] +=
+        (mesh.vertices[t[0]] - origin)
+            .dot((mesh.vertices[t[1]] - origin).cross(mesh.vertices[t[2]] - origin));
+  }
+  double volume = 0.0;
+  for (const auto& [piece, six] : six_volume) volume += std::abs(six) / 6.0;
+  return volume;
 }
 
 namespace {
@@ -246,33 +275,16 @@ ConvexPolytope ConvexHull(const std::vector<Eigen::Vector3d>& points) {
 }
 
 std::vector<std::vector<Eigen::Vector3d>> ConnectedPieces(const TriangleMesh& mesh) {
-  std::vector<int> parent(mesh.vertices.size());
-  std::iota(parent.begin(), parent.end(), 0);
-  auto root = [&](int v) {
-    while (parent[v] != v) v = parent[v] = parent[parent[v]];
-    return v;
-  };
-  for (const std::array<int, 3>& t : mesh.triangles) {
-    for (int k = 1; k < 3; ++k) {
-      const int a = root(t[0]), b = root(t[k]);
-      if (a != b) parent[std::max(a, b)] = std::min(a, b);
-    }
-  }
+  const std::vector<int> root = PieceRoots(mesh);
   std::map<int, int> piece_of_root;
-  std::vector<std::vector<int>> members;
+  std::vector<std::vector<Eigen::Vector3d>> pieces;
   std::vector<bool> used(mesh.vertices.size(), false);
   for (const std::array<int, 3>& t : mesh.triangles) {
-    const int r = root(t[0]);
-    const auto [at, added] = piece_of_root.emplace(r, static_cast<int>(members.size()));
-    if (added) members.emplace_back();
+    const auto [at, added] = piece_of_root.emplace(root[t[0]], static_cast<int>(pieces.size()));
+    if (added) pieces.emplace_back();
     for (int v : t) {
-      if (!used[v]) used[v] = true, members[at->second].push_back(v);
+      if (!used[v]) used[v] = true, pieces[at->second].push_back(mesh.vertices[v]);
     }
-  }
-  std::vector<std::vector<Eigen::Vector3d>> pieces;
-  for (const std::vector<int>& piece : members) {
-    pieces.emplace_back();
-    for (int v : piece) pieces.back().push_back(mesh.vertices[v]);
   }
   return pieces;
 }

@@ -34,8 +34,9 @@ constexpr long kMaxGeometryFileBytes = 512L << 20;
 /// coordinate; `what` names the file's role in the message ("mesh", "obstacle mesh").
 TriangleMesh ReadMesh(const std::string& path, const std::string& what = "mesh");
 
-/// \brief The enclosed volume of a closed mesh (divergence theorem), |signed volume|: 0 for a
-/// flat or open mesh that encloses nothing consistent.
+/// \brief The volume a closed mesh encloses (divergence theorem): the sum over its connected
+/// pieces of each one's |signed volume| (so that pieces wound either way count), overlaps
+/// counted twice. Meaningless for an open mesh.
 double EnclosedVolume(const TriangleMesh& mesh);
 
 /// \brief A convex polytope: its hull vertices, outward triangles and face planes

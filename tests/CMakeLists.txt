@@ -19,7 +19,12 @@ manipopt_test(kinematics_test
   kinematics/signed_distance_test.cc
   kinematics/inverse_kinematics_test.cc
   kinematics/obstacle_tree_test.cc
-  kinematics/max_manipulability_test.cc)
+  kinematics/max_manipulability_test.cc
+  kinematics/mesh_test.cc
+  kinematics/point_cloud_test.cc
+  kinematics/resource_locator_test.cc
+  kinematics/body_fit_test.cc
+  kinematics/obstacle_geometry_test.cc)
 manipopt_test(core_test
   core/gp_prior_test.cc)
 manipopt_test(factors_test
@@ -77,7 +82,9 @@ target_link_libraries(no_allocation_test PRIVATE Eigen3::Eigen Ceres::ceres urdf
 gtest_discover_tests(no_allocation_test DISCOVERY_TIMEOUT 60)
 
 # The CLI, run as a user would: exit codes, stderr and output formats.
-manipopt_test(cli_test cli/inspect_cli_test.cc cli/solve_cli_test.cc cli/safety_cli_test.cc)
+manipopt_test(cli_test cli/inspect_cli_test.cc cli/solve_cli_test.cc cli/safety_cli_test.cc
+  cli/robot_description_cli_test.cc)
+target_link_libraries(cli_test PRIVATE yaml-cpp)  # reads the JSON outputs back
 target_compile_definitions(cli_test PRIVATE MANIPOPT_CLI="$<TARGET_FILE:manipopt_cli>"
   MANIPOPT_PROJECT_VERSION="${PROJECT_VERSION}")
 add_dependencies(cli_test manipopt_cli)

@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <manipopt/kinematics/obstacle_geometry.h>
+
 #include <manipopt/factors/kinematics_cache.h>
 #include "factors/factor_test_support.h"
 #include "test_support.h"
@@ -18,8 +20,11 @@ namespace {
 
 class ObstacleFactorTest : public ::testing::Test {
  protected:
-  // The scene with one sphere (radius 0.1) `gap` metres from the forearm's surface at q.
-  std::shared_ptr<const CollisionScene> SceneWithGap(const Eigen::VectorXd& q, double gap) {
+  // The scene with one sphere (radius 0.1) `gap` metres from the forearm's surface at q; or,
+  // in its place, a mesh obstacle's convex piece (an irregular hull about as large) or a point
+  // cloud's voxel boxes (a ball of points at resolution 0.02), nearly as far.
+  std::shared_ptr<const CollisionScene> SceneWithGap(const Eigen::VectorXd& q, double gap,
+                                                     const std::string& kind = "ball") {
     auto scene = std::make_shared<CollisionScene>();
     scene->bodies = BodiesFromUrdf(*robot_);
     KinematicsData data(*robot_);
@@ -31,8 +36,23 @@ class ObstacleFactorTest : public ::testing::Test {
       const Eigen::Vector3d centre = pose * Eigen::Vector3d(0.06 + 0.1 + gap, 0.0, 0.05);
       Eigen::Isometry3d at = Eigen::Isometry3d::Identity();
       at.translation() = centre;
-      scene->obstacles.emplace_back("ball", Shape::Sphere(0.1), at);
+      std::vector<Eigen::Vector3d> points;
+      for (int i = 0; i < 300; ++i) {  // a Fibonacci ball, squashed unevenly for the hull
+        const double z = 1 - 2 * (i + 0.5) / 300, r = std::sqrt(1 - z * z), a = 2.39996 * i;
+        points.push_back(0.1 * Eigen::Vector3d(r * std::cos(a), 0.8 * r * std::sin(a), 0.9 * z));
+      }
+      if (kind == "ball") {
+        scene->obstacles.emplace_back("ball", Shape::Sphere(0.1), at);
+      } else if (kind == "hull") {
+        scene->obstacles.emplace_back(
+            "hull", Shape::Convex(std::make_shared<const ConvexPolytope>(ConvexHull(points))), at);
+      } else {
+        for (const ObstaclePart& part : VoxelObstacleParts(points, 0.02)) {
+          scene->obstacles.emplace_back("cloud", part.shape, at * part.offset);
+        }
+      }
     }
+    scene->obstacle_tree = ObstacleTree(scene->obstacles);
     return scene;
   }
   int BodyIndex(const CollisionScene& scene, const std::string& name) {
@@ -117,6 +137,28 @@ TEST_F(ObstacleFactorTest, SupportJacobianOnBothSidesOfTheHingeAndInPenetration)
                                   SceneWithGap(q, gap), hinge_);
       SCOPED_TRACE(::testing::Message() << "elbow " << elbow << " gap " << gap);
       ExpectJacobiansMatchNumeric(factor, {State(q, Eigen::VectorXd::Zero(6))}, 1e-6);
+    }
+  }
+}
+
+TEST_F(ObstacleFactorTest, JacobianAgainstMeshAndPointCloudObstaclesOnBothSidesOfTheHinge) {
+  const Eigen::VectorXd q = Ur10Q(1.2);
+  for (const char* kind : {"hull", "cloud"}) {
+    for (double gap : {0.12, 0.08, 0.02, -0.03, -0.12}) {
+      const auto scene = SceneWithGap(q, gap, kind);
+      auto cache = std::make_shared<KinematicsCache>(robot_);
+      const ObstacleFactor factor(cache, {cache->AddSlot()}, {EvaluationPoint::Support()}, scene,
+                                  hinge_);
+      SCOPED_TRACE(::testing::Message() << kind << " gap " << gap);
+      ExpectJacobiansMatchNumeric(factor, {State(q, Eigen::VectorXd::Zero(6))}, 1e-6);
+      // The hinge acts on the near side of ε and in penetration, and rests far from it.
+      const std::vector<double> hinges = BodyHinges(*scene, q, hinge_);
+      const double forearm = hinges[BodyIndex(*scene, "forearm_link")];
+      if (gap >= 0.12) {
+        EXPECT_EQ(forearm, 0.0);
+      } else if (gap <= 0.02) {
+        EXPECT_GT(forearm, 0.0);
+      }
     }
   }
 }

@@ -6,6 +6,7 @@
 #include <manipopt/kinematics/collision_model.h>
 
 #include <cmath>
+#include <memory>
 #include <random>
 #include <stdexcept>
 
@@ -138,11 +139,48 @@ void ExpectDirectionMatchesFiniteDifferences(const Shape& a, const Isometry3d& p
       << d.direction.transpose() << " numeric " << numeric.transpose();
 }
 
+// A convex polytope obstacle (a mesh piece): an irregular hull about 0.5 × 0.4 × 0.4 m.
+Shape IrregularHull() {
+  std::vector<Vector3d> points;
+  for (int i = 0; i < 40; ++i) {
+    const double z = 1 - 2 * (i + 0.5) / 40, r = std::sqrt(1 - z * z), a = 2.39996 * i;
+    points.emplace_back(0.25 * r * std::cos(a) + 0.03 * z, 0.2 * r * std::sin(a), 0.2 * z);
+  }
+  return Shape::Convex(std::make_shared<const ConvexPolytope>(ConvexHull(points)));
+}
+
+// The hull of a box's corners: a convex polytope that must behave exactly as the box.
+Shape BoxHull(const Vector3d& size) {
+  std::vector<Vector3d> corners;
+  for (int k = 0; k < 8; ++k) {
+    corners.push_back(0.5 *
+                      size.cwiseProduct(Vector3d(k & 1 ? 1 : -1, k & 2 ? 1 : -1, k & 4 ? 1 : -1)));
+  }
+  return Shape::Convex(std::make_shared<const ConvexPolytope>(ConvexHull(corners)));
+}
+
+TEST(SignedDistanceTest, ABoxsHullHasTheBoxsDistanceInAndOut) {
+  const Vector3d size(0.8, 0.6, 0.4);
+  const Shape box = Shape::Box(size), hull = BoxHull(size);
+  std::mt19937 rng(9);
+  UniformReal u(-0.7, 0.7);
+  for (const Shape& body : {Shape::Sphere(0.1), Shape::Capsule(0.06, 0.4)}) {
+    for (int trial = 0; trial < 100; ++trial) {
+      const Isometry3d pose =
+          At(Vector3d(u(rng), u(rng), u(rng)),
+             Eigen::AngleAxisd(3 * u(rng), Vector3d(u(rng), u(rng), 1).normalized()));
+      EXPECT_NEAR(Distance(body, pose, hull, At(Vector3d::Zero())),
+                  Distance(body, pose, box, At(Vector3d::Zero())), 1e-6)
+          << ToString(body.kind) << " trial " << trial;
+    }
+  }
+}
+
 TEST(SignedDistanceTest, DirectionMatchesFiniteDifferencesInAndOut) {
   const Eigen::AngleAxisd tilt(0.4, Vector3d(1, 1, 0).normalized());
   for (const Shape& body : {Shape::Sphere(0.1), Shape::Capsule(0.06, 0.4)}) {
     for (const Shape& obstacle : {Shape::Box(Vector3d(0.8, 0.6, 0.4)), Shape::Cylinder(0.2, 0.6),
-                                  Shape::Capsule(0.1, 0.5), Shape::Sphere(0.25)}) {
+                                  Shape::Capsule(0.1, 0.5), Shape::Sphere(0.25), IrregularHull()}) {
       // Clear, near, penetrating, and with the core inside the obstacle.
       for (double z : {0.6, 0.35, 0.25, 0.1}) {
         ExpectDirectionMatchesFiniteDifferences(body, At(Vector3d(0.07, 0.05, z), tilt), obstacle,
@@ -159,7 +197,7 @@ TEST(SignedDistanceTest, DeepPenetrationIsExactAndNeverAborts) {
   UniformReal u(-1.0, 1.0);
   const Shape capsule = Shape::Capsule(0.05, 0.3);
   for (const Shape& obstacle : {Shape::Box(Vector3d(0.8, 0.6, 0.4)), Shape::Cylinder(0.3, 0.6),
-                                Shape::Capsule(0.2, 0.5), Shape::Sphere(0.3)}) {
+                                Shape::Capsule(0.2, 0.5), Shape::Sphere(0.3), IrregularHull()}) {
     for (int trial = 0; trial < 50; ++trial) {
       const Vector3d c = 0.1 * Vector3d(u(rng), u(rng), u(rng));  // inside every obstacle
       const Isometry3d pose =
