@@ -262,20 +262,24 @@ bool IsClosed(const TriangleMesh& mesh) {
   return !edges.empty();
 }
 
-// The volume of the bodies' union: the share of a 48³ grid of cell centres over their bounding
-// box that falls inside one.
+// The volume of the bodies' union: the share of a 40³ grid of cell centres over their bounding
+// box that falls inside one (a body's own box is tested first: most centres miss most bodies).
 double UnionVolume(const std::vector<FittedBody>& bodies) {
   Eigen::AlignedBox3d box;
+  std::vector<Eigen::AlignedBox3d> boxes;
   for (const FittedBody& b : bodies) {
     const double r = b.shape.radius;
     const Eigen::Vector3d half = b.origin.linear().col(2) * (0.5 * b.shape.length);
+    Eigen::AlignedBox3d own;
     for (const Eigen::Vector3d& end : {Eigen::Vector3d(b.origin.translation() - half),
                                        Eigen::Vector3d(b.origin.translation() + half)}) {
-      box.extend(end - Eigen::Vector3d::Constant(r));
-      box.extend(end + Eigen::Vector3d::Constant(r));
+      own.extend(end - Eigen::Vector3d::Constant(r));
+      own.extend(end + Eigen::Vector3d::Constant(r));
     }
+    boxes.push_back(own);
+    box.extend(own);
   }
-  constexpr int kCells = 48;
+  constexpr int kCells = 40;
   const Eigen::Vector3d cell = box.sizes() / kCells;
   long inside = 0;
   for (int i = 0; i < kCells; ++i) {
@@ -283,8 +287,8 @@ double UnionVolume(const std::vector<FittedBody>& bodies) {
       for (int k = 0; k < kCells; ++k) {
         const Eigen::Vector3d p =
             box.min() + cell.cwiseProduct(Eigen::Vector3d(i + 0.5, j + 0.5, k + 0.5));
-        for (const FittedBody& b : bodies) {
-          if (DistanceToBody(b, p) <= 0.0) {
+        for (size_t b = 0; b < bodies.size(); ++b) {
+          if (boxes[b].contains(p) && DistanceToBody(bodies[b], p) <= 0.0) {
             ++inside;
             break;
           }
@@ -298,10 +302,12 @@ double UnionVolume(const std::vector<FittedBody>& bodies) {
 }  // namespace
 
 double DistanceToBody(const FittedBody& body, const Eigen::Vector3d& point) {
-  const Eigen::Vector3d local = body.origin.inverse() * point;
+  // The distance to the core segment (centre ± half · local z) less the radius.
   const double half = body.shape.kind == Shape::Kind::kCapsule ? 0.5 * body.shape.length : 0.0;
-  const Eigen::Vector3d axis_point(0.0, 0.0, std::clamp(local.z(), -half, half));
-  return (local - axis_point).norm() - body.shape.radius;
+  const Eigen::Vector3d from_centre = point - body.origin.translation();
+  const Eigen::Vector3d axis = body.origin.linear().col(2);
+  const double along = std::clamp(axis.dot(from_centre), -half, half);
+  return (from_centre - along * axis).norm() - body.shape.radius;
 }
 
 BodyFit FitBodies(const TriangleMesh& mesh, const FitOptions& options) {

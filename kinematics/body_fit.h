@@ -34,7 +34,7 @@ struct BodyFit {
   double max_outside = 0.0;
   double mesh_volume = 0.0;    ///< [m³]: enclosed volume of a closed mesh, else its hull's
   bool mesh_closed = false;    ///< every edge shared by exactly two triangles
-  double bodies_volume = 0.0;  ///< [m³]: of the bodies' union (estimated on a grid, ±2 %)
+  double bodies_volume = 0.0;  ///< [m³]: of the bodies' union (estimated on a grid, ±3 %)
   /// bodies_volume / mesh_volume (the tightness; 1 would be exact).
   double volume_ratio() const { return mesh_volume > 0.0 ? bodies_volume / mesh_volume : 0.0; }
 };

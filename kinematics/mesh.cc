@@ -4,12 +4,18 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <memory>
 #include <numeric>
+#include <sstream>
 
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
@@ -20,6 +26,7 @@ extern "C" {
 }
 
 #include <manipopt/core/error.h>
+#include <manipopt/kinematics/point_cloud.h>
 
 namespace manipopt {
 
@@ -55,19 +62,152 @@ using PositionKey = std::array<double, 3>;
 
 TriangleMesh ReadMesh(const std::string& path, const std::string& what) {
   RequireReadableFile(path, what);
+  std::ifstream in(path, std::ios::binary);
+  const std::string contents((std::istreambuf_iterator<char>(in)),
+                             std::istreambuf_iterator<char>());
+  if (in.bad()) throw Error("cannot read " + what + " file", path);
+  return ParseMesh(contents, path, what);
+}
+
+namespace {
+
+// Lower-case extension of a file name, "" if none.
+std::string ExtensionOf(const std::string& name) {
+  const size_t dot = name.find_last_of('.'), slash = name.find_last_of('/');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
+  std::string extension = name.substr(dot + 1);
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return extension;
+}
+
+// Builds a mesh from triangle corners, merging corners at the same position.
+class MeshBuilder {
+ public:
+  MeshBuilder(const std::string& name, const std::string& what) : name_(name), what_(what) {}
+  void Add(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+    std::array<int, 3> t{};
+    const Eigen::Vector3d* corners[3] = {&a, &b, &c};
+    for (int k = 0; k < 3; ++k) t[k] = Index(*corners[k]);
+    if (t[0] != t[1] && t[1] != t[2] && t[0] != t[2]) mesh_.triangles.push_back(t);
+  }
+  int Index(const Eigen::Vector3d& x) {
+    if (!x.allFinite()) throw Error(what_ + " file has a non-finite vertex coordinate", name_);
+    const auto [at, added] = index_of_.emplace(PositionKey{x.x(), x.y(), x.z()},
+                                               static_cast<int>(mesh_.vertices.size()));
+    if (added) mesh_.vertices.push_back(x);
+    return at->second;
+  }
+  TriangleMesh Take() {
+    if (mesh_.triangles.empty()) throw Error(what_ + " file has no triangles", name_);
+    return std::move(mesh_);
+  }
+
+ private:
+  std::string name_, what_;
+  TriangleMesh mesh_;
+  std::map<PositionKey, int> index_of_;
+};
+
+// STL, read here rather than by assimp (whose readers hang or leak on some malformed files):
+// binary when its size is exactly 84 + 50 bytes per the triangle count in its header, else
+// ASCII ("solid …", "vertex x y z" lines, three per facet).
+TriangleMesh ParseStl(const std::string& contents, const std::string& name,
+                      const std::string& what) {
+  MeshBuilder builder(name, what);
+  if (contents.size() >= 84) {
+    uint32_t count = 0;
+    std::memcpy(&count, contents.data() + 80, 4);
+    if (84 + 50 * static_cast<uint64_t>(count) == contents.size()) {
+      for (uint32_t f = 0; f < count; ++f) {
+        Eigen::Vector3d corner[3];
+        for (int k = 0; k < 3; ++k) {
+          float xyz[3];
+          std::memcpy(xyz, contents.data() + 84 + 50 * static_cast<size_t>(f) + 12 + 12 * k, 12);
+          corner[k] = Eigen::Vector3d(xyz[0], xyz[1], xyz[2]);
+        }
+        builder.Add(corner[0], corner[1], corner[2]);
+      }
+      return builder.Take();
+    }
+  }
+  std::istringstream in(contents);
+  std::string word;
+  if (!(in >> word) || word != "solid") {
+    throw Error(what +
+                    " file is neither binary STL (its size does not match its triangle "
+                    "count) nor ASCII STL (no 'solid')",
+                name);
+  }
+  std::vector<Eigen::Vector3d> corners;
+  while (in >> word) {
+    if (word != "vertex") continue;
+    std::string x, y, z;
+    in >> x >> y >> z;
+    char* end = nullptr;
+    Eigen::Vector3d p;
+    const std::string* text[3] = {&x, &y, &z};
+    for (int a = 0; a < 3; ++a) {
+      p[a] = std::strtod(text[a]->c_str(), &end);
+      if (text[a]->empty() || *end != '\0') {
+        throw Error(what + " file has a vertex line without three numbers", name);
+      }
+    }
+    corners.push_back(p);
+    if (corners.size() == 3) {
+      builder.Add(corners[0], corners[1], corners[2]);
+      corners.clear();
+    }
+  }
+  return builder.Take();
+}
+
+// PLY meshes through the project's PLY reader (point_cloud.h): faces fanned into triangles.
+TriangleMesh ParsePlyMesh(const std::string& contents, const std::string& name,
+                          const std::string& what) {
+  std::vector<std::vector<int>> faces;
+  const std::vector<Eigen::Vector3d> vertices = ParsePly(contents, name, &faces);
+  MeshBuilder builder(name, what);
+  for (const std::vector<int>& face : faces) {
+    for (int v : face) {
+      if (v >= static_cast<int>(vertices.size())) {
+        throw Error(what + " file has a face with vertex " + std::to_string(v) + " of " +
+                        std::to_string(vertices.size()),
+                    name);
+      }
+    }
+    for (size_t k = 2; k < face.size(); ++k) {
+      builder.Add(vertices[face[0]], vertices[face[k - 1]], vertices[face[k]]);
+    }
+  }
+  return builder.Take();
+}
+
+}  // namespace
+
+TriangleMesh ParseMesh(const std::string& contents, const std::string& name,
+                       const std::string& what) {
+  if (contents.empty()) throw Error(what + " file is empty", name);
+  const std::string extension = ExtensionOf(name);
+  if (extension == "stl") return ParseStl(contents, name, what);
+  if (extension == "ply") return ParsePlyMesh(contents, name, what);
   Assimp::Importer importer;
   // ROS convention: a COLLADA file's z is up whatever its <up_axis> says.
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
-  // Only triangles are wanted: drop points and lines, and read no normals, UVs or materials.
+  // Only triangles are wanted: drop points and lines.
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
                               aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  // The format from the name's extension (assimp's hint), as a file on disk would be read.
+  const std::string& hint = extension;
   const aiScene* scene =
-      importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                                  aiProcess_SortByPType | aiProcess_PreTransformVertices);
+      importer.ReadFileFromMemory(contents.data(), contents.size(),
+                                  aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                                      aiProcess_SortByPType | aiProcess_PreTransformVertices,
+                                  hint.c_str());
   if (!scene) {
     std::string why = importer.GetErrorString();
-    std::replace(why.begin(), why.end(), '\n', ' ');
-    throw Error("cannot read " + what + " file: " + (why.empty() ? "unknown format" : why), path);
+    std::replace_if(
+        why.begin(), why.end(), [](char c) { return c == '\n' || c == '\r'; }, ' ');
+    throw Error("cannot read " + what + " file: " + (why.empty() ? "unknown format" : why), name);
   }
   TriangleMesh mesh;
   std::map<PositionKey, int> index_of;
@@ -78,7 +218,7 @@ TriangleMesh ReadMesh(const std::string& path, const std::string& what) {
     for (unsigned v = 0; v < part->mNumVertices; ++v) {
       const aiVector3D& p = part->mVertices[v];
       const Eigen::Vector3d x(p.x, p.y, p.z);
-      if (!x.allFinite()) throw Error(what + " file has a non-finite vertex coordinate", path);
+      if (!x.allFinite()) throw Error(what + " file has a non-finite vertex coordinate", name);
       const auto [at, added] = index_of.emplace(PositionKey{x.x(), x.y(), x.z()},
                                                 static_cast<int>(mesh.vertices.size()));
       if (added) mesh.vertices.push_back(x);
@@ -96,7 +236,7 @@ TriangleMesh ReadMesh(const std::string& path, const std::string& what) {
       if (valid && t[0] != t[1] && t[1] != t[2] && t[0] != t[2]) mesh.triangles.push_back(t);
     }
   }
-  if (mesh.triangles.empty()) throw Error(what + " file has no triangles", path);
+  if (mesh.triangles.empty()) throw Error(what + " file has no triangles", name);
   return mesh;
 }
 

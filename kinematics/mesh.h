@@ -34,6 +34,11 @@ constexpr long kMaxGeometryFileBytes = 512L << 20;
 /// coordinate; `what` names the file's role in the message ("mesh", "obstacle mesh").
 TriangleMesh ReadMesh(const std::string& path, const std::string& what = "mesh");
 
+/// The same from the file's contents (for tests and fuzzing): `name`'s extension gives the
+/// format, and names the source in errors.
+TriangleMesh ParseMesh(const std::string& contents, const std::string& name,
+                       const std::string& what = "mesh");
+
 /// \brief The volume a closed mesh encloses (divergence theorem): the sum over its connected
 /// pieces of each one's |signed volume| (so that pieces wound either way count), overlaps
 /// counted twice. Meaningless for an open mesh.

@@ -168,7 +168,23 @@ struct PlyElement {
   std::vector<PlyProperty> properties;
 };
 
-std::vector<Eigen::Vector3d> ParsePly(const std::string& text, const std::string& name) {
+// A face's vertex index list (PLY names it vertex_indices or vertex_index).
+bool IsFaceIndex(const PlyElement& element, const PlyProperty& property) {
+  return element.name == "face" && property.list &&
+         (property.name == "vertex_indices" || property.name == "vertex_index");
+}
+
+int FaceIndex(double value, const std::string& name) {
+  if (!(value >= 0 && value < 2e9) || value != std::floor(value)) {
+    throw Error("a face's vertex index is not a vertex number", name);
+  }
+  return static_cast<int>(value);
+}
+
+}  // namespace
+
+std::vector<Eigen::Vector3d> ParsePly(const std::string& text, const std::string& name,
+                                      std::vector<std::vector<int>>* faces) {
   Lines lines(text, 0, 1);
   std::string row;
   if (!lines.Next(&row) || row != "ply") throw Error("not a PLY file (no 'ply' line)", name, "", 1);
@@ -244,6 +260,7 @@ std::vector<Eigen::Vector3d> ParsePly(const std::string& text, const std::string
         const std::vector<std::string> w = Words(row);
         size_t at = 0;
         Eigen::Vector3d p = Eigen::Vector3d::Zero();
+        std::vector<int> face;
         for (size_t k = 0; k < e.properties.size(); ++k) {
           const PlyProperty& property = e.properties[k];
           long items = 1;
@@ -264,9 +281,11 @@ std::vector<Eigen::Vector3d> ParsePly(const std::string& text, const std::string
             for (int a = 0; a < 3; ++a) {
               if (&e == vertex_element && static_cast<int>(k) == xyz[a]) p[a] = value;
             }
+            if (IsFaceIndex(e, property)) face.push_back(FaceIndex(value, name));
           }
         }
         if (&e == vertex_element) Add(p, name, lines.line(), &points);
+        if (faces && !face.empty()) faces->push_back(std::move(face));
       }
     }
     return points;
@@ -281,6 +300,7 @@ std::vector<Eigen::Vector3d> ParsePly(const std::string& text, const std::string
   for (const PlyElement& e : elements) {
     for (long i = 0; i < e.count; ++i) {
       Eigen::Vector3d p = Eigen::Vector3d::Zero();
+      std::vector<int> face;
       for (size_t k = 0; k < e.properties.size(); ++k) {
         const PlyProperty& property = e.properties[k];
         long items = 1;
@@ -298,13 +318,17 @@ std::vector<Eigen::Vector3d> ParsePly(const std::string& text, const std::string
           for (int a = 0; a < 3; ++a) {
             if (&e == vertex_element && static_cast<int>(k) == xyz[a]) p[a] = value;
           }
+          if (IsFaceIndex(e, property)) face.push_back(FaceIndex(value, name));
         }
       }
       if (&e == vertex_element) Add(p, name, 0, &points);
+      if (faces && !face.empty()) faces->push_back(std::move(face));
     }
   }
   return points;
 }
+
+namespace {
 
 std::vector<Eigen::Vector3d> ParsePcd(const std::string& text, const std::string& name) {
   Lines lines(text, 0, 1);
@@ -438,7 +462,7 @@ std::vector<Eigen::Vector3d> ParsePointCloud(const std::string& contents, const 
   if (extension == "xyz") {
     points = ParseXyz(contents, name);
   } else if (extension == "ply") {
-    points = ParsePly(contents, name);
+    points = ParsePly(contents, name, nullptr);
   } else if (extension == "pcd") {
     points = ParsePcd(contents, name);
   } else {

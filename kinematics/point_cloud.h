@@ -22,4 +22,9 @@ std::vector<Eigen::Vector3d> ReadPointCloud(const std::string& path);
 /// extension and names the source in errors.
 std::vector<Eigen::Vector3d> ParsePointCloud(const std::string& contents, const std::string& name);
 
+/// \brief A PLY file's vertices (as ParsePointCloud reads them) and, into `faces` when given,
+/// its faces' vertex index lists (not yet checked against the vertex count).
+std::vector<Eigen::Vector3d> ParsePly(const std::string& contents, const std::string& name,
+                                      std::vector<std::vector<int>>* faces);
+
 }  // namespace manipopt

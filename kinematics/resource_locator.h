@@ -1,5 +1,5 @@
 // Where a URDF's `package://`, `file://` and relative URIs point on this machine, found the way
-// ROS finds them (docs/robots.md, "Package paths").
+// ROS finds them (docs/own_robot.md, "Package paths").
 #pragma once
 
 #include <string>

@@ -65,7 +65,7 @@ class RobotModel {
   /// \param[in] path URDF file.
   /// \param[in] base base link name; empty means the URDF root link.
   /// \param[in] tip tip link name; empty means the default tip (see docs/kinematics.md).
-  /// \param[in] geometry how collision meshes are found and fitted (docs/robots.md).
+  /// \param[in] geometry how collision meshes are found and fitted (docs/own_robot.md).
   static RobotModel FromUrdfFile(const std::string& path, const std::string& base = "",
                                  const std::string& tip = "", const GeometryOptions& geometry = {});
   /// \param[in] source_name how errors name the source (a file name or "<string>"); relative

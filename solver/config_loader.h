@@ -36,7 +36,7 @@ inline constexpr char kOverrideSource[] = "override";
 /// value is YAML ("2e-4", "[0, 1.2, 0]", "auto"). List items are addressed by index
 /// ("state_priors.0.index=4").
 /// \param[in] package_paths folders searched for package:// URIs before robot.package_paths
-/// (the CLI's --package-path; docs/robots.md).
+/// (the CLI's --package-path; docs/own_robot.md).
 LoadedProblem LoadProblem(const std::string& yaml_path,
                           const std::vector<std::string>& overrides = {},
                           const std::vector<std::string>& package_paths = {});

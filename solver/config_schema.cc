@@ -15,7 +15,7 @@ const std::vector<ConfigKey>& ConfigSchema() {
       {"robot.tip", "default tip (docs/kinematics.md)", "tip link of the chain"},
       {"robot.package_paths", "[]",
        "folders searched for the URDF's `package://PKG/…` meshes, before `ROS_PACKAGE_PATH` and "
-       "`AMENT_PREFIX_PATH` (relative to this file; docs/robots.md). The CLI's `--package-path` "
+       "`AMENT_PREFIX_PATH` (relative to this file; docs/own_robot.md). The CLI's `--package-path` "
        "adds to them"},
       {"trajectory", "", "", ConfigKey::Kind::kSection},
       {"trajectory.duration", "10",

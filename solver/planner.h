@@ -118,6 +118,8 @@ struct Report {
   bool collision_checked = false;
   double min_clearance_initial = 0.0, min_clearance_optimized = 0.0;
   std::string min_clearance_where;
+  /// Which robot geometry the dense check measured (report.json's min_clearance.geometry).
+  std::string checked_geometry;
   long collision_samples = 0;  ///< configurations the optimised trajectory's check visited
   /// Reaching a tip position: the IK solutions scored, and the best straight line's minimum m.
   int ik_solutions = 0;

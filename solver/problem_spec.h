@@ -29,7 +29,7 @@ struct RobotSpec {
   std::string base;  ///< empty: the URDF root
   std::string tip;   ///< empty: the default tip
   /// Folders searched for the URDF's package:// URIs before ROS_PACKAGE_PATH and
-  /// AMENT_PREFIX_PATH (docs/robots.md).
+  /// AMENT_PREFIX_PATH (docs/own_robot.md).
   std::vector<std::string> package_paths;
 };
 

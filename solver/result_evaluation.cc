@@ -15,6 +15,29 @@
 namespace manipopt {
 namespace {
 
+// What the dense check measured, in the user's terms: the config's bodies, or the URDF's
+// primitives and the bodies fitted to its meshes (which contain every mesh vertex).
+std::string CheckedGeometry(const ProblemSpec& spec, const RobotModel& robot) {
+  if (!spec.collision.bodies.empty()) return "the config's collision.bodies";
+  bool fitted = false, primitives = false, fixed = false;
+  for (size_t l = 0; l < robot.links().size(); ++l) {
+    for (const CollisionPrimitive& c : robot.geometry().links[l].collisions) {
+      if (robot.links()[l].joint < 0) {
+        fixed = true;
+      } else {
+        (c.fitted ? fitted : primitives) = true;
+      }
+    }
+  }
+  std::string what = fitted && primitives ? "the URDF's primitives and the bodies fitted to its "
+                                            "collision meshes (containing every mesh vertex)"
+                     : fitted ? "bodies fitted to the URDF's collision meshes (containing every "
+                                "mesh vertex)"
+                              : "the URDF's collision primitives";
+  if (fixed) what += "; links fixed to the base are not checked";
+  return what;
+}
+
 using Clock = std::chrono::steady_clock;
 
 double Milliseconds(Clock::time_point from, Clock::time_point to) {
@@ -269,6 +292,7 @@ void EvaluateResult(const ProblemSpec& spec, const RobotModel& robot, const RunO
     report.min_clearance_where =
         clearance.body + " to " + clearance.obstacle + Format(" at t = %.3f s", clearance.time);
     report.collision_samples = clearance.samples;
+    report.checked_geometry = CheckedGeometry(spec, robot);
     const double needed = spec.requirements.min_clearance;
     std::string detail = Format("least clearance %.3g m", clearance.min_clearance) + " (" +
                          report.min_clearance_where + Format("; required %.3g m)", needed);

@@ -60,6 +60,7 @@ add_executable(no_allocation_test kinematics/no_allocation_test.cc
   ${PROJECT_SOURCE_DIR}/kinematics/robot_model.cc
   ${PROJECT_SOURCE_DIR}/kinematics/resource_locator.cc
   ${PROJECT_SOURCE_DIR}/kinematics/mesh.cc
+  ${PROJECT_SOURCE_DIR}/kinematics/point_cloud.cc
   ${PROJECT_SOURCE_DIR}/kinematics/body_fit.cc
   ${PROJECT_SOURCE_DIR}/kinematics/signed_distance.cc
   ${PROJECT_SOURCE_DIR}/kinematics/kinematics.cc
@@ -107,7 +108,7 @@ set_tests_properties(downstream_find_package PROPERTIES TIMEOUT 900 LABELS downs
 # the libFuzzer targets themselves need clang (MANIPOPT_BUILD_FUZZERS, run by .ci/run).
 manipopt_test(fuzz_regression_test fuzz/fuzz_regression_test.cc)
 if(MANIPOPT_BUILD_FUZZERS)
-  foreach(target fuzz_config_loader fuzz_urdf)
+  foreach(target fuzz_config_loader fuzz_urdf fuzz_geometry_files)
     add_executable(${target} fuzz/${target}.cc)
     target_link_libraries(${target} PRIVATE manipopt Ceres::ceres)
     target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -209,6 +209,7 @@ void WriteReportJson(const Report& r, std::ostream& out) {
     json.Key("initial").Value(r.min_clearance_initial);
     json.Key("optimized").Value(r.min_clearance_optimized);
     json.Key("where").Value(r.min_clearance_where);
+    json.Key("geometry").Value(r.checked_geometry);
     json.Key("samples").Value(static_cast<double>(r.collision_samples));
     json.EndObject();
   }

@@ -10,7 +10,11 @@
 #include <vector>
 
 #include <manipopt/core/error.h>
+#include <manipopt/kinematics/body_fit.h>
 #include <manipopt/kinematics/collision_model.h>
+#include <manipopt/kinematics/mesh.h>
+#include <manipopt/kinematics/obstacle_geometry.h>
+#include <manipopt/kinematics/point_cloud.h>
 #include <manipopt/kinematics/robot_model.h>
 #include <manipopt/solver/config_loader.h>
 #include <manipopt/solver/problem_spec.h>
@@ -43,6 +47,29 @@ inline void LoadUrdf(const uint8_t* data, size_t size) {
       RobotModel::FromUrdfString(xml, "", tip, "fuzz.urdf");
     } catch (const Error&) {
     }
+  }
+}
+
+/// A geometry file: the first byte picks the format (a point cloud: .xyz, .ply, .pcd; a mesh
+/// through assimp: .stl, .obj, .ply, .dae), the rest is its contents. What reads is then made
+/// into obstacle parts (voxels, convex pieces) and, for some small meshes, fitted with bodies.
+inline void LoadGeometryFile(const uint8_t* data, size_t size) {
+  if (size == 0) return;
+  static const char* const kNames[] = {"fuzz.xyz", "fuzz.ply", "fuzz.pcd", "fuzz.stl",
+                                       "fuzz.obj", "fuzz.ply", "fuzz.dae"};
+  const int format = data[0] % 7;
+  const std::string contents(reinterpret_cast<const char*>(data) + 1, size - 1);
+  try {
+    if (format < 3) {
+      const std::vector<Eigen::Vector3d> points = ParsePointCloud(contents, kNames[format]);
+      VoxelObstacleParts(points, 0.05);
+      return;
+    }
+    const TriangleMesh mesh = ParseMesh(contents, kNames[format]);
+    MeshObstacleParts(mesh);
+    // Fitting costs ~50 ms here (its volume grid): one mesh input in four, by the first byte.
+    if (mesh.triangles.size() <= 500 && data[0] / 7 % 4 == 0) FitBodies(mesh, FitOptions());
+  } catch (const Error&) {
   }
 }
 

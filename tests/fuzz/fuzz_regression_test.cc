@@ -51,5 +51,15 @@ TEST(FuzzRegressionTest, UrdfInputs) {
   }
 }
 
+TEST(FuzzRegressionTest, GeometryFileInputs) {
+  const auto files = Inputs("geometry");
+  EXPECT_GE(files.size(), 3u);
+  for (const auto& file : files) {
+    SCOPED_TRACE(file.string());
+    const std::vector<uint8_t> data = Read(file);
+    fuzz::LoadGeometryFile(data.data(), data.size());
+  }
+}
+
 }  // namespace
 }  // namespace manipopt

@@ -1,0 +1,7 @@
+// libFuzzer target: the mesh (assimp) and point-cloud readers, and what is made of their output.
+#include "fuzz/fuzz_entry_points.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  manipopt::fuzz::LoadGeometryFile(data, size);
+  return 0;
+}
