@@ -19,7 +19,8 @@ const char* const kSolveUsage =
     "  trajectory.csv, trajectory.json, report.json, manipulability.svg.\n"
     "  --dt overrides output.dt; --set overrides any config key (docs/config.md), e.g.\n"
     "  --set manipulability.covariance=2e-4. --json prints report.json instead of the summary.\n"
-    "  --package-path DIR: a folder searched for the URDF's package:// meshes (docs/own_robot.md).\n"
+    "  --package-path DIR: a folder searched for the URDF's package:// meshes\n"
+    "  (docs/own_robot.md).\n"
     "  Exit codes: 0 solved with every requirement met, 1 a requirement not met (see the\n"
     "  report; status not_converged: the solver stopped at a limit, e.g. max_iterations),\n"
     "  2 invalid input (nothing solved).\n";
