@@ -16,6 +16,7 @@
 #include <manipopt/kinematics/inverse_kinematics.h>
 #include <manipopt/kinematics/kinematics.h>
 #include <manipopt/kinematics/manipulability.h>
+#include <manipopt/kinematics/obstacle_geometry.h>
 #include <manipopt/kinematics/robot_model.h>
 
 namespace manipopt {
@@ -125,6 +126,64 @@ void BM_ur10_Clearances_Scan(benchmark::State& s) { Clearances(s, false); }
 // (Below 100 obstacles ComputeClearances scans even when handed the tree.)
 void BM_ur10_Clearances_Tree(benchmark::State& s) { Clearances(s, true); }
 
+// A depth camera's view of the Fig. 4 table: `points` on the table top (1.2 × 0.7 m at
+// z = 0.175) and on a 0.3 m box standing on it, seeded.
+std::vector<Eigen::Vector3d> TableCloud(int points) {
+  std::mt19937 rng(5);
+  UniformReal unit(0.0, 1.0);
+  std::vector<Eigen::Vector3d> cloud;
+  for (int k = 0; k < points; ++k) {
+    if (k % 4) {
+      cloud.emplace_back(0.6 + 0.7 * unit(rng), -0.6 + 1.2 * unit(rng), 0.175);
+    } else {  // a face of the box, chosen at random
+      const int face = static_cast<int>(6 * unit(rng)) % 6;
+      Eigen::Vector3d p(unit(rng), unit(rng), unit(rng));
+      p[face / 2] = face % 2;
+      cloud.push_back(Eigen::Vector3d(0.8, -0.15, 0.175) + 0.3 * p);
+    }
+  }
+  return cloud;
+}
+
+// The cloud made into voxel boxes (0.02 m) and their obstacle tree: what loading it costs.
+void BM_CloudToObstacles(benchmark::State& state) {
+  const std::vector<Eigen::Vector3d> cloud = TableCloud(static_cast<int>(state.range(0)));
+  size_t boxes = 0;
+  for (auto _ : state) {
+    const std::vector<ObstaclePart> parts = VoxelObstacleParts(cloud, 0.02);
+    std::vector<Obstacle> obstacles;
+    obstacles.reserve(parts.size());
+    for (const ObstaclePart& part : parts) obstacles.emplace_back("cloud", part.shape, part.offset);
+    const ObstacleTree tree(obstacles);
+    boxes = parts.size();
+    benchmark::DoNotOptimize(tree.size());
+  }
+  state.counters["boxes"] = static_cast<double>(boxes);
+}
+
+// The UR10's clearances at ε = 0.05 m against that cloud's boxes, per configuration (FK too).
+void BM_ur10_Clearances_Cloud(benchmark::State& state) {
+  const RobotModel model = Load("ur10");
+  const std::vector<RobotBody> bodies = BodiesFromUrdf(model);
+  std::vector<Obstacle> obstacles;
+  for (const ObstaclePart& part :
+       VoxelObstacleParts(TableCloud(static_cast<int>(state.range(0))), 0.02)) {
+    obstacles.emplace_back("cloud", part.shape, part.offset);
+  }
+  const ObstacleTree tree(obstacles);
+  const std::vector<Eigen::VectorXd> configurations = Configurations(model);
+  KinematicsData data(model);
+  std::vector<BodyClearance> clearances;
+  size_t i = 0;
+  for (auto _ : state) {
+    ComputeForwardKinematics(model, configurations[i++ % configurations.size()], &data);
+    ComputeClearances(model, data, bodies, obstacles, 0.05, &clearances, &tree);
+    benchmark::DoNotOptimize(clearances.data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["boxes"] = static_cast<double>(obstacles.size());
+}
+
 BENCHMARK(BM_ur10_FkJacobian);
 BENCHMARK(BM_ur10_FkJacobianIndex);
 BENCHMARK(BM_ur10_FullGradient);
@@ -135,6 +194,8 @@ BENCHMARK(BM_ur10_PositionIk20)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_panda_PositionIk20)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ur10_Clearances_Scan)->Arg(5)->Arg(40)->Arg(300)->Arg(3000);
 BENCHMARK(BM_ur10_Clearances_Tree)->Arg(5)->Arg(40)->Arg(300)->Arg(3000);
+BENCHMARK(BM_CloudToObstacles)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ur10_Clearances_Cloud)->Arg(1000)->Arg(10000)->Arg(100000);
 
 }  // namespace
 }  // namespace manipopt

@@ -4,27 +4,37 @@
      conventional URDF layout: base_link (X forward), a pi yaw to base_link_inertia, tip tool0
      (coincides with wrist_3_link; the flange/tool0 pair composes to identity). -->
 <robot name="ur10">
-  <!-- Collision bodies: cylinders (read as the capsules around them) along each link's tube
-       in this zero-offset DH layout, radii from the UR10's housings; docs/collision.md. -->
+  <!-- Collision bodies: spheres and cylinders (read as the capsules around them) fitted by
+       manipopt to the UR10 collision meshes of ros-industrial/universal_robot's ur_description
+       (meshes/ur10/collision/*.stl, with that description's mesh origins); every mesh vertex is
+       inside them. docs/collision.md says how to refit. -->
   <link name="base_link"/>
-  <link name="base_link_inertia"/>
+  <link name="base_link_inertia">
+    <collision><origin xyz="0.009143 -0.030992 0.019061" rpy="0.000000 1.570796 0.000000"/><geometry><cylinder radius="0.0486" length="0.1147"/></geometry></collision>
+    <collision><origin xyz="-0.056212 0.039183 0.019000" rpy="-1.570796 0.000000 0.000000"/><geometry><cylinder radius="0.0275" length="0.0579"/></geometry></collision>
+    <collision><origin xyz="-0.009544 0.042526 0.019000" rpy="-1.570796 0.000000 0.000000"/><geometry><cylinder radius="0.0346" length="0.0601"/></geometry></collision>
+    <collision><origin xyz="0.046459 0.044173 0.019000" rpy="-1.570796 0.000000 0.000000"/><geometry><cylinder radius="0.0346" length="0.0566"/></geometry></collision>
+  </link>
   <link name="shoulder_link">
-    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><cylinder radius="0.09" length="0.18"/></geometry></collision>
+    <collision><origin xyz="0.000450 -0.015375 -0.006500" rpy="0.249121 -0.045279 -0.005670"/><geometry><cylinder radius="0.1049" length="0.0437"/></geometry></collision>
   </link>
   <link name="upper_arm_link">
-    <collision><origin xyz="-0.306 0 0" rpy="0 1.5707963 0"/><geometry><cylinder radius="0.075" length="0.612"/></geometry></collision>
+    <collision><origin xyz="-0.603506 -0.000682 0.174066" rpy="0.000000 1.570796 0.000000"/><geometry><cylinder radius="0.0822" length="0.0193"/></geometry></collision>
+    <collision><origin xyz="-0.323311 -0.000000 0.175941" rpy="0.000000 1.570796 0.000000"/><geometry><cylinder radius="0.0550" length="0.4022"/></geometry></collision>
+    <collision><origin xyz="-0.010018 -0.000581 0.169019" rpy="0.000000 1.570796 0.000000"/><geometry><cylinder radius="0.1122" length="0.0178"/></geometry></collision>
   </link>
   <link name="forearm_link">
-    <collision><origin xyz="-0.28615 0 0" rpy="0 1.5707963 0"/><geometry><cylinder radius="0.06" length="0.5723"/></geometry></collision>
+    <collision><origin xyz="-0.370938 -0.000188 0.054081" rpy="0.000000 1.570796 0.000000"/><geometry><cylinder radius="0.0716" length="0.4161"/></geometry></collision>
+    <collision><origin xyz="-0.020052 0.000282 0.052682" rpy="0.076977 1.486400 0.070745"/><geometry><cylinder radius="0.0853" length="0.0383"/></geometry></collision>
   </link>
   <link name="wrist_1_link">
-    <collision><origin xyz="0 -0.05785 0" rpy="1.5707963 0 0"/><geometry><cylinder radius="0.055" length="0.1157"/></geometry></collision>
+    <collision><origin xyz="0.000000 -0.006469 -0.004020" rpy="0.000000 0.000000 0.000000"/><geometry><cylinder radius="0.0716" length="0.0083"/></geometry></collision>
   </link>
   <link name="wrist_2_link">
-    <collision><origin xyz="0 0.0461 0" rpy="1.5707963 0 0"/><geometry><cylinder radius="0.055" length="0.0922"/></geometry></collision>
+    <collision><origin xyz="0.000146 0.006027 -0.003706" rpy="0.000000 0.000000 0.000000"/><geometry><cylinder radius="0.0718" length="0.0077"/></geometry></collision>
   </link>
   <link name="wrist_3_link">
-    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.05"/></geometry></collision>
+    <collision><origin xyz="-0.000003 -0.001001 -0.022100" rpy="0.000000 0.000000 0.000000"/><geometry><sphere radius="0.0460"/></geometry></collision>
   </link>
   <link name="flange"/>
   <link name="tool0"/>

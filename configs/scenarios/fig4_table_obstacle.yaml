@@ -39,7 +39,7 @@ collision:
   interpolated: true
 initialization:
   method: planner
-  planner: {seed: 1, max_iterations: 20000, clearance: 0.02, resolution: 0.01}
+  planner: {seed: 2, max_iterations: 20000, clearance: 0.02, resolution: 0.01}
 # LM from a small first trust region: the hinges only act within epsilon, so Ceres' default
 # (1e4, a nearly Gauss-Newton first step) jumps through the table top, which the linearisation
 # does not see, and LM then spends ~100 iterations climbing back out (docs/results.md, Fig. 4).

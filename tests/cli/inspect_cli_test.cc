@@ -113,22 +113,23 @@ TEST(InspectCliTest, HelpExitsZero) {
 TEST(InspectCliTest, CollisionListsBodiesAndSignedDistancesToAConfigsObstacles) {
   const std::string scene =
       std::string(MANIPOPT_SOURCE_DIR) + "/configs/scenarios/fig4_table_obstacle.yaml";
-  // The forearm lies in the table top at pan 0 (its core in the 5 cm top: −(0.06 + 0.025)).
+  // The forearm lies in the table top at pan 0 (its tube's capsule, r 0.0716 m, is 0.0966 m in).
   const std::string q = " --q 0,-0.3,1.2,-2.4,-1.5707963,0";
   const CliRun table =
       Manipopt("inspect --robot " + Ur10() + q + " --collision --obstacles " + scene);
   ASSERT_EQ(table.exit_code, 0) << table.err;
-  EXPECT_THAT(table.out, HasSubstr("collision bodies (6)"));
-  EXPECT_THAT(table.out, HasSubstr("capsule on forearm_link, r 0.06 m"));
-  EXPECT_THAT(table.out, HasSubstr("forearm_link - table_top"));
-  EXPECT_THAT(table.out, HasSubstr("-0.085"));
+  // The 9 bodies planning checks and the 4 of the base (listed, not checked).
+  EXPECT_THAT(table.out, HasSubstr("collision bodies (13)"));
+  EXPECT_THAT(table.out, HasSubstr("capsule on forearm_link, r 0.0716 m"));
+  EXPECT_THAT(table.out, HasSubstr("forearm_link/0 - table_top"));
+  EXPECT_THAT(table.out, HasSubstr("-0.0966"));
   const CliRun json =
       Manipopt("inspect --robot " + Ur10() + q + " --collision --obstacles " + scene + " --json");
   ASSERT_EQ(json.exit_code, 0) << json.err;
-  EXPECT_THAT(json.out, HasSubstr("\"collision_bodies\":[{\"name\":\"shoulder_link\""));
+  EXPECT_THAT(json.out, HasSubstr("\"collision_bodies\":[{\"name\":\"base_link_inertia/0\""));
   EXPECT_THAT(
       json.out,
-      HasSubstr("{\"body\":\"forearm_link\",\"obstacle\":\"table_top\",\"distance\":-0.08499999"));
+      HasSubstr("{\"body\":\"forearm_link/0\",\"obstacle\":\"table_top\",\"distance\":-0.0965999"));
   // Bodies alone, without a scene.
   const CliRun bodies = Manipopt("inspect --robot " + Ur10() + q + " --collision");
   ASSERT_EQ(bodies.exit_code, 0) << bodies.err;

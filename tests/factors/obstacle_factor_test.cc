@@ -30,10 +30,11 @@ class ObstacleFactorTest : public ::testing::Test {
     KinematicsData data(*robot_);
     ComputeForwardKinematics(*robot_, q, &data);
     for (const RobotBody& body : scene->bodies) {
-      if (body.name != "forearm_link") continue;
+      if (body.name != "forearm_link/0") continue;  // the forearm tube's capsule
       const Eigen::Isometry3d pose = BodyPose(*robot_, data, body);
-      // Off the capsule's middle, along its local x: clearance = offset − 0.06 − 0.1.
-      const Eigen::Vector3d centre = pose * Eigen::Vector3d(0.06 + 0.1 + gap, 0.0, 0.05);
+      // Off the capsule's middle, along its local x: clearance = offset − radius − 0.1.
+      const double radius = body.geometry.shape.radius;
+      const Eigen::Vector3d centre = pose * Eigen::Vector3d(radius + 0.1 + gap, 0.0, 0.05);
       Eigen::Isometry3d at = Eigen::Isometry3d::Identity();
       at.translation() = centre;
       std::vector<Eigen::Vector3d> points;
@@ -104,7 +105,7 @@ TEST_F(ObstacleFactorTest, HingeIsZeroWhenClearAndLinearInside) {
     const std::vector<double> r = Evaluate(factor, {State(q, Eigen::VectorXd::Zero(6))});
     const std::vector<double> hinges = BodyHinges(*scene, q, hinge_);
     const double expected = gap < hinge_.epsilon ? (hinge_.epsilon - gap) / hinge_.sigma : 0.0;
-    EXPECT_NEAR(hinges[BodyIndex(*scene, "forearm_link")], expected, 1e-7) << "gap " << gap;
+    EXPECT_NEAR(hinges[BodyIndex(*scene, "forearm_link/0")], expected, 1e-7) << "gap " << gap;
     ExpectRowsHoldTheHinges(r, hinges);
   }
 }
@@ -153,7 +154,7 @@ TEST_F(ObstacleFactorTest, JacobianAgainstMeshAndPointCloudObstaclesOnBothSidesO
       ExpectJacobiansMatchNumeric(factor, {State(q, Eigen::VectorXd::Zero(6))}, 1e-6);
       // The hinge acts on the near side of ε and in penetration, and rests far from it.
       const std::vector<double> hinges = BodyHinges(*scene, q, hinge_);
-      const double forearm = hinges[BodyIndex(*scene, "forearm_link")];
+      const double forearm = hinges[BodyIndex(*scene, "forearm_link/0")];
       if (gap >= 0.12) {
         EXPECT_EQ(forearm, 0.0);
       } else if (gap <= 0.02) {

@@ -163,7 +163,8 @@ TEST(CollisionPlannerTest, DenseCheckReportsSelfCollision) {
   const ClearanceCheck check = CheckClearance(line, *loaded.robot, scene, {0.0, 5.0, 10.0}, 0.005);
   EXPECT_LT(check.min_clearance, 0.0);
   EXPECT_EQ(check.body, "shoulder_link");
-  EXPECT_EQ(check.obstacle, "forearm_link (self)");
+  EXPECT_EQ(check.obstacle.rfind("forearm_link/", 0), 0u) << check.obstacle;
+  EXPECT_EQ(check.obstacle.substr(check.obstacle.size() - 7), " (self)") << check.obstacle;
   EXPECT_GT(check.time, 5.0);
   EXPECT_TRUE(check.complete);
 }

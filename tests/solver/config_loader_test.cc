@@ -164,7 +164,8 @@ TEST(ConfigLoaderTest, ObstaclesCollisionAndPlannerKeysParse) {
   EXPECT_TRUE(p.spec.CollisionActive());
   // The config's bodies replace the URDF's.
   EXPECT_EQ(MakeCollisionScene(p.spec, *p.robot).bodies.size(), 1u);
-  EXPECT_EQ(MakeCollisionScene(Load(Minimal()).spec, *p.robot).bodies.size(), 6u);
+  // The bundled UR10's: 9 on the moving links (its base's are not checked).
+  EXPECT_EQ(MakeCollisionScene(Load(Minimal()).spec, *p.robot).bodies.size(), 9u);
 }
 
 TEST(ConfigLoaderTest, ObstacleAndCollisionErrorsNameTheKey) {
@@ -214,7 +215,8 @@ TEST(ConfigLoaderTest, SelfCollisionPairsParseAndAreChecked) {
   EXPECT_EQ(p.spec.collision.self_pairs[1].second, "wrist_3_link");
   EXPECT_TRUE(p.spec.CollisionActive());  // self pairs alone turn collision on
   const CollisionScene scene = MakeCollisionScene(p.spec, *p.robot);
-  ASSERT_EQ(scene.self_pairs.size(), 2u);
+  // Every body of one link against every body of the other: 1 × 2 + 3 × 1.
+  ASSERT_EQ(scene.self_pairs.size(), 5u);
   EXPECT_EQ(scene.bodies[scene.self_pairs[0].first].name, "shoulder_link");
   ExpectError(Minimal("collision:\n  self_pairs: [[forearm_link, wrist_1_link]]\n"),
               {"test.yaml:8", "collision.self_pairs.0", "adjacent"});
