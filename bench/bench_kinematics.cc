@@ -94,6 +94,24 @@ void PositionIk(benchmark::State& state, const std::string& stem) {
 void BM_ur10_PositionIk20(benchmark::State& s) { PositionIk(s, "ur10"); }
 void BM_panda_PositionIk20(benchmark::State& s) { PositionIk(s, "panda"); }
 
+// FK and the clearances at the factors' range ε = 0.05 m, per configuration, with or without
+// the obstacle tree.
+void TimeClearances(benchmark::State& state, const RobotModel& model,
+                    const std::vector<RobotBody>& bodies, const std::vector<Obstacle>& obstacles,
+                    bool indexed) {
+  const ObstacleTree tree(obstacles);
+  const std::vector<Eigen::VectorXd> configurations = Configurations(model);
+  KinematicsData data(model);
+  std::vector<BodyClearance> clearances;
+  size_t i = 0;
+  for (auto _ : state) {
+    ComputeForwardKinematics(model, configurations[i++ % configurations.size()], &data);
+    ComputeClearances(model, data, bodies, obstacles, 0.05, &clearances, indexed ? &tree : nullptr);
+    benchmark::DoNotOptimize(clearances.data());
+    benchmark::ClobberMemory();
+  }
+}
+
 // The UR10's bodies against a table (the Fig. 4 scene's top) and `state.range(0)` − 1 spheres of
 // 5–15 cm scattered 1.5–4 m from the base, at the factors' range ε = 0.05 m.
 void Clearances(benchmark::State& state, bool indexed) {
@@ -110,17 +128,7 @@ void Clearances(benchmark::State& state, bool indexed) {
     pose.translation() = Eigen::Vector3d(r * std::cos(angle), r * std::sin(angle), 2.0 * unit(rng));
     obstacles.emplace_back("s", Shape::Sphere(0.05 + 0.1 * unit(rng)), pose);
   }
-  const ObstacleTree tree(obstacles);
-  const std::vector<Eigen::VectorXd> configurations = Configurations(model);
-  KinematicsData data(model);
-  std::vector<BodyClearance> clearances;
-  size_t i = 0;
-  for (auto _ : state) {
-    ComputeForwardKinematics(model, configurations[i++ % configurations.size()], &data);
-    ComputeClearances(model, data, bodies, obstacles, 0.05, &clearances, indexed ? &tree : nullptr);
-    benchmark::DoNotOptimize(clearances.data());
-    benchmark::ClobberMemory();
-  }
+  TimeClearances(state, model, bodies, obstacles, indexed);
 }
 void BM_ur10_Clearances_Scan(benchmark::State& s) { Clearances(s, false); }
 // (Below 100 obstacles ComputeClearances scans even when handed the tree.)
@@ -170,17 +178,7 @@ void BM_ur10_Clearances_Cloud(benchmark::State& state) {
        VoxelObstacleParts(TableCloud(static_cast<int>(state.range(0))), 0.02)) {
     obstacles.emplace_back("cloud", part.shape, part.offset);
   }
-  const ObstacleTree tree(obstacles);
-  const std::vector<Eigen::VectorXd> configurations = Configurations(model);
-  KinematicsData data(model);
-  std::vector<BodyClearance> clearances;
-  size_t i = 0;
-  for (auto _ : state) {
-    ComputeForwardKinematics(model, configurations[i++ % configurations.size()], &data);
-    ComputeClearances(model, data, bodies, obstacles, 0.05, &clearances, &tree);
-    benchmark::DoNotOptimize(clearances.data());
-    benchmark::ClobberMemory();
-  }
+  TimeClearances(state, model, bodies, obstacles, /*indexed=*/true);
   state.counters["boxes"] = static_cast<double>(obstacles.size());
 }
 
