@@ -398,15 +398,25 @@ ConvexPolytope ConvexHull(const std::vector<Eigen::Vector3d>& points) {
   distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
   if (distinct.size() < 4) throw Error("a convex hull needs at least 4 distinct points");
   ConvexPolytope hull;
+  bool joggled = false;
   if (!RunQhull(distinct, false, &hull)) {
     hull = ConvexPolytope();
+    joggled = true;
     if (!RunQhull(distinct, true, &hull)) throw Error("the points' convex hull failed (Qhull)");
   }
-  // Planes through the hull's own (unjoggled) vertices, normals kept from Qhull.
+  // Planes through the faces' own vertices; after joggling (a flat set), planes that bound every
+  // unjoggled vertex, normals kept from Qhull.
   for (size_t k = 0; k < hull.triangles.size(); ++k) {
     double offset = -std::numeric_limits<double>::infinity();
-    for (const Eigen::Vector3d& v : hull.vertices)
-      offset = std::max(offset, hull.normals[k].dot(v));
+    if (joggled) {
+      for (const Eigen::Vector3d& v : hull.vertices) {
+        offset = std::max(offset, hull.normals[k].dot(v));
+      }
+    } else {
+      for (int v : hull.triangles[k]) {
+        offset = std::max(offset, hull.normals[k].dot(hull.vertices[v]));
+      }
+    }
     hull.offsets[k] = offset;
   }
   TriangleMesh as_mesh{hull.vertices, hull.triangles};
