@@ -30,6 +30,14 @@ ClearanceCheck CheckClearance(const Trajectory& trajectory, const RobotModel& ro
                               double max_step, double max_samples) {
   ClearanceCheck check;
   const ObstacleTree* tree = CurrentTree(scene);
+  // With meshes, the links that have them are measured by them; the other links by bodies.
+  std::vector<RobotBody> unmeshed;
+  for (const RobotBody& body : scene.bodies) {
+    bool meshed = false;
+    for (const RobotMesh& mesh : scene.meshes) meshed = meshed || mesh.link == body.link;
+    if (!meshed) unmeshed.push_back(body);
+  }
+  const std::vector<RobotBody>& measured = scene.meshes.empty() ? scene.bodies : unmeshed;
   KinematicsData data(robot);
   std::vector<PairClearance> pairs;
   std::vector<Eigen::Vector3d> previous_points, points;
@@ -39,9 +47,13 @@ ClearanceCheck CheckClearance(const Trajectory& trajectory, const RobotModel& ro
   auto at = [&](double t) {
     trajectory.Evaluate(t, &q, &v, &a);
     ComputeForwardKinematics(robot, q, &data);
-    int body = -1, obstacle = -1;
+    int body = -1, obstacle = -1, mesh = -1, mesh_obstacle = -1;
     const double nearest =
-        LeastClearance(robot, data, scene.bodies, scene.obstacles, &body, &obstacle, tree);
+        LeastClearance(robot, data, measured, scene.obstacles, &body, &obstacle, tree);
+    const double nearest_mesh =
+        scene.meshes.empty()
+            ? kAll
+            : LeastMeshClearance(robot, data, scene.meshes, scene.obstacles, &mesh, &mesh_obstacle);
     ++check.samples;
     double least = kAll;
     auto update = [&](double distance, const std::string& body, const std::string& other) {
@@ -53,7 +65,11 @@ ClearanceCheck CheckClearance(const Trajectory& trajectory, const RobotModel& ro
         check.obstacle = other;
       }
     };
-    if (body >= 0) update(nearest, scene.bodies[body].name, scene.obstacles[obstacle].name);
+    if (body >= 0) update(nearest, measured[body].name, scene.obstacles[obstacle].name);
+    if (mesh >= 0) {
+      update(nearest_mesh, scene.meshes[mesh].name + " (mesh)",
+             scene.obstacles[mesh_obstacle].name);
+    }
     ComputePairClearances(robot, data, scene.bodies, scene.self_pairs, kAll, &pairs);
     for (size_t k = 0; k < pairs.size(); ++k) {
       update(pairs[k].distance, scene.bodies[scene.self_pairs[k].first].name,

@@ -2,7 +2,13 @@
 #include <manipopt/kinematics/collision_model.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <memory>
+
+#include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/math/bv/OBBRSS.h>
+#include <fcl/narrowphase/distance.h>
 
 namespace manipopt {
 
@@ -16,6 +22,84 @@ Obstacle::Obstacle(std::string obstacle_name, const Shape& shape, const Eigen::I
       pose_inverse(at.inverse()),
       geometry(shape),
       bounding_radius(shape.BoundingRadius()) {}
+
+RobotMesh::RobotMesh(std::string mesh_name, int mesh_link, std::shared_ptr<const TriangleMesh> m)
+    : name(std::move(mesh_name)), link(mesh_link), mesh(std::move(m)) {
+  auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+  std::vector<fcl::Triangle> triangles;
+  for (const std::array<int, 3>& t : mesh->triangles) triangles.emplace_back(t[0], t[1], t[2]);
+  model->beginModel();
+  model->addSubModel(mesh->vertices, triangles);
+  model->endModel();
+  bvh = model;
+  Eigen::AlignedBox3d box;
+  for (const Eigen::Vector3d& v : mesh->vertices) box.extend(v);
+  centre = box.center();
+  radius = 0.0;
+  for (const Eigen::Vector3d& v : mesh->vertices) radius = std::max(radius, (v - centre).norm());
+}
+
+std::vector<RobotMesh> MeshesFromUrdf(const RobotModel& model,
+                                      const std::vector<std::string>& ignore_links) {
+  std::vector<RobotMesh> meshes;
+  for (size_t l = 0; l < model.links().size(); ++l) {
+    const Link& link = model.links()[l];
+    const std::vector<LinkMesh>& link_meshes = model.geometry().links[l].meshes;
+    if (link_meshes.empty() || link.joint < 0 ||
+        std::find(ignore_links.begin(), ignore_links.end(), link.name) != ignore_links.end()) {
+      continue;
+    }
+    // One hierarchy per link over all its meshes.
+    auto all = std::make_shared<TriangleMesh>();
+    for (const LinkMesh& m : link_meshes) {
+      const int offset = static_cast<int>(all->vertices.size());
+      all->vertices.insert(all->vertices.end(), m.mesh->vertices.begin(), m.mesh->vertices.end());
+      for (std::array<int, 3> t : m.mesh->triangles) {
+        for (int& v : t) v += offset;
+        all->triangles.push_back(t);
+      }
+    }
+    meshes.emplace_back(link.name, static_cast<int>(l), all);
+  }
+  return meshes;
+}
+
+double LeastMeshClearance(const RobotModel& model, const KinematicsData& data,
+                          const std::vector<RobotMesh>& meshes,
+                          const std::vector<Obstacle>& obstacles, int* mesh, int* obstacle) {
+  double least = std::numeric_limits<double>::infinity();
+  *mesh = *obstacle = -1;
+  fcl::DistanceRequestd request;
+  request.gjk_solver_type = fcl::GST_LIBCCD;
+  for (size_t m = 0; m < meshes.size(); ++m) {
+    const Eigen::Isometry3d pose = LinkPose(model, data, meshes[m].link);
+    const Eigen::Vector3d centre = pose * meshes[m].centre;
+    for (size_t o = 0; o < obstacles.size(); ++o) {
+      const Obstacle& ob = obstacles[o];
+      if ((centre - ob.pose.translation()).norm() - meshes[m].radius - ob.bounding_radius > least) {
+        continue;
+      }
+      fcl::DistanceResultd result;
+      fcl::distance(meshes[m].bvh.get(), pose, ob.geometry.fcl.get(), ob.pose, request, result);
+      double d = result.min_distance;
+      if (!(d > 1e-9)) {
+        // In contact: the depth of the deepest vertex inside (FCL gives no depth for meshes).
+        d = 0.0;
+        Eigen::Vector3d unused;
+        for (const Eigen::Vector3d& v : meshes[m].mesh->vertices) {
+          d = std::min(
+              d, PointSignedDistance(ob.geometry.shape, ob.pose_inverse * (pose * v), &unused));
+        }
+      }
+      if (d < least) {
+        least = d;
+        *mesh = static_cast<int>(m);
+        *obstacle = static_cast<int>(o);
+      }
+    }
+  }
+  return least;
+}
 
 std::vector<RobotBody> BodiesFromUrdf(const RobotModel& model,
                                       const std::vector<std::string>& ignore_links,

@@ -3,11 +3,13 @@
 #pragma once
 
 #include <limits>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include <manipopt/kinematics/kinematics.h>
+#include <manipopt/kinematics/mesh.h>
 #include <manipopt/kinematics/obstacle_tree.h>
 #include <manipopt/kinematics/robot_model.h>
 #include <manipopt/kinematics/signed_distance.h>
@@ -33,10 +35,25 @@ struct Obstacle {
   double bounding_radius;  ///< of the shape about its origin
 };
 
+/// \brief A link's collision meshes as one FCL bounding-volume hierarchy (OBBRSS), for the dense
+/// check against the robot's real geometry (collision.check_geometry: meshes).
+struct RobotMesh {
+  RobotMesh(std::string name, int link, std::shared_ptr<const TriangleMesh> mesh);
+  std::string name;                          ///< the link's
+  int link;                                  ///< index into RobotModel::links()
+  std::shared_ptr<const TriangleMesh> mesh;  ///< in the link frame
+  std::shared_ptr<const fcl::CollisionGeometry<double>> bvh;
+  Eigen::Vector3d centre;  ///< of a sphere (link frame) around the mesh
+  double radius;
+};
+
 /// \brief The robot's bodies, the obstacles and the self-collision pairs of a problem: what the
 /// obstacle factors, the dense check and the sampling planner query.
 struct CollisionScene {
   std::vector<RobotBody> bodies;
+  /// When not empty, the dense check measures these links' clearance to the obstacles with
+  /// their meshes instead of their bodies (the factors always use the bodies).
+  std::vector<RobotMesh> meshes;
   std::vector<Obstacle> obstacles;
   std::vector<std::pair<int, int>> self_pairs;  ///< body index pairs checked for self-collision
   /// The broadphase over `obstacles` (MakeCollisionScene builds it; after changing `obstacles`
@@ -63,6 +80,19 @@ double DistanceLowerBound(const RobotBody& body, const Eigen::Isometry3d& pose,
 std::vector<RobotBody> BodiesFromUrdf(const RobotModel& model,
                                       const std::vector<std::string>& ignore_links = {},
                                       bool fixed_to_base = false);
+
+/// Each moving link's collision meshes (those the URDF gives and RobotModel loaded), except
+/// the links in `ignore_links`.
+std::vector<RobotMesh> MeshesFromUrdf(const RobotModel& model,
+                                      const std::vector<std::string>& ignore_links = {});
+
+/// \brief The least clearance between the meshes at the configuration in `data` and the
+/// obstacles (+inf without), and which pair has it. Separated: FCL's exact mesh distance. In
+/// contact: minus the depth of the mesh vertex deepest inside the obstacle (0 when no vertex
+/// is inside, e.g. an edge through a thin obstacle): a collision either way.
+double LeastMeshClearance(const RobotModel& model, const KinematicsData& data,
+                          const std::vector<RobotMesh>& meshes,
+                          const std::vector<Obstacle>& obstacles, int* mesh, int* obstacle);
 
 /// \brief One body's clearance: the signed distance to its nearest obstacle.
 struct BodyClearance {

@@ -607,6 +607,14 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
     if (c["covariance"]) s.covariance = r.Number(c["covariance"], k + ".covariance");
     if (c["interpolated"]) s.interpolated = r.Bool(c["interpolated"], k + ".interpolated");
     if (c["check_step"]) s.check_step = r.Number(c["check_step"], k + ".check_step");
+    if (const YAML::Node g = c["check_geometry"]) {
+      const std::string geometry = r.String(g, k + ".check_geometry");
+      if (geometry == "meshes") {
+        s.check_geometry = CollisionSpec::CheckGeometry::kMeshes;
+      } else if (geometry != "bodies") {
+        r.Fail(g, k + ".check_geometry", "must be bodies or meshes");
+      }
+    }
     if (const YAML::Node fit = c["fit"]) {
       r.Keys(fit, k + ".fit", AllowedKeys("collision.fit"));
       if (fit["max_bodies"]) s.fit.max_bodies = r.Integer(fit["max_bodies"], k + ".fit.max_bodies");

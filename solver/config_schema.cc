@@ -161,6 +161,11 @@ const std::vector<ConfigKey>& ConfigSchema() {
        "`<collision>` elements give no body is an error naming the link and the URDF while "
        "collision is active, unless it is listed here or `collision.bodies` replaces the URDF's "
        "bodies"},
+      {"collision.check_geometry", "bodies",
+       "what the dense check after solving measures against the obstacles: `bodies` (the "
+       "factors' spheres and capsules, which contain the meshes they were fitted to) or "
+       "`meshes` (the URDF's collision meshes themselves, FCL's exact distance; links without "
+       "meshes by their bodies). report.json's `min_clearance.geometry` says which"},
       {"collision.fit", "",
        "spheres and capsules fitted to each link's `<collision>` meshes: every mesh vertex inside "
        "their union (docs/collision.md)",

@@ -273,6 +273,12 @@ void ProblemSpec::ValidateRanges(const RobotModel& robot) const {
                 " collision bodies; give fewer here");
   }
 
+  if (CollisionActive() && collision.check_geometry == CollisionSpec::CheckGeometry::kMeshes) {
+    Require(collision.bodies.empty(), "collision.check_geometry",
+            "meshes are the URDF's: with collision.bodies there are none to check");
+    Require(!MeshesFromUrdf(robot, collision.ignore_links).empty(), "collision.check_geometry",
+            "the URDF gives the chain's moving links no collision mesh to check");
+  }
   if (CollisionActive()) {
     const CollisionScene scene = MakeCollisionScene(*this, robot);
     Require(scene.bodies.size() + scene.self_pairs.size() <= size_t(kMaxResidualsPerPoint),
@@ -443,6 +449,10 @@ CollisionScene MakeCollisionScene(const ProblemSpec& spec, const RobotModel& rob
     }
   }
   scene.obstacle_tree = ObstacleTree(scene.obstacles);
+  if (spec.collision.check_geometry == CollisionSpec::CheckGeometry::kMeshes &&
+      spec.collision.bodies.empty()) {
+    scene.meshes = MeshesFromUrdf(robot, spec.collision.ignore_links);
+  }
   for (const auto& [first, second] : spec.collision.self_pairs) {
     const int a = robot.LinkIndex(first), b = robot.LinkIndex(second);
     for (size_t i = 0; i < scene.bodies.size(); ++i) {

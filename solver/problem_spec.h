@@ -203,6 +203,10 @@ struct CollisionSpec {
   double check_step = 0.005;
   /// How bodies are fitted to the URDF's collision meshes (docs/collision.md).
   FitOptions fit;
+  /// What the dense check measures against the obstacles: the bodies (as the factors do), or
+  /// the links' meshes themselves where the URDF gives them.
+  enum class CheckGeometry { kBodies, kMeshes };
+  CheckGeometry check_geometry = CheckGeometry::kBodies;
 };
 
 /// Hard requirements checked after solving (exit code 1 if one fails).

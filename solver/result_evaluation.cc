@@ -19,6 +19,10 @@ namespace {
 // primitives and the bodies fitted to its meshes (which contain every mesh vertex).
 std::string CheckedGeometry(const ProblemSpec& spec, const RobotModel& robot) {
   if (!spec.collision.bodies.empty()) return "the config's collision.bodies";
+  if (spec.collision.check_geometry == CollisionSpec::CheckGeometry::kMeshes) {
+    return "the URDF's collision meshes against obstacles (links without meshes: their bodies; "
+           "self-collision pairs: bodies); links fixed to the base are not checked";
+  }
   bool fitted = false, primitives = false, fixed = false;
   for (size_t l = 0; l < robot.links().size(); ++l) {
     for (const CollisionPrimitive& c : robot.geometry().links[l].collisions) {

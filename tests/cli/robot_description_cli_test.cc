@@ -161,6 +161,25 @@ TEST(RobotDescriptionCliTest, PlansAmongPrimitiveMeshAndPointCloudObstaclesAreCo
   }
 }
 
+TEST(RobotDescriptionCliTest, TheDenseCheckCanMeasureTheMeshesThemselves) {
+  const std::string scenario =
+      std::string(MANIPOPT_SOURCE_DIR) + "/configs/scenarios/example_arm_around_box.yaml";
+  const CliRun bodies = WithEnv("", "solve " + scenario + " --out " + TempPath("b") + " --json");
+  const CliRun meshes = WithEnv("", "solve " + scenario + " --out " + TempPath("m") +
+                                        " --json --set collision.check_geometry=meshes");
+  ASSERT_EQ(bodies.exit_code, 0) << bodies.err;
+  ASSERT_EQ(meshes.exit_code, 0) << meshes.err;
+  const YAML::Node by_bodies = YAML::Load(bodies.out)["min_clearance"];
+  const YAML::Node by_meshes = YAML::Load(meshes.out)["min_clearance"];
+  EXPECT_THAT(by_bodies["geometry"].as<std::string>(), HasSubstr("bodies fitted"));
+  EXPECT_THAT(by_meshes["geometry"].as<std::string>(), HasSubstr("collision meshes"));
+  // The same plan; its meshes lie inside the bodies, so they are at least as clear.
+  EXPECT_GE(by_meshes["optimized"].as<double>(), by_bodies["optimized"].as<double>() - 1e-9);
+  EXPECT_THAT(by_meshes["where"].as<std::string>(), HasSubstr("(mesh)"));
+  ExpectUsageError(WithEnv("", "validate " + scenario + " --set collision.check_geometry=hulls"),
+                   "collision.check_geometry");
+}
+
 TEST(RobotDescriptionCliTest, BadObstacleFilesAreOneLineErrorsNamingTheKey) {
   const std::string scenario =
       std::string(MANIPOPT_SOURCE_DIR) + "/configs/scenarios/example_arm_around_box.yaml";

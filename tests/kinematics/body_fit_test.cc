@@ -1,5 +1,6 @@
 // Bodies fitted to meshes: conservative on random meshes (every vertex and every surface
-// point inside their union), tight on shapes whose best cover is known, deterministic.
+// point inside their union), tight on shapes whose best cover is known, deterministic; and the
+// dense check's mesh clearance never below the fitted bodies'.
 #include <manipopt/kinematics/body_fit.h>
 
 #include <cmath>
@@ -8,6 +9,9 @@
 #include <gtest/gtest.h>
 
 #include <manipopt/core/random.h>
+#include <manipopt/kinematics/collision_model.h>
+#include <manipopt/kinematics/kinematics.h>
+#include <manipopt/kinematics/robot_model.h>
 
 namespace manipopt {
 namespace {
@@ -157,6 +161,67 @@ TEST(BodyFitTest, AnLShapeGetsABodyPerArmWithinTwiceItsVolume) {
   for (size_t k = 0; k < grown.bodies.size(); ++k) {
     EXPECT_NEAR(grown.bodies[k].shape.radius, several.bodies[k].shape.radius + 0.01, 1e-12);
   }
+}
+
+}  // namespace
+}  // namespace manipopt
+
+namespace manipopt {
+namespace {
+
+// The example arm (configs/robots/example_arm_description), its meshes found through
+// GeometryOptions' package paths.
+RobotModel ExampleArm() {
+  GeometryOptions options;
+  options.packages.package_paths = {std::string(MANIPOPT_SOURCE_DIR) + "/configs/robots"};
+  return RobotModel::FromUrdfFile(
+      std::string(MANIPOPT_SOURCE_DIR) +
+          "/configs/robots/example_arm_description/urdf/example_arm.urdf",
+      "", "", options);
+}
+
+TEST(MeshClearanceTest, TheMeshesAreNeverNearerThanTheBodiesFittedToThem) {
+  const RobotModel arm = ExampleArm();
+  const std::vector<RobotBody> bodies = BodiesFromUrdf(arm);
+  const std::vector<RobotMesh> meshes = MeshesFromUrdf(arm);
+  ASSERT_EQ(meshes.size(), 4u);  // the base plate does not move
+  std::mt19937 rng(4);
+  UniformReal u(-1.0, 1.0);
+  KinematicsData data(arm);
+  int clear = 0, touching = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    Eigen::VectorXd q(4);
+    for (int j = 0; j < 4; ++j) q[j] = 2.5 * u(rng);
+    ComputeForwardKinematics(arm, q, &data);
+    // The ball near a vertex of one of the links: clear of it, touching it or inside.
+    const RobotMesh& near = meshes[trial % meshes.size()];
+    const Vector3d vertex = near.mesh->vertices[(trial * 7) % near.mesh->vertices.size()];
+    Eigen::Isometry3d at = Eigen::Isometry3d::Identity();
+    at.translation() =
+        LinkPose(arm, data, near.link) * vertex + 0.12 * Vector3d(u(rng), u(rng), u(rng));
+    const std::vector<Obstacle> obstacles = {Obstacle("ball", Shape::Sphere(0.08), at)};
+    int body, mesh, obstacle;
+    const double by_bodies = LeastClearance(arm, data, bodies, obstacles, &body, &obstacle);
+    const double by_meshes = LeastMeshClearance(arm, data, meshes, obstacles, &mesh, &obstacle);
+    EXPECT_GE(by_meshes, by_bodies - 1e-6) << "trial " << trial;
+    // Exact where clear: a mesh's distance is its nearest vertex's or nearer.
+    if (by_meshes > 0) {
+      ++clear;
+      double vertex = INFINITY;
+      for (const RobotMesh& m : meshes) {
+        for (const Vector3d& v : m.mesh->vertices) {
+          vertex =
+              std::min(vertex, (LinkPose(arm, data, m.link) * v - at.translation()).norm() - 0.08);
+        }
+      }
+      EXPECT_LE(by_meshes, vertex + 1e-9);
+    } else {
+      ++touching;
+      EXPECT_LE(by_bodies, 0.0);
+    }
+  }
+  EXPECT_GT(clear, 5);
+  EXPECT_GT(touching, 5);
 }
 
 }  // namespace
