@@ -2,29 +2,38 @@
 <!-- KUKA LBR iiwa 14 R820, written for manipopt from the published DH parameters
      (d = 0.36, 0, 0.42, 0, 0.4, 0, 0.126): axes z, y, z, -y, z, y, z; tip iiwa_link_ee. -->
 <robot name="iiwa14">
-  <!-- Collision bodies: approximate housings as cylinders along each link's z (manipopt reads
-       them as the capsules around them), sized from the arm's segment lengths. -->
-  <link name="iiwa_link_0"/>
+  <!-- Collision bodies: spheres and cylinders (read as the capsules around them) fitted by
+       manipopt to the iiwa 14 collision meshes of IFL-CAMP/iiwa_stack's iiwa_description
+       (meshes/iiwa14/collision/link_0-7.stl); that description's link frames differ from these
+       by constant transforms (its kinematics equal ours), applied to the meshes before fitting.
+       Every mesh vertex is inside the bodies. docs/collision.md says how to refit. -->
+  <link name="iiwa_link_0">
+    <collision><origin xyz="-0.020596 -0.004001 0.060330" rpy="-2.466934 1.317252 -2.290567"/><geometry><cylinder radius="0.1344" length="0.0422"/></geometry></collision>
+  </link>
   <link name="iiwa_link_1">
-    <collision><origin xyz="0 0 0.2" rpy="0 0 0"/><geometry><cylinder radius="0.08" length="0.2"/></geometry></collision>
+    <collision><origin xyz="-0.000035 -0.001333 0.173700" rpy="0.000000 0.000000 0.000000"/><geometry><sphere radius="0.0885"/></geometry></collision>
+    <collision><origin xyz="-0.000000 -0.026254 0.303782" rpy="0.000000 0.000000 0.000000"/><geometry><cylinder radius="0.0896" length="0.1146"/></geometry></collision>
   </link>
   <link name="iiwa_link_2">
-    <collision><origin xyz="0 0 0.1" rpy="0 0 0"/><geometry><cylinder radius="0.08" length="0.12"/></geometry></collision>
+    <collision><origin xyz="-0.000606 0.018690 0.070441" rpy="0.285520 -0.002413 -0.000347"/><geometry><cylinder radius="0.0942" length="0.1503"/></geometry></collision>
   </link>
   <link name="iiwa_link_3">
-    <collision><origin xyz="0 0 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.07" length="0.2"/></geometry></collision>
+    <collision><origin xyz="-0.000000 0.005313 0.243834" rpy="-1.570796 0.000000 0.000000"/><geometry><cylinder radius="0.0799" length="0.0081"/></geometry></collision>
+    <collision><origin xyz="-0.000000 0.037295 0.379887" rpy="0.000000 0.000000 0.000000"/><geometry><cylinder radius="0.0774" length="0.0824"/></geometry></collision>
   </link>
   <link name="iiwa_link_4">
-    <collision><origin xyz="0 0 0.1" rpy="0 0 0"/><geometry><cylinder radius="0.07" length="0.12"/></geometry></collision>
+    <collision><origin xyz="0.000000 -0.036887 0.031234" rpy="0.000000 0.000000 0.000000"/><geometry><cylinder radius="0.0777" length="0.0646"/></geometry></collision>
+    <collision><origin xyz="0.000000 -0.010986 0.155344" rpy="-1.570796 0.000000 0.000000"/><geometry><cylinder radius="0.0748" length="0.0207"/></geometry></collision>
   </link>
   <link name="iiwa_link_5">
-    <collision><origin xyz="0 0 0.24" rpy="0 0 0"/><geometry><cylinder radius="0.065" length="0.18"/></geometry></collision>
+    <collision><origin xyz="-0.000079 -0.024928 0.223136" rpy="-1.969206 0.002609 -0.003929"/><geometry><cylinder radius="0.0739" length="0.0539"/></geometry></collision>
+    <collision><origin xyz="0.000003 -0.064548 0.360315" rpy="0.000000 0.000000 0.000000"/><geometry><cylinder radius="0.0517" length="0.0798"/></geometry></collision>
   </link>
   <link name="iiwa_link_6">
-    <collision><origin xyz="0 0 0.03" rpy="0 0 0"/><geometry><cylinder radius="0.07" length="0.06"/></geometry></collision>
+    <collision><origin xyz="-0.000036 -0.005383 0.000459" rpy="0.000000 0.000000 0.000000"/><geometry><cylinder radius="0.0756" length="0.0630"/></geometry></collision>
   </link>
   <link name="iiwa_link_7">
-    <collision><origin xyz="0 0 0.07" rpy="0 0 0"/><geometry><cylinder radius="0.05" length="0.05"/></geometry></collision>
+    <collision><origin xyz="-0.000000 -0.000000 0.087492" rpy="0.000000 0.000000 0.000000"/><geometry><sphere radius="0.0524"/></geometry></collision>
   </link>
   <link name="iiwa_link_ee"/>
   <joint name="iiwa_joint_1" type="revolute">
