@@ -123,6 +123,21 @@ bool IsPhysical(const Eigen::Isometry3d& t) {
   return IsFinite(t) && t.translation().cwiseAbs().maxCoeff() <= kMaxLength;
 }
 
+// urdfdom links hold their children by shared_ptr, so a URDF whose joints form a cycle (which
+// urdfdom accepts and CollectLeaves refuses) would never be freed: on leaving, every link lets
+// go of its children (found by the URDF fuzzer).
+struct TreeReleaser {
+  urdf::ModelInterfaceSharedPtr model;
+  ~TreeReleaser() {
+    if (!model) return;
+    for (auto& [name, link] : model->links_) {
+      if (!link) continue;
+      link->child_links.clear();
+      link->child_joints.clear();
+    }
+  }
+};
+
 struct Leaf {
   urdf::LinkConstSharedPtr link;
   urdf::LinkConstSharedPtr anchor;  // nearest ancestor reached by a moving joint (or the base)
@@ -279,6 +294,7 @@ RobotModel RobotModel::FromUrdfString(const std::string& xml, const std::string&
   }
   std::string parse_error;
   const urdf::ModelInterfaceSharedPtr urdf = ParseUrdf(xml, &parse_error);
+  const TreeReleaser release_tree{urdf};
   if (!urdf || !urdf->getRoot()) {
     throw Error("invalid URDF" + (parse_error.empty() ? std::string() : ": " + parse_error),
                 source);
