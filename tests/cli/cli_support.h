@@ -12,6 +12,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "test_support.h"
+
 namespace manipopt {
 
 struct CliRun {
@@ -27,11 +29,7 @@ inline std::string ReadAll(const std::string& path) {
   return buffer.str();
 }
 
-// Unique per test, since ctest runs the tests of this file in parallel.
-inline std::string TempPath(const std::string& name) {
-  return ::testing::TempDir() + "/manipopt_cli_" +
-         ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" + name;
-}
+inline std::string TempPath(const std::string& name) { return test::ScratchPath(name); }
 
 inline CliRun RunBinary(const std::string& binary, const std::string& arguments) {
   const std::string out = TempPath("stdout"), err = TempPath("stderr");

@@ -14,13 +14,15 @@
 #include <manipopt/core/error.h>
 #include <manipopt/core/random.h>
 
+#include "test_support.h"
+
 namespace manipopt {
 namespace {
 
 using Eigen::Vector3d;
 using ::testing::HasSubstr;
 
-std::string Temp(const std::string& name) { return ::testing::TempDir() + "/mesh_test_" + name; }
+std::string Temp(const std::string& name) { return test::ScratchPath(name); }
 
 // The 12 triangles of an axis-aligned box [lo, hi], facing outwards.
 std::vector<std::array<Vector3d, 3>> BoxTriangles(const Vector3d& lo, const Vector3d& hi) {

@@ -12,6 +12,8 @@
 
 #include <manipopt/core/error.h>
 
+#include "test_support.h"
+
 namespace manipopt {
 namespace {
 
@@ -71,7 +73,7 @@ TEST(PointCloudTest, EveryFormatGivesTheSamePoints) {
       {"binary.pcd", BinaryPcd()},
   };
   for (const auto& [name, contents] : files) {
-    const std::string path = ::testing::TempDir() + "/" + name;
+    const std::string path = test::ScratchPath(name);
     std::ofstream(path, std::ios::binary) << contents;
     const std::vector<Vector3d> points = ReadPointCloud(path);
     ASSERT_EQ(points.size(), kPoints.size()) << name;
@@ -111,7 +113,7 @@ TEST(PointCloudTest, BadFilesAreOneLineErrors) {
       {"cloud.las", "1 2 3\n", "unknown point-cloud format"},
   };
   for (const auto& [name, contents, part] : cases) {
-    const std::string path = ::testing::TempDir() + "/" + name;
+    const std::string path = test::ScratchPath(name);
     std::ofstream(path, std::ios::binary) << contents;
     try {
       ReadPointCloud(path);
@@ -122,7 +124,7 @@ TEST(PointCloudTest, BadFilesAreOneLineErrors) {
       EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << e.what();
     }
   }
-  EXPECT_THROW(ReadPointCloud(::testing::TempDir() + "/missing.xyz"), Error);
+  EXPECT_THROW(ReadPointCloud(test::ScratchPath("missing.xyz")), Error);
   EXPECT_THROW(ReadPointCloud(::testing::TempDir()), Error);
 }
 

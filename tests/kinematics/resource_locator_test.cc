@@ -9,6 +9,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "test_support.h"
+
 namespace manipopt {
 namespace {
 
@@ -33,7 +35,7 @@ class ScopedEnv {
 class ResourceLocatorTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    root_ = fs::path(::testing::TempDir()) / "resource_locator_test";
+    root_ = test::ScratchPath("tree");
     fs::remove_all(root_);
     // A workspace with the package two levels down (with package.xml), an install prefix, and
     // a bare package folder without package.xml.
@@ -43,6 +45,7 @@ class ResourceLocatorTest : public ::testing::Test {
     Touch(root_ / "bare/plain_arm/meshes/link.stl");
     Touch(root_ / "urdf_dir/meshes/relative.stl");
   }
+  void TearDown() override { fs::remove_all(root_); }
   static void Touch(const fs::path& path) {
     fs::create_directories(path.parent_path());
     std::ofstream(path) << "x";

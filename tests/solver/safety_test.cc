@@ -47,7 +47,7 @@ Report Solve(const std::string& scenario, const std::vector<std::string>& overri
 }
 
 std::string WriteTemp(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + "/manipopt_safety_" + name;
+  const std::string path = test::ScratchPath(name);
   std::ofstream(path) << text;
   return path;
 }
@@ -385,7 +385,7 @@ TEST(SafetyTest, ManyObstaclesValidateAndDuplicatesAreStillFound) {
 TEST(SafetyTest, ConcurrentWritersNeverLeaveAHalfWrittenFile) {
   const LoadedProblem loaded = LoadProblem(Scenario("fig3_goal_config"), {"output.dt=0.002"});
   const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
-  const std::string out = ::testing::TempDir() + "/manipopt_safety_concurrent";
+  const std::string out = test::ScratchPath("out");
   WriteOutputs(result, *loaded.robot, "t", out);
   const std::string whole = [&] {
     std::ifstream in(out + "/report.json");
