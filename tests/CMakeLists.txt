@@ -2,6 +2,12 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Each build tree gets its own scratch folder (gtest's TempDir() reads TEST_TMPDIR), so that two
+# builds' suites running at once on one machine do not share files.
+set(MANIPOPT_TEST_TMPDIR ${CMAKE_CURRENT_BINARY_DIR}/scratch)
+file(MAKE_DIRECTORY ${MANIPOPT_TEST_TMPDIR})
+set(MANIPOPT_TEST_ENV PROPERTIES ENVIRONMENT TEST_TMPDIR=${MANIPOPT_TEST_TMPDIR})
+
 function(manipopt_test name)
   add_executable(${name} ${ARGN})
   # Tests reach below the API (factors, the builder), so they link the backends too.
@@ -9,7 +15,7 @@ function(manipopt_test name)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE MANIPOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_compile_options(${name} PRIVATE ${MANIPOPT_WARNINGS})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 ${MANIPOPT_TEST_ENV})
 endfunction()
 
 manipopt_test(kinematics_test
@@ -80,7 +86,7 @@ target_compile_definitions(no_allocation_test PRIVATE EIGEN_RUNTIME_NO_MALLOC
 target_include_directories(no_allocation_test PRIVATE ${MANIPOPT_INCLUDE_ROOT} ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(no_allocation_test PRIVATE Eigen3::Eigen Ceres::ceres urdfdom::urdfdom_model fcl
   assimp::assimp Qhull::qhull_r GTest::gtest_main)
-gtest_discover_tests(no_allocation_test DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(no_allocation_test DISCOVERY_TIMEOUT 60 ${MANIPOPT_TEST_ENV})
 
 # The CLI, run as a user would: exit codes, stderr and output formats.
 manipopt_test(cli_test cli/inspect_cli_test.cc cli/solve_cli_test.cc cli/safety_cli_test.cc

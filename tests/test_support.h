@@ -1,8 +1,6 @@
 // Shared helpers for the test suite: bundled robot paths and seeded random configurations.
 #pragma once
 
-#include <unistd.h>
-
 #include <cctype>
 #include <memory>
 #include <random>
@@ -17,15 +15,15 @@
 
 namespace manipopt::test {
 
-/// A path in the test temp folder that no other test or process uses: ctest runs the tests of one
-/// executable in parallel, and two builds' suites may run at once on one machine.
+/// A path in the test temp folder that no other test uses: ctest runs the tests of one executable
+/// in parallel. (The folder is per build tree: tests/CMakeLists.txt sets TEST_TMPDIR.)
 inline std::string ScratchPath(const std::string& name) {
   const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
   std::string test = std::string(info->test_suite_name()) + "." + info->name();
   for (char& c : test) {
     if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.') c = '_';
   }
-  return ::testing::TempDir() + "/manipopt_" + test + "_" + std::to_string(getpid()) + "_" + name;
+  return ::testing::TempDir() + "/manipopt_" + test + "_" + name;
 }
 
 inline std::string RobotPath(const std::string& stem) {
