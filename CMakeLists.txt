@@ -15,6 +15,9 @@ option(MANIPOPT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 option(MANIPOPT_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 option(BUILD_SHARED_LIBS "Build libmanipopt as a shared library (OFF: static)" ON)
 option(MANIPOPT_WERROR "Treat compiler warnings as errors (CI)" OFF)
+# On when Python 3, NumPy and pybind11 are found (python/CMakeLists.txt); never under the
+# sanitizers or libFuzzer, whose runtime an uninstrumented interpreter cannot load.
+option(MANIPOPT_BUILD_PYTHON "Build the Python package (python/)" ON)
 
 # Every executable lands in <build>/bin/.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
@@ -182,4 +185,7 @@ if(MANIPOPT_BUILD_TESTS)
 endif()
 if(MANIPOPT_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(MANIPOPT_BUILD_PYTHON AND NOT MANIPOPT_SANITIZE AND NOT MANIPOPT_BUILD_FUZZERS)
+  add_subdirectory(python)
 endif()

@@ -1,0 +1,32 @@
+// Pieces of the extension module manipopt._manipopt, one Bind* per file.
+#pragma once
+
+#include <memory>
+
+#include <Eigen/Core>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include <manipopt/kinematics/robot_model.h>
+
+namespace manipopt::python {
+
+namespace py = pybind11;
+
+/// A robot shared by the Python objects (problems, results) that use it.
+struct RobotHandle {
+  std::shared_ptr<const RobotModel> model;
+};
+
+/// A copy of v as a (size,) float64 array.
+inline py::array_t<double> ToArray(const Eigen::VectorXd& v) {
+  py::array_t<double> out(v.size());
+  Eigen::Map<Eigen::VectorXd>(out.mutable_data(), v.size()) = v;
+  return out;
+}
+
+void BindRobot(py::module_& m);
+void BindPlanning(py::module_& m);
+void BindBench(py::module_& m);
+
+}  // namespace manipopt::python
