@@ -1,5 +1,7 @@
 #include "arrays.h"
 
+#include "bindings.h"
+
 #include <cmath>
 #include <vector>
 
@@ -82,6 +84,17 @@ ConfigurationArray CheckVector(const py::handle& value, int size, const std::str
   out.count = 1;
   out.columns = size;
   return out;
+}
+
+std::string PathArgument(const py::handle& value, const std::string& name) {
+  if (py::isinstance<py::str>(value)) return value.cast<std::string>();
+  if (py::hasattr(value, "__fspath__")) {
+    const py::object path = value.attr("__fspath__")();
+    if (py::isinstance<py::str>(path)) return path.cast<std::string>();
+  }
+  throw Error("expected a path (str or os.PathLike), got " +
+                  std::string(py::str(py::type::handle_of(value).attr("__name__"))),
+              "", name);
 }
 
 py::array_t<double> NewArray(std::initializer_list<py::ssize_t> shape) {

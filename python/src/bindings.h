@@ -25,6 +25,9 @@ inline py::array_t<double> ToArray(const Eigen::VectorXd& v) {
   return out;
 }
 
+/// A str or os.PathLike argument as a path string; manipopt::Error (key `name`) otherwise.
+std::string PathArgument(const py::handle& value, const std::string& name);
+
 void BindRobot(py::module_& m);
 void BindPlanning(py::module_& m);
 void BindBench(py::module_& m);

@@ -270,7 +270,8 @@ dense samples, and write() for the CLI's output files.)doc")
                              [](const ResultHandle& r) { return r.robot->joint_names(); })
       .def(
           "write",
-          [](const ResultHandle& r, const std::string& out_dir, const py::object& title) {
+          [](const ResultHandle& r, const py::object& out_dir_in, const py::object& title) {
+            const std::string out_dir = PathArgument(out_dir_in, "out_dir");
             const std::string text = title.is_none() ? r.title : title.cast<std::string>();
             py::gil_scoped_release release;
             WriteOutputs(r.result, *r.robot, text, out_dir);

@@ -185,13 +185,13 @@ shape; a batch runs in C++ without per-configuration Python overhead.
 )doc")
       .def_static(
           "from_urdf",
-          [](const std::string& path, const py::object& base, const py::object& tip,
+          [](const py::object& path, const py::object& base, const py::object& tip,
              const std::vector<std::string>& package_paths) {
             GeometryOptions geometry;
             geometry.packages.package_paths = package_paths;
-            return RobotHandle{std::make_shared<const RobotModel>(
-                RobotModel::FromUrdfFile(path, base.is_none() ? "" : base.cast<std::string>(),
-                                         tip.is_none() ? "" : tip.cast<std::string>(), geometry))};
+            return RobotHandle{std::make_shared<const RobotModel>(RobotModel::FromUrdfFile(
+                PathArgument(path, "path"), base.is_none() ? "" : base.cast<std::string>(),
+                tip.is_none() ? "" : tip.cast<std::string>(), geometry))};
           },
           py::arg("path"), py::arg("base") = py::none(), py::arg("tip") = py::none(),
           py::arg("package_paths") = std::vector<std::string>{},

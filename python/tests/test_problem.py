@@ -1,0 +1,116 @@
+"""Problem: the YAML schema from a file or a dict, keys read and set, errors as the CLI's."""
+
+import json
+
+import numpy as np
+import pytest
+
+import manipopt
+from conftest import SCENARIOS, run_cli
+
+FIG3 = SCENARIOS / "fig3_goal_config.yaml"
+
+
+def fig3_dict():
+    # The same tree the file holds, with the robot path made absolute.
+    config = manipopt.Problem.from_yaml(FIG3).config
+    config["robot"]["urdf"] = str((SCENARIOS / config["robot"]["urdf"]).resolve())
+    return config
+
+
+def test_from_yaml_and_from_dict_give_the_cli_plan(tmp_path):
+    cli = json.loads(run_cli("solve", FIG3, "--out", tmp_path, "--json").stdout)
+    for problem in (manipopt.Problem.from_yaml(FIG3), manipopt.Problem.from_dict(fig3_dict())):
+        report = manipopt.plan(problem).report
+        assert report["iterations"] == cli["iterations"]
+        assert report["manipulability"] == cli["manipulability"]
+        assert report["status"] == cli["status"] == "solved"
+
+
+def test_from_dict_resolves_relative_paths_against_base_dir():
+    config = manipopt.Problem.from_yaml(FIG3).config
+    problem = manipopt.Problem.from_dict(config, base_dir=SCENARIOS)
+    assert problem.robot.name == "ur10"
+    with pytest.raises(manipopt.Error, match="robot.urdf"):
+        manipopt.Problem.from_dict(config, base_dir="/nonexistent")
+
+
+def test_overrides_are_the_cli_set():
+    problem = manipopt.Problem.from_yaml(FIG3, overrides={"trajectory.support_states": 21,
+                                                          "manipulability.covariance": 3e-4})
+    assert problem.trajectory.support_states == 21
+    assert problem["manipulability.covariance"] == 3e-4
+    assert problem.overrides == {"trajectory.support_states": 21,
+                                 "manipulability.covariance": 3e-4}
+
+
+def test_a_bad_override_raises_naming_the_key():
+    with pytest.raises(manipopt.Error) as info:
+        manipopt.Problem.from_yaml(FIG3, overrides={"manipulability.covariance": -1.0})
+    assert info.value.key == "manipulability.covariance"
+    assert "manipulability.covariance" in str(info.value)
+    assert isinstance(info.value, ValueError)
+    with pytest.raises(manipopt.Error, match="trajectory.no_such_key"):
+        manipopt.Problem.from_yaml(FIG3, overrides={"trajectory.no_such_key": 1})
+    with pytest.raises(manipopt.Error, match="start.position"):
+        manipopt.Problem.from_yaml(FIG3, overrides={"start.position": [0.0, 1.0]})
+    with pytest.raises(manipopt.Error, match="trajectory.duration"):
+        manipopt.Problem.from_yaml(FIG3, overrides={"trajectory.duration": float("nan")})
+
+
+def test_file_errors_name_the_file_and_line(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(FIG3.read_text().replace("support_states: 11", "support_states: -3"))
+    bad.write_text(bad.read_text().replace("../robots/", str(SCENARIOS.parent / "robots") + "/"))
+    with pytest.raises(manipopt.Error) as info:
+        manipopt.Problem.from_yaml(bad)
+    cli = run_cli("validate", bad, check=False)
+    assert cli.returncode == 2
+    assert str(info.value) == cli.stderr.strip().removeprefix("manipopt validate: ")
+    assert info.value.file.endswith("bad.yaml") and info.value.line > 0
+    with pytest.raises(manipopt.Error):
+        manipopt.Problem.from_yaml(tmp_path / "missing.yaml")
+
+
+def test_from_dict_errors_name_the_key():
+    config = fig3_dict()
+    config["trajectory"]["support_states"] = "many"
+    with pytest.raises(manipopt.Error, match="trajectory.support_states"):
+        manipopt.Problem.from_dict(config)
+    config = fig3_dict()
+    config["surprise"] = 1
+    with pytest.raises(manipopt.Error, match="surprise"):
+        manipopt.Problem.from_dict(config)
+    with pytest.raises(manipopt.Error):
+        manipopt.Problem.from_dict([1, 2, 3])
+    config = fig3_dict()
+    config["start"]["position"] = np.zeros(6)  # NumPy arrays are lists
+    assert manipopt.Problem.from_dict(config).get("start.position") == [0.0] * 6
+
+
+def test_keys_are_attributes_that_validate_when_set():
+    problem = manipopt.Problem.from_yaml(FIG3)
+    assert problem.trajectory.duration == 10
+    assert problem.robot.dof == problem.dof == 6
+    problem.trajectory.support_states = 41
+    assert problem.trajectory.support_states == 41
+    assert repr(problem).endswith("41 support states>")
+    problem["manipulability.covariance"] = 2e-4
+    assert problem.get("manipulability.covariance") == 2e-4
+    with pytest.raises(manipopt.Error, match="trajectory.support_states"):
+        problem.trajectory.support_states = 1
+    assert problem.trajectory.support_states == 41  # unchanged after a refused value
+    # Keys not in the file read as the schema's defaults.
+    assert problem.get("solver.max_iterations") == 200
+    with pytest.raises(manipopt.Error, match="unknown"):
+        problem.get("solver.warp_drive")
+    with pytest.raises(AttributeError):
+        problem.solver.warp_drive
+    assert "trajectory" in dir(problem)
+
+
+def test_copies_are_independent():
+    problem = manipopt.Problem.from_yaml(FIG3)
+    twin = problem.with_overrides({"trajectory.support_states": 21})
+    assert twin.trajectory.support_states == 21
+    assert problem.trajectory.support_states == 11
