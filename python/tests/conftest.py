@@ -10,6 +10,7 @@ import pytest
 SOURCE = pathlib.Path(os.environ.get("MANIPOPT_SOURCE_DIR",
                                      pathlib.Path(__file__).resolve().parents[2]))
 CLI = os.environ.get("MANIPOPT_CLI", str(SOURCE / "build" / "bin" / "manipopt"))
+BENCH = os.environ.get("MANIPOPT_BENCH", str(pathlib.Path(CLI).parent / "manipopt-bench"))
 ROBOTS = SOURCE / "configs" / "robots"
 SCENARIOS = SOURCE / "configs" / "scenarios"
 
