@@ -15,8 +15,14 @@ if(Python_FOUND)
     RESULT_VARIABLE MANIPOPT_NUMPY_MISSING OUTPUT_QUIET ERROR_QUIET)
 endif()
 if(NOT Python_FOUND OR NOT pybind11_FOUND OR MANIPOPT_NUMPY_MISSING)
-  message(STATUS "manipopt: Python package not built (needs Python 3 with NumPy and pybind11: "
-    "python3-dev python3-numpy pybind11-dev)")
+  set(why "needs Python 3 with NumPy and pybind11: python3-dev python3-numpy pybind11-dev")
+  message(STATUS "manipopt: Python package not built (${why}; -DMANIPOPT_BUILD_PYTHON=OFF to "
+    "build without it)")
+  if(MANIPOPT_BUILD_TESTS)
+    # Not silently skipped: the suite fails until the package builds or is switched off.
+    add_test(NAME python_tests COMMAND ${CMAKE_COMMAND} -E echo "Python package not built: ${why}")
+    set_tests_properties(python_tests PROPERTIES WILL_FAIL ON LABELS python)
+  endif()
   return()
 endif()
 if(NOT TARGET manipopt_harness)

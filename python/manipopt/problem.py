@@ -256,6 +256,7 @@ class Problem:
 
     @property
     def dof(self) -> int:
+        """The robot's number of moving joints."""
         return self._loaded.robot.dof
 
     @property

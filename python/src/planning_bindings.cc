@@ -193,8 +193,8 @@ by the GP's cubic Hermite interpolation.)doc")
       .def_property_readonly(
           "duration", [](const Trajectory& t) { return t.end_time() - t.start_time(); },
           "End time minus start time [s].")
-      .def_property_readonly("start_time", &Trajectory::start_time)
-      .def_property_readonly("end_time", &Trajectory::end_time)
+      .def_property_readonly("start_time", &Trajectory::start_time, "First support time [s].")
+      .def_property_readonly("end_time", &Trajectory::end_time, "Last support time [s].")
       .def_property_readonly("dof", &Trajectory::num_joints, "Number of joints.")
       .def_property_readonly(
           "times", [](const Trajectory& t) { return Values(t.times()); }, "Support times (S,).")
@@ -266,8 +266,9 @@ dense samples, and write() for the CLI's output files.)doc")
             return SamplesDict(r.result.initial_samples, r.robot->num_joints());
           },
           "The same for the initial trajectory.")
-      .def_property_readonly("joint_names",
-                             [](const ResultHandle& r) { return r.robot->joint_names(); })
+      .def_property_readonly(
+          "joint_names", [](const ResultHandle& r) { return r.robot->joint_names(); },
+          "The robot's moving joints: the columns of the q, qd and qdd arrays.")
       .def(
           "write",
           [](const ResultHandle& r, const py::object& out_dir_in, const py::object& title) {
