@@ -86,3 +86,12 @@ if(MANIPOPT_BUILD_TESTS)
   set_tests_properties(python_tests PROPERTIES TIMEOUT 900 LABELS python
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;MANIPOPT_CLI=$<TARGET_FILE:manipopt_cli>;MANIPOPT_BENCH=$<TARGET_FILE:manipopt_bench_harness>;MANIPOPT_SOURCE_DIR=${PROJECT_SOURCE_DIR};MPLBACKEND=Agg")
 endif()
+if(MANIPOPT_BUILD_TESTS AND NOT IS_ABSOLUTE ${MANIPOPT_PYTHON_INSTALL_DIR})
+  add_test(NAME python_install
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test -DPYTHON=${Python_EXECUTABLE}
+      -DPACKAGE_DIR=${MANIPOPT_PYTHON_INSTALL_DIR}
+      -DSCENARIO=${PROJECT_SOURCE_DIR}/configs/scenarios/fig3_goal_config.yaml
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/run_install_test.cmake)
+  set_tests_properties(python_install PROPERTIES TIMEOUT 300 LABELS python)
+endif()
