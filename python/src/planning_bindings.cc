@@ -2,6 +2,7 @@
 // plan_many. Planning releases the GIL; plan_many runs its problems on worker threads.
 #include <atomic>
 #include <exception>
+#include <filesystem>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -175,9 +176,12 @@ PlanResult PlanOne(const LoadedProblem& problem, const Trajectory* initial) {
   }
 }
 
+// The chart title manipopt solve gives, so that write() produces the CLI's files.
 ResultHandle MakeResult(const LoadedProblem& problem, PlanResult result) {
-  return ResultHandle{std::move(result), problem.robot,
-                      problem.source + ": m(t), σ_min(t), initial and optimised"};
+  std::string title = std::filesystem::path(problem.source).filename().string() + ": m(t), " +
+                      (result.report.collision_checked ? "σ_min(t) and clearance" : "σ_min(t)") +
+                      ", initial and optimised";
+  return ResultHandle{std::move(result), problem.robot, std::move(title)};
 }
 
 }  // namespace

@@ -29,9 +29,8 @@ def test_plan_equals_the_cli(scenario, tmp_path):
     assert set(result.report) == set(cli_report)
     assert result.ok == (cli_report["status"] == "solved")
     assert result.status == cli_report["status"]
-    for name in ("trajectory.csv", "trajectory.json"):
+    for name in ("trajectory.csv", "trajectory.json", "manipulability.svg"):
         assert (py_dir / name).read_text() == (cli_dir / name).read_text(), name
-    assert (py_dir / "manipulability.svg").exists()
     assert without_timing(json.loads((py_dir / "report.json").read_text())) == \
         without_timing(cli_report)
 
