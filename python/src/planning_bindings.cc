@@ -24,6 +24,21 @@
 namespace manipopt::python {
 namespace {
 
+// A loaded problem with its Planner, made once (the collision scene: obstacle tree, meshes) and
+// shared by every plan of it; Plan() is const, so threads may plan it at once.
+struct ProblemHandle {
+  LoadedProblem loaded;
+  std::shared_ptr<const Planner> planner;
+
+  explicit ProblemHandle(LoadedProblem problem) : loaded(std::move(problem)) {
+    try {
+      planner = std::make_shared<const Planner>(loaded.spec, loaded.robot);
+    } catch (const Error& e) {
+      throw LocateError(loaded, e);
+    }
+  }
+};
+
 struct ResultHandle {
   PlanResult result;
   std::shared_ptr<const RobotModel> robot;
@@ -167,17 +182,17 @@ py::object ReportDict(const Report& report) {
   return py::module_::import("json").attr("loads")(json.str());
 }
 
-PlanResult PlanOne(const LoadedProblem& problem, const Trajectory* initial) {
+PlanResult PlanOne(const ProblemHandle& problem, const Trajectory* initial) {
   try {
-    const Planner planner(problem.spec, problem.robot);
-    return initial ? planner.Plan(*initial) : planner.Plan();
+    return initial ? problem.planner->Plan(*initial) : problem.planner->Plan();
   } catch (const Error& e) {
-    throw LocateError(problem, e);
+    throw LocateError(problem.loaded, e);
   }
 }
 
 // The chart title manipopt solve gives, so that write() produces the CLI's files.
-ResultHandle MakeResult(const LoadedProblem& problem, PlanResult result) {
+ResultHandle MakeResult(const ProblemHandle& handle, PlanResult result) {
+  const LoadedProblem& problem = handle.loaded;
   std::string title = std::filesystem::path(problem.source).filename().string() + ": m(t), " +
                       (result.report.collision_checked ? "σ_min(t) and clearance" : "σ_min(t)") +
                       ", initial and optimised";
@@ -214,12 +229,12 @@ by the GP's cubic Hermite interpolation.)doc")
                std::to_string(t.end_time() - t.start_time()) + " s>";
       });
 
-  py::class_<LoadedProblem>(m, "LoadedProblem", "A validated problem and its robot.")
+  py::class_<ProblemHandle>(m, "LoadedProblem", "A validated problem, its robot and planner.")
       .def_static(
           "from_yaml",
           [](const std::string& path, const std::vector<std::string>& overrides,
              const std::vector<std::string>& package_paths) {
-            return LoadProblem(path, overrides, package_paths);
+            return ProblemHandle(LoadProblem(path, overrides, package_paths));
           },
           py::arg("path"), py::arg("overrides"), py::arg("package_paths"))
       .def_static(
@@ -227,16 +242,20 @@ by the GP's cubic Hermite interpolation.)doc")
           [](const std::string& text, const std::string& source, const std::string& base_dir,
              const std::vector<std::string>& overrides,
              const std::vector<std::string>& package_paths) {
-            return LoadProblemFromString(text, source, base_dir, overrides, package_paths);
+            return ProblemHandle(
+                LoadProblemFromString(text, source, base_dir, overrides, package_paths));
           },
           py::arg("text"), py::arg("source"), py::arg("base_dir"), py::arg("overrides"),
           py::arg("package_paths"))
-      .def_property_readonly("robot", [](const LoadedProblem& p) { return RobotHandle{p.robot}; })
-      .def_property_readonly("source", [](const LoadedProblem& p) { return p.source; })
+      .def_property_readonly("robot",
+                             [](const ProblemHandle& p) { return RobotHandle{p.loaded.robot}; })
+      .def_property_readonly("source", [](const ProblemHandle& p) { return p.loaded.source; })
       .def_property_readonly(
-          "support_states", [](const LoadedProblem& p) { return p.spec.trajectory.support_states; })
-      .def_property_readonly("warnings",
-                             [](const LoadedProblem& p) { return p.spec.Warnings(*p.robot); });
+          "support_states",
+          [](const ProblemHandle& p) { return p.loaded.spec.trajectory.support_states; })
+      .def_property_readonly("warnings", [](const ProblemHandle& p) {
+        return p.loaded.spec.Warnings(*p.loaded.robot);
+      });
 
   py::class_<ResultHandle>(m, "Result", R"doc(
 A plan: its report (the keys of report.json), the optimised and initial trajectories, their
@@ -293,7 +312,7 @@ dense samples, and write() for the CLI's output files.)doc")
 
   m.def(
       "_plan",
-      [](const LoadedProblem& problem, const Trajectory* initial) {
+      [](const ProblemHandle& problem, const Trajectory* initial) {
         PlanResult result;
         {
           py::gil_scoped_release release;
@@ -305,7 +324,7 @@ dense samples, and write() for the CLI's output files.)doc")
 
   m.def(
       "_plan_many",
-      [](const std::vector<const LoadedProblem*>& problems, int threads) {
+      [](const std::vector<const ProblemHandle*>& problems, int threads) {
         const int count = static_cast<int>(problems.size());
         std::vector<PlanResult> results(count);
         std::vector<std::exception_ptr> errors(count);

@@ -100,6 +100,10 @@ def test_plan_many_equals_planning_one_by_one():
             assert without_timing(a.report) == without_timing(b.report)
             np.testing.assert_array_equal(a.trajectory.positions, b.trajectory.positions)
             np.testing.assert_array_equal(a.samples["q"], b.samples["q"])
+    # One problem planned by several threads at once shares its planner (and collision scene).
+    same = manipopt.plan_many([problems[-1]] * 4, threads=2)
+    for b in same:
+        assert without_timing(b.report) == without_timing(one_by_one[-1].report)
     assert manipopt.plan_many([]) == []
     with pytest.raises(manipopt.Error, match="threads"):
         manipopt.plan_many(problems, threads=0)
