@@ -97,8 +97,11 @@ std::string PathArgument(const py::handle& value, const std::string& name) {
               "", name);
 }
 
-py::array_t<double> NewArray(std::initializer_list<py::ssize_t> shape) {
-  return py::array_t<double>(std::vector<py::ssize_t>(shape));
+std::string TextArgument(const py::handle& value, const std::string& name) {
+  if (py::isinstance<py::str>(value)) return value.cast<std::string>();
+  throw Error(
+      "expected a str, got " + std::string(py::str(py::type::handle_of(value).attr("__name__"))),
+      "", name);
 }
 
 }  // namespace manipopt::python

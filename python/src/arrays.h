@@ -29,7 +29,4 @@ ConfigurationArray CheckConfigurations(const py::handle& value, int n, const std
 /// \brief The same for exactly one vector of `size` entries (no batch).
 ConfigurationArray CheckVector(const py::handle& value, int size, const std::string& name);
 
-/// A new float64 array of the given shape (C order).
-py::array_t<double> NewArray(std::initializer_list<py::ssize_t> shape);
-
 }  // namespace manipopt::python

@@ -28,6 +28,9 @@ inline py::array_t<double> ToArray(const Eigen::VectorXd& v) {
 /// A str or os.PathLike argument as a path string; manipopt::Error (key `name`) otherwise.
 std::string PathArgument(const py::handle& value, const std::string& name);
 
+/// A str argument; manipopt::Error (key `name`) otherwise.
+std::string TextArgument(const py::handle& value, const std::string& name);
+
 void BindRobot(py::module_& m);
 void BindPlanning(py::module_& m);
 void BindBench(py::module_& m);

@@ -88,14 +88,7 @@ py::object ParseYaml(const std::string& text, const std::string& source) {
   }
 }
 
-py::array_t<double> Rows(const std::vector<Eigen::VectorXd>& rows, int n) {
-  py::array_t<double> out(std::vector<py::ssize_t>{static_cast<py::ssize_t>(rows.size()), n});
-  for (size_t i = 0; i < rows.size(); ++i) {
-    Eigen::Map<Eigen::VectorXd>(out.mutable_data() + i * n, n) = rows[i];
-  }
-  return out;
-}
-
+// (rows, n) from n-vectors (VectorXd or the fixed-capacity JointVector).
 template <typename Vector>
 py::array_t<double> RowsOf(const std::vector<Vector>& rows, int n) {
   py::array_t<double> out(std::vector<py::ssize_t>{static_cast<py::ssize_t>(rows.size()), n});
@@ -139,13 +132,14 @@ py::tuple Sample(const Trajectory& trajectory, const py::handle& times_in) {
       scalar ? std::vector<py::ssize_t>{n} : std::vector<py::ssize_t>{count, n};
   py::array_t<double> q(shape), qd(shape), qdd(shape);
   {
+    double *q_out = q.mutable_data(), *qd_out = qd.mutable_data(), *qdd_out = qdd.mutable_data();
     py::gil_scoped_release release;
     Eigen::VectorXd position(n), velocity(n), acceleration(n);
     for (py::ssize_t i = 0; i < count; ++i) {
       trajectory.Evaluate(times.row(0)[i], &position, &velocity, &acceleration);
-      Eigen::Map<Eigen::VectorXd>(q.mutable_data() + i * n, n) = position;
-      Eigen::Map<Eigen::VectorXd>(qd.mutable_data() + i * n, n) = velocity;
-      Eigen::Map<Eigen::VectorXd>(qdd.mutable_data() + i * n, n) = acceleration;
+      Eigen::Map<Eigen::VectorXd>(q_out + i * n, n) = position;
+      Eigen::Map<Eigen::VectorXd>(qd_out + i * n, n) = velocity;
+      Eigen::Map<Eigen::VectorXd>(qdd_out + i * n, n) = acceleration;
     }
   }
   return py::make_tuple(q, qd, qdd);
@@ -218,10 +212,10 @@ by the GP's cubic Hermite interpolation.)doc")
       .def_property_readonly(
           "times", [](const Trajectory& t) { return Values(t.times()); }, "Support times (S,).")
       .def_property_readonly(
-          "positions", [](const Trajectory& t) { return Rows(t.positions(), t.num_joints()); },
+          "positions", [](const Trajectory& t) { return RowsOf(t.positions(), t.num_joints()); },
           "Support positions (S, n).")
       .def_property_readonly(
-          "velocities", [](const Trajectory& t) { return Rows(t.velocities(), t.num_joints()); },
+          "velocities", [](const Trajectory& t) { return RowsOf(t.velocities(), t.num_joints()); },
           "Support velocities (S, n).")
       .def("__repr__", [](const Trajectory& t) {
         return "<manipopt.Trajectory: " + std::to_string(t.num_support_states()) +
@@ -296,7 +290,7 @@ dense samples, and write() for the CLI's output files.)doc")
           "write",
           [](const ResultHandle& r, const py::object& out_dir_in, const py::object& title) {
             const std::string out_dir = PathArgument(out_dir_in, "out_dir");
-            const std::string text = title.is_none() ? r.title : title.cast<std::string>();
+            const std::string text = title.is_none() ? r.title : TextArgument(title, "title");
             py::gil_scoped_release release;
             WriteOutputs(r.result, *r.robot, text, out_dir);
           },

@@ -190,8 +190,8 @@ shape; a batch runs in C++ without per-configuration Python overhead.
             GeometryOptions geometry;
             geometry.packages.package_paths = package_paths;
             return RobotHandle{std::make_shared<const RobotModel>(RobotModel::FromUrdfFile(
-                PathArgument(path, "path"), base.is_none() ? "" : base.cast<std::string>(),
-                tip.is_none() ? "" : tip.cast<std::string>(), geometry))};
+                PathArgument(path, "path"), base.is_none() ? "" : TextArgument(base, "base"),
+                tip.is_none() ? "" : TextArgument(tip, "tip"), geometry))};
           },
           py::arg("path"), py::arg("base") = py::none(), py::arg("tip") = py::none(),
           py::arg("package_paths") = std::vector<std::string>{},

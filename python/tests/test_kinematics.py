@@ -139,6 +139,10 @@ def test_bad_urdf_and_rows_raise(tmp_path):
     assert "bad.urdf" in str(info.value) and "\n" not in str(info.value)
     with pytest.raises(manipopt.Error, match="tip"):
         manipopt.Robot.from_urdf(ROBOTS / "ur10.urdf", tip="no_such_link")
+    with pytest.raises(manipopt.Error, match="base"):
+        manipopt.Robot.from_urdf(ROBOTS / "ur10.urdf", base=3)
+    with pytest.raises(manipopt.Error, match="path"):
+        manipopt.Robot.from_urdf(None)
     robot = manipopt.Robot.from_urdf(ROBOTS / "ur10.urdf")
     with pytest.raises(manipopt.Error, match="rows"):
         robot.manipulability(np.zeros(6), rows="diagonal")
