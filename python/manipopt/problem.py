@@ -22,8 +22,36 @@ def _builtin(value: Any) -> Any:
     raise TypeError(f"{type(value).__name__} is not a config value")
 
 
+class _YamlText(str):
+    """An override value given as YAML text ("key=value" strings, as the CLI's --set)."""
+
+
+def _override_items(overrides: Any) -> List[Tuple[str, Any]]:
+    """{key: value} or ["key=value", ...] (the value then YAML text, as after --set)."""
+    if overrides is None:
+        return []
+    if isinstance(overrides, Mapping):
+        items = list(overrides.items())
+    elif isinstance(overrides, (list, tuple)) and all(isinstance(o, str) for o in overrides):
+        items = []
+        for text in overrides:
+            key, equals, value = text.partition("=")
+            if not equals or not key:
+                raise Error(f"expected key.path=value, got '{text}'", "override")
+            items.append((key, _YamlText(value)))
+    else:
+        raise Error("expected a dict {key: value} or a list of 'key=value' strings, got "
+                    f"{type(overrides).__name__}", "", "overrides")
+    for key, _ in items:
+        if not isinstance(key, str):
+            raise Error(f"keys are str key paths, got {key!r}", "", "overrides")
+    return items
+
+
 def _yaml_value(value: Any) -> str:
     """A Python value as YAML text for an override (JSON is YAML)."""
+    if isinstance(value, _YamlText):
+        return str(value)
     try:
         return json.dumps(value, default=_builtin)
     except (TypeError, ValueError) as e:
@@ -137,13 +165,15 @@ class Problem:
     # ------------------------------------------------------------------ construction
     @classmethod
     def from_yaml(cls, path: Union[str, os.PathLike],
-                  overrides: Optional[Mapping[str, Any]] = None,
+                  overrides: Union[Mapping[str, Any], Sequence[str], None] = None,
                   package_paths: Sequence[str] = ()) -> "Problem":
         """Loads a scenario file. ``overrides`` maps key paths to values, as the CLI's
-        ``--set key.path=value`` (list items by index: ``{"state_priors.0.index": 4}``);
-        relative paths in the file are relative to its folder."""
-        path = os.fspath(path)
-        return cls(path=path, overrides=list((overrides or {}).items()),
+        ``--set key.path=value`` (list items by index: ``{"state_priors.0.index": 4}``), or is
+        a list of such "key=value" strings; relative paths in the file are relative to its
+        folder."""
+        if not isinstance(path, (str, os.PathLike)):
+            raise Error(f"expected a path, got {type(path).__name__}", "", "path")
+        return cls(path=os.fspath(path), overrides=_override_items(overrides),
                    package_paths=package_paths)
 
     @classmethod
@@ -179,7 +209,7 @@ class Problem:
                        **keys: Any) -> "Problem":
         """A copy with some keys set: ``problem.with_overrides({"planner": "zhang_qp"})``."""
         twin = self.copy()
-        for key, value in {**(overrides or {}), **keys}.items():
+        for key, value in _override_items(overrides) + list(keys.items()):
             twin.set(key, value)
         return twin
 
@@ -246,7 +276,9 @@ class Problem:
                 tree = _manipopt._parse_yaml(f.read(), self._path)
         tree = tree if isinstance(tree, dict) else {}
         for key, value in self._overrides:
-            _assign(tree, key.split("."), json.loads(_yaml_value(value)))
+            plain = (_manipopt._parse_yaml(value, "override") if isinstance(value, _YamlText)
+                     else json.loads(_yaml_value(value)))
+            _assign(tree, key.split("."), plain)
         return tree
 
     @property

@@ -42,6 +42,15 @@ def test_overrides_are_the_cli_set():
     assert problem["manipulability.covariance"] == 3e-4
     assert problem.overrides == {"trajectory.support_states": 21,
                                  "manipulability.covariance": 3e-4}
+    # The CLI's own spelling works too.
+    same = manipopt.Problem.from_yaml(FIG3, overrides=["trajectory.support_states=21",
+                                                       "start.position=[0, -1.5, 0, 0, 0, 0]"])
+    assert same.trajectory.support_states == 21
+    assert same.get("start.position") == [0, -1.5, 0, 0, 0, 0]
+    with pytest.raises(manipopt.Error, match="key.path=value"):
+        manipopt.Problem.from_yaml(FIG3, overrides=["support_states"])
+    with pytest.raises(manipopt.Error, match="overrides"):
+        manipopt.Problem.from_yaml(FIG3, overrides=42)
 
 
 def test_a_bad_override_raises_naming_the_key():
