@@ -209,6 +209,15 @@ by the GP's cubic Hermite interpolation.)doc")
       .def_property_readonly("start_time", &Trajectory::start_time, "First support time [s].")
       .def_property_readonly("end_time", &Trajectory::end_time, "Last support time [s].")
       .def_property_readonly("dof", &Trajectory::num_joints, "Number of joints.")
+      .def_property_readonly("num_support_states", &Trajectory::num_support_states,
+                             "Number of support states S.")
+      .def_property_readonly(
+          "support_states",
+          [](const Trajectory& t) {
+            return py::make_tuple(Values(t.times()), RowsOf(t.positions(), t.num_joints()),
+                                  RowsOf(t.velocities(), t.num_joints()));
+          },
+          "(times (S,), positions (S, n), velocities (S, n)).")
       .def_property_readonly(
           "times", [](const Trajectory& t) { return Values(t.times()); }, "Support times (S,).")
       .def_property_readonly(

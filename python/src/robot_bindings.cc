@@ -217,6 +217,13 @@ ROS_PACKAGE_PATH and AMENT_PREFIX_PATH. Raises manipopt.Error naming the file an
           "upper", [](const RobotHandle& r) { return JointValues(*r.model, &Joint::upper); },
           "Upper position limits (n,), +inf for continuous joints.")
       .def_property_readonly(
+          "limits",
+          [](const RobotHandle& r) {
+            return py::make_tuple(JointValues(*r.model, &Joint::lower),
+                                  JointValues(*r.model, &Joint::upper));
+          },
+          "(lower, upper) position limits, each (n,).")
+      .def_property_readonly(
           "velocity_limits",
           [](const RobotHandle& r) { return JointValues(*r.model, &Joint::max_velocity); },
           "Speed limits (n,) [rad/s or m/s], +inf where the URDF gives none.")

@@ -91,6 +91,8 @@ def test_robot_attributes():
     assert robot.tip_link == "tool0"
     assert robot.lower.shape == robot.upper.shape == robot.velocity_limits.shape == (6,)
     assert np.all(robot.lower < robot.upper)
+    lower, upper = robot.limits
+    np.testing.assert_array_equal(lower, robot.lower)
     bodies = robot.collision_bodies
     assert bodies and {"link", "name", "shape", "radius", "length", "position",
                        "quaternion_xyzw"} <= set(bodies[0])

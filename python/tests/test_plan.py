@@ -43,6 +43,9 @@ def test_result_arrays_and_trajectory_sampling():
     assert trajectory.dof == 6
     assert trajectory.positions.shape == trajectory.velocities.shape == (11, 6)
     assert trajectory.times.shape == (11,)
+    assert trajectory.num_support_states == 11
+    times_s, positions_s, velocities_s = trajectory.support_states
+    np.testing.assert_array_equal(positions_s, trajectory.positions)
     times = np.linspace(0, 10, 7)
     q, qd, qdd = trajectory.sample(times)
     assert q.shape == qd.shape == qdd.shape == (7, 6)
