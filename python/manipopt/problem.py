@@ -193,8 +193,9 @@ class Problem:
         texts = [f"{key}={_yaml_value(value)}" for key, value in overrides]
         if self._path is not None:
             return _manipopt.LoadedProblem.from_yaml(self._path, texts, self._package_paths)
+        # A dict's text is made here: errors name its key but no line of it.
         return _manipopt.LoadedProblem.from_text(self._text, self._source, self._base_dir, texts,
-                                                 self._package_paths)
+                                                 self._package_paths, True)
 
     def copy(self) -> "Problem":
         """An independent copy (the robot model is shared: it is immutable)."""

@@ -29,13 +29,26 @@ namespace {
 struct ProblemHandle {
   LoadedProblem loaded;
   std::shared_ptr<const Planner> planner;
+  /// From a dict: its text is ours, not the user's, so errors name no line of it.
+  bool text_is_internal = false;
 
-  explicit ProblemHandle(LoadedProblem problem) : loaded(std::move(problem)) {
+  ProblemHandle(LoadedProblem problem, bool internal_text)
+      : loaded(std::move(problem)), text_is_internal(internal_text) {
     try {
       planner = std::make_shared<const Planner>(loaded.spec, loaded.robot);
     } catch (const Error& e) {
-      throw LocateError(loaded, e);
+      throw Locate(e);
     }
+  }
+
+  Error Locate(const Error& e) const {
+    return text_is_internal ? WithoutLine(e, loaded.source) : LocateError(loaded, e);
+  }
+
+  /// `e` without a line when it is about `source` (other files, e.g. a URDF, keep theirs).
+  static Error WithoutLine(const Error& e, const std::string& source) {
+    if (e.file() != source) return e;
+    return Error(e.message(), e.file(), e.key(), 0);
   }
 };
 
@@ -180,7 +193,7 @@ PlanResult PlanOne(const ProblemHandle& problem, const Trajectory* initial) {
   try {
     return initial ? problem.planner->Plan(*initial) : problem.planner->Plan();
   } catch (const Error& e) {
-    throw LocateError(problem.loaded, e);
+    throw problem.Locate(e);
   }
 }
 
@@ -237,19 +250,25 @@ by the GP's cubic Hermite interpolation.)doc")
           "from_yaml",
           [](const std::string& path, const std::vector<std::string>& overrides,
              const std::vector<std::string>& package_paths) {
-            return ProblemHandle(LoadProblem(path, overrides, package_paths));
+            return ProblemHandle(LoadProblem(path, overrides, package_paths), false);
           },
           py::arg("path"), py::arg("overrides"), py::arg("package_paths"))
       .def_static(
           "from_text",
           [](const std::string& text, const std::string& source, const std::string& base_dir,
              const std::vector<std::string>& overrides,
-             const std::vector<std::string>& package_paths) {
-            return ProblemHandle(
-                LoadProblemFromString(text, source, base_dir, overrides, package_paths));
+             const std::vector<std::string>& package_paths, bool text_is_internal) {
+            try {
+              return ProblemHandle(
+                  LoadProblemFromString(text, source, base_dir, overrides, package_paths),
+                  text_is_internal);
+            } catch (const Error& e) {
+              if (text_is_internal) throw ProblemHandle::WithoutLine(e, source);
+              throw;
+            }
           },
           py::arg("text"), py::arg("source"), py::arg("base_dir"), py::arg("overrides"),
-          py::arg("package_paths"))
+          py::arg("package_paths"), py::arg("text_is_internal"))
       .def_property_readonly("robot",
                              [](const ProblemHandle& p) { return RobotHandle{p.loaded.robot}; })
       .def_property_readonly("source", [](const ProblemHandle& p) { return p.loaded.source; })

@@ -84,8 +84,11 @@ def test_file_errors_name_the_file_and_line(tmp_path):
 def test_from_dict_errors_name_the_key():
     config = fig3_dict()
     config["trajectory"]["support_states"] = "many"
-    with pytest.raises(manipopt.Error, match="trajectory.support_states"):
+    with pytest.raises(manipopt.Error, match="trajectory.support_states") as info:
         manipopt.Problem.from_dict(config)
+    # The dict has no lines: "<dict>: key: message".
+    assert str(info.value).startswith("<dict>: trajectory.support_states: ")
+    assert info.value.line == 0
     config = fig3_dict()
     config["surprise"] = 1
     with pytest.raises(manipopt.Error, match="surprise"):
