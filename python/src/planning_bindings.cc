@@ -42,7 +42,9 @@ struct ProblemHandle {
   }
 
   Error Locate(const Error& e) const {
-    return text_is_internal ? WithoutLine(e, loaded.source) : LocateError(loaded, e);
+    if (!text_is_internal) return LocateError(loaded, e);
+    if (e.file().empty() && !e.key().empty()) return Error(e.message(), loaded.source, e.key());
+    return WithoutLine(e, loaded.source);
   }
 
   /// `e` without a line when it is about `source` (other files, e.g. a URDF, keep theirs).
