@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <manipopt/kinematics/robot_model.h>
+
 namespace manipopt {
 
 void EvaluateLimitHinge(const LimitHinge& hinge, const double* x, double* residual, double* d) {
@@ -51,6 +53,49 @@ bool LimitFactor::EvaluateState(int, const double* position, const double* veloc
     EvaluateLimitHinge(hinge_, velocity, residuals, d_velocity);
   }
   return true;
+}
+
+AccelerationLimitFactor::AccelerationLimitFactor(const LimitHinge& hinge, double interval)
+    : hinge_(hinge), dt_(interval), n_(CheckedSize(hinge)) {
+  if (!(interval > 0.0) || !std::isfinite(interval) || n_ > kMaxJoints) {
+    throw std::invalid_argument("AccelerationLimitFactor: interval > 0, at most kMaxJoints");
+  }
+  set_num_residuals(2);
+  mutable_parameter_block_sizes()->assign(2, 2 * n_);
+}
+
+bool AccelerationLimitFactor::Evaluate(double const* const* parameters, double* residuals,
+                                       double** jacobians) const {
+  const int n = n_;
+  const double* x0 = parameters[0];
+  const double* x1 = parameters[1];
+  const double inv = 1.0 / dt_, inv2 = inv * inv;
+  // θ̈ at both ends of the interval (fixed capacity: nothing allocates per evaluation).
+  double start[kMaxJoints], end[kMaxJoints], d_start[kMaxJoints], d_end[kMaxJoints];
+  for (int j = 0; j < n; ++j) {
+    const double rise = x1[j] - x0[j];
+    start[j] = 6.0 * rise * inv2 - (4.0 * x0[n + j] + 2.0 * x1[n + j]) * inv;
+    end[j] = -6.0 * rise * inv2 + (2.0 * x0[n + j] + 4.0 * x1[n + j]) * inv;
+  }
+  const bool want = jacobians && (jacobians[0] || jacobians[1]);
+  EvaluateLimitHinge(hinge_, start, &residuals[0], want ? d_start : nullptr);
+  EvaluateLimitHinge(hinge_, end, &residuals[1], want ? d_end : nullptr);
+  if (!want) return std::isfinite(residuals[0]) && std::isfinite(residuals[1]);
+  // ∂θ̈/∂(θᵢ, θ̇ᵢ, θᵢ₊₁, θ̇ᵢ₊₁) per joint, for each end:
+  //   start: (−6/Δ², −4/Δ, 6/Δ², −2/Δ);  end: (6/Δ², 2/Δ, −6/Δ², 4/Δ).
+  const double d_start_by[2][2] = {{-6.0 * inv2, -4.0 * inv}, {6.0 * inv2, -2.0 * inv}};
+  const double d_end_by[2][2] = {{6.0 * inv2, 2.0 * inv}, {-6.0 * inv2, 4.0 * inv}};
+  for (int b = 0; b < 2; ++b) {
+    double* J = jacobians[b];  // 2 × 2n, row-major
+    if (!J) continue;
+    for (int j = 0; j < n; ++j) {
+      J[j] = d_start[j] * d_start_by[b][0];
+      J[n + j] = d_start[j] * d_start_by[b][1];
+      J[2 * n + j] = d_end[j] * d_end_by[b][0];
+      J[3 * n + j] = d_end[j] * d_end_by[b][1];
+    }
+  }
+  return std::isfinite(residuals[0]) && std::isfinite(residuals[1]);
 }
 
 }  // namespace manipopt

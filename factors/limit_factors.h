@@ -18,6 +18,8 @@
 
 #include <vector>
 
+#include <ceres/cost_function.h>
+
 #include <manipopt/factors/point_factor.h>
 
 namespace manipopt {
@@ -43,6 +45,26 @@ class LimitFactor : public PointFactor {
  private:
   Quantity quantity_;
   LimitHinge hinge_;
+};
+
+/// \brief Acceleration limits on one interval [tᵢ, tᵢ₊₁] of length Δ (lower = −a_max, upper =
+/// a_max). The GP mean between two support states is the cubic Hermite curve, so θ̈ is linear
+/// in time on the interval and its extremes are its two ends:
+///   θ̈(tᵢ⁺)   =  6(θᵢ₊₁ − θᵢ)/Δ² − (4θ̇ᵢ + 2θ̇ᵢ₊₁)/Δ,
+///   θ̈(tᵢ₊₁⁻) = −6(θᵢ₊₁ − θᵢ)/Δ² + (2θ̇ᵢ + 4θ̇ᵢ₊₁)/Δ.
+/// Two residuals, the hinge ‖c‖/σ at each end: bounding them bounds θ̈ on the whole interval,
+/// which is why no interpolated state needs an acceleration hinge. The blocks are the two
+/// support states [θ; θ̇] (2n values each).
+class AccelerationLimitFactor : public ceres::CostFunction {
+ public:
+  AccelerationLimitFactor(const LimitHinge& hinge, double interval);
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override;
+
+ private:
+  LimitHinge hinge_;
+  double dt_;
+  int n_;
 };
 
 /// The hinge itself: the residual ‖c(x)‖/σ and, if d is not null,

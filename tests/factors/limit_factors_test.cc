@@ -1,9 +1,13 @@
-// LimitFactor: joint position and speed hinges on both sides and inside, pooled points.
+// LimitFactor: joint position and speed hinges on both sides and inside, pooled points;
+// AccelerationLimitFactor at an interval's ends.
 #include <manipopt/factors/limit_factors.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
+
+#include <manipopt/core/trajectory.h>
 
 #include "factors/factor_test_support.h"
 #include "test_support.h"
@@ -92,6 +96,48 @@ TEST(LimitFactorTest, PooledPointsKeepThePerPointCost) {
   }
   // Speed limits keep one row per point.
   EXPECT_EQ(LimitFactor(LimitFactor::Quantity::kVelocity, Hinge(), points).num_residuals(), 3);
+}
+
+TEST(AccelerationLimitFactorTest, EndsAreTheHermiteAccelerationsAndJacobiansMatch) {
+  // Limits ±2 (margin 0.1) on joints 1 and 2, none on joint 3; Δ = 0.5 s.
+  LimitHinge hinge;
+  hinge.lower = {-2.0, -2.0, -INFINITY};
+  hinge.upper = {2.0, 2.0, INFINITY};
+  hinge.margin = 0.1;
+  hinge.sigma = 0.01;
+  const double dt = 0.5;
+  const AccelerationLimitFactor factor(hinge, dt);
+  ASSERT_EQ(factor.num_residuals(), 2);
+  // The hinge sees exactly the trajectory's θ̈ just after tᵢ and just before tᵢ₊₁.
+  const Eigen::Vector3d q0(0.1, -0.2, 0.3), v0(0.2, 0.1, -0.4), q1(0.3, -0.1, 0.9),
+      v1(-0.1, 0.3, 0.2);
+  const Trajectory curve({0.0, dt}, {q0, q1}, {v0, v1});
+  Eigen::VectorXd a_start, a_end;
+  curve.Evaluate(1e-12, nullptr, nullptr, &a_start);
+  curve.Evaluate(dt - 1e-12, nullptr, nullptr, &a_end);
+  auto hinge_of = [&](const Eigen::VectorXd& a) {
+    double squared = 0.0;
+    for (int j = 0; j < 2; ++j) {
+      const double over = std::max(0.0, std::abs(a[j]) - 1.9);
+      squared += over * over;
+    }
+    return std::sqrt(squared) / 0.01;
+  };
+  // Scaled so that some ends are over the limit and some inside, on both sides.
+  for (double scale : {0.5, 3.0, -3.0, 8.0}) {
+    const std::vector<std::vector<double>> blocks = {State(scale * q0, scale * v0),
+                                                     State(scale * q1, scale * v1)};
+    const std::vector<double> r = Evaluate(factor, blocks);
+    EXPECT_NEAR(r[0], hinge_of(scale * a_start), 1e-6 * (1.0 + r[0])) << scale;
+    EXPECT_NEAR(r[1], hinge_of(scale * a_end), 1e-6 * (1.0 + r[1])) << scale;
+    ExpectJacobiansMatchNumeric(factor, blocks);
+  }
+  // Inside everywhere: zero residuals and Jacobians.
+  const std::vector<std::vector<double>> calm = {State(0.1 * q0, 0.1 * v0),
+                                                 State(0.1 * q1, 0.1 * v1)};
+  EXPECT_EQ(Evaluate(factor, calm), std::vector<double>({0.0, 0.0}));
+  ExpectJacobiansMatchNumeric(factor, calm);
+  EXPECT_THROW(AccelerationLimitFactor(hinge, 0.0), std::invalid_argument);
 }
 
 // Obstacle hinge: a sphere placed beside the forearm capsule at a chosen clearance.
