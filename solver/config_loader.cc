@@ -554,6 +554,14 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
       s.max_velocity = v.IsScalar() ? Eigen::VectorXd::Constant(1, r.Number(v, k + ".max_velocity"))
                                     : r.Vector(v, k + ".max_velocity");
     }
+    if (const YAML::Node a = l["max_acceleration"]) {
+      s.max_acceleration = a.IsScalar()
+                               ? Eigen::VectorXd::Constant(1, r.Number(a, k + ".max_acceleration"))
+                               : r.Vector(a, k + ".max_acceleration");
+    }
+    if (l["acceleration_margin"]) {
+      s.acceleration_margin = r.Number(l["acceleration_margin"], k + ".acceleration_margin");
+    }
   }
 
   if (const YAML::Node list = root["obstacles"]) {

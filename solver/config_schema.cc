@@ -102,6 +102,15 @@ const std::vector<ConfigKey>& ConfigSchema() {
        "one number for all joints, or n values [rad/s]. Set it for joints whose URDF gives no "
        "`<limit>` (continuous joints may omit it): their speed is otherwise unbounded, and the "
        "report and `validate` warn"},
+      {"limits.max_acceleration", "none",
+       "one number for all joints, or n values [rad/s²]. A URDF carries no acceleration limits, so "
+       "by default there are none (the report's `acceleration_limits` requirement says so). Set: "
+       "a hinge on θ̈ at both ends of every interval between support states, where the GP's "
+       "Hermite acceleration (linear in time there) has its extremes, so the bound holds on the "
+       "whole continuous trajectory; `limits.retime` then also stretches time until no "
+       "acceleration exceeds its limit (a stretch by s divides accelerations by s²)"},
+      {"limits.acceleration_margin", "0.02",
+       "moved inside the acceleration limits [rad/s²]: the hinge is soft"},
       {"limits.retime", "true",
        "where the optimum still overshoots a speed limit (the hinges are soft), stretch its time "
        "uniformly by the overshoot ratio (the peak speed found exactly: the Hermite velocity is "

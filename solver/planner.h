@@ -106,12 +106,13 @@ struct Report {
   Statistic manipulability_initial, manipulability_optimized;
   Statistic sigma_min_initial, sigma_min_optimized;
   double smoothness_initial = 0.0, smoothness_optimized = 0.0;
-  double max_joint_speed = 0.0;       ///< max |θ̇_j| over the continuous trajectory and joints
-  double start_error = 0.0;           ///< max |θ(0) − start| over joints
-  double goal_error = 0.0;            ///< max |θ(T) − goal| over joints
-  double start_velocity_error = 0.0;  ///< max |θ̇(0) − start velocity| over joints
-  double goal_velocity_error = 0.0;   ///< max |θ̇(T) − goal velocity| over joints
-  double tip_error = 0.0;             ///< tip distance to end_effector.position [m] (if enabled)
+  double max_joint_speed = 0.0;         ///< max |θ̇_j| over the continuous trajectory and joints
+  double max_joint_acceleration = 0.0;  ///< max |θ̈_j| over the continuous trajectory and joints
+  double start_error = 0.0;             ///< max |θ(0) − start| over joints
+  double goal_error = 0.0;              ///< max |θ(T) − goal| over joints
+  double start_velocity_error = 0.0;    ///< max |θ̇(0) − start velocity| over joints
+  double goal_velocity_error = 0.0;     ///< max |θ̇(T) − goal velocity| over joints
+  double tip_error = 0.0;               ///< tip distance to end_effector.position [m] (if enabled)
   /// max over time of ‖J⁺ẋ‖∞ for ẋ = 1 cm/s along x (the paper's singularity example).
   double tip_speed_joint_initial = 0.0, tip_speed_joint_optimized = 0.0;
   /// With obstacles: the dense check's least clearance [m], and where the optimised one is.

@@ -221,6 +221,20 @@ void ProblemBuilder::Build(const Trajectory& initial) {
           new LimitFactor(LimitFactor::Quantity::kVelocity, velocity_hinge, support), i);
     }
   }
+  // Acceleration limits: one factor per interval bounds θ̈ on all of it (factors/limit_factors.h).
+  if (spec_.HasAccelerationLimits()) {
+    LimitHinge acceleration_hinge;
+    for (int j = 0; j < n; ++j) {
+      acceleration_hinge.lower.push_back(-spec_.MaxAcceleration(j));
+      acceleration_hinge.upper.push_back(spec_.MaxAcceleration(j));
+    }
+    acceleration_hinge.margin = spec_.limits.acceleration_margin;
+    acceleration_hinge.sigma = std::sqrt(spec_.limits.covariance);
+    for (int i = 0; i + 1 < count; ++i) {
+      Add("acceleration_limits",
+          new AccelerationLimitFactor(acceleration_hinge, times_[i + 1] - times_[i]), i, true);
+    }
+  }
   // Interpolated states: each kind bundles the points of one interval into one residual block
   // (factors/point_factor.h says why).
   for (int i = 0; per_interval > 0 && i + 1 < count; ++i) {

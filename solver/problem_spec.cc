@@ -181,6 +181,17 @@ void ProblemSpec::ValidateRanges(const RobotModel& robot) const {
   if (limits.max_velocity.size() > 0) {
     Require(limits.max_velocity.minCoeff() > 0.0, "limits.max_velocity", "values must be > 0");
   }
+  Require(std::isfinite(limits.acceleration_margin) && limits.acceleration_margin >= 0.0,
+          "limits.acceleration_margin", "must be a finite number >= 0");
+  if (limits.max_acceleration.size() > 1) {
+    RequireJointVector(limits.max_acceleration, n, "limits.max_acceleration");
+  }
+  if (limits.max_acceleration.size() > 0) {
+    Require(limits.max_acceleration.allFinite() &&
+                limits.max_acceleration.minCoeff() > limits.acceleration_margin,
+            "limits.max_acceleration",
+            "values must be finite and above limits.acceleration_margin (> 0)");
+  }
   for (int j = 0; j < n; ++j) {
     const Joint& joint = robot.joints()[j];
     if (limits.velocity) {

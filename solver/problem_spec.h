@@ -105,6 +105,11 @@ struct LimitsSpec {
   double velocity_margin = 0.03;
   /// Speed limit per joint, or one value for all joints; empty: the URDF's.
   Eigen::VectorXd max_velocity;
+  /// Acceleration limit per joint, or one value for all joints [rad/s² or m/s²]; empty: none
+  /// (a URDF carries none).
+  Eigen::VectorXd max_acceleration;
+  /// Moved inside the acceleration limits: the hinge is soft.
+  double acceleration_margin = 0.02;
   /// Where the optimum still overshoots a speed limit, stretch its time uniformly until it does
   /// not (the path is unchanged; the duration grows by the overshoot ratio).
   bool retime = true;
@@ -251,6 +256,15 @@ struct ProblemSpec {
   int EndEffectorIndex() const {
     return end_effector.index < 0 ? trajectory.support_states - 1 : end_effector.index;
   }
+  /// The acceleration limit of joint j: limits.max_acceleration (one value or per joint), or
+  /// +inf when none is set.
+  double MaxAcceleration(int j) const {
+    if (limits.max_acceleration.size() == 0) return std::numeric_limits<double>::infinity();
+    return limits.max_acceleration.size() == 1 ? limits.max_acceleration[0]
+                                               : limits.max_acceleration[j];
+  }
+  bool HasAccelerationLimits() const { return limits.max_acceleration.size() > 0; }
+
   /// The speed limit of joint j: limits.max_velocity (one value or per joint) or the URDF's.
   double MaxVelocity(const RobotModel& robot, int j) const {
     if (limits.max_velocity.size() == 0) return robot.joints()[j].max_velocity;

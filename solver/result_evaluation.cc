@@ -92,6 +92,29 @@ std::string Where(const RobotModel& robot, int joint, double time) {
   return robot.joints()[joint].name + Format(" at t = %.3f s", time);
 }
 
+// The largest |x_j(t)| of a trajectory, and its excess over a per-joint limit (+inf: none).
+struct MagnitudePeak {
+  double max = 0.0, ratio = 0.0, excess = 0.0, time = 0.0;
+  int joint = -1;  ///< of the largest excess; −1: within the limits everywhere
+
+  void Add(int j, double value, double limit, double t) {
+    const double magnitude = std::abs(value);
+    if (!std::isfinite(magnitude)) {
+      max = ratio = excess = INFINITY;
+      time = t;
+      joint = j;
+      return;
+    }
+    max = std::max(max, magnitude);
+    if (std::isfinite(limit)) ratio = std::max(ratio, magnitude / limit);
+    if (magnitude - limit > excess) {
+      excess = magnitude - limit;
+      time = t;
+      joint = j;
+    }
+  }
+};
+
 }  // namespace
 
 LimitExtrema ComputeLimitExtrema(const Trajectory& trajectory, const ProblemSpec& spec,
@@ -117,22 +140,7 @@ LimitExtrema ComputeLimitExtrema(const Trajectory& trajectory, const ProblemSpec
       e.position_joint = j;
     }
   };
-  auto velocity_check = [&](int j, double v, double t) {
-    const double speed = std::abs(v), limit = spec.MaxVelocity(robot, j);
-    if (!std::isfinite(speed)) {
-      e.max_speed = e.max_speed_ratio = e.velocity_excess = INFINITY;
-      e.velocity_time = t;
-      e.velocity_joint = j;
-      return;
-    }
-    e.max_speed = std::max(e.max_speed, speed);
-    e.max_speed_ratio = std::max(e.max_speed_ratio, speed / limit);
-    if (speed - limit > e.velocity_excess) {
-      e.velocity_excess = speed - limit;
-      e.velocity_time = t;
-      e.velocity_joint = j;
-    }
-  };
+  MagnitudePeak speed, acceleration;
   for (size_t i = 0; i + 1 < times.size(); ++i) {
     const double dt = times[i + 1] - times[i];
     const Eigen::VectorXd& q0 = trajectory.positions()[i];
@@ -148,12 +156,26 @@ LimitExtrema ComputeLimitExtrema(const Trajectory& trajectory, const ProblemSpec
       for (double s : roots) {
         position_check(j, q0[j] + dt * s * (v0[j] + s * (b / 2 + s * a / 3)), times[i] + s * dt);
       }
-      velocity_check(j, v0[j], times[i]);
-      velocity_check(j, v1[j], times[i + 1]);
+      const double v_max = spec.MaxVelocity(robot, j), a_max = spec.MaxAcceleration(j);
+      speed.Add(j, v0[j], v_max, times[i]);
+      speed.Add(j, v1[j], v_max, times[i + 1]);
+      // θ̈(s) = (B + 2As)/Δ: its ends.
+      acceleration.Add(j, b / dt, a_max, times[i]);
+      acceleration.Add(j, (b + 2 * a) / dt, a_max, times[i + 1]);
       const double s = a != 0.0 ? -b / (2 * a) : -1.0;
-      if (s > 0.0 && s < 1.0) velocity_check(j, v0[j] + s * (b + s * a), times[i] + s * dt);
+      if (s > 0.0 && s < 1.0) speed.Add(j, v0[j] + s * (b + s * a), v_max, times[i] + s * dt);
     }
   }
+  e.max_speed = speed.max;
+  e.max_speed_ratio = speed.ratio;
+  e.velocity_excess = speed.excess;
+  e.velocity_time = speed.time;
+  e.velocity_joint = speed.joint;
+  e.max_acceleration = acceleration.max;
+  e.max_acceleration_ratio = acceleration.ratio;
+  e.acceleration_excess = acceleration.excess;
+  e.acceleration_time = acceleration.time;
+  e.acceleration_joint = acceleration.joint;
   return e;
 }
 
@@ -162,24 +184,27 @@ void EvaluateResult(const ProblemSpec& spec, const RobotModel& robot, const RunO
   const Clock::time_point begin = Clock::now();
   Report& report = result->report;
   const int n = robot.num_joints();
-  // limits.retime: where the trajectory overshoots a speed limit, the same path slower.
-  if (spec.limits.velocity && spec.limits.retime) {
+  // limits.retime: where the trajectory overshoots a speed or acceleration limit, the same path
+  // slower. A stretch by s divides speeds by s and accelerations by s².
+  if ((spec.limits.velocity || spec.HasAccelerationLimits()) && spec.limits.retime) {
+    const LimitExtrema before = ComputeLimitExtrema(result->optimized, spec, robot);
     const double factor =
-        ComputeLimitExtrema(result->optimized, spec, robot).max_speed_ratio / kRetimeTarget;
+        std::max(spec.limits.velocity ? before.max_speed_ratio / kRetimeTarget : 0.0,
+                 std::sqrt(before.max_acceleration_ratio / kRetimeTarget));
     const double duration = result->optimized.end_time() - result->optimized.start_time();
     report.retime_factor = 1.0;
     if (factor > 1.0 && factor * duration / spec.output.dt <= kMaxOutputSamples) {
       report.retime_factor = factor;
       result->optimized = Stretched(result->optimized, factor);
       report.warnings.push_back(
-          Format("the trajectory overshot a speed limit by a factor %.6g; its time was "
-                 "stretched by that factor to T = %.6g s (limits.retime)",
+          Format("the trajectory overshot a speed or acceleration limit: its time was "
+                 "stretched by a factor %.6g to T = %.6g s (limits.retime)",
                  factor, factor * duration));
     } else if (factor > 1.0 || std::isnan(factor)) {
       // Not stretched into a huge (or undefined) duration: velocity_limits reports the excess.
       report.warnings.push_back(
-          Format("the trajectory overshoots a speed limit by a factor %.6g, beyond what "
-                 "retiming stretches (%.0f output samples)",
+          Format("the trajectory overshoots a speed or acceleration limit: it needs a stretch "
+                 "by a factor %.6g, beyond what retiming makes (%.0f output samples)",
                  factor, kMaxOutputSamples));
     }
   }
@@ -206,6 +231,7 @@ void EvaluateResult(const ProblemSpec& spec, const RobotModel& robot, const RunO
   // Limits of the continuous trajectory, not of the printed samples.
   const LimitExtrema limits = ComputeLimitExtrema(result->optimized, spec, robot);
   report.max_joint_speed = limits.max_speed;
+  report.max_joint_acceleration = limits.max_acceleration;
 
   // Boundary states: positions where held, velocities where held (the default).
   Eigen::VectorXd q0, v0, q1, v1;
@@ -267,7 +293,14 @@ void EvaluateResult(const ProblemSpec& spec, const RobotModel& robot, const RunO
                                                   limits.position_joint, limits.position_time));
   report.requirements.push_back(limit_requirement("velocity_limits", limits.velocity_excess,
                                                   limits.velocity_joint, limits.velocity_time));
-  // Every report lists the same nine requirements in the same order, whatever the planner or
+  report.requirements.push_back(
+      spec.HasAccelerationLimits()
+          ? limit_requirement("acceleration_limits", limits.acceleration_excess,
+                              limits.acceleration_joint, limits.acceleration_time)
+          : Requirement{"acceleration_limits", true,
+                        "no acceleration limits (limits.max_acceleration not set; a URDF "
+                        "carries none)"});
+  // Every report lists the same ten requirements in the same order, whatever the planner or
   // problem; one that does not apply is met and says why.
   report.requirements.push_back(outcome.initial_path_asked
                                     ? outcome.initial_path

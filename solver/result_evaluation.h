@@ -27,6 +27,13 @@ struct LimitExtrema {
   int velocity_joint = -1;
   double max_speed = 0.0;        ///< max over t, j of |θ̇_j|
   double max_speed_ratio = 0.0;  ///< max over t, j of |θ̇_j| / v_max,j
+  /// θ̈ is linear on each interval (discontinuous at support states): its extremes are the
+  /// one-sided values at each interval's ends.
+  double acceleration_excess = 0.0;  ///< max over t, j of |θ̈_j| − a_max,j, ≥ 0
+  double acceleration_time = 0.0;
+  int acceleration_joint = -1;
+  double max_acceleration = 0.0;        ///< max over t, j of |θ̈_j|
+  double max_acceleration_ratio = 0.0;  ///< max over t, j of |θ̈_j| / a_max,j (0: no limits)
 };
 LimitExtrema ComputeLimitExtrema(const Trajectory& trajectory, const ProblemSpec& spec,
                                  const RobotModel& robot);
@@ -49,14 +56,14 @@ struct RunOutcome {
   Requirement initial_path;
 };
 
-/// \brief Retimes result->optimized first where it overshoots a speed limit (limits.retime),
-/// then fills result->report's figures, requirements, status and warnings from the
-/// trajectories in *result (initial, optimized) and `outcome`, and the dense samples. Adds the
-/// time it takes to timing_ms.check and timing_ms.report. The requirements, always these nine in
-/// this order (one that does not apply is met and says so): solver_usable, converged,
-/// start_kept, goal_kept, position_limits, velocity_limits, initial_path_found, collision_free,
-/// end_effector_reached. `scene`: the spec's MakeCollisionScene when the caller has it (else
-/// made here when collision is active).
+/// \brief Retimes result->optimized first where it overshoots a speed or acceleration limit
+/// (limits.retime), then fills result->report's figures, requirements, status and warnings from
+/// the trajectories in *result (initial, optimized) and `outcome`, and the dense samples. Adds
+/// the time it takes to timing_ms.check and timing_ms.report. The requirements, always these ten
+/// in this order (one that does not apply is met and says so): solver_usable, converged,
+/// start_kept, goal_kept, position_limits, velocity_limits, acceleration_limits,
+/// initial_path_found, collision_free, end_effector_reached. `scene`: the spec's MakeCollisionScene
+/// when the caller has it (else made here when collision is active).
 void EvaluateResult(const ProblemSpec& spec, const RobotModel& robot, const RunOutcome& outcome,
                     PlanResult* result, const CollisionScene* scene = nullptr);
 

@@ -45,6 +45,7 @@ manipopt_test(solver_test
   solver/io/json_writer_test.cc
   solver/config_loader_test.cc
   solver/planner_test.cc
+  solver/acceleration_limits_test.cc
   solver/collision_planner_test.cc
   solver/reaching_test.cc
   solver/chiaverini_dls_test.cc

@@ -188,6 +188,7 @@ void WriteReportJson(const Report& r, std::ostream& out) {
   json.Key("initial").Value(r.smoothness_initial).Key("optimized").Value(r.smoothness_optimized);
   json.EndObject();
   json.Key("max_joint_speed").Value(r.max_joint_speed);
+  json.Key("max_joint_acceleration").Value(r.max_joint_acceleration);
   json.Key("start_error").Value(r.start_error);
   json.Key("goal_error").Value(r.goal_error);
   json.Key("start_velocity_error").Value(r.start_velocity_error);

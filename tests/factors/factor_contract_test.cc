@@ -115,6 +115,7 @@ TEST_F(FactorContractTest, EveryFactorServesAnySubsetOfJacobianBlocks) {
        {LimitFactor::Quantity::kPosition, LimitFactor::Quantity::kVelocity}) {
     ExpectAnySubsetOfJacobiansMatches(LimitFactor(quantity, Hinge(0.2), {between_}), two_);
   }
+  ExpectAnySubsetOfJacobiansMatches(AccelerationLimitFactor(Hinge(0.2), 0.5), two_);
   ObstacleHinge hinge;
   hinge.epsilon = 0.2;
   hinge.sigma = 0.01;

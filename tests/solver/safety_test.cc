@@ -131,9 +131,9 @@ TEST(SafetyTest, AMeshThatCannotBeFoundIsAnErrorUnderCollisionCheckingWithAWayOu
 TEST(SafetyTest, BaselinesAmongObstaclesGoThroughTheSameDenseCheck) {
   // Every report, whatever the planner or problem, has the same requirement list.
   const std::vector<std::string> gp_names = {
-      "solver_usable",      "converged",       "start_kept",
-      "goal_kept",          "position_limits", "velocity_limits",
-      "initial_path_found", "collision_free",  "end_effector_reached"};
+      "solver_usable",   "converged",           "start_kept",          "goal_kept",
+      "position_limits", "velocity_limits",     "acceleration_limits", "initial_path_found",
+      "collision_free",  "end_effector_reached"};
   for (const char* scenario : {"fig3_goal_config", "fig4_table_obstacle", "ur10_reach_position"}) {
     std::vector<std::string> names;
     for (const Requirement& x : Solve(scenario).requirements) names.push_back(x.name);
@@ -516,8 +516,8 @@ TEST(SafetyTest, ANonFiniteResultFailsAndNoReportTextSaysNan) {
   outcome.termination = "test";
   EvaluateResult(loaded.spec, *loaded.robot, outcome, &result);
   EXPECT_EQ(result.report.status, PlanStatus::kFailed);
-  EXPECT_THAT(result.report.requirements[7].detail, HasSubstr("not finite"));
-  EXPECT_FALSE(result.report.requirements[7].met);
+  EXPECT_THAT(result.report.requirements[8].detail, HasSubstr("not finite"));
+  EXPECT_FALSE(result.report.requirements[8].met);
   for (const Requirement& r : result.report.requirements) {
     EXPECT_EQ(r.detail.find("nan"), std::string::npos) << r.name << ": " << r.detail;
     EXPECT_EQ(r.detail.find("inf"), std::string::npos) << r.name << ": " << r.detail;

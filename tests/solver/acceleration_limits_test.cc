@@ -1,0 +1,156 @@
+// limits.max_acceleration: the exact extremes of θ̈ on the continuous trajectory, the hinge
+// factors, the requirement, retiming by √ratio, and the output's acceleration columns.
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <manipopt/core/error.h>
+#include <manipopt/solver/config_loader.h>
+#include <manipopt/solver/planner.h>
+#include <manipopt/solver/problem_builder.h>
+#include <manipopt/solver/result_evaluation.h>
+#include "test_support.h"
+
+namespace manipopt {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::string Scenario(const std::string& name) {
+  return std::string(MANIPOPT_SOURCE_DIR) + "/configs/scenarios/" + name + ".yaml";
+}
+
+const Requirement& Find(const Report& report, const std::string& name) {
+  for (const Requirement& r : report.requirements) {
+    if (r.name == name) return r;
+  }
+  throw std::runtime_error("no requirement " + name);
+}
+
+// The largest |θ̈| of the output samples.
+double MaxSampledAcceleration(const DenseSamples& samples) {
+  double peak = 0.0;
+  for (const JointVector& a : samples.accelerations) peak = std::max(peak, a.cwiseAbs().maxCoeff());
+  return peak;
+}
+
+TEST(AccelerationLimitsTest, ExtremaAreTheOneSidedEndValuesOfEachInterval) {
+  // Two intervals of the planar arm; compare against brute-force sampling of Evaluate just
+  // inside each interval's ends and across it.
+  const RobotModel planar = test::LoadRobot("planar3");
+  ProblemSpec spec;
+  spec.limits.max_acceleration = Eigen::VectorXd::Constant(1, 2.0);
+  const Trajectory t({0.0, 0.7, 1.5},
+                     {Eigen::Vector3d(0.0, 0.2, 0.0), Eigen::Vector3d(0.6, -0.3, 0.1),
+                      Eigen::Vector3d(0.4, 0.1, 0.3)},
+                     {Eigen::Vector3d(0.5, 0.0, 0.0), Eigen::Vector3d(-0.4, 0.8, 0.0),
+                      Eigen::Vector3d(0.0, 0.0, 0.2)});
+  const LimitExtrema e = ComputeLimitExtrema(t, spec, planar);
+  double brute = 0.0;
+  Eigen::VectorXd a;
+  for (int k = 0; k <= 150000; ++k) {
+    const double time = 1.5 * k / 150000.0;
+    for (double side : {-1e-9, 1e-9}) {
+      t.Evaluate(std::clamp(time + side, 0.0, 1.5), nullptr, nullptr, &a);
+      brute = std::max(brute, a.cwiseAbs().maxCoeff());
+    }
+  }
+  EXPECT_NEAR(e.max_acceleration, brute, 1e-6);
+  EXPECT_GT(e.max_acceleration, 2.0);
+  EXPECT_NEAR(e.acceleration_excess, brute - 2.0, 1e-6);
+  EXPECT_NEAR(e.max_acceleration_ratio, brute / 2.0, 1e-6);
+  EXPECT_GE(e.acceleration_joint, 0);
+  // Without limits the peak is still reported, the ratio and excess are zero.
+  const LimitExtrema free = ComputeLimitExtrema(t, ProblemSpec(), planar);
+  EXPECT_NEAR(free.max_acceleration, brute, 1e-6);
+  EXPECT_EQ(free.max_acceleration_ratio, 0.0);
+  EXPECT_EQ(free.acceleration_excess, 0.0);
+}
+
+TEST(AccelerationLimitsTest, TheUr10KeepsTwoRadPerSecondSquaredOnTheContinuousTrajectory) {
+  for (const char* scenario : {"fig3_goal_config", "ur10_reach_position"}) {
+    const LoadedProblem loaded = LoadProblem(Scenario(scenario), {"limits.max_acceleration=2.0"});
+    const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
+    const Report& r = result.report;
+    EXPECT_EQ(r.status, PlanStatus::kSolved) << scenario << ": " << r.termination;
+    EXPECT_TRUE(Find(r, "acceleration_limits").met) << Find(r, "acceleration_limits").detail;
+    // The continuous trajectory's exact peak, and the printed `*_acc` columns, within 1 %.
+    EXPECT_LE(r.max_joint_acceleration, 2.0 * 1.01) << scenario;
+    EXPECT_LE(MaxSampledAcceleration(result.optimized_samples), 2.0 * 1.01) << scenario;
+    // Unlimited, the same problems accelerate harder: the limit did something.
+    const LoadedProblem free = LoadProblem(Scenario(scenario));
+    EXPECT_GT(Planner(free.spec, free.robot).Plan().report.max_joint_acceleration, 2.5) << scenario;
+  }
+}
+
+TEST(AccelerationLimitsTest, PerJointLimitsAndWhatTheReportSaysWithoutThem) {
+  const LoadedProblem loaded =
+      LoadProblem(Scenario("fig3_goal_config"), {"limits.max_acceleration=[3, 1.5, 3, 4, 4, 4]"});
+  const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
+  EXPECT_EQ(result.report.status, PlanStatus::kSolved);
+  for (const JointVector& a : result.optimized_samples.accelerations) {
+    EXPECT_LE(std::abs(a[1]), 1.5 * 1.01);
+    EXPECT_LE(std::abs(a[0]), 3.0 * 1.01);
+  }
+  const LoadedProblem plain = LoadProblem(Scenario("fig3_goal_config"));
+  const Report none = Planner(plain.spec, plain.robot).Plan().report;
+  EXPECT_TRUE(Find(none, "acceleration_limits").met);
+  EXPECT_THAT(Find(none, "acceleration_limits").detail, HasSubstr("no acceleration limits"));
+  EXPECT_GT(none.max_joint_acceleration, 0.0);
+}
+
+TEST(AccelerationLimitsTest, RetimingDividesAccelerationsByTheSquareOfTheStretch) {
+  // An optimum planned without acceleration limits, evaluated against a quarter of its peak:
+  // retiming alone must bring it within, by a stretch of exactly √4 = 2.
+  const LoadedProblem loaded = LoadProblem(Scenario("fig3_goal_config"));
+  PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
+  const double peak = result.report.max_joint_acceleration;
+  ProblemSpec spec = loaded.spec;
+  spec.limits.max_acceleration = Eigen::VectorXd::Constant(1, peak / 4.0);
+  RunOutcome outcome;
+  outcome.termination = "test";
+  PlanResult stretched = result;
+  EvaluateResult(spec, *loaded.robot, outcome, &stretched);
+  EXPECT_NEAR(stretched.report.retime_factor, 2.0, 1e-6);
+  EXPECT_NEAR(stretched.report.max_joint_acceleration, peak / 4.0, 1e-6 * peak);
+  EXPECT_TRUE(Find(stretched.report, "acceleration_limits").met);
+  EXPECT_THAT(stretched.report.warnings.back(), HasSubstr("acceleration"));
+  // limits.retime: false leaves it over the limit, and the requirement says where.
+  spec.limits.retime = false;
+  PlanResult kept = result;
+  EvaluateResult(spec, *loaded.robot, outcome, &kept);
+  EXPECT_FALSE(Find(kept.report, "acceleration_limits").met);
+  EXPECT_THAT(Find(kept.report, "acceleration_limits").detail, HasSubstr("exceeded by"));
+}
+
+TEST(AccelerationLimitsTest, OneFactorPerIntervalAndBadValuesAreRefused) {
+  const LoadedProblem loaded =
+      LoadProblem(Scenario("fig3_goal_config"), {"limits.max_acceleration=2"});
+  ProblemBuilder builder(loaded.spec, loaded.robot, 1.0);
+  builder.Build(Planner(loaded.spec, loaded.robot).Plan().initial);
+  EXPECT_EQ(builder.num_residual_blocks("acceleration_limits"),
+            loaded.spec.trajectory.support_states - 1);
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"limits.max_acceleration=-1", "limits.max_acceleration"},
+      {"limits.max_acceleration=0", "limits.max_acceleration"},
+      {"limits.max_acceleration=[1, 2]", "limits.max_acceleration"},
+      {"limits.max_acceleration=.nan", "limits.max_acceleration"},
+      {"limits.max_acceleration=fast", "limits.max_acceleration"},
+      {"limits.acceleration_margin=-0.1", "limits.acceleration_margin"},
+  };
+  for (const auto& [override, key] : bad) {
+    try {
+      LoadProblem(Scenario("fig3_goal_config"), {override});
+      ADD_FAILURE() << "accepted " << override;
+    } catch (const Error& e) {
+      EXPECT_EQ(e.key(), key) << override << ": " << e.what();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace manipopt
