@@ -1,10 +1,12 @@
 // EndEffectorPositionFactor: the tip at a goal position, r = (p_e(θ) − p_goal)/σ,
-// ∂r/∂θ = J_v/σ, on a support state (usually the last).
+// ∂r/∂θ = J_v/σ, on a support state (usually the last). EndEffectorPoseFactor: the tip at a
+// goal pose, position and rotation whitened separately.
 #pragma once
 
 #include <memory>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <manipopt/factors/kinematic_point_factor.h>
 #include <manipopt/factors/kinematics_cache.h>
@@ -25,6 +27,44 @@ class EndEffectorPositionFactor : public KinematicPointFactor<> {
  private:
   Eigen::Vector3d goal_;
   double inverse_sigma_;
+};
+
+/// What of the goal rotation a pose goal holds.
+enum class FreeAxis {
+  kNone,  ///< the whole rotation
+  kX,     ///< the tool's x axis only: any rotation about it is free (likewise y, z)
+  kY,
+  kZ,
+};
+
+/// \brief The rotation error φ = log(R_goalᵀ R) ∈ ℝ³ (angle · axis, angle in [0, π], in the goal
+/// frame), and if `d_body` is not null the inverse right Jacobian J_r⁻¹(φ): dφ = J_r⁻¹(φ) δ for a
+/// right perturbation R·exp([δ]×). Finite at φ = 0 and at |φ| = π (docs/method.md §7,
+/// "End-effector pose").
+Eigen::Vector3d RotationError(const Eigen::Matrix3d& rotation, const Eigen::Matrix3d& goal,
+                              Eigen::Matrix3d* d_body = nullptr);
+
+/// \brief The tip at a goal pose (base frame). Six residuals: (p − p_goal)/σ_p and, for the
+/// whole rotation, φ/σ_r with φ = log(R_goalᵀ R); with a free axis a (the tool's x, y or z),
+/// (R a − R_goal a)/σ_r, the chord between the tool's axis and the goal's (|·| = 2 sin(angle/2),
+/// the angle for small errors), smooth everywhere and blind to rotations about a. Analytic
+/// Jacobians: J_v/σ_p; J_r⁻¹(φ) Rᵀ J_ω/σ_r, or −[R a]× J_ω/σ_r.
+class EndEffectorPoseFactor : public KinematicPointFactor<> {
+ public:
+  EndEffectorPoseFactor(std::shared_ptr<KinematicsCache> cache, int slot,
+                        const EvaluationPoint& point, const Eigen::Vector3d& position,
+                        const Eigen::Quaterniond& orientation, FreeAxis free_axis,
+                        double position_sigma, double orientation_sigma);
+
+ protected:
+  bool EvaluateState(int p, const double* position, const double* velocity, double* residuals,
+                     double* d_position, double* d_velocity) const override;
+
+ private:
+  Eigen::Vector3d goal_position_;
+  Eigen::Matrix3d goal_rotation_;
+  FreeAxis free_axis_;
+  double inverse_position_sigma_, inverse_orientation_sigma_;
 };
 
 }  // namespace manipopt

@@ -116,6 +116,10 @@ TEST_F(FactorContractTest, EveryFactorServesAnySubsetOfJacobianBlocks) {
     ExpectAnySubsetOfJacobiansMatches(LimitFactor(quantity, Hinge(0.2), {between_}), two_);
   }
   ExpectAnySubsetOfJacobiansMatches(AccelerationLimitFactor(Hinge(0.2), 0.5), two_);
+  ExpectAnySubsetOfJacobiansMatches(
+      EndEffectorPoseFactor(cache_, cache_->AddSlot(), between_, {0.5, 0.2, 0.4},
+                            Eigen::Quaterniond(0.3, 0.5, -0.2, 0.7), FreeAxis::kNone, 0.01, 0.05),
+      two_);
   ObstacleHinge hinge;
   hinge.epsilon = 0.2;
   hinge.sigma = 0.01;
