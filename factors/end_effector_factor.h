@@ -11,6 +11,7 @@
 #include <manipopt/factors/kinematic_point_factor.h>
 #include <manipopt/factors/kinematics_cache.h>
 #include <manipopt/factors/point_factor.h>
+#include <manipopt/kinematics/inverse_kinematics.h>  // FreeAxis
 
 namespace manipopt {
 
@@ -27,14 +28,6 @@ class EndEffectorPositionFactor : public KinematicPointFactor<> {
  private:
   Eigen::Vector3d goal_;
   double inverse_sigma_;
-};
-
-/// What of the goal rotation a pose goal holds.
-enum class FreeAxis {
-  kNone,  ///< the whole rotation
-  kX,     ///< the tool's x axis only: any rotation about it is free (likewise y, z)
-  kY,
-  kZ,
 };
 
 /// \brief The rotation error φ = log(R_goalᵀ R) ∈ ℝ³ (angle · axis, angle in [0, π], in the goal

@@ -13,25 +13,64 @@
 namespace manipopt {
 namespace {
 
+// Rotation error weight in the IK step: 1 rad counts as 0.2 m (about an arm's wrist length).
+constexpr double kRadianLength = 0.2;
+
+// The error still to close, [position; kRadianLength · rotation vector] in the base frame (the
+// rotation part zero for a position target).
+Eigen::Matrix<double, 6, 1> Residual(const TipTarget& target, const Eigen::Isometry3d& tip) {
+  Eigen::Matrix<double, 6, 1> error = Eigen::Matrix<double, 6, 1>::Zero();
+  error.head<3>() = target.position - tip.translation();
+  if (!target.orientation) return error;
+  const Eigen::Matrix3d goal = target.orientation->toRotationMatrix();
+  Eigen::Vector3d turn;
+  if (target.free_axis == FreeAxis::kNone) {
+    const Eigen::AngleAxisd left(goal * tip.linear().transpose());
+    turn = left.angle() * left.axis();
+  } else {
+    const int k = static_cast<int>(target.free_axis) - 1;
+    const Eigen::Vector3d a = tip.linear().col(k), b = goal.col(k);
+    const Eigen::Vector3d cross = a.cross(b);
+    const double angle = std::atan2(cross.norm(), a.dot(b));
+    // Antipodal axes: any perpendicular turns them; take one.
+    const Eigen::Vector3d axis =
+        cross.norm() > 1e-12 ? Eigen::Vector3d(cross.normalized()) : a.unitOrthogonal();
+    turn = angle * axis;
+  }
+  error.tail<3>() = kRadianLength * turn;
+  return error;
+}
+
+bool Solved(const TipTarget& target, const Eigen::Isometry3d& tip,
+            const PositionIkOptions& options) {
+  const TipError e = MeasureTipError(tip, target);
+  return e.distance < options.tolerance && e.angle < options.angle_tolerance;
+}
+
 // One LM descent from q (changed in place); true if the tip reaches the target.
-bool Descend(const RobotModel& robot, const Eigen::Vector3d& target,
-             const PositionIkOptions& options, KinematicsData* data, Eigen::VectorXd* q) {
+bool Descend(const RobotModel& robot, const TipTarget& target, const PositionIkOptions& options,
+             KinematicsData* data, Eigen::VectorXd* q) {
   const int n = robot.num_joints();
+  const int rows = target.orientation ? 6 : 3;
   ComputeForwardKinematics(robot, *q, data);
-  Eigen::Vector3d error = target - data->tip_pose.translation();
+  Eigen::Matrix<double, 6, 1> error = Residual(target, data->tip_pose);
   double lambda = 1e-2;  // damping λ² added to JJᵀ [m²]
   Eigen::VectorXd trial(n);
+  Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxJoints> jacobian(6, n);
   for (int iteration = 0; iteration < options.max_iterations; ++iteration) {
-    if (error.norm() < options.tolerance) return true;
-    const auto jv = data->jacobian.topRows<3>();
-    const Eigen::Matrix3d damped = jv * jv.transpose() + lambda * Eigen::Matrix3d::Identity();
-    trial = *q + jv.transpose() * damped.llt().solve(error);
-    for (int j = 0; j < n; ++j) {
-      trial[j] = std::clamp(trial[j], robot.joints()[j].sampling_lower(),
-                            robot.joints()[j].sampling_upper());
+    if (Solved(target, data->tip_pose, options)) return true;
+    jacobian.topRows<3>() = data->jacobian.topRows<3>();
+    jacobian.bottomRows<3>() = kRadianLength * data->jacobian.bottomRows<3>();
+    const auto j = jacobian.topRows(rows);
+    using Square = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;  // no heap
+    const Square damped = j * j.transpose() + lambda * Square::Identity(rows, rows);
+    trial = *q + j.transpose() * damped.llt().solve(error.head(rows));
+    for (int k = 0; k < n; ++k) {
+      trial[k] = std::clamp(trial[k], robot.joints()[k].sampling_lower(),
+                            robot.joints()[k].sampling_upper());
     }
     ComputeForwardKinematics(robot, trial, data);
-    const Eigen::Vector3d trial_error = target - data->tip_pose.translation();
+    const Eigen::Matrix<double, 6, 1> trial_error = Residual(target, data->tip_pose);
     if (trial_error.norm() < error.norm()) {
       *q = trial;
       error = trial_error;
@@ -42,13 +81,35 @@ bool Descend(const RobotModel& robot, const Eigen::Vector3d& target,
       if (lambda > 1e6) break;  // stuck at a limit or a local minimum
     }
   }
-  return error.norm() < options.tolerance;
+  return Solved(target, data->tip_pose, options);
 }
 
 }  // namespace
 
+TipError MeasureTipError(const Eigen::Isometry3d& tip, const TipTarget& target) {
+  TipError e;
+  e.distance = (tip.translation() - target.position).norm();
+  if (target.orientation) {
+    const Eigen::Matrix3d goal = target.orientation->toRotationMatrix();
+    if (target.free_axis == FreeAxis::kNone) {
+      e.angle = Eigen::AngleAxisd(goal.transpose() * tip.linear()).angle();
+    } else {
+      const int k = static_cast<int>(target.free_axis) - 1;
+      e.angle = std::acos(std::clamp(tip.linear().col(k).dot(goal.col(k)), -1.0, 1.0));
+    }
+  }
+  return e;
+}
+
 PositionIkResult SolvePositionIk(const RobotModel& robot, const Eigen::Vector3d& target,
                                  const PositionIkOptions& options) {
+  TipTarget position_only;
+  position_only.position = target;
+  return SolveTipIk(robot, position_only, options);
+}
+
+PositionIkResult SolveTipIk(const RobotModel& robot, const TipTarget& target,
+                            const PositionIkOptions& options) {
   PositionIkResult result;
   const int n = robot.num_joints();
   std::mt19937 rng(options.seed);

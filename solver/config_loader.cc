@@ -213,6 +213,72 @@ void ApplyOverride(YAML::Node root, const std::string& assignment,
   overridden->push_back(path);
 }
 
+// R = Rz(yaw)·Ry(pitch)·Rx(roll): URDF's and ROS's fixed-axis roll, pitch, yaw.
+Eigen::Quaterniond FromRpy(const Eigen::Vector3d& rpy) {
+  return Eigen::Quaterniond(Eigen::AngleAxisd(rpy[2], Eigen::Vector3d::UnitZ()) *
+                            Eigen::AngleAxisd(rpy[1], Eigen::Vector3d::UnitY()) *
+                            Eigen::AngleAxisd(rpy[0], Eigen::Vector3d::UnitX()));
+}
+
+// goal.end_effector: [x, y, z], or {position, orientation | rpy, free_axis, tolerance}.
+void ParseTipGoal(const Reader& r, const YAML::Node& node, const std::string& key,
+                  BoundarySpec* b) {
+  b->reach = true;
+  if (!node.IsMap()) {
+    const Eigen::VectorXd p = r.Vector(node, key);
+    if (p.size() != 3) r.Fail(node, key, "needs 3 values (x, y, z) or a position/orientation map");
+    b->end_effector = p;
+    return;
+  }
+  r.Keys(node, key, AllowedKeys("goal.end_effector"));
+  if (!node["position"]) r.Fail(node, key + ".position", "is required");
+  const Eigen::VectorXd p = r.Vector(node["position"], key + ".position");
+  if (p.size() != 3) r.Fail(node["position"], key + ".position", "needs 3 values (x, y, z)");
+  b->end_effector = p;
+  if (node["orientation"] && node["rpy"]) {
+    r.Fail(node["rpy"], key + ".rpy", "give orientation or rpy, not both");
+  }
+  if (const YAML::Node o = node["orientation"]) {
+    const Eigen::VectorXd q = r.Vector(o, key + ".orientation");
+    if (q.size() != 4) r.Fail(o, key + ".orientation", "needs 4 values (qx, qy, qz, qw)");
+    // Rounded quaternions as people type them are fine; anything further from unit is a typo.
+    if (std::abs(q.norm() - 1.0) > 1e-2) {
+      r.Fail(o, key + ".orientation", "must be a unit quaternion [qx, qy, qz, qw]");
+    }
+    b->end_effector_orientation = Eigen::Quaterniond(q[3], q[0], q[1], q[2]).normalized();
+  }
+  if (const YAML::Node rpy = node["rpy"]) {
+    const Eigen::VectorXd v = r.Vector(rpy, key + ".rpy");
+    if (v.size() != 3) r.Fail(rpy, key + ".rpy", "needs 3 values (roll, pitch, yaw) [rad]");
+    b->end_effector_orientation = FromRpy(v);
+  }
+  if (const YAML::Node axis = node["free_axis"]) {
+    if (!b->end_effector_orientation) {
+      r.Fail(axis, key + ".free_axis", "needs an orientation (or rpy) whose axis it keeps");
+    }
+    const std::string name = r.String(axis, key + ".free_axis");
+    if (name == "x") {
+      b->end_effector_free_axis = FreeAxis::kX;
+    } else if (name == "y") {
+      b->end_effector_free_axis = FreeAxis::kY;
+    } else if (name == "z") {
+      b->end_effector_free_axis = FreeAxis::kZ;
+    } else {
+      r.Fail(axis, key + ".free_axis", "must be x, y or z");
+    }
+  }
+  if (const YAML::Node t = node["tolerance"]) {
+    r.Keys(t, key + ".tolerance", AllowedKeys("goal.end_effector.tolerance"));
+    if (t["position"]) {
+      b->end_effector_position_tolerance = r.Number(t["position"], key + ".tolerance.position");
+    }
+    if (t["orientation"]) {
+      b->end_effector_orientation_tolerance =
+          r.Number(t["orientation"], key + ".tolerance.orientation");
+    }
+  }
+}
+
 BoundarySpec ParseBoundary(const Reader& r, const YAML::Node& node, const std::string& key,
                            BoundarySpec b) {
   const bool goal = key == "goal";
@@ -222,18 +288,23 @@ BoundarySpec ParseBoundary(const Reader& r, const YAML::Node& node, const std::s
     r.Keys(node, key, AllowedKeys("start"));
   }
   if (goal && node["end_effector"]) {
-    const Eigen::VectorXd p = r.Vector(node["end_effector"], key + ".end_effector");
-    if (p.size() != 3)
-      r.Fail(node["end_effector"], key + ".end_effector", "needs 3 values (x, y, z)");
-    b.reach = true;
-    b.end_effector = p;
+    ParseTipGoal(r, node["end_effector"], key + ".end_effector", &b);
     if (node["end_effector_covariance"]) {
       b.end_effector_covariance =
           r.Number(node["end_effector_covariance"], key + ".end_effector_covariance");
     }
-  } else if (goal && node["end_effector_covariance"]) {
-    r.Fail(node["end_effector_covariance"], key + ".end_effector_covariance",
-           "applies only with goal.end_effector");
+    if (const YAML::Node c = node["end_effector_orientation_covariance"]) {
+      if (!b.end_effector_orientation) {
+        r.Fail(c, key + ".end_effector_orientation_covariance",
+               "applies only to a goal.end_effector with an orientation");
+      }
+      b.end_effector_orientation_covariance =
+          r.Number(c, key + ".end_effector_orientation_covariance");
+    }
+  } else if (goal) {
+    for (const char* name : {"end_effector_covariance", "end_effector_orientation_covariance"}) {
+      if (node[name]) r.Fail(node[name], key + "." + name, "applies only with goal.end_effector");
+    }
   }
   if (!node["position"] && !b.reach) {
     r.Fail(node, key + ".position", goal ? "is required (or goal.end_effector)" : "is required");

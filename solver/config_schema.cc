@@ -49,17 +49,40 @@ const std::vector<ConfigKey>& ConfigSchema() {
       {"goal.*", "as `start.*`", "the same for the last support state", ConfigKey::Kind::kSameAs,
        "start"},
       {"goal.end_effector", "none",
-       "reach a tip position [x, y, z] (base frame, m) instead of a configuration; `goal.position` "
-       "is then not given. The goal configuration is the inverse-kinematics solution (of "
+       "reach a tip position [x, y, z] (base frame, m), or a pose (the map below), instead of a "
+       "configuration; `goal.position` is then not given. The goal configuration is the "
+       "inverse-kinematics solution (of "
        "`initialization.ik_solutions`) whose straight line from the start has the highest minimum "
        "manipulability over the support and interpolated states (at least 8 per interval); it "
        "becomes a soft prior (`goal.covariance`), an end-effector factor holds the tip, and the "
        "final velocity is held at zero (unless `velocity: free` or a `velocity_covariance`). When "
        "the other factors pull the tip more than half `requirements.tip_tolerance` off the target, "
        "the end-effector factor is stiffened ×100 and the solve resumed, until it holds "
-       "(docs/method.md §8). Initialisation must be `straight_line`. A target no IK start reaches "
-       "is an error (exit 2)"},
+       "(docs/method.md §8); a pose's rotation likewise, to half its orientation tolerance. "
+       "Initialisation must be `straight_line`. A target no IK start reaches is an error (exit 2)",
+       ConfigKey::Kind::kSection},
+      {"goal.end_effector.position", "required",
+       "with the map form of `goal.end_effector` (a pose goal): the tip position [x, y, z] [m]"},
+      {"goal.end_effector.orientation", "none",
+       "the tip orientation as a unit quaternion [qx, qy, qz, qw] (ROS order), base frame; the "
+       "goal is then a pose: an SE(3) factor holds position and rotation (the log of the "
+       "rotation error, docs/method.md §7), and the IK solutions are poses"},
+      {"goal.end_effector.rpy", "none",
+       "the orientation as fixed-axis roll, pitch, yaw [rad] (URDF's convention, R = "
+       "Rz(yaw)·Ry(pitch)·Rx(roll)) instead of a quaternion"},
+      {"goal.end_effector.free_axis", "none",
+       "`x`, `y` or `z`: only that tool axis is held to the orientation's, any rotation about it "
+       "is free (a drill, a suction cup)"},
+      {"goal.end_effector.tolerance", "", "what `end_effector_reached` allows",
+       ConfigKey::Kind::kSection},
+      {"goal.end_effector.tolerance.position", "`requirements.tip_tolerance`",
+       "the tip's largest distance from the position [m]"},
+      {"goal.end_effector.tolerance.orientation", "0.01",
+       "the largest rotation angle from the orientation [rad] (with a free axis: the angle "
+       "between the tool axis and the goal's)"},
       {"goal.end_effector_covariance", "1e-8", "σ² [m²] of that end-effector factor (σ = 0.1 mm)"},
+      {"goal.end_effector_orientation_covariance", "1e-6",
+       "σ² [rad²] of a pose goal's rotation residual (σ = 1 mrad)"},
       {"manipulability", "",
        "the paper's log-manipulability factor h = log((m_max+c)/(m+c)), residual h/√Σ_S",
        ConfigKey::Kind::kSection},

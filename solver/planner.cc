@@ -32,9 +32,9 @@ double Milliseconds(Clock::time_point from, Clock::time_point to) {
   return std::chrono::duration<double, std::milli>(to - from).count();
 }
 
-std::string Format(const char* format, double a, double b = 0.0) {
-  char buffer[160];
-  std::snprintf(buffer, sizeof(buffer), format, a, b);
+std::string Format(const char* format, double a, double b = 0.0, double c = 0.0) {
+  char buffer[200];
+  std::snprintf(buffer, sizeof(buffer), format, a, b, c);
   return buffer;
 }
 
@@ -43,10 +43,10 @@ std::string Format(const char* format, double a, double b = 0.0) {
 constexpr double kTipStiffening = 100.0;
 constexpr double kMinTipCovariance = 1e-15;
 
-double TipDistance(const RobotModel& robot, const Eigen::VectorXd& q, const Eigen::Vector3d& goal) {
+TipError TipMiss(const RobotModel& robot, const Eigen::VectorXd& q, const TipTarget& target) {
   KinematicsData data(robot);
   ComputeForwardKinematics(robot, q, &data);
-  return (data.tip_pose.translation() - goal).norm();
+  return MeasureTipError(data.tip_pose, target);
 }
 
 // 1 cm/s along base x, no rotation: the paper's Fig. 4 singularity example.
@@ -83,6 +83,11 @@ ProblemSpec ReachingSpec(const ProblemSpec& spec, const Eigen::VectorXd& goal_co
   resolved.goal.position = goal_configuration;
   resolved.end_effector.enabled = true;
   resolved.end_effector.position = spec.goal.end_effector;
+  resolved.end_effector.orientation = spec.goal.end_effector_orientation;
+  resolved.end_effector.free_axis = spec.goal.end_effector_free_axis;
+  resolved.end_effector.orientation_covariance = spec.goal.end_effector_orientation_covariance;
+  resolved.end_effector.position_tolerance = spec.goal.end_effector_position_tolerance;
+  resolved.end_effector.orientation_tolerance = spec.goal.end_effector_orientation_tolerance;
   resolved.end_effector.index = -1;
   resolved.end_effector.covariance = spec.goal.end_effector_covariance;
   return resolved;
@@ -97,7 +102,11 @@ ProblemSpec ResolveReachingGoal(const ProblemSpec& spec, const RobotModel& robot
   options.solutions = spec.initialization.ik_solutions;
   options.attempts = 20 * spec.initialization.ik_solutions;
   options.seed = spec.initialization.ik_seed;
-  const PositionIkResult ik = SolvePositionIk(robot, spec.goal.end_effector, options);
+  TipTarget target;
+  target.position = spec.goal.end_effector;
+  target.orientation = spec.goal.end_effector_orientation;
+  target.free_axis = spec.goal.end_effector_free_axis;
+  const PositionIkResult ik = SolveTipIk(robot, target, options);
   if (ik.solutions.empty()) {
     throw Error("no inverse-kinematics solution within the joint limits in " +
                     std::to_string(ik.attempts) + " attempts: the target may be out of reach",
@@ -195,15 +204,26 @@ Optimisation Optimise(const ProblemSpec& spec, const std::shared_ptr<const Robot
     report->iterations += std::max(0, static_cast<int>(summary.iterations.size()) - 1);
     if (!solve_spec.end_effector.enabled || !summary.IsSolutionUsable()) break;
     const Trajectory current = builder->CurrentTrajectory();
-    const double miss = TipDistance(*robot, current.positions()[solve_spec.EndEffectorIndex()],
-                                    solve_spec.end_effector.position);
-    const double stiffer = solve_spec.end_effector.covariance / kTipStiffening;
-    if (!(miss > 0.5 * solve_spec.requirements.tip_tolerance) || stiffer < kMinTipCovariance) break;
+    const EndEffectorSpec& goal = solve_spec.end_effector;
+    const TipError miss = TipMiss(*robot, current.positions()[solve_spec.EndEffectorIndex()],
+                                  solve_spec.EndEffectorTarget());
+    const double position_tolerance =
+        goal.position_tolerance.value_or(solve_spec.requirements.tip_tolerance);
+    const bool off = miss.distance > 0.5 * position_tolerance ||
+                     (goal.orientation && miss.angle > 0.5 * goal.orientation_tolerance);
+    const double stiffer = goal.covariance / kTipStiffening;
+    if (!off || stiffer < kMinTipCovariance) break;
     report->warnings.push_back(
-        Format("the tip ended %.3g m from its goal at end-effector "
-               "covariance %.3g; re-solved with the goal stiffened",
-               miss, solve_spec.end_effector.covariance));
+        goal.orientation
+            ? Format("the tip ended %.3g m and %.3g rad from its goal pose at end-effector "
+                     "covariance %.3g; re-solved with the goal stiffened",
+                     miss.distance, miss.angle, goal.covariance)
+            : Format("the tip ended %.3g m from its goal at end-effector "
+                     "covariance %.3g; re-solved with the goal stiffened",
+                     miss.distance, goal.covariance));
     solve_spec.end_effector.covariance = stiffer;
+    solve_spec.end_effector.orientation_covariance =
+        std::max(goal.orientation_covariance / kTipStiffening, kMinTipCovariance);
     start_from = current;
   }
   optimisation.solved = Clock::now();
@@ -225,6 +245,10 @@ RunOutcome Outcome(const ProblemSpec& spec, const Optimisation& optimised,
   outcome.termination = termination;
   outcome.tip_goal = spec.end_effector.enabled;
   outcome.tip_target = spec.end_effector.position;
+  outcome.tip_orientation = spec.end_effector.orientation;
+  outcome.tip_free_axis = spec.end_effector.free_axis;
+  outcome.tip_position_tolerance = spec.end_effector.position_tolerance;
+  outcome.tip_orientation_tolerance = spec.end_effector.orientation_tolerance;
   outcome.tip_state = spec.EndEffectorIndex();
   outcome.initial_path_asked = spec.initialization.kind == InitializationSpec::Kind::kPlanner;
   outcome.initial_path = initial.path;

@@ -158,7 +158,15 @@ void ProblemBuilder::Build(const Trajectory& initial) {
   }
 
   // End-effector position goal.
-  if (spec_.end_effector.enabled) {
+  if (spec_.end_effector.enabled && spec_.end_effector.orientation) {
+    const EndEffectorSpec& goal = spec_.end_effector;
+    Add("end_effector",
+        new EndEffectorPoseFactor(cache_, support_slots[spec_.EndEffectorIndex()],
+                                  EvaluationPoint::Support(), goal.position, *goal.orientation,
+                                  goal.free_axis, std::sqrt(goal.covariance),
+                                  std::sqrt(goal.orientation_covariance)),
+        spec_.EndEffectorIndex());
+  } else if (spec_.end_effector.enabled) {
     Add("end_effector",
         new EndEffectorPositionFactor(cache_, support_slots[spec_.EndEffectorIndex()],
                                       EvaluationPoint::Support(), spec_.end_effector.position,

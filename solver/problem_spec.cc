@@ -122,6 +122,22 @@ void ProblemSpec::ValidateRanges(const RobotModel& robot) const {
             "give goal.position or goal.end_effector, not both");
     Require(goal.end_effector.allFinite(), "goal.end_effector", "values must be finite");
     RequireCovariance(goal.end_effector_covariance, "goal.end_effector_covariance");
+    if (goal.end_effector_orientation) {
+      Require(goal.end_effector_orientation->coeffs().allFinite() &&
+                  std::abs(goal.end_effector_orientation->norm() - 1.0) < 1e-6,
+              "goal.end_effector.orientation", "must be a finite unit quaternion");
+      RequireCovariance(goal.end_effector_orientation_covariance,
+                        "goal.end_effector_orientation_covariance");
+    }
+    if (goal.end_effector_position_tolerance) {
+      Require(std::isfinite(*goal.end_effector_position_tolerance) &&
+                  *goal.end_effector_position_tolerance > 0.0,
+              "goal.end_effector.tolerance.position", "must be a finite number > 0");
+    }
+    Require(std::isfinite(goal.end_effector_orientation_tolerance) &&
+                goal.end_effector_orientation_tolerance > 0.0 &&
+                goal.end_effector_orientation_tolerance <= 3.14159,
+            "goal.end_effector.tolerance.orientation", "must be a number in (0, π) [rad]");
     if (goal.velocity.size() > 0) RequireJointVector(goal.velocity, n, "goal.velocity");
     RequireCovariance(goal.covariance, "goal.covariance");
     RequireCovariance(goal.velocity_covariance, "goal.velocity_covariance");

@@ -12,8 +12,10 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <manipopt/kinematics/collision_model.h>
+#include <manipopt/kinematics/inverse_kinematics.h>  // FreeAxis, TipTarget
 #include <manipopt/kinematics/manipulability.h>
 #include <manipopt/kinematics/obstacle_geometry.h>
 #include <manipopt/kinematics/robot_model.h>
@@ -65,6 +67,13 @@ struct BoundarySpec {
   bool reach = false;
   Eigen::Vector3d end_effector = Eigen::Vector3d::Zero();  ///< [m], base frame
   double end_effector_covariance = 1e-8;                   ///< σ² [m²]
+  /// A pose goal: the tip's orientation too (base frame), all of it or one tool axis.
+  std::optional<Eigen::Quaterniond> end_effector_orientation;
+  FreeAxis end_effector_free_axis = FreeAxis::kNone;
+  double end_effector_orientation_covariance = 1e-6;  ///< σ² [rad²]
+  /// The requirement's tolerances: position [m] (none: requirements.tip_tolerance) and angle.
+  std::optional<double> end_effector_position_tolerance;
+  double end_effector_orientation_tolerance = 0.01;  ///< [rad]
 };
 
 struct ManipulabilitySpec {
@@ -90,7 +99,13 @@ struct StatePriorSpec {
 struct EndEffectorSpec {
   bool enabled = false;
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
-  int index = -1;            ///< support state; -1 means the last
+  /// A pose target (goal.end_effector with an orientation): see BoundarySpec.
+  std::optional<Eigen::Quaterniond> orientation;
+  FreeAxis free_axis = FreeAxis::kNone;
+  double orientation_covariance = 1e-6;      ///< σ² [rad²]
+  std::optional<double> position_tolerance;  ///< none: requirements.tip_tolerance
+  double orientation_tolerance = 0.01;       ///< [rad]
+  int index = -1;                            ///< support state; -1 means the last
   double covariance = 1e-8;  ///< σ² [m²]: σ = 0.1 mm, stiff against the manipulability pull
 };
 
@@ -252,6 +267,14 @@ struct ProblemSpec {
   /// `scene`: the problem's MakeCollisionScene when the caller has it (else made here).
   void ValidateFeasibility(const RobotModel& robot, const CollisionScene* scene = nullptr) const;
 
+  /// The end-effector factor's target (end_effector.position and, for a pose, orientation).
+  TipTarget EndEffectorTarget() const {
+    TipTarget target;
+    target.position = end_effector.position;
+    target.orientation = end_effector.orientation;
+    target.free_axis = end_effector.free_axis;
+    return target;
+  }
   /// The support state the end-effector goal is on (resolving -1).
   int EndEffectorIndex() const {
     return end_effector.index < 0 ? trajectory.support_states - 1 : end_effector.index;

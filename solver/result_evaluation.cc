@@ -48,12 +48,12 @@ double Milliseconds(Clock::time_point from, Clock::time_point to) {
   return std::chrono::duration<double, std::milli>(to - from).count();
 }
 
-// printf of up to three numbers; a non-finite one reads "not finite" (a report never says nan).
-std::string Format(const char* format, double a, double b = 0.0, double c = 0.0) {
+// printf of up to four numbers; a non-finite one reads "not finite" (a report never says nan).
+std::string Format(const char* format, double a, double b = 0.0, double c = 0.0, double d = 0.0) {
   char buffer[200];
-  std::snprintf(buffer, sizeof(buffer), format, a, b, c);
+  std::snprintf(buffer, sizeof(buffer), format, a, b, c, d);
   std::string text = buffer;
-  if (std::isfinite(a) && std::isfinite(b) && std::isfinite(c)) return text;
+  if (std::isfinite(a) && std::isfinite(b) && std::isfinite(c) && std::isfinite(d)) return text;
   for (const char* token : {"-nan", "nan", "-inf", "inf"}) {
     for (size_t at = text.find(token); at != std::string::npos; at = text.find(token, at)) {
       text.replace(at, std::strlen(token), "not finite");
@@ -358,11 +358,26 @@ void EvaluateResult(const ProblemSpec& spec, const RobotModel& robot, const RunO
     const int state =
         outcome.tip_state < 0 ? result->optimized.num_support_states() - 1 : outcome.tip_state;
     ComputeForwardKinematics(robot, result->optimized.positions()[state], &data);
-    report.tip_error = (data.tip_pose.translation() - outcome.tip_target).norm();
-    const double tolerance = spec.requirements.tip_tolerance;
-    report.requirements.push_back(
-        {"end_effector_reached", report.tip_error <= tolerance,
-         Format("tip %.3g m from the goal (tolerance %.3g m)", report.tip_error, tolerance)});
+    TipTarget target;
+    target.position = outcome.tip_target;
+    target.orientation = outcome.tip_orientation;
+    target.free_axis = outcome.tip_free_axis;
+    const TipError miss = MeasureTipError(data.tip_pose, target);
+    report.tip_error = miss.distance;
+    report.tip_orientation_error = miss.angle;
+    const double tolerance =
+        outcome.tip_position_tolerance.value_or(spec.requirements.tip_tolerance);
+    if (outcome.tip_orientation) {
+      const double angle_tolerance = outcome.tip_orientation_tolerance;
+      report.requirements.push_back(
+          {"end_effector_reached", miss.distance <= tolerance && miss.angle <= angle_tolerance,
+           Format("tip %.3g m and %.3g rad from the goal pose (tolerance %.3g m, %.3g rad)",
+                  miss.distance, miss.angle, tolerance, angle_tolerance)});
+    } else {
+      report.requirements.push_back(
+          {"end_effector_reached", miss.distance <= tolerance,
+           Format("tip %.3g m from the goal (tolerance %.3g m)", miss.distance, tolerance)});
+    }
   } else {
     report.requirements.push_back({"end_effector_reached", true, "no tip goal"});
   }

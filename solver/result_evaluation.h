@@ -50,6 +50,11 @@ struct RunOutcome {
   /// goal configuration's tip); checked when tip_goal is set.
   bool tip_goal = false;
   Eigen::Vector3d tip_target = Eigen::Vector3d::Zero();
+  /// A pose goal's orientation (none: position only), and the goal's own tolerances.
+  std::optional<Eigen::Quaterniond> tip_orientation;
+  FreeAxis tip_free_axis = FreeAxis::kNone;
+  std::optional<double> tip_position_tolerance;  ///< none: requirements.tip_tolerance
+  double tip_orientation_tolerance = 0.01;       ///< [rad]
   int tip_state = -1;  ///< the support state the tip goal is on (−1: the last)
   /// initialization: planner only.
   bool initial_path_asked = false;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include <manipopt/core/error.h>
 #include <manipopt/kinematics/kinematics.h>
 #include <manipopt/solver/baselines/chiaverini_dls.h>
 #include <manipopt/solver/baselines/zhang_qp.h>
@@ -17,6 +18,13 @@ PlanResult PlanWithBaseline(const ProblemSpec& spec, const RobotModel& robot,
                             const CollisionScene* scene) {
   const auto begin = std::chrono::steady_clock::now();
   const int n = robot.num_joints();
+  if (spec.goal.reach && spec.goal.end_effector_orientation) {
+    // The Table I controllers servo the tip position; a pose goal would be half ignored.
+    throw Error(
+        "the baselines reach tip positions only; a pose goal needs planner: "
+        "gp_manipulability",
+        "", "planner");
+  }
   Eigen::Vector3d target = spec.goal.end_effector;
   if (!spec.goal.reach) {
     KinematicsData data(robot);

@@ -46,6 +46,7 @@ manipopt_test(solver_test
   solver/config_loader_test.cc
   solver/planner_test.cc
   solver/acceleration_limits_test.cc
+  solver/pose_goal_test.cc
   solver/collision_planner_test.cc
   solver/reaching_test.cc
   solver/chiaverini_dls_test.cc

@@ -194,6 +194,7 @@ void WriteReportJson(const Report& r, std::ostream& out) {
   json.Key("start_velocity_error").Value(r.start_velocity_error);
   json.Key("goal_velocity_error").Value(r.goal_velocity_error);
   json.Key("tip_error").Value(r.tip_error);
+  json.Key("tip_orientation_error").Value(r.tip_orientation_error);
   // null where a 1 cm/s tip motion along x is impossible (J has lost that direction).
   json.Key("max_joint_speed_for_tip_cm_per_s").BeginObject();
   json.Key("initial").Value(r.tip_speed_joint_initial);

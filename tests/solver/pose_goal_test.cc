@@ -1,0 +1,119 @@
+// goal.end_effector as a pose: the config forms, pose IK, and plans that reach position and
+// orientation within their tolerances whatever the weights, with a free tool axis too.
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include <manipopt/core/error.h>
+#include <manipopt/kinematics/inverse_kinematics.h>
+#include <manipopt/kinematics/kinematics.h>
+#include <manipopt/solver/config_loader.h>
+#include <manipopt/solver/planner.h>
+#include "test_support.h"
+
+namespace manipopt {
+namespace {
+
+const std::string kPose =
+    std::string(MANIPOPT_SOURCE_DIR) + "/configs/scenarios/ur10_reach_pose.yaml";
+
+// The tip pose at the end of the optimised trajectory, by the kinematics (not the report).
+Eigen::Isometry3d FinalTip(const PlanResult& result, const RobotModel& robot) {
+  KinematicsData data(robot);
+  ComputeForwardKinematics(robot, result.optimized.positions().back(), &data);
+  return data.tip_pose;
+}
+
+TEST(PoseGoalTest, TheUr10ReachesAFullPoseWithinAMillimetreAndTenMilliradians) {
+  for (const std::vector<std::string>& overrides :
+       {std::vector<std::string>{},
+        {"goal.end_effector.rpy=[2.0, 0.5, -1.0]"},
+        // A strong manipulability pull: the goal is stiffened until it holds (361 iterations).
+        {"manipulability.covariance=1e-5", "solver.max_iterations=1000"}}) {
+    const LoadedProblem loaded = LoadProblem(kPose, overrides);
+    const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
+    EXPECT_EQ(result.report.status, PlanStatus::kSolved) << ::testing::PrintToString(overrides);
+    const Eigen::Isometry3d tip = FinalTip(result, *loaded.robot);
+    const Eigen::Matrix3d goal = loaded.spec.goal.end_effector_orientation->toRotationMatrix();
+    EXPECT_LE((tip.translation() - loaded.spec.goal.end_effector).norm(), 1e-3);
+    EXPECT_LE(Eigen::AngleAxisd(goal.transpose() * tip.linear()).angle(), 0.01);
+    EXPECT_NEAR(result.report.tip_orientation_error,
+                Eigen::AngleAxisd(goal.transpose() * tip.linear()).angle(), 1e-9);
+    EXPECT_GT(result.report.manipulability_optimized.avg, result.report.manipulability_initial.avg);
+  }
+}
+
+TEST(PoseGoalTest, AFreeAxisHoldsOnlyThatToolAxis) {
+  const LoadedProblem loaded = LoadProblem(kPose, {"goal.end_effector.free_axis=z"});
+  const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
+  EXPECT_EQ(result.report.status, PlanStatus::kSolved);
+  const Eigen::Isometry3d tip = FinalTip(result, *loaded.robot);
+  // Pointing down (tool z along base −z) within 0.01 rad.
+  EXPECT_GE(-tip.linear().col(2).z(), std::cos(0.01));
+}
+
+TEST(PoseGoalTest, PoseIkSolutionsMeetTheTarget) {
+  const RobotModel robot = test::LoadRobot("ur10");
+  TipTarget target;
+  target.position = Eigen::Vector3d(0.6, 0.3, 0.5);
+  target.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()));
+  PositionIkOptions options;
+  options.solutions = 5;
+  for (FreeAxis free : {FreeAxis::kNone, FreeAxis::kZ}) {
+    target.free_axis = free;
+    const PositionIkResult ik = SolveTipIk(robot, target, options);
+    ASSERT_FALSE(ik.solutions.empty());
+    KinematicsData data(robot);
+    for (const Eigen::VectorXd& q : ik.solutions) {
+      ComputeForwardKinematics(robot, q, &data);
+      const TipError e = MeasureTipError(data.tip_pose, target);
+      EXPECT_LT(e.distance, 1e-6);
+      EXPECT_LT(e.angle, 1e-6);
+      EXPECT_TRUE(robot.WithinLimits(q));
+    }
+  }
+}
+
+TEST(PoseGoalTest, BadPoseKeysAreRefusedNamingTheKey) {
+  // Overrides name their key (their source is the override, so no line).
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"goal.end_effector={position: [0.6, 0.3, 0.5], orientation: [0, 0, 1]}",
+       "goal.end_effector.orientation"},
+      {"goal.end_effector={position: [0.6, 0.3, 0.5], orientation: [0, 0, 0, 2]}",
+       "goal.end_effector.orientation"},
+      {"goal.end_effector.rpy=[0, .nan, 0]", "goal.end_effector.rpy"},
+      {"goal.end_effector.free_axis=w", "goal.end_effector.free_axis"},
+      {"goal.end_effector.tolerance.orientation=-1", "goal.end_effector.tolerance.orientation"},
+      {"goal.end_effector.tolerance.position=0", "goal.end_effector.tolerance.position"},
+      {"goal.end_effector.spin=1", "goal.end_effector.spin"},
+      {"goal.end_effector_orientation_covariance=0", "goal.end_effector_orientation_covariance"},
+  };
+  for (const auto& [override, key] : bad) {
+    try {
+      LoadProblem(kPose, {override});
+      ADD_FAILURE() << "accepted " << override;
+    } catch (const Error& e) {
+      EXPECT_EQ(e.key().substr(0, key.size()), key) << override << ": " << e.what();
+    }
+  }
+  // Both forms of the orientation at once, and a free axis without an orientation.
+  const std::string position_only =
+      std::string(MANIPOPT_SOURCE_DIR) + "/configs/scenarios/ur10_reach_position.yaml";
+  try {
+    LoadProblem(position_only, {"goal.end_effector={position: [0.5, 0.6, 0.4], free_axis: z}"});
+    ADD_FAILURE() << "accepted a free axis without an orientation";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.key(), "goal.end_effector.free_axis");
+  }
+  try {
+    LoadProblem(kPose, {"goal.end_effector.orientation=[1, 0, 0, 0]"});
+    ADD_FAILURE() << "accepted orientation and rpy";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.key(), "goal.end_effector.rpy");
+  }
+}
+
+}  // namespace
+}  // namespace manipopt
