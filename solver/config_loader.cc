@@ -220,6 +220,64 @@ Eigen::Quaterniond FromRpy(const Eigen::Vector3d& rpy) {
                             Eigen::AngleAxisd(rpy[0], Eigen::Vector3d::UnitX()));
 }
 
+// A tip target's position, orientation | rpy, free_axis and tolerance (goal.end_effector's map
+// form, or an end-effector waypoint), under `key`.
+struct ParsedTip {
+  TipTarget target;
+  std::optional<double> position_tolerance;
+  double orientation_tolerance = 0.01;
+};
+ParsedTip ParseTipFields(const Reader& r, const YAML::Node& node, const std::string& key,
+                         const std::string& section) {
+  ParsedTip tip;
+  if (!node["position"]) r.Fail(node, key + ".position", "is required");
+  const Eigen::VectorXd p = r.Vector(node["position"], key + ".position");
+  if (p.size() != 3) r.Fail(node["position"], key + ".position", "needs 3 values (x, y, z)");
+  tip.target.position = p;
+  if (node["orientation"] && node["rpy"]) {
+    r.Fail(node["rpy"], key + ".rpy", "give orientation or rpy, not both");
+  }
+  if (const YAML::Node o = node["orientation"]) {
+    const Eigen::VectorXd q = r.Vector(o, key + ".orientation");
+    if (q.size() != 4) r.Fail(o, key + ".orientation", "needs 4 values (qx, qy, qz, qw)");
+    // Rounded quaternions as people type them are fine; anything further from unit is a typo.
+    if (std::abs(q.norm() - 1.0) > 1e-2) {
+      r.Fail(o, key + ".orientation", "must be a unit quaternion [qx, qy, qz, qw]");
+    }
+    tip.target.orientation = Eigen::Quaterniond(q[3], q[0], q[1], q[2]).normalized();
+  }
+  if (const YAML::Node rpy = node["rpy"]) {
+    const Eigen::VectorXd v = r.Vector(rpy, key + ".rpy");
+    if (v.size() != 3) r.Fail(rpy, key + ".rpy", "needs 3 values (roll, pitch, yaw) [rad]");
+    tip.target.orientation = FromRpy(v);
+  }
+  if (const YAML::Node axis = node["free_axis"]) {
+    if (!tip.target.orientation) {
+      r.Fail(axis, key + ".free_axis", "needs an orientation (or rpy) whose axis it keeps");
+    }
+    const std::string name = r.String(axis, key + ".free_axis");
+    if (name == "x") {
+      tip.target.free_axis = FreeAxis::kX;
+    } else if (name == "y") {
+      tip.target.free_axis = FreeAxis::kY;
+    } else if (name == "z") {
+      tip.target.free_axis = FreeAxis::kZ;
+    } else {
+      r.Fail(axis, key + ".free_axis", "must be x, y or z");
+    }
+  }
+  if (const YAML::Node t = node["tolerance"]) {
+    r.Keys(t, key + ".tolerance", AllowedKeys(section + ".tolerance"));
+    if (t["position"]) {
+      tip.position_tolerance = r.Number(t["position"], key + ".tolerance.position");
+    }
+    if (t["orientation"]) {
+      tip.orientation_tolerance = r.Number(t["orientation"], key + ".tolerance.orientation");
+    }
+  }
+  return tip;
+}
+
 // goal.end_effector: [x, y, z], or {position, orientation | rpy, free_axis, tolerance}.
 void ParseTipGoal(const Reader& r, const YAML::Node& node, const std::string& key,
                   BoundarySpec* b) {
@@ -231,52 +289,12 @@ void ParseTipGoal(const Reader& r, const YAML::Node& node, const std::string& ke
     return;
   }
   r.Keys(node, key, AllowedKeys("goal.end_effector"));
-  if (!node["position"]) r.Fail(node, key + ".position", "is required");
-  const Eigen::VectorXd p = r.Vector(node["position"], key + ".position");
-  if (p.size() != 3) r.Fail(node["position"], key + ".position", "needs 3 values (x, y, z)");
-  b->end_effector = p;
-  if (node["orientation"] && node["rpy"]) {
-    r.Fail(node["rpy"], key + ".rpy", "give orientation or rpy, not both");
-  }
-  if (const YAML::Node o = node["orientation"]) {
-    const Eigen::VectorXd q = r.Vector(o, key + ".orientation");
-    if (q.size() != 4) r.Fail(o, key + ".orientation", "needs 4 values (qx, qy, qz, qw)");
-    // Rounded quaternions as people type them are fine; anything further from unit is a typo.
-    if (std::abs(q.norm() - 1.0) > 1e-2) {
-      r.Fail(o, key + ".orientation", "must be a unit quaternion [qx, qy, qz, qw]");
-    }
-    b->end_effector_orientation = Eigen::Quaterniond(q[3], q[0], q[1], q[2]).normalized();
-  }
-  if (const YAML::Node rpy = node["rpy"]) {
-    const Eigen::VectorXd v = r.Vector(rpy, key + ".rpy");
-    if (v.size() != 3) r.Fail(rpy, key + ".rpy", "needs 3 values (roll, pitch, yaw) [rad]");
-    b->end_effector_orientation = FromRpy(v);
-  }
-  if (const YAML::Node axis = node["free_axis"]) {
-    if (!b->end_effector_orientation) {
-      r.Fail(axis, key + ".free_axis", "needs an orientation (or rpy) whose axis it keeps");
-    }
-    const std::string name = r.String(axis, key + ".free_axis");
-    if (name == "x") {
-      b->end_effector_free_axis = FreeAxis::kX;
-    } else if (name == "y") {
-      b->end_effector_free_axis = FreeAxis::kY;
-    } else if (name == "z") {
-      b->end_effector_free_axis = FreeAxis::kZ;
-    } else {
-      r.Fail(axis, key + ".free_axis", "must be x, y or z");
-    }
-  }
-  if (const YAML::Node t = node["tolerance"]) {
-    r.Keys(t, key + ".tolerance", AllowedKeys("goal.end_effector.tolerance"));
-    if (t["position"]) {
-      b->end_effector_position_tolerance = r.Number(t["position"], key + ".tolerance.position");
-    }
-    if (t["orientation"]) {
-      b->end_effector_orientation_tolerance =
-          r.Number(t["orientation"], key + ".tolerance.orientation");
-    }
-  }
+  const ParsedTip tip = ParseTipFields(r, node, key, "goal.end_effector");
+  b->end_effector = tip.target.position;
+  b->end_effector_orientation = tip.target.orientation;
+  b->end_effector_free_axis = tip.target.free_axis;
+  b->end_effector_position_tolerance = tip.position_tolerance;
+  b->end_effector_orientation_tolerance = tip.orientation_tolerance;
 }
 
 BoundarySpec ParseBoundary(const Reader& r, const YAML::Node& node, const std::string& key,
@@ -593,6 +611,29 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
         prior.velocity_covariance = r.Number(p["velocity_covariance"], k + ".velocity_covariance");
       }
       spec.state_priors.push_back(prior);
+    }
+  }
+
+  if (const YAML::Node list = root["end_effector_waypoints"]) {
+    if (!list.IsSequence()) r.Fail(list, "end_effector_waypoints", "must be a list");
+    for (size_t k = 0; k < list.size(); ++k) {
+      const YAML::Node w = list[k];
+      const std::string key = "end_effector_waypoints." + std::to_string(k);
+      if (!w.IsMap()) r.Fail(w, key, "must be a map with time and position");
+      r.Keys(w, key, AllowedKeys("end_effector_waypoints.K"));
+      if (!w["time"]) r.Fail(w, key + ".time", "is required");
+      const ParsedTip tip = ParseTipFields(r, w, key, "end_effector_waypoints.K");
+      TipWaypoint waypoint;
+      waypoint.time = r.Number(w["time"], key + ".time");
+      waypoint.target = tip.target;
+      waypoint.position_tolerance = tip.position_tolerance;
+      waypoint.orientation_tolerance = tip.orientation_tolerance;
+      if (w["covariance"]) waypoint.covariance = r.Number(w["covariance"], key + ".covariance");
+      if (w["orientation_covariance"]) {
+        waypoint.orientation_covariance =
+            r.Number(w["orientation_covariance"], key + ".orientation_covariance");
+      }
+      spec.end_effector_waypoints.push_back(waypoint);
     }
   }
 

@@ -102,7 +102,28 @@ const std::vector<ConfigKey>& ConfigSchema() {
       {"state_priors.K.covariance", "1e-3", "position prior variance"},
       {"state_priors.K.velocity_covariance", "none",
        "adds a prior on the initial trajectory's velocity there"},
-      {"end_effector", "none", "a tip position goal on one support state: r = (p_tip − p_goal)/σ",
+      {"end_effector_waypoints", "none",
+       "tip targets at given times, a list of maps: each is held by an end-effector factor (a "
+       "position, or an SE(3) pose factor with an orientation) on the support or interpolated "
+       "state at its time, and `waypoints_reached` checks each at its time (times stretched by "
+       "retiming, if any). A factor pulled off by more than half its tolerance is stiffened ×100 "
+       "and the solve resumed, as for goal.end_effector",
+       ConfigKey::Kind::kSection},
+      {"end_effector_waypoints.K.time", "required", "[s] from the start, in [0, duration]"},
+      {"end_effector_waypoints.K.position", "required", "[x, y, z] in the base frame [m]"},
+      {"end_effector_waypoints.K.orientation", "none",
+       "a unit quaternion [qx, qy, qz, qw], as `goal.end_effector.orientation`"},
+      {"end_effector_waypoints.K.rpy", "none", "roll, pitch, yaw [rad] instead"},
+      {"end_effector_waypoints.K.free_axis", "none", "`x`, `y` or `z`, as for goal.end_effector"},
+      {"end_effector_waypoints.K.tolerance", "", "what `waypoints_reached` allows",
+       ConfigKey::Kind::kSection},
+      {"end_effector_waypoints.K.tolerance.position", "`requirements.tip_tolerance`", "[m]"},
+      {"end_effector_waypoints.K.tolerance.orientation", "0.01", "[rad]"},
+      {"end_effector_waypoints.K.covariance", "1e-8", "σ² [m²] of its position residual"},
+      {"end_effector_waypoints.K.orientation_covariance", "1e-6", "σ² [rad²] of its rotation"},
+      {"end_effector", "none",
+       "deprecated (a warning says so): one tip position on a support state, by index; "
+       "`end_effector_waypoints` takes a time instead. r = (p_tip − p_goal)/σ",
        ConfigKey::Kind::kSection},
       {"end_effector.position", "required", "[x, y, z] in the base frame [m]"},
       {"end_effector.index", "-1",

@@ -82,6 +82,7 @@ ProblemSpec ReachingSpec(const ProblemSpec& spec, const Eigen::VectorXd& goal_co
   resolved.goal.fixed = false;
   resolved.goal.position = goal_configuration;
   resolved.end_effector.enabled = true;
+  resolved.end_effector.from_goal = true;
   resolved.end_effector.position = spec.goal.end_effector;
   resolved.end_effector.orientation = spec.goal.end_effector_orientation;
   resolved.end_effector.free_axis = spec.goal.end_effector_free_axis;
@@ -202,28 +203,53 @@ Optimisation Optimise(const ProblemSpec& spec, const std::shared_ptr<const Robot
     report->termination = std::string(ceres::TerminationTypeToString(summary.termination_type)) +
                           ": " + summary.message;
     report->iterations += std::max(0, static_cast<int>(summary.iterations.size()) - 1);
-    if (!solve_spec.end_effector.enabled || !summary.IsSolutionUsable()) break;
+    const bool tip_targets =
+        solve_spec.end_effector.enabled || !solve_spec.end_effector_waypoints.empty();
+    if (!tip_targets || !summary.IsSolutionUsable()) break;
     const Trajectory current = builder->CurrentTrajectory();
-    const EndEffectorSpec& goal = solve_spec.end_effector;
-    const TipError miss = TipMiss(*robot, current.positions()[solve_spec.EndEffectorIndex()],
-                                  solve_spec.EndEffectorTarget());
-    const double position_tolerance =
-        goal.position_tolerance.value_or(solve_spec.requirements.tip_tolerance);
-    const bool off = miss.distance > 0.5 * position_tolerance ||
-                     (goal.orientation && miss.angle > 0.5 * goal.orientation_tolerance);
-    const double stiffer = goal.covariance / kTipStiffening;
-    if (!off || stiffer < kMinTipCovariance) break;
-    report->warnings.push_back(
-        goal.orientation
-            ? Format("the tip ended %.3g m and %.3g rad from its goal pose at end-effector "
-                     "covariance %.3g; re-solved with the goal stiffened",
-                     miss.distance, miss.angle, goal.covariance)
-            : Format("the tip ended %.3g m from its goal at end-effector "
-                     "covariance %.3g; re-solved with the goal stiffened",
-                     miss.distance, goal.covariance));
-    solve_spec.end_effector.covariance = stiffer;
-    solve_spec.end_effector.orientation_covariance =
-        std::max(goal.orientation_covariance / kTipStiffening, kMinTipCovariance);
+    const double tip_tolerance = solve_spec.requirements.tip_tolerance;
+    bool stiffened = false;
+    // The goal pose (or position) on its support state.
+    EndEffectorSpec& goal = solve_spec.end_effector;
+    if (goal.enabled) {
+      const TipError miss = TipMiss(*robot, current.positions()[solve_spec.EndEffectorIndex()],
+                                    solve_spec.EndEffectorTarget());
+      const bool off = miss.distance > 0.5 * goal.position_tolerance.value_or(tip_tolerance) ||
+                       (goal.orientation && miss.angle > 0.5 * goal.orientation_tolerance);
+      if (off && goal.covariance / kTipStiffening >= kMinTipCovariance) {
+        report->warnings.push_back(
+            goal.orientation
+                ? Format("the tip ended %.3g m and %.3g rad from its goal pose at end-effector "
+                         "covariance %.3g; re-solved with the goal stiffened",
+                         miss.distance, miss.angle, goal.covariance)
+                : Format("the tip ended %.3g m from its goal at end-effector "
+                         "covariance %.3g; re-solved with the goal stiffened",
+                         miss.distance, goal.covariance));
+        goal.covariance /= kTipStiffening;
+        goal.orientation_covariance =
+            std::max(goal.orientation_covariance / kTipStiffening, kMinTipCovariance);
+        stiffened = true;
+      }
+    }
+    // Waypoints: each one off by more than half its tolerance is stiffened.
+    Eigen::VectorXd q;
+    for (size_t k = 0; k < solve_spec.end_effector_waypoints.size(); ++k) {
+      TipWaypoint& w = solve_spec.end_effector_waypoints[k];
+      current.Evaluate(w.time, &q);
+      const TipError miss = TipMiss(*robot, q, w.target);
+      const bool off = miss.distance > 0.5 * w.position_tolerance.value_or(tip_tolerance) ||
+                       (w.target.orientation && miss.angle > 0.5 * w.orientation_tolerance);
+      if (!off || w.covariance / kTipStiffening < kMinTipCovariance) continue;
+      report->warnings.push_back(
+          Format("end_effector_waypoints.%.0f: the tip passed %.3g m and %.3g rad from it; "
+                 "re-solved with it stiffened",
+                 static_cast<double>(k), miss.distance, miss.angle));
+      w.covariance /= kTipStiffening;
+      w.orientation_covariance =
+          std::max(w.orientation_covariance / kTipStiffening, kMinTipCovariance);
+      stiffened = true;
+    }
+    if (!stiffened) break;
     start_from = current;
   }
   optimisation.solved = Clock::now();

@@ -114,6 +114,11 @@ struct Report {
   double goal_velocity_error = 0.0;     ///< max |θ̇(T) − goal velocity| over joints
   double tip_error = 0.0;               ///< tip distance to end_effector.position [m] (if enabled)
   double tip_orientation_error = 0.0;   ///< a pose goal's rotation angle left [rad]
+  /// Each end-effector waypoint: where the check looked (t) and the tip's distance and angle.
+  struct WaypointError {
+    double time = 0.0, distance = 0.0, angle = 0.0;
+  };
+  std::vector<WaypointError> waypoint_errors;
   /// max over time of ‖J⁺ẋ‖∞ for ẋ = 1 cm/s along x (the paper's singularity example).
   double tip_speed_joint_initial = 0.0, tip_speed_joint_optimized = 0.0;
   /// With obstacles: the dense check's least clearance [m], and where the optimised one is.

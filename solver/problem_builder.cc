@@ -174,6 +174,27 @@ void ProblemBuilder::Build(const Trajectory& initial) {
         spec_.EndEffectorIndex());
   }
 
+  // Tip waypoints: on the support state at their time, or on the interpolated state there.
+  for (const TipWaypoint& w : spec_.end_effector_waypoints) {
+    int i = 0;
+    while (i + 2 < count && times_[i + 1] <= w.time) ++i;
+    const double tau = w.time - times_[i], dt = times_[i + 1] - times_[i];
+    const bool at_start = tau < 1e-9, at_end = dt - tau < 1e-9;
+    const int state = at_end ? i + 1 : i;
+    const bool support = at_start || at_end;
+    const EvaluationPoint point =
+        support ? EvaluationPoint::Support() : EvaluationPoint::Interpolated(tau, dt);
+    const int slot = support ? support_slots[state] : cache_->AddSlot();
+    ceres::CostFunction* factor =
+        w.target.orientation
+            ? static_cast<ceres::CostFunction*>(new EndEffectorPoseFactor(
+                  cache_, slot, point, w.target.position, *w.target.orientation, w.target.free_axis,
+                  std::sqrt(w.covariance), std::sqrt(w.orientation_covariance)))
+            : new EndEffectorPositionFactor(cache_, slot, point, w.target.position,
+                                            std::sqrt(w.covariance));
+    Add("end_effector_waypoints", factor, support ? state : i, !support);
+  }
+
   // Point factors on every support state and, where asked, on interpolated states.
   LimitHinge position_hinge, velocity_hinge;
   for (const Joint& joint : robot_->joints()) {

@@ -171,6 +171,26 @@ void ProblemSpec::ValidateRanges(const RobotModel& robot) const {
     }
   }
 
+  Require(end_effector_waypoints.size() <= 10000, "end_effector_waypoints",
+          "at most 10000 waypoints");
+  for (size_t k = 0; k < end_effector_waypoints.size(); ++k) {
+    const TipWaypoint& w = end_effector_waypoints[k];
+    const std::string key = "end_effector_waypoints." + std::to_string(k);
+    Require(!trajectory.auto_duration, key + ".time",
+            "needs a fixed trajectory.duration (not auto) to be placed in time");
+    Require(std::isfinite(w.time) && w.time >= 0.0 && w.time <= trajectory.duration, key + ".time",
+            "must be within [0, trajectory.duration]");
+    Require(w.target.position.allFinite(), key + ".position", "values must be finite");
+    if (w.position_tolerance) {
+      Require(std::isfinite(*w.position_tolerance) && *w.position_tolerance > 0.0,
+              key + ".tolerance.position", "must be a finite number > 0");
+    }
+    Require(std::isfinite(w.orientation_tolerance) && w.orientation_tolerance > 0.0 &&
+                w.orientation_tolerance <= 3.14159,
+            key + ".tolerance.orientation", "must be a number in (0, π) [rad]");
+    RequireCovariance(w.covariance, key + ".covariance");
+    RequireCovariance(w.orientation_covariance, key + ".orientation_covariance");
+  }
   if (end_effector.enabled) {
     Require(end_effector.position.allFinite(), "end_effector.position", "values must be finite");
     Require(end_effector.index >= -1 && end_effector.index < trajectory.support_states,
@@ -445,6 +465,11 @@ void ProblemSpec::ValidateFeasibility(const RobotModel& robot,
 
 std::vector<std::string> ProblemSpec::Warnings(const RobotModel& robot) const {
   std::vector<std::string> warnings;
+  if (end_effector.enabled && !end_effector.from_goal) {
+    warnings.push_back(
+        "the top-level end_effector key is deprecated: use end_effector_waypoints (a tip target "
+        "at a time, with an optional orientation)");
+  }
   for (int j = 0; j < robot.num_joints(); ++j) {
     if (limits.velocity && std::isinf(MaxVelocity(robot, j))) {
       warnings.push_back("joint '" + robot.joints()[j].name +

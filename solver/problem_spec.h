@@ -99,6 +99,8 @@ struct StatePriorSpec {
 struct EndEffectorSpec {
   bool enabled = false;
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  /// Set by the planner for goal.end_effector (not the deprecated top-level key).
+  bool from_goal = false;
   /// A pose target (goal.end_effector with an orientation): see BoundarySpec.
   std::optional<Eigen::Quaterniond> orientation;
   FreeAxis free_axis = FreeAxis::kNone;
@@ -107,6 +109,17 @@ struct EndEffectorSpec {
   double orientation_tolerance = 0.01;       ///< [rad]
   int index = -1;                            ///< support state; -1 means the last
   double covariance = 1e-8;  ///< σ² [m²]: σ = 0.1 mm, stiff against the manipulability pull
+};
+
+/// A tip target at a given time (end_effector_waypoints): on the support or interpolated state
+/// at that time.
+struct TipWaypoint {
+  double time = 0.0;  ///< [s] from the start
+  TipTarget target;
+  std::optional<double> position_tolerance;  ///< none: requirements.tip_tolerance
+  double orientation_tolerance = 0.01;       ///< [rad]
+  double covariance = 1e-8;                  ///< σ² [m²]
+  double orientation_covariance = 1e-6;      ///< σ² [rad²]
 };
 
 struct LimitsSpec {
@@ -245,6 +258,7 @@ struct ProblemSpec {
   ManipulabilitySpec manipulability;
   std::vector<StatePriorSpec> state_priors;
   EndEffectorSpec end_effector;
+  std::vector<TipWaypoint> end_effector_waypoints;
   LimitsSpec limits;
   std::vector<ObstacleSpec> obstacles;
   CollisionSpec collision;

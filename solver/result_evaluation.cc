@@ -300,7 +300,7 @@ void EvaluateResult(const ProblemSpec& spec, const RobotModel& robot, const RunO
           : Requirement{"acceleration_limits", true,
                         "no acceleration limits (limits.max_acceleration not set; a URDF "
                         "carries none)"});
-  // Every report lists the same ten requirements in the same order, whatever the planner or
+  // Every report lists the same eleven requirements in the same order, whatever the planner or
   // problem; one that does not apply is met and says why.
   report.requirements.push_back(outcome.initial_path_asked
                                     ? outcome.initial_path
@@ -381,6 +381,41 @@ void EvaluateResult(const ProblemSpec& spec, const RobotModel& robot, const RunO
   } else {
     report.requirements.push_back({"end_effector_reached", true, "no tip goal"});
   }
+  // Tip waypoints, each at its time (stretched with the trajectory if it was retimed).
+  const double stretch = report.retime_factor > 0.0 ? report.retime_factor : 1.0;
+  report.waypoint_errors.clear();
+  Requirement waypoints{"waypoints_reached", true,
+                        spec.end_effector_waypoints.empty() ? "no tip waypoints" : ""};
+  KinematicsData waypoint_data(robot);
+  Eigen::VectorXd q_at;
+  for (size_t k = 0; k < spec.end_effector_waypoints.size(); ++k) {
+    const TipWaypoint& w = spec.end_effector_waypoints[k];
+    const double t = result->optimized.start_time() + stretch * w.time;
+    result->optimized.Evaluate(t, &q_at);
+    ComputeForwardKinematics(robot, q_at, &waypoint_data);
+    const TipError miss = MeasureTipError(waypoint_data.tip_pose, w.target);
+    report.waypoint_errors.push_back({t, miss.distance, miss.angle});
+    const double tolerance = w.position_tolerance.value_or(spec.requirements.tip_tolerance);
+    const bool hit = miss.distance <= tolerance &&
+                     (!w.target.orientation || miss.angle <= w.orientation_tolerance);
+    if (!hit && waypoints.met) {
+      waypoints.met = false;
+      waypoints.detail =
+          "end_effector_waypoints." + std::to_string(k) +
+          (w.target.orientation
+               ? Format(" missed at t = %.4g s: the tip %.3g m and %.3g rad from it", t,
+                        miss.distance, miss.angle) +
+                     Format(" (tolerance %.3g m, %.3g rad)", tolerance, w.orientation_tolerance)
+               : Format(" missed at t = %.4g s: the tip %.3g m from it (tolerance %.3g m)", t,
+                        miss.distance, tolerance));
+    }
+  }
+  if (waypoints.met && !spec.end_effector_waypoints.empty()) {
+    waypoints.detail =
+        std::to_string(spec.end_effector_waypoints.size()) + " waypoints within their tolerances" +
+        (stretch != 1.0 ? Format(" (times stretched ×%.6g by retiming)", stretch) : std::string());
+  }
+  report.requirements.push_back(waypoints);
 
   for (const std::string& warning : spec.Warnings(robot)) report.warnings.push_back(warning);
 

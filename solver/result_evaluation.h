@@ -64,10 +64,10 @@ struct RunOutcome {
 /// \brief Retimes result->optimized first where it overshoots a speed or acceleration limit
 /// (limits.retime), then fills result->report's figures, requirements, status and warnings from
 /// the trajectories in *result (initial, optimized) and `outcome`, and the dense samples. Adds
-/// the time it takes to timing_ms.check and timing_ms.report. The requirements, always these ten
-/// in this order (one that does not apply is met and says so): solver_usable, converged,
+/// the time it takes to timing_ms.check and timing_ms.report. The requirements, always these
+/// eleven in this order (one that does not apply is met and says so): solver_usable, converged,
 /// start_kept, goal_kept, position_limits, velocity_limits, acceleration_limits,
-/// initial_path_found, collision_free, end_effector_reached. `scene`: the spec's MakeCollisionScene
+/// initial_path_found, collision_free, end_effector_reached, waypoints_reached. `scene`: the spec's MakeCollisionScene
 /// when the caller has it (else made here when collision is active).
 void EvaluateResult(const ProblemSpec& spec, const RobotModel& robot, const RunOutcome& outcome,
                     PlanResult* result, const CollisionScene* scene = nullptr);

@@ -18,6 +18,12 @@ PlanResult PlanWithBaseline(const ProblemSpec& spec, const RobotModel& robot,
                             const CollisionScene* scene) {
   const auto begin = std::chrono::steady_clock::now();
   const int n = robot.num_joints();
+  if (!spec.end_effector_waypoints.empty()) {
+    throw Error(
+        "the baselines drive the tip to one target; end_effector_waypoints need planner: "
+        "gp_manipulability",
+        "", "planner");
+  }
   if (spec.goal.reach && spec.goal.end_effector_orientation) {
     // The Table I controllers servo the tip position; a pose goal would be half ignored.
     throw Error(

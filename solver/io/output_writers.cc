@@ -195,6 +195,12 @@ void WriteReportJson(const Report& r, std::ostream& out) {
   json.Key("goal_velocity_error").Value(r.goal_velocity_error);
   json.Key("tip_error").Value(r.tip_error);
   json.Key("tip_orientation_error").Value(r.tip_orientation_error);
+  json.Key("waypoint_errors").BeginArray();
+  for (const Report::WaypointError& w : r.waypoint_errors) {
+    json.BeginObject().Key("time").Value(w.time).Key("error").Value(w.distance);
+    json.Key("orientation_error").Value(w.angle).EndObject();
+  }
+  json.EndArray();
   // null where a 1 cm/s tip motion along x is impossible (J has lost that direction).
   json.Key("max_joint_speed_for_tip_cm_per_s").BeginObject();
   json.Key("initial").Value(r.tip_speed_joint_initial);

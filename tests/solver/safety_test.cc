@@ -130,10 +130,12 @@ TEST(SafetyTest, AMeshThatCannotBeFoundIsAnErrorUnderCollisionCheckingWithAWayOu
 
 TEST(SafetyTest, BaselinesAmongObstaclesGoThroughTheSameDenseCheck) {
   // Every report, whatever the planner or problem, has the same requirement list.
-  const std::vector<std::string> gp_names = {
-      "solver_usable",   "converged",           "start_kept",          "goal_kept",
-      "position_limits", "velocity_limits",     "acceleration_limits", "initial_path_found",
-      "collision_free",  "end_effector_reached"};
+  const std::vector<std::string> gp_names = {"solver_usable",       "converged",
+                                             "start_kept",          "goal_kept",
+                                             "position_limits",     "velocity_limits",
+                                             "acceleration_limits", "initial_path_found",
+                                             "collision_free",      "end_effector_reached",
+                                             "waypoints_reached"};
   for (const char* scenario : {"fig3_goal_config", "fig4_table_obstacle", "ur10_reach_position"}) {
     std::vector<std::string> names;
     for (const Requirement& x : Solve(scenario).requirements) names.push_back(x.name);
