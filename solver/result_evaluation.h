@@ -67,8 +67,8 @@ struct RunOutcome {
 /// the time it takes to timing_ms.check and timing_ms.report. The requirements, always these
 /// eleven in this order (one that does not apply is met and says so): solver_usable, converged,
 /// start_kept, goal_kept, position_limits, velocity_limits, acceleration_limits,
-/// initial_path_found, collision_free, end_effector_reached, waypoints_reached. `scene`: the spec's MakeCollisionScene
-/// when the caller has it (else made here when collision is active).
+/// initial_path_found, collision_free, end_effector_reached, waypoints_reached. `scene`: the spec's
+/// MakeCollisionScene when the caller has it (else made here when collision is active).
 void EvaluateResult(const ProblemSpec& spec, const RobotModel& robot, const RunOutcome& outcome,
                     PlanResult* result, const CollisionScene* scene = nullptr);
 

@@ -13,23 +13,15 @@
 #include <manipopt/solver/planner.h>
 #include <manipopt/solver/problem_builder.h>
 #include <manipopt/solver/result_evaluation.h>
+#include "solver/solver_test_support.h"
 #include "test_support.h"
 
 namespace manipopt {
 namespace {
 
+using test::FindRequirement;
+using test::ScenarioPath;
 using ::testing::HasSubstr;
-
-std::string Scenario(const std::string& name) {
-  return std::string(MANIPOPT_SOURCE_DIR) + "/configs/scenarios/" + name + ".yaml";
-}
-
-const Requirement& Find(const Report& report, const std::string& name) {
-  for (const Requirement& r : report.requirements) {
-    if (r.name == name) return r;
-  }
-  throw std::runtime_error("no requirement " + name);
-}
 
 // The largest |θ̈| of the output samples.
 double MaxSampledAcceleration(const DenseSamples& samples) {
@@ -73,40 +65,43 @@ TEST(AccelerationLimitsTest, ExtremaAreTheOneSidedEndValuesOfEachInterval) {
 
 TEST(AccelerationLimitsTest, TheUr10KeepsTwoRadPerSecondSquaredOnTheContinuousTrajectory) {
   for (const char* scenario : {"fig3_goal_config", "ur10_reach_position"}) {
-    const LoadedProblem loaded = LoadProblem(Scenario(scenario), {"limits.max_acceleration=2.0"});
+    const LoadedProblem loaded =
+        LoadProblem(ScenarioPath(scenario), {"limits.max_acceleration=2.0"});
     const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
     const Report& r = result.report;
     EXPECT_EQ(r.status, PlanStatus::kSolved) << scenario << ": " << r.termination;
-    EXPECT_TRUE(Find(r, "acceleration_limits").met) << Find(r, "acceleration_limits").detail;
+    EXPECT_TRUE(FindRequirement(r, "acceleration_limits").met)
+        << FindRequirement(r, "acceleration_limits").detail;
     // The continuous trajectory's exact peak, and the printed `*_acc` columns, within 1 %.
     EXPECT_LE(r.max_joint_acceleration, 2.0 * 1.01) << scenario;
     EXPECT_LE(MaxSampledAcceleration(result.optimized_samples), 2.0 * 1.01) << scenario;
     // Unlimited, the same problems accelerate harder: the limit did something.
-    const LoadedProblem free = LoadProblem(Scenario(scenario));
+    const LoadedProblem free = LoadProblem(ScenarioPath(scenario));
     EXPECT_GT(Planner(free.spec, free.robot).Plan().report.max_joint_acceleration, 2.5) << scenario;
   }
 }
 
 TEST(AccelerationLimitsTest, PerJointLimitsAndWhatTheReportSaysWithoutThem) {
-  const LoadedProblem loaded =
-      LoadProblem(Scenario("fig3_goal_config"), {"limits.max_acceleration=[3, 1.5, 3, 4, 4, 4]"});
+  const LoadedProblem loaded = LoadProblem(ScenarioPath("fig3_goal_config"),
+                                           {"limits.max_acceleration=[3, 1.5, 3, 4, 4, 4]"});
   const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
   EXPECT_EQ(result.report.status, PlanStatus::kSolved);
   for (const JointVector& a : result.optimized_samples.accelerations) {
     EXPECT_LE(std::abs(a[1]), 1.5 * 1.01);
     EXPECT_LE(std::abs(a[0]), 3.0 * 1.01);
   }
-  const LoadedProblem plain = LoadProblem(Scenario("fig3_goal_config"));
+  const LoadedProblem plain = LoadProblem(ScenarioPath("fig3_goal_config"));
   const Report none = Planner(plain.spec, plain.robot).Plan().report;
-  EXPECT_TRUE(Find(none, "acceleration_limits").met);
-  EXPECT_THAT(Find(none, "acceleration_limits").detail, HasSubstr("no acceleration limits"));
+  EXPECT_TRUE(FindRequirement(none, "acceleration_limits").met);
+  EXPECT_THAT(FindRequirement(none, "acceleration_limits").detail,
+              HasSubstr("no acceleration limits"));
   EXPECT_GT(none.max_joint_acceleration, 0.0);
 }
 
 TEST(AccelerationLimitsTest, RetimingDividesAccelerationsByTheSquareOfTheStretch) {
   // An optimum planned without acceleration limits, evaluated against a quarter of its peak:
   // retiming alone must bring it within, by a stretch of exactly √4 = 2.
-  const LoadedProblem loaded = LoadProblem(Scenario("fig3_goal_config"));
+  const LoadedProblem loaded = LoadProblem(ScenarioPath("fig3_goal_config"));
   PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
   const double peak = result.report.max_joint_acceleration;
   ProblemSpec spec = loaded.spec;
@@ -117,19 +112,19 @@ TEST(AccelerationLimitsTest, RetimingDividesAccelerationsByTheSquareOfTheStretch
   EvaluateResult(spec, *loaded.robot, outcome, &stretched);
   EXPECT_NEAR(stretched.report.retime_factor, 2.0, 1e-6);
   EXPECT_NEAR(stretched.report.max_joint_acceleration, peak / 4.0, 1e-6 * peak);
-  EXPECT_TRUE(Find(stretched.report, "acceleration_limits").met);
+  EXPECT_TRUE(FindRequirement(stretched.report, "acceleration_limits").met);
   EXPECT_THAT(stretched.report.warnings.back(), HasSubstr("acceleration"));
   // limits.retime: false leaves it over the limit, and the requirement says where.
   spec.limits.retime = false;
   PlanResult kept = result;
   EvaluateResult(spec, *loaded.robot, outcome, &kept);
-  EXPECT_FALSE(Find(kept.report, "acceleration_limits").met);
-  EXPECT_THAT(Find(kept.report, "acceleration_limits").detail, HasSubstr("exceeded by"));
+  EXPECT_FALSE(FindRequirement(kept.report, "acceleration_limits").met);
+  EXPECT_THAT(FindRequirement(kept.report, "acceleration_limits").detail, HasSubstr("exceeded by"));
 }
 
 TEST(AccelerationLimitsTest, OneFactorPerIntervalAndBadValuesAreRefused) {
   const LoadedProblem loaded =
-      LoadProblem(Scenario("fig3_goal_config"), {"limits.max_acceleration=2"});
+      LoadProblem(ScenarioPath("fig3_goal_config"), {"limits.max_acceleration=2"});
   ProblemBuilder builder(loaded.spec, loaded.robot, 1.0);
   builder.Build(Planner(loaded.spec, loaded.robot).Plan().initial);
   EXPECT_EQ(builder.num_residual_blocks("acceleration_limits"),
@@ -144,7 +139,7 @@ TEST(AccelerationLimitsTest, OneFactorPerIntervalAndBadValuesAreRefused) {
   };
   for (const auto& [override, key] : bad) {
     try {
-      LoadProblem(Scenario("fig3_goal_config"), {override});
+      LoadProblem(ScenarioPath("fig3_goal_config"), {override});
       ADD_FAILURE() << "accepted " << override;
     } catch (const Error& e) {
       EXPECT_EQ(e.key(), key) << override << ": " << e.what();

@@ -11,23 +11,15 @@
 #include <manipopt/kinematics/kinematics.h>
 #include <manipopt/solver/config_loader.h>
 #include <manipopt/solver/planner.h>
+#include "solver/solver_test_support.h"
 #include "test_support.h"
 
 namespace manipopt {
 namespace {
 
+using test::FindRequirement;
+using test::ScenarioPath;
 using ::testing::HasSubstr;
-
-std::string Scenario(const std::string& name) {
-  return std::string(MANIPOPT_SOURCE_DIR) + "/configs/scenarios/" + name + ".yaml";
-}
-
-const Requirement& Find(const Report& report, const std::string& name) {
-  for (const Requirement& r : report.requirements) {
-    if (r.name == name) return r;
-  }
-  throw std::runtime_error("no requirement " + name);
-}
 
 TEST(WaypointsTest, TheTipPassesEachWaypointAtItsTimeWithinAMillimetre) {
   for (const std::vector<std::string>& overrides :
@@ -35,10 +27,10 @@ TEST(WaypointsTest, TheTipPassesEachWaypointAtItsTimeWithinAMillimetre) {
         // A waypoint exactly on a support state (t = 5 s of 11 states over 10 s), and a strong
         // manipulability pull that the stiffening must overcome.
         {"end_effector_waypoints.0.time=5.0", "manipulability.covariance=3e-5"}}) {
-    const LoadedProblem loaded = LoadProblem(Scenario("ur10_tip_waypoints"), overrides);
+    const LoadedProblem loaded = LoadProblem(ScenarioPath("ur10_tip_waypoints"), overrides);
     const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
     EXPECT_EQ(result.report.status, PlanStatus::kSolved)
-        << Find(result.report, "waypoints_reached").detail;
+        << FindRequirement(result.report, "waypoints_reached").detail;
     ASSERT_EQ(result.report.waypoint_errors.size(), loaded.spec.end_effector_waypoints.size());
     KinematicsData data(*loaded.robot);
     Eigen::VectorXd q;
@@ -60,11 +52,11 @@ TEST(WaypointsTest, TheTipPassesEachWaypointAtItsTimeWithinAMillimetre) {
 
 TEST(WaypointsTest, AMissedWaypointIsNamedAndFailsThePlan) {
   // Out of the UR10's reach.
-  const LoadedProblem loaded = LoadProblem(Scenario("ur10_tip_waypoints"),
+  const LoadedProblem loaded = LoadProblem(ScenarioPath("ur10_tip_waypoints"),
                                            {"end_effector_waypoints.0.position=[3.0, 0, 0]"});
   const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
   EXPECT_EQ(result.report.status, PlanStatus::kRequirementsNotMet);
-  const Requirement& r = Find(result.report, "waypoints_reached");
+  const Requirement& r = FindRequirement(result.report, "waypoints_reached");
   EXPECT_FALSE(r.met);
   EXPECT_THAT(r.detail, HasSubstr("end_effector_waypoints.0 missed at t = "));
   EXPECT_THAT(r.detail, HasSubstr("(tolerance 0.001 m)"));
@@ -83,20 +75,21 @@ TEST(WaypointsTest, BadWaypointsAreRefusedNamingTheKey) {
   };
   for (const auto& [override, key] : bad) {
     try {
-      LoadProblem(Scenario("ur10_tip_waypoints"), {override});
+      LoadProblem(ScenarioPath("ur10_tip_waypoints"), {override});
       ADD_FAILURE() << "accepted " << override;
     } catch (const Error& e) {
       EXPECT_EQ(e.key(), key) << override << ": " << e.what();
     }
   }
   // The baselines servo one target.
-  const LoadedProblem loaded = LoadProblem(Scenario("ur10_tip_waypoints"), {"planner=zhang_qp"});
+  const LoadedProblem loaded =
+      LoadProblem(ScenarioPath("ur10_tip_waypoints"), {"planner=zhang_qp"});
   EXPECT_THROW(Planner(loaded.spec, loaded.robot).Plan(), Error);
 }
 
 TEST(WaypointsTest, TheOldEndEffectorKeyStillWorksAndWarns) {
   const LoadedProblem loaded =
-      LoadProblem(Scenario("fig3_goal_config"),
+      LoadProblem(ScenarioPath("fig3_goal_config"),
                   {"goal.fixed=false", "end_effector={position: [0.45, 0.40, 1.20], index: 3}"});
   const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
   bool warned = false;
@@ -105,7 +98,7 @@ TEST(WaypointsTest, TheOldEndEffectorKeyStillWorksAndWarns) {
   }
   EXPECT_TRUE(warned);
   // goal.end_effector does not warn.
-  const LoadedProblem reach = LoadProblem(Scenario("ur10_reach_position"));
+  const LoadedProblem reach = LoadProblem(ScenarioPath("ur10_reach_position"));
   for (const std::string& w : Planner(reach.spec, reach.robot).Plan().report.warnings) {
     EXPECT_EQ(w.find("deprecated"), std::string::npos) << w;
   }
