@@ -241,9 +241,13 @@ Optimisation Optimise(const ProblemSpec& spec, const std::shared_ptr<const Robot
                        (w.target.orientation && miss.angle > 0.5 * w.orientation_tolerance);
       if (!off || w.covariance / kTipStiffening < kMinTipCovariance) continue;
       report->warnings.push_back(
-          Format("end_effector_waypoints.%.0f: the tip passed %.3g m and %.3g rad from it; "
-                 "re-solved with it stiffened",
-                 static_cast<double>(k), miss.distance, miss.angle));
+          w.target.orientation
+              ? Format("end_effector_waypoints.%.0f: the tip passed %.3g m and %.3g rad from it; "
+                       "re-solved with it stiffened",
+                       static_cast<double>(k), miss.distance, miss.angle)
+              : Format("end_effector_waypoints.%.0f: the tip passed %.3g m from it; re-solved "
+                       "with it stiffened",
+                       static_cast<double>(k), miss.distance));
       w.covariance /= kTipStiffening;
       w.orientation_covariance =
           std::max(w.orientation_covariance / kTipStiffening, kMinTipCovariance);
