@@ -201,7 +201,8 @@ void EvaluateResult(const ProblemSpec& spec, const RobotModel& robot, const RunO
                  "stretched by a factor %.6g to T = %.6g s (limits.retime)",
                  factor, factor * duration));
     } else if (factor > 1.0 || std::isnan(factor)) {
-      // Not stretched into a huge (or undefined) duration: velocity_limits reports the excess.
+      // Not stretched into a huge (or undefined) duration: velocity_limits or
+      // acceleration_limits reports the excess.
       report.warnings.push_back(
           Format("the trajectory overshoots a speed or acceleration limit: it needs a stretch "
                  "by a factor %.6g, beyond what retiming makes (%.0f output samples)",
