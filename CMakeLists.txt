@@ -106,6 +106,7 @@ add_library(manipopt
   solver/planner.cc
   solver/problem_builder.cc
   solver/problem_spec.cc
+  solver/tip_path.cc
   solver/receding_horizon.cc
   solver/result_evaluation.cc
   solver/run_baseline.cc

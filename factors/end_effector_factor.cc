@@ -1,4 +1,4 @@
-// EndEffectorPositionFactor.
+// The end-effector factors: position, pose and path, one residual written by TipResidual.
 #include <manipopt/factors/end_effector_factor.h>
 
 #include <cmath>
@@ -20,16 +20,8 @@ EndEffectorPositionFactor::EndEffectorPositionFactor(std::shared_ptr<KinematicsC
 bool EndEffectorPositionFactor::EvaluateState(int, const double* position, const double*,
                                               double* residuals, double* d_position,
                                               double*) const {
-  const KinematicsData& data = Kinematics(0, position);
-  const Eigen::Vector3d r = (data.tip_pose.translation() - goal_) * inverse_sigma_;
-  for (int i = 0; i < 3; ++i) residuals[i] = r[i];
-  if (d_position) {
-    const int n = num_joints();
-    for (int i = 0; i < 3; ++i) {
-      for (int j = 0; j < n; ++j) d_position[i * n + j] = data.jacobian(i, j) * inverse_sigma_;
-    }
-  }
-  return true;
+  return TipResidual(Kinematics(0, position), goal_, nullptr, FreeAxis::kNone, inverse_sigma_, 1.0,
+                     num_joints(), residuals, d_position);
 }
 
 namespace {
@@ -41,6 +33,47 @@ Eigen::Matrix3d Hat(const Eigen::Vector3d& v) {
 }
 
 }  // namespace
+
+bool TipResidual(const KinematicsData& data, const Eigen::Vector3d& goal_position,
+                 const Eigen::Matrix3d* goal_rotation, FreeAxis free_axis,
+                 double inverse_position_sigma, double inverse_orientation_sigma, int n,
+                 double* residuals, double* d_position) {
+  const Eigen::Vector3d r_position =
+      (data.tip_pose.translation() - goal_position) * inverse_position_sigma;
+  for (int i = 0; i < 3; ++i) residuals[i] = r_position[i];
+  if (d_position) {
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < n; ++j)
+        d_position[i * n + j] = data.jacobian(i, j) * inverse_position_sigma;
+    }
+  }
+  if (!goal_rotation) return true;
+  const Eigen::Matrix3d rotation = data.tip_pose.linear();
+  Eigen::Vector3d r_rotation;
+  // ∂(rotation residual)/∂ω (ω the tip's angular velocity in the base frame), before 1/σ_r.
+  Eigen::Matrix3d by_omega;
+  if (free_axis == FreeAxis::kNone) {
+    Eigen::Matrix3d inverse_right_jacobian;
+    r_rotation =
+        RotationError(rotation, *goal_rotation, d_position ? &inverse_right_jacobian : nullptr);
+    if (d_position) by_omega = inverse_right_jacobian * rotation.transpose();
+  } else {
+    const int k = free_axis == FreeAxis::kX ? 0 : free_axis == FreeAxis::kY ? 1 : 2;
+    const Eigen::Vector3d axis = rotation.col(k);
+    r_rotation = axis - goal_rotation->col(k);
+    if (d_position) by_omega = -Hat(axis);  // d(R a)/dt = ω × R a
+  }
+  r_rotation *= inverse_orientation_sigma;
+  for (int i = 0; i < 3; ++i) residuals[3 + i] = r_rotation[i];
+  if (d_position) {
+    for (int j = 0; j < n; ++j) {
+      const Eigen::Vector3d omega = data.jacobian.block<3, 1>(3, j);
+      const Eigen::Vector3d d_rotation = by_omega * omega * inverse_orientation_sigma;
+      for (int i = 0; i < 3; ++i) d_position[(3 + i) * n + j] = d_rotation[i];
+    }
+  }
+  return residuals[3] == residuals[3];  // false for a NaN rotation (a non-finite θ)
+}
 
 Eigen::Vector3d RotationError(const Eigen::Matrix3d& rotation, const Eigen::Matrix3d& goal,
                               Eigen::Matrix3d* d_body) {
@@ -84,41 +117,45 @@ EndEffectorPoseFactor::EndEffectorPoseFactor(std::shared_ptr<KinematicsCache> ca
 
 bool EndEffectorPoseFactor::EvaluateState(int, const double* position, const double*,
                                           double* residuals, double* d_position, double*) const {
-  const KinematicsData& data = Kinematics(0, position);
-  const Eigen::Matrix3d rotation = data.tip_pose.linear();
-  const Eigen::Vector3d r_position =
-      (data.tip_pose.translation() - goal_position_) * inverse_position_sigma_;
-  Eigen::Vector3d r_rotation;
-  // ∂(rotation residual)/∂ω (ω the tip's angular velocity in the base frame), before 1/σ_r.
-  Eigen::Matrix3d by_omega;
-  if (free_axis_ == FreeAxis::kNone) {
-    Eigen::Matrix3d inverse_right_jacobian;
-    r_rotation =
-        RotationError(rotation, goal_rotation_, d_position ? &inverse_right_jacobian : nullptr);
-    if (d_position) by_omega = inverse_right_jacobian * rotation.transpose();
-  } else {
-    const int k = free_axis_ == FreeAxis::kX ? 0 : free_axis_ == FreeAxis::kY ? 1 : 2;
-    const Eigen::Vector3d axis = rotation.col(k);
-    r_rotation = axis - goal_rotation_.col(k);
-    if (d_position) by_omega = -Hat(axis);  // d(R a)/dt = ω × R a
+  return TipResidual(Kinematics(0, position), goal_position_, &goal_rotation_, free_axis_,
+                     inverse_position_sigma_, inverse_orientation_sigma_, num_joints(), residuals,
+                     d_position);
+}
+
+TipPathFactor::TipPathFactor(std::shared_ptr<KinematicsCache> cache, std::vector<int> slots,
+                             std::vector<EvaluationPoint> points,
+                             const std::vector<TipTarget>& targets, double position_sigma,
+                             double orientation_sigma)
+    : KinematicPointFactor("TipPathFactor", std::move(cache), std::move(slots),
+                           !targets.empty() && targets.front().orientation ? 6 : 3,
+                           std::move(points)),
+      inverse_position_sigma_(1.0 / position_sigma),
+      inverse_orientation_sigma_(1.0 / orientation_sigma) {
+  const bool finite_sigmas = std::isfinite(position_sigma) && std::isfinite(orientation_sigma);
+  if (!(position_sigma > 0.0) || !(orientation_sigma > 0.0) || !finite_sigmas ||
+      static_cast<int>(targets.size()) != num_points()) {
+    throw std::invalid_argument("TipPathFactor: sigmas > 0 and one target per point");
   }
-  r_rotation *= inverse_orientation_sigma_;
-  for (int i = 0; i < 3; ++i) {
-    residuals[i] = r_position[i];
-    residuals[3 + i] = r_rotation[i];
-  }
-  if (d_position) {
-    const int n = num_joints();
-    for (int j = 0; j < n; ++j) {
-      const Eigen::Vector3d omega = data.jacobian.block<3, 1>(3, j);
-      const Eigen::Vector3d d_rotation = by_omega * omega * inverse_orientation_sigma_;
-      for (int i = 0; i < 3; ++i) {
-        d_position[i * n + j] = data.jacobian(i, j) * inverse_position_sigma_;
-        d_position[(3 + i) * n + j] = d_rotation[i];
-      }
+  const bool oriented = targets.front().orientation.has_value();
+  for (const TipTarget& target : targets) {
+    if (target.orientation.has_value() != oriented || !target.position.allFinite() ||
+        (oriented && !(target.orientation->norm() > 1e-9))) {
+      throw std::invalid_argument(
+          "TipPathFactor: finite targets, all with an orientation or all without");
     }
+    positions_.push_back(target.position);
+    rotations_.push_back(oriented ? target.orientation->normalized().toRotationMatrix()
+                                  : Eigen::Matrix3d::Identity());
+    free_axes_.push_back(target.free_axis);
   }
-  return residuals[3] == residuals[3];  // false for a NaN rotation (a non-finite θ)
+  oriented_ = oriented;
+}
+
+bool TipPathFactor::EvaluateState(int p, const double* position, const double*, double* residuals,
+                                  double* d_position, double*) const {
+  return TipResidual(Kinematics(p, position), positions_[p], oriented_ ? &rotations_[p] : nullptr,
+                     free_axes_[p], inverse_position_sigma_, inverse_orientation_sigma_,
+                     num_joints(), residuals, d_position);
 }
 
 }  // namespace manipopt

@@ -1,9 +1,11 @@
 // EndEffectorPositionFactor: the tip at a goal position, r = (p_e(θ) − p_goal)/σ,
 // ∂r/∂θ = J_v/σ, on a support state (usually the last). EndEffectorPoseFactor: the tip at a
-// goal pose, position and rotation whitened separately.
+// goal pose, position and rotation whitened separately. TipPathFactor: either, at each point of
+// a tip path.
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -59,5 +61,34 @@ class EndEffectorPoseFactor : public KinematicPointFactor<> {
   FreeAxis free_axis_;
   double inverse_position_sigma_, inverse_orientation_sigma_;
 };
+
+/// \brief The tip along a path: one target per point (all with an orientation or all without),
+/// the residual of EndEffectorPositionFactor or EndEffectorPoseFactor at each. One factor holds
+/// the support state or the interpolated points of one interval (factors/point_factor.h).
+class TipPathFactor : public KinematicPointFactor<> {
+ public:
+  TipPathFactor(std::shared_ptr<KinematicsCache> cache, std::vector<int> slots,
+                std::vector<EvaluationPoint> points, const std::vector<TipTarget>& targets,
+                double position_sigma, double orientation_sigma);
+
+ protected:
+  bool EvaluateState(int p, const double* position, const double* velocity, double* residuals,
+                     double* d_position, double* d_velocity) const override;
+
+ private:
+  std::vector<Eigen::Vector3d> positions_;
+  std::vector<Eigen::Matrix3d> rotations_;
+  std::vector<FreeAxis> free_axes_;
+  bool oriented_ = false;
+  double inverse_position_sigma_, inverse_orientation_sigma_;
+};
+
+/// \brief The residual the end-effector factors share, at the kinematics `data`: 3 position rows
+/// (p − p_goal)/σ_p and, with a `goal_rotation`, 3 rotation rows as EndEffectorPoseFactor's;
+/// d_position (row-major, rows × n) is written when not null. False for a non-finite rotation.
+bool TipResidual(const KinematicsData& data, const Eigen::Vector3d& goal_position,
+                 const Eigen::Matrix3d* goal_rotation, FreeAxis free_axis,
+                 double inverse_position_sigma, double inverse_orientation_sigma, int n,
+                 double* residuals, double* d_position);
 
 }  // namespace manipopt

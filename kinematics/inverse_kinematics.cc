@@ -101,6 +101,12 @@ TipError MeasureTipError(const Eigen::Isometry3d& tip, const TipTarget& target) 
   return e;
 }
 
+bool RefineTipIk(const RobotModel& robot, const TipTarget& target, const PositionIkOptions& options,
+                 Eigen::VectorXd* q) {
+  KinematicsData data(robot);
+  return Descend(robot, target, options, &data, q);
+}
+
 PositionIkResult SolvePositionIk(const RobotModel& robot, const Eigen::Vector3d& target,
                                  const PositionIkOptions& options) {
   TipTarget position_only;

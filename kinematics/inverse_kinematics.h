@@ -63,4 +63,10 @@ PositionIkResult SolvePositionIk(const RobotModel& robot, const Eigen::Vector3d&
 PositionIkResult SolveTipIk(const RobotModel& robot, const TipTarget& target,
                             const PositionIkOptions& options);
 
+/// \brief One damped least-squares descent from *q towards `target` (q changed in place, kept
+/// within the limits): true if the tip reaches it within the tolerances. For following a moving
+/// target from the last solution, which keeps to one IK branch.
+bool RefineTipIk(const RobotModel& robot, const TipTarget& target, const PositionIkOptions& options,
+                 Eigen::VectorXd* q);
+
 }  // namespace manipopt

@@ -327,7 +327,14 @@ BoundarySpec ParseBoundary(const Reader& r, const YAML::Node& node, const std::s
   if (!node["position"] && !b.reach) {
     r.Fail(node, key + ".position", goal ? "is required (or goal.end_effector)" : "is required");
   }
-  if (node["position"]) b.position = r.Vector(node["position"], key + ".position");
+  if (const YAML::Node p = node["position"]) {
+    if (goal && p.IsScalar() && p.Scalar() == "free") {
+      b.position_free = true;  // Validate requires an end_effector_path for it
+      b.fixed = false;
+    } else {
+      b.position = r.Vector(p, key + ".position");
+    }
+  }
   if (node["fixed"]) b.fixed = r.Bool(node["fixed"], key + ".fixed");
   // The velocity is held exactly unless `velocity: free`, or a velocity_covariance (or
   // velocity_fixed: false) asks for a soft prior.
@@ -478,6 +485,97 @@ ObstacleSpec ParseFileObstacle(const Reader& r, const YAML::Node& node, const st
   return given;
 }
 
+// end_effector_path: {points: [[t, x, y, z(, qx, qy, qz, qw)], ...] | file, interpolation,
+// free_axis, tolerance, covariance, orientation_covariance}.
+TipPath ParseTipPath(const Reader& r, const YAML::Node& node, const std::string& base_dir) {
+  const std::string key = "end_effector_path";
+  r.Keys(node, key, AllowedKeys(key));
+  TipPath path;
+  if (node["points"] && node["file"])
+    r.Fail(node["file"], key + ".file", "give points or file, not both");
+  if (!node["points"] && !node["file"]) r.Fail(node, key + ".points", "is required (or file)");
+  std::vector<TipPathRow> rows;
+  if (const YAML::Node points = node["points"]) {
+    if (!points.IsSequence())
+      r.Fail(points, key + ".points", "must be a list of [t, x, y, z] rows");
+    for (size_t k = 0; k < points.size(); ++k) {
+      const std::string row_key = key + ".points." + std::to_string(k);
+      const Eigen::VectorXd v = r.Vector(points[k], row_key);
+      rows.push_back({0, std::vector<double>(v.data(), v.data() + v.size())});
+    }
+  } else {
+    path.file = Resolve(r.String(node["file"], key + ".file"), base_dir);
+    try {
+      rows = ReadTipPathFile(path.file, key + ".file");
+    } catch (const Error& e) {
+      const std::string line = e.line() > 0 ? ":" + std::to_string(e.line()) : "";
+      r.Fail(node["file"], key + ".file", e.file() + line + ": " + e.message());
+    }
+  }
+  if (rows.size() < 2) {
+    r.Fail(node["file"] ? node["file"] : node["points"], key + (node["file"] ? ".file" : ".points"),
+           "needs at least two points (t, x, y, z)");
+  }
+  const size_t width = rows.empty() ? 0 : rows.front().values.size();
+  for (size_t k = 0; k < rows.size(); ++k) {
+    const std::vector<double>& v = rows[k].values;
+    auto fail = [&](const std::string& message) {
+      if (path.file.empty())
+        r.Fail(node["points"][k], key + ".points." + std::to_string(k), message);
+      r.Fail(node["file"], key + ".file",
+             path.file + ":" + std::to_string(rows[k].line) + ": " + message);
+    };
+    if (v.size() != 4 && v.size() != 8) fail("a point is t, x, y, z or t, x, y, z, qx, qy, qz, qw");
+    if (v.size() != width) fail("every point needs the same columns as the first");
+    path.times.push_back(v[0]);
+    path.positions.emplace_back(v[1], v[2], v[3]);
+    if (v.size() == 8) {
+      const Eigen::Quaterniond q(v[7], v[4], v[5], v[6]);
+      // Rounded quaternions as people type them are fine; anything further from unit is a typo.
+      if (std::abs(q.norm() - 1.0) > 1e-2) fail("the orientation must be a unit quaternion");
+      path.orientations.push_back(q.normalized());
+    }
+    if (k > 0 && !(v[0] > path.times[k - 1])) fail("times must increase strictly");
+    path.file_lines.push_back(rows[k].line);
+  }
+  if (const YAML::Node i = node["interpolation"]) {
+    if (r.String(i, key + ".interpolation") != "linear") {
+      r.Fail(i, key + ".interpolation", "must be linear (the only interpolation so far)");
+    }
+  }
+  if (const YAML::Node axis = node["free_axis"]) {
+    if (!path.has_orientation()) {
+      r.Fail(axis, key + ".free_axis", "needs orientations on the points (qx, qy, qz, qw)");
+    }
+    const std::string name = r.String(axis, key + ".free_axis");
+    if (name == "x") {
+      path.free_axis = FreeAxis::kX;
+    } else if (name == "y") {
+      path.free_axis = FreeAxis::kY;
+    } else if (name == "z") {
+      path.free_axis = FreeAxis::kZ;
+    } else {
+      r.Fail(axis, key + ".free_axis", "must be x, y or z");
+    }
+  }
+  if (const YAML::Node t = node["tolerance"]) {
+    r.Keys(t, key + ".tolerance", AllowedKeys(key + ".tolerance"));
+    if (t["position"])
+      path.position_tolerance = r.Number(t["position"], key + ".tolerance.position");
+    if (t["orientation"]) {
+      path.orientation_tolerance = r.Number(t["orientation"], key + ".tolerance.orientation");
+    }
+  }
+  if (node["covariance"]) path.covariance = r.Number(node["covariance"], key + ".covariance");
+  if (const YAML::Node c = node["orientation_covariance"]) {
+    if (!path.has_orientation()) {
+      r.Fail(c, key + ".orientation_covariance", "needs orientations on the points");
+    }
+    path.orientation_covariance = r.Number(c, key + ".orientation_covariance");
+  }
+  return path;
+}
+
 ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& base_dir) {
   ProblemSpec spec;
   r.Keys(root, "", AllowedKeys(""));
@@ -502,6 +600,7 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
       if (z["kappa"]) o.kappa = r.Number(z["kappa"], k + ".kappa");
       if (z["beta"]) o.beta = r.Number(z["beta"], k + ".beta");
       if (z["mu"]) o.mu = r.Number(z["mu"], k + ".mu");
+      if (z["tracking_gain"]) o.tracking_gain = r.Number(z["tracking_gain"], k + ".tracking_gain");
     }
     if (const YAML::Node d = b["chiaverini_dls"]) {
       const std::string k = "baselines.chiaverini_dls";
@@ -563,8 +662,30 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
 
   if (!root["start"]) r.Fail(root, "start", "is required");
   spec.start = ParseBoundary(r, root["start"], "start", spec.start);
-  if (!root["goal"]) r.Fail(root, "goal", "is required");
-  spec.goal = ParseBoundary(r, root["goal"], "goal", spec.goal);
+  const YAML::Node path_node = root["end_effector_path"];
+  if (root["goal"]) {
+    spec.goal = ParseBoundary(r, root["goal"], "goal", spec.goal);
+  } else if (path_node) {
+    spec.goal.position_free = true;  // the path says where the tip goes
+    spec.goal.fixed = false;
+  } else {
+    r.Fail(root, "goal", "is required");
+  }
+  if (path_node) {
+    spec.end_effector_path = ParseTipPath(r, path_node, base_dir);
+    const TipPath& path = spec.end_effector_path;
+    const YAML::Node trajectory = root["trajectory"];
+    if (!trajectory || !trajectory["duration"]) spec.trajectory.duration = path.times.back();
+    // A path that moves at its end sets the velocity there, unless the config holds it (at the
+    // start, the planner holds the velocity the path needs: PathVelocity).
+    auto velocity_given = [](const YAML::Node& b) {
+      return b && (b["velocity"] || b["velocity_covariance"] || b["velocity_fixed"]);
+    };
+    const bool path_at_end = path.times.back() >= spec.trajectory.duration - 1e-9;
+    if ((path_at_end || spec.goal.position_free) && !velocity_given(root["goal"])) {
+      spec.goal.velocity_hold = BoundarySpec::VelocityHold::kFree;
+    }
+  }
 
   if (const YAML::Node m = root["manipulability"]) {
     const std::string k = "manipulability";

@@ -48,6 +48,10 @@ const std::vector<ConfigKey>& ConfigSchema() {
       {"goal", "", "the last support state", ConfigKey::Kind::kSection},
       {"goal.*", "as `start.*`", "the same for the last support state", ConfigKey::Kind::kSameAs,
        "start"},
+      {"goal.position", "required",
+       "θ(T), n values; or `free` with an `end_effector_path`: the end state is left to the "
+       "optimiser (no goal at all means the same). A free goal's velocity is free too unless "
+       "given"},
       {"goal.end_effector", "none",
        "reach a tip position [x, y, z] (base frame, m), or a pose (the map below), instead of a "
        "configuration; `goal.position` is then not given. The goal configuration is the "
@@ -121,6 +125,34 @@ const std::vector<ConfigKey>& ConfigSchema() {
       {"end_effector_waypoints.K.tolerance.orientation", "0.01", "[rad]"},
       {"end_effector_waypoints.K.covariance", "1e-8", "σ² [m²] of its position residual"},
       {"end_effector_waypoints.K.orientation_covariance", "1e-6", "σ² [rad²] of its rotation"},
+      {"end_effector_path", "none",
+       "a timed tip path the tip follows: an end-effector factor (position, or SE(3) pose with "
+       "orientations) on every support and interpolated state in the path's time span, the target "
+       "interpolated between the points; the manipulability factors then act in the path's null "
+       "space. The initial trajectory is inverse kinematics along the path from the start "
+       "configuration. `path_tracked` checks the dense samples (max and RMS in the report); a "
+       "path missed by more than half its tolerance is stiffened ×100 and the solve resumed. "
+       "Without `trajectory.duration` the duration is the path's last time; `auto`, retiming and "
+       "`goal.end_effector` do not apply. A path that moves at t = 0 needs the arm moving: unless "
+       "`start.velocity` is given, it is held at the least joint velocity that moves the tip with "
+       "the path (J⁺ẋ); at the end, `goal.velocity` is free unless given. A report warning says "
+       "when the arm moves at either end",
+       ConfigKey::Kind::kSection},
+      {"end_effector_path.points", "required (or `file`)",
+       "rows [t, x, y, z] or [t, x, y, z, qx, qy, qz, qw]: time [s] from the start, strictly "
+       "increasing, in [0, duration]; position in the base frame [m]; optional unit quaternion"},
+      {"end_effector_path.file", "none",
+       "the same rows from a CSV or whitespace-separated file (relative to this file; a header "
+       "line of names, blank lines and `#` comments are skipped)"},
+      {"end_effector_path.interpolation", "`linear`",
+       "between points the target moves at constant velocity (orientation by slerp)"},
+      {"end_effector_path.free_axis", "none",
+       "`x`, `y` or `z`: with orientations, hold only that tool axis (as for goal.end_effector)"},
+      {"end_effector_path.tolerance", "", "what `path_tracked` allows", ConfigKey::Kind::kSection},
+      {"end_effector_path.tolerance.position", "`requirements.tip_tolerance`", "[m]"},
+      {"end_effector_path.tolerance.orientation", "0.01", "[rad]"},
+      {"end_effector_path.covariance", "1e-8", "σ² [m²] of each point's position residual"},
+      {"end_effector_path.orientation_covariance", "1e-6", "σ² [rad²] of its rotation residual"},
       {"end_effector", "none",
        "deprecated (a warning says so): one tip position on a support state, by index; "
        "`end_effector_waypoints` takes a time instead. r = (p_tip − p_goal)/σ",
@@ -273,6 +305,9 @@ const std::vector<ConfigKey>& ConfigSchema() {
       {"baselines.zhang_qp.kappa", "200", "the Zhang QP gain κ ≥ 0"},
       {"baselines.zhang_qp.beta", "0.5", "the Zhang QP gain β [1/s]"},
       {"baselines.zhang_qp.mu", "5", "the Zhang QP gain μ [1/s]"},
+      {"baselines.zhang_qp.tracking_gain", "10",
+       "tracking an `end_effector_path`: the gain on the tip error added to the path's velocity "
+       "[1/s], 0 … 1/output.dt (the error then shrinks monotonically)"},
       {"baselines.chiaverini_dls.gain", "0.25", "the DLS gain K_p [1/s]"},
       {"baselines.chiaverini_dls.beta", "0", "the DLS gain β"},
       {"baselines.chiaverini_dls.epsilon", "0.2", "the DLS singular-value threshold ε"},

@@ -2,10 +2,15 @@
 #include <manipopt/solver/initialization.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <optional>
 #include <string>
 
+#include <Eigen/Cholesky>
+
 #include <manipopt/core/error.h>
+#include <manipopt/kinematics/inverse_kinematics.h>
+#include <manipopt/kinematics/kinematics.h>
 #include <manipopt/solver/sampling_planner.h>
 
 namespace manipopt {
@@ -108,11 +113,117 @@ Trajectory OnSupportGrid(const Trajectory& initial, const TrajectorySpec& grid) 
   return Trajectory(times, positions, velocities);
 }
 
+Trajectory TrajectoryAlongTipPath(const ProblemSpec& spec, const RobotModel& robot,
+                                  std::string* warning) {
+  const TipPath& path = spec.end_effector_path;
+  const int count = spec.trajectory.support_states;
+  const double duration = spec.trajectory.duration;
+  const double first = path.times.front(), last = std::min(path.times.back(), duration);
+  // Follow the path in small steps, so that each solution seeds the next on the same branch.
+  const int per_interval = std::max(spec.trajectory.interpolated_per_interval, 8);
+  std::vector<double> times;
+  for (int i = 0; i + 1 < count; ++i) {
+    for (int k = 0; k <= per_interval; ++k) {
+      times.push_back(duration * (i + k / (per_interval + 1.0)) / (count - 1));
+    }
+  }
+  times.push_back(duration);
+  PositionIkOptions options;
+  options.tolerance = 1e-7;
+  options.angle_tolerance = 1e-7;
+  options.max_iterations = 50;
+  Eigen::VectorXd q = spec.start.position;
+  std::vector<double> march_times = {first};
+  for (double t : times) {
+    if (t > first && t < last) march_times.push_back(t);
+  }
+  march_times.push_back(last);
+  std::vector<Eigen::VectorXd> followed;
+  KinematicsData data(robot);
+  double worst = 0.0, worst_time = first;
+  for (double t : march_times) {
+    const TipTarget target = path.At(t);
+    RefineTipIk(robot, target, options, &q);
+    ComputeForwardKinematics(robot, q, &data);
+    const double miss = MeasureTipError(data.tip_pose, target).distance;
+    if (miss > worst) {
+      worst = miss;
+      worst_time = t;
+    }
+    followed.push_back(q);
+  }
+  if (warning) {
+    warning->clear();
+    if (worst > spec.requirements.tip_tolerance) {
+      char text[240];
+      std::snprintf(text, sizeof(text),
+                    "inverse kinematics could not follow end_effector_path from the start: it "
+                    "stays %.3g m off at t = %.4g s (out of reach, or past a joint limit)",
+                    worst, worst_time);
+      *warning = text;
+    }
+  }
+  auto along = [&](double t) -> Eigen::VectorXd {
+    if (t <= first) {
+      return first > 0.0 ? Eigen::VectorXd(spec.start.position +
+                                           (t / first) * (followed.front() - spec.start.position))
+                         : followed.front();
+    }
+    if (t >= last) {
+      if (spec.goal.position_free || !(duration > last)) return followed.back();
+      return followed.back() +
+             ((t - last) / (duration - last)) * (spec.goal.position - followed.back());
+    }
+    const size_t k =
+        std::lower_bound(march_times.begin(), march_times.end(), t - 1e-12) - march_times.begin();
+    return followed[std::min(k, followed.size() - 1)];
+  };
+  std::vector<double> support_times;
+  std::vector<Eigen::VectorXd> positions, velocities;
+  for (int i = 0; i < count; ++i) {
+    support_times.push_back(duration * i / (count - 1));
+    positions.push_back(along(support_times.back()));
+  }
+  for (int i = 0; i < count; ++i) {
+    const int before = std::max(i - 1, 0), after = std::min(i + 1, count - 1);
+    const Eigen::VectorXd difference =
+        (positions[after] - positions[before]) / (support_times[after] - support_times[before]);
+    const double t = support_times[i];
+    velocities.push_back(path.Covers(t) ? PathVelocity(robot, positions[i], path, t, difference)
+                                        : difference);
+  }
+  return Trajectory(support_times, positions, velocities);
+}
+
+Eigen::VectorXd PathVelocity(const RobotModel& robot, const Eigen::VectorXd& q, const TipPath& path,
+                             double t, const Eigen::VectorXd& guess) {
+  const int rows = path.has_orientation() ? 6 : 3;
+  Eigen::Vector3d linear, angular;
+  path.Velocity(t, &linear, &angular);
+  Eigen::VectorXd task_velocity(rows);
+  task_velocity.head<3>() = linear;
+  if (rows == 6) task_velocity.tail<3>() = angular;
+  KinematicsData data(robot);
+  ComputeForwardKinematics(robot, q, &data);
+  const Eigen::MatrixXd jacobian = data.jacobian.topRows(rows);
+  Eigen::VectorXd velocity =
+      guess.size() == q.size() ? guess : Eigen::VectorXd(Eigen::VectorXd::Zero(q.size()));
+  // Damped (1e-6 m²) so that a singular configuration gives a finite velocity.
+  const Eigen::MatrixXd jjt =
+      jacobian * jacobian.transpose() + 1e-6 * Eigen::MatrixXd::Identity(rows, rows);
+  velocity += jacobian.transpose() * jjt.ldlt().solve(task_velocity - jacobian * velocity);
+  return velocity;
+}
+
 Initialisation Initialise(const ProblemSpec& spec, const RobotModel& robot,
                           const CollisionScene* scene, const Trajectory* warm_start) {
   Initialisation initial;
   if (warm_start) {
     initial.trajectory = OnSupportGrid(*warm_start, spec.trajectory);
+  } else if (spec.end_effector_path.enabled()) {
+    std::string warning;
+    initial.trajectory = TrajectoryAlongTipPath(spec, robot, &warning);
+    if (!warning.empty()) initial.warnings.push_back(warning);
   } else if (spec.initialization.kind == InitializationSpec::Kind::kPlanner) {
     std::optional<CollisionScene> made;
     if (!scene) made = MakeCollisionScene(spec, robot);

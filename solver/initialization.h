@@ -3,6 +3,7 @@
 // length, or a warm start moved onto the support grid.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -32,15 +33,33 @@ Trajectory TrajectoryAlongPath(const std::vector<Eigen::VectorXd>& points, int s
 /// interpolated, velocities scaled by the stretch).
 Trajectory OnSupportGrid(const Trajectory& initial, const TrajectorySpec& grid);
 
+/// \brief Support states along spec.end_effector_path: inverse kinematics followed from the
+/// start configuration at the support and interpolated times (at least 8 per interval), each
+/// solution seeding the next; velocities from central differences with their task-space part
+/// set to the path's velocity (θ̇ = θ̇_fd + J⁺(ẋ_path − J θ̇_fd)). Before the path's span the
+/// joints move linearly from the start, after it to the goal configuration (or stay, for a free
+/// goal). Where inverse kinematics cannot follow the path, *warning says how far off it is.
+Trajectory TrajectoryAlongTipPath(const ProblemSpec& spec, const RobotModel& robot,
+                                  std::string* warning);
+
+/// \brief The joint velocity at q closest to `guess` (zero if empty) that moves the tip as `path`
+/// does at t: guess + J⁺(ẋ_path − J·guess), J the path's rows (3, or 6 with orientations).
+/// With no guess, the minimum-norm velocity: what the planner holds the start velocity at when
+/// a path starts at t = 0 and start.velocity is not given.
+Eigen::VectorXd PathVelocity(const RobotModel& robot, const Eigen::VectorXd& q, const TipPath& path,
+                             double t, const Eigen::VectorXd& guess = Eigen::VectorXd());
+
 /// The initial trajectory a plan starts from, and whether the asked-for path was found.
 struct Initialisation {
   Trajectory trajectory;
   Requirement path{"initial_path_found", true, "not asked for"};
+  std::vector<std::string> warnings;  ///< what the user should know about it
 };
 
-/// \brief A warm start on the support grid; else, for `initialization: planner`, RRT-Connect's
-/// path in `scene` (the straight line, and an unmet initial_path_found, when none is found);
-/// else the straight line or waypoints.
+/// \brief A warm start on the support grid; else, with an end_effector_path, inverse kinematics
+/// along it; else, for `initialization: planner`, RRT-Connect's path in `scene` (the straight
+/// line, and an unmet initial_path_found, when none is found); else the straight line or
+/// waypoints.
 Initialisation Initialise(const ProblemSpec& spec, const RobotModel& robot,
                           const CollisionScene* scene, const Trajectory* warm_start);
 

@@ -157,6 +157,15 @@ ProblemSpec ResolveProblem(const ProblemSpec& given, const RobotModel& robot,
     spec = warm_start ? ReachingSpec(given, warm_start->positions().back())
                       : ResolveReachingGoal(given, robot, report);
   }
+  // A path moving at t = 0 needs the arm moving: unless start.velocity is given, it starts at
+  // the least joint velocity that moves the tip with the path (no null-space motion yet).
+  const TipPath& path = spec.end_effector_path;
+  const bool default_start_velocity =
+      spec.start.velocity.size() == 0 &&
+      spec.start.velocity_hold == BoundarySpec::VelocityHold::kExact;
+  if (path.enabled() && path.Covers(0.0) && default_start_velocity) {
+    spec.start.velocity = PathVelocity(robot, spec.start.position, path, 0.0);
+  }
   if (spec.trajectory.auto_duration) {
     spec.trajectory.duration = AutoDuration(spec, robot);
     spec.trajectory.auto_duration = false;
@@ -203,8 +212,9 @@ Optimisation Optimise(const ProblemSpec& spec, const std::shared_ptr<const Robot
     report->termination = std::string(ceres::TerminationTypeToString(summary.termination_type)) +
                           ": " + summary.message;
     report->iterations += std::max(0, static_cast<int>(summary.iterations.size()) - 1);
-    const bool tip_targets =
-        solve_spec.end_effector.enabled || !solve_spec.end_effector_waypoints.empty();
+    const bool tip_targets = solve_spec.end_effector.enabled ||
+                             !solve_spec.end_effector_waypoints.empty() ||
+                             solve_spec.end_effector_path.enabled();
     if (!tip_targets || !summary.IsSolutionUsable()) break;
     const Trajectory current = builder->CurrentTrajectory();
     const double tip_tolerance = solve_spec.requirements.tip_tolerance;
@@ -252,6 +262,25 @@ Optimisation Optimise(const ProblemSpec& spec, const std::shared_ptr<const Robot
       w.orientation_covariance =
           std::max(w.orientation_covariance / kTipStiffening, kMinTipCovariance);
       stiffened = true;
+    }
+    // The tip path, over the dense samples.
+    TipPath& path = solve_spec.end_effector_path;
+    if (path.enabled()) {
+      const PathTracking tracking =
+          MeasurePathTracking(current, *robot, path, current.SampleTimes(solve_spec.output.dt));
+      const bool off =
+          tracking.max_distance > 0.5 * path.position_tolerance.value_or(tip_tolerance) ||
+          (path.has_orientation() && tracking.max_angle > 0.5 * path.orientation_tolerance);
+      if (off && path.covariance / kTipStiffening >= kMinTipCovariance) {
+        report->warnings.push_back(
+            Format("end_effector_path: the tip strayed %.3g m and %.3g rad from it (worst at "
+                   "t = %.4g s); re-solved with it stiffened",
+                   tracking.max_distance, tracking.max_angle, tracking.worst_time));
+        path.covariance /= kTipStiffening;
+        path.orientation_covariance =
+            std::max(path.orientation_covariance / kTipStiffening, kMinTipCovariance);
+        stiffened = true;
+      }
     }
     if (!stiffened) break;
     start_from = current;
@@ -423,13 +452,16 @@ PlanResult Planner::Solve(const Trajectory* warm_start) const {
   PlanResult result;
   Report& report = result.report;
   report.method = ToString(spec_.planner.kind);
-  const ProblemSpec spec = ResolveProblem(spec_, *robot_, warm_start, &report);
+  ProblemSpec spec = ResolveProblem(spec_, *robot_, warm_start, &report);
   const Initialisation initial = Initialise(spec, *robot_, scene_.get(), warm_start);
   result.initial = initial.trajectory;
+  // A free goal (with a tip path): the initialisation's end, which no prior holds.
+  if (spec.goal.position_free) spec.goal.position = result.initial.positions().back();
   const Clock::time_point initialised = Clock::now();
   if (spec.manipulability.enabled) {
     report.warnings = StuckAtSingularityWarnings(result.initial, *robot_, spec.manipulability.rows);
   }
+  report.warnings.insert(report.warnings.end(), initial.warnings.begin(), initial.warnings.end());
   const Optimisation optimised = Optimise(spec, robot_, scene_, result.initial, &report);
   result.optimized = optimised.trajectory;
   EvaluateResult(spec, *robot_, Outcome(spec, optimised, initial, report.termination), &result,

@@ -58,6 +58,15 @@ struct DenseSamples {
 DenseSamples SampleDensely(const Trajectory& trajectory, const RobotModel& robot,
                            ManipulabilityRows rows, double dt);
 
+/// How closely a trajectory follows an end_effector_path (MeasurePathTracking).
+struct PathTracking {
+  bool checked = false;                           ///< false: no path
+  int samples = 0;                                ///< sample times in the path's span
+  double max_distance = 0.0, rms_distance = 0.0;  ///< [m]
+  double max_angle = 0.0, rms_angle = 0.0;        ///< [rad]; 0 for a position path
+  double worst_time = 0.0;  ///< where the distance (or, if relatively worse, the angle) peaks
+};
+
 struct Statistic {
   double avg = 0.0, min = 0.0, max = 0.0;
 };
@@ -119,6 +128,9 @@ struct Report {
     double time = 0.0, distance = 0.0, angle = 0.0;
   };
   std::vector<WaypointError> waypoint_errors;
+  /// With an end_effector_path: how closely the initial and the optimised trajectory follow it
+  /// over the dense samples.
+  PathTracking path_tracking_initial, path_tracking_optimized;
   /// max over time of ‖J⁺ẋ‖∞ for ẋ = 1 cm/s along x (the paper's singularity example).
   double tip_speed_joint_initial = 0.0, tip_speed_joint_optimized = 0.0;
   /// With obstacles: the dense check's least clearance [m], and where the optimised one is.

@@ -122,6 +122,7 @@ void ProblemBuilder::Build(const Trajectory& initial) {
     sigma.tail(n).setConstant(velocity_prior ? std::sqrt(b.velocity_covariance) : INFINITY);
     // Held components are set to their values and kept constant by a SubsetManifold.
     std::vector<int> constant;
+    if (b.position_free) sigma.head(n).setConstant(INFINITY);  // no prior: the optimiser's
     if (b.fixed) {
       Eigen::Map<Eigen::VectorXd>(states_[index].data(), n) = b.position;
       for (int j = 0; j < n; ++j) constant.push_back(j);
@@ -133,7 +134,9 @@ void ProblemBuilder::Build(const Trajectory& initial) {
     if (!constant.empty()) {
       problem_->SetManifold(states_[index].data(), new ceres::SubsetManifold(2 * n, constant));
     }
-    if (!b.fixed || velocity_prior) Add(group, new StatePriorFactor(mean, sigma), index);
+    if ((!b.fixed && !b.position_free) || velocity_prior) {
+      Add(group, new StatePriorFactor(mean, sigma), index);  // a free goal has no position prior
+    }
   };
   boundary(spec_.start, 0, "start_prior");
   boundary(spec_.goal, count - 1, "goal_prior");
@@ -193,6 +196,41 @@ void ProblemBuilder::Build(const Trajectory& initial) {
             : new EndEffectorPositionFactor(cache_, slot, point, w.target.position,
                                             std::sqrt(w.covariance));
     Add("end_effector_waypoints", factor, support ? state : i, !support);
+  }
+
+  // A tip path: a factor on every support and interpolated state in its time span (sharing
+  // the points' kinematics-cache slots with the manipulability factors).
+  const TipPath& path = spec_.end_effector_path;
+  if (path.enabled()) {
+    const double position_sigma = std::sqrt(path.covariance);
+    const double orientation_sigma = std::sqrt(path.orientation_covariance);
+    auto fixed_state = [&](int i) {
+      return (i == 0 && spec_.start.fixed) || (i == count - 1 && spec_.goal.fixed);
+    };
+    for (int i = 0; i < count; ++i) {
+      if (fixed_state(i) || !path.Covers(times_[i])) continue;
+      Add("end_effector_path",
+          new TipPathFactor(cache_, {support_slots[i]}, {EvaluationPoint::Support()},
+                            {path.At(times_[i])}, position_sigma, orientation_sigma),
+          i);
+    }
+    for (int i = 0; i + 1 < count; ++i) {
+      const double dt = times_[i + 1] - times_[i];
+      std::vector<int> slots;
+      std::vector<EvaluationPoint> points;
+      std::vector<TipTarget> targets;
+      for (int k = 1; k <= per_interval; ++k) {
+        const double tau = dt * k / (per_interval + 1);
+        if (!path.Covers(times_[i] + tau)) continue;
+        slots.push_back(interval_slots[i][k - 1]);
+        points.push_back(EvaluationPoint::Interpolated(tau, dt));
+        targets.push_back(path.At(times_[i] + tau));
+      }
+      if (slots.empty()) continue;
+      Add("end_effector_path",
+          new TipPathFactor(cache_, slots, points, targets, position_sigma, orientation_sigma), i,
+          true);
+    }
   }
 
   // Point factors on every support state and, where asked, on interpolated states.

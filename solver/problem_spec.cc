@@ -78,6 +78,22 @@ void ValidatePose(const Eigen::Isometry3d& pose, const std::string& key) {
   Require(pose.linear().allFinite(), key + ".rpy", "the orientation must be finite");
 }
 
+// A tip target's `tolerance.position`, `tolerance.orientation`, `covariance` and
+// `orientation_covariance` under `key` (a waypoint, the path).
+void ValidateTipWeights(const std::optional<double>& position_tolerance,
+                        double orientation_tolerance, double covariance,
+                        double orientation_covariance, const std::string& key) {
+  if (position_tolerance) {
+    Require(std::isfinite(*position_tolerance) && *position_tolerance > 0.0,
+            key + ".tolerance.position", "must be a finite number > 0");
+  }
+  Require(std::isfinite(orientation_tolerance) && orientation_tolerance > 0.0 &&
+              orientation_tolerance <= 3.14159,
+          key + ".tolerance.orientation", "must be a number in (0, π) [rad]");
+  RequireCovariance(covariance, key + ".covariance");
+  RequireCovariance(orientation_covariance, key + ".orientation_covariance");
+}
+
 }  // namespace
 
 Eigen::MatrixXd ProblemSpec::QcMatrix(int num_joints) const {
@@ -148,9 +164,18 @@ void ProblemSpec::ValidateRanges(const RobotModel& robot) const {
             "waypoints and planner initialisation need a goal configuration");
     Require(initialization.ik_solutions >= 1 && initialization.ik_solutions <= 1000,
             "initialization.ik_solutions", "must be an integer from 1 to 1000");
+  } else if (goal.position_free) {
+    Require(end_effector_path.enabled(), "goal.position",
+            "free needs an end_effector_path (without one nothing says where the arm goes)");
+    Require(!goal.fixed, "goal.fixed", "contradicts goal.position: free");
+    if (goal.position.size() > 0) RequireJointVector(goal.position, n, "goal.position");
+    if (goal.velocity.size() > 0) RequireJointVector(goal.velocity, n, "goal.velocity");
+    RequireMagnitude(goal.velocity, kMaxJointSpeed, "goal.velocity");
+    RequireCovariance(goal.velocity_covariance, "goal.velocity_covariance");
   } else {
     ValidateBoundary(goal, n, "goal");
   }
+  ValidateTipPath();
 
   RequireCovariance(manipulability.covariance, "manipulability.covariance");
   RequireInRange(manipulability.c, 1e-12, 1e6, "manipulability.c");
@@ -181,15 +206,8 @@ void ProblemSpec::ValidateRanges(const RobotModel& robot) const {
     Require(std::isfinite(w.time) && w.time >= 0.0 && w.time <= trajectory.duration, key + ".time",
             "must be within [0, trajectory.duration]");
     Require(w.target.position.allFinite(), key + ".position", "values must be finite");
-    if (w.position_tolerance) {
-      Require(std::isfinite(*w.position_tolerance) && *w.position_tolerance > 0.0,
-              key + ".tolerance.position", "must be a finite number > 0");
-    }
-    Require(std::isfinite(w.orientation_tolerance) && w.orientation_tolerance > 0.0 &&
-                w.orientation_tolerance <= 3.14159,
-            key + ".tolerance.orientation", "must be a number in (0, π) [rad]");
-    RequireCovariance(w.covariance, key + ".covariance");
-    RequireCovariance(w.orientation_covariance, key + ".orientation_covariance");
+    ValidateTipWeights(w.position_tolerance, w.orientation_tolerance, w.covariance,
+                       w.orientation_covariance, key);
   }
   if (end_effector.enabled) {
     Require(end_effector.position.allFinite(), "end_effector.position", "values must be finite");
@@ -365,6 +383,9 @@ void ProblemSpec::ValidateRanges(const RobotModel& robot) const {
   RequireInRange(zhang.kappa, 0.0, 1e6, "baselines.zhang_qp.kappa");
   RequireInRange(zhang.beta, 1e-6, 1e3, "baselines.zhang_qp.beta");
   RequireInRange(zhang.mu, 1e-6, 1e3, "baselines.zhang_qp.mu");
+  // Tracking a path at output.dt, the error shrinks by 1 − gain·dt per step: monotone below 1/dt.
+  RequireInRange(zhang.tracking_gain, 0.0, end_effector_path.enabled() ? 1.0 / output.dt : 1e3,
+                 "baselines.zhang_qp.tracking_gain");
   const DlsOptions& dls = planner.chiaverini_dls;
   RequireInRange(dls.gain, 1e-6, 1e3, "baselines.chiaverini_dls.gain");
   RequireInRange(dls.beta, 0.0, 10.0, "baselines.chiaverini_dls.beta");
@@ -388,6 +409,48 @@ void ProblemSpec::ValidateRanges(const RobotModel& robot) const {
           "requirements.limit_tolerance", "must be a finite number >= 0");
   RequirePositive(requirements.tip_tolerance, "requirements.tip_tolerance");
   RequireInRange(requirements.min_clearance, -10.0, 10.0, "requirements.min_clearance");
+}
+
+void ProblemSpec::ValidateTipPath() const {
+  const TipPath& path = end_effector_path;
+  if (!path.enabled()) return;
+  const std::string key = "end_effector_path";
+  // Errors name the point: inline by its index, from a file by the file's line.
+  auto require_point = [&](bool ok, size_t k, const std::string& message) {
+    if (path.file.empty()) return Require(ok, key + ".points." + std::to_string(k), message);
+    const int line = k < path.file_lines.size() ? path.file_lines[k] : 0;
+    Require(ok, key + ".file", path.file + ":" + std::to_string(line) + ": " + message);
+  };
+  Require(!goal.reach, "goal.end_effector",
+          "with an end_effector_path the tip's end is the path's last point: give goal.position "
+          "(a configuration) or goal.position: free instead");
+  Require(!trajectory.auto_duration, "trajectory.duration",
+          "auto cannot be used with an end_effector_path: the path's times set the timing");
+  Require(initialization.kind == InitializationSpec::Kind::kStraightLine, "initialization",
+          "an end_effector_path starts from inverse kinematics along the path; waypoints and "
+          "planner initialisation do not apply");
+  Require(path.times.size() >= 2 && path.times.size() <= 100000, key,
+          "needs from 2 to 100000 points");
+  Require(path.positions.size() == path.times.size(), key, "one position per time");
+  Require(path.orientations.empty() || path.orientations.size() == path.times.size(), key,
+          "give an orientation on every point or on none");
+  for (size_t k = 0; k < path.times.size(); ++k) {
+    const double t = path.times[k];
+    require_point(std::isfinite(t) && t >= 0.0 && t <= trajectory.duration + 1e-9, k,
+                  "its time must be within [0, trajectory.duration]");
+    require_point(k == 0 || t > path.times[k - 1], k, "times must increase strictly");
+    require_point(path.positions[k].allFinite() && path.positions[k].cwiseAbs().maxCoeff() <= 1e4,
+                  k, "positions must be finite, at most 1e4 m from the base");
+    if (!path.orientations.empty()) {
+      require_point(path.orientations[k].coeffs().allFinite() &&
+                        std::abs(path.orientations[k].norm() - 1.0) < 1e-6,
+                    k, "the orientation must be a finite unit quaternion");
+    }
+  }
+  Require(path.free_axis == FreeAxis::kNone || path.has_orientation(), key + ".free_axis",
+          "needs orientations on the points (qx, qy, qz, qw)");
+  ValidateTipWeights(path.position_tolerance, path.orientation_tolerance, path.covariance,
+                     path.orientation_covariance, key);
 }
 
 void ProblemSpec::ValidateFeasibility(const RobotModel& robot,
@@ -418,8 +481,27 @@ void ProblemSpec::ValidateFeasibility(const RobotModel& robot,
   };
   within_limits(start.position, "start.position");
   within_speeds(start, "start.velocity");
-  if (!goal.reach) within_limits(goal.position, "goal.position");
+  const bool goal_configuration = !goal.reach && !goal.position_free;
+  if (goal_configuration) within_limits(goal.position, "goal.position");
   within_speeds(goal, "goal.velocity");
+  if (end_effector_path.enabled() && end_effector_path.Covers(0.0) && start.fixed) {
+    // The path holds the tip from t = 0, where the start configuration already puts it.
+    KinematicsData data(robot);
+    ComputeForwardKinematics(robot, start.position, &data);
+    const TipError off = MeasureTipError(data.tip_pose, end_effector_path.At(0.0));
+    const double tolerance =
+        end_effector_path.position_tolerance.value_or(requirements.tip_tolerance);
+    char text[240];
+    std::snprintf(text, sizeof(text),
+                  "the path starts at t = 0 %.4g m and %.4g rad from the start configuration's "
+                  "tip; begin it where the tip is (or later than t = 0)",
+                  off.distance, off.angle);
+    Require(
+        off.distance <= tolerance && (!end_effector_path.has_orientation() ||
+                                      off.angle <= end_effector_path.orientation_tolerance),
+        end_effector_path.file.empty() ? "end_effector_path.points.0" : "end_effector_path.file",
+        text);
+  }
   for (size_t i = 0; i < initialization.waypoints.size(); ++i) {
     within_limits(initialization.waypoints[i], "initialization.waypoints." + std::to_string(i));
   }
@@ -460,7 +542,7 @@ void ProblemSpec::ValidateFeasibility(const RobotModel& robot,
     }
   };
   collision_free(start.position, "start.position");
-  if (!goal.reach) collision_free(goal.position, "goal.position");
+  if (goal_configuration) collision_free(goal.position, "goal.position");
 }
 
 std::vector<std::string> ProblemSpec::Warnings(const RobotModel& robot) const {
@@ -469,6 +551,17 @@ std::vector<std::string> ProblemSpec::Warnings(const RobotModel& robot) const {
     warnings.push_back(
         "the top-level end_effector key is deprecated: use end_effector_waypoints (a tip target "
         "at a time, with an optional orientation)");
+  }
+  if (end_effector_path.enabled() &&
+      (end_effector_path.times.front() > 1e-9 ||
+       end_effector_path.times.back() < trajectory.duration - 1e-9)) {
+    char text[200];
+    std::snprintf(text, sizeof(text),
+                  "end_effector_path covers t = %.6g to %.6g s of the %.6g s trajectory: outside "
+                  "that span nothing holds the tip",
+                  end_effector_path.times.front(), end_effector_path.times.back(),
+                  trajectory.duration);
+    warnings.push_back(text);
   }
   for (int j = 0; j < robot.num_joints(); ++j) {
     if (limits.velocity && std::isinf(MaxVelocity(robot, j))) {

@@ -23,6 +23,7 @@
 #include <manipopt/solver/baselines/chiaverini_dls.h>
 #include <manipopt/solver/baselines/zhang_qp.h>
 #include <manipopt/solver/sampling_planner.h>
+#include <manipopt/solver/tip_path.h>
 
 namespace manipopt {
 
@@ -53,6 +54,10 @@ struct BoundarySpec {
   /// Hold the position exactly (the default). Soft priors cannot hold a near-singular start
   /// against the manipulability factors at the paper's Σ_S (docs/config.md explains).
   bool fixed = true;
+  /// Goal only, with an end_effector_path (`goal.position: free`, or no goal): the end position
+  /// is left to the optimiser. The planner fills `position` with the initialisation's last
+  /// configuration, which no prior holds.
+  bool position_free = false;
   Eigen::VectorXd velocity;  ///< empty: zero (at rest)
   /// How the velocity is held: exactly (the default: a controller cannot follow a trajectory
   /// that leaves or arrives at another speed than asked), by a soft prior of
@@ -259,6 +264,7 @@ struct ProblemSpec {
   std::vector<StatePriorSpec> state_priors;
   EndEffectorSpec end_effector;
   std::vector<TipWaypoint> end_effector_waypoints;
+  TipPath end_effector_path;
   LimitsSpec limits;
   std::vector<ObstacleSpec> obstacles;
   CollisionSpec collision;
@@ -274,6 +280,8 @@ struct ProblemSpec {
   /// \brief The part of Validate that checks values, ranges and sizes only (what every factor
   /// and index relies on), without the feasibility checks below.
   void ValidateRanges(const RobotModel& robot) const;
+  /// \brief The end_effector_path part of ValidateRanges.
+  void ValidateTipPath() const;
   /// \brief The part of Validate that checks the problem can be solved at all: start, goal,
   /// waypoints and prior means within the joint limits (moved in by limits.margin), given
   /// start and goal velocities within the speed limits, start and goal configurations clear of

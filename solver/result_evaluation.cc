@@ -179,6 +179,42 @@ LimitExtrema ComputeLimitExtrema(const Trajectory& trajectory, const ProblemSpec
   return e;
 }
 
+PathTracking MeasurePathTracking(const Trajectory& trajectory, const RobotModel& robot,
+                                 const TipPath& path, const std::vector<double>& times) {
+  PathTracking tracking;
+  if (!path.enabled()) return tracking;
+  tracking.checked = true;
+  KinematicsData data(robot);
+  Eigen::VectorXd q;
+  double sum_distance = 0.0, sum_angle = 0.0, worst = -1.0;
+  auto measure = [&](double t) {
+    trajectory.Evaluate(t, &q);
+    ComputeForwardKinematics(robot, q, &data);
+    const TipError e = MeasureTipError(data.tip_pose, path.At(t));
+    ++tracking.samples;
+    sum_distance += e.distance * e.distance;
+    sum_angle += e.angle * e.angle;
+    tracking.max_distance = std::max(tracking.max_distance, e.distance);
+    tracking.max_angle = std::max(tracking.max_angle, e.angle);
+    // Worst relative to the tolerances' usual ratio (1 mm against 0.01 rad).
+    const double badness = e.distance + 0.1 * e.angle;
+    if (!(badness <= worst)) {
+      worst = badness;
+      tracking.worst_time = t;
+    }
+  };
+  const double first = std::max(path.times.front(), trajectory.start_time());
+  const double last = std::min(path.times.back(), trajectory.end_time());
+  measure(first);
+  for (double t : times) {
+    if (t > first && t < last) measure(t);
+  }
+  if (last > first) measure(last);
+  tracking.rms_distance = std::sqrt(sum_distance / tracking.samples);
+  tracking.rms_angle = std::sqrt(sum_angle / tracking.samples);
+  return tracking;
+}
+
 void EvaluateResult(const ProblemSpec& spec, const RobotModel& robot, const RunOutcome& outcome,
                     PlanResult* result, const CollisionScene* given_scene) {
   const Clock::time_point begin = Clock::now();
@@ -186,7 +222,9 @@ void EvaluateResult(const ProblemSpec& spec, const RobotModel& robot, const RunO
   const int n = robot.num_joints();
   // limits.retime: where the trajectory overshoots a speed or acceleration limit, the same path
   // slower. A stretch by s divides speeds by s and accelerations by s².
-  if ((spec.limits.velocity || spec.HasAccelerationLimits()) && spec.limits.retime) {
+  // Not with a tip path: its times are part of the task (velocity_limits reports an overshoot).
+  const bool path = spec.end_effector_path.enabled();
+  if ((spec.limits.velocity || spec.HasAccelerationLimits()) && spec.limits.retime && !path) {
     const LimitExtrema before = ComputeLimitExtrema(result->optimized, spec, robot);
     const double factor =
         std::max(spec.limits.velocity ? before.max_speed_ratio / kRetimeTarget : 0.0,
@@ -244,7 +282,7 @@ void EvaluateResult(const ProblemSpec& spec, const RobotModel& robot, const RunO
   };
   report.start_error = (q0 - spec.start.position).lpNorm<Eigen::Infinity>();
   report.start_velocity_error = velocity_error(spec.start, v0);
-  if (spec.goal.position.size() == n) {
+  if (spec.goal.position.size() == n && !spec.goal.position_free) {
     report.goal_error = (q1 - spec.goal.position).lpNorm<Eigen::Infinity>();
   }
   report.goal_velocity_error = velocity_error(spec.goal, v1);
@@ -301,7 +339,7 @@ void EvaluateResult(const ProblemSpec& spec, const RobotModel& robot, const RunO
           : Requirement{"acceleration_limits", true,
                         "no acceleration limits (limits.max_acceleration not set; a URDF "
                         "carries none)"});
-  // Every report lists the same eleven requirements in the same order, whatever the planner or
+  // Every report lists the same twelve requirements in the same order, whatever the planner or
   // problem; one that does not apply is met and says why.
   report.requirements.push_back(outcome.initial_path_asked
                                     ? outcome.initial_path
@@ -417,6 +455,44 @@ void EvaluateResult(const ProblemSpec& spec, const RobotModel& robot, const RunO
         (stretch != 1.0 ? Format(" (times stretched ×%.6g by retiming)", stretch) : std::string());
   }
   report.requirements.push_back(waypoints);
+
+  // The tip path, at every dense sample in its span.
+  const TipPath& tip_path = spec.end_effector_path;
+  report.path_tracking_initial =
+      MeasurePathTracking(result->initial, robot, tip_path, result->initial_samples.times);
+  report.path_tracking_optimized =
+      MeasurePathTracking(result->optimized, robot, tip_path, opt.times);
+  if (!path) {
+    report.requirements.push_back({"path_tracked", true, "no end_effector_path"});
+  } else {
+    const PathTracking& tracking = report.path_tracking_optimized;
+    const double tolerance = tip_path.position_tolerance.value_or(spec.requirements.tip_tolerance);
+    const bool oriented = tip_path.has_orientation();
+    const bool met = finite && tracking.max_distance <= tolerance &&
+                     (!oriented || tracking.max_angle <= tip_path.orientation_tolerance);
+    std::string detail =
+        oriented ? Format("the tip within %.3g m and %.3g rad of the path", tracking.max_distance,
+                          tracking.max_angle) +
+                       Format(" (RMS %.3g m, %.3g rad; tolerance %.3g m, %.3g rad)",
+                              tracking.rms_distance, tracking.rms_angle, tolerance,
+                              tip_path.orientation_tolerance)
+                 : Format("the tip within %.3g m of the path (RMS %.3g m; tolerance %.3g m)",
+                          tracking.max_distance, tracking.rms_distance, tolerance);
+    detail +=
+        Format(" over %.0f samples; worst at t = %.4g s", tracking.samples, tracking.worst_time);
+    report.requirements.push_back({"path_tracked", met, detail});
+    // A free boundary velocity lets the arm start (or stop) in motion with the path: say so.
+    auto moving = [&](const BoundarySpec& b, const Eigen::VectorXd& v, const char* where) {
+      const double speed = v.lpNorm<Eigen::Infinity>();
+      if (b.velocity_hold != BoundarySpec::VelocityHold::kFree || !(speed > 1e-6)) return;
+      report.warnings.push_back(
+          Format("the arm moves at up to %.3g rad/s at ", speed) + where +
+          ": the end_effector_path moves there and the velocity is free; give the path a ramp "
+          "and set the velocity (e.g. 0) if the arm must be at rest");
+    };
+    moving(spec.start, v0, "t = 0");
+    moving(spec.goal, v1, "the end");
+  }
 
   for (const std::string& warning : spec.Warnings(robot)) report.warnings.push_back(warning);
 

@@ -38,6 +38,11 @@ struct LimitExtrema {
 LimitExtrema ComputeLimitExtrema(const Trajectory& trajectory, const ProblemSpec& spec,
                                  const RobotModel& robot);
 
+/// \brief How closely `trajectory` follows `path` at `times` (those in the path's span, and the
+/// span's two ends): the tip's distance and angle to the path's target, max and RMS.
+PathTracking MeasurePathTracking(const Trajectory& trajectory, const RobotModel& robot,
+                                 const TipPath& path, const std::vector<double>& times);
+
 /// What the planner that produced the trajectory says about its own run.
 struct RunOutcome {
   bool usable = true;       ///< a solution exists (Ceres: IsSolutionUsable; baselines: true)
@@ -65,10 +70,11 @@ struct RunOutcome {
 /// (limits.retime), then fills result->report's figures, requirements, status and warnings from
 /// the trajectories in *result (initial, optimized) and `outcome`, and the dense samples. Adds
 /// the time it takes to timing_ms.check and timing_ms.report. The requirements, always these
-/// eleven in this order (one that does not apply is met and says so): solver_usable, converged,
+/// twelve in this order (one that does not apply is met and says so): solver_usable, converged,
 /// start_kept, goal_kept, position_limits, velocity_limits, acceleration_limits,
-/// initial_path_found, collision_free, end_effector_reached, waypoints_reached. `scene`: the spec's
-/// MakeCollisionScene when the caller has it (else made here when collision is active).
+/// initial_path_found, collision_free, end_effector_reached, waypoints_reached, path_tracked.
+/// `scene`: the spec's MakeCollisionScene when the caller has it (else made here when collision is
+/// active).
 void EvaluateResult(const ProblemSpec& spec, const RobotModel& robot, const RunOutcome& outcome,
                     PlanResult* result, const CollisionScene* scene = nullptr);
 

@@ -31,8 +31,23 @@ PlanResult PlanWithBaseline(const ProblemSpec& spec, const RobotModel& robot,
         "gp_manipulability",
         "", "planner");
   }
+  const TipPath& path = spec.end_effector_path;
+  if (path.enabled() && spec.planner.kind != MethodSpec::Kind::kZhangQp) {
+    throw Error(
+        "an end_effector_path is tracked by planner: zhang_qp (resolved-rate with the "
+        "manipulability gradient in the null space) or gp_manipulability",
+        "", "planner");
+  }
+  if (path.enabled() && path.has_orientation()) {
+    throw Error(
+        "the zhang_qp baseline tracks tip positions only; a path with orientations needs "
+        "planner: gp_manipulability",
+        "", "planner");
+  }
   Eigen::Vector3d target = spec.goal.end_effector;
-  if (!spec.goal.reach) {
+  if (path.enabled()) {
+    target = path.At(path.times.back()).position;
+  } else if (!spec.goal.reach) {
     KinematicsData data(robot);
     ComputeForwardKinematics(robot, spec.goal.position, &data);
     target = data.tip_pose.translation();
@@ -46,7 +61,20 @@ PlanResult PlanWithBaseline(const ProblemSpec& spec, const RobotModel& robot,
       spec.trajectory.auto_duration ? 50.0 : std::max(50.0, 5 * spec.trajectory.duration);
   loop.max_steps = static_cast<int>(std::ceil(budget / loop.dt));
   ControllerRun run;
-  if (spec.planner.kind == MethodSpec::Kind::kZhangQp) {
+  const int path_steps = static_cast<int>(std::round(spec.trajectory.duration / loop.dt));
+  if (path.enabled()) {
+    ZhangQpOptions options = spec.planner.zhang_qp;
+    options.loop = loop;
+    // Outside the path's span the target is its nearest end, at rest.
+    const TipReference reference = [&path](double t, Eigen::Vector3d* position,
+                                           Eigen::Vector3d* velocity) {
+      Eigen::Vector3d angular;
+      *position = path.At(t).position;
+      path.Velocity(t, velocity, &angular);
+      if (!path.Covers(t)) velocity->setZero();
+    };
+    run = TrackZhangQp(robot, spec.start.position, reference, path_steps, max_velocity, options);
+  } else if (spec.planner.kind == MethodSpec::Kind::kZhangQp) {
     ZhangQpOptions options = spec.planner.zhang_qp;
     options.loop = loop;
     run = RunZhangQp(robot, spec.start.position, target, max_velocity, options);
@@ -82,15 +110,19 @@ PlanResult PlanWithBaseline(const ProblemSpec& spec, const RobotModel& robot,
   r.method = ToString(spec.planner.kind);
   r.linear_solver = "none";
   char detail[128];
-  std::snprintf(detail, sizeof(detail), "tip %.3g m from the goal after %d steps", run.tip_error,
-                r.iterations);
+  std::snprintf(detail, sizeof(detail),
+                path.enabled() ? "tip at most %.3g m from the path over %d steps"
+                               : "tip %.3g m from the goal after %d steps",
+                run.tip_error, r.iterations);
   RunOutcome outcome;
   outcome.usable = true;
   outcome.converged = run.reached;
-  outcome.termination =
-      (run.reached ? "tip reached: " : "step budget used up: ") + std::string(detail);
+  outcome.termination = (path.enabled() ? "path tracked: "
+                         : run.reached  ? "tip reached: "
+                                        : "step budget used up: ") +
+                        std::string(detail);
   outcome.goal_is_tip = true;
-  outcome.tip_goal = true;
+  outcome.tip_goal = !path.enabled();  // path_tracked checks a path
   outcome.tip_target = target;
   outcome.tip_state = -1;
   r.termination = outcome.termination;

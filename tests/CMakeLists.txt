@@ -48,6 +48,7 @@ manipopt_test(solver_test
   solver/acceleration_limits_test.cc
   solver/pose_goal_test.cc
   solver/waypoints_test.cc
+  solver/tip_path_test.cc
   solver/collision_planner_test.cc
   solver/reaching_test.cc
   solver/chiaverini_dls_test.cc

@@ -35,11 +35,11 @@ ControllerRun RunChiaveriniDls(const RobotModel& robot, const Eigen::VectorXd& s
                                const Eigen::Vector3d& target, const Eigen::VectorXd& max_velocity,
                                const DlsOptions& options) {
   const int n = robot.num_joints();
-  return RunController(robot, start, target, options.loop,
-                       [&](KinematicsData* data, const Eigen::Vector3d& error) {
+  return RunController(robot, start, target, options.loop, options.gain,
+                       [&](KinematicsData* data, const Eigen::Vector3d& tip_velocity) {
                          const Eigen::MatrixXd jv = data->jacobian.topRows<3>();
                          Eigen::VectorXd velocity =
-                             FilteredDampedPseudoInverse(jv, options) * (options.gain * error);
+                             FilteredDampedPseudoInverse(jv, options) * tip_velocity;
                          // Uniform scaling keeps the direction of the joint motion.
                          double scale = 1.0;
                          for (int j = 0; j < n; ++j)

@@ -1,12 +1,24 @@
-// The shared controller loop.
+// The shared controller loops: reaching a target, tracking a path.
 #include <manipopt/solver/baselines/controller.h>
 
 #include <algorithm>
 
 namespace manipopt {
+namespace {
+
+// θ ← θ + T·θ̇, clamped to the joint limits.
+void Step(const RobotModel& robot, double dt, const Eigen::VectorXd& velocity, Eigen::VectorXd* q) {
+  *q += dt * velocity;
+  for (int j = 0; j < robot.num_joints(); ++j) {
+    const Joint& joint = robot.joints()[j];
+    if (joint.has_position_limits()) (*q)[j] = std::clamp((*q)[j], joint.lower, joint.upper);
+  }
+}
+
+}  // namespace
 
 ControllerRun RunController(const RobotModel& robot, const Eigen::VectorXd& start,
-                            const Eigen::Vector3d& target, const ControllerLoop& loop,
+                            const Eigen::Vector3d& target, const ControllerLoop& loop, double gain,
                             const VelocityLaw& law) {
   const int n = robot.num_joints();
   ControllerRun run;
@@ -22,13 +34,34 @@ ControllerRun RunController(const RobotModel& robot, const Eigen::VectorXd& star
       break;
     }
     if (step == loop.max_steps) break;
-    const Eigen::VectorXd velocity = law(&data, error);
+    const Eigen::VectorXd velocity = law(&data, gain * error);
     run.velocities.push_back(velocity);
-    q += loop.dt * velocity;
-    for (int j = 0; j < n; ++j) {
-      const Joint& joint = robot.joints()[j];
-      if (joint.has_position_limits()) q[j] = std::clamp(q[j], joint.lower, joint.upper);
-    }
+    Step(robot, loop.dt, velocity, &q);
+  }
+  run.velocities.push_back(Eigen::VectorXd::Zero(n));
+  return run;
+}
+
+ControllerRun RunTrackingController(const RobotModel& robot, const Eigen::VectorXd& start,
+                                    const TipReference& reference, int steps,
+                                    const ControllerLoop& loop, double gain,
+                                    const VelocityLaw& law) {
+  const int n = robot.num_joints();
+  ControllerRun run;
+  run.reached = true;
+  KinematicsData data(robot);
+  Eigen::VectorXd q = start;
+  Eigen::Vector3d wanted, feedforward;
+  for (int step = 0;; ++step) {
+    reference(step * loop.dt, &wanted, &feedforward);
+    ComputeForwardKinematics(robot, q, &data);
+    const Eigen::Vector3d error = wanted - data.tip_pose.translation();
+    run.positions.push_back(q);
+    run.tip_error = std::max(run.tip_error, error.norm());
+    if (step == steps) break;
+    const Eigen::VectorXd velocity = law(&data, feedforward + gain * error);
+    run.velocities.push_back(velocity);
+    Step(robot, loop.dt, velocity, &q);
   }
   run.velocities.push_back(Eigen::VectorXd::Zero(n));
   return run;

@@ -1,5 +1,6 @@
 // The loop both Table I baselines share: a velocity-level controller stepped at T until the tip
-// is within tolerance of a target position or the step budget runs out (docs/method.md §10).
+// is within tolerance of a target position or the step budget runs out (docs/method.md §10);
+// and the same controllers tracking a timed tip path.
 #pragma once
 
 #include <functional>
@@ -26,14 +27,26 @@ struct ControllerLoop {
 };
 
 /// The joint velocity for one step, from the kinematics at θ (FK done; the law may add ∂J in
-/// place) and the tip error.
+/// place) and the tip velocity to command (base frame, m/s).
 using VelocityLaw =
-    std::function<Eigen::VectorXd(KinematicsData* data, const Eigen::Vector3d& error)>;
+    std::function<Eigen::VectorXd(KinematicsData* data, const Eigen::Vector3d& tip_velocity)>;
 
-/// \brief Steps θ from `start` with `law` until the tip reaches `target`; each step is clamped
-/// to the joint limits.
+/// \brief Steps θ from `start` with `law` until the tip reaches `target`, commanding the tip
+/// velocity gain·(target − p); each step is clamped to the joint limits.
 ControllerRun RunController(const RobotModel& robot, const Eigen::VectorXd& start,
-                            const Eigen::Vector3d& target, const ControllerLoop& loop,
+                            const Eigen::Vector3d& target, const ControllerLoop& loop, double gain,
                             const VelocityLaw& law);
+
+/// A moving tip target: its position and velocity (base frame) at time t.
+using TipReference =
+    std::function<void(double t, Eigen::Vector3d* position, Eigen::Vector3d* velocity)>;
+
+/// \brief Resolved-rate tracking of a moving tip target: `steps` steps of loop.dt from `start`,
+/// commanding ṗ_d(t) + gain·(p_d(t) − p). ControllerRun::tip_error is the largest distance to
+/// p_d(t) over the steps.
+ControllerRun RunTrackingController(const RobotModel& robot, const Eigen::VectorXd& start,
+                                    const TipReference& reference, int steps,
+                                    const ControllerLoop& loop, double gain,
+                                    const VelocityLaw& law);
 
 }  // namespace manipopt

@@ -9,40 +9,58 @@
 
 namespace manipopt {
 
-ControllerRun RunZhangQp(const RobotModel& robot, const Eigen::VectorXd& start,
-                         const Eigen::Vector3d& target, const Eigen::VectorXd& max_velocity,
-                         const ZhangQpOptions& options) {
+namespace {
+
+// One step of the QP: J_v θ̇ = s·u for the commanded tip velocity u.
+VelocityLaw ZhangQpLaw(const RobotModel& robot, const Eigen::VectorXd& max_velocity,
+                       const ZhangQpOptions& options) {
   const int n = robot.num_joints();
   // Variables [θ̇; s]: H = diag(I, W), g = [−κ∇m; −W] (½W(1 − s)² up to a constant).
   Eigen::MatrixXd H = Eigen::MatrixXd::Identity(n + 1, n + 1);
   H(n, n) = options.elastic_weight;
-  return RunController(robot, start, target, options.loop,
-                       [&](KinematicsData* data, const Eigen::Vector3d& error) {
-                         JointVector gradient;
-                         ManipulabilityWithGradient(*data, ManipulabilityRows::kAll, &gradient);
-                         Eigen::VectorXd g(n + 1), lower(n + 1), upper(n + 1);
-                         g.head(n) = -options.kappa * gradient;
-                         g[n] = -options.elastic_weight;
-                         Eigen::MatrixXd A(3, n + 1);
-                         A.leftCols(n) = data->jacobian.topRows<3>();
-                         A.col(n) = -options.beta * error;
-                         for (int j = 0; j < n; ++j) {
-                           const Joint& joint = robot.joints()[j];
-                           const double q = data->q[j];
-                           lower[j] = -max_velocity[j];
-                           upper[j] = max_velocity[j];
-                           if (joint.has_position_limits()) {
-                             lower[j] = std::max(lower[j], options.mu * (joint.lower - q));
-                             upper[j] = std::min(upper[j], options.mu * (joint.upper - q));
-                           }
-                         }
-                         lower[n] = 0.0;
-                         upper[n] = 1.0;
-                         // θ̇ = 0, s = 0 is feasible: θ is within its limits, so ξ⁻ ≤ 0 ≤ ξ⁺.
-                         const QpResult qp = SolveBoundedQp(H, g, A, Eigen::Vector3d::Zero(), lower,
-                                                            upper, Eigen::VectorXd::Zero(n + 1));
-                         return Eigen::VectorXd(qp.x.head(n));
-                       });
+  return [&robot, max_velocity, options, H, n](KinematicsData* data,
+                                               const Eigen::Vector3d& tip_velocity) {
+    JointVector gradient;
+    ManipulabilityWithGradient(*data, ManipulabilityRows::kAll, &gradient);
+    Eigen::VectorXd g(n + 1), lower(n + 1), upper(n + 1);
+    g.head(n) = -options.kappa * gradient;
+    g[n] = -options.elastic_weight;
+    Eigen::MatrixXd A(3, n + 1);
+    A.leftCols(n) = data->jacobian.topRows<3>();
+    A.col(n) = -tip_velocity;
+    for (int j = 0; j < n; ++j) {
+      const Joint& joint = robot.joints()[j];
+      const double q = data->q[j];
+      lower[j] = -max_velocity[j];
+      upper[j] = max_velocity[j];
+      if (joint.has_position_limits()) {
+        lower[j] = std::max(lower[j], options.mu * (joint.lower - q));
+        upper[j] = std::min(upper[j], options.mu * (joint.upper - q));
+      }
+    }
+    lower[n] = 0.0;
+    upper[n] = 1.0;
+    // θ̇ = 0, s = 0 is feasible: θ is within its limits, so ξ⁻ ≤ 0 ≤ ξ⁺.
+    const QpResult qp = SolveBoundedQp(H, g, A, Eigen::Vector3d::Zero(), lower, upper,
+                                       Eigen::VectorXd::Zero(n + 1));
+    return Eigen::VectorXd(qp.x.head(n));
+  };
+}
+
+}  // namespace
+
+ControllerRun RunZhangQp(const RobotModel& robot, const Eigen::VectorXd& start,
+                         const Eigen::Vector3d& target, const Eigen::VectorXd& max_velocity,
+                         const ZhangQpOptions& options) {
+  return RunController(robot, start, target, options.loop, options.beta,
+                       ZhangQpLaw(robot, max_velocity, options));
+}
+
+ControllerRun TrackZhangQp(const RobotModel& robot, const Eigen::VectorXd& start,
+                           const TipReference& reference, int steps,
+                           const Eigen::VectorXd& max_velocity, const ZhangQpOptions& options) {
+  return RunTrackingController(robot, start, reference, steps, options.loop, options.tracking_gain,
+                               ZhangQpLaw(robot, max_velocity, options));
 }
 
 }  // namespace manipopt

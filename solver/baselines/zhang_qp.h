@@ -21,6 +21,8 @@ struct ZhangQpOptions {
   double beta = 0.5;            ///< β [1/s]: tip position gain
   double mu = 5.0;              ///< μ [1/s]: joint-limit gain
   double elastic_weight = 1e6;  ///< W: the price of not commanding the full tip velocity
+  /// Tracking a path: the gain on the tip error added to the path's velocity [1/s].
+  double tracking_gain = 10.0;
 };
 
 /// \brief Drives the tip from `start` to `target` (base frame) with the QP scheme above;
@@ -28,5 +30,12 @@ struct ZhangQpOptions {
 ControllerRun RunZhangQp(const RobotModel& robot, const Eigen::VectorXd& start,
                          const Eigen::Vector3d& target, const Eigen::VectorXd& max_velocity,
                          const ZhangQpOptions& options);
+
+/// \brief Tracks a moving tip target for `steps` steps with the same QP, the equality
+/// J_v θ̇ = ṗ_d + tracking_gain·(p_d − pₑ): resolved-rate control with the manipulability
+/// gradient acting in the null space (the reactive baseline for end_effector_path).
+ControllerRun TrackZhangQp(const RobotModel& robot, const Eigen::VectorXd& start,
+                           const TipReference& reference, int steps,
+                           const Eigen::VectorXd& max_velocity, const ZhangQpOptions& options);
 
 }  // namespace manipopt

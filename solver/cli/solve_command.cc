@@ -59,6 +59,17 @@ void PrintSummary(const Report& r, const std::string& out_dir) {
         "m\n",
         r.ik_solutions, r.ik_best_min_manipulability, r.tip_error);
   }
+  if (r.path_tracking_optimized.checked) {
+    const PathTracking& a_path = r.path_tracking_initial;
+    const PathTracking& b_path = r.path_tracking_optimized;
+    std::printf("path tracking    max %.3g -> %.3g mm   RMS %.3g -> %.3g mm",
+                1e3 * a_path.max_distance, 1e3 * b_path.max_distance, 1e3 * a_path.rms_distance,
+                1e3 * b_path.rms_distance);
+    if (b_path.max_angle > 0.0 || a_path.max_angle > 0.0) {
+      std::printf("   angle max %.3g -> %.3g mrad", 1e3 * a_path.max_angle, 1e3 * b_path.max_angle);
+    }
+    std::printf("\n");
+  }
   if (r.collision_checked) {
     std::printf("clearance        min %.4g -> %.4g m (%s)\n", r.min_clearance_initial,
                 r.min_clearance_optimized, r.min_clearance_where.c_str());

@@ -201,6 +201,20 @@ void WriteReportJson(const Report& r, std::ostream& out) {
     json.Key("orientation_error").Value(w.angle).EndObject();
   }
   json.EndArray();
+  if (r.path_tracking_optimized.checked) {
+    json.Key("path_tracking").BeginObject();
+    for (const auto& [name, t] :
+         {std::pair<const char*, const PathTracking*>{"initial", &r.path_tracking_initial},
+          {"optimized", &r.path_tracking_optimized}}) {
+      json.Key(name).BeginObject();
+      json.Key("max_error").Value(t->max_distance).Key("rms_error").Value(t->rms_distance);
+      json.Key("max_orientation_error").Value(t->max_angle);
+      json.Key("rms_orientation_error").Value(t->rms_angle);
+      json.Key("worst_time").Value(t->worst_time).Key("samples").Value(t->samples);
+      json.EndObject();
+    }
+    json.EndObject();
+  }
   // null where a 1 cm/s tip motion along x is impossible (J has lost that direction).
   json.Key("max_joint_speed_for_tip_cm_per_s").BeginObject();
   json.Key("initial").Value(r.tip_speed_joint_initial);

@@ -1,5 +1,6 @@
-// EndEffectorPositionFactor and EndEffectorPoseFactor: the tip errors and their Jacobians, the
-// latter at ordinary poses, near a rotation of π, at a singular configuration and with a free axis.
+// EndEffectorPositionFactor, EndEffectorPoseFactor and TipPathFactor: the tip errors and their
+// Jacobians, at ordinary poses, near a rotation of π, at a singular configuration, with a free
+// axis, on support and on interpolated points.
 #include <manipopt/factors/end_effector_factor.h>
 
 #include <cmath>
@@ -119,6 +120,98 @@ TEST_F(EndEffectorPoseFactorTest, AFreeAxisIgnoresRotationAboutIt) {
   EXPECT_THROW(
       EndEffectorPoseFactor(cache_, cache_->AddSlot(), EvaluationPoint::Support(), position,
                             Eigen::Quaterniond(0, 0, 0, 0), FreeAxis::kNone, 0.01, 0.05),
+      std::invalid_argument);
+}
+
+// TipPathFactor: one target per point, the residuals of the position or pose factor at each.
+class TipPathFactorTest : public EndEffectorPoseFactorTest {
+ protected:
+  // The targets at the interval's points: the tip where `q` puts it, moved by a few mm per point
+  // and, for a pose, turned by `angle` about a fixed axis.
+  std::vector<TipTarget> Targets(const Eigen::VectorXd& q, int count, bool oriented,
+                                 double angle) const {
+    const Eigen::Vector3d axis = Eigen::Vector3d(0.5, -0.3, 0.8).normalized();
+    std::vector<TipTarget> targets;
+    for (int k = 0; k < count; ++k) {
+      const auto [position, orientation] = GoalNear(q, (angle + 0.05 * k) * axis);
+      TipTarget target;
+      target.position = position + Eigen::Vector3d(0, 0.003 * k, 0);
+      if (oriented) target.orientation = orientation;
+      targets.push_back(target);
+    }
+    return targets;
+  }
+};
+
+TEST_F(TipPathFactorTest, ResidualsAreThoseOfThePositionAndPoseFactorsAtEachPoint) {
+  const Eigen::VectorXd q = Ur10Q(1.2);
+  const std::vector<std::vector<double>> state = {State(q, Eigen::VectorXd::Zero(6))};
+  for (bool oriented : {false, true}) {
+    const TipTarget target = Targets(q, 1, oriented, 0.4).front();
+    const TipPathFactor path(cache_, {cache_->AddSlot()}, {EvaluationPoint::Support()}, {target},
+                             0.01, 0.05);
+    const std::vector<double> r = Evaluate(path, state);
+    if (oriented) {
+      const EndEffectorPoseFactor pose(cache_, cache_->AddSlot(), EvaluationPoint::Support(),
+                                       target.position, *target.orientation, FreeAxis::kNone, 0.01,
+                                       0.05);
+      EXPECT_EQ(r, Evaluate(pose, state));
+    } else {
+      const EndEffectorPositionFactor position(cache_, cache_->AddSlot(),
+                                               EvaluationPoint::Support(), target.position, 0.01);
+      EXPECT_EQ(r, Evaluate(position, state));
+    }
+  }
+}
+
+TEST_F(TipPathFactorTest, JacobiansMatchOnSupportAndInterpolatedPointsOrdinaryAndSingular) {
+  const Eigen::VectorXd rest = Eigen::VectorXd::Zero(6);
+  for (double elbow : {1.2, 1e-4}) {  // ordinary, and the elbow-straight singularity
+    const Eigen::VectorXd q = Ur10Q(elbow);
+    for (bool oriented : {false, true}) {
+      for (double angle : {0.3, M_PI - 1e-2}) {
+        std::vector<TipTarget> targets = Targets(q, 3, oriented, angle);
+        const TipPathFactor support(cache_, {cache_->AddSlot()}, {EvaluationPoint::Support()},
+                                    {targets.front()}, 0.01, 0.05);
+        ExpectJacobiansMatchNumeric(support, {State(q, rest)}, 1e-6);
+        // Three interpolated points of one interval, in one residual block.
+        const TipPathFactor interval(
+            cache_, {cache_->AddSlot(), cache_->AddSlot(), cache_->AddSlot()},
+            {EvaluationPoint::Interpolated(0.25, 1.0), EvaluationPoint::Interpolated(0.5, 1.0),
+             EvaluationPoint::Interpolated(0.75, 1.0)},
+            targets, 0.01, 0.05);
+        EXPECT_EQ(interval.num_residuals(), oriented ? 18 : 9);
+        ExpectJacobiansMatchNumeric(
+            interval,
+            {State(q, Eigen::VectorXd::Constant(6, 0.1)), State(Ur10Q(elbow + 0.2), rest)}, 1e-6);
+        if (!oriented) continue;
+        for (TipTarget& target : targets) target.free_axis = FreeAxis::kZ;
+        const TipPathFactor free_z(
+            cache_, {cache_->AddSlot(), cache_->AddSlot(), cache_->AddSlot()},
+            {EvaluationPoint::Interpolated(0.25, 1.0), EvaluationPoint::Interpolated(0.5, 1.0),
+             EvaluationPoint::Interpolated(0.75, 1.0)},
+            targets, 0.01, 0.05);
+        ExpectJacobiansMatchNumeric(free_z, {State(q, rest), State(Ur10Q(elbow + 0.2), rest)},
+                                    1e-6);
+      }
+    }
+  }
+}
+
+TEST_F(TipPathFactorTest, RefusesMixedTargetsAndBadSigmas) {
+  const Eigen::VectorXd q = Ur10Q(1.2);
+  std::vector<TipTarget> mixed = Targets(q, 2, true, 0.3);
+  mixed[1].orientation.reset();
+  const std::vector<EvaluationPoint> two = {EvaluationPoint::Interpolated(0.3, 1.0),
+                                            EvaluationPoint::Interpolated(0.6, 1.0)};
+  EXPECT_THROW(
+      TipPathFactor(cache_, {cache_->AddSlot(), cache_->AddSlot()}, two, mixed, 0.01, 0.05),
+      std::invalid_argument);
+  const std::vector<TipTarget> fine = Targets(q, 2, false, 0.0);
+  EXPECT_THROW(TipPathFactor(cache_, {cache_->AddSlot(), cache_->AddSlot()}, two, fine, 0.0, 0.05),
+               std::invalid_argument);
+  EXPECT_THROW(
+      TipPathFactor(cache_, {cache_->AddSlot(), cache_->AddSlot()}, two, {fine[0]}, 0.01, 0.05),
       std::invalid_argument);
 }
 

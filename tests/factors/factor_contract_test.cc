@@ -120,6 +120,11 @@ TEST_F(FactorContractTest, EveryFactorServesAnySubsetOfJacobianBlocks) {
       EndEffectorPoseFactor(cache_, cache_->AddSlot(), between_, {0.5, 0.2, 0.4},
                             Eigen::Quaterniond(0.3, 0.5, -0.2, 0.7), FreeAxis::kNone, 0.01, 0.05),
       two_);
+  TipTarget pose;
+  pose.position = {0.5, 0.2, 0.4};
+  pose.orientation = Eigen::Quaterniond(0.3, 0.5, -0.2, 0.7).normalized();
+  ExpectAnySubsetOfJacobiansMatches(
+      TipPathFactor(cache_, {cache_->AddSlot()}, {between_}, {pose}, 0.01, 0.05), two_);
   ObstacleHinge hinge;
   hinge.epsilon = 0.2;
   hinge.sigma = 0.01;

@@ -40,6 +40,10 @@ TEST(NoAllocationTest, FactorEvaluation) {
     factors.emplace_back(new ManipulabilityFactor(cache, cache->AddSlot(), point, cost));
     factors.emplace_back(
         new EndEffectorPositionFactor(cache, cache->AddSlot(), point, {0.5, 0.2, 0.4}, 0.01));
+    TipTarget pose;
+    pose.position = {0.5, 0.2, 0.4};
+    pose.orientation = Eigen::Quaterniond(0.3, 0.5, -0.2, 0.7).normalized();
+    factors.emplace_back(new TipPathFactor(cache, {cache->AddSlot()}, {point}, {pose}, 0.01, 0.05));
     factors.emplace_back(new LimitFactor(LimitFactor::Quantity::kPosition, hinge, {point}));
     factors.emplace_back(new LimitFactor(LimitFactor::Quantity::kVelocity, hinge, {point}));
     factors.emplace_back(new ObstacleFactor(cache, {cache->AddSlot()}, {point}, scene, obstacle));

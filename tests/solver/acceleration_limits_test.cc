@@ -137,14 +137,7 @@ TEST(AccelerationLimitsTest, OneFactorPerIntervalAndBadValuesAreRefused) {
       {"limits.max_acceleration=fast", "limits.max_acceleration"},
       {"limits.acceleration_margin=-0.1", "limits.acceleration_margin"},
   };
-  for (const auto& [override, key] : bad) {
-    try {
-      LoadProblem(ScenarioPath("fig3_goal_config"), {override});
-      ADD_FAILURE() << "accepted " << override;
-    } catch (const Error& e) {
-      EXPECT_EQ(e.key(), key) << override << ": " << e.what();
-    }
-  }
+  test::ExpectEachOverrideRefused(ScenarioPath("fig3_goal_config"), bad);
 }
 
 }  // namespace

@@ -36,7 +36,7 @@ TEST(ConfigSchemaTest, SectionsListTheirKeys) {
   EXPECT_THAT(AllowedKeys("robot"), ElementsAre("urdf", "base", "tip", "package_paths"));
   EXPECT_THAT(AllowedKeys("initialization.planner"),
               ElementsAre("seed", "max_iterations", "clearance", "resolution"));
-  EXPECT_EQ(AllowedKeys("").size(), 18u);
+  EXPECT_EQ(AllowedKeys("").size(), 19u);
   // goal takes start's keys (goal.*) and its own.
   std::vector<std::string> goal = AllowedKeys("goal");
   for (const std::string& key : AllowedKeys("start")) {

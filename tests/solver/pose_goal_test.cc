@@ -11,6 +11,7 @@
 #include <manipopt/kinematics/kinematics.h>
 #include <manipopt/solver/config_loader.h>
 #include <manipopt/solver/planner.h>
+#include "solver/solver_test_support.h"
 #include "test_support.h"
 
 namespace manipopt {
@@ -83,21 +84,15 @@ TEST(PoseGoalTest, BadPoseKeysAreRefusedNamingTheKey) {
        "goal.end_effector.orientation"},
       {"goal.end_effector={position: [0.6, 0.3, 0.5], orientation: [0, 0, 0, 2]}",
        "goal.end_effector.orientation"},
-      {"goal.end_effector.rpy=[0, .nan, 0]", "goal.end_effector.rpy"},
+      {"goal.end_effector.rpy=[0, .nan, 0]", "goal.end_effector.rpy.1"},
       {"goal.end_effector.free_axis=w", "goal.end_effector.free_axis"},
       {"goal.end_effector.tolerance.orientation=-1", "goal.end_effector.tolerance.orientation"},
       {"goal.end_effector.tolerance.position=0", "goal.end_effector.tolerance.position"},
       {"goal.end_effector.spin=1", "goal.end_effector.spin"},
       {"goal.end_effector_orientation_covariance=0", "goal.end_effector_orientation_covariance"},
   };
-  for (const auto& [override, key] : bad) {
-    try {
-      LoadProblem(kPose, {override});
-      ADD_FAILURE() << "accepted " << override;
-    } catch (const Error& e) {
-      EXPECT_EQ(e.key().substr(0, key.size()), key) << override << ": " << e.what();
-    }
-  }
+  test::ExpectEachOverrideRefused(kPose, bad);
+
   // Both forms of the orientation at once, and a free axis without an orientation.
   const std::string position_only =
       std::string(MANIPOPT_SOURCE_DIR) + "/configs/scenarios/ur10_reach_position.yaml";

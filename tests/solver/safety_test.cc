@@ -135,8 +135,9 @@ TEST(SafetyTest, BaselinesAmongObstaclesGoThroughTheSameDenseCheck) {
                                              "position_limits",     "velocity_limits",
                                              "acceleration_limits", "initial_path_found",
                                              "collision_free",      "end_effector_reached",
-                                             "waypoints_reached"};
-  for (const char* scenario : {"fig3_goal_config", "fig4_table_obstacle", "ur10_reach_position"}) {
+                                             "waypoints_reached",   "path_tracked"};
+  for (const char* scenario :
+       {"fig3_goal_config", "fig4_table_obstacle", "ur10_reach_position", "ur10_tip_line"}) {
     std::vector<std::string> names;
     for (const Requirement& x : Solve(scenario).requirements) names.push_back(x.name);
     EXPECT_EQ(names, gp_names) << scenario;

@@ -73,14 +73,8 @@ TEST(WaypointsTest, BadWaypointsAreRefusedNamingTheKey) {
       {"end_effector_waypoints=3", "end_effector_waypoints"},
       {"trajectory.duration=auto", "end_effector_waypoints.0.time"},
   };
-  for (const auto& [override, key] : bad) {
-    try {
-      LoadProblem(ScenarioPath("ur10_tip_waypoints"), {override});
-      ADD_FAILURE() << "accepted " << override;
-    } catch (const Error& e) {
-      EXPECT_EQ(e.key(), key) << override << ": " << e.what();
-    }
-  }
+  test::ExpectEachOverrideRefused(ScenarioPath("ur10_tip_waypoints"), bad);
+
   // The baselines servo one target.
   const LoadedProblem loaded =
       LoadProblem(ScenarioPath("ur10_tip_waypoints"), {"planner=zhang_qp"});

@@ -97,7 +97,7 @@ TEST_F(OutputWritersTest, ReportJsonCarriesStatusRequirementsAndFigures) {
   EXPECT_DOUBLE_EQ(json["m_max"].as<double>(), result_->report.m_max);
   EXPECT_DOUBLE_EQ(json["manipulability"]["optimized"]["avg"].as<double>(),
                    result_->report.manipulability_optimized.avg);
-  ASSERT_EQ(json["requirements"].size(), 11u);
+  ASSERT_EQ(json["requirements"].size(), 12u);
   EXPECT_EQ(json["requirements"][0]["name"].as<std::string>(), "solver_usable");
   EXPECT_TRUE(json["requirements"][8]["met"].as<bool>());
   EXPECT_TRUE(json["timing_ms"]["total"].IsDefined());
