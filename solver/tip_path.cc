@@ -86,6 +86,11 @@ std::vector<TipPathRow> ReadTipPathFile(const std::string& path, const std::stri
   } catch (const Error& e) {
     throw Error(e.message(), e.file(), key);
   }
+  return ParseTipPathRows(text, path, key);
+}
+
+std::vector<TipPathRow> ParseTipPathRows(const std::string& text, const std::string& path,
+                                         const std::string& key) {
   std::vector<TipPathRow> rows;
   std::istringstream in(text);
   std::string line;

@@ -47,5 +47,8 @@ struct TipPathRow {
 /// lines and `#` comments are skipped. Throws manipopt::Error naming the file and line for a
 /// field that is not a finite number; `key` is the config key the file was given under.
 std::vector<TipPathRow> ReadTipPathFile(const std::string& path, const std::string& key);
+/// \brief The same from the file's text; `path` names it in errors.
+std::vector<TipPathRow> ParseTipPathRows(const std::string& text, const std::string& path,
+                                         const std::string& key);
 
 }  // namespace manipopt

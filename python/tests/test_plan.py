@@ -17,7 +17,8 @@ def without_timing(report):
 
 
 @pytest.mark.parametrize("scenario", ["fig3_goal_config", "fig4_table_obstacle",
-                                      "ur10_reach_position", "panda_goal_config"])
+                                      "ur10_reach_position", "panda_goal_config",
+                                      "ur10_tip_line"])
 def test_plan_equals_the_cli(scenario, tmp_path):
     path = SCENARIOS / f"{scenario}.yaml"
     cli_dir, py_dir = tmp_path / "cli", tmp_path / "py"
@@ -33,6 +34,26 @@ def test_plan_equals_the_cli(scenario, tmp_path):
         assert (py_dir / name).read_text() == (cli_dir / name).read_text(), name
     assert without_timing(json.loads((py_dir / "report.json").read_text())) == \
         without_timing(cli_report)
+
+
+def test_a_tip_path_given_as_a_numpy_array():
+    # The bundled line, as four timed points of an (N, 4) array.
+    start = np.array([0.825303, 0.252023, 0.578485])
+    times = np.linspace(0.0, 9.0, 4)
+    points = np.column_stack([times, start + np.outer(times / 9.0, [0.0, -0.9, 0.0])])
+    config = {
+        "robot": {"urdf": "../robots/ur10.urdf"},
+        "trajectory": {"support_states": 19, "qc": 1e-3},
+        "start": {"position": [0.0, -1.3, 1.6, -1.9, 0.3, 0.0]},
+        "end_effector_path": {"points": points},
+        "output": {"dt": 0.01},
+    }
+    result = manipopt.plan(manipopt.Problem.from_dict(config, base_dir=SCENARIOS))
+    tracking = result.report["path_tracking"]["optimized"]
+    assert result.ok, result.report["requirements"]
+    assert tracking["max_error"] <= 1e-3 and tracking["samples"] >= 900
+    assert result.report["manipulability"]["optimized"]["avg"] > \
+        1.5 * result.report["manipulability"]["initial"]["avg"]
 
 
 def test_result_arrays_and_trajectory_sampling():

@@ -49,6 +49,24 @@ TEST(SafetyCliTest, AnUnreachableTipTargetNamesTheFileLineAndKey) {
                    far + ":4: goal.end_effector: no inverse-kinematics solution");
 }
 
+TEST(SafetyCliTest, ABadPathFileNamesTheConfigLineTheFileAndItsLine) {
+  const std::string csv = TempPath("path.csv");
+  std::ofstream(csv) << "t,x,y,z\n0,0.825303,0.252023,0.578485\n9,0.8,-0.6\n";
+  const std::string config = TempPath("path.yaml");
+  std::ofstream(config) << "robot: {urdf: " << kUr10 << "}\n"
+                        << "start: {position: [0.0, -1.3, 1.6, -1.9, 0.3, 0.0]}\n"
+                        << "end_effector_path:\n  file: " << csv << "\n";
+  ExpectUsageError(Manipopt("solve " + config + " --out " + TempPath("out")),
+                   config + ":4: end_effector_path.file: " + csv + ":3: a point is t, x, y, z");
+  // The bundled line solves, and its report says how closely the tip followed it.
+  const std::string out = TempPath("line");
+  const CliRun line = Manipopt("solve " + kScenarios + "ur10_tip_line.yaml --out " + out);
+  EXPECT_EQ(line.exit_code, 0) << line.out << line.err;
+  EXPECT_THAT(line.out, HasSubstr("path tracking    max "));
+  EXPECT_THAT(ReadAll(out + "/report.json"),
+              HasSubstr("\"path_tracking\":{\"initial\":{\"max_error\":"));
+}
+
 TEST(SafetyCliTest, AMeshThatCannotBeFoundIsAnErrorNamingTheUri) {
   const std::string urdf = TempPath("mixed.urdf");
   std::ofstream(urdf) << R"(<robot name="mixed">

@@ -60,6 +60,13 @@ inline void LoadGeometryFile(const uint8_t* data, size_t size) {
   const int format = data[0] % 7;
   const std::string contents(reinterpret_cast<const char*>(data) + 1, size - 1);
   try {
+    if (format == 0) {
+      // A path file is text rows of numbers too (end_effector_path.file).
+      try {
+        ParseTipPathRows(contents, "fuzz.csv", "end_effector_path.file");
+      } catch (const Error&) {
+      }
+    }
     if (format < 3) {
       const std::vector<Eigen::Vector3d> points = ParsePointCloud(contents, kNames[format]);
       VoxelObstacleParts(points, 0.05);
