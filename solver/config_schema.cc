@@ -127,7 +127,8 @@ const std::vector<ConfigKey>& ConfigSchema() {
       {"end_effector_waypoints.K.orientation_covariance", "1e-6", "σ² [rad²] of its rotation"},
       {"end_effector_path", "none",
        "a timed tip path the tip follows: an end-effector factor (position, or SE(3) pose with "
-       "orientations) on every support and interpolated state in the path's time span, the target "
+       "orientations) on every support and interpolated state in the path's time span (with "
+       "`interpolated_per_interval: 0`, on 8 points per interval of its own), the target "
        "interpolated between the points; the manipulability factors then act in the path's null "
        "space. The initial trajectory is inverse kinematics along the path from the start "
        "configuration. `path_tracked` checks the dense samples (max and RMS in the report); a "

@@ -214,15 +214,18 @@ void ProblemBuilder::Build(const Trajectory& initial) {
                             {path.At(times_[i])}, position_sigma, orientation_sigma),
           i);
     }
+    // Without interpolated states the path still needs points between support states, or the
+    // tip would be free there: kPathPointsPerInterval of its own.
+    const int path_points = per_interval > 0 ? per_interval : kPathPointsPerInterval;
     for (int i = 0; i + 1 < count; ++i) {
       const double dt = times_[i + 1] - times_[i];
       std::vector<int> slots;
       std::vector<EvaluationPoint> points;
       std::vector<TipTarget> targets;
-      for (int k = 1; k <= per_interval; ++k) {
-        const double tau = dt * k / (per_interval + 1);
+      for (int k = 1; k <= path_points; ++k) {
+        const double tau = dt * k / (path_points + 1);
         if (!path.Covers(times_[i] + tau)) continue;
-        slots.push_back(interval_slots[i][k - 1]);
+        slots.push_back(per_interval > 0 ? interval_slots[i][k - 1] : cache_->AddSlot());
         points.push_back(EvaluationPoint::Interpolated(tau, dt));
         targets.push_back(path.At(times_[i] + tau));
       }

@@ -22,6 +22,10 @@ namespace manipopt {
 /// above (measured: docs/results.md).
 constexpr int kAutoDenseMaxParameters = 48;
 
+/// With trajectory.interpolated_per_interval: 0, an end_effector_path still holds the tip at
+/// this many points inside each interval.
+constexpr int kPathPointsPerInterval = 8;
+
 /// The Ceres options the planner solves with (LM, damping, tolerances, linear solver).
 ceres::Solver::Options MakeSolverOptions(const SolverSpec& solver, int num_parameters);
 

@@ -45,6 +45,41 @@ Replan ReplanFrom(const ProblemSpec& spec, const Trajectory& previous, double no
     next.end_effector.enabled = index >= 0;
     next.end_effector.index = index == last ? -1 : index;
   }
+  // Timed tip targets keep their clock: waypoints and path points move by `elapsed`, and those
+  // behind the robot are dropped (a path keeps its target at the new t = 0).
+  next.end_effector_waypoints.clear();
+  for (TipWaypoint w : spec.end_effector_waypoints) {
+    w.time -= elapsed;
+    if (w.time >= 0.0) next.end_effector_waypoints.push_back(w);
+  }
+  const TipPath& path = spec.end_effector_path;
+  if (path.enabled()) {
+    TipPath& moved = next.end_effector_path;
+    moved.times.clear();
+    moved.positions.clear();
+    moved.orientations.clear();
+    moved.file_lines.clear();  // no longer the file's rows
+    auto add = [&](double t, const TipTarget& target) {
+      moved.times.push_back(t);
+      moved.positions.push_back(target.position);
+      if (target.orientation) moved.orientations.push_back(*target.orientation);
+    };
+    if (path.Covers(elapsed)) add(0.0, path.At(elapsed));
+    for (size_t k = 0; k < path.times.size(); ++k) {
+      const double t = path.times[k] - elapsed;
+      if (t > 1e-9 && t <= remaining + 1e-9) add(t, path.At(path.times[k]));
+    }
+    if (moved.times.size() < 2) {
+      // The path is behind the robot: hold the previous plan's end softly instead.
+      moved.times.clear();
+      moved.positions.clear();
+      moved.orientations.clear();
+      if (next.goal.position_free) {
+        next.goal.position_free = false;
+        next.goal.position = rest.positions().back();
+      }
+    }
+  }
   return replan;
 }
 

@@ -20,6 +20,9 @@ struct Replan {
 /// returned spec, then plan with `Planner(replan.spec, robot).Plan(replan.warm_start)`.
 /// State priors and an end-effector target on support states at or before `now` are behind
 /// the robot and dropped; later ones move to the nearest support state of the new grid.
+/// End-effector waypoints and an end_effector_path keep their clock: their times move back by
+/// the time elapsed, and what is behind the robot is dropped (a path starts at its target at
+/// `now`; a path wholly behind it leaves a free goal held softly at the previous plan's end).
 /// Throws manipopt::Error (key "now") unless previous.start_time() ≤ now and at least
 /// output.dt remains.
 Replan ReplanFrom(const ProblemSpec& spec, const Trajectory& previous, double now);

@@ -64,6 +64,30 @@ TEST(RecedingHorizonTest, PriorsBehindTheRobotAreDroppedLaterOnesMove) {
   EXPECT_EQ(replan.spec.state_priors[0].index, 6);  // 3 s into the 5 s left, on 11 states
 }
 
+TEST(RecedingHorizonTest, TimedTipTargetsKeepTheirClock) {
+  // Waypoints at 3 s and 7.5 s, replanned at 4 s: the first is behind, the second 3.5 s ahead.
+  const LoadedProblem waypoints = LoadProblem(Scenario("ur10_tip_waypoints"));
+  const PlanResult first = Planner(waypoints.spec, waypoints.robot).Plan();
+  const Replan moved = ReplanFrom(waypoints.spec, first.optimized, 4.0);
+  ASSERT_EQ(moved.spec.end_effector_waypoints.size(), 1u);
+  EXPECT_NEAR(moved.spec.end_effector_waypoints[0].time, 3.5, 1e-12);
+
+  // The tip line, replanned at 3 s: the path now runs from its point at 3 s, and the tip goes
+  // on along the same line.
+  const LoadedProblem line = LoadProblem(Scenario("ur10_tip_line"));
+  const PlanResult planned = Planner(line.spec, line.robot).Plan();
+  ASSERT_EQ(planned.report.status, PlanStatus::kSolved);
+  const Replan replan = ReplanFrom(line.spec, planned.optimized, 3.0);
+  const TipPath& path = replan.spec.end_effector_path;
+  ASSERT_EQ(path.times.size(), 2u);
+  EXPECT_EQ(path.times.front(), 0.0);
+  EXPECT_NEAR(path.times.back(), 6.0, 1e-12);
+  EXPECT_TRUE(path.positions.front().isApprox(line.spec.end_effector_path.At(3.0).position));
+  const PlanResult next = Planner(replan.spec, line.robot).Plan(replan.warm_start);
+  EXPECT_EQ(next.report.status, PlanStatus::kSolved) << next.report.termination;
+  EXPECT_LE(next.report.path_tracking_optimized.max_distance, 1e-3);
+}
+
 TEST(RecedingHorizonTest, RefusesATimeOutsideThePlan) {
   const LoadedProblem loaded = LoadProblem(Scenario("fig3_goal_config"));
   const Trajectory previous({0.0, 10.0}, {loaded.spec.start.position, loaded.spec.goal.position},

@@ -17,6 +17,7 @@
 #include <manipopt/solver/config_loader.h>
 #include <manipopt/solver/initialization.h>
 #include <manipopt/solver/planner.h>
+#include <manipopt/solver/problem_builder.h>
 #include "solver/solver_test_support.h"
 #include "test_support.h"
 
@@ -142,6 +143,22 @@ TEST(TipPathTest, TheBundledScenarioStartsAtThePathsVelocityAndEndsFree) {
   EXPECT_THAT(FindRequirement(result.report, "goal_kept").detail, HasSubstr("position not held"));
   // IK along the path is already on it: the initial trajectory tracks within 1 mm too.
   EXPECT_LE(result.report.path_tracking_initial.max_distance, 1e-3);
+}
+
+TEST(TipPathTest, WithoutInterpolatedStatesThePathKeepsItsOwnPointsBetweenSupportStates) {
+  const LoadedProblem loaded =
+      LoadProblem(ScenarioPath("ur10_tip_line"), {"trajectory.interpolated_per_interval=0"});
+  const int count = loaded.spec.trajectory.support_states;
+  // One factor per support state but the fixed start, one per interval.
+  ProblemSpec free_end = loaded.spec;
+  free_end.goal.position = loaded.spec.start.position;  // what the planner fills in
+  ProblemBuilder filled(free_end, loaded.robot, 0.36);
+  filled.Build(InitialTrajectory(free_end));
+  EXPECT_EQ(filled.num_residual_blocks("end_effector_path"), (count - 1) + (count - 1));
+  const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
+  EXPECT_EQ(result.report.status, PlanStatus::kSolved)
+      << FindRequirement(result.report, "path_tracked").detail;
+  EXPECT_LE(result.report.path_tracking_optimized.max_distance, 1e-3);
 }
 
 TEST(TipPathTest, APosePathHoldsPositionAndOrientation) {
