@@ -484,23 +484,30 @@ void ProblemSpec::ValidateFeasibility(const RobotModel& robot,
   const bool goal_configuration = !goal.reach && !goal.position_free;
   if (goal_configuration) within_limits(goal.position, "goal.position");
   within_speeds(goal, "goal.velocity");
-  if (end_effector_path.enabled() && end_effector_path.Covers(0.0) && start.fixed) {
-    // The path holds the tip from t = 0, where the start configuration already puts it.
+  // A path that holds the tip at t = 0 (or T) must start (end) where a fixed start (goal)
+  // configuration puts it.
+  const TipPath& path = end_effector_path;
+  auto path_meets = [&](const Eigen::VectorXd& q, double t, const char* what,
+                        const std::string& key) {
     KinematicsData data(robot);
-    ComputeForwardKinematics(robot, start.position, &data);
-    const TipError off = MeasureTipError(data.tip_pose, end_effector_path.At(0.0));
-    const double tolerance =
-        end_effector_path.position_tolerance.value_or(requirements.tip_tolerance);
-    char text[240];
+    ComputeForwardKinematics(robot, q, &data);
+    const TipError off = MeasureTipError(data.tip_pose, path.At(t));
+    const double tolerance = path.position_tolerance.value_or(requirements.tip_tolerance);
+    char text[260];
     std::snprintf(text, sizeof(text),
-                  "the path starts at t = 0 %.4g m and %.4g rad from the start configuration's "
-                  "tip; begin it where the tip is (or later than t = 0)",
-                  off.distance, off.angle);
-    Require(
-        off.distance <= tolerance && (!end_effector_path.has_orientation() ||
-                                      off.angle <= end_effector_path.orientation_tolerance),
-        end_effector_path.file.empty() ? "end_effector_path.points.0" : "end_effector_path.file",
-        text);
+                  "the path is %.4g m and %.4g rad from the %s configuration's tip at t = %.6g s; "
+                  "make them meet (or leave that end out of the path's span)",
+                  off.distance, off.angle, what, t);
+    Require(off.distance <= tolerance &&
+                (!path.has_orientation() || off.angle <= path.orientation_tolerance),
+            key, text);
+  };
+  if (path.enabled() && path.Covers(0.0) && start.fixed) {
+    path_meets(start.position, 0.0, "start",
+               path.file.empty() ? "end_effector_path.points.0" : "end_effector_path.file");
+  }
+  if (path.enabled() && path.Covers(trajectory.duration) && goal_configuration && goal.fixed) {
+    path_meets(goal.position, trajectory.duration, "goal", "goal.position");
   }
   for (size_t i = 0; i < initialization.waypoints.size(); ++i) {
     within_limits(initialization.waypoints[i], "initialization.waypoints." + std::to_string(i));

@@ -241,6 +241,8 @@ TEST(TipPathTest, BadPathsAreRefusedNamingTheKey) {
       {"goal={end_effector: [0.5, 0.5, 0.5]}", "goal.end_effector"},
       {"goal.fixed=true", "goal.fixed"},
       {"initialization=planner", "initialization"},
+      // A fixed goal configuration whose tip is not at the path's end.
+      {"goal={position: [0.0, -1.3, 1.6, -1.9, 0.3, 0.0]}", "goal.position"},
   };
   test::ExpectEachOverrideRefused(ScenarioPath("ur10_tip_line"), bad);
 
