@@ -17,7 +17,8 @@ target_compile_options(manipopt_bench_planner PRIVATE ${MANIPOPT_WARNINGS})
 add_library(manipopt_harness STATIC
   harness/harness.cc
   harness/bar_chart.cc)
-target_link_libraries(manipopt_harness PUBLIC manipopt manipopt_arguments)
+find_package(Threads REQUIRED)  # --jobs
+target_link_libraries(manipopt_harness PUBLIC manipopt manipopt_arguments Threads::Threads)
 target_include_directories(manipopt_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(manipopt_harness PRIVATE MANIPOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(manipopt_harness PRIVATE ${MANIPOPT_WARNINGS})

@@ -2,11 +2,14 @@
 #include "harness/harness.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <mutex>
 #include <random>
 #include <sstream>
+#include <thread>
 
 #include <manipopt/core/error.h>
 #include <manipopt/kinematics/kinematics.h>
@@ -255,21 +258,35 @@ std::vector<Outcome> RunBenchmark(const BenchmarkOptions& options,
   for (Method m : methods) bases.push_back(MakeBaseProblem(options, m));
   // m_max is estimated once per robot and memoised: do it before the clock runs.
   if (!bases.empty()) EstimateMaxManipulability(*bases[0].robot, bases[0].spec.manipulability.rows);
-  std::vector<std::vector<Outcome>> by_method(methods.size());
-  const int runs = static_cast<int>(methods.size() * starts.size());
+  const int count = static_cast<int>(starts.size());
+  const int runs = static_cast<int>(methods.size()) * count;
+  // Run r is problem r / methods, method r % methods; its outcome lands at its own index.
+  std::vector<Outcome> by_run(runs);
+  std::atomic<int> next{0};
+  std::mutex progress_mutex;
   int done = 0;
-  for (size_t p = 0; p < starts.size(); ++p) {
-    for (size_t k = 0; k < methods.size(); ++k) {
+  auto work = [&] {
+    for (int r = next++; r < runs; r = next++) {
+      const int p = r / static_cast<int>(methods.size());
+      const size_t k = static_cast<size_t>(r) % methods.size();
       ProblemSpec spec = bases[k].spec;
       spec.start.position = starts[p];
-      by_method[k].push_back(RunProblem(spec, bases[k].robot, methods[k], static_cast<int>(p)));
-      if (progress)
+      by_run[r] = RunProblem(spec, bases[k].robot, methods[k], p);
+      if (progress) {
+        const std::lock_guard<std::mutex> lock(progress_mutex);
         progress(++done, runs, std::string(ToString(methods[k])) + " #" + std::to_string(p));
+      }
     }
-  }
+  };
+  const int jobs = std::clamp(options.jobs, 1, std::max(runs, 1));
+  std::vector<std::thread> workers;
+  for (int j = 1; j < jobs; ++j) workers.emplace_back(work);
+  work();
+  for (std::thread& worker : workers) worker.join();
   std::vector<Outcome> outcomes;
-  for (const std::vector<Outcome>& m : by_method)
-    outcomes.insert(outcomes.end(), m.begin(), m.end());
+  for (size_t k = 0; k < methods.size(); ++k) {
+    for (int p = 0; p < count; ++p) outcomes.push_back(by_run[p * methods.size() + k]);
+  }
   return outcomes;
 }
 

@@ -35,6 +35,9 @@ struct BenchmarkOptions {
   int interpolated_per_interval = 2;  ///< of gp_interp (gp_no_interp has none)
   /// Extra `key=value` config overrides applied to every method (as manipopt solve --set).
   std::vector<std::string> overrides;
+  /// Problems run at once, on this many threads. Every run stays single-threaded and its
+  /// outcome is the same as with 1; only its timings share the machine.
+  int jobs = 1;
 };
 
 /// \brief The base problem every method plans: the paper's Table I parameters (50 support
@@ -104,7 +107,8 @@ double Median(std::vector<double> values);
 using Progress = std::function<void(int, int, const std::string&)>;
 
 /// \brief Every method of `methods` on every start (same starts for all), in problem-major
-/// order. Outcomes are returned method by method, problem by problem.
+/// order, `options.jobs` runs at a time. Outcomes are returned method by method, problem by
+/// problem, whatever the number of jobs; `progress` is called from one thread at a time.
 std::vector<Outcome> RunBenchmark(const BenchmarkOptions& options,
                                   const std::vector<Method>& methods,
                                   const std::vector<Eigen::VectorXd>& starts,

@@ -24,7 +24,9 @@ const char* const kUsage =
     "       manipopt-bench fig5   [COMMON] [--inits 1,5,10,20,50]\n"
     "       manipopt-bench sweep  zhang_qp|chiaverini_dls [COMMON]\n"
     "  COMMON: [--robot URDF] [--problems 50] [--seed 1] [--goal x,y,z] [--interp 2]\n"
-    "          [--out DIR] [--set key.path=value]...\n"
+    "          [--out DIR] [--set key.path=value]... [--jobs 1]\n"
+    "  --jobs N: N problems at once on N threads; the results are those of --jobs 1, the\n"
+    "  timings share the machine (compare times at --jobs 1).\n"
     "  table1: the four methods of Table I on the same seeded random starts; prints the table\n"
     "  and writes DIR/table1.csv and DIR/problems.csv (default DIR out/table1).\n"
     "  fig5: gp_no_interp and gp_interp against the number of IK initialisations; writes\n"
@@ -61,8 +63,8 @@ Common ParseCommon(std::vector<std::string> argv, const std::vector<std::string>
                    const std::string& default_out, cli::Arguments* parsed) {
   Common c;
   c.options.overrides = cli::TakeRepeated(&argv, "--set");
-  std::vector<std::string> valued = {"--robot", "--problems", "--seed",
-                                     "--goal",  "--interp",   "--out"};
+  std::vector<std::string> valued = {"--robot",  "--problems", "--seed", "--goal",
+                                     "--interp", "--out",      "--jobs"};
   valued.insert(valued.end(), extra_valued.begin(), extra_valued.end());
   *parsed = cli::Arguments(argv, valued, {"--help"});
   const cli::Arguments& args = *parsed;
@@ -70,6 +72,7 @@ Common ParseCommon(std::vector<std::string> argv, const std::vector<std::string>
   c.options.problems = PositiveInteger(args, "--problems", 50, 100000);
   c.options.seed = static_cast<std::uint64_t>(PositiveInteger(args, "--seed", 1, 2000000000));
   c.options.interpolated_per_interval = PositiveInteger(args, "--interp", 2, 100);
+  c.options.jobs = PositiveInteger(args, "--jobs", 1, 256);
   if (args.Has("--goal")) {
     const Eigen::VectorXd g = cli::ParseNumberList(args.Get("--goal"), "", "--goal");
     if (g.size() != 3) throw Error("needs 3 numbers x,y,z [m]", "", "--goal");

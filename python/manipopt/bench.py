@@ -28,9 +28,10 @@ def random_starts(robot: Robot, goal: Sequence[float] = (0.4, 0.3, 0.4), count: 
 def table1(robot: Union[str, os.PathLike, None] = None, problems: int = 50, seed: int = 1,
            goal: Sequence[float] = (0.4, 0.3, 0.4), methods: Optional[Sequence[str]] = None,
            inits: int = 20, interpolated_per_interval: int = 2,
-           overrides: Optional[Dict[str, Any]] = None) -> Dict[str, Any]:
+           overrides: Optional[Dict[str, Any]] = None, jobs: int = 1) -> Dict[str, Any]:
     """Runs Table I: every method of ``methods`` (default: all four) on ``problems`` seeded
-    starts with the robot (a URDF path; default the bundled UR10).
+    starts with the robot (a URDF path; default the bundled UR10), ``jobs`` problems at once
+    on as many threads (the same outcomes as one by one; only the times share the machine).
 
     Returns a dict: ``summary`` (one dict per method: solved, problems, m_avg, m_min, m_max,
     vel_max, vel_avg and median times; None where nothing was solved), ``outcomes`` (one dict
@@ -40,4 +41,5 @@ def table1(robot: Union[str, os.PathLike, None] = None, problems: int = 50, seed
     texts = [f"{k}={_yaml_value(v)}" for k, v in (overrides or {}).items()]
     return _manipopt._bench.table1(os.fspath(robot) if robot is not None else "", goal,
                                    int(problems), int(seed), int(inits),
-                                   int(interpolated_per_interval), texts, list(methods or []))
+                                   int(interpolated_per_interval), texts, list(methods or []),
+                                   int(jobs))

@@ -117,9 +117,11 @@ void BindBench(py::module_& m) {
       "table1",
       [](const std::string& urdf, const py::handle& goal, int problems, std::uint64_t seed,
          int inits, int interpolated, const std::vector<std::string>& overrides,
-         const std::vector<std::string>& method_names) {
-        const bench::BenchmarkOptions options =
+         const std::vector<std::string>& method_names, int jobs) {
+        bench::BenchmarkOptions options =
             Options(urdf, goal, problems, seed, inits, interpolated, overrides);
+        if (jobs < 1 || jobs > 256) throw Error("must be from 1 to 256", "", "jobs");
+        options.jobs = jobs;
         const std::vector<Method> methods = Methods(method_names);
         std::vector<bench::Outcome> outcomes;
         std::vector<Eigen::VectorXd> starts;
@@ -153,7 +155,8 @@ void BindBench(py::module_& m) {
         return out;
       },
       py::arg("urdf"), py::arg("goal"), py::arg("problems"), py::arg("seed"), py::arg("inits"),
-      py::arg("interpolated_per_interval"), py::arg("overrides"), py::arg("methods"));
+      py::arg("interpolated_per_interval"), py::arg("overrides"), py::arg("methods"),
+      py::arg("jobs") = 1);
 }
 
 }  // namespace manipopt::python

@@ -38,8 +38,9 @@ def test_table1_equals_manipopt_bench(tmp_path):
     assert len(table["outcomes"]) == 4
     assert table["markdown"].count("\n") >= 3
     out = tmp_path / "bench"
+    # The CLI on two threads: the same rows.
     subprocess.run([BENCH, "table1", "--problems", "2", "--methods", "gp_interp,zhang_qp",
-                    "--out", str(out)], check=True, capture_output=True)
+                    "--out", str(out), "--jobs", "2"], check=True, capture_output=True)
     columns = ["method", "m_avg", "m_min", "m_max", "vel_max", "vel_avg", "solved", "problems"]
     cli_rows = [dict(zip(table["csv"].splitlines()[0].split(","), line.split(",")))
                 for line in (out / "table1.csv").read_text().splitlines()[1:]]
@@ -47,5 +48,11 @@ def test_table1_equals_manipopt_bench(tmp_path):
                for line in table["csv"].splitlines()[1:]]
     assert [{k: r[k] for k in columns} for r in py_rows] == \
         [{k: r[k] for k in columns} for r in cli_rows]
+    parallel = manipopt.bench.table1(problems=2, methods=["gp_interp", "zhang_qp"], jobs=2)
+    strip = [{k: v for k, v in o.items() if not k.startswith("time")} for o in table["outcomes"]]
+    assert [{k: v for k, v in o.items() if not k.startswith("time")}
+            for o in parallel["outcomes"]] == strip
     with pytest.raises(manipopt.Error, match="methods"):
         manipopt.bench.table1(problems=1, methods=["teleport"])
+    with pytest.raises(manipopt.Error, match="jobs"):
+        manipopt.bench.table1(problems=1, jobs=0)

@@ -132,6 +132,28 @@ TEST(HarnessTest, EveryMethodRunsOnTheSameStartsAndIsSummarised) {
   // Same inputs, same quality figures (times aside).
   const std::vector<Outcome> again = RunBenchmark(options, {Method::kGpInterp}, starts, nullptr);
   EXPECT_EQ(again[0].m_avg, outcomes[3].m_avg);
+
+  // On three threads: every outcome identical to the one-by-one run, in the same order.
+  options.jobs = 3;
+  int parallel_calls = 0;
+  const std::vector<Outcome> parallel =
+      RunBenchmark(options, AllMethods(), starts, [&](int done, int, const std::string&) {
+        EXPECT_EQ(done, ++parallel_calls);  // one thread at a time, counted in order
+      });
+  ASSERT_EQ(parallel.size(), outcomes.size());
+  EXPECT_EQ(parallel_calls, 12);
+  for (size_t i = 0; i < outcomes.size(); ++i) {
+    const Outcome &a = outcomes[i], &b = parallel[i];
+    EXPECT_EQ(a.method, b.method);
+    EXPECT_EQ(a.problem, b.problem);
+    EXPECT_EQ(a.solved, b.solved);
+    EXPECT_EQ(a.failure, b.failure);
+    EXPECT_EQ(a.iterations, b.iterations) << i;
+    for (auto figure : {&Outcome::m_avg, &Outcome::m_min, &Outcome::m_max, &Outcome::vel_max,
+                        &Outcome::vel_avg, &Outcome::duration_s, &Outcome::tip_error}) {
+      EXPECT_EQ(a.*figure, b.*figure) << i;
+    }
+  }
 }
 
 TEST(HarnessTest, TheBundledTable1ScenarioIsTheHarnessProblemZero) {
