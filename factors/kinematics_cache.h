@@ -9,6 +9,7 @@
 // thread-safe: solve with num_threads = 1 (the planner does).
 #pragma once
 
+#include <algorithm>
 #include <memory>
 #include <vector>
 
@@ -23,6 +24,8 @@ class KinematicsCache {
 
   /// Adds an evaluation point and returns its slot number.
   int AddSlot();
+  /// Room for `count` slots in all, so that adding them moves none.
+  void Reserve(int count) { slots_.reserve(static_cast<size_t>(std::max(count, 0))); }
   int num_slots() const { return static_cast<int>(slots_.size()); }
   const RobotModel& model() const { return *model_; }
 
@@ -34,7 +37,8 @@ class KinematicsCache {
 
  private:
   struct Slot {
-    explicit Slot(const RobotModel& model) : data(model) {}
+    explicit Slot(const RobotModel& model)
+        : data(model, KinematicsData::Derivatives::kOnFirstUse) {}
     KinematicsData data;
     bool valid = false;
   };

@@ -24,12 +24,15 @@ void Rotate(const Eigen::Vector3d& axis, double angle, Eigen::Matrix3d* rotation
 
 }  // namespace
 
-KinematicsData::KinematicsData(const RobotModel& model)
+KinematicsData::KinematicsData(const RobotModel& model, Derivatives derivatives)
     : q(JointVector::Zero(model.num_joints())),
       joint_frames(model.num_joints(), Eigen::Isometry3d::Identity()),
       joint_axes(model.num_joints(), Eigen::Vector3d::UnitZ()),
-      jacobian(Jacobian::Zero(6, model.num_joints())),
-      jacobian_derivatives(model.num_joints(), Jacobian::Zero(6, model.num_joints())) {}
+      jacobian(Jacobian::Zero(6, model.num_joints())) {
+  if (derivatives == Derivatives::kAllocated) {
+    jacobian_derivatives.assign(model.num_joints(), Jacobian::Zero(6, model.num_joints()));
+  }
+}
 
 void ComputeForwardKinematics(const RobotModel& model, const Eigen::Ref<const Eigen::VectorXd>& q,
                               KinematicsData* data) {
@@ -77,6 +80,9 @@ void ComputeJacobianDerivatives(const RobotModel& model, KinematicsData* data) {
   //   j > k:              ∂Jv_k = Jω_k × Jv_j (the tip moves by Jv_j), ∂Jω_k = 0
   //   j ≤ k, j prismatic: 0 (a translation changes neither axes nor lever arms after it).
   const int n = model.num_joints();
+  if (static_cast<int>(data->jacobian_derivatives.size()) != n) {
+    data->jacobian_derivatives.assign(n, Jacobian::Zero(6, n));  // Derivatives::kOnFirstUse
+  }
   const std::vector<Joint>& joints = model.joints();
   const Jacobian& J = data->jacobian;
   for (int j = 0; j < n; ++j) {

@@ -20,7 +20,12 @@ using PointJacobian = Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::ColMajor, 
 /// \brief Workspace for one configuration of one RobotModel. Construct once, reuse: nothing
 /// here allocates after construction.
 struct KinematicsData {
-  explicit KinematicsData(const RobotModel& model);
+  /// Whether the n matrices of jacobian_derivatives are made now (ComputeJacobianDerivatives
+  /// then allocates nothing) or only on first use: the planner's kinematics cache keeps one
+  /// KinematicsData per evaluation point and never needs them.
+  enum class Derivatives { kAllocated, kOnFirstUse };
+  explicit KinematicsData(const RobotModel& model,
+                          Derivatives derivatives = Derivatives::kAllocated);
 
   JointVector q;
   /// World (base-frame) pose of each moving joint's frame after its motion, i.e. of the frame
@@ -40,7 +45,8 @@ void ComputeForwardKinematics(const RobotModel& model, const Eigen::Ref<const Ei
                               KinematicsData* data);
 
 /// \brief ∂J/∂q_j for every j, from the Jacobian columns alone (closed form, no differencing).
-/// Requires ComputeForwardKinematics on the same data.
+/// Requires ComputeForwardKinematics on the same data. Allocates only for data made with
+/// Derivatives::kOnFirstUse, on its first call.
 void ComputeJacobianDerivatives(const RobotModel& model, KinematicsData* data);
 
 /// \brief World pose of link `link` (an index into model.links()).

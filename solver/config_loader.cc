@@ -938,6 +938,7 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
     SolverSpec& o = spec.solver;
     if (s["accept_early_stop"])
       o.accept_early_stop = r.Bool(s["accept_early_stop"], k + ".accept_early_stop");
+    if (s["coarse_to_fine"]) o.coarse_to_fine = r.Bool(s["coarse_to_fine"], k + ".coarse_to_fine");
     if (s["max_iterations"])
       o.max_iterations = r.Integer(s["max_iterations"], k + ".max_iterations");
     if (s["function_tolerance"]) {

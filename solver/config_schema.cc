@@ -323,6 +323,12 @@ const std::vector<ConfigKey>& ConfigSchema() {
       {"solver.accept_early_stop", "false",
        "`true` accepts a solve stopped at `max_iterations` (or another limit) as converged, e.g. "
        "for real-time replanning with a small budget; the warning stays"},
+      {"solver.coarse_to_fine", "true",
+       "above 41 support states, solve first on a grid 4× coarser (recursively, down to 41 or "
+       "fewer) and start from its optimum resampled onto the full grid: LM's relative stopping "
+       "test ends a fine solve from a poor start early (docs/results.md, \"Resolution\"). Not "
+       "with `state_priors` or a top-level `end_effector.index`, whose support indices belong to "
+       "the full grid"},
       {"solver.function_tolerance", "1e-4",
        "relative cost change that stops the solver. The speed–quality knob: on Fig. 3, 1e-3 takes "
        "the solve from 2.3 to 1.8 ms for a 0.4 % lower m avg; on Table I, 3e-3 takes 57 → 19 ms "

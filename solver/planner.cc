@@ -184,7 +184,7 @@ ProblemSpec ResolveProblem(const ProblemSpec& given, const RobotModel& robot,
 struct Optimisation {
   Trajectory trajectory;
   bool usable = false, converged = false;
-  Clock::time_point built, solved;
+  double build_ms = 0.0, solve_ms = 0.0;  ///< summed over coarse-to-fine levels
 };
 Optimisation Optimise(const ProblemSpec& spec, const std::shared_ptr<const RobotModel>& robot,
                       const std::shared_ptr<const CollisionScene>& scene, const Trajectory& initial,
@@ -196,11 +196,12 @@ Optimisation Optimise(const ProblemSpec& spec, const std::shared_ptr<const Robot
   ceres::Solver::Options options;
   ceres::Solver::Summary summary;
   bool options_valid = true;
-  optimisation.built = Clock::now();
+  const Clock::time_point begin = Clock::now();
+  Clock::time_point built = begin;
   for (int round = 0;; ++round) {
     builder = std::make_unique<ProblemBuilder>(solve_spec, robot, report->m_max, scene);
     builder->Build(start_from);
-    if (round == 0) optimisation.built = Clock::now();
+    if (round == 0) built = Clock::now();
     options = MakeSolverOptions(solve_spec.solver, builder->num_parameters());
     std::string invalid;
     options_valid = options.IsValid(&invalid);
@@ -285,13 +286,43 @@ Optimisation Optimise(const ProblemSpec& spec, const std::shared_ptr<const Robot
     if (!stiffened) break;
     start_from = current;
   }
-  optimisation.solved = Clock::now();
+  const Clock::time_point solved = Clock::now();
+  optimisation.build_ms = Milliseconds(begin, built);
+  optimisation.solve_ms = Milliseconds(built, solved);
   report->linear_solver = ceres::LinearSolverTypeToString(options.linear_solver_type);
   optimisation.trajectory = builder->CurrentTrajectory();
   report->factor_costs = builder->FactorCosts();
   optimisation.usable = summary.IsSolutionUsable() && options_valid;
   optimisation.converged = summary.termination_type == ceres::CONVERGENCE;
   return optimisation;
+}
+
+// Coarse to fine (solver.coarse_to_fine): above kCoarseToFineAbove support states, first the
+// same problem on a grid 4× coarser (itself coarse to fine), from the initial trajectory
+// resampled onto it; then the full grid from that optimum. From a poor start, LM's relative
+// stopping test ends a fine solve early, its per-iteration progress shrinking with the grid
+// (docs/results.md, "Resolution").
+Optimisation OptimiseCoarseToFine(const ProblemSpec& spec,
+                                  const std::shared_ptr<const RobotModel>& robot,
+                                  const std::shared_ptr<const CollisionScene>& scene,
+                                  const Trajectory& initial, Report* report) {
+  const int count = spec.trajectory.support_states;
+  // State priors and the deprecated end_effector.index name support states of this grid.
+  const bool indexed =
+      !spec.state_priors.empty() || (spec.end_effector.enabled && spec.end_effector.index >= 0);
+  if (!spec.solver.coarse_to_fine || count <= kCoarseToFineAbove || indexed) {
+    return Optimise(spec, robot, scene, initial, report);
+  }
+  ProblemSpec coarse = spec;
+  coarse.trajectory.support_states = (count - 1) / 4 + 1;
+  const Optimisation rough =
+      OptimiseCoarseToFine(coarse, robot, scene, OnSupportGrid(initial, coarse.trajectory), report);
+  Optimisation fine =
+      Optimise(spec, robot, scene,
+               rough.usable ? OnSupportGrid(rough.trajectory, spec.trajectory) : initial, report);
+  fine.build_ms += rough.build_ms;
+  fine.solve_ms += rough.solve_ms;
+  return fine;
 }
 
 // What the optimiser says about its run, for the shared evaluation (phase 5: retiming and the
@@ -462,13 +493,15 @@ PlanResult Planner::Solve(const Trajectory* warm_start) const {
     report.warnings = StuckAtSingularityWarnings(result.initial, *robot_, spec.manipulability.rows);
   }
   report.warnings.insert(report.warnings.end(), initial.warnings.begin(), initial.warnings.end());
-  const Optimisation optimised = Optimise(spec, robot_, scene_, result.initial, &report);
+  const Optimisation optimised =
+      warm_start ? Optimise(spec, robot_, scene_, result.initial, &report)
+                 : OptimiseCoarseToFine(spec, robot_, scene_, result.initial, &report);
   result.optimized = optimised.trajectory;
   EvaluateResult(spec, *robot_, Outcome(spec, optimised, initial, report.termination), &result,
                  scene_.get());
   report.timing_ms.init = Milliseconds(start, initialised);
-  report.timing_ms.build = Milliseconds(initialised, optimised.built);
-  report.timing_ms.solve = Milliseconds(optimised.built, optimised.solved);
+  report.timing_ms.build = optimised.build_ms;
+  report.timing_ms.solve = optimised.solve_ms;
   report.timing_ms.total = Milliseconds(start, Clock::now());
   return result;
 }

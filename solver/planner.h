@@ -29,6 +29,10 @@ constexpr double kAutoDurationMin = 1.0;
 /// trajectory.duration) when that gives more than 200000 output samples.
 double AutoDuration(const ProblemSpec& spec, const RobotModel& robot);
 
+/// solver.coarse_to_fine applies above this many support states: a first solve on a grid 4×
+/// coarser (recursively, down to this many or fewer) gives the full solve its start.
+constexpr int kCoarseToFineAbove = 41;
+
 /// Retiming stretches to this fraction of the speed limits (a margin for rounding only: the
 /// overshoot is measured exactly).
 constexpr double kRetimeTarget = 1.0 - 1e-9;

@@ -100,6 +100,9 @@ void ProblemBuilder::Build(const Trajectory& initial) {
   }
   ceres::Problem::Options options;
   options.enable_fast_removal = false;
+  // Ceres' per-block checks (block sizes, no repeated parameter block in a residual block) are
+  // what Build guarantees by construction; tests/solver/problem_builder_test.cc checks them.
+  options.disable_all_safety_checks = true;
   problem_ = std::make_unique<ceres::Problem>(options);
   groups_.clear();
   cache_ = std::make_shared<KinematicsCache>(robot_);
@@ -153,6 +156,9 @@ void ProblemBuilder::Build(const Trajectory& initial) {
 
   // One kinematics-cache slot per evaluation point, shared by every factor on it.
   const int per_interval = spec_.trajectory.interpolated_per_interval;
+  const bool own_path_points = spec_.end_effector_path.enabled() && per_interval == 0;
+  cache_->Reserve(count + (count - 1) * (own_path_points ? kPathPointsPerInterval : per_interval) +
+                  static_cast<int>(spec_.end_effector_waypoints.size()));
   std::vector<int> support_slots(count);
   std::vector<std::vector<int>> interval_slots(count - 1);
   for (int i = 0; i < count; ++i) support_slots[i] = cache_->AddSlot();

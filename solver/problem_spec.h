@@ -181,6 +181,9 @@ struct SolverSpec {
   /// Accept a solve stopped by max_iterations (or another limit) before converging, e.g. for
   /// real-time replanning: the `converged` requirement is then met (a warning still says so).
   bool accept_early_stop = false;
+  /// Above kCoarseToFineAbove support states, solve first on a grid 4× coarser (recursively)
+  /// and start the full solve from its optimum (solver/planner.h).
+  bool coarse_to_fine = true;
 };
 
 /// The most samples an output (trajectory.csv, the dense report) may have over the duration:

@@ -37,6 +37,28 @@ TEST(PlannerTest, Fig3RaisesManipulabilityAndMeetsEveryRequirement) {
   }
 }
 
+TEST(PlannerTest, FineGridsSolveCoarseToFineAndKeepTheCoarseQuality) {
+  // 641 support states: from the straight line, LM's relative stopping test ended at m avg
+  // 0.291 (0.86× the 41-state optimum); coarse to fine (161, then 41 states first) keeps it.
+  const PlanResult coarse = Solve({"trajectory.support_states=41"});
+  const PlanResult fine = Solve({"trajectory.support_states=641"});
+  EXPECT_EQ(fine.report.status, PlanStatus::kSolved) << fine.report.termination;
+  EXPECT_GE(fine.report.manipulability_optimized.avg,
+            0.97 * coarse.report.manipulability_optimized.avg);
+  EXPECT_EQ(fine.optimized.num_support_states(), 641);
+  // The report's initial trajectory is still the straight line, not a coarse optimum.
+  EXPECT_NEAR(fine.report.manipulability_initial.avg, coarse.report.manipulability_initial.avg,
+              1e-12);
+  // The iterations of every level are counted.
+  EXPECT_GT(fine.report.iterations, coarse.report.iterations);
+  // State priors name support states of the full grid: no coarse levels then.
+  const std::vector<std::string> prior = {"trajectory.support_states=161",
+                                          "state_priors.0.index=80"};
+  std::vector<std::string> plain = prior;
+  plain.push_back("solver.coarse_to_fine=false");
+  EXPECT_EQ(Solve(prior).report.iterations, Solve(plain).report.iterations);
+}
+
 TEST(PlannerTest, SmallerCovarianceGivesHigherAverageAndHigherSmoothnessCost) {
   // The paper's Fig. 3d trade-off, with every requirement (speed limits included) met.
   double previous_m = INFINITY, previous_smoothness = INFINITY;

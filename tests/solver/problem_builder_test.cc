@@ -2,8 +2,12 @@
 // problem, and that the per-factor costs add up to the total.
 #include <manipopt/solver/problem_builder.h>
 
+#include <cmath>
 #include <numeric>
+#include <utility>
+#include <vector>
 
+#include <ceres/cost_function.h>
 #include <ceres/problem.h>
 #include <gtest/gtest.h>
 
@@ -126,6 +130,39 @@ TEST(ProblemBuilderTest, FactorCostsSumToTheTotalCost) {
     const double total = TotalCost(b.builder.get());
     EXPECT_GT(total, 0.0) << scenario;
     EXPECT_NEAR(sum, total, 1e-12 * total) << scenario;
+  }
+}
+
+TEST(ProblemBuilderTest, EveryResidualBlockIsWhatCeresSafetyChecksWouldAccept) {
+  // The builder turns Ceres' per-block checks off: each block's parameter blocks must be
+  // distinct, known to the problem, and of the sizes its cost function declares, and its
+  // residuals finite at the initial trajectory.
+  for (const auto& [scenario, overrides] :
+       std::vector<std::pair<std::string, std::vector<std::string>>>{
+           {"fig3_goal_config", {}},
+           {"fig4_table_obstacle", {}},
+           {"ur10_acceleration_limits", {}},
+           {"ur10_tip_waypoints", {}},
+           {"fig3_goal_config", {"trajectory.interpolated_per_interval=0", "goal.fixed=false"}}}) {
+    Built b = Build(scenario, overrides);
+    ceres::Problem& problem = b.builder->problem();
+    std::vector<ceres::ResidualBlockId> blocks;
+    problem.GetResidualBlocks(&blocks);
+    ASSERT_EQ(static_cast<int>(blocks.size()), b.builder->num_residual_blocks());
+    for (ceres::ResidualBlockId block : blocks) {
+      std::vector<double*> parameters;
+      problem.GetParameterBlocksForResidualBlock(block, &parameters);
+      const ceres::CostFunction* cost = problem.GetCostFunctionForResidualBlock(block);
+      ASSERT_EQ(parameters.size(), cost->parameter_block_sizes().size()) << scenario;
+      for (size_t i = 0; i < parameters.size(); ++i) {
+        EXPECT_TRUE(problem.HasParameterBlock(parameters[i])) << scenario;
+        EXPECT_EQ(problem.ParameterBlockSize(parameters[i]), cost->parameter_block_sizes()[i]);
+        for (size_t j = 0; j < i; ++j) EXPECT_NE(parameters[i], parameters[j]) << scenario;
+      }
+      std::vector<double> residuals(cost->num_residuals());
+      EXPECT_TRUE(cost->Evaluate(parameters.data(), residuals.data(), nullptr)) << scenario;
+      for (double r : residuals) EXPECT_TRUE(std::isfinite(r)) << scenario;
+    }
   }
 }
 
