@@ -52,6 +52,62 @@ urdf::ModelInterfaceSharedPtr ParseUrdf(const std::string& xml, std::string* err
   return model;
 }
 
+// Offset of the first '%' that could reach urdfdom's error logging, or npos. urdfdom builds
+// some error messages from attribute values and hands them to console_bridge as the printf
+// format, so a "%n" in, say, an rpy value writes through a garbage pointer (found by the URDF
+// fuzzer). Comments are never logged, and a mesh filename only when it is missing, so '%' stays
+// allowed there (URL escapes such as %20).
+size_t FirstLoggablePercent(const std::string& xml) {
+  const size_t n = xml.size();
+  bool in_tag = false;
+  for (size_t i = 0; i < n;) {
+    if (!in_tag) {
+      if (xml.compare(i, 4, "<!--") == 0) {
+        const size_t end = xml.find("-->", i + 4);
+        if (end == std::string::npos) return std::string::npos;  // a parse error, not logged
+        i = end + 3;
+      } else if (xml[i] == '<') {
+        in_tag = true;
+        ++i;
+      } else if (xml[i] == '%') {
+        return i;
+      } else {
+        ++i;
+      }
+      continue;
+    }
+    if (xml[i] == '>') {
+      in_tag = false;
+      ++i;
+    } else if (xml[i] == '"' || xml[i] == '\'') {
+      // The attribute's name: the word before the '=' before the quote.
+      size_t j = i;
+      while (j > 0 && std::isspace(static_cast<unsigned char>(xml[j - 1]))) --j;
+      std::string name;
+      if (j > 0 && xml[j - 1] == '=') {
+        --j;
+        while (j > 0 && std::isspace(static_cast<unsigned char>(xml[j - 1]))) --j;
+        const size_t end = j;
+        while (j > 0 && (std::isalnum(static_cast<unsigned char>(xml[j - 1])) ||
+                         xml[j - 1] == '_' || xml[j - 1] == ':' || xml[j - 1] == '-')) {
+          --j;
+        }
+        name = xml.substr(j, end - j);
+      }
+      const size_t close = xml.find(xml[i], i + 1);
+      if (close == std::string::npos) return std::string::npos;
+      const size_t percent = xml.find('%', i + 1);
+      if (name != "filename" && percent < close) return percent;
+      i = close + 1;
+    } else if (xml[i] == '%') {
+      return i;
+    } else {
+      ++i;
+    }
+  }
+  return std::string::npos;
+}
+
 // Offset of the first byte that breaks UTF-8 (a stray continuation byte, a truncated or
 // overlong sequence, a NUL), or npos. TinyXML 2.6 (under urdfdom) steps over multi-byte
 // sequences by their lead byte and so reads past the end of a text that ends inside one
@@ -291,6 +347,12 @@ RobotModel RobotModel::FromUrdfString(const std::string& xml, const std::string&
   if (const size_t bad = FirstInvalidUtf8(xml); bad != std::string::npos) {
     throw Error("the URDF is not UTF-8 text (byte " + std::to_string(bad) + ")", source, "",
                 1 + static_cast<int>(std::count(xml.begin(), xml.begin() + bad, '\n')));
+  }
+  if (const size_t percent = FirstLoggablePercent(xml); percent != std::string::npos) {
+    throw Error(
+        "'%' outside a comment or a mesh filename is refused: urdfdom's error messages would "
+        "read it as a printf directive",
+        source, "", 1 + static_cast<int>(std::count(xml.begin(), xml.begin() + percent, '\n')));
   }
   std::string parse_error;
   const urdf::ModelInterfaceSharedPtr urdf = ParseUrdf(xml, &parse_error);

@@ -235,6 +235,28 @@ TEST(RobotModelErrorTest, TextThatIsNotUtf8IsRejectedBeforeParsing) {
   EXPECT_EQ(model.joints()[0].name, "gelenk_ü");
 }
 
+TEST(RobotModelErrorTest, APercentSignUrdfdomWouldLogIsRejectedBeforeParsing) {
+  // urdfdom passes messages built from attribute values to printf as the format: "%n" in an
+  // rpy crashed it (found by the URDF fuzzer: tests/fuzz/regressions/urdf/
+  // urdfdom_percent_in_logged_value.urdf).
+  const std::string joint =
+      "  <joint name=\"j1\" type=\"revolute\"><parent link=\"a\"/>"
+      "<child link=\"b\"/><origin rpy=\"0 %n%n 0\"/><axis xyz=\"0 0 1\"/>"
+      "<limit lower=\"-1\" upper=\"1\" velocity=\"1\" effort=\"1\"/>"
+      "</joint>\n";
+  ExpectUrdfError(Robot(kTwoLinks + joint), {"'%' outside a comment or a mesh filename", ":"});
+  ExpectUrdfError(Robot(kTwoLinks + RevoluteJoint("j%s", "a", "b")), {"'%'"});
+  ExpectUrdfError(Robot(kTwoLinks + RevoluteJoint("j1", "a", "b")) + "100%", {"'%'"});
+  // In a comment, and in a mesh filename (a URL escape), it loads.
+  const std::string mesh =
+      "  <link name=\"c\"><visual><geometry><mesh filename="
+      "\"package://arm/meshes/upper%20arm.stl\"/></geometry></visual></link>\n";
+  const RobotModel model = RobotModel::FromUrdfString(
+      "<!-- 100 % -->" +
+      Robot(kTwoLinks + mesh + RevoluteJoint("j1", "a", "b") + RevoluteJoint("j2", "b", "c")));
+  EXPECT_EQ(model.num_joints(), 2);
+}
+
 TEST(RobotModelErrorTest, TooManyJoints) {
   std::string body = "  <link name=\"l0\"/>\n";
   for (int i = 1; i <= kMaxJoints + 1; ++i) {
