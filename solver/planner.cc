@@ -180,7 +180,9 @@ ProblemSpec ResolveProblem(const ProblemSpec& given, const RobotModel& robot,
 // Phases 3 and 4, building and optimising. A tip goal is a request, not a preference: if the
 // weights of the other factors pull the tip off it, the end-effector factor is stiffened
 // ×kTipStiffening and the solve resumed from where it stopped, until the tip is within half
-// the tolerance (or the weight is at its bound). The report counts every iteration.
+// the tolerance (or the weight is at its bound). Position limits likewise: a trajectory past
+// one by more than half requirements.limit_tolerance stiffens the limit hinges. The report
+// counts every iteration.
 struct Optimisation {
   Trajectory trajectory;
   bool usable = false, converged = false;
@@ -213,13 +215,26 @@ Optimisation Optimise(const ProblemSpec& spec, const std::shared_ptr<const Robot
     report->termination = std::string(ceres::TerminationTypeToString(summary.termination_type)) +
                           ": " + summary.message;
     report->iterations += std::max(0, static_cast<int>(summary.iterations.size()) - 1);
-    const bool tip_targets = solve_spec.end_effector.enabled ||
-                             !solve_spec.end_effector_waypoints.empty() ||
-                             solve_spec.end_effector_path.enabled();
-    if (!tip_targets || !summary.IsSolutionUsable()) break;
+    if (!summary.IsSolutionUsable()) break;
     const Trajectory current = builder->CurrentTrajectory();
     const double tip_tolerance = solve_spec.requirements.tip_tolerance;
     bool stiffened = false;
+    // The position limits, at the exact extremes of the continuous trajectory: the hinges are
+    // soft, and retiming (which mends speeds and accelerations) cannot move a position.
+    if (solve_spec.limits.position) {
+      const LimitExtrema extrema = ComputeLimitExtrema(current, solve_spec, *robot);
+      LimitsSpec& limits = solve_spec.limits;
+      if (extrema.position_excess > 0.5 * solve_spec.requirements.limit_tolerance &&
+          limits.covariance / kTipStiffening >= kMinTipCovariance) {
+        report->warnings.push_back(
+            "the trajectory crossed the position limit of joint '" +
+            robot->joints()[extrema.position_joint].name +
+            Format("' by %.3g at t = %.4g s; re-solved with the limit hinges stiffened",
+                   extrema.position_excess, extrema.position_time));
+        limits.covariance /= kTipStiffening;
+        stiffened = true;
+      }
+    }
     // The goal pose (or position) on its support state.
     EndEffectorSpec& goal = solve_spec.end_effector;
     if (goal.enabled) {

@@ -156,6 +156,28 @@ TEST(HarnessTest, EveryMethodRunsOnTheSameStartsAndIsSummarised) {
   }
 }
 
+TEST(HarnessTest, ASolveThatCrossesAPositionLimitIsStiffenedUntilItDoesNot) {
+  // iiwa14 problem 47 of seed 1: the soft hinges let the manipulability pull take joint 2 past
+  // its limit by 2.1 mrad (limit_tolerance 1 mrad). Hinges 100× softer (in σ) than the default make
+  // the crossing large, whatever the compiler's rounding; stiffened, the plan keeps within it.
+  BenchmarkOptions options;
+  options.urdf = std::string(MANIPOPT_SOURCE_DIR) + "/configs/robots/iiwa14.urdf";
+  BaseProblem base = MakeBaseProblem(options, Method::kGpInterp);
+  const std::vector<Eigen::VectorXd> starts =
+      RandomFeasibleStarts(*base.robot, options.goal, 48, options.seed).starts;
+  base.spec.start.position = starts[47];
+  base.spec.limits.covariance = 1e-2;  // σ = 0.1 rad
+  const PlanResult result = Planner(base.spec, base.robot).Plan();
+  EXPECT_EQ(result.report.status, PlanStatus::kSolved);
+  EXPECT_THAT(result.report.warnings,
+              ::testing::Contains(HasSubstr("crossed the position limit of joint 'iiwa_joint_")));
+  for (const Requirement& r : result.report.requirements) {
+    if (r.name == "position_limits") {
+      EXPECT_TRUE(r.met) << r.detail;
+    }
+  }
+}
+
 TEST(HarnessTest, TheBundledTable1ScenarioIsTheHarnessProblemZero) {
   // configs/scenarios/table1_reach_ur10.yaml lets a user rerun one Table I problem with
   // `manipopt solve`: it must be the harness's problem 0 of seed 1, with the same result.
