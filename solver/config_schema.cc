@@ -331,8 +331,7 @@ const std::vector<ConfigKey>& ConfigSchema() {
        "the full grid"},
       {"solver.function_tolerance", "1e-4",
        "relative cost change that stops the solver. The speed–quality knob: on Fig. 3, 1e-3 takes "
-       "the solve from 2.3 to 1.8 ms for a 0.4 % lower m avg; on Table I, 3e-3 takes 57 → 19 ms "
-       "for 0.2473 → 0.2039 (docs/results.md)"},
+       "the solve from 2.3 to 1.8 ms for a 0.4 % lower m avg (docs/results.md)"},
       {"solver.gradient_tolerance", "1e-10",
        "Ceres' gradient tolerance: the solver stops when the largest component of the (projected) "
        "gradient is below it"},
