@@ -106,8 +106,9 @@ struct PlanTiming {
 
 struct Report {
   PlanStatus status = PlanStatus::kFailed;
-  std::string method;         ///< the planner: gp_manipulability, zhang_qp or chiaverini_dls
-  int iterations = 0;         ///< LM iterations, or a controller's steps
+  std::string method;  ///< the planner: gp_manipulability, zhang_qp or chiaverini_dls
+  /// LM iterations (of every coarse-to-fine level and re-solve), or a controller's steps.
+  int iterations = 0;
   std::string termination;    ///< Ceres' termination type and message
   std::string linear_solver;  ///< Ceres' linear solver; "none" for a controller
   double m_max = 0.0;
