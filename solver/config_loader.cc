@@ -220,6 +220,15 @@ Eigen::Quaterniond FromRpy(const Eigen::Vector3d& rpy) {
                             Eigen::AngleAxisd(rpy[0], Eigen::Vector3d::UnitX()));
 }
 
+// `free_axis`: x, y or z, the tool axis a pose target keeps.
+FreeAxis ParseFreeAxis(const Reader& r, const YAML::Node& node, const std::string& key) {
+  const std::string name = r.String(node, key);
+  if (name == "x") return FreeAxis::kX;
+  if (name == "y") return FreeAxis::kY;
+  if (name != "z") r.Fail(node, key, "must be x, y or z");
+  return FreeAxis::kZ;
+}
+
 // A tip target's position, orientation | rpy, free_axis and tolerance (goal.end_effector's map
 // form, or an end-effector waypoint), under `key`.
 struct ParsedTip {
@@ -255,16 +264,7 @@ ParsedTip ParseTipFields(const Reader& r, const YAML::Node& node, const std::str
     if (!tip.target.orientation) {
       r.Fail(axis, key + ".free_axis", "needs an orientation (or rpy) whose axis it keeps");
     }
-    const std::string name = r.String(axis, key + ".free_axis");
-    if (name == "x") {
-      tip.target.free_axis = FreeAxis::kX;
-    } else if (name == "y") {
-      tip.target.free_axis = FreeAxis::kY;
-    } else if (name == "z") {
-      tip.target.free_axis = FreeAxis::kZ;
-    } else {
-      r.Fail(axis, key + ".free_axis", "must be x, y or z");
-    }
+    tip.target.free_axis = ParseFreeAxis(r, axis, key + ".free_axis");
   }
   if (const YAML::Node t = node["tolerance"]) {
     r.Keys(t, key + ".tolerance", AllowedKeys(section + ".tolerance"));
@@ -547,16 +547,7 @@ TipPath ParseTipPath(const Reader& r, const YAML::Node& node, const std::string&
     if (!path.has_orientation()) {
       r.Fail(axis, key + ".free_axis", "needs orientations on the points (qx, qy, qz, qw)");
     }
-    const std::string name = r.String(axis, key + ".free_axis");
-    if (name == "x") {
-      path.free_axis = FreeAxis::kX;
-    } else if (name == "y") {
-      path.free_axis = FreeAxis::kY;
-    } else if (name == "z") {
-      path.free_axis = FreeAxis::kZ;
-    } else {
-      r.Fail(axis, key + ".free_axis", "must be x, y or z");
-    }
+    path.free_axis = ParseFreeAxis(r, axis, key + ".free_axis");
   }
   if (const YAML::Node t = node["tolerance"]) {
     r.Keys(t, key + ".tolerance", AllowedKeys(key + ".tolerance"));
