@@ -1,5 +1,6 @@
 // Kinematics hot path per robot: FK+J, FK+J+index, and the full gradient evaluation
-// (FK, J, index, gradient) that every manipulability factor performs once per point; and the
+// (FK, J, index, gradient) that every manipulability factor performs once per point; the dense
+// report's per-sample figures against an SVD; and the
 // obstacle factor's clearance query in a cluttered scene, scanning every obstacle or through
 // the ObstacleTree broadphase.
 // Run: build/bin/manipopt_bench_kinematics --benchmark_repetitions=10
@@ -42,13 +43,16 @@ RobotModel Load(const std::string& stem) {
                                   ".urdf");
 }
 
-enum class Measure { kJacobian, kIndex, kGradient };
+// kSample: what the dense report evaluates per output sample (FK, J, index, σ_min and the joint
+// speed for a tip twist); kSvd: FK, J and all singular values, its peer.
+enum class Measure { kJacobian, kIndex, kGradient, kSample, kSvd };
 
 void Run(benchmark::State& state, const std::string& stem, Measure measure) {
   const RobotModel model = Load(stem);
   const std::vector<Eigen::VectorXd> configurations = Configurations(model);
   KinematicsData data(model);
   JointVector gradient(model.num_joints());
+  const Twist twist = (Twist() << 0.01, 0, 0, 0, 0, 0).finished();
   size_t i = 0;
   for (auto _ : state) {
     const Eigen::VectorXd& q = configurations[i++ % configurations.size()];
@@ -58,6 +62,11 @@ void Run(benchmark::State& state, const std::string& stem, Measure measure) {
     } else if (measure == Measure::kGradient) {
       benchmark::DoNotOptimize(
           ManipulabilityWithGradient(data, ManipulabilityRows::kAll, &gradient));
+    } else if (measure == Measure::kSample) {
+      benchmark::DoNotOptimize(Manipulability(data.jacobian, ManipulabilityRows::kAll));
+      benchmark::DoNotOptimize(ComputeSigmaMinAndJointSpeed(data.jacobian, twist));
+    } else if (measure == Measure::kSvd) {
+      benchmark::DoNotOptimize(ComputeSingularValues(data.jacobian, ManipulabilityRows::kAll));
     }
     benchmark::DoNotOptimize(data.jacobian.data());
     benchmark::ClobberMemory();
@@ -70,6 +79,9 @@ void BM_ur10_FullGradient(benchmark::State& s) { Run(s, "ur10", Measure::kGradie
 void BM_panda_FkJacobian(benchmark::State& s) { Run(s, "panda", Measure::kJacobian); }
 void BM_panda_FkJacobianIndex(benchmark::State& s) { Run(s, "panda", Measure::kIndex); }
 void BM_panda_FullGradient(benchmark::State& s) { Run(s, "panda", Measure::kGradient); }
+void BM_ur10_DenseSample(benchmark::State& s) { Run(s, "ur10", Measure::kSample); }
+void BM_ur10_Svd(benchmark::State& s) { Run(s, "ur10", Measure::kSvd); }
+void BM_panda_DenseSample(benchmark::State& s) { Run(s, "panda", Measure::kSample); }
 
 // 20 distinct position-IK solutions (the reaching initialisation; the paper's MATLAB quadprog
 // IK took 0.23 s for 20). A different seeded target each run, within reach.
@@ -188,6 +200,9 @@ BENCHMARK(BM_ur10_FullGradient);
 BENCHMARK(BM_panda_FkJacobian);
 BENCHMARK(BM_panda_FkJacobianIndex);
 BENCHMARK(BM_panda_FullGradient);
+BENCHMARK(BM_ur10_DenseSample);
+BENCHMARK(BM_ur10_Svd);
+BENCHMARK(BM_panda_DenseSample);
 BENCHMARK(BM_ur10_PositionIk20)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_panda_PositionIk20)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ur10_Clearances_Scan)->Arg(5)->Arg(40)->Arg(300)->Arg(3000);

@@ -222,6 +222,139 @@ double SvdPath(const Jacobian& jacobian, const RowRange& range, JointVector* gra
   return index;
 }
 
+// The smallest eigenvalue of a symmetric tridiagonal matrix (diagonal a, squared off-diagonal
+// b2, size n) with eigenvalues in [0, ~1], by Laguerre's method on p(x) = det(T − xI) from
+// x = 0. p has only real roots, so from the left of them all the iterates rise monotonically
+// to the smallest and converge cubically (linearly only onto an exactly repeated root). p, p′
+// and p″ come from the three-term recurrence of T's leading minors. NaN if it does not settle.
+double SmallestTridiagonalEigenvalue(const double* a, const double* b2, int n) {
+  double x = 0.0;
+  for (int iteration = 0; iteration < 100; ++iteration) {
+    double p_prev = 1.0, p = a[0] - x;
+    double d_prev = 0.0, d = -1.0;
+    double s_prev = 0.0, s = 0.0;
+    for (int k = 1; k < n; ++k) {
+      const double c = a[k] - x;
+      const double p_next = c * p - b2[k - 1] * p_prev;
+      const double d_next = c * d - p - b2[k - 1] * d_prev;
+      const double s_next = c * s - 2.0 * d - b2[k - 1] * s_prev;
+      p_prev = p, p = p_next;
+      d_prev = d, d = d_next;
+      s_prev = s, s = s_next;
+    }
+    if (!(p > 0.0)) return x;  // at the root, or past it by rounding
+    const double g = d / p;    // Σ 1/(x − λᵢ) < 0 left of every root
+    const double h = g * g - s / p;
+    const double spread = std::sqrt(std::max(0.0, (n - 1) * (n * h - g * g)));
+    const double step = -n / (g - spread);
+    if (!(step > 0.0)) return x;
+    const double next = x + step;
+    if (step <= 4.0 * std::numeric_limits<double>::epsilon() * next) return next;
+    x = next;
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+// The tridiagonal form QᵀGQ of a symmetric 6×6 matrix by Householder reflections (its diagonal a
+// and squared off-diagonal b2), in plain loops: Eigen's blocked tridiagonalisation costs more
+// than the eigenvalue itself at this size. Returns the Gershgorin bound on its largest
+// eigenvalue.
+double Tridiagonalize(const Eigen::Matrix<double, 6, 6>& gram, double* a, double* b2) {
+  double m[6][6];
+  for (int r = 0; r < 6; ++r) {
+    for (int c = 0; c < 6; ++c) m[r][c] = gram(r, c);
+  }
+  for (int k = 0; k < 4; ++k) {
+    // The reflection that maps column k below the diagonal onto its first entry.
+    double v[6] = {0.0};
+    double norm2 = 0.0;
+    for (int r = k + 1; r < 6; ++r) norm2 += m[r][k] * m[r][k];
+    const double alpha = m[k + 1][k] > 0.0 ? -std::sqrt(norm2) : std::sqrt(norm2);
+    for (int r = k + 1; r < 6; ++r) v[r] = m[r][k];
+    v[k + 1] -= alpha;
+    double v2 = 0.0;
+    for (int r = k + 1; r < 6; ++r) v2 += v[r] * v[r];
+    if (v2 == 0.0) continue;  // already tridiagonal in this column
+    const double beta = 2.0 / v2;
+    // The trailing block M ← M − v wᵀ − w vᵀ with p = βMv, w = p − (β/2)(pᵀv)v.
+    double p[6] = {0.0};
+    for (int r = k + 1; r < 6; ++r) {
+      for (int c = k + 1; c < 6; ++c) p[r] += m[r][c] * v[c];
+      p[r] *= beta;
+    }
+    double pv = 0.0;
+    for (int r = k + 1; r < 6; ++r) pv += p[r] * v[r];
+    double w[6] = {0.0};
+    for (int r = k + 1; r < 6; ++r) w[r] = p[r] - 0.5 * beta * pv * v[r];
+    for (int r = k + 1; r < 6; ++r) {
+      for (int c = k + 1; c < 6; ++c) m[r][c] -= v[r] * w[c] + w[r] * v[c];
+    }
+    m[k + 1][k] = m[k][k + 1] = alpha;
+  }
+  double bound = 0.0;
+  for (int k = 0; k < 6; ++k) {
+    a[k] = m[k][k];
+    const double left = k > 0 ? std::abs(m[k][k - 1]) : 0.0;
+    const double right = k < 5 ? std::abs(m[k + 1][k]) : 0.0;
+    bound = std::max(bound, a[k] + left + right);
+    if (k < 5) b2[k] = m[k + 1][k] * m[k + 1][k];
+  }
+  return bound;
+}
+
+// JJᵀ of a 6-row J with at least 6 columns (every arm of 6 or more joints), with its smallest
+// eigenvalue σ_min(J)² and the Gershgorin bound of its tridiagonal form on the largest.
+struct WideGram {
+  Eigen::Matrix<double, 6, 6> gram;
+  double smallest = 0.0;
+  double largest_bound = 0.0;
+};
+
+// The Gram-matrix formulas below hold to about this ratio λ_min/λ_max.
+constexpr double kEigenMinRatio = 1e-6;
+
+bool ComputeWideGram(const Jacobian& jacobian, WideGram* wide) {
+  if (jacobian.rows() != 6 || jacobian.cols() < 6) return false;
+  wide->gram.noalias() = jacobian * jacobian.transpose();
+  double a[6], b2[5];
+  const double bound = Tridiagonalize(wide->gram, a, b2);
+  if (!(bound > 0.0) || !std::isfinite(bound)) return false;
+  // Scaled to eigenvalues in [0, 1]: the minors' recurrence can then neither overflow nor
+  // underflow.
+  for (double& x : a) x /= bound;
+  for (double& x : b2) x /= bound * bound;
+  const double smallest = SmallestTridiagonalEigenvalue(a, b2, 6);
+  if (!std::isfinite(smallest)) return false;
+  wide->smallest = smallest * bound;
+  wide->largest_bound = bound;
+  return true;
+}
+
+// σ_min from all the Gram matrix's eigenvalues, or from the SVD where σ² loses digits.
+double SmallestSingularValueByEigenSolver(const Jacobian& jacobian) {
+  const RowBlock a = jacobian;
+  Gram gram;
+  if (a.cols() >= a.rows()) {
+    gram.noalias() = a * a.transpose();
+  } else {
+    gram.noalias() = a.transpose() * a;
+  }
+  const Eigen::SelfAdjointEigenSolver<Gram> eigen(gram, Eigen::EigenvaluesOnly);
+  const auto& lambda = eigen.eigenvalues();  // ascending
+  if (eigen.info() == Eigen::Success && lambda[0] > kEigenMinRatio * lambda[lambda.size() - 1]) {
+    return std::sqrt(lambda[0]);
+  }
+  const SingularValues sigma = ComputeSingularValues(jacobian, ManipulabilityRows::kAll);
+  return sigma[sigma.size() - 1];
+}
+
+double SigmaMinFromGram(const Jacobian& jacobian, const WideGram* wide) {
+  if (wide && wide->smallest > kEigenMinRatio * wide->largest_bound) {
+    return std::sqrt(wide->smallest);
+  }
+  return SmallestSingularValueByEigenSolver(jacobian);
+}
+
 }  // namespace
 
 const char* ToString(ManipulabilityRows rows) {
@@ -268,21 +401,8 @@ SingularValues ComputeSingularValues(const Jacobian& jacobian, ManipulabilityRow
 }
 
 double SmallestSingularValue(const Jacobian& jacobian) {
-  const RowBlock a = jacobian;
-  Gram gram;
-  if (a.cols() >= a.rows()) {
-    gram.noalias() = a * a.transpose();
-  } else {
-    gram.noalias() = a.transpose() * a;
-  }
-  const Eigen::SelfAdjointEigenSolver<Gram> eigen(gram, Eigen::EigenvaluesOnly);
-  const auto& lambda = eigen.eigenvalues();  // ascending
-  // σ² loses digits below ~1e-6 of the largest: take the SVD there.
-  if (eigen.info() == Eigen::Success && lambda[0] > 1e-6 * lambda[lambda.size() - 1]) {
-    return std::sqrt(lambda[0]);
-  }
-  const SingularValues sigma = ComputeSingularValues(jacobian, ManipulabilityRows::kAll);
-  return sigma[sigma.size() - 1];
+  WideGram wide;
+  return SigmaMinFromGram(jacobian, ComputeWideGram(jacobian, &wide) ? &wide : nullptr);
 }
 
 double InverseCondition(const Jacobian& jacobian, ManipulabilityRows rows) {
@@ -295,23 +415,21 @@ double InverseCondition(const Jacobian& jacobian, ManipulabilityRows rows) {
 
 namespace manipopt {
 
-double JointSpeedForTipTwist(const Jacobian& jacobian, const Twist& twist) {
-  // Well conditioned (the usual case, and 10× cheaper than the SVD): J⁺ẋ = Jᵀ(JJᵀ)⁻¹ẋ through
-  // a Cholesky factorisation of the 6×6 Gram matrix, whose rounding errors are ≲ cond(JJᵀ)·eps.
-  if (jacobian.cols() >= 6) {
-    const Eigen::Matrix<double, 6, 6> gram = jacobian * jacobian.transpose();
-    const Eigen::LLT<Eigen::Matrix<double, 6, 6>> llt(gram);
-    if (llt.info() == Eigen::Success && llt.rcond() > 1e-8) {
-      const Eigen::Matrix<double, 6, 1> y = llt.solve(twist);
-      const JointVector speed = jacobian.transpose() * y;
-      // A plain loop rather than lpNorm<Infinity>: GCC 12 misreads the packet reads of the
-      // fixed-capacity vector as uninitialised (-Wmaybe-uninitialized); the value is the same.
-      double largest = 0.0;
-      for (Eigen::Index j = 0; j < speed.size(); ++j)
-        largest = std::max(largest, std::abs(speed[j]));
-      return largest;
-    }
-  }
+namespace {
+
+// Below this λ_min/λ_max of JJᵀ the Cholesky solve for J⁺ẋ, whose errors are ≲ cond(JJᵀ)·eps,
+// gives way to the SVD.
+constexpr double kSpeedCholeskyMinRatio = 1e-8;
+
+double LargestMagnitude(const JointVector& speed) {
+  // A plain loop rather than lpNorm<Infinity>: GCC 12 misreads the packet reads of the
+  // fixed-capacity vector as uninitialised (-Wmaybe-uninitialized); the value is the same.
+  double largest = 0.0;
+  for (Eigen::Index j = 0; j < speed.size(); ++j) largest = std::max(largest, std::abs(speed[j]));
+  return largest;
+}
+
+double JointSpeedBySvd(const Jacobian& jacobian, const Twist& twist) {
   const RowBlock a = jacobian;
   const Svd svd(a, Eigen::ComputeThinU | Eigen::ComputeThinV);
   const auto& sigma = svd.singularValues();
@@ -329,6 +447,36 @@ double JointSpeedForTipTwist(const Jacobian& jacobian, const Twist& twist) {
     return std::numeric_limits<double>::infinity();
   }
   return speed.lpNorm<Eigen::Infinity>();
+}
+
+// J⁺ẋ = Jᵀ(JJᵀ)⁻¹ẋ through a Cholesky factorisation of the 6×6 Gram matrix when it is well
+// conditioned (the usual case, and 10× cheaper than the SVD), else the SVD.
+double JointSpeedFromGram(const Jacobian& jacobian, const Twist& twist, const WideGram* wide) {
+  if (wide && wide->smallest > kSpeedCholeskyMinRatio * wide->largest_bound) {
+    const Eigen::LLT<Eigen::Matrix<double, 6, 6>> llt(wide->gram);
+    if (llt.info() == Eigen::Success) {
+      const Eigen::Matrix<double, 6, 1> y = llt.solve(twist);
+      const JointVector speed = jacobian.transpose() * y;
+      return LargestMagnitude(speed);
+    }
+  }
+  return JointSpeedBySvd(jacobian, twist);
+}
+
+}  // namespace
+
+double JointSpeedForTipTwist(const Jacobian& jacobian, const Twist& twist) {
+  WideGram wide;
+  return JointSpeedFromGram(jacobian, twist, ComputeWideGram(jacobian, &wide) ? &wide : nullptr);
+}
+
+SigmaMinAndJointSpeed ComputeSigmaMinAndJointSpeed(const Jacobian& jacobian, const Twist& twist) {
+  WideGram wide;
+  const bool have_gram = ComputeWideGram(jacobian, &wide);
+  SigmaMinAndJointSpeed out;
+  out.sigma_min = SigmaMinFromGram(jacobian, have_gram ? &wide : nullptr);
+  out.joint_speed = JointSpeedFromGram(jacobian, twist, have_gram ? &wide : nullptr);
+  return out;
 }
 
 }  // namespace manipopt

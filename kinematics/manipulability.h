@@ -37,9 +37,10 @@ double ManipulabilityWithGradient(const KinematicsData& data, ManipulabilityRows
 /// \brief Singular values of the selected rows of J, descending.
 SingularValues ComputeSingularValues(const Jacobian& jacobian, ManipulabilityRows rows);
 
-/// \brief The smallest singular value of the full J (of min(6, n)). From the eigenvalues of the
-/// smaller Gram matrix when J is well conditioned (≈ 5× faster than an SVD), from the SVD
-/// otherwise, so it stays exact near singularities.
+/// \brief The smallest singular value of the full J (of min(6, n)). From the smallest eigenvalue
+/// of the smaller Gram matrix when J is well conditioned (for n ≥ 6 by Laguerre's method on its
+/// tridiagonal form, docs/kinematics.md), from the SVD otherwise, so it stays exact near
+/// singularities.
 double SmallestSingularValue(const Jacobian& jacobian);
 
 /// \brief σ_min / σ_max of the selected rows (0 at a singularity, 1 when isotropic).
@@ -55,5 +56,13 @@ using Twist = Eigen::Matrix<double, 6, 1>;
 /// \brief ‖J⁺ẋ‖∞: the largest joint speed needed to move the tip with twist ẋ (minimum-norm
 /// joint velocity). +inf when ẋ leaves the range of J (the motion is impossible there).
 double JointSpeedForTipTwist(const Jacobian& jacobian, const Twist& twist);
+
+/// SmallestSingularValue(J) and JointSpeedForTipTwist(J, ẋ) at once, sharing one Gram matrix
+/// (the dense report's per-sample figures).
+struct SigmaMinAndJointSpeed {
+  double sigma_min = 0.0;
+  double joint_speed = 0.0;
+};
+SigmaMinAndJointSpeed ComputeSigmaMinAndJointSpeed(const Jacobian& jacobian, const Twist& twist);
 
 }  // namespace manipopt

@@ -441,8 +441,10 @@ DenseSamples SampleDensely(const Trajectory& trajectory, const RobotModel& robot
     s.accelerations.push_back(a);
     ComputeForwardKinematics(robot, q, &data);
     s.manipulability.push_back(Manipulability(data.jacobian, rows));
-    s.sigma_min.push_back(SmallestSingularValue(data.jacobian));
-    s.joint_speed_for_tip.push_back(JointSpeedForTipTwist(data.jacobian, kTipTwist));
+    const SigmaMinAndJointSpeed conditioning =
+        ComputeSigmaMinAndJointSpeed(data.jacobian, kTipTwist);
+    s.sigma_min.push_back(conditioning.sigma_min);
+    s.joint_speed_for_tip.push_back(conditioning.joint_speed);
   }
   return s;
 }

@@ -2,8 +2,12 @@
 // finite differences at ordinary, near-singular and exactly singular configurations.
 #include <manipopt/kinematics/manipulability.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
+#include <vector>
+
+#include <Eigen/QR>
 
 #include <gtest/gtest.h>
 
@@ -217,6 +221,56 @@ TEST(SmallestSingularValueTest, MatchesTheSvdOnBothPaths) {
       const SingularValues sigma = ComputeSingularValues(data.jacobian, ManipulabilityRows::kAll);
       EXPECT_NEAR(SmallestSingularValue(data.jacobian), sigma[sigma.size() - 1], 1e-9) << stem;
     }
+  }
+}
+
+// The fast path (Laguerre's method on the tridiagonal Gram matrix) against the SVD, relative to
+// σ_min, on matrices built to be hard for it: equal singular values (a six-fold root of the
+// characteristic polynomial), two nearly equal smallest ones, a wide spread of scales, and
+// conditions stepping across the switch to the SVD.
+TEST(SmallestSingularValueTest, MatchesTheSvdOnClusteredAndSpreadSpectra) {
+  std::mt19937 rng(5);
+  std::normal_distribution<double> normal;
+  const std::vector<std::vector<double>> spectra = {
+      {1, 1, 1, 1, 1, 1},           {3, 2, 1.5, 1, 0.2, 0.2 * (1 + 1e-9)},
+      {1e3, 1e2, 10, 1, 0.1, 0.01}, {1, 1, 1, 1, 1e-2, 1e-2},
+      {2, 1, 1, 1, 1, 1e-3},        {1, 0.5, 0.3, 0.2, 0.1, 1e-4},
+      {5, 4, 3, 2, 1, 1.2e-3},      {1e-4, 1e-4, 1e-4, 1e-4, 1e-4, 1e-5}};
+  for (int columns : {6, 7}) {
+    for (const std::vector<double>& spectrum : spectra) {
+      Eigen::MatrixXd u = Eigen::MatrixXd::NullaryExpr(6, 6, [&] { return normal(rng); });
+      Eigen::MatrixXd v =
+          Eigen::MatrixXd::NullaryExpr(columns, columns, [&] { return normal(rng); });
+      u = Eigen::HouseholderQR<Eigen::MatrixXd>(u).householderQ();
+      v = Eigen::HouseholderQR<Eigen::MatrixXd>(v).householderQ();
+      Eigen::MatrixXd sigma = Eigen::MatrixXd::Zero(6, columns);
+      for (int k = 0; k < 6; ++k) sigma(k, k) = spectrum[k];
+      const Jacobian j = u * sigma * v.transpose();
+      const double expected = *std::min_element(spectrum.begin(), spectrum.end());
+      EXPECT_NEAR(SmallestSingularValue(j), expected, 1e-9 * expected)
+          << columns << " columns, smallest " << expected;
+      Twist twist;
+      twist << 0.01, -0.004, 0.002, 0.0, 0.01, 0.003;
+      const SigmaMinAndJointSpeed both = ComputeSigmaMinAndJointSpeed(j, twist);
+      EXPECT_EQ(both.sigma_min, SmallestSingularValue(j));
+      EXPECT_EQ(both.joint_speed, JointSpeedForTipTwist(j, twist));
+      const Eigen::MatrixXd dense = j;
+      const double speed =
+          dense.completeOrthogonalDecomposition().solve(twist).lpNorm<Eigen::Infinity>();
+      EXPECT_NEAR(both.joint_speed, speed, 1e-7 * speed);
+    }
+  }
+}
+
+TEST(SmallestSingularValueTest, ApproachingTheElbowSingularityStaysRelativelyExact) {
+  const RobotModel ur10 = test::LoadRobot("ur10");
+  KinematicsData data(ur10);
+  for (double offset = 1.0; offset > 1e-9; offset *= 0.1) {
+    ComputeForwardKinematics(ur10, Ur10Configuration(offset, 1.2), &data);
+    const SingularValues sigma = ComputeSingularValues(data.jacobian, ManipulabilityRows::kAll);
+    const double expected = sigma[sigma.size() - 1];
+    EXPECT_NEAR(SmallestSingularValue(data.jacobian), expected, 1e-8 * expected)
+        << "offset " << offset;
   }
 }
 
