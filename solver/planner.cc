@@ -49,6 +49,16 @@ TipError TipMiss(const RobotModel& robot, const Eigen::VectorXd& q, const TipTar
   return MeasureTipError(data.tip_pose, target);
 }
 
+void AddToBreakdown(const ceres::Solver::Summary& summary, SolveBreakdown* breakdown) {
+  breakdown->residual_evaluations += summary.num_residual_evaluations;
+  breakdown->jacobian_evaluations += summary.num_jacobian_evaluations;
+  breakdown->rejected_steps += summary.num_unsuccessful_steps;
+  breakdown->preprocess += 1e3 * summary.preprocessor_time_in_seconds;
+  breakdown->residuals += 1e3 * summary.residual_evaluation_time_in_seconds;
+  breakdown->jacobians += 1e3 * summary.jacobian_evaluation_time_in_seconds;
+  breakdown->linear_solver += 1e3 * summary.linear_solver_time_in_seconds;
+}
+
 // 1 cm/s along base x, no rotation: the paper's Fig. 4 singularity example.
 const Twist kTipTwist = (Twist() << 0.01, 0, 0, 0, 0, 0).finished();
 
@@ -215,6 +225,7 @@ Optimisation Optimise(const ProblemSpec& spec, const std::shared_ptr<const Robot
     report->termination = std::string(ceres::TerminationTypeToString(summary.termination_type)) +
                           ": " + summary.message;
     report->iterations += std::max(0, static_cast<int>(summary.iterations.size()) - 1);
+    AddToBreakdown(summary, &report->solve_breakdown);
     if (!summary.IsSolutionUsable()) break;
     const Trajectory current = builder->CurrentTrajectory();
     const double tip_tolerance = solve_spec.requirements.tip_tolerance;

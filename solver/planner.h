@@ -104,6 +104,19 @@ struct PlanTiming {
   double total = 0;   ///< all of the plan
 };
 
+/// Where LM's time went (report.json's `solve_breakdown`), from Ceres' summaries, summed over
+/// coarse-to-fine levels and re-solves. Times [ms]; the rest of timing_ms.solve is Ceres'
+/// minimiser bookkeeping and the re-solve checks.
+struct SolveBreakdown {
+  int residual_evaluations = 0;  ///< one per step tried (and one at the start)
+  int jacobian_evaluations = 0;  ///< one per step accepted (and one at the start)
+  int rejected_steps = 0;        ///< steps LM tried and refused (their cost rose)
+  double preprocess = 0.0;       ///< Ceres turning the problem into its program
+  double residuals = 0.0;        ///< evaluating the residuals (the factors and Ceres' gathering)
+  double jacobians = 0.0;        ///< evaluating residuals with Jacobians
+  double linear_solver = 0.0;    ///< forming JᵀJ + λD, factorising it and solving
+};
+
 struct Report {
   PlanStatus status = PlanStatus::kFailed;
   std::string method;  ///< the planner: gp_manipulability, zhang_qp or chiaverini_dls
@@ -117,6 +130,7 @@ struct Report {
   /// limits; 0: retiming off).
   double retime_factor = 0.0;
   PlanTiming timing_ms;
+  SolveBreakdown solve_breakdown;  ///< planner only; zeros for a controller
   Statistic manipulability_initial, manipulability_optimized;
   Statistic sigma_min_initial, sigma_min_optimized;
   double smoothness_initial = 0.0, smoothness_optimized = 0.0;

@@ -8,12 +8,17 @@ import pytest
 import manipopt
 from conftest import SCENARIOS, run_cli
 
-# Timings differ from run to run; everything else in report.json must not.
+# Timings differ from run to run (timing_ms, and the *_ms of solve_breakdown); everything else
+# in report.json must not.
 TIMING = "timing_ms"
 
 
 def without_timing(report):
-    return {k: v for k, v in report.items() if k != TIMING}
+    out = {k: v for k, v in report.items() if k != TIMING}
+    if "solve_breakdown" in out:
+        out["solve_breakdown"] = {k: v for k, v in out["solve_breakdown"].items()
+                                  if not k.endswith("_ms")}
+    return out
 
 
 @pytest.mark.parametrize("scenario", ["fig3_goal_config", "fig4_table_obstacle",

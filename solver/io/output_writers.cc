@@ -176,6 +176,14 @@ void WriteReportJson(const Report& r, std::ostream& out) {
   json.Key("solve").Value(r.timing_ms.solve).Key("check").Value(r.timing_ms.check);
   json.Key("report").Value(r.timing_ms.report).Key("total").Value(r.timing_ms.total);
   json.EndObject();
+  const SolveBreakdown& b = r.solve_breakdown;
+  json.Key("solve_breakdown").BeginObject();
+  json.Key("residual_evaluations").Value(b.residual_evaluations);
+  json.Key("jacobian_evaluations").Value(b.jacobian_evaluations);
+  json.Key("rejected_steps").Value(b.rejected_steps);
+  json.Key("preprocess_ms").Value(b.preprocess).Key("residuals_ms").Value(b.residuals);
+  json.Key("jacobians_ms").Value(b.jacobians).Key("linear_solver_ms").Value(b.linear_solver);
+  json.EndObject();
   json.Key("manipulability").BeginObject();
   WriteStatistic(json, "initial", r.manipulability_initial);
   WriteStatistic(json, "optimized", r.manipulability_optimized);

@@ -435,6 +435,19 @@ TEST(SafetyTest, TotalTimeCoversEveryPhase) {
                                    r.timing_ms.check + r.timing_ms.report);
 }
 
+TEST(SafetyTest, TheSolveBreakdownAccountsForTheSolve) {
+  const Report r = Solve("fig4_table_obstacle");
+  const SolveBreakdown& b = r.solve_breakdown;
+  // Every LM step tried costs a residual evaluation, every accepted one a Jacobian.
+  EXPECT_GE(b.residual_evaluations, r.iterations);
+  EXPECT_GE(b.jacobian_evaluations, r.iterations - b.rejected_steps);
+  EXPECT_GT(b.rejected_steps, 0);  // Fig. 4's obstacle hinges make LM refuse some steps
+  EXPECT_LE(b.rejected_steps, r.iterations);
+  EXPECT_GT(b.linear_solver, 0.0);
+  EXPECT_GT(b.jacobians, 0.0);
+  EXPECT_LE(b.preprocess + b.residuals + b.jacobians + b.linear_solver, r.timing_ms.solve);
+}
+
 TEST(SafetyTest, TheSvgOfARetimedTrajectoryPlotsEachSeriesOnItsOwnTimes) {
   const LoadedProblem loaded =
       LoadProblem(Scenario("fig3_goal_config"),
