@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <numeric>
 #include <ostream>
 
 #include <ceres/solver.h>
@@ -135,24 +136,50 @@ ProblemSpec ResolveReachingGoal(const ProblemSpec& spec, const RobotModel& robot
     }
   }
   score_times.push_back(spec.trajectory.duration);
-  double best = -1.0;
   KinematicsData data(robot);
   Eigen::VectorXd q, v, a;
+  auto m_at = [&](const Trajectory& line, double t) {
+    line.Evaluate(t, &q, &v, &a);
+    ComputeForwardKinematics(robot, q, &data);
+    return Manipulability(data.jacobian, spec.manipulability.rows);
+  };
+  std::vector<Trajectory> lines;
   for (const Eigen::VectorXd& candidate : ik.solutions) {
     ProblemSpec line = resolved;
     line.goal.position = candidate;
-    const Trajectory trajectory = InitialTrajectory(line);
-    double worst = INFINITY;
-    for (double t : score_times) {
-      trajectory.Evaluate(t, &q, &v, &a);
-      ComputeForwardKinematics(robot, q, &data);
-      worst = std::min(worst, Manipulability(data.jacobian, spec.manipulability.rows));
-    }
-    if (worst > best) {
-      best = worst;
-      resolved.goal.position = candidate;
+    lines.push_back(InitialTrajectory(line));
+  }
+  // The pick is the line with the largest minimum (the first of equals). Lines are scored in
+  // the order of their minimum over every 8th point, so that the likely winners come first and
+  // the others stop as soon as they fall to the best minimum so far: the same pick, at a
+  // fraction of the kinematics.
+  std::vector<double> rough(lines.size(), INFINITY);
+  for (size_t c = 0; c < lines.size(); ++c) {
+    for (size_t k = 0; k < score_times.size(); k += 8) {
+      rough[c] = std::min(rough[c], m_at(lines[c], score_times[k]));
     }
   }
+  std::vector<size_t> order(lines.size());
+  std::iota(order.begin(), order.end(), size_t{0});
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t x, size_t y) { return rough[x] > rough[y]; });
+  double best = -1.0;
+  size_t best_index = lines.size();
+  auto can_win_with = [&](double worst, size_t c) {
+    return worst > best || (worst == best && c < best_index);
+  };
+  for (size_t c : order) {
+    if (!can_win_with(rough[c], c)) continue;  // its minimum is at most rough[c]
+    double worst = INFINITY;
+    for (size_t k = 0; k < score_times.size() && can_win_with(worst, c); ++k) {
+      worst = std::min(worst, m_at(lines[c], score_times[k]));
+    }
+    if (can_win_with(worst, c)) {
+      best = worst;
+      best_index = c;
+    }
+  }
+  resolved.goal.position = ik.solutions[best_index];
   report->ik_solutions = static_cast<int>(ik.solutions.size());
   report->ik_best_min_manipulability = best;
   return resolved;
