@@ -223,7 +223,8 @@ ProblemSpec ResolveProblem(const ProblemSpec& given, const RobotModel& robot,
 struct Optimisation {
   Trajectory trajectory;
   bool usable = false, converged = false;
-  double build_ms = 0.0, solve_ms = 0.0;  ///< summed over coarse-to-fine levels
+  double build_ms = 0.0, solve_ms = 0.0;   ///< summed over coarse-to-fine levels
+  double final_trust_region_radius = 0.0;  ///< LM's trust radius where it stopped
 };
 Optimisation Optimise(const ProblemSpec& spec, const std::shared_ptr<const RobotModel>& robot,
                       const std::shared_ptr<const CollisionScene>& scene, const Trajectory& initial,
@@ -346,6 +347,9 @@ Optimisation Optimise(const ProblemSpec& spec, const std::shared_ptr<const Robot
   optimisation.trajectory = builder->CurrentTrajectory();
   report->factor_costs = builder->FactorCosts();
   optimisation.usable = summary.IsSolutionUsable() && options_valid;
+  if (!summary.iterations.empty()) {
+    optimisation.final_trust_region_radius = summary.iterations.back().trust_region_radius;
+  }
   optimisation.converged = summary.termination_type == ceres::CONVERGENCE;
   return optimisation;
 }
@@ -370,8 +374,17 @@ Optimisation OptimiseCoarseToFine(const ProblemSpec& spec,
   coarse.trajectory.support_states = (count - 1) / 4 + 1;
   const Optimisation rough =
       OptimiseCoarseToFine(coarse, robot, scene, OnSupportGrid(initial, coarse.trajectory), report);
+  // From the coarse optimum, the configured first radius (Ceres' 1e4: nearly Gauss–Newton)
+  // overshoots: LM refused its first 4–5 steps on every Table I problem. It starts where the
+  // coarse level's LM stopped instead.
+  ProblemSpec fine_spec = spec;
+  if (rough.usable) {
+    fine_spec.solver.initial_trust_region_radius =
+        std::clamp(rough.final_trust_region_radius, kMinInitialTrustRegionRadius,
+                   spec.solver.initial_trust_region_radius);
+  }
   Optimisation fine =
-      Optimise(spec, robot, scene,
+      Optimise(fine_spec, robot, scene,
                rough.usable ? OnSupportGrid(rough.trajectory, spec.trajectory) : initial, report);
   fine.build_ms += rough.build_ms;
   fine.solve_ms += rough.solve_ms;

@@ -169,6 +169,9 @@ struct MethodSpec {
   DlsOptions chiaverini_dls;
 };
 
+/// The smallest first trust-region radius a config may give (solver.initial_trust_region_radius).
+constexpr double kMinInitialTrustRegionRadius = 1e-6;
+
 struct SolverSpec {
   enum class LinearSolver { kAuto, kDenseQr, kDenseNormalCholesky, kSparseNormalCholesky };
   int max_iterations = 200;
@@ -176,7 +179,7 @@ struct SolverSpec {
   double gradient_tolerance = 1e-10;
   double parameter_tolerance = 1e-8;
   /// LM's first trust-region radius (Ceres' default 1e4: a nearly Gauss–Newton first step).
-  double initial_trust_region_radius = 1e4;
+  double initial_trust_region_radius = 1e4;  ///< kMinInitialTrustRegionRadius … 1e16
   LinearSolver linear_solver = LinearSolver::kAuto;
   /// Accept a solve stopped by max_iterations (or another limit) before converging, e.g. for
   /// real-time replanning: the `converged` requirement is then met (a warning still says so).
