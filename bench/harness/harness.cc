@@ -200,6 +200,10 @@ Outcome RunProblem(const ProblemSpec& spec, std::shared_ptr<const RobotModel> ro
   o.duration_s = r.duration;
   o.tip_error = r.tip_error;
   o.iterations = r.iterations;
+  o.rejected_steps = r.solve_breakdown.rejected_steps;
+  o.time_build_s = baseline ? 0.0 : r.timing_ms.build / 1e3;
+  o.time_evaluation_s = (r.solve_breakdown.residuals + r.solve_breakdown.jacobians) / 1e3;
+  o.time_linear_solver_s = r.solve_breakdown.linear_solver / 1e3;
   for (const Requirement& q : r.requirements) {
     if (!q.met) o.failure += (o.failure.empty() ? "" : "; ") + q.name + ": " + q.detail;
   }
@@ -306,7 +310,8 @@ void WriteSummaryCsv(const std::vector<Summary>& rows, std::ostream& out) {
 void WriteOutcomesCsv(const std::vector<Outcome>& outcomes,
                       const std::vector<Eigen::VectorXd>& starts, std::ostream& out) {
   out << "method,problem,solved,m_avg,m_min,m_max,vel_max,vel_avg,time_total_s,time_opt_s,"
-         "time_init_s,duration_s,tip_error_m,iterations,start,failure\n";
+         "time_init_s,duration_s,tip_error_m,iterations,rejected_steps,time_build_s,"
+         "time_evaluation_s,time_linear_solver_s,start,failure\n";
   const auto field = CsvNumber;
   for (const Outcome& o : outcomes) {
     std::string start;
@@ -320,8 +325,9 @@ void WriteOutcomesCsv(const std::vector<Outcome>& outcomes,
         << field(o.m_avg) << ',' << field(o.m_min) << ',' << field(o.m_max) << ','
         << field(o.vel_max) << ',' << field(o.vel_avg) << ',' << field(o.time_total_s) << ','
         << field(o.time_opt_s) << ',' << field(o.time_init_s) << ',' << field(o.duration_s) << ','
-        << field(o.tip_error) << ',' << o.iterations << ",\"" << start << "\",\"" << failure
-        << "\"\n";
+        << field(o.tip_error) << ',' << o.iterations << ',' << o.rejected_steps << ','
+        << field(o.time_build_s) << ',' << field(o.time_evaluation_s) << ','
+        << field(o.time_linear_solver_s) << ",\"" << start << "\",\"" << failure << "\"\n";
   }
 }
 

@@ -78,6 +78,10 @@ struct Outcome {
   double duration_s = 0;  ///< the trajectory's (or the controller run's) length [s]
   double tip_error = 0;   ///< [m]
   int iterations = 0;     ///< LM iterations, or controller steps
+  /// Ours: where time_opt_s went (Report::solve_breakdown): LM steps refused, building the
+  /// Ceres problem, evaluating residuals and Jacobians, the linear solves [s]; 0 for baselines.
+  int rejected_steps = 0;
+  double time_build_s = 0, time_evaluation_s = 0, time_linear_solver_s = 0;
 };
 
 /// \brief Runs `spec` (a base problem with its start set) and measures it. A manipopt::Error

@@ -178,6 +178,28 @@ int RunTable1(const std::vector<std::string>& argv) {
       }
     }
   }
+  // Where our time goes, medians over all problems (docs/results.md, "Where the time goes").
+  for (Method ours : {Method::kGpNoInterp, Method::kGpInterp}) {
+    std::vector<double> iterations, rejected, init, build, evaluation, linear, total;
+    for (const Outcome& o : outcomes) {
+      if (o.method != ours) continue;
+      iterations.push_back(o.iterations);
+      rejected.push_back(o.rejected_steps);
+      init.push_back(1e3 * o.time_init_s);
+      build.push_back(1e3 * o.time_build_s);
+      evaluation.push_back(1e3 * o.time_evaluation_s);
+      linear.push_back(1e3 * o.time_linear_solver_s);
+      total.push_back(1e3 * o.time_total_s);
+    }
+    if (iterations.empty()) continue;
+    std::printf(
+        "%s medians: %s LM iterations (%s refused); init %s, build %s, evaluation %s, linear "
+        "solver %s, total %s ms\n",
+        ToString(ours), Figure(Median(iterations), "%.4g").c_str(),
+        Figure(Median(rejected), "%.4g").c_str(), Figure(Median(init), "%.3g").c_str(),
+        Figure(Median(build), "%.3g").c_str(), Figure(Median(evaluation), "%.3g").c_str(),
+        Figure(Median(linear), "%.3g").c_str(), Figure(Median(total), "%.3g").c_str());
+  }
   WriteSummaryCsv(rows, table);
   WriteOutcomesCsv(outcomes, c.starts, problems);
   std::printf("wrote %s/table1.csv and %s/problems.csv\n", c.out_dir.c_str(), c.out_dir.c_str());

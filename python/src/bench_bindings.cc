@@ -66,6 +66,10 @@ py::dict OutcomeDict(const bench::Outcome& o) {
   d["duration_s"] = o.duration_s;
   d["tip_error"] = o.tip_error;
   d["iterations"] = o.iterations;
+  d["rejected_steps"] = o.rejected_steps;
+  d["time_build_s"] = o.time_build_s;
+  d["time_evaluation_s"] = o.time_evaluation_s;
+  d["time_linear_solver_s"] = o.time_linear_solver_s;
   return d;
 }
 

@@ -102,8 +102,16 @@ TEST(HarnessTest, EveryMethodRunsOnTheSameStartsAndIsSummarised) {
     const bool baseline = o.method == Method::kZhangQp || o.method == Method::kChiaveriniDls;
     if (baseline) {
       EXPECT_EQ(o.time_init_s, 0.0);
+      EXPECT_EQ(o.time_build_s + o.time_evaluation_s + o.time_linear_solver_s, 0.0);
+      EXPECT_EQ(o.rejected_steps, 0);
     } else {
       EXPECT_GT(o.time_init_s, 0.0);
+      // The optimiser's parts fit inside its time.
+      EXPECT_GT(o.time_build_s, 0.0);
+      EXPECT_GT(o.time_evaluation_s, 0.0);
+      EXPECT_GT(o.time_linear_solver_s, 0.0);
+      EXPECT_LE(o.time_build_s + o.time_evaluation_s + o.time_linear_solver_s, o.time_opt_s);
+      EXPECT_LE(o.rejected_steps, o.iterations);
     }
   }
   // The summary is the mean over solved problems of each figure.
