@@ -12,8 +12,8 @@
 // 2.87 → 2.76 ms, the same iterates). Speed limits keep a row per point: they bind over whole
 // stretches of reaching motions, where a pooled row's rank-one curvature stalled LM (a warm
 // replan in tests/solver/planner_test.cc stopped 3 mm off its tip goal).
-// Hinge residuals rather than parameter bounds keep LM free of line searches and let
-// interpolated states be limited too.
+// Hinge residuals rather than parameter bounds let interpolated states be limited too; the
+// support states' speeds are bounded as well (ProblemBuilder, docs/method.md §7).
 #pragma once
 
 #include <vector>

@@ -167,7 +167,9 @@ const std::vector<ConfigKey>& ConfigSchema() {
       {"limits", "", "GPMP2-style hinges on support and interpolated states",
        ConfigKey::Kind::kSection},
       {"limits.position", "true", "joint position hinges (URDF limits)"},
-      {"limits.velocity", "true", "joint speed hinges"},
+      {"limits.velocity", "true",
+       "joint speed hinges, and each support state's speeds as hard bounds (Ceres parameter "
+       "bounds: LM's steps are projected onto them, docs/method.md §7)"},
       {"limits.interpolated", "true", "also on the interpolated states"},
       {"limits.covariance", "1e-6", "hinge variance (σ = 1e-3: stiff)"},
       {"limits.margin", "0", "μ ≥ 0 moved inside the position limits"},

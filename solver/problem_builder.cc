@@ -144,6 +144,27 @@ void ProblemBuilder::Build(const Trajectory& initial) {
   boundary(spec_.start, 0, "start_prior");
   boundary(spec_.goal, count - 1, "goal_prior");
 
+  // Support-state speeds bounded as Ceres parameter bounds, |θ̇_j| ≤ v_max,j. A step past them is
+  // projected back onto them and searched along, where a step into the stiff speed hinge was
+  // refused: the Gauss–Newton model of an inactive hinge cannot see it coming. The hinges stay,
+  // pulling the speeds inside the margin, and they limit the interpolated states. Held
+  // velocities are constants and keep their values.
+  if (spec_.limits.velocity) {
+    using Hold = BoundarySpec::VelocityHold;
+    for (int i = 0; i < count; ++i) {
+      const bool held = (i == 0 && spec_.start.velocity_hold == Hold::kExact) ||
+                        (i == count - 1 && spec_.goal.velocity_hold == Hold::kExact);
+      for (int j = 0; j < n && !held; ++j) {
+        const double v = spec_.MaxVelocity(*robot_, j);
+        if (!std::isfinite(v)) continue;
+        double& velocity = states_[i][n + j];
+        velocity = std::clamp(velocity, -v, v);  // Ceres starts from a feasible point
+        problem_->SetParameterLowerBound(states_[i].data(), n + j, -v);
+        problem_->SetParameterUpperBound(states_[i].data(), n + j, v);
+      }
+    }
+  }
+
   // Intermediate priors.
   for (const StatePriorSpec& p : spec_.state_priors) {
     Eigen::VectorXd mean(2 * n), sigma(2 * n);
@@ -378,6 +399,10 @@ ceres::Solver::Options MakeSolverOptions(const SolverSpec& solver, int num_param
   // collapses (docs/results.md, "LM damping").
   options.jacobi_scaling = false;
   options.min_lm_diagonal = kMinLmDiagonal;
+  // With the support speeds bounded, Ceres searches along each projected step (an Armijo line
+  // search). Bisection needs only costs; the default cubic interpolation also evaluates
+  // Jacobians and, on Table I, took 92.5 median iterations and 55 ms against 52 and 33 ms.
+  options.line_search_interpolation_type = ceres::BISECTION;
   options.num_threads = 1;  // the kinematics cache is shared by the factors
   options.logging_type = ceres::SILENT;
   options.minimizer_progress_to_stdout = false;

@@ -1,6 +1,7 @@
 // The planner on the Fig. 3 scenario: what the paper's figure shows, asserted.
 #include <manipopt/solver/planner.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -75,12 +76,33 @@ TEST(PlannerTest, SmallerCovarianceGivesHigherAverageAndHigherSmoothnessCost) {
 TEST(PlannerTest, AtThePapersQcEverySigmaSRisesAtTheSpeedLimit) {
   // Why the scenario's Qc is 1e-3, not the paper's 1e5 (docs/results.md): at 1e5 the prior is
   // inert, and every Σ_S leaves the singular start at the UR10's speed limit (π rad/s, less the
-  // 0.03 rad/s margin), so the limit, not Σ_S, sets the smoothness cost. At 1e-3 none does.
+  // 0.03 rad/s margin the hinges pull to, within 0.06 rad/s), so the limit, not Σ_S, sets the
+  // smoothness cost. At 1e-3 none comes within 0.3 rad/s of it.
   for (const char* covariance : {"1e-4", "2e-4", "3e-4"}) {
     const std::string sigma = std::string("manipulability.covariance=") + covariance;
-    EXPECT_GT(Solve({sigma, "trajectory.qc=1e5"}).report.max_joint_speed, M_PI - 0.04)
+    EXPECT_GT(Solve({sigma, "trajectory.qc=1e5"}).report.max_joint_speed, M_PI - 0.09)
         << covariance;
     EXPECT_LT(Solve({sigma}).report.max_joint_speed, M_PI - 0.3) << covariance;
+  }
+}
+
+TEST(PlannerTest, SupportStatesNeverExceedTheSpeedLimitWhereItBinds) {
+  // At the paper's Qc the speed limit binds (the test above). The support speeds are Ceres
+  // parameter bounds, so no support state exceeds it at all, even with hinges so soft
+  // (σ = 0.1 rad/s) that alone they would let the manipulability pull through.
+  for (const char* hinge : {"limits.covariance=1e-6", "limits.covariance=1e-2"}) {
+    const LoadedProblem loaded =
+        LoadProblem(kFig3, {"trajectory.qc=1e5", "limits.retime=false", hinge});
+    const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
+    double fastest = 0.0;
+    for (const Eigen::VectorXd& v : result.optimized.velocities()) {
+      for (int j = 0; j < v.size(); ++j) {
+        const double limit = loaded.spec.MaxVelocity(*loaded.robot, j);
+        EXPECT_LE(std::abs(v[j]), limit) << hinge << ", joint " << j;
+        fastest = std::max(fastest, std::abs(v[j]) / limit);
+      }
+    }
+    EXPECT_GT(fastest, 0.97) << hinge;  // it does bind
   }
 }
 

@@ -441,8 +441,9 @@ TEST(SafetyTest, TheSolveBreakdownAccountsForTheSolve) {
   // Every LM step tried costs a residual evaluation, every accepted one a Jacobian.
   EXPECT_GE(b.residual_evaluations, r.iterations);
   EXPECT_GE(b.jacobian_evaluations, r.iterations - b.rejected_steps);
-  EXPECT_GT(b.rejected_steps, 0);  // Fig. 4's obstacle hinges make LM refuse some steps
   EXPECT_LE(b.rejected_steps, r.iterations);
+  // The line search along steps projected onto the speed bounds costs residual evaluations.
+  EXPECT_GT(b.residual_evaluations, r.iterations + 1);
   EXPECT_GT(b.linear_solver, 0.0);
   EXPECT_GT(b.jacobians, 0.0);
   EXPECT_LE(b.preprocess + b.residuals + b.jacobians + b.linear_solver, r.timing_ms.solve);
