@@ -374,9 +374,9 @@ Optimisation OptimiseCoarseToFine(const ProblemSpec& spec,
   coarse.trajectory.support_states = (count - 1) / 4 + 1;
   const Optimisation rough =
       OptimiseCoarseToFine(coarse, robot, scene, OnSupportGrid(initial, coarse.trajectory), report);
-  // From the coarse optimum, the configured first radius (Ceres' 1e4: nearly Gauss–Newton)
-  // overshoots: LM refused its first 4–5 steps on every Table I problem. It starts where the
-  // coarse level's LM stopped instead.
+  // From the coarse optimum a fresh first radius overshoots (from 1e4, nearly Gauss–Newton, LM
+  // refused its first 4–5 steps on every Table I problem). The fine level starts where the
+  // coarse level's LM stopped instead, or at the configured radius if that is smaller.
   ProblemSpec fine_spec = spec;
   if (rough.usable) {
     fine_spec.solver.initial_trust_region_radius =
