@@ -340,10 +340,10 @@ const std::vector<ConfigKey>& ConfigSchema() {
       {"solver.parameter_tolerance", "1e-8",
        "Ceres' parameter tolerance: the solver stops when a step is shorter than this relative to "
        "the parameters' size"},
-      {"solver.initial_trust_region_radius", "1e2",
+      {"solver.initial_trust_region_radius", "3e2",
        "LM's first trust-region radius, 1e-6 to 1e16 (the first damping is its inverse). Ceres' "
        "default 1e4 makes the first step nearly Gauss–Newton; from it, the steps projected onto "
-       "the speed bounds were cut short by the line search (Table I: 52 against 40 median "
+       "the speed bounds were cut short by the line search (Table I: 52 against 37.5 median "
        "iterations, and one scenario stopped after 3). Obstacle hinges only act within ε, so "
        "from a planner's collision-free path a long first step can jump through an obstacle "
        "that the linearisation does not see; Fig. 4 starts at 0.5 (docs/results.md)"},

@@ -179,7 +179,7 @@ struct SolverSpec {
   double gradient_tolerance = 1e-10;
   double parameter_tolerance = 1e-8;
   /// LM's first trust-region radius (Ceres' default 1e4: a nearly Gauss–Newton first step).
-  double initial_trust_region_radius = 1e2;  ///< kMinInitialTrustRegionRadius … 1e16
+  double initial_trust_region_radius = 3e2;  ///< kMinInitialTrustRegionRadius … 1e16
   LinearSolver linear_solver = LinearSolver::kAuto;
   /// Accept a solve stopped by max_iterations (or another limit) before converging, e.g. for
   /// real-time replanning: the `converged` requirement is then met (a warning still says so).
