@@ -13,7 +13,7 @@
 // stretches of reaching motions, where a pooled row's rank-one curvature stalled LM (a warm
 // replan in tests/solver/planner_test.cc stopped 3 mm off its tip goal).
 // Hinge residuals rather than parameter bounds let interpolated states be limited too; the
-// support states' speeds are bounded as well (ProblemBuilder, docs/method.md §7).
+// support states' positions and speeds are bounded as well (ProblemBuilder, docs/method.md §7).
 #pragma once
 
 #include <vector>

@@ -166,7 +166,9 @@ const std::vector<ConfigKey>& ConfigSchema() {
        "σ² [m²] (σ = 0.1 mm: stiff against the manipulability pull)"},
       {"limits", "", "GPMP2-style hinges on support and interpolated states",
        ConfigKey::Kind::kSection},
-      {"limits.position", "true", "joint position hinges (URDF limits)"},
+      {"limits.position", "true",
+       "joint position hinges (URDF limits), and each support state's positions as hard bounds "
+       "at the limits (Ceres parameter bounds, docs/method.md §7)"},
       {"limits.velocity", "true",
        "joint speed hinges, and each support state's speeds as hard bounds (Ceres parameter "
        "bounds: LM's steps are projected onto them, docs/method.md §7)"},

@@ -149,18 +149,31 @@ void ProblemBuilder::Build(const Trajectory& initial) {
   // refused: the Gauss–Newton model of an inactive hinge cannot see it coming. The hinges stay,
   // pulling the speeds inside the margin, and they limit the interpolated states. Held
   // velocities are constants and keep their values.
-  if (spec_.limits.velocity) {
-    using Hold = BoundarySpec::VelocityHold;
-    for (int i = 0; i < count; ++i) {
-      const bool held = (i == 0 && spec_.start.velocity_hold == Hold::kExact) ||
-                        (i == count - 1 && spec_.goal.velocity_hold == Hold::kExact);
-      for (int j = 0; j < n && !held; ++j) {
+  // Support states bounded as Ceres parameter bounds: positions within the joint limits,
+  // speeds within ±v_max. A step past them is projected back onto them and searched along,
+  // where a step into a stiff hinge was refused (the Gauss–Newton model of an inactive hinge
+  // cannot see it coming), and a tip goal at a joint limit could hold a support state past it.
+  // The hinges stay, pulling inside the margins, and they limit the interpolated states. Held
+  // components are constants and keep their values; Ceres starts from a feasible point.
+  auto bound = [&](int i, int k, double lower, double upper) {
+    if (!std::isfinite(lower) || !std::isfinite(upper)) return;
+    states_[i][k] = std::clamp(states_[i][k], lower, upper);
+    problem_->SetParameterLowerBound(states_[i].data(), k, lower);
+    problem_->SetParameterUpperBound(states_[i].data(), k, upper);
+  };
+  using Hold = BoundarySpec::VelocityHold;
+  for (int i = 0; i < count; ++i) {
+    const bool position_held =
+        (i == 0 && spec_.start.fixed) || (i == count - 1 && spec_.goal.fixed);
+    const bool velocity_held = (i == 0 && spec_.start.velocity_hold == Hold::kExact) ||
+                               (i == count - 1 && spec_.goal.velocity_hold == Hold::kExact);
+    for (int j = 0; j < n; ++j) {
+      if (spec_.limits.position && !position_held) {
+        bound(i, j, robot_->joints()[j].lower, robot_->joints()[j].upper);
+      }
+      if (spec_.limits.velocity && !velocity_held) {
         const double v = spec_.MaxVelocity(*robot_, j);
-        if (!std::isfinite(v)) continue;
-        double& velocity = states_[i][n + j];
-        velocity = std::clamp(velocity, -v, v);  // Ceres starts from a feasible point
-        problem_->SetParameterLowerBound(states_[i].data(), n + j, -v);
-        problem_->SetParameterUpperBound(states_[i].data(), n + j, v);
+        bound(i, n + j, -v, v);
       }
     }
   }

@@ -186,6 +186,26 @@ TEST(HarnessTest, ASolveThatCrossesAPositionLimitIsStiffenedUntilItDoesNot) {
   }
 }
 
+TEST(HarnessTest, ATipGoalNextToAJointLimitKeepsTheGoalStateWithinIt) {
+  // iiwa14 problem 38 of seed 7: the chosen IK goal sits by joint 2's limit, and the stiff tip
+  // factor held the last support state 1.7 mrad past it however stiff the limit hinges were
+  // made. Support positions are parameter bounds, so the redundant arm reaches the tip
+  // another way.
+  BenchmarkOptions options;
+  options.urdf = std::string(MANIPOPT_SOURCE_DIR) + "/configs/robots/iiwa14.urdf";
+  options.seed = 7;
+  BaseProblem base = MakeBaseProblem(options, Method::kGpInterp);
+  base.spec.start.position =
+      RandomFeasibleStarts(*base.robot, options.goal, 39, options.seed).starts[38];
+  const PlanResult result = Planner(base.spec, base.robot).Plan();
+  EXPECT_EQ(result.report.status, PlanStatus::kSolved);
+  for (const Requirement& r : result.report.requirements) {
+    if (r.name == "position_limits") {
+      EXPECT_TRUE(r.met) << r.detail;
+    }
+  }
+}
+
 TEST(HarnessTest, TheBundledTable1ScenarioIsTheHarnessProblemZero) {
   // configs/scenarios/table1_reach_ur10.yaml lets a user rerun one Table I problem with
   // `manipopt solve`: it must be the harness's problem 0 of seed 1, with the same result.

@@ -122,42 +122,50 @@ TEST(ProblemBuilderTest, HeldStatesAreConstantComponents) {
 // What Ceres reports for a parameter without an upper bound.
 constexpr double kNoBound = std::numeric_limits<double>::max();
 
-TEST(ProblemBuilderTest, SupportSpeedsAreBoundedExceptHeldOnes) {
-  // A warm start at 1.5× the speed limit on every support state after the first, and a held
-  // start velocity: the free speeds are clamped and bounded at ±v_max, the held one keeps its
-  // value and gets no bound (it is a constant of the problem).
+TEST(ProblemBuilderTest, SupportStatesAreBoundedExceptHeldComponents) {
+  // A warm start at 1.5× the speed limit on every support state after the first, one state
+  // past a joint's upper limit, and a held start (position fixed, velocity given): the free
+  // components are clamped and bounded at the joint limits and ±v_max; the held ones keep
+  // their values and get no bound (they are constants of the problem).
   LoadedProblem loaded =
       LoadProblem(Scenario("fig3_goal_config"), {"start.velocity=[1,0,0,0,0,0]"});
   const ProblemSpec& spec = loaded.spec;
-  const int n = loaded.robot->num_joints();
+  const RobotModel& robot = *loaded.robot;
+  const int n = robot.num_joints();
   Trajectory initial = InitialTrajectory(spec);
-  std::vector<Eigen::VectorXd> velocities = initial.velocities();
+  std::vector<Eigen::VectorXd> positions = initial.positions(), velocities = initial.velocities();
   for (size_t i = 1; i < velocities.size(); ++i) {
-    for (int j = 0; j < n; ++j) velocities[i][j] = 1.5 * spec.MaxVelocity(*loaded.robot, j);
+    for (int j = 0; j < n; ++j) velocities[i][j] = 1.5 * spec.MaxVelocity(robot, j);
   }
-  initial = Trajectory(initial.times(), initial.positions(), velocities);
-  const double m_max = EstimateMaxManipulability(*loaded.robot, ManipulabilityRows::kAll);
+  positions[3][1] = robot.joints()[1].upper + 0.5;
+  initial = Trajectory(initial.times(), positions, velocities);
+  const double m_max = EstimateMaxManipulability(robot, ManipulabilityRows::kAll);
   ProblemBuilder builder(spec, loaded.robot, m_max);
   builder.Build(initial);
   ceres::Problem& problem = builder.problem();
   const Trajectory current = builder.CurrentTrajectory();
   EXPECT_EQ(current.velocities().front()[0], 1.0);
+  EXPECT_EQ(current.positions().front(), spec.start.position);
+  EXPECT_EQ(problem.GetParameterUpperBound(builder.state_block(0), 0), kNoBound);
   EXPECT_EQ(problem.GetParameterUpperBound(builder.state_block(0), n), kNoBound);
+  EXPECT_EQ(current.positions()[3][1], robot.joints()[1].upper);
   for (int i = 1; i + 1 < spec.trajectory.support_states; ++i) {
     for (int j = 0; j < n; ++j) {
-      const double v = spec.MaxVelocity(*loaded.robot, j);
+      const double v = spec.MaxVelocity(robot, j);
       EXPECT_EQ(current.velocities()[i][j], v) << i << ", " << j;
       EXPECT_EQ(problem.GetParameterUpperBound(builder.state_block(i), n + j), v);
       EXPECT_EQ(problem.GetParameterLowerBound(builder.state_block(i), n + j), -v);
-      // Positions are not bounded (their hinges do that job).
-      EXPECT_EQ(problem.GetParameterUpperBound(builder.state_block(i), j), kNoBound);
+      EXPECT_EQ(problem.GetParameterUpperBound(builder.state_block(i), j), robot.joints()[j].upper);
+      EXPECT_EQ(problem.GetParameterLowerBound(builder.state_block(i), j), robot.joints()[j].lower);
     }
   }
-  // Without speed limits, no bounds.
-  Built unlimited = Build("fig3_goal_config", {"limits.velocity=false"});
-  EXPECT_EQ(
-      unlimited.builder->problem().GetParameterUpperBound(unlimited.builder->state_block(1), n),
-      kNoBound);
+  // Without limits, no bounds.
+  Built unlimited = Build("fig3_goal_config", {"limits.velocity=false", "limits.position=false"});
+  for (int k : {0, n}) {
+    EXPECT_EQ(
+        unlimited.builder->problem().GetParameterUpperBound(unlimited.builder->state_block(1), k),
+        kNoBound);
+  }
 }
 
 TEST(ProblemBuilderTest, FactorCostsSumToTheTotalCost) {
