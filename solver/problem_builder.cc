@@ -412,7 +412,7 @@ ceres::Solver::Options MakeSolverOptions(const SolverSpec& solver, int num_param
   // collapses (docs/results.md, "LM damping").
   options.jacobi_scaling = false;
   options.min_lm_diagonal = kMinLmDiagonal;
-  // With the support speeds bounded, Ceres searches along each projected step (an Armijo line
+  // With the support states bounded, Ceres searches along each projected step (an Armijo line
   // search). Bisection needs only costs; the default cubic interpolation also evaluates
   // Jacobians and, on Table I, took 92.5 median iterations and 55 ms against 52 and 33 ms.
   options.line_search_interpolation_type = ceres::BISECTION;
