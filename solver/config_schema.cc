@@ -348,7 +348,10 @@ const std::vector<ConfigKey>& ConfigSchema() {
        "the speed bounds were cut short by the line search (Table I: 52 against 37.5 median "
        "iterations, and one scenario stopped after 3). Obstacle hinges only act within ε, so "
        "from a planner's collision-free path a long first step can jump through an obstacle "
-       "that the linearisation does not see; Fig. 4 starts at 0.5 (docs/results.md)"},
+       "that the linearisation does not see; Fig. 4 starts at 0.5 (docs/results.md). With "
+       "`coarse_to_fine`, it is the first radius of the coarsest level; each finer level starts "
+       "at the radius where the coarser one stopped (capped at this value where obstacles are "
+       "active)"},
       {"solver.linear_solver", "`auto`",
        "`auto`, `dense_qr`, `dense_normal_cholesky`, `sparse_normal_cholesky`. `auto`: dense "
        "normal equations up to 48 parameters, sparse Cholesky above (measured below)"},

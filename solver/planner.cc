@@ -374,14 +374,18 @@ Optimisation OptimiseCoarseToFine(const ProblemSpec& spec,
   coarse.trajectory.support_states = (count - 1) / 4 + 1;
   const Optimisation rough =
       OptimiseCoarseToFine(coarse, robot, scene, OnSupportGrid(initial, coarse.trajectory), report);
-  // From the coarse optimum a fresh first radius overshoots (from 1e4, nearly Gauss–Newton, LM
-  // refused its first 4–5 steps on every Table I problem). The fine level starts where the
-  // coarse level's LM stopped instead, or at the configured radius if that is smaller.
+  // The fine level starts LM at the trust radius where the coarse level's stopped: that is
+  // what the coarse level learnt about how far the model can be trusted. A fresh first radius
+  // either overshoots (from 1e4, LM refused its first 4–5 steps on every Table I problem) or
+  // crawls (Fig. 3 at 641 states: 30 against 24 iterations from the configured 3e2). With
+  // obstacles the configured radius stays a cap: a long step can jump through an obstacle
+  // that the hinges, acting only within ε, do not see.
   ProblemSpec fine_spec = spec;
   if (rough.usable) {
+    const double cap = spec.CollisionActive() ? spec.solver.initial_trust_region_radius
+                                              : kMaxInitialTrustRegionRadius;
     fine_spec.solver.initial_trust_region_radius =
-        std::clamp(rough.final_trust_region_radius, kMinInitialTrustRegionRadius,
-                   spec.solver.initial_trust_region_radius);
+        std::clamp(rough.final_trust_region_radius, kMinInitialTrustRegionRadius, cap);
   }
   Optimisation fine =
       Optimise(fine_spec, robot, scene,

@@ -397,8 +397,8 @@ void ProblemSpec::ValidateRanges(const RobotModel& robot) const {
   RequirePositive(solver.function_tolerance, "solver.function_tolerance");
   RequirePositive(solver.gradient_tolerance, "solver.gradient_tolerance");
   RequirePositive(solver.parameter_tolerance, "solver.parameter_tolerance");
-  RequireInRange(solver.initial_trust_region_radius, kMinInitialTrustRegionRadius, 1e16,
-                 "solver.initial_trust_region_radius");
+  RequireInRange(solver.initial_trust_region_radius, kMinInitialTrustRegionRadius,
+                 kMaxInitialTrustRegionRadius, "solver.initial_trust_region_radius");
 
   RequirePositive(output.dt, "output.dt");
   Require(trajectory.duration / output.dt <= kMaxOutputSamples, "output.dt",

@@ -169,8 +169,9 @@ struct MethodSpec {
   DlsOptions chiaverini_dls;
 };
 
-/// The smallest first trust-region radius a config may give (solver.initial_trust_region_radius).
+/// The range of first trust-region radii a config may give (solver.initial_trust_region_radius).
 constexpr double kMinInitialTrustRegionRadius = 1e-6;
+constexpr double kMaxInitialTrustRegionRadius = 1e16;
 
 struct SolverSpec {
   enum class LinearSolver { kAuto, kDenseQr, kDenseNormalCholesky, kSparseNormalCholesky };
@@ -179,7 +180,7 @@ struct SolverSpec {
   double gradient_tolerance = 1e-10;
   double parameter_tolerance = 1e-8;
   /// LM's first trust-region radius (Ceres' default 1e4: a nearly Gauss–Newton first step).
-  double initial_trust_region_radius = 3e2;  ///< kMinInitialTrustRegionRadius … 1e16
+  double initial_trust_region_radius = 3e2;  ///< kMinInitialTrustRegionRadius … kMax…
   LinearSolver linear_solver = LinearSolver::kAuto;
   /// Accept a solve stopped by max_iterations (or another limit) before converging, e.g. for
   /// real-time replanning: the `converged` requirement is then met (a warning still says so).

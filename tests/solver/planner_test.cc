@@ -60,6 +60,19 @@ TEST(PlannerTest, FineGridsSolveCoarseToFineAndKeepTheCoarseQuality) {
   EXPECT_EQ(Solve(prior).report.iterations, Solve(plain).report.iterations);
 }
 
+TEST(PlannerTest, AFinerLevelStartsAtTheTrustRadiusWhereTheCoarserOneStopped) {
+  // From a timid first radius the 41-state level grows its trust region as it goes. The
+  // 161-state level then continues from that radius, not from the configured one: 5 more
+  // iterations, where restarting at 1e-2 took 18.
+  const std::string timid = "solver.initial_trust_region_radius=1e-2";
+  const PlanResult coarse = Solve({"trajectory.support_states=41", timid});
+  const PlanResult fine = Solve({"trajectory.support_states=161", timid});
+  ASSERT_EQ(fine.report.status, PlanStatus::kSolved) << fine.report.termination;
+  EXPECT_LE(fine.report.iterations - coarse.report.iterations, 10);
+  EXPECT_GE(fine.report.manipulability_optimized.avg,
+            0.97 * coarse.report.manipulability_optimized.avg);
+}
+
 TEST(PlannerTest, SmallerCovarianceGivesHigherAverageAndHigherSmoothnessCost) {
   // The paper's Fig. 3d trade-off, with every requirement (speed limits included) met.
   double previous_m = INFINITY, previous_smoothness = INFINITY;
