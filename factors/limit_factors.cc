@@ -27,6 +27,17 @@ void EvaluateLimitHinge(const LimitHinge& hinge, const double* x, double* residu
   }
 }
 
+void EvaluateJointHinges(const LimitHinge& hinge, const double* x, double* residuals, double* d) {
+  const int n = static_cast<int>(hinge.lower.size());
+  for (int j = 0; j < n; ++j) {
+    const double lo = hinge.lower[j] + hinge.margin;
+    const double hi = hinge.upper[j] - hinge.margin;
+    const double excess = x[j] < lo ? x[j] - lo : x[j] > hi ? x[j] - hi : 0.0;
+    residuals[j] = excess / hinge.sigma;
+    if (d && excess != 0.0) d[j * n + j] = 1.0 / hinge.sigma;
+  }
+}
+
 namespace {
 
 int CheckedSize(const LimitHinge& hinge) {
@@ -40,7 +51,8 @@ int CheckedSize(const LimitHinge& hinge) {
 
 LimitFactor::LimitFactor(Quantity quantity, const LimitHinge& hinge,
                          std::vector<EvaluationPoint> points)
-    : PointFactor(CheckedSize(hinge), 1, std::move(points),
+    : PointFactor(CheckedSize(hinge), quantity == Quantity::kPosition ? 1 : CheckedSize(hinge),
+                  std::move(points),
                   quantity == Quantity::kPosition ? Rows::kPooled : Rows::kPerPoint),
       quantity_(quantity),
       hinge_(hinge) {}
@@ -50,7 +62,7 @@ bool LimitFactor::EvaluateState(int, const double* position, const double* veloc
   if (quantity_ == Quantity::kPosition) {
     EvaluateLimitHinge(hinge_, position, residuals, d_position);
   } else {
-    EvaluateLimitHinge(hinge_, velocity, residuals, d_velocity);
+    EvaluateJointHinges(hinge_, velocity, residuals, d_velocity);
   }
   return true;
 }

@@ -1,17 +1,19 @@
 // Joint-position and joint-velocity limit hinges (GPMP2 style, with a safety margin μ), on a
 // support or interpolated state. Per joint the hinge is c_j = (lo+μ) − x below lo+μ,
-// x − (hi−μ) above hi−μ, 0 between; at each point the factor has ONE residual, r_p = ‖c‖/σ,
-// so its cost ½‖c‖²/σ² is that of one residual per joint while the Jacobian has one row
-// instead of n. That matters: these factors sit on every interpolated state, most hinges are
-// inactive, and per-joint rows made up 80 % of the Jacobian (and of the time to form JᵀJ).
-// The Gauss–Newton curvature is the same whenever at most one joint of a point is at a limit.
+// x − (hi−μ) above hi−μ, 0 between.
 //
-// Joint-limit factors also pool an interval's points into one residual, R = (Σ_p r_p²)^½
-// (PointFactor::Rows::kPooled): the same cost, one row per interval, exact curvature while at
-// most one hinge of the interval is active — joint limits are rarely reached (Fig. 3's solve:
-// 2.87 → 2.76 ms, the same iterates). Speed limits keep a row per point: they bind over whole
-// stretches of reaching motions, where a pooled row's rank-one curvature stalled LM (a warm
-// replan in tests/solver/planner_test.cc stopped 3 mm off its tip goal).
+// Joint limits fold a point's joints into ONE residual, r_p = ‖c‖/σ: the cost ½‖c‖²/σ² is
+// that of one residual per joint, and the Gauss–Newton curvature too while at most one joint
+// of the point is at a limit. They also pool an interval's points into one residual,
+// R = (Σ_p r_p²)^½ (PointFactor::Rows::kPooled): exact curvature while at most one hinge of
+// the interval is active. Joint limits are rarely reached, and these rows would otherwise make
+// up most of the Jacobian (Fig. 3's solve: 2.87 → 2.76 ms, the same iterates).
+//
+// Speed limits keep one residual per joint and point, c_j/σ. They bind over whole stretches
+// of reaching motions, several joints at once: a folded row's rank-one curvature leaves LM
+// blind to all but one of them, and a pooled row stalled it (a warm replan in
+// tests/solver/planner_test.cc stopped 3 mm off its tip goal). On Table I (50 problems) the
+// per-joint rows raised m avg on 48 of them (docs/results.md).
 // Hinge residuals rather than parameter bounds let interpolated states be limited too; the
 // support states' positions and speeds are bounded as well (ProblemBuilder, docs/method.md §7).
 #pragma once
@@ -70,5 +72,9 @@ class AccelerationLimitFactor : public ceres::CostFunction {
 /// The hinge itself: the residual ‖c(x)‖/σ and, if d is not null,
 /// its gradient ∂r/∂x (n values; zero where no hinge is active).
 void EvaluateLimitHinge(const LimitHinge& hinge, const double* x, double* residual, double* d);
+
+/// One hinge per joint: residuals c_j(x)/σ (n values) and, if d is not null, their Jacobian
+/// (n × n, row-major, diagonal), written only where a hinge is active: d must arrive zeroed.
+void EvaluateJointHinges(const LimitHinge& hinge, const double* x, double* residuals, double* d);
 
 }  // namespace manipopt

@@ -51,10 +51,19 @@ TEST(LimitFactorTest, JointHingeOnBothSidesAndInside) {
 TEST(LimitFactorTest, VelocityHingeOnBothSidesAndInterpolated) {
   const LimitFactor support(LimitFactor::Quantity::kVelocity, Hinge(),
                             {EvaluationPoint::Support()});
+  // One residual per joint: above, below, unlimited.
+  ASSERT_EQ(support.num_residuals(), 3);
   const std::vector<double> fast = {0, 0, 0, 1.5, -2.5, 7.0};
   const std::vector<double> r = Evaluate(support, {fast});
-  EXPECT_NEAR(r[0], std::hypot(0.6, 0.6) / 0.01, 1e-9);
+  EXPECT_NEAR(r[0], 0.6 / 0.01, 1e-9);
+  EXPECT_NEAR(r[1], -0.6 / 0.01, 1e-9);
+  EXPECT_EQ(r[2], 0.0);
   ExpectJacobiansMatchNumeric(support, {fast});
+  // Just inside and just outside the margin on each side.
+  ExpectJacobiansMatchNumeric(support, {std::vector<double>{0, 0, 0, 0.899, -1.899, 1.0}});
+  ExpectJacobiansMatchNumeric(support, {std::vector<double>{0, 0, 0, 0.901, -1.901, 1.0}});
+  ExpectJacobiansMatchNumeric(support, {std::vector<double>{0, 0, 0, -0.901, 0.399, 1.0}});
+  ExpectJacobiansMatchNumeric(support, {std::vector<double>{0, 0, 0, -0.899, 0.401, 1.0}});
   ExpectJacobiansMatchNumeric(support, {std::vector<double>{0, 0, 0, 0.2, -0.3, 1.0}});
 
   const LimitFactor interpolated(LimitFactor::Quantity::kVelocity, Hinge(),
@@ -94,8 +103,8 @@ TEST(LimitFactorTest, PooledPointsKeepThePerPointCost) {
     EXPECT_NEAR(Evaluate(pooled, blocks)[0], std::sqrt(squares), 1e-9 * (1.0 + squares));
     ExpectJacobiansMatchNumeric(pooled, blocks);
   }
-  // Speed limits keep one row per point.
-  EXPECT_EQ(LimitFactor(LimitFactor::Quantity::kVelocity, Hinge(), points).num_residuals(), 3);
+  // Speed limits keep one row per point and joint.
+  EXPECT_EQ(LimitFactor(LimitFactor::Quantity::kVelocity, Hinge(), points).num_residuals(), 9);
 }
 
 TEST(AccelerationLimitFactorTest, EndsAreTheHermiteAccelerationsAndJacobiansMatch) {
