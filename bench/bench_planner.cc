@@ -145,7 +145,7 @@ BENCHMARK_CAPTURE(BM_fig4_PhaseSolve, support_only,
 BENCHMARK_CAPTURE(BM_fig4_PhaseSolve, no_interpolation,
                   std::vector<std::string>{"trajectory.interpolated_per_interval=0"})
     ->Unit(benchmark::kMillisecond);
-// Ceres' default first trust region (1e4) and stopping rule (1e-4), for comparison.
+// Ceres' default first trust region (1e4) and a stopping rule of 1e-4, for comparison.
 BENCHMARK_CAPTURE(BM_fig4_PhaseSolve, ceres_default_radius,
                   std::vector<std::string>{"solver.initial_trust_region_radius=1e4",
                                            "solver.function_tolerance=1e-4"})

@@ -333,9 +333,11 @@ const std::vector<ConfigKey>& ConfigSchema() {
        "test ends a fine solve from a poor start early (docs/results.md, \"Resolution\"). Not "
        "with `state_priors` or a top-level `end_effector.index`, whose support indices belong to "
        "the full grid"},
-      {"solver.function_tolerance", "1e-4",
-       "relative cost change that stops the solver. The speed–quality knob: on Fig. 3, 1e-3 takes "
-       "the solve from 2.3 to 1.8 ms for a 0.4 % lower m avg (docs/results.md)"},
+      {"solver.function_tolerance", "3e-4",
+       "relative cost change that stops the solver: the speed–quality knob. On Table I, 3e-4 "
+       "took about a fifth less time than 1e-4, for m avg under 1 % lower, on the UR10, the Panda "
+       "and the "
+       "iiwa14; 1e-3 left a Panda problem past a joint limit (docs/results.md, \"Table I\")"},
       {"solver.gradient_tolerance", "1e-10",
        "Ceres' gradient tolerance: the solver stops when the largest component of the (projected) "
        "gradient is below it"},

@@ -176,7 +176,7 @@ constexpr double kMaxInitialTrustRegionRadius = 1e16;
 struct SolverSpec {
   enum class LinearSolver { kAuto, kDenseQr, kDenseNormalCholesky, kSparseNormalCholesky };
   int max_iterations = 200;
-  double function_tolerance = 1e-4;
+  double function_tolerance = 3e-4;
   double gradient_tolerance = 1e-10;
   double parameter_tolerance = 1e-8;
   /// LM's first trust-region radius (Ceres' default 1e4: a nearly Gauss–Newton first step).
