@@ -1,6 +1,7 @@
 // Limit hinges.
 #include <manipopt/factors/limit_factors.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -27,14 +28,28 @@ void EvaluateLimitHinge(const LimitHinge& hinge, const double* x, double* residu
   }
 }
 
-void EvaluateJointHinges(const LimitHinge& hinge, const double* x, double* residuals, double* d) {
+void EvaluateSpeedHinges(const LimitHinge& hinge, const double* x, double* residuals, double* d) {
   const int n = static_cast<int>(hinge.lower.size());
+  double excess[kMaxJoints] = {};
+  int largest = 0;
   for (int j = 0; j < n; ++j) {
     const double lo = hinge.lower[j] + hinge.margin;
     const double hi = hinge.upper[j] - hinge.margin;
-    const double excess = x[j] < lo ? x[j] - lo : x[j] > hi ? x[j] - hi : 0.0;
-    residuals[j] = excess / hinge.sigma;
-    if (d && excess != 0.0) d[j * n + j] = 1.0 / hinge.sigma;
+    excess[j] = x[j] < lo ? x[j] - lo : x[j] > hi ? x[j] - hi : 0.0;
+    if (std::abs(excess[j]) > std::abs(excess[largest])) largest = j;  // ties: the first joint
+  }
+  // Magnitudes, so that the rows do not jump where two joints swap places.
+  residuals[0] = std::abs(excess[largest]) / hinge.sigma;
+  double rest = 0.0;
+  for (int j = 0; j < n; ++j) {
+    if (j != largest) rest += excess[j] * excess[j];
+  }
+  rest = std::sqrt(rest);
+  residuals[1] = rest / hinge.sigma;
+  if (!d) return;
+  if (excess[largest] != 0.0) d[largest] = std::copysign(1.0 / hinge.sigma, excess[largest]);
+  for (int j = 0; rest > 0.0 && j < n; ++j) {
+    if (j != largest) d[n + j] = excess[j] / (rest * hinge.sigma);
   }
 }
 
@@ -51,8 +66,7 @@ int CheckedSize(const LimitHinge& hinge) {
 
 LimitFactor::LimitFactor(Quantity quantity, const LimitHinge& hinge,
                          std::vector<EvaluationPoint> points)
-    : PointFactor(CheckedSize(hinge), quantity == Quantity::kPosition ? 1 : CheckedSize(hinge),
-                  std::move(points),
+    : PointFactor(CheckedSize(hinge), quantity == Quantity::kPosition ? 1 : 2, std::move(points),
                   quantity == Quantity::kPosition ? Rows::kPooled : Rows::kPerPoint),
       quantity_(quantity),
       hinge_(hinge) {}
@@ -62,7 +76,7 @@ bool LimitFactor::EvaluateState(int, const double* position, const double* veloc
   if (quantity_ == Quantity::kPosition) {
     EvaluateLimitHinge(hinge_, position, residuals, d_position);
   } else {
-    EvaluateJointHinges(hinge_, velocity, residuals, d_velocity);
+    EvaluateSpeedHinges(hinge_, velocity, residuals, d_velocity);
   }
   return true;
 }

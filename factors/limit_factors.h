@@ -9,11 +9,13 @@
 // the interval is active. Joint limits are rarely reached, and these rows would otherwise make
 // up most of the Jacobian (Fig. 3's solve: 2.87 → 2.76 ms, the same iterates).
 //
-// Speed limits keep one residual per joint and point, c_j/σ. They bind over whole stretches
-// of reaching motions, several joints at once: a folded row's rank-one curvature leaves LM
-// blind to all but one of them, and a pooled row stalled it (a warm replan in
-// tests/solver/planner_test.cc stopped 3 mm off its tip goal). On Table I (50 problems) the
-// per-joint rows raised m avg on 48 of them (docs/results.md).
+// Speed limits bind over whole stretches of reaching motions, several joints at once: one
+// folded row's rank-one curvature models only one of them, and pooling the points too stalled
+// LM (a warm replan in tests/solver/planner_test.cc stopped 3 mm off its tip goal). So each
+// point has two rows: its largest excess |c_j|/σ, and the other joints folded. The curvature
+// is exact while at most two joints of a point are over. On Table I this raised m avg on
+// every robot, nearly as much as a row per joint, for a third of their cost on Fig. 3
+// (docs/results.md, "Table I").
 // Hinge residuals rather than parameter bounds let interpolated states be limited too; the
 // support states' positions and speeds are bounded as well (ProblemBuilder, docs/method.md §7).
 #pragma once
@@ -73,8 +75,9 @@ class AccelerationLimitFactor : public ceres::CostFunction {
 /// its gradient ∂r/∂x (n values; zero where no hinge is active).
 void EvaluateLimitHinge(const LimitHinge& hinge, const double* x, double* residual, double* d);
 
-/// One hinge per joint: residuals c_j(x)/σ (n values) and, if d is not null, their Jacobian
-/// (n × n, row-major, diagonal), written only where a hinge is active: d must arrive zeroed.
-void EvaluateJointHinges(const LimitHinge& hinge, const double* x, double* residuals, double* d);
+/// The speed hinges of one point in two residuals: the largest |c_j|/σ, and the root of the
+/// other joints' squares over σ. If d is not null, their Jacobian (2 × n, row-major), written
+/// only where a hinge is active: d must arrive zeroed.
+void EvaluateSpeedHinges(const LimitHinge& hinge, const double* x, double* residuals, double* d);
 
 }  // namespace manipopt

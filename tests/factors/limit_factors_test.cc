@@ -51,18 +51,28 @@ TEST(LimitFactorTest, JointHingeOnBothSidesAndInside) {
 TEST(LimitFactorTest, VelocityHingeOnBothSidesAndInterpolated) {
   const LimitFactor support(LimitFactor::Quantity::kVelocity, Hinge(),
                             {EvaluationPoint::Support()});
-  // One residual per joint: above, below, unlimited.
-  ASSERT_EQ(support.num_residuals(), 3);
+  // Two residuals: the largest excess, then the other joints folded (joint 3 is unlimited).
+  ASSERT_EQ(support.num_residuals(), 2);
   const std::vector<double> fast = {0, 0, 0, 1.5, -2.5, 7.0};
-  const std::vector<double> r = Evaluate(support, {fast});
-  EXPECT_NEAR(r[0], 0.6 / 0.01, 1e-9);
-  EXPECT_NEAR(r[1], -0.6 / 0.01, 1e-9);
-  EXPECT_EQ(r[2], 0.0);
-  ExpectJacobiansMatchNumeric(support, {fast});
-  // Just inside and just outside the margin on each side.
+  std::vector<double> r = Evaluate(support, {fast});
+  EXPECT_NEAR(r[0], 0.6 / 0.01, 1e-9);  // a tie: the first joint
+  EXPECT_NEAR(r[1], 0.6 / 0.01, 1e-9);
+  const std::vector<double> second_largest = {0, 0, 0, 1.0, -2.8, 7.0};
+  r = Evaluate(support, {second_largest});
+  EXPECT_NEAR(r[0], 0.9 / 0.01, 1e-9);
+  EXPECT_NEAR(r[1], 0.1 / 0.01, 1e-9);
+  ExpectJacobiansMatchNumeric(support, {second_largest});
+  const std::vector<double> one_over = {0, 0, 0, 0.0, -2.8, 7.0};
+  r = Evaluate(support, {one_over});
+  EXPECT_NEAR(r[0], 0.9 / 0.01, 1e-9);
+  EXPECT_EQ(r[1], 0.0);
+  ExpectJacobiansMatchNumeric(support, {one_over});
+  // Just inside and just outside the margin on each side. (Where two excesses are equal in
+  // magnitude the rows swap joints: the cost stays smooth, the rows do not, so no tie here.)
   ExpectJacobiansMatchNumeric(support, {std::vector<double>{0, 0, 0, 0.899, -1.899, 1.0}});
-  ExpectJacobiansMatchNumeric(support, {std::vector<double>{0, 0, 0, 0.901, -1.901, 1.0}});
-  ExpectJacobiansMatchNumeric(support, {std::vector<double>{0, 0, 0, -0.901, 0.399, 1.0}});
+  ExpectJacobiansMatchNumeric(support, {std::vector<double>{0, 0, 0, 0.901, -1.903, 1.0}});
+  ExpectJacobiansMatchNumeric(support, {std::vector<double>{0, 0, 0, 0.903, -1.901, 1.0}});
+  ExpectJacobiansMatchNumeric(support, {std::vector<double>{0, 0, 0, -0.901, 0.403, 1.0}});
   ExpectJacobiansMatchNumeric(support, {std::vector<double>{0, 0, 0, -0.899, 0.401, 1.0}});
   ExpectJacobiansMatchNumeric(support, {std::vector<double>{0, 0, 0, 0.2, -0.3, 1.0}});
 
@@ -103,8 +113,8 @@ TEST(LimitFactorTest, PooledPointsKeepThePerPointCost) {
     EXPECT_NEAR(Evaluate(pooled, blocks)[0], std::sqrt(squares), 1e-9 * (1.0 + squares));
     ExpectJacobiansMatchNumeric(pooled, blocks);
   }
-  // Speed limits keep one row per point and joint.
-  EXPECT_EQ(LimitFactor(LimitFactor::Quantity::kVelocity, Hinge(), points).num_residuals(), 9);
+  // Speed limits keep two rows per point.
+  EXPECT_EQ(LimitFactor(LimitFactor::Quantity::kVelocity, Hinge(), points).num_residuals(), 6);
 }
 
 TEST(AccelerationLimitFactorTest, EndsAreTheHermiteAccelerationsAndJacobiansMatch) {
