@@ -1,7 +1,6 @@
 // Limit hinges.
 #include <manipopt/factors/limit_factors.h>
 
-#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 

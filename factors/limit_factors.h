@@ -75,9 +75,9 @@ class AccelerationLimitFactor : public ceres::CostFunction {
 /// its gradient ∂r/∂x (n values; zero where no hinge is active).
 void EvaluateLimitHinge(const LimitHinge& hinge, const double* x, double* residual, double* d);
 
-/// The speed hinges of one point in two residuals: the largest |c_j|/σ, and the root of the
-/// other joints' squares over σ. If d is not null, their Jacobian (2 × n, row-major), written
-/// only where a hinge is active: d must arrive zeroed.
+/// The speed hinges of one point (n ≤ kMaxJoints) in two residuals: the largest |c_j|/σ, and
+/// the root of the other joints' squares over σ. If d is not null, their Jacobian (2 × n,
+/// row-major), written only where a hinge is active: d must arrive zeroed.
 void EvaluateSpeedHinges(const LimitHinge& hinge, const double* x, double* residuals, double* d);
 
 }  // namespace manipopt
