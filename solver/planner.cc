@@ -219,7 +219,10 @@ ProblemSpec ResolveProblem(const ProblemSpec& given, const RobotModel& robot,
 // ×kTipStiffening and the solve resumed from where it stopped, until the tip is within half
 // the tolerance (or the weight is at its bound). Position limits likewise: a trajectory past
 // one by more than half requirements.limit_tolerance stiffens the limit hinges. The report
-// counts every iteration.
+// counts every iteration. A coarse level of coarse to fine (final_level false) only warms up
+// the next, so only the finest level checks and re-solves: between a coarse level's sparse
+// points a crossing may have no hinge to stiffen (iiwa14 problem 47 of Table I with soft hinges
+// re-solved its 13-state level six times, the excess stuck at 6.5 mrad).
 struct Optimisation {
   Trajectory trajectory;
   bool usable = false, converged = false;
@@ -228,7 +231,7 @@ struct Optimisation {
 };
 Optimisation Optimise(const ProblemSpec& spec, const std::shared_ptr<const RobotModel>& robot,
                       const std::shared_ptr<const CollisionScene>& scene, const Trajectory& initial,
-                      Report* report) {
+                      Report* report, bool final_level) {
   Optimisation optimisation;
   ProblemSpec solve_spec = spec;
   std::unique_ptr<ProblemBuilder> builder;
@@ -254,7 +257,7 @@ Optimisation Optimise(const ProblemSpec& spec, const std::shared_ptr<const Robot
                           ": " + summary.message;
     report->iterations += std::max(0, static_cast<int>(summary.iterations.size()) - 1);
     AddToBreakdown(summary, &report->solve_breakdown);
-    if (!summary.IsSolutionUsable()) break;
+    if (!summary.IsSolutionUsable() || !final_level) break;
     const Trajectory current = builder->CurrentTrajectory();
     const double tip_tolerance = solve_spec.requirements.tip_tolerance;
     bool stiffened = false;
@@ -362,18 +365,20 @@ Optimisation Optimise(const ProblemSpec& spec, const std::shared_ptr<const Robot
 Optimisation OptimiseCoarseToFine(const ProblemSpec& spec,
                                   const std::shared_ptr<const RobotModel>& robot,
                                   const std::shared_ptr<const CollisionScene>& scene,
-                                  const Trajectory& initial, Report* report) {
+                                  const Trajectory& initial, Report* report,
+                                  bool final_level = true) {
   const int count = spec.trajectory.support_states;
   // State priors and the deprecated end_effector.index name support states of this grid.
   const bool indexed =
       !spec.state_priors.empty() || (spec.end_effector.enabled && spec.end_effector.index >= 0);
   if (!spec.solver.coarse_to_fine || count <= kCoarseToFineAbove || indexed) {
-    return Optimise(spec, robot, scene, initial, report);
+    return Optimise(spec, robot, scene, initial, report, final_level);
   }
   ProblemSpec coarse = spec;
   coarse.trajectory.support_states = (count - 1) / 4 + 1;
   const Optimisation rough =
-      OptimiseCoarseToFine(coarse, robot, scene, OnSupportGrid(initial, coarse.trajectory), report);
+      OptimiseCoarseToFine(coarse, robot, scene, OnSupportGrid(initial, coarse.trajectory), report,
+                           /*final_level=*/false);
   // The fine level starts LM at the trust radius where the coarse level's stopped: that is
   // what the coarse level learnt about how far the model can be trusted. A fresh first radius
   // either overshoots (from 1e4, LM refused its first 4–5 steps on every Table I problem) or
@@ -389,7 +394,8 @@ Optimisation OptimiseCoarseToFine(const ProblemSpec& spec,
   }
   Optimisation fine =
       Optimise(fine_spec, robot, scene,
-               rough.usable ? OnSupportGrid(rough.trajectory, spec.trajectory) : initial, report);
+               rough.usable ? OnSupportGrid(rough.trajectory, spec.trajectory) : initial, report,
+               final_level);
   fine.build_ms += rough.build_ms;
   fine.solve_ms += rough.solve_ms;
   return fine;
@@ -566,7 +572,7 @@ PlanResult Planner::Solve(const Trajectory* warm_start) const {
   }
   report.warnings.insert(report.warnings.end(), initial.warnings.begin(), initial.warnings.end());
   const Optimisation optimised =
-      warm_start ? Optimise(spec, robot_, scene_, result.initial, &report)
+      warm_start ? Optimise(spec, robot_, scene_, result.initial, &report, /*final_level=*/true)
                  : OptimiseCoarseToFine(spec, robot_, scene_, result.initial, &report);
   result.optimized = optimised.trajectory;
   EvaluateResult(spec, *robot_, Outcome(spec, optimised, initial, report.termination), &result,

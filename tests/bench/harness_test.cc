@@ -165,25 +165,36 @@ TEST(HarnessTest, EveryMethodRunsOnTheSameStartsAndIsSummarised) {
 }
 
 TEST(HarnessTest, ASolveThatCrossesAPositionLimitIsStiffenedUntilItDoesNot) {
-  // iiwa14 problem 47 of seed 1: the soft hinges let the manipulability pull take joint 2 past
-  // its limit by 2.1 mrad (limit_tolerance 1 mrad). Hinges 100× softer (in σ) than the default make
-  // the crossing large, whatever the compiler's rounding; stiffened, the plan keeps within it.
+  // iiwa14, seed 1, with hinges 100× softer (in σ) than the default, so that the crossings are
+  // large whatever the compiler's rounding. Problem 45: the full grid takes joint 3 past its
+  // limit by 0.03 rad; stiffened and re-solved, the plan keeps within it.
   BenchmarkOptions options;
   options.urdf = std::string(MANIPOPT_SOURCE_DIR) + "/configs/robots/iiwa14.urdf";
   BaseProblem base = MakeBaseProblem(options, Method::kGpInterp);
   const std::vector<Eigen::VectorXd> starts =
       RandomFeasibleStarts(*base.robot, options.goal, 48, options.seed).starts;
-  base.spec.start.position = starts[47];
   base.spec.limits.covariance = 1e-2;  // σ = 0.1 rad
-  const PlanResult result = Planner(base.spec, base.robot).Plan();
-  EXPECT_EQ(result.report.status, PlanStatus::kSolved);
-  EXPECT_THAT(result.report.warnings,
-              ::testing::Contains(HasSubstr("crossed the position limit of joint 'iiwa_joint_")));
-  for (const Requirement& r : result.report.requirements) {
-    if (r.name == "position_limits") {
-      EXPECT_TRUE(r.met) << r.detail;
+  auto expect_within_limits = [](const PlanResult& result) {
+    EXPECT_EQ(result.report.status, PlanStatus::kSolved);
+    for (const Requirement& r : result.report.requirements) {
+      if (r.name == "position_limits") {
+        EXPECT_TRUE(r.met) << r.detail;
+      }
     }
-  }
+  };
+  base.spec.start.position = starts[45];
+  const PlanResult stiffened = Planner(base.spec, base.robot).Plan();
+  EXPECT_THAT(stiffened.report.warnings,
+              ::testing::Contains(HasSubstr("crossed the position limit of joint 'iiwa_joint_")));
+  expect_within_limits(stiffened);
+  // Problem 47: only the 13-state level of coarse to fine crosses a limit (joint 3, where
+  // re-solving that level six times left the excess at 6.5 mrad). That level just warms up the
+  // full grid, which checks for itself: nothing is re-solved, and the plan keeps within it.
+  base.spec.start.position = starts[47];
+  const PlanResult warmed = Planner(base.spec, base.robot).Plan();
+  EXPECT_THAT(warmed.report.warnings,
+              ::testing::Not(::testing::Contains(HasSubstr("crossed the position limit"))));
+  expect_within_limits(warmed);
 }
 
 TEST(HarnessTest, ATipGoalNextToAJointLimitKeepsTheGoalStateWithinIt) {
