@@ -336,8 +336,8 @@ const std::vector<ConfigKey>& ConfigSchema() {
       {"solver.function_tolerance", "3e-4",
        "relative cost change that stops the solver: the speed–quality knob. On Table I, 3e-4 "
        "took about a fifth less time than 1e-4, for m avg under 1 % lower, on the UR10, the Panda "
-       "and the "
-       "iiwa14; 1e-3 left a Panda problem past a joint limit (docs/results.md, \"Table I\")"},
+       "and the iiwa14; 1e-3 took 6–18 % less again, but `panda_goal_config` lost 6 % of its m "
+       "avg (docs/results.md, \"Table I\")"},
       {"solver.gradient_tolerance", "1e-10",
        "Ceres' gradient tolerance: the solver stops when the largest component of the (projected) "
        "gradient is below it"},
