@@ -27,7 +27,8 @@ void EvaluateLimitHinge(const LimitHinge& hinge, const double* x, double* residu
   }
 }
 
-void EvaluateSpeedHinges(const LimitHinge& hinge, const double* x, double* residuals, double* d) {
+void EvaluateLargestAndRest(const LimitHinge& hinge, const double* x, double* residuals,
+                            double* d) {
   const int n = static_cast<int>(hinge.lower.size());
   double excess[kMaxJoints] = {};
   int largest = 0;
@@ -75,7 +76,7 @@ bool LimitFactor::EvaluateState(int, const double* position, const double* veloc
   if (quantity_ == Quantity::kPosition) {
     EvaluateLimitHinge(hinge_, position, residuals, d_position);
   } else {
-    EvaluateSpeedHinges(hinge_, velocity, residuals, d_velocity);
+    EvaluateLargestAndRest(hinge_, velocity, residuals, d_velocity);
   }
   return true;
 }
@@ -85,7 +86,7 @@ AccelerationLimitFactor::AccelerationLimitFactor(const LimitHinge& hinge, double
   if (!(interval > 0.0) || !std::isfinite(interval) || n_ > kMaxJoints) {
     throw std::invalid_argument("AccelerationLimitFactor: interval > 0, at most kMaxJoints");
   }
-  set_num_residuals(2);
+  set_num_residuals(4);
   mutable_parameter_block_sizes()->assign(2, 2 * n_);
 }
 
@@ -96,31 +97,41 @@ bool AccelerationLimitFactor::Evaluate(double const* const* parameters, double* 
   const double* x1 = parameters[1];
   const double inv = 1.0 / dt_, inv2 = inv * inv;
   // θ̈ at both ends of the interval (fixed capacity: nothing allocates per evaluation).
-  double start[kMaxJoints], end[kMaxJoints], d_start[kMaxJoints], d_end[kMaxJoints];
+  double start[kMaxJoints], end[kMaxJoints];
   for (int j = 0; j < n; ++j) {
     const double rise = x1[j] - x0[j];
     start[j] = 6.0 * rise * inv2 - (4.0 * x0[n + j] + 2.0 * x1[n + j]) * inv;
     end[j] = -6.0 * rise * inv2 + (2.0 * x0[n + j] + 4.0 * x1[n + j]) * inv;
   }
   const bool want = jacobians && (jacobians[0] || jacobians[1]);
-  EvaluateLimitHinge(hinge_, start, &residuals[0], want ? d_start : nullptr);
-  EvaluateLimitHinge(hinge_, end, &residuals[1], want ? d_end : nullptr);
-  if (!want) return std::isfinite(residuals[0]) && std::isfinite(residuals[1]);
+  // Two rows per end (the largest excess, the rest): d_ends[e] is 2 × n, row-major.
+  double d_ends[2][2 * kMaxJoints] = {};
+  EvaluateLargestAndRest(hinge_, start, &residuals[0], want ? d_ends[0] : nullptr);
+  EvaluateLargestAndRest(hinge_, end, &residuals[2], want ? d_ends[1] : nullptr);
+  if (!want) {
+    return std::isfinite(residuals[0]) && std::isfinite(residuals[1]) &&
+           std::isfinite(residuals[2]) && std::isfinite(residuals[3]);
+  }
   // ∂θ̈/∂(θᵢ, θ̇ᵢ, θᵢ₊₁, θ̇ᵢ₊₁) per joint, for each end:
   //   start: (−6/Δ², −4/Δ, 6/Δ², −2/Δ);  end: (6/Δ², 2/Δ, −6/Δ², 4/Δ).
-  const double d_start_by[2][2] = {{-6.0 * inv2, -4.0 * inv}, {6.0 * inv2, -2.0 * inv}};
-  const double d_end_by[2][2] = {{6.0 * inv2, 2.0 * inv}, {-6.0 * inv2, 4.0 * inv}};
+  const double d_by[2][2][2] = {{{-6.0 * inv2, -4.0 * inv}, {6.0 * inv2, -2.0 * inv}},
+                                {{6.0 * inv2, 2.0 * inv}, {-6.0 * inv2, 4.0 * inv}}};
   for (int b = 0; b < 2; ++b) {
-    double* J = jacobians[b];  // 2 × 2n, row-major
+    double* J = jacobians[b];  // 4 × 2n, row-major
     if (!J) continue;
-    for (int j = 0; j < n; ++j) {
-      J[j] = d_start[j] * d_start_by[b][0];
-      J[n + j] = d_start[j] * d_start_by[b][1];
-      J[2 * n + j] = d_end[j] * d_end_by[b][0];
-      J[3 * n + j] = d_end[j] * d_end_by[b][1];
+    for (int e = 0; e < 2; ++e) {
+      for (int row = 0; row < 2; ++row) {
+        double* out = J + (2 * e + row) * 2 * n;
+        for (int j = 0; j < n; ++j) {
+          const double d = d_ends[e][row * n + j];
+          out[j] = d * d_by[e][b][0];
+          out[n + j] = d * d_by[e][b][1];
+        }
+      }
     }
   }
-  return std::isfinite(residuals[0]) && std::isfinite(residuals[1]);
+  return std::isfinite(residuals[0]) && std::isfinite(residuals[1]) &&
+         std::isfinite(residuals[2]) && std::isfinite(residuals[3]);
 }
 
 }  // namespace manipopt

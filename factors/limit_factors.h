@@ -56,9 +56,10 @@ class LimitFactor : public PointFactor {
 /// in time on the interval and its extremes are its two ends:
 ///   θ̈(tᵢ⁺)   =  6(θᵢ₊₁ − θᵢ)/Δ² − (4θ̇ᵢ + 2θ̇ᵢ₊₁)/Δ,
 ///   θ̈(tᵢ₊₁⁻) = −6(θᵢ₊₁ − θᵢ)/Δ² + (2θ̇ᵢ + 4θ̇ᵢ₊₁)/Δ.
-/// Two residuals, the hinge ‖c‖/σ at each end: bounding them bounds θ̈ on the whole interval,
-/// which is why no interpolated state needs an acceleration hinge. The blocks are the two
-/// support states [θ; θ̇] (2n values each).
+/// Four residuals, two at each end as for speeds (EvaluateLargestAndRest): bounding them
+/// bounds θ̈ on the whole interval, which is why no interpolated state needs an acceleration
+/// hinge. The blocks are the two support states [θ; θ̇] (2n values each). One folded row per
+/// end, ‖c‖/σ, had given `ur10_acceleration_limits` m avg 0.2917 against 0.3152 now.
 class AccelerationLimitFactor : public ceres::CostFunction {
  public:
   AccelerationLimitFactor(const LimitHinge& hinge, double interval);
@@ -75,9 +76,10 @@ class AccelerationLimitFactor : public ceres::CostFunction {
 /// its gradient ∂r/∂x (n values; zero where no hinge is active).
 void EvaluateLimitHinge(const LimitHinge& hinge, const double* x, double* residual, double* d);
 
-/// The speed hinges of one point (n ≤ kMaxJoints) in two residuals: the largest |c_j|/σ, and
-/// the root of the other joints' squares over σ. If d is not null, their Jacobian (2 × n,
-/// row-major), written only where a hinge is active: d must arrive zeroed.
-void EvaluateSpeedHinges(const LimitHinge& hinge, const double* x, double* residuals, double* d);
+/// The hinges of one point (speeds) or one interval end (accelerations), n ≤ kMaxJoints, in two
+/// residuals: the largest |c_j|/σ, and the root of the other joints' squares over σ. If d is
+/// not null, their Jacobian (2 × n, row-major), written only where a hinge is active: d must
+/// arrive zeroed.
+void EvaluateLargestAndRest(const LimitHinge& hinge, const double* x, double* residuals, double* d);
 
 }  // namespace manipopt

@@ -126,7 +126,7 @@ TEST(AccelerationLimitFactorTest, EndsAreTheHermiteAccelerationsAndJacobiansMatc
   hinge.sigma = 0.01;
   const double dt = 0.5;
   const AccelerationLimitFactor factor(hinge, dt);
-  ASSERT_EQ(factor.num_residuals(), 2);
+  ASSERT_EQ(factor.num_residuals(), 4);  // per end: the largest excess, the rest
   // The hinge sees exactly the trajectory's θ̈ just after tᵢ and just before tᵢ₊₁.
   const Eigen::Vector3d q0(0.1, -0.2, 0.3), v0(0.2, 0.1, -0.4), q1(0.3, -0.1, 0.9),
       v1(-0.1, 0.3, 0.2);
@@ -147,14 +147,17 @@ TEST(AccelerationLimitFactorTest, EndsAreTheHermiteAccelerationsAndJacobiansMatc
     const std::vector<std::vector<double>> blocks = {State(scale * q0, scale * v0),
                                                      State(scale * q1, scale * v1)};
     const std::vector<double> r = Evaluate(factor, blocks);
-    EXPECT_NEAR(r[0], hinge_of(scale * a_start), 1e-6 * (1.0 + r[0])) << scale;
-    EXPECT_NEAR(r[1], hinge_of(scale * a_end), 1e-6 * (1.0 + r[1])) << scale;
+    const double at_start = std::hypot(r[0], r[1]), at_end = std::hypot(r[2], r[3]);
+    EXPECT_NEAR(at_start, hinge_of(scale * a_start), 1e-6 * (1.0 + at_start)) << scale;
+    EXPECT_NEAR(at_end, hinge_of(scale * a_end), 1e-6 * (1.0 + at_end)) << scale;
+    EXPECT_GE(r[0], r[1]) << scale;  // two limited joints: the largest, then the other
+    EXPECT_GE(r[2], r[3]) << scale;
     ExpectJacobiansMatchNumeric(factor, blocks);
   }
   // Inside everywhere: zero residuals and Jacobians.
   const std::vector<std::vector<double>> calm = {State(0.1 * q0, 0.1 * v0),
                                                  State(0.1 * q1, 0.1 * v1)};
-  EXPECT_EQ(Evaluate(factor, calm), std::vector<double>({0.0, 0.0}));
+  EXPECT_EQ(Evaluate(factor, calm), std::vector<double>({0.0, 0.0, 0.0, 0.0}));
   ExpectJacobiansMatchNumeric(factor, calm);
   EXPECT_THROW(AccelerationLimitFactor(hinge, 0.0), std::invalid_argument);
 }
