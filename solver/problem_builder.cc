@@ -144,11 +144,6 @@ void ProblemBuilder::Build(const Trajectory& initial) {
   boundary(spec_.start, 0, "start_prior");
   boundary(spec_.goal, count - 1, "goal_prior");
 
-  // Support-state speeds bounded as Ceres parameter bounds, |θ̇_j| ≤ v_max,j. A step past them is
-  // projected back onto them and searched along, where a step into the stiff speed hinge was
-  // refused: the Gauss–Newton model of an inactive hinge cannot see it coming. The hinges stay,
-  // pulling the speeds inside the margin, and they limit the interpolated states. Held
-  // velocities are constants and keep their values.
   // Support states bounded as Ceres parameter bounds: positions within the joint limits,
   // speeds within ±v_max. A step past them is projected back onto them and searched along,
   // where a step into a stiff hinge was refused (the Gauss–Newton model of an inactive hinge
