@@ -71,6 +71,27 @@ foreach(module ${MANIPOPT_MODULES})
 endforeach()
 configure_file(cmake/manipopt.h.in ${MANIPOPT_INCLUDE_ROOT}/manipopt/manipopt.h @ONLY)
 
+# ---------------------------------------------------------------------------- viewer assets
+# viewer.html inlines three.js, pinned by viewer/package.json and its lockfile and installed by
+# `npm ci` (scripts/setup.sh), together with the page's own files: all compiled into the library
+# (solver/io/viewer_assets.h), so that writing a viewer needs no file at run time.
+set(MANIPOPT_THREE_JS ${PROJECT_SOURCE_DIR}/viewer/node_modules/three/build/three.module.min.js
+  CACHE FILEPATH "three.js ES module inlined into viewer.html")
+if(NOT EXISTS ${MANIPOPT_THREE_JS})
+  message(FATAL_ERROR "three.js not found at ${MANIPOPT_THREE_JS}: run 'npm ci' in "
+    "${PROJECT_SOURCE_DIR}/viewer (scripts/setup.sh does), or set MANIPOPT_THREE_JS")
+endif()
+set(MANIPOPT_VIEWER_FILES ${PROJECT_SOURCE_DIR}/viewer/viewer.html
+  ${PROJECT_SOURCE_DIR}/viewer/viewer.js ${MANIPOPT_THREE_JS})
+set(MANIPOPT_VIEWER_ASSETS_CC ${PROJECT_BINARY_DIR}/generated/viewer_assets.cc)
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/generated)
+add_custom_command(OUTPUT ${MANIPOPT_VIEWER_ASSETS_CC}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${MANIPOPT_VIEWER_ASSETS_CC}
+    "-DASSETS=PageTemplate=${PROJECT_SOURCE_DIR}/viewer/viewer.html|PageScript=${PROJECT_SOURCE_DIR}/viewer/viewer.js|ThreeModule=${MANIPOPT_THREE_JS}"
+    -P ${PROJECT_SOURCE_DIR}/cmake/EmbedViewerAssets.cmake
+  DEPENDS ${MANIPOPT_VIEWER_FILES} ${PROJECT_SOURCE_DIR}/cmake/EmbedViewerAssets.cmake
+  COMMENT "Embedding the viewer's files" VERBATIM)
+
 # ---------------------------------------------------------------------------- library
 add_library(manipopt
   core/gp_prior.cc
@@ -118,6 +139,8 @@ add_library(manipopt
   solver/io/inspection_json.cc
   solver/io/json_writer.cc
   solver/io/output_writers.cc
+  solver/io/viewer_writer.cc
+  ${MANIPOPT_VIEWER_ASSETS_CC}
 )
 add_library(manipopt::manipopt ALIAS manipopt)
 target_include_directories(manipopt PUBLIC
@@ -145,6 +168,7 @@ add_executable(manipopt_cli
   solver/cli/main.cc
   solver/cli/inspect_command.cc
   solver/cli/solve_command.cc
+  solver/cli/view_command.cc
 )
 set_target_properties(manipopt_cli PROPERTIES OUTPUT_NAME manipopt
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")

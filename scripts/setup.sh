@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # Idempotent set-up for a fresh Debian machine: installs (as root, via apt-get) whichever of the
-# build tools and libraries manipopt needs are missing, quietly. Sourced or run by run.sh/test.sh.
+# build tools and libraries manipopt needs are missing, and the viewer's three.js (npm ci in
+# viewer/, pinned by its lockfile), quietly. Run by run.sh; test.sh passes --tests, which adds
+# what only the tests need (Chromium, for the viewer's browser test).
 set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
 # clang and its sanitizer/libFuzzer runtime (only recommended by clang, so named here) are for
 # CI's fuzzing stage, clang-format for its source check; everything else builds with GCC.
@@ -18,6 +21,10 @@ packages=(
   python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest python3-matplotlib
   python3-distributed
 )
+if [ "${1:-}" = "--tests" ]; then packages+=(chromium); fi
+# Node.js and npm fetch three.js; a machine that has them from elsewhere (e.g. NodeSource, whose
+# nodejs package conflicts with Debian's npm) keeps its own.
+if ! command -v npm >/dev/null 2>&1; then packages+=(nodejs npm); fi
 
 missing=()
 for package in "${packages[@]}"; do
@@ -33,4 +40,12 @@ if ((${#missing[@]})); then
   export DEBIAN_FRONTEND=noninteractive
   $sudo apt-get update -qq
   $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+# three.js for viewer.html, exactly as viewer/package-lock.json pins it.
+three="$root/viewer/node_modules/three/package.json"
+if [ ! -f "$three" ] || [ "$root/viewer/package-lock.json" -nt "$three" ]; then
+  echo "setup: npm ci (viewer/: three.js)" >&2
+  (cd "$root/viewer" && npm ci --no-audit --no-fund --loglevel=error >/dev/null)
+  touch "$three"
 fi

@@ -3,7 +3,7 @@
 # MANIPOPT_CTEST_ARGS (e.g. "-LE downstream") select another configuration.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-bash "$root/scripts/setup.sh"
+bash "$root/scripts/setup.sh" --tests
 bash "$root/scripts/build.sh"
 cd "${MANIPOPT_BUILD_DIR:-$root/build}"
 # shellcheck disable=SC2086

@@ -966,6 +966,7 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
   if (const YAML::Node o = root["output"]) {
     r.Keys(o, "output", AllowedKeys("output"));
     if (o["dt"]) spec.output.dt = r.Number(o["dt"], "output.dt");
+    if (o["viewer"]) spec.output.viewer = r.Bool(o["viewer"], "output.viewer");
   }
   if (const YAML::Node q = root["requirements"]) {
     r.Keys(q, "requirements", AllowedKeys("requirements"));

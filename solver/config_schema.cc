@@ -361,6 +361,9 @@ const std::vector<ConfigKey>& ConfigSchema() {
       {"output.dt", "0.02",
        "step of the dense samples in the outputs and report [s] (`--dt` overrides); at most 200000 "
        "samples"},
+      {"output.viewer", "true",
+       "write `scene.json` and `viewer.html` (a self-contained 3-D viewer of the plan, "
+       "docs/viewer.md) beside the other outputs; `false` leaves both out"},
       {"requirements", "",
        "checked after solving; any unmet one is exit code 1 (the list and the status rule: "
        "docs/method.md §13)",

@@ -195,7 +195,8 @@ struct SolverSpec {
 constexpr double kMaxOutputSamples = 200000;
 
 struct OutputSpec {
-  double dt = 0.02;  ///< dense sampling step of the outputs [s]
+  double dt = 0.02;    ///< dense sampling step of the outputs [s]
+  bool viewer = true;  ///< write scene.json and viewer.html beside the other outputs
 };
 
 /// A static obstacle at a pose in the base frame: a box, sphere, cylinder or capsule, or a mesh

@@ -58,6 +58,7 @@ struct ResultHandle {
   PlanResult result;
   std::shared_ptr<const RobotModel> robot;
   std::string title;
+  ProblemSpec spec;  ///< the plan's (the viewer draws its obstacles and limits)
 };
 
 // A YAML scalar as Python reads it: null, bool, int, float, else the string.
@@ -205,7 +206,7 @@ ResultHandle MakeResult(const ProblemHandle& handle, PlanResult result) {
   std::string title = std::filesystem::path(problem.source).filename().string() + ": m(t), " +
                       (result.report.collision_checked ? "σ_min(t) and clearance" : "σ_min(t)") +
                       ", initial and optimised";
-  return ResultHandle{std::move(result), problem.robot, std::move(title)};
+  return ResultHandle{std::move(result), problem.robot, std::move(title), problem.spec};
 }
 
 }  // namespace
@@ -322,11 +323,12 @@ dense samples, and write() for the CLI's output files.)doc")
             const std::string out_dir = PathArgument(out_dir_in, "out_dir");
             const std::string text = title.is_none() ? r.title : TextArgument(title, "title");
             py::gil_scoped_release release;
-            WriteOutputs(r.result, *r.robot, text, out_dir);
+            WriteOutputs(r.result, r.spec, *r.robot, text, out_dir);
           },
           py::arg("out_dir"), py::arg("title") = py::none(),
-          "Writes trajectory.csv, trajectory.json, report.json and manipulability.svg into "
-          "out_dir (created if missing), as manipopt solve does.")
+          "Writes trajectory.csv, trajectory.json, report.json, manipulability.svg and, unless "
+          "the config sets output.viewer: false, scene.json and viewer.html into out_dir "
+          "(created if missing), as manipopt solve does.")
       .def("__repr__", [](const ResultHandle& r) {
         const Report& report = r.result.report;
         return "<manipopt.Result " + std::string(ToString(report.status)) + ": " +

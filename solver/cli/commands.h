@@ -10,8 +10,10 @@ namespace manipopt::cli {
 int RunInspect(const std::vector<std::string>& args);
 int RunSolve(const std::vector<std::string>& args);
 int RunValidate(const std::vector<std::string>& args);
+int RunView(const std::vector<std::string>& args);
 extern const char* const kInspectUsage;
 extern const char* const kSolveUsage;
 extern const char* const kValidateUsage;
+extern const char* const kViewUsage;
 
 }  // namespace manipopt::cli

@@ -21,6 +21,7 @@ constexpr const char* kUsage =
     "  solve     plan a trajectory from a YAML config and write the results\n"
     "  validate  check a YAML config without solving\n"
     "  inspect   kinematics and manipulability of robot configurations\n"
+    "  view      rewrite the 3-D viewer (viewer.html) of a solve's output folder\n"
     "  keys      every config key with its default and meaning (a Markdown table)\n"
     "exit codes: 0 done (solve: every requirement met), 1 a requirement not met, 2 invalid\n"
     "input, 3 internal error.\n"
@@ -49,6 +50,7 @@ int main(int argc, char** argv) {
     if (command == "inspect") return manipopt::cli::RunInspect(rest);
     if (command == "solve") return manipopt::cli::RunSolve(rest);
     if (command == "validate") return manipopt::cli::RunValidate(rest);
+    if (command == "view") return manipopt::cli::RunView(rest);
     throw manipopt::Error("unknown command '" + command + "' (see manipopt --help)");
   } catch (const manipopt::Error& e) {
     std::cerr << "manipopt " << command << ": " << manipopt::cli::InCommandLineTerms(e).what()

@@ -16,7 +16,8 @@ const char* const kSolveUsage =
     "usage: manipopt solve CONFIG.yaml [--out DIR] [--dt S] [--set key.path=value]...\n"
     "                      [--package-path DIR]... [--json] [--quiet]\n"
     "  Plans the trajectory the config describes and writes DIR (default out/):\n"
-    "  trajectory.csv, trajectory.json, report.json, manipulability.svg.\n"
+    "  trajectory.csv, trajectory.json, report.json, manipulability.svg, and (unless\n"
+    "  output.viewer is false) scene.json and viewer.html, a 3-D viewer of the plan.\n"
     "  --dt overrides output.dt; --set overrides any config key (docs/config.md), e.g.\n"
     "  --set manipulability.covariance=2e-4. --json prints report.json instead of the summary.\n"
     "  --package-path DIR: a folder searched for the URDF's package:// meshes\n"
@@ -36,7 +37,7 @@ std::string ConfigPath(const Arguments& args) {
   return args.positional()[0];
 }
 
-void PrintSummary(const Report& r, const std::string& out_dir) {
+void PrintSummary(const Report& r, const std::string& out_dir, bool viewer) {
   const Statistic& a = r.manipulability_initial;
   const Statistic& b = r.manipulability_optimized;
   if (r.linear_solver == "none") {  // a controller: its steps
@@ -82,8 +83,8 @@ void PrintSummary(const Report& r, const std::string& out_dir) {
     if (!q.met) std::printf("NOT MET: %s: %s\n", q.name.c_str(), q.detail.c_str());
   }
   for (const std::string& w : r.warnings) std::printf("warning: %s\n", w.c_str());
-  std::printf("wrote %s/{trajectory.csv, trajectory.json, report.json, manipulability.svg}\n",
-              out_dir.c_str());
+  std::printf("wrote %s/{trajectory.csv, trajectory.json, report.json, manipulability.svg%s}\n",
+              out_dir.c_str(), viewer ? ", scene.json, viewer.html" : "");
 }
 
 }  // namespace
@@ -118,14 +119,14 @@ int RunSolve(const std::vector<std::string>& argv) {
       (result.report.collision_checked ? "σ_min(t) and clearance" : "σ_min(t)") +
       ", initial and optimised";
   try {
-    WriteOutputs(result, *loaded.robot, title, out_dir);
+    WriteOutputs(result, loaded.spec, *loaded.robot, title, out_dir);
   } catch (const Error& e) {
     throw Error(e.message(), e.file(), "--out", e.line());
   }
   if (args.Has("--json")) {
     WriteReportJson(result.report, std::cout);
   } else if (!args.Has("--quiet")) {
-    PrintSummary(result.report, out_dir);
+    PrintSummary(result.report, out_dir, loaded.spec.output.viewer);
   }
   return result.report.status == PlanStatus::kSolved ? 0 : 1;
 }

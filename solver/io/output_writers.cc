@@ -9,10 +9,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <vector>
 
 #include <manipopt/core/error.h>
 #include <manipopt/solver/io/json_writer.h>
+#include <manipopt/solver/io/viewer_writer.h>
 
 namespace manipopt {
 namespace {
@@ -294,39 +296,60 @@ std::string UniqueTemporaryPath(const std::string& path) {
 
 }  // namespace
 
-void WriteOutputs(const PlanResult& result, const RobotModel& robot, const std::string& title,
-                  const std::string& directory) {
+void WriteFileAtomically(const std::string& path,
+                         const std::function<void(std::ostream&)>& writer) {
+  std::error_code error;
+  const std::string temporary = UniqueTemporaryPath(path);
+  {
+    std::ofstream out(temporary, std::ios::binary);
+    if (out) writer(out);
+    out.flush();
+    if (!out) {
+      out.close();
+      std::filesystem::remove(temporary, error);
+      throw Error("cannot write file", path);
+    }
+  }
+  std::filesystem::rename(temporary, path, error);
+  if (error) {
+    std::error_code ignored;
+    std::filesystem::remove(temporary, ignored);
+    throw Error("cannot write file: " + error.message(), path);
+  }
+}
+
+void WriteOutputs(const PlanResult& result, const ProblemSpec& spec, const RobotModel& robot,
+                  const std::string& title, const std::string& directory) {
   std::error_code error;
   std::filesystem::create_directories(directory, error);
   if (error) throw Error("cannot create output folder: " + error.message(), directory);
-  // Each file is written whole to a temporary file in the same folder and renamed over the
-  // old one (atomic on POSIX): a reader, a concurrent run or a full disk never sees half a file.
-  auto write = [&](const std::string& name, auto writer) {
-    const std::string path = directory + "/" + name;
-    const std::string temporary = UniqueTemporaryPath(path);
-    {
-      std::ofstream out(temporary, std::ios::binary);
-      if (out) writer(out);
-      out.flush();
-      if (!out) {
-        out.close();
-        std::filesystem::remove(temporary, error);
-        throw Error("cannot write file", path);
-      }
-    }
-    std::filesystem::rename(temporary, path, error);
-    if (error) {
-      std::error_code ignored;
-      std::filesystem::remove(temporary, ignored);
-      throw Error("cannot write file: " + error.message(), path);
-    }
+  // Each file is written whole or not at all (WriteFileAtomically). The viewer inlines the
+  // texts of the others, so those are made once, in memory.
+  auto text = [](auto writer) {
+    std::ostringstream out;
+    writer(out);
+    return out.str();
   };
-  write("trajectory.csv",
-        [&](std::ostream& o) { WriteTrajectoryCsv(result.optimized_samples, robot, o); });
-  write("trajectory.json",
-        [&](std::ostream& o) { WriteTrajectoryJson(result.optimized_samples, robot, o); });
-  write("report.json", [&](std::ostream& o) { WriteReportJson(result.report, o); });
-  write("manipulability.svg", [&](std::ostream& o) { WriteManipulabilitySvg(result, title, o); });
+  const std::string csv =
+      text([&](std::ostream& o) { WriteTrajectoryCsv(result.optimized_samples, robot, o); });
+  const std::string report = text([&](std::ostream& o) { WriteReportJson(result.report, o); });
+  auto write = [&](const std::string& name, const std::string& contents) {
+    WriteFileAtomically(directory + "/" + name, [&](std::ostream& o) { o << contents; });
+  };
+  write("trajectory.csv", csv);
+  WriteFileAtomically(directory + "/trajectory.json", [&](std::ostream& o) {
+    WriteTrajectoryJson(result.optimized_samples, robot, o);
+  });
+  write("report.json", report);
+  WriteFileAtomically(directory + "/manipulability.svg",
+                      [&](std::ostream& o) { WriteManipulabilitySvg(result, title, o); });
+  if (spec.output.viewer) {
+    const std::string scene =
+        text([&](std::ostream& o) { WriteSceneJson(result, spec, robot, o); });
+    write("scene.json", scene);
+    WriteFileAtomically(directory + "/viewer.html",
+                        [&](std::ostream& o) { WriteViewerHtml(scene, report, csv, o); });
+  }
 }
 
 }  // namespace manipopt

@@ -1,7 +1,9 @@
 // The files `manipopt solve` writes: trajectory.csv, trajectory.json (ROS JointTrajectory
-// layout), report.json and manipulability.svg. No writer ever prints NaN or infinity.
+// layout), report.json, manipulability.svg, and the viewer's scene.json and viewer.html
+// (solver/io/viewer_writer.h). No writer ever prints NaN or infinity.
 #pragma once
 
+#include <functional>
 #include <ostream>
 #include <string>
 
@@ -15,10 +17,16 @@ void WriteReportJson(const Report& report, std::ostream& out);
 /// m(t) and σ_min(t) of the initial and optimised trajectories, two stacked panels.
 void WriteManipulabilitySvg(const PlanResult& result, const std::string& title, std::ostream& out);
 
-/// Writes all four into `directory` (created if missing). Throws manipopt::Error if a file
-/// cannot be written.
-void WriteOutputs(const PlanResult& result, const RobotModel& robot, const std::string& title,
-                  const std::string& directory);
+/// \brief Writes them all into `directory` (created if missing); scene.json and viewer.html only
+/// with spec.output.viewer. `spec` and `robot` are those the plan was made from. Throws
+/// manipopt::Error if a file cannot be written.
+void WriteOutputs(const PlanResult& result, const ProblemSpec& spec, const RobotModel& robot,
+                  const std::string& title, const std::string& directory);
+
+/// \brief Writes `path` whole or not at all: into a temporary file in the same folder, renamed
+/// over `path` (atomic on POSIX), so that a reader, a concurrent run or a full disk never sees
+/// half a file. Throws manipopt::Error naming `path` if it cannot be written.
+void WriteFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& writer);
 
 /// Text safe inside SVG/XML elements and single-quoted attributes.
 std::string XmlEscape(const std::string& text);

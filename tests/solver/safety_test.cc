@@ -389,7 +389,7 @@ TEST(SafetyTest, ConcurrentWritersNeverLeaveAHalfWrittenFile) {
   const LoadedProblem loaded = LoadProblem(Scenario("fig3_goal_config"), {"output.dt=0.002"});
   const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
   const std::string out = test::ScratchPath("out");
-  WriteOutputs(result, *loaded.robot, "t", out);
+  WriteOutputs(result, loaded.spec, *loaded.robot, "t", out);
   const std::string whole = [&] {
     std::ifstream in(out + "/report.json");
     std::stringstream s;
@@ -414,7 +414,8 @@ TEST(SafetyTest, ConcurrentWritersNeverLeaveAHalfWrittenFile) {
   std::vector<std::thread> writers;
   for (int w = 0; w < 2; ++w) {
     writers.emplace_back([&] {
-      for (int round = 0; round < 6; ++round) WriteOutputs(result, *loaded.robot, "t", out);
+      for (int round = 0; round < 6; ++round)
+        WriteOutputs(result, loaded.spec, *loaded.robot, "t", out);
     });
   }
   for (std::thread& w : writers) w.join();
