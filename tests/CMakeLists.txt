@@ -58,6 +58,7 @@ manipopt_test(solver_test
   solver/problem_builder_test.cc
   solver/receding_horizon_test.cc
   solver/io/output_writers_test.cc
+  solver/io/viewer_writer_test.cc
   solver/config_schema_test.cc)
 target_link_libraries(solver_test PRIVATE yaml-cpp)  # reads the JSON outputs back
 

@@ -349,6 +349,13 @@ void WriteOutputs(const PlanResult& result, const ProblemSpec& spec, const Robot
     write("scene.json", scene);
     WriteFileAtomically(directory + "/viewer.html",
                         [&](std::ostream& o) { WriteViewerHtml(scene, report, csv, o); });
+  } else {
+    // A viewer of an earlier plan must not stand beside this plan's files.
+    for (const char* name : {"/scene.json", "/viewer.html"}) {
+      std::filesystem::remove(directory + name, error);
+      if (error)
+        throw Error("cannot remove the earlier plan's file: " + error.message(), directory + name);
+    }
   }
 }
 

@@ -2,6 +2,7 @@
 #include <manipopt/solver/io/viewer_writer.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -139,6 +140,11 @@ std::string ScriptSafe(const std::string& json) {
   return out;
 }
 
+std::string WithoutTrailingSpace(std::string text) {
+  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) text.pop_back();
+  return text;
+}
+
 void Replace(std::string* page, const std::string& marker, const std::string& text) {
   const size_t at = page->find(marker);
   if (at == std::string::npos) throw std::logic_error("viewer template lacks " + marker);
@@ -268,7 +274,8 @@ void WriteViewerHtml(const std::string& scene_json, const std::string& report_js
               Base64(viewer_assets::ThreeModule()) + "\"}}</script>");
   Replace(&page, "<!--manipopt:data-->",
           "<script type=\"application/json\" id=\"manipopt-data\">{\"scene\":" +
-              ScriptSafe(scene_json) + ",\"report\":" + ScriptSafe(report_json) +
+              ScriptSafe(WithoutTrailingSpace(scene_json)) +
+              ",\"report\":" + ScriptSafe(WithoutTrailingSpace(report_json)) +
               ",\"trajectory_csv\":" + ScriptSafe(JsonWriter::Quote(trajectory_csv)) +
               "}</script>");
   std::string script = viewer_assets::PageScript();
@@ -280,17 +287,13 @@ void RewriteViewer(const std::string& directory) {
   const std::string scene_path = directory + "/scene.json";
   const std::string report_path = directory + "/report.json";
   const std::string csv_path = directory + "/trajectory.csv";
-  auto trimmed = [](std::string text) {
-    while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) text.pop_back();
-    return text;
-  };
-  const std::string scene = trimmed(ReadTextFile(scene_path, "scene"));
+  const std::string scene = WithoutTrailingSpace(ReadTextFile(scene_path, "scene"));
   const std::string prefix = std::string("{\"format\":\"") + kSceneFormat + "\"";
   if (scene.compare(0, prefix.size(), prefix) != 0 || scene.back() != '}') {
     throw Error(std::string("not a scene.json of manipopt solve (") + kSceneFormat + ")",
                 scene_path, "format", 1);
   }
-  const std::string report = trimmed(ReadTextFile(report_path, "report"));
+  const std::string report = WithoutTrailingSpace(ReadTextFile(report_path, "report"));
   if (report.empty() || report.front() != '{' || report.back() != '}') {
     throw Error("not a report.json of manipopt solve", report_path, "", 1);
   }

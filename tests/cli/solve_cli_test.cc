@@ -1,5 +1,8 @@
-// `manipopt solve` and `manipopt validate` run as a user would: exit codes, output files,
-// one-line errors.
+// `manipopt solve`, `manipopt validate` and `manipopt view` run as a user would: exit codes,
+// output files, one-line errors.
+#include <filesystem>
+#include <fstream>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -97,6 +100,39 @@ TEST(ValidateCliTest, AcceptsTheBundledScenario) {
   const CliRun run = Manipopt("validate " + kFig3);
   EXPECT_EQ(run.exit_code, 0) << run.err;
   EXPECT_THAT(run.out, HasSubstr("valid (ur10, 6 joints, 11 support states)"));
+}
+
+TEST(ViewCliTest, SolveWritesTheViewerAndViewRewritesIt) {
+  const std::string out = TempPath("out");
+  const CliRun solve = Manipopt("solve " + kFig3 + " --out " + out + " --dt 0.1");
+  ASSERT_EQ(solve.exit_code, 0) << solve.err;
+  EXPECT_THAT(solve.out, HasSubstr("scene.json, viewer.html}"));
+  const std::string page = ReadAll(out + "/viewer.html");
+  ASSERT_GT(page.size(), 100000u);
+  std::filesystem::remove(out + "/viewer.html");
+  const CliRun view = Manipopt("view " + out);
+  ASSERT_EQ(view.exit_code, 0) << view.err;
+  EXPECT_EQ(view.out, out + "/viewer.html\n");
+  EXPECT_EQ(view.err, "");
+  EXPECT_TRUE(ReadAll(out + "/viewer.html") == page);
+
+  const std::string off = TempPath("off");
+  const CliRun quiet =
+      Manipopt("solve " + kFig3 + " --out " + off + " --dt 0.1 --set output.viewer=false");
+  ASSERT_EQ(quiet.exit_code, 0) << quiet.err;
+  EXPECT_FALSE(std::filesystem::exists(off + "/viewer.html"));
+  EXPECT_THAT(quiet.out, Not(HasSubstr("viewer.html")));
+}
+
+TEST(ViewCliTest, BadInputExitsTwoWithOneLine) {
+  ExpectUsageError(Manipopt("view"), "exactly one OUT_DIR");
+  ExpectUsageError(Manipopt("view /nonexistent_folder"), "/nonexistent_folder: not a folder");
+  const std::string empty = TempPath("empty");
+  std::filesystem::create_directories(empty);
+  ExpectUsageError(Manipopt("view " + empty), empty + "/scene.json");
+  std::ofstream(empty + "/scene.json") << "[1, 2]\n";
+  ExpectUsageError(Manipopt("view " + empty), empty + "/scene.json:1: format: not a scene.json");
+  EXPECT_FALSE(std::filesystem::exists(empty + "/viewer.html"));
 }
 
 }  // namespace

@@ -1,0 +1,263 @@
+// The data the viewer embeds: scene.json's frames against trajectory.csv and the kinematics, its
+// nearest body against the clearances, and viewer.html's inlining and rewriting.
+#include <manipopt/solver/io/viewer_writer.h>
+
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <manipopt/core/error.h>
+#include <manipopt/kinematics/collision_model.h>
+#include <manipopt/kinematics/kinematics.h>
+#include <manipopt/solver/config_loader.h>
+#include <manipopt/solver/io/output_writers.h>
+#include <manipopt/solver/planner.h>
+
+#include "test_support.h"
+
+namespace manipopt {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::string Read(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::vector<std::vector<double>> CsvRows(const std::string& text) {
+  std::vector<std::vector<double>> rows;
+  std::istringstream in(text);
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    std::vector<double> row;
+    std::stringstream cells(line);
+    for (std::string cell; std::getline(cells, cell, ',');) row.push_back(std::stod(cell));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+Eigen::Isometry3d PoseOf(const YAML::Node& p) {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() << p[0].as<double>(), p[1].as<double>(), p[2].as<double>();
+  pose.linear() =
+      Eigen::Quaterniond(p[6].as<double>(), p[3].as<double>(), p[4].as<double>(), p[5].as<double>())
+          .normalized()
+          .toRotationMatrix();
+  return pose;
+}
+
+// Fig. 4 (the UR10 over the table) written once, as manipopt solve writes it.
+class ViewerWriterTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    loaded_ = new LoadedProblem(LoadProblem(
+        std::string(MANIPOPT_SOURCE_DIR) + "/configs/scenarios/fig4_table_obstacle.yaml", {}));
+    result_ = new PlanResult(Planner(loaded_->spec, loaded_->robot).Plan());
+    // No test is current here (test::ScratchPath needs one): the suite's own folder.
+    out_ = new std::string(::testing::TempDir() + "/manipopt_ViewerWriterTest_fig4");
+    WriteOutputs(*result_, loaded_->spec, *loaded_->robot, "fig4", *out_);
+    scene_ = new YAML::Node(YAML::LoadFile(*out_ + "/scene.json"));
+  }
+  static void TearDownTestSuite() {
+    delete scene_;
+    delete out_;
+    delete result_;
+    delete loaded_;
+  }
+  static LoadedProblem* loaded_;
+  static PlanResult* result_;
+  static std::string* out_;
+  static YAML::Node* scene_;
+};
+LoadedProblem* ViewerWriterTest::loaded_ = nullptr;
+PlanResult* ViewerWriterTest::result_ = nullptr;
+std::string* ViewerWriterTest::out_ = nullptr;
+YAML::Node* ViewerWriterTest::scene_ = nullptr;
+
+TEST_F(ViewerWriterTest, EachFramesJointAnglesAreItsRowOfTrajectoryCsv) {
+  const auto rows = CsvRows(Read(*out_ + "/trajectory.csv"));
+  const YAML::Node frames = (*scene_)["frames"];
+  ASSERT_GT(frames.size(), 100u);
+  EXPECT_EQ(frames[0]["row"].as<int>(), 0);
+  EXPECT_EQ(frames[frames.size() - 1]["row"].as<size_t>(), rows.size() - 1);
+  const int n = loaded_->robot->num_joints();
+  for (const YAML::Node& frame : frames) {
+    const std::vector<double>& row = rows.at(frame["row"].as<size_t>());
+    EXPECT_NEAR(frame["t"].as<double>(), row[0], 1e-6 * (1 + row[0]));
+    ASSERT_EQ(frame["q"].size(), static_cast<size_t>(n));
+    for (int j = 0; j < n; ++j) EXPECT_EQ(frame["q"][j].as<double>(), row[1 + j]);  // exactly
+  }
+}
+
+TEST_F(ViewerWriterTest, LinkPosesTipAndEllipsoidAreTheKinematicsAtThoseAngles) {
+  const RobotModel& robot = *loaded_->robot;
+  KinematicsData data(robot);
+  for (const YAML::Node& frame : (*scene_)["frames"]) {
+    Eigen::VectorXd q(robot.num_joints());
+    for (int j = 0; j < q.size(); ++j) q[j] = frame["q"][j].as<double>();
+    ComputeForwardKinematics(robot, q, &data);
+    ASSERT_EQ(frame["links"].size(), robot.links().size());
+    for (int l = 0; l < static_cast<int>(robot.links().size()); ++l) {
+      const Eigen::Isometry3d expected = LinkPose(robot, data, l);
+      const Eigen::Isometry3d written = PoseOf(frame["links"][l]);
+      EXPECT_LT((written.translation() - expected.translation()).norm(), 1e-6);
+      EXPECT_LT((written.linear() - expected.linear()).norm(), 1e-6);
+    }
+    const Eigen::Vector3d tip(frame["tip"][0].as<double>(), frame["tip"][1].as<double>(),
+                              frame["tip"][2].as<double>());
+    EXPECT_LT((tip - data.tip_pose.translation()).norm(), 1e-6);
+    // R diag(σ²) Rᵀ is J_v J_vᵀ.
+    const YAML::Node e = frame["ellipsoid"];
+    const Eigen::Matrix3d axes = Eigen::Quaterniond(e[6].as<double>(), e[3].as<double>(),
+                                                    e[4].as<double>(), e[5].as<double>())
+                                     .normalized()
+                                     .toRotationMatrix();
+    const Eigen::Vector3d sigma(e[0].as<double>(), e[1].as<double>(), e[2].as<double>());
+    EXPECT_GE(sigma[0], sigma[1]);
+    EXPECT_GE(sigma[1], sigma[2]);
+    const Eigen::Matrix3d gram =
+        data.jacobian.topRows<3>() * data.jacobian.topRows<3>().transpose();
+    EXPECT_LT((axes * sigma.cwiseAbs2().asDiagonal() * axes.transpose() - gram).norm(),
+              1e-5 * (1 + gram.norm()));
+  }
+}
+
+TEST_F(ViewerWriterTest, TheNearestBodyHasTheLeastClearanceOfTheFrame) {
+  const RobotModel& robot = *loaded_->robot;
+  const CollisionScene scene = MakeCollisionScene(loaded_->spec, robot);
+  KinematicsData data(robot);
+  std::vector<BodyClearance> clearances;
+  int checked = 0;
+  for (const YAML::Node& frame : (*scene_)["frames"]) {
+    ASSERT_TRUE(frame["nearest"]) << "Fig. 4 has obstacles within range at every time";
+    Eigen::VectorXd q(robot.num_joints());
+    for (int j = 0; j < q.size(); ++j) q[j] = frame["q"][j].as<double>();
+    ComputeForwardKinematics(robot, q, &data);
+    ComputeClearances(robot, data, scene.bodies, scene.obstacles,
+                      std::numeric_limits<double>::infinity(), &clearances);
+    double least = std::numeric_limits<double>::infinity();
+    std::string body;
+    for (size_t b = 0; b < clearances.size(); ++b) {
+      if (clearances[b].distance < least) {
+        least = clearances[b].distance;
+        body = scene.bodies[b].name;
+      }
+    }
+    const YAML::Node nearest = frame["nearest"];
+    EXPECT_NEAR(nearest["clearance"].as<double>(), least, 1e-6);
+    EXPECT_EQ(nearest["body"].as<std::string>(), body);
+    // The two witness points are the clearance apart.
+    Eigen::Vector3d a, b;
+    for (int k = 0; k < 3; ++k) {
+      a[k] = nearest["on_body"][k].as<double>();
+      b[k] = nearest["on_obstacle"][k].as<double>();
+    }
+    if (least > 0) {
+      EXPECT_NEAR((a - b).norm(), least, 1e-5);
+    }
+    // The dense check's clearance at the same row agrees.
+    EXPECT_NEAR(result_->optimized_samples.clearance[frame["row"].as<size_t>()], least, 1e-6);
+    ++checked;
+  }
+  EXPECT_GT(checked, 100);
+}
+
+TEST_F(ViewerWriterTest, TheSceneHasTheRobotsBodiesAndTheObstacles) {
+  const YAML::Node& scene = *scene_;
+  EXPECT_EQ(scene["format"].as<std::string>(), "manipopt.scene/1");
+  EXPECT_EQ(scene["obstacles"].size(),
+            MakeCollisionScene(loaded_->spec, *loaded_->robot).obstacles.size());
+  EXPECT_GE(scene["bodies"].size(),
+            MakeCollisionScene(loaded_->spec, *loaded_->robot).bodies.size());
+  EXPECT_EQ(scene["clearance"].size(), result_->optimized_samples.clearance.size());
+  EXPECT_EQ(scene["robot"]["joints"].size(), 6u);
+  EXPECT_GT(scene["initial"]["tip_path"].size(), 100u);
+}
+
+TEST_F(ViewerWriterTest, ViewerHtmlIsSelfContainedAndViewRewritesItTheSame) {
+  const std::string page = Read(*out_ + "/viewer.html");
+  EXPECT_THAT(page, HasSubstr("<script type=\"importmap\">{\"imports\":{\"three\":\"data:"));
+  EXPECT_THAT(page, HasSubstr("id=\"manipopt-data\""));
+  EXPECT_EQ(page.find("http://"), std::string::npos);
+  EXPECT_EQ(page.find("https://"), std::string::npos);
+  std::filesystem::remove(*out_ + "/viewer.html");
+  RewriteViewer(*out_);
+  EXPECT_TRUE(Read(*out_ + "/viewer.html") == page);  // (not printed: 2 MB)
+}
+
+TEST(ViewerHtmlTest, TextThatWouldCloseAScriptElementIsEscaped) {
+  std::ostringstream out;
+  WriteViewerHtml("{\"format\":\"manipopt.scene/1\",\"name\":\"</script><b>\"}", "{}",
+                  "t,x\n0,</script>\n", out);
+  const std::string page = out.str();
+  size_t scripts = 0, closes = 0;
+  for (size_t at = page.find("<script"); at != std::string::npos; at = page.find("<script", at + 1))
+    ++scripts;
+  for (size_t at = page.find("</script"); at != std::string::npos;
+       at = page.find("</script", at + 1))
+    ++closes;
+  EXPECT_EQ(scripts, closes);
+  EXPECT_THAT(page, HasSubstr("<\\/script><b>"));
+}
+
+TEST(ViewerHtmlTest, RewritingNamesTheFileThatIsMissingOrNotOurs) {
+  const std::string dir = test::ScratchPath("viewer_bad");
+  std::filesystem::create_directories(dir);
+  try {
+    RewriteViewer(dir);
+    ADD_FAILURE();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.file(), dir + "/scene.json");
+  }
+  std::ofstream(dir + "/scene.json") << "{\"format\":\"something else\"}\n";
+  try {
+    RewriteViewer(dir);
+    ADD_FAILURE();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.file(), dir + "/scene.json");
+    EXPECT_EQ(e.key(), "format");
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir + "/viewer.html"));
+}
+
+TEST(ViewerOutputTest, ALongPlanIsStridedToTheFrameCapAndViewerFalseWritesNoViewer) {
+  const LoadedProblem loaded =
+      LoadProblem(std::string(MANIPOPT_SOURCE_DIR) + "/configs/scenarios/fig3_goal_config.yaml",
+                  {"output.dt=0.002"});
+  const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
+  ASSERT_GT(result.optimized_samples.times.size(), static_cast<size_t>(kMaxViewerFrames));
+  std::ostringstream scene_text;
+  WriteSceneJson(result, loaded.spec, *loaded.robot, scene_text);
+  const YAML::Node scene = YAML::Load(scene_text.str());
+  EXPECT_LE(scene["frames"].size(), static_cast<size_t>(kMaxViewerFrames));
+  EXPECT_EQ(scene["frames"][scene["frames"].size() - 1]["row"].as<size_t>(),
+            result.optimized_samples.times.size() - 1);
+  EXPECT_EQ(scene["obstacles"].size(), 0u);
+  EXPECT_FALSE(scene["frames"][0]["nearest"]);
+
+  const std::string dir = test::ScratchPath("viewer_off");
+  ProblemSpec spec = loaded.spec;
+  WriteOutputs(result, spec, *loaded.robot, "t", dir);
+  EXPECT_TRUE(std::filesystem::exists(dir + "/viewer.html"));
+  spec.output.viewer = false;
+  WriteOutputs(result, spec, *loaded.robot, "t", dir);
+  // No viewer of an earlier plan is left beside this plan's files.
+  EXPECT_FALSE(std::filesystem::exists(dir + "/viewer.html"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/scene.json"));
+  EXPECT_TRUE(std::filesystem::exists(dir + "/trajectory.csv"));
+}
+
+}  // namespace
+}  // namespace manipopt
