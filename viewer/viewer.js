@@ -396,7 +396,7 @@ function chart(title, unit, lines, references = []) {
 
 const palette = ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f"];
 const charts = [
-  chart("manipulability m(t)", "", [
+  chart("manipulability m(t)", scene.robot.manipulability_unit, [
     { t: scene.initial.t, y: scene.initial.manipulability, color: "#d62728", dash: [5, 4] },
     { t: series.t, y: series.manipulability, color: "#1f77b4" }],
     [{ value: report.m_max, label: "m_max", color: "#2ca02c" }]),
@@ -408,9 +408,9 @@ const charts = [
       y: series[name + "_vel"].map((v) => Math.abs(v) / (scene.robot.max_velocity[j] || Infinity)) })),
     [{ value: 1, label: "limit", color: "#d62728" }]),
 ];
-if (scene.clearance.length) {
+if (series.clearance) {
   charts.push(chart("least clearance to an obstacle", "m",
-    [{ t: series.t, y: scene.clearance, color: "#e4572e" }],
+    [{ t: series.t, y: series.clearance, color: "#e4572e" }],
     [{ value: 0, label: "contact", color: "#d62728" }]));
 }
 

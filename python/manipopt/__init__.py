@@ -10,7 +10,8 @@ The package is the C++ library's Python face, with the CLI's conventions::
     problem = manipopt.Problem.from_yaml("configs/scenarios/fig3_goal_config.yaml")
     result = manipopt.plan(problem)
     q, qd, qdd = result.trajectory.sample([0.0, 5.0, 10.0])
-    result.write("out/fig3")
+    result.write("out/fig3")          # ... and viewer.html, a 3-D viewer of the plan
+    manipopt.view(result, open_browser=True)
 
 Names:
     Robot      a URDF chain: fk, jacobian, manipulability(+gradient), singular values
@@ -18,6 +19,7 @@ Names:
     plan       plan one problem (optionally warm-started) -> Result
     plan_many  plan several on threads, results in input order
     Result     report (report.json as a dict), trajectory, samples, ok/status, write()
+    view       write a result's outputs and return (or open) its viewer.html
     Trajectory support states and sample(times)
     Error      bad input: a ValueError with the CLI's one-line "file:line: key: message"
     baselines  the Table I controllers (zhang_qp, chiaverini_dls)
@@ -27,6 +29,7 @@ Names:
 from ._version import __version__
 from ._manipopt import Error, Robot, Result, Trajectory
 from .problem import Problem, plan, plan_many
+from .viewer import view
 from . import baselines, bench
 
 __all__ = [
@@ -40,4 +43,5 @@ __all__ = [
     "bench",
     "plan",
     "plan_many",
+    "view",
 ]

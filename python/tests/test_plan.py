@@ -35,7 +35,8 @@ def test_plan_equals_the_cli(scenario, tmp_path):
     assert set(result.report) == set(cli_report)
     assert result.ok == (cli_report["status"] == "solved")
     assert result.status == cli_report["status"]
-    for name in ("trajectory.csv", "trajectory.json", "manipulability.svg"):
+    # (viewer.html holds report.json, whose timings differ.)
+    for name in ("trajectory.csv", "trajectory.json", "manipulability.svg", "scene.json"):
         assert (py_dir / name).read_text() == (cli_dir / name).read_text(), name
     assert without_timing(json.loads((py_dir / "report.json").read_text())) == \
         without_timing(cli_report)
@@ -151,3 +152,23 @@ def test_a_plan_time_error_names_the_config_line():
     with pytest.raises(manipopt.Error) as many:
         manipopt.plan_many([manipopt.Problem.from_yaml(path), problem], threads=2)
     assert str(many.value) == str(info.value)
+
+
+def test_view_writes_the_viewer_of_a_result(tmp_path):
+    result = manipopt.plan(manipopt.Problem.from_yaml(SCENARIOS / "fig4_table_obstacle.yaml"))
+    page = manipopt.view(result, tmp_path / "out")
+    assert page == tmp_path / "out" / "viewer.html"
+    text = page.read_text(encoding="utf-8")
+    assert '<script type="importmap">' in text and 'id="manipopt-data"' in text
+    scene = json.loads((tmp_path / "out" / "scene.json").read_text())
+    assert scene["format"] == "manipopt.scene/1" and scene["obstacles"]
+    # Each frame's joint angles are the samples'.
+    q = result.samples["q"]
+    for frame in scene["frames"]:
+        assert frame["q"] == list(q[frame["row"]])
+    # A temporary folder by default; output.viewer: false is an error here.
+    assert manipopt.view(result).is_file()
+    off = manipopt.plan(manipopt.Problem.from_yaml(SCENARIOS / "fig3_goal_config.yaml",
+                                                   overrides={"output.viewer": False}))
+    with pytest.raises(ValueError, match="output.viewer"):
+        manipopt.view(off, tmp_path / "off")

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <vector>
 
@@ -45,14 +46,23 @@ double RoundUp(double v) {
   return 10.0 * decade;
 }
 
-// One panel of the SVG: two series against time, from 0 (or below, for negative values).
-// One panel: the initial series against its own times, the optimised one against its own (a
-// retimed optimum is longer than the initial trajectory); the time axis spans both.
+// A dashed horizontal line across a panel at a value, labelled (m_max on the m(t) panel).
+struct Reference {
+  double value = std::numeric_limits<double>::quiet_NaN();  ///< NaN: none
+  std::string label;
+};
+
+// One panel of the SVG: two series against time, from 0 (or below, for negative values): the
+// initial series against its own times, the optimised one against its own (a retimed optimum
+// is longer than the initial trajectory); the time axis spans both.
 void Panel(std::ostream& out, double top, const std::string& label,
            const std::vector<double>& initial_times, const std::vector<double>& initial,
-           const std::vector<double>& optimized_times, const std::vector<double>& optimized) {
+           const std::vector<double>& optimized_times, const std::vector<double>& optimized,
+           const Reference& reference = {}) {
   constexpr double kLeft = 80, kWidth = 620, kHeight = 200;
-  double y_max = 0.0, y_min = 0.0;
+  const bool has_reference = std::isfinite(reference.value);
+  double y_max = has_reference ? std::max(0.0, reference.value) : 0.0;
+  double y_min = has_reference ? std::min(0.0, reference.value) : 0.0;
   for (const auto* series : {&initial, &optimized}) {
     for (double v : *series) {
       if (!std::isfinite(v)) continue;
@@ -102,6 +112,14 @@ void Panel(std::ostream& out, double top, const std::string& label,
     for (size_t k = 0; k < count; ++k) out << x(times[k]) << "," << y(values[k]) << " ";
     out << "'/>\n";
   };
+  if (has_reference) {
+    out << "<line x1='" << kLeft << "' x2='" << kLeft + kWidth << "' y1='" << y(reference.value)
+        << "' y2='" << y(reference.value)
+        << "' stroke='#2ca02c' stroke-width='1.2' stroke-dasharray='3 3'/>\n<text x='"
+        << kLeft + kWidth - 4 << "' y='" << y(reference.value) - 4
+        << "' text-anchor='end' font-size='11' fill='#2ca02c'>" << XmlEscape(reference.label)
+        << "</text>\n";
+  }
   polyline(initial_times, initial, "stroke='#d62728' stroke-width='1.5' stroke-dasharray='6 4'");
   polyline(optimized_times, optimized, "stroke='#1f77b4' stroke-width='2'");
 }
@@ -261,7 +279,17 @@ void WriteReportJson(const Report& r, std::ostream& out) {
   out << "\n";
 }
 
-void WriteManipulabilitySvg(const PlanResult& result, const std::string& title, std::ostream& out) {
+std::string ManipulabilityUnit(const RobotModel& robot, ManipulabilityRows rows) {
+  for (const Joint& joint : robot.joints()) {
+    if (!joint.is_revolute()) return "mixed units";  // a prismatic column is dimensionless
+  }
+  // Each translational row of J is in m/rad, each rotational one dimensionless, and
+  // m = √det(J Jᵀ) takes one factor per row.
+  return rows == ManipulabilityRows::kRotational ? "1" : "m³";
+}
+
+void WriteManipulabilitySvg(const PlanResult& result, const std::string& title,
+                            const std::string& unit, std::ostream& out) {
   const DenseSamples& a = result.initial_samples;
   const DenseSamples& b = result.optimized_samples;
   const bool clearance = !a.clearance.empty() && !b.clearance.empty();
@@ -271,7 +299,8 @@ void WriteManipulabilitySvg(const PlanResult& result, const std::string& title, 
       << "' fill='white'/>\n";
   out << "<text x='390' y='24' font-size='15' text-anchor='middle'>" << XmlEscape(title)
       << "</text>\n";
-  Panel(out, 50, "manipulability m", a.times, a.manipulability, b.times, b.manipulability);
+  Panel(out, 50, "manipulability m [" + XmlEscape(unit) + "]", a.times, a.manipulability, b.times,
+        b.manipulability, {result.report.m_max, "m_max " + Number(result.report.m_max, "%.4g")});
   Panel(out, 320, "smallest singular value", a.times, a.sigma_min, b.times, b.sigma_min);
   if (clearance) {
     Panel(out, 590, "least clearance [m]", a.times, a.clearance, b.times, b.clearance);
@@ -341,8 +370,9 @@ void WriteOutputs(const PlanResult& result, const ProblemSpec& spec, const Robot
     WriteTrajectoryJson(result.optimized_samples, robot, o);
   });
   write("report.json", report);
-  WriteFileAtomically(directory + "/manipulability.svg",
-                      [&](std::ostream& o) { WriteManipulabilitySvg(result, title, o); });
+  WriteFileAtomically(directory + "/manipulability.svg", [&](std::ostream& o) {
+    WriteManipulabilitySvg(result, title, ManipulabilityUnit(robot, spec.manipulability.rows), o);
+  });
   if (spec.output.viewer) {
     const std::string scene =
         text([&](std::ostream& o) { WriteSceneJson(result, spec, robot, o); });

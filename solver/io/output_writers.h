@@ -14,8 +14,14 @@ namespace manipopt {
 void WriteTrajectoryCsv(const DenseSamples& samples, const RobotModel& robot, std::ostream& out);
 void WriteTrajectoryJson(const DenseSamples& samples, const RobotModel& robot, std::ostream& out);
 void WriteReportJson(const Report& report, std::ostream& out);
-/// m(t) and σ_min(t) of the initial and optimised trajectories, two stacked panels.
-void WriteManipulabilitySvg(const PlanResult& result, const std::string& title, std::ostream& out);
+/// \brief m(t) and σ_min(t) of the initial and optimised trajectories (and the clearance, with
+/// obstacles), stacked panels; the m(t) panel's axis carries `unit` and a line at m_max.
+void WriteManipulabilitySvg(const PlanResult& result, const std::string& title,
+                            const std::string& unit, std::ostream& out);
+
+/// The unit of the manipulability index of `robot` over `rows` (m³ for a revolute chain's
+/// translational rows, 1 for the rotational ones alone), for a chart's axis.
+std::string ManipulabilityUnit(const RobotModel& robot, ManipulabilityRows rows);
 
 /// \brief Writes them all into `directory` (created if missing); scene.json and viewer.html only
 /// with spec.output.viewer. `spec` and `robot` are those the plan was made from. Throws

@@ -170,7 +170,10 @@ void WriteSceneJson(const PlanResult& result, const ProblemSpec& spec, const Rob
   for (const Link& link : robot.links()) json.Value(link.name);
   json.EndArray().Key("max_velocity").BeginArray();
   for (int j = 0; j < n; ++j) json.Value(Rounded(spec.MaxVelocity(robot, j)));
-  json.EndArray().EndObject();
+  json.EndArray()
+      .Key("manipulability_unit")
+      .Value(ManipulabilityUnit(robot, spec.manipulability.rows));
+  json.EndObject();
 
   json.Key("bodies").BeginArray();
   for (const RobotBody& body : drawn) {
@@ -249,10 +252,7 @@ void WriteSceneJson(const PlanResult& result, const ProblemSpec& spec, const Rob
   }
   json.EndArray();
 
-  // Dense series the charts draw beside trajectory.csv's columns.
-  json.Key("clearance").BeginArray();
-  for (double c : samples.clearance) json.Value(Rounded(c));
-  json.EndArray();
+  // The initial trajectory, which trajectory.csv does not hold.
   json.Key("initial").BeginObject().Key("t").BeginArray();
   for (double t : result.initial_samples.times) json.Value(Rounded(t));
   json.EndArray().Key("manipulability").BeginArray();

@@ -458,7 +458,7 @@ TEST(SafetyTest, TheSvgOfARetimedTrajectoryPlotsEachSeriesOnItsOwnTimes) {
   ASSERT_GT(result.report.retime_factor, 1.0);
   ASSERT_GT(result.optimized_samples.times.size(), result.initial_samples.times.size());
   std::ostringstream svg;
-  WriteManipulabilitySvg(result, "retimed", svg);
+  WriteManipulabilitySvg(result, "retimed", "m³", svg);
   const std::string text = svg.str();
   // Every polyline point lies inside its panel (x from 80 to 700), and the optimised series has
   // one point per optimised sample.

@@ -13,6 +13,8 @@
 #include <manipopt/solver/config_loader.h>
 #include <manipopt/solver/planner.h>
 
+#include "test_support.h"
+
 namespace manipopt {
 namespace {
 
@@ -105,7 +107,7 @@ TEST_F(OutputWritersTest, ReportJsonCarriesStatusRequirementsAndFigures) {
 
 TEST_F(OutputWritersTest, SvgIsOneDocumentWithBothCurvesAndAnEscapedTitle) {
   std::ostringstream out;
-  WriteManipulabilitySvg(*result_, "fig3 <m(t)> & \"σ\"", out);
+  WriteManipulabilitySvg(*result_, "fig3 <m(t)> & \"σ\"", "m³", out);
   const std::string svg = out.str();
   EXPECT_EQ(svg.rfind("<svg", 0), 0u) << svg.substr(0, 80);
   EXPECT_THAT(svg, HasSubstr("</svg>"));
@@ -117,6 +119,16 @@ TEST_F(OutputWritersTest, SvgIsOneDocumentWithBothCurvesAndAnEscapedTitle) {
   }
   EXPECT_GE(polylines, 4u);  // m(t) and σ_min(t), initial and optimised
   EXPECT_EQ(svg.find("nan"), std::string::npos);
+  // The m axis has its unit, and a dashed line marks m_max.
+  EXPECT_THAT(svg, HasSubstr(">manipulability m [m³]</text>"));
+  EXPECT_THAT(svg, HasSubstr(">m_max " + std::to_string(result_->report.m_max).substr(0, 5)));
+}
+
+TEST_F(OutputWritersTest, TheManipulabilityUnitFollowsTheRowsAndTheJoints) {
+  EXPECT_EQ(ManipulabilityUnit(*loaded_->robot, ManipulabilityRows::kAll), "m³");
+  EXPECT_EQ(ManipulabilityUnit(*loaded_->robot, ManipulabilityRows::kTranslational), "m³");
+  EXPECT_EQ(ManipulabilityUnit(*loaded_->robot, ManipulabilityRows::kRotational), "1");
+  EXPECT_EQ(ManipulabilityUnit(test::PrismaticArm(), ManipulabilityRows::kAll), "mixed units");
 }
 
 }  // namespace

@@ -181,7 +181,7 @@ TEST_F(ViewerWriterTest, TheSceneHasTheRobotsBodiesAndTheObstacles) {
             MakeCollisionScene(loaded_->spec, *loaded_->robot).obstacles.size());
   EXPECT_GE(scene["bodies"].size(),
             MakeCollisionScene(loaded_->spec, *loaded_->robot).bodies.size());
-  EXPECT_EQ(scene["clearance"].size(), result_->optimized_samples.clearance.size());
+  EXPECT_EQ(scene["robot"]["manipulability_unit"].as<std::string>(), "m³");
   EXPECT_EQ(scene["robot"]["joints"].size(), 6u);
   EXPECT_GT(scene["initial"]["tip_path"].size(), 100u);
 }
