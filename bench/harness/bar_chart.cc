@@ -10,7 +10,7 @@
 namespace manipopt::bench {
 namespace {
 
-constexpr double kWidth = 720, kPanelHeight = 260, kLeft = 80, kRight = 150, kTop = 40;
+constexpr double kWidth = 720, kPanelHeight = 260, kLeft = 80, kRight = 150, kTop = 56;
 constexpr double kPanelGap = 60, kBottom = 50;
 const char* const kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e"};
 
@@ -41,6 +41,10 @@ void WriteBarChartSvg(const BarChart& chart, std::ostream& out) {
       << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
       << "<text x=\"" << kWidth / 2 << "\" y=\"22\" text-anchor=\"middle\" font-size=\"15\">"
       << XmlEscape(chart.title) << "</text>\n";
+  if (!chart.subtitle.empty()) {
+    out << "<text x=\"" << kWidth / 2 << "\" y=\"40\" text-anchor=\"middle\" fill=\"#444\">"
+        << XmlEscape(chart.subtitle) << "</text>\n";
+  }
   const size_t groups = chart.groups.size(), series = chart.series.size();
   const double group_width = groups ? plot_width / groups : plot_width;
   const double bar_width = series ? 0.8 * group_width / series : 0;

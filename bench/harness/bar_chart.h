@@ -16,6 +16,7 @@ struct BarPanel {
 
 struct BarChart {
   std::string title;
+  std::string subtitle;  ///< under the title (what was run: robot, seed, problems); may be empty
   std::string x_label;
   std::vector<std::string> groups;  ///< labels under each group
   std::vector<std::string> series;  ///< legend entries

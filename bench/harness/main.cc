@@ -232,6 +232,9 @@ int RunFig5(const std::vector<std::string>& argv) {
   csv << "inits,method,m_avg,m_min,time_total_s,time_opt_s,time_init_s,solved,problems\n";
   BarChart chart;
   chart.title = "Average manipulability and time against IK initialisations";
+  chart.subtitle = MakeBaseProblem(c.options, Method::kGpInterp).robot->name() + ", seed " +
+                   std::to_string(c.options.seed) + ", " + std::to_string(c.starts.size()) +
+                   " problems";
   chart.x_label = "number of initialisations (IK solutions scored)";
   chart.series = {"gp_no_interp", "gp_interp"};
   chart.panels = {{"average manipulability", {{}, {}}},

@@ -285,5 +285,15 @@ TEST(HarnessCliTest, Table1WritesTheTableAndBadInputExitsTwo) {
   }
 }
 
+TEST(HarnessCliTest, Fig5SaysWhichRobotSeedAndProblemsItRan) {
+  const std::string out = TempPath("out");
+  const CliRun run =
+      RunBinary(MANIPOPT_BENCH, "fig5 --problems 2 --inits 1,2 --seed 3 --out " + out);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const std::string svg = ReadAll(out + "/fig5.svg");
+  EXPECT_THAT(svg, HasSubstr(">ur10, seed 3, 2 problems</text>"));
+  EXPECT_EQ(svg.find("nan"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace manipopt::bench
