@@ -35,7 +35,22 @@ struct LinkMesh {
   std::shared_ptr<const TriangleMesh> mesh;
 };
 
-/// The collision geometry of one link of the chain.
+/// \brief A <visual> element of a link, loaded for drawing only (the viewer, docs/viewer.md):
+/// the kinematics, the factors and the collision model never read it.
+struct LinkVisual {
+  enum class Kind { kBox, kCylinder, kSphere, kMesh };
+  Kind kind = Kind::kBox;
+  /// In the link frame; identity for a mesh, whose vertices are already in the link frame.
+  Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();  ///< a box's sides
+  double radius = 0.0;                             ///< cylinder (along z), sphere
+  double length = 0.0;                             ///< cylinder
+  std::shared_ptr<const TriangleMesh> mesh;        ///< kMesh (the element's scale applied)
+  /// The URDF material's colour, RGBA in [0, 1]; all negative when the URDF gives none.
+  Eigen::Vector4d rgba = Eigen::Vector4d::Constant(-1.0);
+};
+
+/// The collision geometry of one link of the chain (and, if asked for, its visual geometry).
 struct LinkGeometry {
   std::vector<CollisionPrimitive> collisions;
   std::vector<LinkMesh> meshes;
@@ -44,6 +59,10 @@ struct LinkGeometry {
   /// <collision> elements that gave no body, each described for the user (e.g. "mesh
   /// 'meshes/upper_arm.stl' (line 40): not loaded").
   std::vector<std::string> skipped;
+  /// The <visual> elements (GeometryOptions::load_visuals), and those that could not be loaded,
+  /// each described (a visual that fails to load never fails the robot: it is only drawn).
+  std::vector<LinkVisual> visuals;
+  std::vector<std::string> visuals_skipped;
 };
 
 /// How a URDF's collision meshes are found and turned into bodies.
@@ -55,6 +74,10 @@ struct GeometryOptions {
   std::vector<std::string> ignore_links;
   PackageSearch packages;  ///< where package:// URIs are looked for
   FitOptions fit;
+  /// Also load the <visual> elements (for the viewer); their meshes count against
+  /// max_visual_triangles over the whole chain, and those beyond it are left out, described.
+  bool load_visuals = false;
+  long max_visual_triangles = 300000;
 };
 
 /// One LinkGeometry per link of the chain, in RobotModel::links() order.

@@ -215,14 +215,15 @@ void CollectLeaves(const urdf::LinkConstSharedPtr& link, std::set<const urdf::Li
   for (const auto& child : link->child_links) CollectLeaves(child, visited, leaves, source);
 }
 
-// The <collision> mesh of a link, found, read and put in the link frame.
+// The <collision> (or <visual>: `element_kind`) mesh of a link, found, read and put in the link
+// frame.
 LinkMesh ReadLinkMesh(const urdf::Link& link, const urdf::Mesh& mesh,
                       const Eigen::Isometry3d& origin, int line, const std::string& source,
-                      const GeometryOptions& options) {
+                      const GeometryOptions& options, const char* element_kind = "collision") {
   LinkMesh loaded;
   loaded.uri = mesh.filename;
   loaded.line = line;
-  const std::string element = "<collision> mesh '" + mesh.filename + "'";
+  const std::string element = std::string("<") + element_kind + "> mesh '" + mesh.filename + "'";
   const Eigen::Vector3d scale(mesh.scale.x, mesh.scale.y, mesh.scale.z);
   if (!scale.allFinite() || scale.cwiseAbs().minCoeff() < 1e-6 ||
       scale.cwiseAbs().maxCoeff() > 1e6) {
@@ -245,6 +246,75 @@ LinkMesh ReadLinkMesh(const urdf::Link& link, const urdf::Mesh& mesh,
     }
   }
   return loaded;
+}
+
+// The link's <visual> elements, for drawing. One that cannot be loaded (a missing mesh, a bad
+// size, the triangle budget spent) is described in geometry->visuals_skipped, never an error:
+// the robot plans the same without it.
+void ReadVisuals(const urdf::Link& link, const std::string& source, const std::string& xml,
+                 const GeometryOptions& options, long* triangles, LinkGeometry* geometry) {
+  const int line = LineOfElement(xml, "link", link.name);
+  const std::string where = " (link '" + link.name + "' at line " + std::to_string(line) + ")";
+  for (const urdf::VisualSharedPtr& visual : link.visual_array) {
+    if (!visual || !visual->geometry) continue;
+    LinkVisual drawn;
+    drawn.origin = ToIsometry(visual->origin);
+    if (visual->material) {
+      const urdf::Color& c = visual->material->color;
+      const Eigen::Vector4d rgba(c.r, c.g, c.b, c.a);
+      if (rgba.allFinite() && rgba.minCoeff() >= 0.0 && rgba.maxCoeff() <= 1.0) drawn.rgba = rgba;
+    }
+    const urdf::Geometry& g = *visual->geometry;
+    switch (g.type) {
+      case urdf::Geometry::BOX: {
+        const urdf::Vector3& d = static_cast<const urdf::Box&>(g).dim;
+        drawn.kind = LinkVisual::Kind::kBox;
+        drawn.size << d.x, d.y, d.z;
+        break;
+      }
+      case urdf::Geometry::CYLINDER:
+        drawn.kind = LinkVisual::Kind::kCylinder;
+        drawn.radius = static_cast<const urdf::Cylinder&>(g).radius;
+        drawn.length = static_cast<const urdf::Cylinder&>(g).length;
+        break;
+      case urdf::Geometry::SPHERE:
+        drawn.kind = LinkVisual::Kind::kSphere;
+        drawn.radius = static_cast<const urdf::Sphere&>(g).radius;
+        break;
+      case urdf::Geometry::MESH: {
+        const auto& mesh = static_cast<const urdf::Mesh&>(g);
+        try {
+          LinkMesh loaded = ReadLinkMesh(link, mesh, drawn.origin, line, source, options, "visual");
+          const long count = static_cast<long>(loaded.mesh->triangles.size());
+          if (*triangles + count > options.max_visual_triangles) {
+            geometry->visuals_skipped.push_back(
+                "visual mesh '" + mesh.filename + "'" + where + ": over the viewer's budget of " +
+                std::to_string(options.max_visual_triangles) + " triangles");
+            continue;
+          }
+          *triangles += count;
+          drawn.kind = LinkVisual::Kind::kMesh;
+          drawn.mesh = loaded.mesh;
+          drawn.origin = Eigen::Isometry3d::Identity();
+        } catch (const Error& e) {
+          geometry->visuals_skipped.push_back(e.message() + where);
+          continue;
+        }
+        break;
+      }
+      default:
+        geometry->visuals_skipped.push_back("a visual of an unsupported geometry type" + where);
+        continue;
+    }
+    const double extent = std::max({drawn.size.maxCoeff(), drawn.radius, drawn.length});
+    if (!IsPhysical(drawn.origin) || !std::isfinite(extent) || extent > kMaxLength ||
+        drawn.size.minCoeff() < 0.0 || drawn.radius < 0.0 || drawn.length < 0.0 ||
+        (drawn.kind != LinkVisual::Kind::kMesh && !(extent > 0.0))) {
+      geometry->visuals_skipped.push_back("a visual of no size, or more than 1e3 m" + where);
+      continue;
+    }
+    geometry->visuals.push_back(drawn);
+  }
 }
 
 // The link's URDF collision elements as robot bodies (see CollisionPrimitive) and its meshes
@@ -426,10 +496,14 @@ RobotModel RobotModel::FromUrdfString(const std::string& xml, const std::string&
 
   RobotModel model;
   model.name_ = urdf->getName();
+  long visual_triangles = 0;  // the visual meshes' share of GeometryOptions::max_visual_triangles
   auto add_link = [&](const urdf::Link& link, int joint, const Eigen::Isometry3d& offset) {
     model.links_.push_back(Link{link.name, joint, offset});
     LinkGeometry geometry;
     ReadCollisions(link, source, xml, geometry_options, &geometry);
+    if (geometry_options.load_visuals) {
+      ReadVisuals(link, source, xml, geometry_options, &visual_triangles, &geometry);
+    }
     model.geometry_.links.push_back(std::move(geometry));
   };
   add_link(*base_link, -1, Eigen::Isometry3d::Identity());

@@ -1027,6 +1027,7 @@ LoadedProblem LoadProblemFromString(const std::string& yaml_text, const std::str
       geometry.packages.package_paths.push_back(folder);
     }
     geometry.fit = loaded.spec.collision.fit;
+    geometry.load_visuals = loaded.spec.output.viewer;  // drawn by viewer.html, nothing else
     loaded.robot = std::make_shared<const RobotModel>(RobotModel::FromUrdfFile(
         loaded.spec.robot.urdf, loaded.spec.robot.base, loaded.spec.robot.tip, geometry));
   } catch (const Error& e) {

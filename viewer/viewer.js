@@ -54,6 +54,7 @@ function geometryOf(item) {
       return new THREE.CylinderGeometry(item.radius, item.radius, item.length, 32).applyMatrix4(alongZ);
     case "capsule":
       return new THREE.CapsuleGeometry(item.radius, item.length, 8, 24).applyMatrix4(alongZ);
+    case "mesh":
     case "convex": {
       const g = new THREE.BufferGeometry();
       g.setAttribute("position", new THREE.Float32BufferAttribute(item.vertices, 3));
@@ -66,20 +67,44 @@ function geometryOf(item) {
   throw new Error("unknown shape " + item.shape);
 }
 
-// The robot: one group per link, posed from the frame's link poses; its bodies inside.
+// The robot: one group per link, posed from the frame's link poses. A link with <visual>
+// elements is drawn from them (its collision bodies behind the "collision bodies" box), any
+// other from its collision bodies.
 const robotColor = 0xb8bec6, nearColor = 0xe4572e;
 const linkGroups = scene.robot.links.map(() => { const g = new THREE.Group(); world.add(g); return g; });
-const linkMeshes = scene.robot.links.map(() => []);
-for (const body of scene.bodies) {
-  const material = new THREE.MeshStandardMaterial({ color: robotColor, roughness: 0.55, metalness: 0.1 });
-  const mesh = new THREE.Mesh(geometryOf(body), material);
-  place(mesh, body.origin);
-  linkGroups[body.link].add(mesh);
-  linkMeshes[body.link].push(mesh);
+const linkMeshes = scene.robot.links.map(() => []);  // what the nearest-link highlight recolours
+const visualLinks = new Set(scene.visuals.map((v) => v.link));
+function addToLink(link, geometry, origin, color, opacity) {
+  const material = new THREE.MeshStandardMaterial({ color, roughness: 0.55, metalness: 0.1,
+                                                    transparent: opacity < 1, opacity });
+  const mesh = new THREE.Mesh(geometry, material);
+  place(mesh, origin);
+  mesh.userData.color = color;
+  linkGroups[link].add(mesh);
+  linkMeshes[link].push(mesh);
+  return mesh;
 }
+for (const visual of scene.visuals) {
+  const color = visual.rgba
+    ? new THREE.Color().setRGB(visual.rgba[0], visual.rgba[1], visual.rgba[2], THREE.SRGBColorSpace).getHex()
+    : robotColor;
+  addToLink(visual.link, geometryOf(visual), visual.origin, color, visual.rgba ? Math.max(0.2, visual.rgba[3]) : 1);
+}
+const hiddenBodies = [];
+for (const body of scene.bodies) {
+  const drawnAsVisual = visualLinks.has(body.link);
+  const mesh = addToLink(body.link, geometryOf(body), body.origin, robotColor, drawnAsVisual ? 0.45 : 1);
+  if (drawnAsVisual) { mesh.visible = false; hiddenBodies.push(mesh); }
+}
+const bodiesBox = document.getElementById("show-bodies");
+bodiesBox.parentElement.hidden = hiddenBodies.length === 0;
+bodiesBox.addEventListener("change", () => {
+  hiddenBodies.forEach((m) => { m.visible = bodiesBox.checked; });
+  requestRender();
+});
 // A chain without collision bodies is drawn as a stick figure through its link origins.
 let sticks = null;
-if (scene.bodies.length === 0) {
+if (scene.bodies.length === 0 && scene.visuals.length === 0) {
   sticks = new THREE.Line(new THREE.BufferGeometry(), new THREE.LineBasicMaterial({ color: 0x444444 }));
   sticks.geometry.setAttribute("position",
     new THREE.Float32BufferAttribute(new Float32Array(3 * scene.robot.links.length), 3));
@@ -214,7 +239,7 @@ function showFrame() {
   ellipsoid.scale.set(Math.max(e[0] * ellipsoidScale, 1e-4), Math.max(e[1] * ellipsoidScale, 1e-4),
                       Math.max(e[2] * ellipsoidScale, 1e-4));
   linkMeshes.forEach((meshes, l) => meshes.forEach((m) =>
-    m.material.color.setHex(f.nearest && f.nearest.link === l ? nearColor : robotColor)));
+    m.material.color.setHex(f.nearest && f.nearest.link === l ? nearColor : m.userData.color)));
   nearestLine.visible = Boolean(f.nearest);
   if (f.nearest) {
     const a = f.nearest.on_body, b = f.nearest.on_obstacle;
@@ -416,6 +441,9 @@ if (series.clearance) {
 
 // ------------------------------------------------------------------------------ start
 document.getElementById("title").textContent = scene.robot.name + " · manipopt";
+const notes = document.getElementById("notes");
+notes.textContent = scene.notes.join("\n");
+notes.hidden = scene.notes.length === 0;
 document.getElementById("summary").textContent =
   report.status + ", m avg " + fmt(report.manipulability.optimized.avg) + " (initial " +
   fmt(report.manipulability.initial.avg) + "), " + duration.toFixed(2) + " s";

@@ -2,6 +2,7 @@
 #include <manipopt/solver/io/viewer_writer.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -47,6 +48,20 @@ void Pose(JsonWriter& json, const Eigen::Isometry3d& pose) {
   Numbers(json, {p.x(), p.y(), p.z(), q.x(), q.y(), q.z(), q.w()});
 }
 
+// A triangle mesh as flat "vertices" (x, y, z, ...) and "triangles" (i, j, k, ...) arrays.
+void Triangles(JsonWriter& json, const std::vector<Eigen::Vector3d>& vertices,
+               const std::vector<std::array<int, 3>>& triangles) {
+  json.Key("vertices").BeginArray();
+  for (const Eigen::Vector3d& v : vertices) {
+    for (int k = 0; k < 3; ++k) json.Value(Rounded(v[k]));
+  }
+  json.EndArray().Key("triangles").BeginArray();
+  for (const auto& t : triangles) {
+    for (int k = 0; k < 3; ++k) json.Value(t[k]);
+  }
+  json.EndArray();
+}
+
 void ShapeFields(JsonWriter& json, const Shape& shape) {
   json.Key("shape").Value(ToString(shape.kind));
   switch (shape.kind) {
@@ -61,18 +76,9 @@ void ShapeFields(JsonWriter& json, const Shape& shape) {
     case Shape::Kind::kCapsule:
       json.Key("radius").Value(Rounded(shape.radius)).Key("length").Value(Rounded(shape.length));
       break;
-    case Shape::Kind::kConvex: {
-      json.Key("vertices").BeginArray();
-      for (const Eigen::Vector3d& v : shape.convex->vertices) {
-        for (int k = 0; k < 3; ++k) json.Value(Rounded(v[k]));
-      }
-      json.EndArray().Key("triangles").BeginArray();
-      for (const auto& t : shape.convex->triangles) {
-        for (int k = 0; k < 3; ++k) json.Value(t[k]);
-      }
-      json.EndArray();
+    case Shape::Kind::kConvex:
+      Triangles(json, shape.convex->vertices, shape.convex->triangles);
       break;
-    }
   }
 }
 
@@ -182,6 +188,43 @@ void WriteSceneJson(const PlanResult& result, const ProblemSpec& spec, const Rob
     json.Key("origin");
     Pose(json, body.origin);
     json.EndObject();
+  }
+  json.EndArray();
+
+  // The URDF's <visual> elements, where they were loaded; the page draws a link from them if
+  // it has any, else from its bodies.
+  json.Key("visuals").BeginArray();
+  for (int l = 0; l < static_cast<int>(robot.links().size()); ++l) {
+    for (const LinkVisual& visual : robot.geometry().links[l].visuals) {
+      json.BeginObject().Key("link").Value(l);
+      switch (visual.kind) {
+        case LinkVisual::Kind::kBox:
+          json.Key("shape").Value("box").Key("size");
+          Numbers(json, {visual.size.x(), visual.size.y(), visual.size.z()});
+          break;
+        case LinkVisual::Kind::kCylinder:
+          json.Key("shape").Value("cylinder").Key("radius").Value(Rounded(visual.radius));
+          json.Key("length").Value(Rounded(visual.length));
+          break;
+        case LinkVisual::Kind::kSphere:
+          json.Key("shape").Value("sphere").Key("radius").Value(Rounded(visual.radius));
+          break;
+        case LinkVisual::Kind::kMesh:
+          json.Key("shape").Value("mesh");
+          Triangles(json, visual.mesh->vertices, visual.mesh->triangles);
+          break;
+      }
+      json.Key("origin");
+      Pose(json, visual.origin);
+      if (visual.rgba.minCoeff() >= 0.0) json.Key("rgba").Array(visual.rgba);
+      json.EndObject();
+    }
+  }
+  json.EndArray();
+  // What the page should tell its reader it could not draw.
+  json.Key("notes").BeginArray();
+  for (const LinkGeometry& link : robot.geometry().links) {
+    for (const std::string& why : link.visuals_skipped) json.Value("not drawn: " + why);
   }
   json.EndArray();
 

@@ -2,6 +2,7 @@
 // nearest body against the clearances, and viewer.html's inlining and rewriting.
 #include <manipopt/solver/io/viewer_writer.h>
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -16,6 +17,7 @@
 #include <manipopt/core/error.h>
 #include <manipopt/kinematics/collision_model.h>
 #include <manipopt/kinematics/kinematics.h>
+#include <manipopt/kinematics/mesh.h>
 #include <manipopt/solver/config_loader.h>
 #include <manipopt/solver/io/output_writers.h>
 #include <manipopt/solver/planner.h>
@@ -257,6 +259,93 @@ TEST(ViewerOutputTest, ALongPlanIsStridedToTheFrameCapAndViewerFalseWritesNoView
   EXPECT_FALSE(std::filesystem::exists(dir + "/viewer.html"));
   EXPECT_FALSE(std::filesystem::exists(dir + "/scene.json"));
   EXPECT_TRUE(std::filesystem::exists(dir + "/trajectory.csv"));
+}
+
+// The planar arm with <visual> elements of every kind, one of them a mesh that is not there.
+std::string PlanarArmWithVisuals(const std::string& folder) {
+  std::filesystem::create_directories(folder);
+  std::string urdf = Read(test::RobotPath("planar3"));
+  const std::string mesh =
+      std::string(MANIPOPT_SOURCE_DIR) + "/configs/robots/example_arm_description/meshes/base.stl";
+  auto visual = [](const std::string& geometry, const std::string& material = "") {
+    return "<visual><origin xyz=\"0.25 0 0\" rpy=\"0 1.5707963 0\"/><geometry>" + geometry +
+           "</geometry>" + material + "</visual>";
+  };
+  const std::pair<const char*, std::string> links[] = {
+      {"<link name=\"base_link\"/>",
+       visual("<mesh filename=\"" + mesh + "\" scale=\"0.5 0.5 0.5\"/>")},
+      {"<link name=\"link1\"/>",
+       visual("<cylinder radius=\"0.04\" length=\"0.5\"/>",
+              "<material name=\"orange\"><color rgba=\"1 0.5 0 1\"/></material>")},
+      {"<link name=\"link2\"/>", visual("<box size=\"0.05 0.05 0.5\"/>")},
+      {"<link name=\"link3\"/>",
+       visual("<sphere radius=\"0.05\"/>") + visual("<mesh filename=\"missing.stl\"/>")}};
+  for (const auto& [empty, visuals] : links) {
+    const std::string open(empty, std::strlen(empty) - 2);  // "<link name=\"...\""
+    urdf.replace(urdf.find(empty), std::strlen(empty), open + ">" + visuals + "</link>");
+  }
+  const std::string path = folder + "/planar3_visuals.urdf";
+  std::ofstream(path) << urdf;
+  return path;
+}
+
+TEST(ViewerVisualsTest, TheUrdfsVisualsAreDrawnAndAMissingMeshIsANoteNotAnError) {
+  const std::string folder = test::ScratchPath("visuals");
+  const std::string urdf = PlanarArmWithVisuals(folder);
+  const std::string config = folder + "/plan.yaml";
+  std::ofstream(config)
+      << "robot: {urdf: " << urdf << "}\n"
+      << "trajectory: {duration: 2, support_states: 5}\n"
+      << "start: {position: [0.3, 0.4, 0.5]}\ngoal: {position: [1.0, -0.4, 0.2]}\n"
+      << "output: {dt: 0.1}\n";
+  const LoadedProblem loaded = LoadProblem(config, {});
+  const RobotGeometry& geometry = loaded.robot->geometry();
+  ASSERT_EQ(geometry.links.size(), 5u);
+  EXPECT_EQ(geometry.links[0].visuals.at(0).kind, LinkVisual::Kind::kMesh);
+  EXPECT_EQ(geometry.links[1].visuals.at(0).kind, LinkVisual::Kind::kCylinder);
+  EXPECT_EQ(geometry.links[1].visuals.at(0).rgba, Eigen::Vector4d(1, 0.5, 0, 1));
+  EXPECT_EQ(geometry.links[3].visuals.size(), 1u);  // the sphere; the missing mesh is a note
+  ASSERT_EQ(geometry.links[3].visuals_skipped.size(), 1u);
+  EXPECT_THAT(geometry.links[3].visuals_skipped[0], HasSubstr("missing.stl"));
+  // The mesh's vertices are in the link frame: the element's origin and scale applied.
+  const TriangleMesh base = ReadMesh(std::string(MANIPOPT_SOURCE_DIR) +
+                                     "/configs/robots/example_arm_description/meshes/base.stl");
+  const Eigen::Vector3d first = geometry.links[0].visuals[0].mesh->vertices[0];
+  Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();
+  origin.translation().x() = 0.25;
+  origin.linear() = Eigen::AngleAxisd(1.5707963, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  EXPECT_LT((first - origin * (0.5 * base.vertices[0])).norm(), 1e-9);
+
+  const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
+  std::ostringstream text;
+  WriteSceneJson(result, loaded.spec, *loaded.robot, text);
+  const YAML::Node scene = YAML::Load(text.str());
+  ASSERT_EQ(scene["visuals"].size(), 4u);
+  EXPECT_EQ(scene["visuals"][0]["shape"].as<std::string>(), "mesh");
+  EXPECT_EQ(scene["visuals"][0]["triangles"].size(), 3 * base.triangles.size());
+  EXPECT_EQ(scene["visuals"][1]["shape"].as<std::string>(), "cylinder");
+  EXPECT_EQ(scene["visuals"][1]["rgba"].size(), 4u);
+  EXPECT_FALSE(scene["visuals"][2]["rgba"]);
+  ASSERT_EQ(scene["notes"].size(), 1u);
+  EXPECT_THAT(scene["notes"][0].as<std::string>(),
+              HasSubstr("not drawn: <visual> mesh 'missing.stl'"));
+
+  // Without the viewer the visuals are not loaded at all.
+  const LoadedProblem plain = LoadProblem(config, {"output.viewer=false"});
+  EXPECT_TRUE(plain.robot->geometry().links[0].visuals.empty());
+  EXPECT_TRUE(plain.robot->geometry().links[3].visuals_skipped.empty());
+}
+
+TEST(ViewerVisualsTest, VisualMeshesBeyondTheTriangleBudgetAreLeftOutAndSaidSo) {
+  const std::string urdf = PlanarArmWithVisuals(test::ScratchPath("budget"));
+  GeometryOptions options;
+  options.load_visuals = true;
+  options.max_visual_triangles = 10;
+  const RobotModel robot = RobotModel::FromUrdfFile(urdf, "", "", options);
+  EXPECT_TRUE(robot.geometry().links[0].visuals.empty());
+  ASSERT_EQ(robot.geometry().links[0].visuals_skipped.size(), 1u);
+  EXPECT_THAT(robot.geometry().links[0].visuals_skipped[0], HasSubstr("budget of 10 triangles"));
+  EXPECT_EQ(robot.geometry().links[1].visuals.size(), 1u);  // primitives cost nothing
 }
 
 }  // namespace
