@@ -39,7 +39,8 @@ inline void LoadConfig(const uint8_t* data, size_t size, const std::string& robo
   }
 }
 
-/// A URDF as XML text, with the default and with explicit base and tip links.
+/// A URDF as XML text, with the default and with explicit base and tip links, and with its
+/// visual elements loaded.
 inline void LoadUrdf(const uint8_t* data, size_t size) {
   const std::string xml(reinterpret_cast<const char*>(data), size);
   for (const char* tip : {"", "tool0", "b"}) {
@@ -47,6 +48,13 @@ inline void LoadUrdf(const uint8_t* data, size_t size) {
       RobotModel::FromUrdfString(xml, "", tip, "fuzz.urdf");
     } catch (const Error&) {
     }
+  }
+  // The <visual> elements too, as the viewer loads them.
+  GeometryOptions visuals;
+  visuals.load_visuals = true;
+  try {
+    RobotModel::FromUrdfString(xml, "", "", "fuzz.urdf", visuals);
+  } catch (const Error&) {
   }
 }
 
