@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """The viewer in a real browser: solves a scenario with `manipopt solve`, opens its viewer.html in
-headless Chromium at #t=0 and at a later time, and checks that the page references nothing on
-the network, reports no error, draws something in its 3-D view, and shows the robot elsewhere at
-the later time. Keeps the later screenshot as an artefact for review.
+headless Chromium at #t=0, at #t=3 and at mid-time, and checks that the page references nothing
+on the network, reports no error, draws something in its 3-D view, and shows the robot
+elsewhere at the later times than at 0. Keeps the screenshot at 3 s as an artefact for review.
 
 Only the standard library: the screenshots are decoded here (Chromium writes 8-bit PNGs)."""
 
@@ -110,8 +110,7 @@ def main():
     parser.add_argument("--chromium", required=True)
     parser.add_argument("--config", required=True)
     parser.add_argument("--out", required=True)
-    parser.add_argument("--later", type=float, default=3.0, help="the second time [s]")
-    parser.add_argument("--artifact", help="where to keep the later screenshot")
+    parser.add_argument("--artifact", help="where to keep the screenshot at 3 s")
     args = parser.parse_args()
 
     solve = subprocess.run([args.manipopt, "solve", args.config, "--out", args.out, "--quiet"],
@@ -124,9 +123,12 @@ def main():
     found = NETWORK.findall(text)
     assert not found, f"viewer.html references the network or other files: {found[:5]}"
 
+    with open(os.path.join(args.out, "trajectory.csv")) as f:
+        duration = float(f.read().strip().splitlines()[-1].split(",")[0])
+    times = (0.0, 3.0, round(duration / 2, 3))
     shots = {}
     with tempfile.TemporaryDirectory() as scratch:
-        for t in (0.0, args.later):
+        for t in times:
             url = "file://" + page + f"#t={t:g}"
             dom = chromium(args.chromium, url, "--dump-dom")
             opening = re.search(r"<html[^>]*>", dom.stdout)
@@ -142,12 +144,12 @@ def main():
             assert not errors, f"console errors at t={t:g}: {errors}"
             shots[t] = (read_png(shot_path), rect(attributes, "data-view-rect"),
                         rect(attributes, "data-robot-rect"))
-            if t == args.later and args.artifact:
+            if t == 3.0 and args.artifact:
                 os.makedirs(os.path.dirname(os.path.abspath(args.artifact)), exist_ok=True)
                 with open(shot_path, "rb") as src, open(args.artifact, "wb") as dst:
                     dst.write(src.read())
 
-    (first, view, robot_first), (later, _, robot_later) = shots[0.0], shots[args.later]
+    first, view, robot_first = shots[0.0]
     x, y, w, h = view
     region = [(i, j) for j in range(y, min(y + h, first[1])) for i in range(x, min(x + w, first[0]))]
     assert region, f"empty view rectangle {view}"
@@ -156,16 +158,18 @@ def main():
         print(f"t={t:g}: {100 * share:.1f} % of the 3-D view drawn")
         assert share >= 0.02, f"t={t:g}: only {100 * share:.2f} % of the view is drawn"
     # Where the robot is at either time, the two pictures must differ.
-    x0 = min(robot_first[0], robot_later[0])
-    y0 = min(robot_first[1], robot_later[1])
-    x1 = max(robot_first[2], robot_later[2])
-    y1 = max(robot_first[3], robot_later[3])
-    box = [(i, j) for j in range(y0, y1) for i in range(x0, x1)]
-    assert box, f"the robot has no extent on the page ({robot_first}, {robot_later})"
-    changed = sum(max(abs(a - b) for a, b in zip(first[2][j][i], later[2][j][i])) > 24
-                  for i, j in box) / len(box)
-    print(f"t=0 against t={args.later:g}: {100 * changed:.1f} % of the robot's box changed")
-    assert changed >= 0.02, f"the robot did not move between the screenshots ({100 * changed:.2f} %)"
+    for t in times[1:]:
+        later, _, robot_later = shots[t]
+        x0 = min(robot_first[0], robot_later[0])
+        y0 = min(robot_first[1], robot_later[1])
+        x1 = max(robot_first[2], robot_later[2])
+        y1 = max(robot_first[3], robot_later[3])
+        box = [(i, j) for j in range(y0, y1) for i in range(x0, x1)]
+        assert box, f"the robot has no extent on the page ({robot_first}, {robot_later})"
+        changed = sum(max(abs(a - b) for a, b in zip(first[2][j][i], later[2][j][i])) > 24
+                      for i, j in box) / len(box)
+        print(f"t=0 against t={t:g}: {100 * changed:.1f} % of the robot's box changed")
+        assert changed >= 0.02, f"the robot did not move by t={t:g} ({100 * changed:.2f} %)"
     print("viewer ok")
 
 

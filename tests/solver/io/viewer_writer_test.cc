@@ -103,8 +103,10 @@ TEST_F(ViewerWriterTest, EachFramesJointAnglesAreItsRowOfTrajectoryCsv) {
   }
 }
 
-TEST_F(ViewerWriterTest, LinkPosesTipAndEllipsoidAreTheKinematicsAtThoseAngles) {
+TEST_F(ViewerWriterTest, LinkAndBodyPosesTipAndEllipsoidAreTheKinematicsAtThoseAngles) {
   const RobotModel& robot = *loaded_->robot;
+  const std::vector<RobotBody> bodies = BodiesFromUrdf(robot, {}, /*fixed_to_base=*/true);
+  ASSERT_EQ((*scene_)["bodies"].size(), bodies.size());
   KinematicsData data(robot);
   for (const YAML::Node& frame : (*scene_)["frames"]) {
     Eigen::VectorXd q(robot.num_joints());
@@ -116,6 +118,17 @@ TEST_F(ViewerWriterTest, LinkPosesTipAndEllipsoidAreTheKinematicsAtThoseAngles) 
       const Eigen::Isometry3d written = PoseOf(frame["links"][l]);
       EXPECT_LT((written.translation() - expected.translation()).norm(), 1e-6);
       EXPECT_LT((written.linear() - expected.linear()).norm(), 1e-6);
+    }
+    // Each body where the page puts it (its link's pose, then its origin) is where the
+    // kinematics put it.
+    for (size_t b = 0; b < bodies.size(); ++b) {
+      const YAML::Node body = (*scene_)["bodies"][b];
+      ASSERT_EQ(body["name"].as<std::string>(), bodies[b].name);
+      const Eigen::Isometry3d drawn =
+          PoseOf(frame["links"][body["link"].as<int>()]) * PoseOf(body["origin"]);
+      const Eigen::Isometry3d expected = BodyPose(robot, data, bodies[b]);
+      EXPECT_LT((drawn.translation() - expected.translation()).norm(), 1e-6) << bodies[b].name;
+      EXPECT_LT((drawn.linear() - expected.linear()).norm(), 1e-6) << bodies[b].name;
     }
     const Eigen::Vector3d tip(frame["tip"][0].as<double>(), frame["tip"][1].as<double>(),
                               frame["tip"][2].as<double>());
