@@ -151,7 +151,7 @@ for (const f of frames) for (const l of f.links) bounds.expandByPoint(new THREE.
 for (const p of scene.initial.tip_path) bounds.expandByPoint(new THREE.Vector3(p[0], p[1], p[2]));
 for (const o of scene.obstacles.slice(0, 2000)) bounds.expandByPoint(new THREE.Vector3(o.pose[0], o.pose[1], o.pose[2]));
 const size = Math.max(0.3, bounds.getSize(new THREE.Vector3()).length());
-const sigmaPeak = Math.max(1e-9, ...frames.map((f) => f.ellipsoid[0]));
+const sigmaPeak = frames.reduce((peak, f) => Math.max(peak, f.ellipsoid[0]), 1e-9);
 const ellipsoidScale = 0.12 * size / sigmaPeak;
 const ellipsoid = new THREE.Mesh(new THREE.SphereGeometry(1, 32, 16),
   new THREE.MeshStandardMaterial({ color: 0x2ca02c, transparent: true, opacity: 0.35, depthWrite: false }));
@@ -206,7 +206,8 @@ renderer.domElement.addEventListener("wheel", (e) => {
 let now = 0, playing = false, lastTick = 0;
 const slider = document.getElementById("slider");
 slider.max = String(duration);
-function frameAt(t) {  // the last frame at or before t (frames are in time order)
+function frameAt(t) {  // the last frame at or before t (frames are in time order), if any
+  if (frames.length === 0) return undefined;
   let lo = 0, hi = frames.length - 1;
   while (lo < hi) {
     const mid = (lo + hi + 1) >> 1;
@@ -227,6 +228,7 @@ const readout = document.getElementById("readout");
 const fmt = (v, digits = 4) => (Number.isFinite(v) ? v.toPrecision(digits) : "–");
 function showFrame() {
   const f = frameAt(now);
+  if (!f) return;  // a plan without samples: nothing to pose
   f.links.forEach((p, l) => place(linkGroups[l], p));
   if (sticks) {
     const a = sticks.geometry.attributes.position;

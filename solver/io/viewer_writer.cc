@@ -92,13 +92,6 @@ std::vector<int> FrameRows(int rows) {
   return picked;
 }
 
-// The robot as drawn: the config's bodies, else every body the URDF gives, the links fixed to
-// the base included (they are drawn even though their clearance is never checked).
-std::vector<RobotBody> DrawnBodies(const ProblemSpec& spec, const RobotModel& robot) {
-  if (!spec.collision.bodies.empty()) return MakeCollisionScene(spec, robot).bodies;
-  return BodiesFromUrdf(robot, {}, /*fixed_to_base=*/true);
-}
-
 void WriteTipPath(JsonWriter& json, const RobotModel& robot, const DenseSamples& samples,
                   KinematicsData* data) {
   json.BeginArray();
@@ -134,14 +127,18 @@ std::string Base64(const std::string& bytes) {
   return out;
 }
 
-// Text safe inside a <script> element: "</" only occurs inside JSON strings, where "<\/" reads
-// back the same.
+// JSON text safe inside a <script> element: a '<' can only stand inside a JSON string, where
+// "\u003c" reads back the same, so no "</script" or "<!--" of a user's name reaches the HTML
+// parser.
 std::string ScriptSafe(const std::string& json) {
   std::string out;
   out.reserve(json.size());
-  for (size_t i = 0; i < json.size(); ++i) {
-    out += json[i];
-    if (json[i] == '<' && i + 1 < json.size() && json[i + 1] == '/') out += '\\';
+  for (char c : json) {
+    if (c == '<') {
+      out += "\\u003c";
+    } else {
+      out += c;
+    }
   }
   return out;
 }
@@ -162,7 +159,11 @@ void Replace(std::string* page, const std::string& marker, const std::string& te
 void WriteSceneJson(const PlanResult& result, const ProblemSpec& spec, const RobotModel& robot,
                     std::ostream& out) {
   const CollisionScene scene = MakeCollisionScene(spec, robot);
-  const std::vector<RobotBody> drawn = DrawnBodies(spec, robot);
+  // The robot's bodies as drawn: the config's, else every body the URDF gives, the links fixed
+  // to the base included (drawn, though their clearance is never checked).
+  const std::vector<RobotBody> drawn = spec.collision.bodies.empty()
+                                           ? BodiesFromUrdf(robot, {}, /*fixed_to_base=*/true)
+                                           : scene.bodies;
   const DenseSamples& samples = result.optimized_samples;
   const int n = robot.num_joints();
   KinematicsData data(robot);

@@ -214,7 +214,7 @@ TEST_F(ViewerWriterTest, ViewerHtmlIsSelfContainedAndViewRewritesItTheSame) {
 
 TEST(ViewerHtmlTest, TextThatWouldCloseAScriptElementIsEscaped) {
   std::ostringstream out;
-  WriteViewerHtml("{\"format\":\"manipopt.scene/1\",\"name\":\"</script><b>\"}", "{}",
+  WriteViewerHtml("{\"format\":\"manipopt.scene/1\",\"name\":\"<!--<script></script><b>\"}", "{}",
                   "t,x\n0,</script>\n", out);
   const std::string page = out.str();
   size_t scripts = 0, closes = 0;
@@ -224,7 +224,8 @@ TEST(ViewerHtmlTest, TextThatWouldCloseAScriptElementIsEscaped) {
        at = page.find("</script", at + 1))
     ++closes;
   EXPECT_EQ(scripts, closes);
-  EXPECT_THAT(page, HasSubstr("<\\/script><b>"));
+  EXPECT_THAT(page, HasSubstr("\\u003c!--\\u003cscript>\\u003c/script>\\u003cb>"));
+  EXPECT_EQ(page.find("<!--<script"), std::string::npos);
 }
 
 TEST(ViewerHtmlTest, RewritingNamesTheFileThatIsMissingOrNotOurs) {
