@@ -74,20 +74,35 @@ configure_file(cmake/manipopt.h.in ${MANIPOPT_INCLUDE_ROOT}/manipopt/manipopt.h 
 # ---------------------------------------------------------------------------- viewer assets
 # viewer.html inlines three.js, pinned by viewer/package.json and its lockfile and installed by
 # `npm ci` (scripts/setup.sh), together with the page's own files: all compiled into the library
-# (solver/io/viewer_assets.h), so that writing a viewer needs no file at run time.
-set(MANIPOPT_THREE_JS ${PROJECT_SOURCE_DIR}/viewer/node_modules/three/build/three.module.min.js
-  CACHE FILEPATH "three.js ES module inlined into viewer.html")
-if(NOT EXISTS ${MANIPOPT_THREE_JS})
-  message(FATAL_ERROR "three.js not found at ${MANIPOPT_THREE_JS}: run 'npm ci' in "
-    "${PROJECT_SOURCE_DIR}/viewer (scripts/setup.sh does), or set MANIPOPT_THREE_JS")
+# (solver/io/viewer_assets.h), so that writing a viewer needs no file at run time. Without the
+# npm copy, Debian's libjs-three (r111, which the page also supports) serves.
+set(MANIPOPT_THREE_JS "" CACHE FILEPATH
+  "three.js ES module inlined into viewer.html (empty: viewer/node_modules, else libjs-three)")
+set(MANIPOPT_THREE_NPM ${PROJECT_SOURCE_DIR}/viewer/node_modules/three/build/three.module.min.js)
+set(MANIPOPT_THREE_DEBIAN /usr/share/javascript/three/three.module.js)
+if(MANIPOPT_THREE_JS)
+  set(MANIPOPT_THREE_MODULE ${MANIPOPT_THREE_JS})
+elseif(EXISTS ${MANIPOPT_THREE_NPM})
+  set(MANIPOPT_THREE_MODULE ${MANIPOPT_THREE_NPM})
+elseif(EXISTS ${MANIPOPT_THREE_DEBIAN})
+  set(MANIPOPT_THREE_MODULE ${MANIPOPT_THREE_DEBIAN})
+  message(STATUS "manipopt: viewer.html inlines Debian's libjs-three (run 'npm ci' in "
+    "viewer/ for the pinned three.js)")
+else()
+  message(FATAL_ERROR "three.js not found for viewer.html: run 'npm ci' in "
+    "${PROJECT_SOURCE_DIR}/viewer (scripts/setup.sh does), install libjs-three, or set "
+    "MANIPOPT_THREE_JS")
+endif()
+if(NOT EXISTS ${MANIPOPT_THREE_MODULE})
+  message(FATAL_ERROR "MANIPOPT_THREE_JS: no file ${MANIPOPT_THREE_MODULE}")
 endif()
 set(MANIPOPT_VIEWER_FILES ${PROJECT_SOURCE_DIR}/viewer/viewer.html
-  ${PROJECT_SOURCE_DIR}/viewer/viewer.js ${MANIPOPT_THREE_JS})
+  ${PROJECT_SOURCE_DIR}/viewer/viewer.js ${MANIPOPT_THREE_MODULE})
 set(MANIPOPT_VIEWER_ASSETS_CC ${PROJECT_BINARY_DIR}/generated/viewer_assets.cc)
 file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/generated)
 add_custom_command(OUTPUT ${MANIPOPT_VIEWER_ASSETS_CC}
   COMMAND ${CMAKE_COMMAND} -DOUTPUT=${MANIPOPT_VIEWER_ASSETS_CC}
-    "-DASSETS=PageTemplate=${PROJECT_SOURCE_DIR}/viewer/viewer.html|PageScript=${PROJECT_SOURCE_DIR}/viewer/viewer.js|ThreeModule=${MANIPOPT_THREE_JS}"
+    "-DASSETS=PageTemplate=${PROJECT_SOURCE_DIR}/viewer/viewer.html|PageScript=${PROJECT_SOURCE_DIR}/viewer/viewer.js|ThreeModule=${MANIPOPT_THREE_MODULE}"
     -P ${PROJECT_SOURCE_DIR}/cmake/EmbedViewerAssets.cmake
   DEPENDS ${MANIPOPT_VIEWER_FILES} ${PROJECT_SOURCE_DIR}/cmake/EmbedViewerAssets.cmake
   COMMENT "Embedding the viewer's files" VERBATIM)

@@ -2,7 +2,7 @@
 # Idempotent set-up for a fresh Debian machine: installs (as root, via apt-get) whichever of the
 # build tools and libraries manipopt needs are missing, and the viewer's three.js (npm ci in
 # viewer/, pinned by its lockfile), quietly. Run by run.sh; test.sh passes --tests, which adds
-# what only the tests need (Chromium, for the viewer's browser test).
+# what only the tests need (Chromium and libjs-three, for the viewer's browser tests).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
@@ -21,7 +21,9 @@ packages=(
   python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest python3-matplotlib
   python3-distributed
 )
-if [ "${1:-}" = "--tests" ]; then packages+=(chromium); fi
+# The viewer's browser tests: Chromium, and Debian's three.js (libjs-three), the fallback the
+# page is also tested on.
+if [ "${1:-}" = "--tests" ]; then packages+=(chromium libjs-three); fi
 # Node.js and npm fetch three.js; a machine that has them from elsewhere (e.g. NodeSource, whose
 # nodejs package conflicts with Debian's npm) keeps its own.
 if ! command -v npm >/dev/null 2>&1; then packages+=(nodejs npm); fi

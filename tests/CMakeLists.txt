@@ -136,21 +136,31 @@ if(MANIPOPT_BUILD_BENCHMARKS)
   add_dependencies(harness_test manipopt_bench_harness)
 endif()
 
-# The viewer in headless Chromium (tests/viewer/browser_test.py): Fig. 4's page at t = 0 and
-# 3 s; the later screenshot is kept in <build>/artifacts/ for review. Without Chromium the test
-# is there and fails, saying so (scripts/setup.sh --tests installs it).
+# The viewer in headless Chromium (tests/viewer/browser_test.py): Fig. 4's page at t = 0, 3 s
+# and mid-time; the screenshot at 3 s is kept in <build>/artifacts/ for review. The same page
+# again on Debian's libjs-three, the fallback three.js. Without Chromium or libjs-three the tests
+# are there and fail, saying so (scripts/setup.sh --tests installs both).
 find_program(MANIPOPT_CHROMIUM NAMES chromium chromium-browser google-chrome)
 find_program(MANIPOPT_PYTHON3 NAMES python3)
+set(MANIPOPT_BROWSER_TEST ${MANIPOPT_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/browser_test.py
+  --manipopt $<TARGET_FILE:manipopt_cli> --chromium ${MANIPOPT_CHROMIUM}
+  --config ${PROJECT_SOURCE_DIR}/configs/scenarios/fig4_table_obstacle.yaml)
 if(MANIPOPT_CHROMIUM AND MANIPOPT_PYTHON3)
-  add_test(NAME viewer_browser
-    COMMAND ${MANIPOPT_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/browser_test.py
-      --manipopt $<TARGET_FILE:manipopt_cli> --chromium ${MANIPOPT_CHROMIUM}
-      --config ${PROJECT_SOURCE_DIR}/configs/scenarios/fig4_table_obstacle.yaml
-      --out ${CMAKE_CURRENT_BINARY_DIR}/viewer_fig4
-      --artifact ${PROJECT_BINARY_DIR}/artifacts/fig4_viewer.png)
+  add_test(NAME viewer_browser COMMAND ${MANIPOPT_BROWSER_TEST}
+    --out ${CMAKE_CURRENT_BINARY_DIR}/viewer_fig4
+    --artifact ${PROJECT_BINARY_DIR}/artifacts/fig4_viewer.png)
 else()
   add_test(NAME viewer_browser COMMAND ${CMAKE_COMMAND} -E echo
     "viewer test not run: needs chromium and python3 (scripts/setup.sh --tests)")
   set_tests_properties(viewer_browser PROPERTIES WILL_FAIL ON)
 endif()
-set_tests_properties(viewer_browser PROPERTIES TIMEOUT 600 LABELS viewer)
+if(MANIPOPT_CHROMIUM AND MANIPOPT_PYTHON3 AND EXISTS ${MANIPOPT_THREE_DEBIAN})
+  add_test(NAME viewer_browser_debian_three COMMAND ${MANIPOPT_BROWSER_TEST}
+    --out ${CMAKE_CURRENT_BINARY_DIR}/viewer_fig4_debian_three --three ${MANIPOPT_THREE_DEBIAN})
+else()
+  add_test(NAME viewer_browser_debian_three COMMAND ${CMAKE_COMMAND} -E echo
+    "viewer test on libjs-three not run: needs chromium, python3 and libjs-three")
+  set_tests_properties(viewer_browser_debian_three PROPERTIES WILL_FAIL ON)
+endif()
+set_tests_properties(viewer_browser viewer_browser_debian_three PROPERTIES TIMEOUT 600
+  LABELS viewer)

@@ -4,6 +4,8 @@
 // trajectory.csv); it loads nothing.
 import * as THREE from "three";
 
+const revision = Number(THREE.REVISION);  // 170 from npm; 111 from Debian's libjs-three
+
 const data = JSON.parse(document.getElementById("manipopt-data").textContent);
 const scene = data.scene;
 const report = data.report;
@@ -32,8 +34,12 @@ const world = new THREE.Scene();
 world.background = new THREE.Color(0xf4f5f7);
 const camera = new THREE.PerspectiveCamera(40, 1, 0.01, 100);
 camera.up.set(0, 0, 1);  // the robot's base frame is z-up
-world.add(new THREE.HemisphereLight(0xffffff, 0x8899aa, 2.2));
-const sun = new THREE.DirectionalLight(0xffffff, 1.6);
+// Light intensities are physical from r155 on; the legacy ones were π times smaller, and the
+// legacy renderer wrote linear colour unless told to gamma-encode it.
+const lightScale = revision < 155 ? 1 / Math.PI : 1;
+if (revision < 112) Object.assign(renderer, { gammaOutput: true, gammaFactor: 2.2 });
+world.add(new THREE.HemisphereLight(0xffffff, 0x8899aa, 2.2 * lightScale));
+const sun = new THREE.DirectionalLight(0xffffff, 1.6 * lightScale);
 sun.position.set(2, -3, 5);
 world.add(sun);
 
@@ -44,16 +50,33 @@ function place(object, p) {
   object.position.copy(position);
   object.quaternion.copy(quaternion);
 }
+// The page runs on three.js as viewer/package.json pins it (r170) or on Debian's libjs-three
+// (r111), whose buffer geometries carry "Buffer" in their names and whose transform is
+// applyMatrix; capsules are lathed here, as r111 has no CapsuleGeometry.
+const geometryClass = (name) => THREE[name + "BufferGeometry"] || THREE[name + "Geometry"];
+const [Box, Sphere, Cylinder, Lathe] = ["Box", "Sphere", "Cylinder", "Lathe"].map(geometryClass);
+const transformed = (g, m) => (g.applyMatrix4 ? g.applyMatrix4(m) : g.applyMatrix(m), g);
+function capsule(radius, length) {  // along y: a half circle, a side, a half circle, turned
+  const profile = [];
+  for (let i = 0; i <= 8; ++i) {
+    const a = -Math.PI / 2 + (i / 8) * (Math.PI / 2);
+    profile.push(new THREE.Vector2(radius * Math.cos(a), -length / 2 + radius * Math.sin(a)));
+  }
+  for (let i = 0; i <= 8; ++i) {
+    const a = (i / 8) * (Math.PI / 2);
+    profile.push(new THREE.Vector2(radius * Math.cos(a), length / 2 + radius * Math.sin(a)));
+  }
+  return new Lathe(profile, 24);
+}
 // Our cylinders and capsules lie along z; three.js builds them along y.
 const alongZ = new THREE.Matrix4().makeRotationX(Math.PI / 2);
 function geometryOf(item) {
   switch (item.shape) {
-    case "sphere": return new THREE.SphereGeometry(item.radius, 24, 16);
-    case "box": return new THREE.BoxGeometry(item.size[0], item.size[1], item.size[2]);
+    case "sphere": return new Sphere(item.radius, 24, 16);
+    case "box": return new Box(item.size[0], item.size[1], item.size[2]);
     case "cylinder":
-      return new THREE.CylinderGeometry(item.radius, item.radius, item.length, 32).applyMatrix4(alongZ);
-    case "capsule":
-      return new THREE.CapsuleGeometry(item.radius, item.length, 8, 24).applyMatrix4(alongZ);
+      return transformed(new Cylinder(item.radius, item.radius, item.length, 32), alongZ);
+    case "capsule": return transformed(capsule(item.radius, item.length), alongZ);
     case "mesh":
     case "convex": {
       const g = new THREE.BufferGeometry();
@@ -111,12 +134,14 @@ if (scene.bodies.length === 0 && scene.visuals.length === 0) {
   world.add(sticks);
 }
 
-// Obstacles: boxes (point-cloud voxels are many) share one instanced mesh.
+// Obstacles. Many boxes (a point cloud's voxels) share one instanced mesh; r111's instancing
+// does not place its instances, so there every box is a mesh of its own.
 const obstacleMaterial = new THREE.MeshStandardMaterial({ color: 0x6f8fb5, roughness: 0.8,
                                                           transparent: true, opacity: 0.75 });
 const boxes = scene.obstacles.filter((o) => o.shape === "box");
-if (boxes.length) {
-  const instanced = new THREE.InstancedMesh(new THREE.BoxGeometry(1, 1, 1), obstacleMaterial, boxes.length);
+const instancing = boxes.length > 100 && revision >= 130;
+if (instancing) {
+  const instanced = new THREE.InstancedMesh(new Box(1, 1, 1), obstacleMaterial, boxes.length);
   const m = new THREE.Matrix4();
   boxes.forEach((o, i) => {
     const { position, quaternion } = pose(o.pose);
@@ -126,7 +151,7 @@ if (boxes.length) {
   world.add(instanced);
 }
 for (const o of scene.obstacles) {
-  if (o.shape === "box") continue;
+  if (o.shape === "box" && instancing) continue;
   const mesh = new THREE.Mesh(geometryOf(o), obstacleMaterial);
   place(mesh, o.pose);
   world.add(mesh);
@@ -153,7 +178,7 @@ for (const o of scene.obstacles.slice(0, 2000)) bounds.expandByPoint(new THREE.V
 const size = Math.max(0.3, bounds.getSize(new THREE.Vector3()).length());
 const sigmaPeak = frames.reduce((peak, f) => Math.max(peak, f.ellipsoid[0]), 1e-9);
 const ellipsoidScale = 0.12 * size / sigmaPeak;
-const ellipsoid = new THREE.Mesh(new THREE.SphereGeometry(1, 32, 16),
+const ellipsoid = new THREE.Mesh(new Sphere(1, 32, 16),
   new THREE.MeshStandardMaterial({ color: 0x2ca02c, transparent: true, opacity: 0.35, depthWrite: false }));
 world.add(ellipsoid);
 const nearestLine = new THREE.Line(new THREE.BufferGeometry().setFromPoints([new THREE.Vector3(), new THREE.Vector3()]),
@@ -166,7 +191,7 @@ world.add(new THREE.AxesHelper(0.2));
 
 // A small orbit camera about the scene's centre (drag: orbit, shift-drag: pan, wheel: zoom).
 const orbit = { target: bounds.getCenter(new THREE.Vector3()),
-                radius: 0.4 * size / Math.tan(THREE.MathUtils.degToRad(camera.fov / 2)),
+                radius: 0.4 * size / Math.tan((camera.fov / 2) * Math.PI / 180),
                 azimuth: -Math.PI / 3, elevation: 0.45 };
 function placeCamera() {
   const c = Math.cos(orbit.elevation);

@@ -7,6 +7,7 @@ elsewhere at the later times than at 0. Keeps the screenshot at 3 s as an artefa
 Only the standard library: the screenshots are decoded here (Chromium writes 8-bit PNGs)."""
 
 import argparse
+import base64
 import html
 import os
 import re
@@ -111,6 +112,8 @@ def main():
     parser.add_argument("--config", required=True)
     parser.add_argument("--out", required=True)
     parser.add_argument("--artifact", help="where to keep the screenshot at 3 s")
+    parser.add_argument("--three", help="another three.js ES module to inline in place of the "
+                        "built-in one (e.g. Debian's libjs-three, the fallback)")
     args = parser.parse_args()
 
     solve = subprocess.run([args.manipopt, "solve", args.config, "--out", args.out, "--quiet"],
@@ -122,6 +125,15 @@ def main():
         text = f.read()
     found = NETWORK.findall(text)
     assert not found, f"viewer.html references the network or other files: {found[:5]}"
+    if args.three:
+        with open(args.three, "rb") as f:
+            module = base64.b64encode(f.read()).decode()
+        text, count = re.subn(r'("three":"data:text/javascript;base64,)[A-Za-z0-9+/=]+"',
+                              lambda m: m.group(1) + module + '"', text)
+        assert count == 1, "no three.js import map in viewer.html"
+        page = page[:-len(".html")] + "_other_three.html"
+        with open(page, "w", encoding="utf-8") as f:
+            f.write(text)
 
     with open(os.path.join(args.out, "trajectory.csv")) as f:
         duration = float(f.read().strip().splitlines()[-1].split(",")[0])
