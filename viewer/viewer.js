@@ -373,7 +373,27 @@ window.addEventListener("resize", () => { charts.forEach((c) => c.resize()); req
 
 // ------------------------------------------------------------------------------ charts
 // One chart: named series against time, optional reference lines, and the time cursor.
-function chart(title, unit, lines, references = []) {
+// A long series drawn at every sample would cost a frame's time: each of kBuckets runs of
+// samples keeps its lowest and highest point, which is what a pixel column shows anyway.
+const kBuckets = 1500;
+function thinned(line) {
+  const count = Math.min(line.t.length, line.y.length);
+  if (count <= 2 * kBuckets) return line;
+  const t = [], y = [];
+  for (let b = 0; b < kBuckets; ++b) {
+    const from = Math.floor((b * count) / kBuckets), to = Math.floor(((b + 1) * count) / kBuckets);
+    let low = from, high = from;
+    for (let i = from; i < to; ++i) {
+      if (line.y[i] < line.y[low]) low = i;
+      if (line.y[i] > line.y[high]) high = i;
+    }
+    for (const i of low < high ? [low, high] : [high, low]) { t.push(line.t[i]); y.push(line.y[i]); }
+  }
+  return { ...line, t, y };
+}
+
+function chart(title, unit, allLines, references = []) {
+  const lines = allLines.map(thinned);
   const canvas = document.createElement("canvas");
   document.getElementById("charts").appendChild(canvas);
   const context = canvas.getContext("2d");
