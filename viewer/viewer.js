@@ -166,7 +166,7 @@ function pathLine(points, color, dashed) {
   world.add(line);
   return line;
 }
-pathLine(scene.tip_path, 0x1f77b4, false);
+pathLine(frames.map((f) => f.tip), 0x1f77b4, false);
 const initialPath = pathLine(scene.initial.tip_path, 0xd62728, true);
 
 // The ellipsoid: a unit sphere scaled by σ_i along the frame's axes, so that the largest

@@ -11,7 +11,7 @@
 #include <sstream>
 #include <vector>
 
-#include <Eigen/SVD>
+#include <Eigen/Eigenvalues>
 
 #include <manipopt/core/error.h>
 #include <manipopt/core/text_file.h>
@@ -92,6 +92,7 @@ std::vector<int> FrameRows(int rows) {
   return picked;
 }
 
+// The tip at the frames' stride of `samples` (the initial trajectory's).
 void WriteTipPath(JsonWriter& json, const RobotModel& robot, const DenseSamples& samples,
                   KinematicsData* data) {
   json.BeginArray();
@@ -258,13 +259,13 @@ void WriteSceneJson(const PlanResult& result, const ProblemSpec& spec, const Rob
     const Eigen::Vector3d tip = data.tip_pose.translation();
     json.Key("tip");
     Numbers(json, {tip.x(), tip.y(), tip.z()});
-    // The translational manipulability ellipsoid J_v J_vᵀ: semi-axes σ_i along U's columns.
-    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(data.jacobian.topRows<3>(), Eigen::ComputeFullU);
-    Eigen::Matrix3d axes = svd.matrixU();
+    // The translational manipulability ellipsoid: J_v J_vᵀ = U diag(σ²) Uᵀ, semi-axes σ_i
+    // (J_v's singular values) along U's columns, largest first.
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> gram(
+        data.jacobian.topRows<3>() * data.jacobian.topRows<3>().transpose());
+    const Eigen::Vector3d sigma = gram.eigenvalues().reverse().cwiseMax(0.0).cwiseSqrt();
+    Eigen::Matrix3d axes = gram.eigenvectors().rowwise().reverse();
     if (axes.determinant() < 0) axes.col(2) = -axes.col(2);
-    Eigen::Vector3d sigma = Eigen::Vector3d::Zero();  // a chain of fewer than 3 joints has fewer
-    const int ranks = std::min<int>(3, static_cast<int>(svd.singularValues().size()));
-    sigma.head(ranks) = svd.singularValues().head(ranks);
     const Eigen::Quaterniond orientation(axes);
     json.Key("ellipsoid");
     Numbers(json, {sigma.x(), sigma.y(), sigma.z(), orientation.x(), orientation.y(),
@@ -303,9 +304,7 @@ void WriteSceneJson(const PlanResult& result, const ProblemSpec& spec, const Rob
   for (double m : result.initial_samples.manipulability) json.Value(Rounded(m));
   json.EndArray().Key("tip_path");
   WriteTipPath(json, robot, result.initial_samples, &data);
-  json.EndObject();
-  json.Key("tip_path");
-  WriteTipPath(json, robot, samples, &data);
+  json.EndObject();  // (the optimised tip path is the frames' tips)
   json.EndObject();
   out << '\n';
 }
