@@ -72,11 +72,15 @@ def read_png(path):
 
 
 def chromium(binary, url, *extra):
-    command = [binary, "--headless", "--no-sandbox", "--disable-gpu-sandbox",
-               "--enable-unsafe-swiftshader", "--use-angle=swiftshader", "--hide-scrollbars",
-               "--window-size=1280,900", "--enable-logging=stderr", "--v=0",
-               "--virtual-time-budget=8000", *extra, url]
-    run = subprocess.run(command, capture_output=True, text=True, timeout=180)
+    # A profile of its own per run (two of these tests may run at once, and a second Chromium on
+    # one profile would hand its page to the first), and no reliance on a large /dev/shm.
+    with tempfile.TemporaryDirectory() as profile:
+        command = [binary, "--headless", "--no-sandbox", "--disable-gpu-sandbox",
+                   "--disable-dev-shm-usage", f"--user-data-dir={profile}",
+                   "--enable-unsafe-swiftshader", "--use-angle=swiftshader", "--hide-scrollbars",
+                   "--window-size=1280,900", "--enable-logging=stderr", "--v=0",
+                   "--virtual-time-budget=8000", *extra, url]
+        run = subprocess.run(command, capture_output=True, text=True, timeout=180)
     if run.returncode != 0:
         sys.exit(f"chromium failed ({run.returncode}): {run.stderr[-2000:]}")
     return run
