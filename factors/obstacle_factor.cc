@@ -45,8 +45,8 @@ bool ObstacleFactor::EvaluateState(int p, const double* position, const double*,
   bool current = false;
   ObstacleMemo& memo = MemoAt(p, position, &current);
   if (!current) {
-    ComputeClearances(model, data, scene_->bodies, scene_->obstacles, hinge_.epsilon,
-                      &memo.clearances, tree_);
+    ComputeNearestClearances(model, data, scene_->bodies, scene_->obstacles, hinge_.epsilon,
+                             kObstaclesPerBody, &memo.clearances, tree_);
     ComputePairClearances(model, data, scene_->bodies, scene_->self_pairs, hinge_.epsilon,
                           &memo.pairs);
   }
@@ -54,25 +54,37 @@ bool ObstacleFactor::EvaluateState(int p, const double* position, const double*,
   std::array<double, kMaxResidualsPerPoint> hinges;
   std::array<JointVector, kMaxResidualsPerPoint> rows;
   PointJacobian jacobian_a(3, n), jacobian_b(3, n);
-  const size_t num_bodies = memo.clearances.size();
+  const int num_bodies = static_cast<int>(scene_->bodies.size());
   for (int h = 0; h < num_hinges_; ++h) {
-    const bool body = h < static_cast<int>(num_bodies);
-    const double distance =
-        body ? memo.clearances[h].distance : memo.pairs[h - num_bodies].distance;
-    const double excess = hinge_.epsilon - distance;  // −inf when nothing is in range
+    if (h < num_bodies) {
+      // The body's hinges on its nearest obstacles, pooled: (Σ r²)^½ and Σ r ∂r / (Σ r²)^½.
+      double squares = 0.0;
+      const BodyClearance* nearest = memo.clearances.data() + h * kObstaclesPerBody;
+      for (int k = 0; k < kObstaclesPerBody; ++k) {
+        const double excess = hinge_.epsilon - nearest[k].distance;  // −inf: nothing in range
+        if (excess > 0.0) squares += excess * excess;
+      }
+      hinges[h] = std::sqrt(squares) / hinge_.sigma;
+      if (!d_position || squares == 0.0) continue;
+      rows[h].setZero(n);
+      for (int k = 0; k < kObstaclesPerBody; ++k) {
+        const double excess = hinge_.epsilon - nearest[k].distance;
+        if (!(excess > 0.0)) continue;
+        ComputePointJacobian(model, data, scene_->bodies[h].link, nearest[k].point, &jacobian_a);
+        // ∂r_bo = −nᵀJ/σ, weighted by r_bo / r_b = excess / √squares.
+        rows[h] -= (excess / std::sqrt(squares) / hinge_.sigma) *
+                   (nearest[k].direction.transpose() * jacobian_a).transpose();
+      }
+      continue;
+    }
+    const PairClearance& c = memo.pairs[h - num_bodies];
+    const double excess = hinge_.epsilon - c.distance;  // −inf when nothing is in range
     hinges[h] = excess > 0.0 ? excess / hinge_.sigma : 0.0;
     if (!d_position || excess <= 0.0) continue;
-    if (body) {
-      const BodyClearance& c = memo.clearances[h];
-      ComputePointJacobian(model, data, scene_->bodies[h].link, c.point, &jacobian_a);
-      rows[h] = -(c.direction.transpose() * jacobian_a).transpose() / hinge_.sigma;
-    } else {
-      const PairClearance& c = memo.pairs[h - num_bodies];
-      const std::pair<int, int>& pair = scene_->self_pairs[h - num_bodies];
-      ComputePointJacobian(model, data, scene_->bodies[pair.first].link, c.point_a, &jacobian_a);
-      ComputePointJacobian(model, data, scene_->bodies[pair.second].link, c.point_b, &jacobian_b);
-      rows[h] = -(c.direction.transpose() * (jacobian_a - jacobian_b)).transpose() / hinge_.sigma;
-    }
+    const std::pair<int, int>& pair = scene_->self_pairs[h - num_bodies];
+    ComputePointJacobian(model, data, scene_->bodies[pair.first].link, c.point_a, &jacobian_a);
+    ComputePointJacobian(model, data, scene_->bodies[pair.second].link, c.point_b, &jacobian_b);
+    rows[h] = -(c.direction.transpose() * (jacobian_a - jacobian_b)).transpose() / hinge_.sigma;
   }
 
   // Hinges in row order: as they are when each has a row, else largest first.

@@ -1,9 +1,13 @@
 // ObstacleFactor: the paper's obstacle hinge (docs/method.md §6) at a support state or at the
-// interpolated states of one interval. One hinge per robot body and point,
-// r_b = max(0, ε − d_b)/σ_obs with d_b the body's signed distance to its nearest obstacle, and
-// ∂r_b/∂θ = −nᵀ J_p(w)/σ_obs when the hinge is active (w the witness point on the body, n the
-// direction of increasing distance, J_p the translational Jacobian of w fixed to its link).
-// Then one hinge per self-collision pair (a, b), the same hinge on their distance, with
+// interpolated states of one interval. One hinge per robot body and point on its
+// kObstaclesPerBody nearest obstacles within ε: r_b = (Σ_o r_bo²)^½ with
+// r_bo = max(0, ε − d_bo)/σ_obs and d_bo the body's signed distance to obstacle o, so that
+// ∂r_b/∂θ = Σ_o r_bo ∂r_bo/∂θ / r_b with ∂r_bo/∂θ = −nᵀ J_p(w)/σ_obs when that hinge is active
+// (w the witness point on the body, n the direction of increasing distance, J_p the
+// translational Jacobian of w fixed to its link). The cost is the sum of every body–obstacle
+// hinge's square. A hinge on the nearest obstacle alone lets a body between two (a shelf's
+// boards, a cage's walls) be pushed out of one into the other, unseen until it is inside. Then
+// one hinge per self-collision pair (a, b), the same hinge on their distance, with
 // ∂d/∂θ = nᵀ (J_p,a(w_a) − J_p,b(w_b)).
 //
 // Rows: a point has at most kObstacleRowsPerPoint rows. With more hinges than that, the largest
@@ -24,6 +28,8 @@ namespace manipopt {
 
 /// Most Jacobian rows an obstacle factor gives one point (see above).
 constexpr int kObstacleRowsPerPoint = 3;
+/// How many of its nearest obstacles within ε each body's hinge counts.
+constexpr int kObstaclesPerBody = 3;
 
 struct ObstacleHinge {
   double epsilon = 0.1;  ///< ε ≥ 0: the clearance below which the hinge acts [m]
@@ -32,7 +38,7 @@ struct ObstacleHinge {
 
 // Each point's clearances at the θ they were computed for: this halves the distance queries.
 struct ObstacleMemo {
-  std::vector<BodyClearance> clearances;
+  std::vector<BodyClearance> clearances;  ///< kObstaclesPerBody per body, nearest first
   std::vector<PairClearance> pairs;
 };
 

@@ -16,8 +16,10 @@ RobotBody::RobotBody(std::string body_name, int body_link, const Eigen::Isometry
                      const Shape& shape)
     : name(std::move(body_name)), link(body_link), origin(body_origin), geometry(shape) {}
 
-Obstacle::Obstacle(std::string obstacle_name, const Shape& shape, const Eigen::Isometry3d& at)
+Obstacle::Obstacle(std::string obstacle_name, const Shape& shape, const Eigen::Isometry3d& at,
+                   int part_of)
     : name(std::move(obstacle_name)),
+      group(part_of),
       pose(at),
       pose_inverse(at.inverse()),
       geometry(shape),
@@ -186,29 +188,49 @@ void ComputeClearances(const RobotModel& model, const KinematicsData& data,
                        const std::vector<RobotBody>& bodies, const std::vector<Obstacle>& obstacles,
                        double range, std::vector<BodyClearance>* clearances,
                        const ObstacleTree* tree) {
-  clearances->assign(bodies.size(), BodyClearance());
+  ComputeNearestClearances(model, data, bodies, obstacles, range, 1, clearances, tree);
+}
+
+void ComputeNearestClearances(const RobotModel& model, const KinematicsData& data,
+                              const std::vector<RobotBody>& bodies,
+                              const std::vector<Obstacle>& obstacles, double range, int per_body,
+                              std::vector<BodyClearance>* clearances, const ObstacleTree* tree) {
+  const size_t k_max = static_cast<size_t>(std::max(per_body, 1));
+  clearances->assign(bodies.size() * k_max, BodyClearance());
   for (size_t b = 0; b < bodies.size(); ++b) {
     const RobotBody& body = bodies[b];
     const Eigen::Isometry3d pose = BodyPose(model, data, body);
     const double body_radius = body.geometry.shape.BoundingRadius();
-    BodyClearance& best = (*clearances)[b];
+    // The body's slots, kept in ascending distance; the last one bounds what can still enter.
+    BodyClearance* kept = clearances->data() + b * k_max;
+    auto cutoff = [&] { return std::min(range, kept[k_max - 1].distance); };
+    auto kept_group = [&](size_t slot) {
+      const int o = kept[slot].obstacle;
+      return obstacles[o].group >= 0 ? obstacles[o].group : -2 - o;
+    };
     ForNearbyObstacles(obstacles, tree, pose.translation(), body_radius, range, [&](int o) {
       const Obstacle& obstacle = obstacles[o];
       // Two bounds from below before the exact query: bounding spheres, then (tighter) the
       // tangent bound from the core's ends.
-      const double cutoff = std::min(range, best.distance);
       const double spheres = (pose.translation() - obstacle.pose.translation()).norm() -
                              body_radius - obstacle.bounding_radius;
-      if (spheres > cutoff || DistanceLowerBound(body, pose, obstacle) > cutoff) return cutoff;
+      if (spheres > cutoff() || DistanceLowerBound(body, pose, obstacle) > cutoff()) {
+        return cutoff();
+      }
       const SignedDistance d =
           ComputeSignedDistance(body.geometry, pose, obstacle.geometry, obstacle.pose);
-      if (d.distance < best.distance) {
-        best.distance = d.distance;
-        best.obstacle = o;
-        best.point = d.point;
-        best.direction = d.direction;
-      }
-      return std::min(range, best.distance);
+      // One slot per obstacle: a part replaces its obstacle's slot only when it is nearer.
+      const int group = obstacle.group >= 0 ? obstacle.group : -2 - o;
+      size_t slot = 0;
+      while (slot < k_max && !(kept[slot].obstacle >= 0 && kept_group(slot) == group)) ++slot;
+      if (slot == k_max) slot = k_max - 1;  // a new obstacle: it may take the farthest slot
+      if (!(d.distance < kept[slot].distance)) return cutoff();
+      for (; slot > 0 && d.distance < kept[slot - 1].distance; --slot) kept[slot] = kept[slot - 1];
+      kept[slot].distance = d.distance;
+      kept[slot].obstacle = o;
+      kept[slot].point = d.point;
+      kept[slot].direction = d.direction;
+      return cutoff();
     });
   }
 }

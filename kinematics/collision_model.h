@@ -27,8 +27,11 @@ struct RobotBody {
 
 /// \brief A static obstacle in the base frame.
 struct Obstacle {
-  Obstacle(std::string name, const Shape& shape, const Eigen::Isometry3d& pose);
+  /// \param[in] group the obstacle this is a part of (a mesh's convex piece, a point cloud's
+  /// voxel), shared by its parts; −1: a whole obstacle, its own group.
+  Obstacle(std::string name, const Shape& shape, const Eigen::Isometry3d& pose, int group = -1);
   std::string name;
+  int group;  ///< parts of one obstacle share it (ComputeNearestClearances); −1: none
   Eigen::Isometry3d pose;
   Eigen::Isometry3d pose_inverse;  ///< base frame → obstacle frame
   Geometry geometry;
@@ -112,6 +115,19 @@ void ComputeClearances(const RobotModel& model, const KinematicsData& data,
                        const std::vector<RobotBody>& bodies, const std::vector<Obstacle>& obstacles,
                        double range, std::vector<BodyClearance>* clearances,
                        const ObstacleTree* tree = nullptr);
+
+/// \brief The clearances of each body to its `per_body` nearest obstacles within `range`, as
+/// ComputeClearances finds the nearest one, where the parts of one obstacle (Obstacle::group)
+/// count as one obstacle, at its nearest part: body b's are (*clearances)[b·per_body + k],
+/// nearest first, the unused slots at distance +inf. A body between two obstacles (a shelf's
+/// boards, a cage's walls) needs both: pushed away from the nearer one alone, it can be pushed
+/// into the other.
+/// \param[out] clearances resized to bodies.size() · per_body.
+void ComputeNearestClearances(const RobotModel& model, const KinematicsData& data,
+                              const std::vector<RobotBody>& bodies,
+                              const std::vector<Obstacle>& obstacles, double range, int per_body,
+                              std::vector<BodyClearance>* clearances,
+                              const ObstacleTree* tree = nullptr);
 
 /// \brief The least clearance over all bodies and obstacles at the configuration in `data`
 /// (+inf without obstacles), and which pair has it. Pairs that cannot beat the least found so

@@ -590,14 +590,16 @@ CollisionScene MakeCollisionScene(const ProblemSpec& spec, const RobotModel& rob
                                 b.shape);
     }
   }
-  for (const ObstacleSpec& o : spec.obstacles) {
+  for (size_t i = 0; i < spec.obstacles.size(); ++i) {
+    const ObstacleSpec& o = spec.obstacles[i];
     if (!o.parts) {
       scene.obstacles.emplace_back(o.name, o.shape, o.pose);
       continue;
     }
-    // Every part carries the obstacle's name: the report names the obstacle, not a voxel.
+    // Every part carries the obstacle's name (the report names the obstacle, not a voxel) and
+    // its index (the hinges count an obstacle once, at its nearest part).
     for (const ObstaclePart& part : *o.parts) {
-      scene.obstacles.emplace_back(o.name, part.shape, o.pose * part.offset);
+      scene.obstacles.emplace_back(o.name, part.shape, o.pose * part.offset, static_cast<int>(i));
     }
   }
   scene.obstacle_tree = ObstacleTree(scene.obstacles);

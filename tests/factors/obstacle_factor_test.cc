@@ -5,6 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <tuple>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -49,7 +52,7 @@ class ObstacleFactorTest : public ::testing::Test {
             "hull", Shape::Convex(std::make_shared<const ConvexPolytope>(ConvexHull(points))), at);
       } else {
         for (const ObstaclePart& part : VoxelObstacleParts(points, 0.02)) {
-          scene->obstacles.emplace_back("cloud", part.shape, at * part.offset);
+          scene->obstacles.emplace_back("cloud", part.shape, at * part.offset, /*group=*/0);
         }
       }
     }
@@ -63,7 +66,8 @@ class ObstacleFactorTest : public ::testing::Test {
     return -1;
   }
 
-  // Each body's hinge max(0, ε − d)/σ, from its clearance computed apart from the factor.
+  // Each body's hinge max(0, ε − d)/σ against its nearest obstacle, from its clearance
+  // computed apart from the factor.
   std::vector<double> BodyHinges(const CollisionScene& scene, const Eigen::VectorXd& q,
                                  const ObstacleHinge& hinge) const {
     KinematicsData data(*robot_);
@@ -73,6 +77,31 @@ class ObstacleFactorTest : public ::testing::Test {
     std::vector<double> hinges;
     for (const BodyClearance& c : clearances) {
       hinges.push_back(std::max(0.0, hinge.epsilon - c.distance) / hinge.sigma);
+    }
+    return hinges;
+  }
+  // Each body's hinge as the factor should hold it: (Σ h²)^½ over its kObstaclesPerBody
+  // nearest obstacles within ε, h = (ε − d)/σ (by a full scan of every pair, apart from the
+  // factor).
+  std::vector<double> AllHinges(const CollisionScene& scene, const Eigen::VectorXd& q,
+                                const ObstacleHinge& hinge) const {
+    KinematicsData data(*robot_);
+    ComputeForwardKinematics(*robot_, q, &data);
+    std::vector<double> hinges;
+    for (const RobotBody& body : scene.bodies) {
+      std::vector<double> distances;
+      for (const Obstacle& o : scene.obstacles) {
+        distances.push_back(
+            ComputeSignedDistance(body.geometry, BodyPose(*robot_, data, body), o.geometry, o.pose)
+                .distance);
+      }
+      std::sort(distances.begin(), distances.end());
+      double squares = 0.0;
+      for (size_t k = 0; k < distances.size() && k < size_t(kObstaclesPerBody); ++k) {
+        const double h = std::max(0.0, hinge.epsilon - distances[k]) / hinge.sigma;
+        squares += h * h;
+      }
+      hinges.push_back(std::sqrt(squares));
     }
     return hinges;
   }
@@ -106,7 +135,7 @@ TEST_F(ObstacleFactorTest, HingeIsZeroWhenClearAndLinearInside) {
     const std::vector<double> hinges = BodyHinges(*scene, q, hinge_);
     const double expected = gap < hinge_.epsilon ? (hinge_.epsilon - gap) / hinge_.sigma : 0.0;
     EXPECT_NEAR(hinges[BodyIndex(*scene, "forearm_link/0")], expected, 1e-7) << "gap " << gap;
-    ExpectRowsHoldTheHinges(r, hinges);
+    ExpectRowsHoldTheHinges(r, AllHinges(*scene, q, hinge_));
   }
 }
 
@@ -120,7 +149,7 @@ TEST_F(ObstacleFactorTest, PooledRowKeepsCostAndGradientWhenManyHingesAct) {
     const auto scene = SceneWithGap(q, 0.02);
     const ObstacleFactor factor(cache, {cache->AddSlot()}, {EvaluationPoint::Support()}, scene,
                                 wide);
-    const std::vector<double> hinges = BodyHinges(*scene, q, wide);
+    const std::vector<double> hinges = AllHinges(*scene, q, wide);
     ASSERT_GE(std::count_if(hinges.begin(), hinges.end(), [](double h) { return h > 0.0; }),
               kObstacleRowsPerPoint + 2);
     SCOPED_TRACE(::testing::Message() << "elbow " << elbow);
@@ -161,6 +190,53 @@ TEST_F(ObstacleFactorTest, JacobianAgainstMeshAndPointCloudObstaclesOnBothSidesO
         EXPECT_GT(forearm, 0.0);
       }
     }
+  }
+}
+
+// A body between two walls: its hinge counts both walls within ε, so the gradient pushes the
+// body away from both (against the nearer one alone it would push it into the farther one).
+// The hinge is (h_near² + h_far²)^½, its Jacobian exact on both sides of both hinges.
+TEST_F(ObstacleFactorTest, ABodyBetweenTwoWallsHasAHingeAgainstEach) {
+  const Eigen::VectorXd q = Ur10Q(1.2);
+  KinematicsData data(*robot_);
+  ComputeForwardKinematics(*robot_, q, &data);
+  auto bodies = BodiesFromUrdf(*robot_);
+  const auto forearm = std::find_if(bodies.begin(), bodies.end(),
+                                    [](const RobotBody& b) { return b.name == "forearm_link/0"; });
+  ASSERT_NE(forearm, bodies.end());
+  const Eigen::Isometry3d pose = BodyPose(*robot_, data, *forearm);
+  const double radius = forearm->geometry.shape.radius;
+  // Two thin walls on either side of the forearm's capsule along its local x, their centres
+  // `near` and `far` from its surface (the far wall beyond ε in the last case).
+  for (const auto& [near, far] : std::vector<std::pair<double, double>>{
+           {0.03, 0.06}, {-0.01, 0.04}, {0.02, 0.02}, {0.05, 0.15}}) {
+    auto scene = std::make_shared<CollisionScene>();
+    scene->bodies = {*forearm};
+    for (const auto& [name, side, gap] : std::vector<std::tuple<const char*, double, double>>{
+             {"near", 1.0, near}, {"far", -1.0, far}}) {
+      // Tilted a little about the wall's normal's perpendicular, so that one end of the
+      // capsule is nearest (parallel, every point of its core would be: a kink).
+      Eigen::Isometry3d at = pose;
+      at.linear() = pose.linear() * Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitY());
+      at.translation() = pose * Eigen::Vector3d(side * (radius + gap + 0.005), 0.0, 0.0);
+      scene->obstacles.emplace_back(name, Shape::Box(Eigen::Vector3d(0.01, 0.6, 1.0)), at);
+    }
+    scene->obstacle_tree = ObstacleTree(scene->obstacles);
+    auto cache = std::make_shared<KinematicsCache>(robot_);
+    const ObstacleFactor factor(cache, {cache->AddSlot()}, {EvaluationPoint::Support()}, scene,
+                                hinge_);
+    SCOPED_TRACE(::testing::Message() << "gaps " << near << ", " << far);
+    const std::vector<double> r = Evaluate(factor, {State(q, Eigen::VectorXd::Zero(6))});
+    ASSERT_EQ(r.size(), 1u);
+    // Against a scan of both walls; and where both are within ε, more than the nearer alone.
+    EXPECT_NEAR(r[0], AllHinges(*scene, q, hinge_)[0], 1e-7);
+    const double nearer_alone = BodyHinges(*scene, q, hinge_)[0];
+    if (far < 0.08) {
+      EXPECT_GT(r[0], nearer_alone * 1.05);
+    } else {
+      EXPECT_NEAR(r[0], nearer_alone, 1e-9);
+    }
+    ExpectJacobiansMatchNumeric(factor, {State(q, Eigen::VectorXd::Zero(6))}, 1e-6);
   }
 }
 

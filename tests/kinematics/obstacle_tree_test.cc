@@ -2,10 +2,12 @@
 // the far ones, and the clearances computed through it equal those of a scan.
 #include <manipopt/kinematics/obstacle_tree.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <random>
 #include <set>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -114,6 +116,36 @@ TEST(ObstacleTreeTest, ClearancesThroughTheTreeEqualAScan) {
     EXPECT_EQ(LeastClearance(robot, data, bodies, obstacles, &body_b, &obstacle_b, &tree), least);
     EXPECT_EQ(body_b, body_a);
     EXPECT_EQ(obstacle_b, obstacle_a);
+  }
+  // Each body's three nearest: through the tree, as a scan, and as a sort of every distance.
+  for (int trial = 0; trial < 10; ++trial) {
+    ComputeForwardKinematics(robot, test::RandomConfiguration(robot, &rng), &data);
+    for (double range : {0.05, 0.5, double(INFINITY)}) {
+      ComputeNearestClearances(robot, data, bodies, obstacles, range, 3, &scanned);
+      ComputeNearestClearances(robot, data, bodies, obstacles, range, 3, &indexed, &tree);
+      ASSERT_EQ(scanned.size(), 3 * bodies.size());
+      for (size_t b = 0; b < bodies.size(); ++b) {
+        std::vector<double> all;
+        for (const Obstacle& o : obstacles) {
+          const double d =
+              ComputeSignedDistance(bodies[b].geometry, BodyPose(robot, data, bodies[b]),
+                                    o.geometry, o.pose)
+                  .distance;
+          if (d <= range) all.push_back(d);
+        }
+        std::sort(all.begin(), all.end());
+        for (size_t k = 0; k < 3; ++k) {
+          const double expected = k < all.size() ? all[k] : double(INFINITY);
+          EXPECT_EQ(indexed[3 * b + k].distance, scanned[3 * b + k].distance);
+          if (std::isinf(expected)) {
+            EXPECT_EQ(scanned[3 * b + k].distance, expected) << trial << " body " << b;
+          } else {
+            EXPECT_NEAR(scanned[3 * b + k].distance, expected, 1e-12)
+                << trial << " " << range << " body " << b << " k " << k;
+          }
+        }
+      }
+    }
   }
   // A tree over another list (stale after an edit) is not used: the scan's answer still comes.
   obstacles.emplace_back("near", Shape::Sphere(0.2), At(Eigen::Vector3d(0.0, 0.0, 0.5)));
