@@ -1,9 +1,11 @@
 // Limit hinges.
 #include <manipopt/factors/limit_factors.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
+#include <manipopt/core/gp_prior.h>
 #include <manipopt/kinematics/robot_model.h>
 
 namespace manipopt {
@@ -31,25 +33,31 @@ void EvaluateLargestAndRest(const LimitHinge& hinge, const double* x, double* re
                             double* d) {
   const int n = static_cast<int>(hinge.lower.size());
   double excess[kMaxJoints] = {};
-  int largest = 0;
   for (int j = 0; j < n; ++j) {
     const double lo = hinge.lower[j] + hinge.margin;
     const double hi = hinge.upper[j] - hinge.margin;
     excess[j] = x[j] < lo ? x[j] - lo : x[j] > hi ? x[j] - hi : 0.0;
+  }
+  FoldLargestAndRest(excess, n, hinge.sigma, residuals, d);
+}
+
+void FoldLargestAndRest(const double* excess, int n, double sigma, double* residuals, double* d) {
+  int largest = 0;
+  for (int j = 0; j < n; ++j) {
     if (std::abs(excess[j]) > std::abs(excess[largest])) largest = j;  // ties: the first joint
   }
   // Magnitudes, so that the rows do not jump where two joints swap places.
-  residuals[0] = std::abs(excess[largest]) / hinge.sigma;
+  residuals[0] = std::abs(excess[largest]) / sigma;
   double rest = 0.0;
   for (int j = 0; j < n; ++j) {
     if (j != largest) rest += excess[j] * excess[j];
   }
   rest = std::sqrt(rest);
-  residuals[1] = rest / hinge.sigma;
+  residuals[1] = rest / sigma;
   if (!d) return;
-  if (excess[largest] != 0.0) d[largest] = std::copysign(1.0 / hinge.sigma, excess[largest]);
+  if (excess[largest] != 0.0) d[largest] = std::copysign(1.0 / sigma, excess[largest]);
   for (int j = 0; rest > 0.0 && j < n; ++j) {
-    if (j != largest) d[n + j] = excess[j] / (rest * hinge.sigma);
+    if (j != largest) d[n + j] = excess[j] / (rest * sigma);
   }
 }
 
@@ -132,6 +140,93 @@ bool AccelerationLimitFactor::Evaluate(double const* const* parameters, double* 
   }
   return std::isfinite(residuals[0]) && std::isfinite(residuals[1]) &&
          std::isfinite(residuals[2]) && std::isfinite(residuals[3]);
+}
+
+PositionPeakLimitFactor::PositionPeakLimitFactor(const LimitHinge& hinge, double interval)
+    : hinge_(hinge), dt_(interval), n_(CheckedSize(hinge)) {
+  if (!(interval > 0.0) || !std::isfinite(interval) || n_ > kMaxJoints) {
+    throw std::invalid_argument("PositionPeakLimitFactor: interval > 0, at most kMaxJoints");
+  }
+  set_num_residuals(2);
+  mutable_parameter_block_sizes()->assign(2, 2 * n_);
+}
+
+bool PositionPeakLimitFactor::Evaluate(double const* const* parameters, double* residuals,
+                                       double** jacobians) const {
+  const int n = n_;
+  const double* x0 = parameters[0];
+  const double* x1 = parameters[1];
+  for (int k = 0; k < 2 * n; ++k) {
+    if (!std::isfinite(x0[k]) || !std::isfinite(x1[k])) return false;
+  }
+  // Per joint: the signed excess, the peak's time (−1: none) and which end is the reference
+  // (−1: the limit, 0: θᵢ, 1: θᵢ₊₁).
+  double excess[kMaxJoints] = {};
+  double peak_time[kMaxJoints];
+  int reference[kMaxJoints];
+  for (int j = 0; j < n; ++j) {
+    peak_time[j] = -1.0;
+    reference[j] = -1;
+    // In s = τ/Δ: θ(s) = h00 a + h10 b + h01 c + h11 d with b, d the velocities times Δ, and
+    // θ'(s) = A s² + B s + C.
+    const double a = x0[j], b = x0[n + j] * dt_, c = x1[j], d = x1[n + j] * dt_;
+    const double A = 6.0 * (a - c) + 3.0 * (b + d), B = 6.0 * (c - a) - 4.0 * b - 2.0 * d, C = b;
+    double roots[2];
+    int count = 0;
+    if (std::abs(A) > 1e-12 * (std::abs(B) + std::abs(C) + 1e-300)) {
+      const double disc = B * B - 4.0 * A * C;
+      if (disc >= 0.0) {
+        // The stable pair of roots: q = −(B + sign(B)√disc)/2, s = q/A and C/q.
+        const double q = -0.5 * (B + std::copysign(std::sqrt(disc), B));
+        if (q != 0.0) roots[count++] = C / q;
+        roots[count++] = q / A;
+      }
+    } else if (B != 0.0) {
+      roots[count++] = -C / B;
+    }
+    const double hi = std::max({hinge_.upper[j] - hinge_.margin, a, c});
+    const double lo = std::min({hinge_.lower[j] + hinge_.margin, a, c});
+    for (int r = 0; r < count; ++r) {
+      const double s = roots[r];
+      if (!(s > 0.0 && s < 1.0)) continue;
+      const double s2 = s * s, s3 = s2 * s;
+      const double value =
+          (1 - 3 * s2 + 2 * s3) * a + (s - 2 * s2 + s3) * b + (3 * s2 - 2 * s3) * c + (s3 - s2) * d;
+      const double over = value > hi ? value - hi : value < lo ? value - lo : 0.0;
+      if (std::abs(over) > std::abs(excess[j])) {
+        excess[j] = over;
+        peak_time[j] = s * dt_;
+        const double ref = over > 0.0 ? hi : lo;
+        reference[j] =
+            ref == hinge_.upper[j] - hinge_.margin || ref == hinge_.lower[j] + hinge_.margin ? -1
+            : ref == a                                                                       ? 0
+                                                                                             : 1;
+      }
+    }
+  }
+  const bool want = jacobians && (jacobians[0] || jacobians[1]);
+  double d_excess[2 * kMaxJoints] = {};  // 2 × n, row-major: ∂rows/∂excess_j
+  FoldLargestAndRest(excess, n, hinge_.sigma, residuals, want ? d_excess : nullptr);
+  if (!want) return std::isfinite(residuals[0]) && std::isfinite(residuals[1]);
+  for (int b = 0; b < 2; ++b) {
+    if (jacobians[b]) std::fill(jacobians[b], jacobians[b] + 2 * 2 * n, 0.0);
+  }
+  for (int j = 0; j < n; ++j) {
+    if (peak_time[j] < 0.0) continue;
+    // ∂excess_j/∂(θᵢ, θ̇ᵢ, θᵢ₊₁, θ̇ᵢ₊₁): the Hermite weights at the peak, less the reference end.
+    const HermiteWeights w = ComputeHermiteWeights(peak_time[j], dt_);
+    const double by[2][2] = {{w.lambda(0, 0) - (reference[j] == 0 ? 1.0 : 0.0), w.lambda(0, 1)},
+                             {w.psi(0, 0) - (reference[j] == 1 ? 1.0 : 0.0), w.psi(0, 1)}};
+    for (int b = 0; b < 2; ++b) {
+      double* J = jacobians[b];  // 2 × 2n, row-major
+      if (!J) continue;
+      for (int row = 0; row < 2; ++row) {
+        J[row * 2 * n + j] = d_excess[row * n + j] * by[b][0];
+        J[row * 2 * n + n + j] = d_excess[row * n + j] * by[b][1];
+      }
+    }
+  }
+  return std::isfinite(residuals[0]) && std::isfinite(residuals[1]);
 }
 
 }  // namespace manipopt

@@ -72,6 +72,29 @@ class AccelerationLimitFactor : public ceres::CostFunction {
   int n_;
 };
 
+/// \brief Position limits between two support states, at the exact peaks of the continuous
+/// trajectory. On [tᵢ, tᵢ₊₁] each joint's θ(τ) is a cubic; its interior stationary points are
+/// the roots in (0, Δ) of the quadratic θ̇(τ) = 0. Per joint the excess is how far the highest
+/// peak rises above max(hi − μ, θᵢ, θᵢ₊₁) (or the lowest dips below min(lo + μ, θᵢ, θᵢ₊₁)), so
+/// it is zero, not a jump, as a peak leaves the interval through an end, and the ends are the
+/// support hinges' (the larger of the two excesses if a joint has both). Hinges at evaluation
+/// points alone let the cubic peak between them: a crossing by a few mrad that stiffening them
+/// could not move. Since θ̇(τ*) = 0, ∂θ(τ*)/∂x is the Hermite weights at τ* (the peak's move
+/// along τ adds nothing), less the end's unit row where an end is the reference. Two residuals,
+/// the largest excess and the rest (EvaluateLargestAndRest); blocks: the two support states
+/// [θ; θ̇] (2n values each).
+class PositionPeakLimitFactor : public ceres::CostFunction {
+ public:
+  PositionPeakLimitFactor(const LimitHinge& hinge, double interval);
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override;
+
+ private:
+  LimitHinge hinge_;
+  double dt_;
+  int n_;
+};
+
 /// The hinge itself: the residual ‖c(x)‖/σ and, if d is not null,
 /// its gradient ∂r/∂x (n values; zero where no hinge is active).
 void EvaluateLimitHinge(const LimitHinge& hinge, const double* x, double* residual, double* d);
@@ -81,5 +104,8 @@ void EvaluateLimitHinge(const LimitHinge& hinge, const double* x, double* residu
 /// not null, their Jacobian (2 × n, row-major), written only where a hinge is active: d must
 /// arrive zeroed.
 void EvaluateLargestAndRest(const LimitHinge& hinge, const double* x, double* residuals, double* d);
+
+/// The same two residuals from signed excesses already computed (n ≤ kMaxJoints values).
+void FoldLargestAndRest(const double* excess, int n, double sigma, double* residuals, double* d);
 
 }  // namespace manipopt

@@ -340,6 +340,14 @@ void ProblemBuilder::Build(const Trajectory& initial) {
           new AccelerationLimitFactor(acceleration_hinge, times_[i + 1] - times_[i]), i, true);
     }
   }
+  // Position limits at each interval's exact peaks (factors/limit_factors.h): the continuous
+  // trajectory, not only its evaluation points, is held within them.
+  if (spec_.limits.position) {
+    for (int i = 0; i + 1 < count; ++i) {
+      Add("joint_limits", new PositionPeakLimitFactor(position_hinge, times_[i + 1] - times_[i]), i,
+          true);
+    }
+  }
   // Interpolated states: each kind bundles the points of one interval into one residual block
   // (factors/point_factor.h says why).
   for (int i = 0; per_interval > 0 && i + 1 < count; ++i) {

@@ -1,9 +1,11 @@
 // LimitFactor: joint position and speed hinges on both sides and inside, pooled points;
-// AccelerationLimitFactor at an interval's ends.
+// AccelerationLimitFactor at an interval's ends; PositionPeakLimitFactor between them.
 #include <manipopt/factors/limit_factors.h>
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -160,6 +162,52 @@ TEST(AccelerationLimitFactorTest, EndsAreTheHermiteAccelerationsAndJacobiansMatc
   EXPECT_EQ(Evaluate(factor, calm), std::vector<double>({0.0, 0.0, 0.0, 0.0}));
   ExpectJacobiansMatchNumeric(factor, calm);
   EXPECT_THROW(AccelerationLimitFactor(hinge, 0.0), std::invalid_argument);
+}
+
+// The peaks between support states: a joint whose two ends are inside its limits but whose
+// cubic rises above (or dips below) them in between, against a dense scan of the trajectory.
+TEST(PositionPeakLimitFactorTest, PeaksBetweenSupportStatesAgainstADenseScanAndJacobians) {
+  LimitHinge hinge;
+  hinge.lower = {-1.0, -1.0, -INFINITY};
+  hinge.upper = {1.0, 1.0, INFINITY};
+  hinge.margin = 0.05;
+  hinge.sigma = 0.01;
+  const double dt = 0.8;
+  const PositionPeakLimitFactor factor(hinge, dt);
+  ASSERT_EQ(factor.num_residuals(), 2);
+  // Joint 1 leaves 0.9 rising and returns to 0.92 falling: a peak above 0.95 in between.
+  // Joint 2 dips below −0.95 (or not, by the speed), joint 3 has no limits.
+  for (const auto& [v1, v2] : std::vector<std::pair<double, double>>{
+           {0.6, -0.9}, {0.2, -0.3}, {0.05, -0.05}, {1.5, 2.0}, {-1.2, -1.6}}) {
+    const Eigen::Vector3d q0(0.9, -0.9, 3.0), q1(0.92, -0.85, -2.0);
+    const Eigen::Vector3d dq0(v1, v2, 1.0), dq1(-v1, -v2, 4.0);
+    const Trajectory curve({0.0, dt}, {q0, q1}, {dq0, dq1});
+    // The excess a dense scan finds above max(hi − μ, ends), below min(lo + μ, ends).
+    double expected[2] = {0.0, 0.0};
+    Eigen::VectorXd q;
+    for (int k = 1; k < 20000; ++k) {
+      curve.Evaluate(dt * k / 20000.0, &q);
+      for (int j = 0; j < 2; ++j) {
+        const double hi = std::max({0.95, q0[j], q1[j]}), lo = std::min({-0.95, q0[j], q1[j]});
+        const double over = q[j] > hi ? q[j] - hi : q[j] < lo ? q[j] - lo : 0.0;
+        if (std::abs(over) > std::abs(expected[j])) expected[j] = over;
+      }
+    }
+    const std::vector<std::vector<double>> blocks = {State(q0, dq0), State(q1, dq1)};
+    const std::vector<double> r = Evaluate(factor, blocks);
+    SCOPED_TRACE(::testing::Message() << "speeds " << v1 << ", " << v2);
+    const double largest = std::max(std::abs(expected[0]), std::abs(expected[1]));
+    const double rest = std::min(std::abs(expected[0]), std::abs(expected[1]));
+    EXPECT_NEAR(r[0], largest / 0.01, 1e-6);
+    EXPECT_NEAR(r[1], rest / 0.01, 1e-6);
+    ExpectJacobiansMatchNumeric(factor, blocks, 1e-6);
+  }
+  // A peak that sits at an end is the support hinge's, not this factor's.
+  const std::vector<std::vector<double>> at_end = {
+      State(Eigen::Vector3d(0.99, 0.0, 0.0), Eigen::Vector3d(0.0, 0.0, 0.0)),
+      State(Eigen::Vector3d(0.5, 0.0, 0.0), Eigen::Vector3d(0.0, 0.0, 0.0))};
+  EXPECT_EQ(Evaluate(factor, at_end), std::vector<double>({0.0, 0.0}));
+  EXPECT_THROW(PositionPeakLimitFactor(hinge, 0.0), std::invalid_argument);
 }
 
 // Obstacle hinge: a sphere placed beside the forearm capsule at a chosen clearance.

@@ -52,15 +52,16 @@ TEST(ProblemBuilderTest, EachKeyAddsItsResidualBlocks) {
   EXPECT_EQ(builder.num_residual_blocks("gp_prior"), count - 1);
   EXPECT_EQ(builder.num_residual_blocks("start_prior"), 0);  // held: no factor
   EXPECT_EQ(builder.num_residual_blocks("goal_prior"), 0);
-  // Position-only factors skip the two held positions; velocity limits apply everywhere.
+  // Position-only factors skip the two held positions; velocity limits apply everywhere; the
+  // position limits' peak factors sit on every interval.
   EXPECT_EQ(builder.num_residual_blocks("manipulability"), count - 2);
-  EXPECT_EQ(builder.num_residual_blocks("joint_limits"), count - 2);
+  EXPECT_EQ(builder.num_residual_blocks("joint_limits"), count - 2 + count - 1);
   EXPECT_EQ(builder.num_residual_blocks("velocity_limits"), count);
   EXPECT_EQ(builder.num_residual_blocks("obstacles"), 0);
   EXPECT_EQ(builder.num_residual_blocks("state_prior"), 0);
   EXPECT_EQ(builder.num_residual_blocks("end_effector"), 0);
   EXPECT_EQ(builder.num_residual_blocks(),
-            3 * count - 4 + count - 1);  // the sum of the groups above
+            3 * count - 4 + 2 * (count - 1));  // the sum of the groups above
   EXPECT_EQ(builder.num_parameters(), count * 12);
 
   // Interpolated points: one more block per interval and kind.
