@@ -881,6 +881,9 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
       if (init["ik_solutions"]) {
         spec.initialization.ik_solutions = r.Integer(init["ik_solutions"], k + ".ik_solutions");
       }
+      if (init["candidates"]) {
+        spec.initialization.candidates = r.Integer(init["candidates"], k + ".candidates");
+      }
       if (init["ik_seed"]) {
         const int seed = r.Integer(init["ik_seed"], k + ".ik_seed");
         if (seed < 0) r.Fail(init["ik_seed"], k + ".ik_seed", "must be an integer >= 0");
@@ -930,6 +933,7 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
     if (s["accept_early_stop"])
       o.accept_early_stop = r.Bool(s["accept_early_stop"], k + ".accept_early_stop");
     if (s["coarse_to_fine"]) o.coarse_to_fine = r.Bool(s["coarse_to_fine"], k + ".coarse_to_fine");
+    if (s["threads"]) o.threads = r.Integer(s["threads"], k + ".threads");
     if (s["max_iterations"])
       o.max_iterations = r.Integer(s["max_iterations"], k + ".max_iterations");
     if (s["function_tolerance"]) {

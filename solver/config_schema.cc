@@ -279,7 +279,8 @@ const std::vector<ConfigKey>& ConfigSchema() {
        "`straight_line` (θ̇ = (θ_goal − θ_start)/T); `{method: waypoints, waypoints: [[…], …]}`: "
        "piecewise linear through the interior joint-space waypoints, equal time per segment; or "
        "`{method: planner}`: a collision-free path from OMPL's RRT-Connect (needs `obstacles`), "
-       "simplified, timed by joint-space arc length",
+       "simplified, timed by joint-space arc length at rest at both ends (u = L·(3s² − 2s³), s = "
+       "t/T)",
        ConfigKey::Kind::kSection},
       {"initialization.method", "`straight_line`",
        "`straight_line`, `waypoints` or `planner` (the forms above); `initialization: "
@@ -290,6 +291,12 @@ const std::vector<ConfigKey>& ConfigSchema() {
        "with `goal.end_effector`: the distinct IK solutions to score (1 … 1000; multi-start damped "
        "least squares within the joint limits, at most 20 starts per solution, solutions at least "
        "0.1 rad apart)"},
+      {"initialization.candidates", "4",
+       "with `method: planner`: how many planner seeds (`planner.seed`, `planner.seed` + 1, …) "
+       "each start a solve, beside the straight line, on `solver.threads` workers; the plan "
+       "returned is the best of those that meet every requirement: among those whose min m is "
+       "at least half the largest min m, the one with the highest m avg (1 … 64; 1 is the "
+       "single seed and no straight line). The report lists every candidate"},
       {"initialization.ik_seed", "1",
        "seeds the IK starts: the same seed gives the same solutions, and the first K of K' > K"},
       {"initialization.planner.seed", "1",
@@ -324,6 +331,9 @@ const std::vector<ConfigKey>& ConfigSchema() {
       {"solver.max_iterations", "200",
        "stopping here before convergence fails the `converged` requirement (status "
        "`not_converged`, exit 1, and a warning)"},
+      {"solver.threads", "0",
+       "worker threads for the candidate solves (`initialization.candidates`); 0: one per core. "
+       "The result does not depend on it"},
       {"solver.accept_early_stop", "false",
        "`true` accepts a solve stopped at `max_iterations` (or another limit) as converged, e.g. "
        "for real-time replanning with a small budget; the warning stays"},

@@ -85,19 +85,34 @@ Trajectory InitialTrajectory(const ProblemSpec& spec) {
 
 Trajectory TrajectoryAlongPath(const std::vector<Eigen::VectorXd>& points, int support_states,
                                double duration) {
-  std::vector<double> lengths;
-  double total = 0.0;
+  // Arc length along the polyline, u(t) = L·(3s² − 2s³) with s = t/T: at rest at both ends,
+  // as the optimiser holds them (a path timed at constant speed would end moving, and the plan
+  // would start from a trajectory other than the one reported).
+  std::vector<double> cumulative = {0.0};
   for (size_t i = 0; i + 1 < points.size(); ++i) {
-    lengths.push_back((points[i + 1] - points[i]).norm());
-    total += lengths.back();
+    cumulative.push_back(cumulative.back() + (points[i + 1] - points[i]).norm());
   }
-  // Zero-length segments (repeated points) get a sliver of time, never a division by zero.
-  std::vector<double> segment_times;
-  for (double l : lengths) {
-    segment_times.push_back(duration *
-                            (total > 0.0 ? std::max(l / total, 1e-9) : 1.0 / lengths.size()));
+  const double total = cumulative.back();
+  std::vector<double> times;
+  std::vector<Eigen::VectorXd> positions, velocities;
+  size_t k = 0;
+  for (int i = 0; i < support_states; ++i) {
+    const double t = duration * i / (support_states - 1);
+    const double s = t / duration, u = total * s * s * (3.0 - 2.0 * s);
+    const double speed = total * 6.0 * s * (1.0 - s) / duration;  // du/dt
+    while (k + 2 < points.size() && u > cumulative[k + 1]) ++k;
+    const double length = cumulative[k + 1] - cumulative[k];
+    times.push_back(t);
+    if (!(length > 0.0) || points.size() < 2) {
+      positions.push_back(points[std::min(k + 1, points.size() - 1)]);
+      velocities.push_back(Eigen::VectorXd::Zero(points.front().size()));
+      continue;
+    }
+    const Eigen::VectorXd direction = (points[k + 1] - points[k]) / length;
+    positions.push_back(points[k] + std::clamp(u - cumulative[k], 0.0, length) * direction);
+    velocities.push_back(speed * direction);
   }
-  return Polyline(points, segment_times, support_states, duration);
+  return Trajectory(times, positions, velocities);
 }
 
 Trajectory OnSupportGrid(const Trajectory& initial, const TrajectorySpec& grid) {

@@ -24,8 +24,8 @@ void RequireGoalConfiguration(const ProblemSpec& spec, const char* who);
 /// Initial support states for a straight-line or waypoints spec (equal time per segment).
 Trajectory InitialTrajectory(const ProblemSpec& spec);
 
-/// Support states along a joint-space polyline, each segment timed in proportion to its
-/// length, moving at constant speed along it.
+/// Support states along a joint-space polyline, timed by arc length u(t) = L·(3s² − 2s³),
+/// s = t/T: at rest at both ends, fastest half-way.
 Trajectory TrajectoryAlongPath(const std::vector<Eigen::VectorXd>& points, int support_states,
                                double duration);
 

@@ -2,13 +2,20 @@
 #include <manipopt/solver/planner.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <memory>
 #include <numeric>
 #include <ostream>
+#include <set>
+#include <string>
+#include <thread>
+#include <vector>
 
+#include <ceres/iteration_callback.h>
 #include <ceres/solver.h>
 #include <glog/logging.h>
 
@@ -59,6 +66,81 @@ void AddToBreakdown(const ceres::Solver::Summary& summary, SolveBreakdown* break
   breakdown->jacobians += 1e3 * summary.jacobian_evaluation_time_in_seconds;
   breakdown->linear_solver += 1e3 * summary.linear_solver_time_in_seconds;
 }
+
+// Records LM's iterate after each step it accepts, so that a solve that ends in collision can
+// return the last iterate that was not (Planner's "never worse than the start").
+class IterateRecorder : public ceres::IterationCallback {
+ public:
+  explicit IterateRecorder(const ProblemBuilder* builder) : builder_(builder) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary& summary) override {
+    if (summary.iteration > 0 && summary.step_is_successful) {
+      iterates_.push_back(builder_->CurrentTrajectory());
+    }
+    return ceres::SOLVER_CONTINUE;
+  }
+  std::vector<Trajectory>& iterates() { return iterates_; }
+
+ private:
+  const ProblemBuilder* builder_;
+  std::vector<Trajectory> iterates_;
+};
+
+// What the requirements say of a trajectory's path: collision-free by the dense check, and
+// within the position limits (the two that retiming cannot mend).
+struct PathFeasibility {
+  bool clear = true, within_limits = true;
+  double clearance = INFINITY;  ///< the dense check's least clearance [m]
+  std::string where;            ///< body and obstacle of the least clearance
+};
+PathFeasibility CheckPath(const Trajectory& trajectory, const ProblemSpec& spec,
+                          const RobotModel& robot, const CollisionScene* scene) {
+  PathFeasibility f;
+  if (scene) {
+    const ClearanceCheck check =
+        CheckClearance(trajectory, robot, *scene, trajectory.SampleTimes(spec.output.dt),
+                       spec.collision.check_step);
+    f.clearance = check.min_clearance;
+    f.where = check.body + " to " + check.obstacle;
+    f.clear = check.complete && check.min_clearance >= spec.requirements.min_clearance;
+  }
+  if (spec.limits.position) {
+    f.within_limits = ComputeLimitExtrema(trajectory, spec, robot).position_excess <=
+                      spec.requirements.limit_tolerance;
+  }
+  return f;
+}
+
+// Whether a trajectory keeps the start and goal the requirements hold (start_kept, goal_kept):
+// soft boundary priors let LM's early iterates stray from them.
+bool KeepsBoundaries(const Trajectory& trajectory, const ProblemSpec& spec) {
+  const double tolerance = spec.requirements.boundary_tolerance;
+  Eigen::VectorXd q, v;
+  auto keeps = [&](const BoundarySpec& b, double t, bool position) {
+    trajectory.Evaluate(t, &q, &v);
+    if (position && b.position.size() == q.size() &&
+        (q - b.position).lpNorm<Eigen::Infinity>() > tolerance) {
+      return false;
+    }
+    if (b.velocity_hold != BoundarySpec::VelocityHold::kExact) return true;
+    const Eigen::VectorXd wanted =
+        b.velocity.size() == v.size() ? b.velocity : Eigen::VectorXd::Zero(v.size());
+    return (v - wanted).lpNorm<Eigen::Infinity>() <= tolerance;
+  };
+  return keeps(spec.start, trajectory.start_time(), spec.start.fixed) &&
+         keeps(spec.goal, trajectory.end_time(),
+               spec.goal.fixed && !spec.goal.reach && !spec.goal.position_free);
+}
+
+// The fallback search checks at most this many LM iterates (latest first) densely for
+// collision: each check costs about as much as the plan's own.
+constexpr int kFallbackDenseChecks = 8;
+
+// A stiffening round resumes the solve only while it makes progress: a miss that comes back
+// at least this close to its size in the round before is stiffened once more, unsaid (a
+// resumed solve can stop on the relative cost test before the miss moves: ur10_reach_position
+// at acceleration limits held 6 mm at 1e-10 and met its goal at 1e-12), and a second such
+// round ends the loop (said once).
+constexpr double kStiffeningProgress = 0.99;
 
 // 1 cm/s along base x, no rotation: the paper's Fig. 4 singularity example.
 const Twist kTipTwist = (Twist() << 0.01, 0, 0, 0, 0, 0).finished();
@@ -218,11 +300,18 @@ ProblemSpec ResolveProblem(const ProblemSpec& given, const RobotModel& robot,
 // weights of the other factors pull the tip off it, the end-effector factor is stiffened
 // ×kTipStiffening and the solve resumed from where it stopped, until the tip is within half
 // the tolerance (or the weight is at its bound). Position limits likewise: a trajectory past
-// one by more than half requirements.limit_tolerance stiffens the limit hinges. The report
+// one by more than half requirements.limit_tolerance stiffens the limit hinges; and a collision
+// found by the dense check stiffens the obstacle hinges. A miss that a round did not shrink
+// (kStiffeningProgress) ends the loop with one warning instead of another round. The report
 // counts every iteration. A coarse level of coarse to fine (final_level false) only warms up
 // the next, so only the finest level checks and re-solves: between a coarse level's sparse
 // points a crossing may have no hinge to stiffen (iiwa14 problem 47 of Table I with soft hinges
 // re-solved its 13-state level six times, the excess stuck at 6.5 mrad).
+//
+// Never worse than the start: given `feasible_start` (the plan's initial trajectory, when it is
+// collision-free and within the position limits) and an optimum that is not, the last accepted
+// LM iterate of the final level that is both is returned instead (or the start itself), and the
+// report says so.
 struct Optimisation {
   Trajectory trajectory;
   bool usable = false, converged = false;
@@ -231,7 +320,8 @@ struct Optimisation {
 };
 Optimisation Optimise(const ProblemSpec& spec, const std::shared_ptr<const RobotModel>& robot,
                       const std::shared_ptr<const CollisionScene>& scene, const Trajectory& initial,
-                      Report* report, bool final_level) {
+                      Report* report, bool final_level,
+                      const Trajectory* feasible_start = nullptr) {
   Optimisation optimisation;
   ProblemSpec solve_spec = spec;
   std::unique_ptr<ProblemBuilder> builder;
@@ -239,6 +329,13 @@ Optimisation Optimise(const ProblemSpec& spec, const std::shared_ptr<const Robot
   ceres::Solver::Options options;
   ceres::Solver::Summary summary;
   bool options_valid = true;
+  // The final level's accepted iterates, every round's, when a fallback may be needed.
+  const bool record = final_level && scene && feasible_start;
+  std::vector<Trajectory> iterates;
+  // Each miss's size when it was last stiffened, by what missed, and those that made no
+  // progress in the round before.
+  std::map<std::string, double> last_miss;
+  std::set<std::string> no_progress;
   const Clock::time_point begin = Clock::now();
   Clock::time_point built = begin;
   for (int round = 0;; ++round) {
@@ -246,6 +343,11 @@ Optimisation Optimise(const ProblemSpec& spec, const std::shared_ptr<const Robot
     builder->Build(start_from);
     if (round == 0) built = Clock::now();
     options = MakeSolverOptions(solve_spec.solver, builder->num_parameters());
+    IterateRecorder recorder(builder.get());
+    if (record) {
+      options.callbacks.push_back(&recorder);
+      options.update_state_every_iteration = true;
+    }
     std::string invalid;
     options_valid = options.IsValid(&invalid);
     if (!options_valid) {
@@ -257,24 +359,42 @@ Optimisation Optimise(const ProblemSpec& spec, const std::shared_ptr<const Robot
                           ": " + summary.message;
     report->iterations += std::max(0, static_cast<int>(summary.iterations.size()) - 1);
     AddToBreakdown(summary, &report->solve_breakdown);
+    for (Trajectory& t : recorder.iterates()) iterates.push_back(std::move(t));
     if (!summary.IsSolutionUsable() || !final_level) break;
     const Trajectory current = builder->CurrentTrajectory();
     const double tip_tolerance = solve_spec.requirements.tip_tolerance;
     bool stiffened = false;
+    std::vector<std::string> stalled;
+    // A miss is stiffened (and said) when it is new or smaller than the last time; else it is
+    // noted as stalled.
+    auto stiffen = [&](const std::string& key, double miss, const std::string& warning) {
+      const auto last = last_miss.find(key);
+      if (last != last_miss.end() && miss >= kStiffeningProgress * last->second) {
+        if (!no_progress.insert(key).second) {
+          stalled.push_back(key);
+          return false;
+        }
+      } else {
+        no_progress.erase(key);
+        last_miss[key] = miss;
+        report->warnings.push_back(warning);
+      }
+      stiffened = true;
+      return true;
+    };
     // The position limits, at the exact extremes of the continuous trajectory: the hinges are
     // soft, and retiming (which mends speeds and accelerations) cannot move a position.
     if (solve_spec.limits.position) {
       const LimitExtrema extrema = ComputeLimitExtrema(current, solve_spec, *robot);
       LimitsSpec& limits = solve_spec.limits;
       if (extrema.position_excess > 0.5 * solve_spec.requirements.limit_tolerance &&
-          limits.covariance / kTipStiffening >= kMinTipCovariance) {
-        report->warnings.push_back(
-            "the trajectory crossed the position limit of joint '" +
-            robot->joints()[extrema.position_joint].name +
-            Format("' by %.3g at t = %.4g s; re-solved with the limit hinges stiffened",
-                   extrema.position_excess, extrema.position_time));
+          limits.covariance / kTipStiffening >= kMinTipCovariance &&
+          stiffen("position_limits", extrema.position_excess,
+                  "the trajectory crossed the position limit of joint '" +
+                      robot->joints()[extrema.position_joint].name +
+                      Format("' by %.3g at t = %.4g s; re-solved with the limit hinges stiffened",
+                             extrema.position_excess, extrema.position_time))) {
         limits.covariance /= kTipStiffening;
-        stiffened = true;
       }
     }
     // The goal pose (or position) on its support state.
@@ -282,21 +402,23 @@ Optimisation Optimise(const ProblemSpec& spec, const std::shared_ptr<const Robot
     if (goal.enabled) {
       const TipError miss = TipMiss(*robot, current.positions()[solve_spec.EndEffectorIndex()],
                                     solve_spec.EndEffectorTarget());
-      const bool off = miss.distance > 0.5 * goal.position_tolerance.value_or(tip_tolerance) ||
-                       (goal.orientation && miss.angle > 0.5 * goal.orientation_tolerance);
-      if (off && goal.covariance / kTipStiffening >= kMinTipCovariance) {
-        report->warnings.push_back(
-            goal.orientation
-                ? Format("the tip ended %.3g m and %.3g rad from its goal pose at end-effector "
-                         "covariance %.3g; re-solved with the goal stiffened",
-                         miss.distance, miss.angle, goal.covariance)
-                : Format("the tip ended %.3g m from its goal at end-effector "
-                         "covariance %.3g; re-solved with the goal stiffened",
-                         miss.distance, goal.covariance));
+      const double position_share =
+          miss.distance / (0.5 * goal.position_tolerance.value_or(tip_tolerance));
+      const double angle_share =
+          goal.orientation ? miss.angle / (0.5 * goal.orientation_tolerance) : 0.0;
+      if (std::max(position_share, angle_share) > 1.0 &&
+          goal.covariance / kTipStiffening >= kMinTipCovariance &&
+          stiffen("end_effector", std::max(position_share, angle_share),
+                  goal.orientation
+                      ? Format("the tip ended %.3g m and %.3g rad from its goal pose at "
+                               "end-effector covariance %.3g; re-solved with the goal stiffened",
+                               miss.distance, miss.angle, goal.covariance)
+                      : Format("the tip ended %.3g m from its goal at end-effector "
+                               "covariance %.3g; re-solved with the goal stiffened",
+                               miss.distance, goal.covariance))) {
         goal.covariance /= kTipStiffening;
         goal.orientation_covariance =
             std::max(goal.orientation_covariance / kTipStiffening, kMinTipCovariance);
-        stiffened = true;
       }
     }
     // Waypoints: each one off by more than half its tolerance is stiffened.
@@ -305,42 +427,64 @@ Optimisation Optimise(const ProblemSpec& spec, const std::shared_ptr<const Robot
       TipWaypoint& w = solve_spec.end_effector_waypoints[k];
       current.Evaluate(w.time, &q);
       const TipError miss = TipMiss(*robot, q, w.target);
-      const bool off = miss.distance > 0.5 * w.position_tolerance.value_or(tip_tolerance) ||
-                       (w.target.orientation && miss.angle > 0.5 * w.orientation_tolerance);
-      if (!off || w.covariance / kTipStiffening < kMinTipCovariance) continue;
-      report->warnings.push_back(
+      const double share =
+          std::max(miss.distance / (0.5 * w.position_tolerance.value_or(tip_tolerance)),
+                   w.target.orientation ? miss.angle / (0.5 * w.orientation_tolerance) : 0.0);
+      if (share <= 1.0 || w.covariance / kTipStiffening < kMinTipCovariance) continue;
+      const std::string text =
           w.target.orientation
-              ? Format("end_effector_waypoints.%.0f: the tip passed %.3g m and %.3g rad from it; "
-                       "re-solved with it stiffened",
-                       static_cast<double>(k), miss.distance, miss.angle)
-              : Format("end_effector_waypoints.%.0f: the tip passed %.3g m from it; re-solved "
-                       "with it stiffened",
-                       static_cast<double>(k), miss.distance));
+              ? Format(
+                    "end_effector_waypoints.%.0f: the tip passed %.3g m and %.3g rad from it; "
+                    "re-solved with it stiffened",
+                    static_cast<double>(k), miss.distance, miss.angle)
+              : Format(
+                    "end_effector_waypoints.%.0f: the tip passed %.3g m from it; re-solved "
+                    "with it stiffened",
+                    static_cast<double>(k), miss.distance);
+      if (!stiffen("end_effector_waypoints." + std::to_string(k), share, text)) continue;
       w.covariance /= kTipStiffening;
       w.orientation_covariance =
           std::max(w.orientation_covariance / kTipStiffening, kMinTipCovariance);
-      stiffened = true;
     }
     // The tip path, over the dense samples.
     TipPath& path = solve_spec.end_effector_path;
     if (path.enabled()) {
       const PathTracking tracking =
           MeasurePathTracking(current, *robot, path, current.SampleTimes(solve_spec.output.dt));
-      const bool off =
-          tracking.max_distance > 0.5 * path.position_tolerance.value_or(tip_tolerance) ||
-          (path.has_orientation() && tracking.max_angle > 0.5 * path.orientation_tolerance);
-      if (off && path.covariance / kTipStiffening >= kMinTipCovariance) {
-        report->warnings.push_back(
-            Format("end_effector_path: the tip strayed %.3g m and %.3g rad from it (worst at "
-                   "t = %.4g s); re-solved with it stiffened",
-                   tracking.max_distance, tracking.max_angle, tracking.worst_time));
+      const double share = std::max(
+          tracking.max_distance / (0.5 * path.position_tolerance.value_or(tip_tolerance)),
+          path.has_orientation() ? tracking.max_angle / (0.5 * path.orientation_tolerance) : 0.0);
+      if (share > 1.0 && path.covariance / kTipStiffening >= kMinTipCovariance &&
+          stiffen("end_effector_path", share,
+                  Format("end_effector_path: the tip strayed %.3g m and %.3g rad from it (worst "
+                         "at t = %.4g s); re-solved with it stiffened",
+                         tracking.max_distance, tracking.max_angle, tracking.worst_time))) {
         path.covariance /= kTipStiffening;
         path.orientation_covariance =
             std::max(path.orientation_covariance / kTipStiffening, kMinTipCovariance);
-        stiffened = true;
       }
     }
-    if (!stiffened) break;
+    // A collision the dense check finds: the obstacle hinges stiffened. The miss is how far
+    // below the required clearance the trajectory goes.
+    if (scene && solve_spec.collision.covariance / kTipStiffening >= kMinTipCovariance) {
+      const PathFeasibility f = CheckPath(current, solve_spec, *robot, scene.get());
+      const double depth = solve_spec.requirements.min_clearance - f.clearance;
+      if (!f.clear && depth > 0.0 &&
+          stiffen("collision_free", depth,
+                  Format("the trajectory came %.3g m below the required clearance", depth) + " (" +
+                      f.where + "); re-solved with the obstacle hinges stiffened")) {
+        solve_spec.collision.covariance /= kTipStiffening;
+      }
+    }
+    if (!stiffened) {
+      if (!stalled.empty()) {
+        std::string names;
+        for (const std::string& key : stalled) names += (names.empty() ? "" : ", ") + key;
+        report->warnings.push_back("stiffening made no progress on " + names +
+                                   " in the last two rounds; stopped re-solving");
+      }
+      break;
+    }
     start_from = current;
   }
   const Clock::time_point solved = Clock::now();
@@ -354,6 +498,42 @@ Optimisation Optimise(const ProblemSpec& spec, const std::shared_ptr<const Robot
     optimisation.final_trust_region_radius = summary.iterations.back().trust_region_radius;
   }
   optimisation.converged = summary.termination_type == ceres::CONVERGENCE;
+  // Never worse than the start: the last accepted iterate that is collision-free and within
+  // the position limits, if the optimum is not.
+  if (record && optimisation.usable) {
+    const PathFeasibility end = CheckPath(optimisation.trajectory, spec, *robot, scene.get());
+    if (!(end.clear && end.within_limits)) {
+      const std::string why =
+          !end.clear ? Format("came within %.3g m", end.clearance) + " (" + end.where + ")"
+                     : std::string("crossed a position limit");
+      // The cheap tests (limits, boundaries) first; the dense check on the few that pass.
+      int chosen = -1, dense_checks = 0;
+      for (int k = static_cast<int>(iterates.size()) - 1;
+           k >= 0 && chosen < 0 && dense_checks < kFallbackDenseChecks; --k) {
+        if (!CheckPath(iterates[k], spec, *robot, nullptr).within_limits ||
+            !KeepsBoundaries(iterates[k], spec)) {
+          continue;
+        }
+        ++dense_checks;
+        if (CheckPath(iterates[k], spec, *robot, scene.get()).clear) chosen = k;
+      }
+      if (chosen >= 0) {
+        optimisation.trajectory = iterates[chosen];
+        report->fallback = "the optimum " + why +
+                           Format(
+                               "; returned LM iterate %.0f of %.0f, the last collision-free "
+                               "and within the position limits",
+                               chosen + 1.0, static_cast<double>(iterates.size()));
+      } else {
+        optimisation.trajectory = *feasible_start;
+        report->fallback = "the optimum " + why +
+                           "; no recent LM iterate was collision-free, within the position "
+                           "limits and at the start and goal, so the initial trajectory is "
+                           "returned";
+      }
+      report->warnings.push_back(report->fallback);
+    }
+  }
   return optimisation;
 }
 
@@ -366,13 +546,14 @@ Optimisation OptimiseCoarseToFine(const ProblemSpec& spec,
                                   const std::shared_ptr<const RobotModel>& robot,
                                   const std::shared_ptr<const CollisionScene>& scene,
                                   const Trajectory& initial, Report* report,
-                                  bool final_level = true) {
+                                  bool final_level = true,
+                                  const Trajectory* feasible_start = nullptr) {
   const int count = spec.trajectory.support_states;
   // State priors and the deprecated end_effector.index name support states of this grid.
   const bool indexed =
       !spec.state_priors.empty() || (spec.end_effector.enabled && spec.end_effector.index >= 0);
   if (!spec.solver.coarse_to_fine || count <= kCoarseToFineAbove || indexed) {
-    return Optimise(spec, robot, scene, initial, report, final_level);
+    return Optimise(spec, robot, scene, initial, report, final_level, feasible_start);
   }
   ProblemSpec coarse = spec;
   coarse.trajectory.support_states = (count - 1) / 4 + 1;
@@ -395,7 +576,7 @@ Optimisation OptimiseCoarseToFine(const ProblemSpec& spec,
   Optimisation fine =
       Optimise(fine_spec, robot, scene,
                rough.usable ? OnSupportGrid(rough.trajectory, spec.trajectory) : initial, report,
-               final_level);
+               final_level, feasible_start);
   fine.build_ms += rough.build_ms;
   fine.solve_ms += rough.solve_ms;
   return fine;
@@ -419,6 +600,52 @@ RunOutcome Outcome(const ProblemSpec& spec, const Optimisation& optimised,
   outcome.initial_path_asked = spec.initialization.kind == InitializationSpec::Kind::kPlanner;
   outcome.initial_path = initial.path;
   return outcome;
+}
+
+// Runs work(0 … count − 1) on `threads` workers (0: one per core), each index once; the results
+// land where work puts them, so they do not depend on the thread count or timing.
+template <typename Work>
+void ForEachOnWorkers(int count, int threads, Work work) {
+  int workers = threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency());
+  workers = std::clamp(workers, 1, count);
+  std::atomic<int> next{0};
+  auto run = [&] {
+    for (int k = next++; k < count; k = next++) work(k);
+  };
+  std::vector<std::thread> pool;
+  for (int w = 1; w < workers; ++w) pool.emplace_back(run);
+  run();
+  for (std::thread& t : pool) t.join();
+}
+
+// A candidate whose min m is below this share of the best min m among those ranked is passed
+// over: its average may be high, but it crosses (or grazes) a singular pose.
+constexpr double kSingularGuard = 0.5;
+
+// The ranking rule (docs/method.md, "Many starts"): among the candidates that meet every
+// requirement (if none does, those with the fewest unmet), those whose min m is at least
+// kSingularGuard × the largest min m among them; of those, the highest m avg; ties to the
+// earlier candidate.
+size_t ChooseCandidate(const std::vector<PlanResult>& results) {
+  auto unmet = [](const PlanResult& r) {
+    return std::count_if(r.report.requirements.begin(), r.report.requirements.end(),
+                         [](const Requirement& q) { return !q.met; });
+  };
+  long fewest = unmet(results.front());
+  for (const PlanResult& r : results) fewest = std::min(fewest, unmet(r));
+  double best_min = -INFINITY;
+  for (const PlanResult& r : results) {
+    if (unmet(r) == fewest) best_min = std::max(best_min, r.report.manipulability_optimized.min);
+  }
+  size_t chosen = results.size();
+  for (size_t k = 0; k < results.size(); ++k) {
+    const Statistic& m = results[k].report.manipulability_optimized;
+    if (unmet(results[k]) != fewest || m.min < kSingularGuard * best_min) continue;
+    if (chosen == results.size() || m.avg > results[chosen].report.manipulability_optimized.avg) {
+      chosen = k;
+    }
+  }
+  return chosen == results.size() ? 0 : chosen;
 }
 
 }  // namespace
@@ -557,11 +784,56 @@ PlanResult Planner::Solve(const Trajectory* warm_start) const {
   if (spec_.planner.kind != MethodSpec::Kind::kGpManipulability) {
     return PlanWithBaseline(spec_, *robot_, scene_.get());
   }
+  const bool many = !warm_start &&
+                    spec_.initialization.kind == InitializationSpec::Kind::kPlanner &&
+                    spec_.initialization.candidates > 1;
+  return many ? SolveCandidates() : SolveOnce(spec_, warm_start);
+}
+
+PlanResult Planner::SolveCandidates() const {
+  const Clock::time_point start = Clock::now();
+  // The candidates: the planner's seeds in order, then the straight line.
+  std::vector<ProblemSpec> specs;
+  std::vector<std::string> names;
+  const unsigned first_seed = spec_.initialization.planner.seed;
+  for (int k = 0; k < spec_.initialization.candidates; ++k) {
+    specs.push_back(spec_);
+    specs.back().initialization.planner.seed = first_seed + static_cast<unsigned>(k);
+    names.push_back("planner seed " + std::to_string(first_seed + k));
+  }
+  specs.push_back(spec_);
+  specs.back().initialization.kind = InitializationSpec::Kind::kStraightLine;
+  names.push_back("straight line");
+  std::vector<PlanResult> results(specs.size());
+  ForEachOnWorkers(static_cast<int>(specs.size()), spec_.solver.threads,
+                   [&](int k) { results[k] = SolveOnce(specs[k], nullptr); });
+  const size_t chosen = ChooseCandidate(results);
+  PlanResult result = std::move(results[chosen]);
+  std::vector<CandidateOutcome> outcomes;
+  for (size_t k = 0; k < results.size(); ++k) {
+    const PlanResult& r = k == chosen ? result : results[k];
+    CandidateOutcome o;
+    o.start = names[k];
+    o.status = r.report.status;
+    o.manipulability = r.report.manipulability_optimized;
+    o.min_clearance = r.report.min_clearance_optimized;
+    for (const Requirement& q : r.report.requirements) {
+      if (!q.met) o.unmet.push_back(q.name);
+    }
+    o.chosen = k == chosen;
+    outcomes.push_back(o);
+  }
+  result.report.candidates = std::move(outcomes);
+  result.report.timing_ms.total = Milliseconds(start, Clock::now());
+  return result;
+}
+
+PlanResult Planner::SolveOnce(const ProblemSpec& given, const Trajectory* warm_start) const {
   const Clock::time_point start = Clock::now();
   PlanResult result;
   Report& report = result.report;
-  report.method = ToString(spec_.planner.kind);
-  ProblemSpec spec = ResolveProblem(spec_, *robot_, warm_start, &report);
+  report.method = ToString(given.planner.kind);
+  ProblemSpec spec = ResolveProblem(given, *robot_, warm_start, &report);
   const Initialisation initial = Initialise(spec, *robot_, scene_.get(), warm_start);
   result.initial = initial.trajectory;
   // A free goal (with a tip path): the initialisation's end, which no prior holds.
@@ -571,9 +843,19 @@ PlanResult Planner::Solve(const Trajectory* warm_start) const {
     report.warnings = StuckAtSingularityWarnings(result.initial, *robot_, spec.manipulability.rows);
   }
   report.warnings.insert(report.warnings.end(), initial.warnings.begin(), initial.warnings.end());
+  // Never worse than the start: an initial trajectory that is collision-free and within the
+  // position limits is the fallback of an optimum that is not.
+  bool feasible_start = false;
+  if (scene_) {
+    const PathFeasibility start_path = CheckPath(result.initial, spec, *robot_, scene_.get());
+    feasible_start = start_path.clear && start_path.within_limits;
+  }
+  const Trajectory* fallback = feasible_start ? &result.initial : nullptr;
   const Optimisation optimised =
-      warm_start ? Optimise(spec, robot_, scene_, result.initial, &report, /*final_level=*/true)
-                 : OptimiseCoarseToFine(spec, robot_, scene_, result.initial, &report);
+      warm_start
+          ? Optimise(spec, robot_, scene_, result.initial, &report, /*final_level=*/true, fallback)
+          : OptimiseCoarseToFine(spec, robot_, scene_, result.initial, &report,
+                                 /*final_level=*/true, fallback);
   result.optimized = optimised.trajectory;
   EvaluateResult(spec, *robot_, Outcome(spec, optimised, initial, report.termination), &result,
                  scene_.get());

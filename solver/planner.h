@@ -117,6 +117,16 @@ struct SolveBreakdown {
   double linear_solver = 0.0;    ///< forming JᵀJ + λD, factorising it and solving
 };
 
+/// One start of a many-start plan (initialization.candidates) and how its solve ended.
+struct CandidateOutcome {
+  std::string start;  ///< "planner seed 3", "straight line"
+  PlanStatus status = PlanStatus::kFailed;
+  Statistic manipulability;        ///< of its optimised trajectory's dense samples
+  double min_clearance = 0.0;      ///< the dense check's (0 without obstacles)
+  std::vector<std::string> unmet;  ///< the requirements it did not meet
+  bool chosen = false;
+};
+
 struct Report {
   PlanStatus status = PlanStatus::kFailed;
   std::string method;  ///< the planner: gp_manipulability, zhang_qp or chiaverini_dls
@@ -164,6 +174,12 @@ struct Report {
   double ik_best_min_manipulability = 0.0;
   std::map<std::string, double> factor_costs;
   std::vector<Requirement> requirements;
+  /// Empty, or why the optimum was set aside for an earlier LM iterate (or the initial
+  /// trajectory): the optimum collided or crossed a position limit where the start did not.
+  std::string fallback;
+  /// A many-start plan's candidates, in order (empty for a single start); the report's other
+  /// figures are the chosen one's, except timing_ms.total (the whole plan).
+  std::vector<CandidateOutcome> candidates;
   /// Things a user should know that are not failures (e.g. a start on a double singularity).
   std::vector<std::string> warnings;
 
@@ -205,6 +221,10 @@ class Planner {
 
  private:
   PlanResult Solve(const Trajectory* warm_start) const;
+  /// One plan of `spec` (this planner's spec, or a candidate's variant of it).
+  PlanResult SolveOnce(const ProblemSpec& spec, const Trajectory* warm_start) const;
+  /// initialization.candidates > 1 with the planner: every candidate solved, the best returned.
+  PlanResult SolveCandidates() const;
 
   ProblemSpec spec_;
   std::shared_ptr<const RobotModel> robot_;

@@ -392,6 +392,10 @@ void ProblemSpec::ValidateRanges(const RobotModel& robot) const {
   RequireInRange(dls.epsilon, 1e-9, 10.0, "baselines.chiaverini_dls.epsilon");
   RequireInRange(dls.lambda_max, 0.0, 10.0, "baselines.chiaverini_dls.lambda_max");
 
+  Require(initialization.candidates >= 1 && initialization.candidates <= 64,
+          "initialization.candidates", "must be an integer from 1 to 64");
+  Require(solver.threads >= 0 && solver.threads <= 64, "solver.threads",
+          "must be an integer from 0 (one per core) to 64");
   Require(solver.max_iterations >= 0 && solver.max_iterations <= 100000, "solver.max_iterations",
           "must be an integer from 0 to 100000");
   RequirePositive(solver.function_tolerance, "solver.function_tolerance");

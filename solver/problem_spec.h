@@ -156,6 +156,9 @@ struct InitializationSpec {
   /// Reaching a tip position: how many inverse-kinematics solutions to score, and their seed.
   int ik_solutions = 20;
   unsigned ik_seed = 1;
+  /// With the planner: how many of its seeds (planner.seed, planner.seed + 1, …) start a solve
+  /// each, beside the straight line; the plan returned is the best (Planner::Plan's rule).
+  int candidates = 4;
 };
 
 /// Which method plans: the GP trajectory optimiser, or one of the Table I baselines (velocity
@@ -188,6 +191,8 @@ struct SolverSpec {
   /// Above kCoarseToFineAbove support states, solve first on a grid 4× coarser (recursively)
   /// and start the full solve from its optimum (solver/planner.h).
   bool coarse_to_fine = true;
+  /// Worker threads for the candidate solves (initialization.candidates); 0: one per core.
+  int threads = 0;
 };
 
 /// The most samples an output (trajectory.csv, the dense report) may have over the duration:

@@ -60,6 +60,16 @@ void PrintSummary(const Report& r, const std::string& out_dir, bool viewer) {
         "m\n",
         r.ik_solutions, r.ik_best_min_manipulability, r.tip_error);
   }
+  if (!r.candidates.empty()) {
+    int solved = 0;
+    std::string chosen;
+    for (const CandidateOutcome& c : r.candidates) {
+      solved += c.status == PlanStatus::kSolved;
+      if (c.chosen) chosen = c.start;
+    }
+    std::printf("candidates       %d of %zu solved; chosen: %s (report.json lists each)\n", solved,
+                r.candidates.size(), chosen.c_str());
+  }
   if (r.path_tracking_optimized.checked) {
     const PathTracking& a_path = r.path_tracking_initial;
     const PathTracking& b_path = r.path_tracking_optimized;

@@ -272,6 +272,29 @@ void WriteReportJson(const Report& r, std::ostream& out) {
     json.Key("detail").Value(q.detail).EndObject();
   }
   json.EndArray();
+  // null, or why the optimum was set aside for an earlier iterate (Report::fallback).
+  json.Key("fallback");
+  if (r.fallback.empty()) {
+    json.Null();
+  } else {
+    json.Value(r.fallback);
+  }
+  // A many-start plan's candidates in order (empty for a single start).
+  json.Key("candidates").BeginArray();
+  for (const CandidateOutcome& c : r.candidates) {
+    json.BeginObject();
+    json.Key("start").Value(c.start);
+    json.Key("status").Value(ToString(c.status));
+    json.Key("manipulability_avg").Value(c.manipulability.avg);
+    json.Key("manipulability_min").Value(c.manipulability.min);
+    json.Key("min_clearance").Value(c.min_clearance);
+    json.Key("unmet").BeginArray();
+    for (const std::string& name : c.unmet) json.Value(name);
+    json.EndArray();
+    json.Key("chosen").Value(c.chosen);
+    json.EndObject();
+  }
+  json.EndArray();
   json.Key("warnings").BeginArray();
   for (const std::string& w : r.warnings) json.Value(w);
   json.EndArray();
