@@ -504,8 +504,9 @@ Optimisation Optimise(const ProblemSpec& spec, const std::shared_ptr<const Robot
     const PathFeasibility end = CheckPath(optimisation.trajectory, spec, *robot, scene.get());
     if (!(end.clear && end.within_limits)) {
       const std::string why =
-          !end.clear ? Format("came within %.3g m", end.clearance) + " (" + end.where + ")"
-                     : std::string("crossed a position limit");
+          !end.clear
+              ? Format("had a least clearance of %.3g m", end.clearance) + " (" + end.where + ")"
+              : std::string("crossed a position limit");
       // The cheap tests (limits, boundaries) first; the dense check on the few that pass.
       int chosen = -1, dense_checks = 0;
       for (int k = static_cast<int>(iterates.size()) - 1;

@@ -55,8 +55,10 @@ namespace {
 
 SampledPath Plan(const RobotModel& robot, const CollisionScene& scene, const Eigen::VectorXd& start,
                  const Eigen::VectorXd& goal, const SamplingPlannerOptions& options) {
-  // OMPL logs planner progress at INFO level on stderr; a library must stay quiet.
-  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  // OMPL logs planner progress at INFO level on stderr; a library must stay quiet. Set once
+  // (a static's initialisation is thread-safe): candidate plans run this on several threads.
+  static const bool quiet = (ompl::msg::setLogLevel(ompl::msg::LOG_ERROR), true);
+  (void)quiet;
   const int n = robot.num_joints();
   auto space = std::make_shared<ob::RealVectorStateSpace>(n);
   ob::RealVectorBounds bounds(n);

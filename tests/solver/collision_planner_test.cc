@@ -216,7 +216,9 @@ TEST(CollisionPlannerTest, Fig4ByDefaultTriesManyStartsAndPassesNoSingularPose) 
     if (c.status == PlanStatus::kSolved && c.manipulability.min >= 0.5 * best_min) {
       EXPECT_LE(c.manipulability.avg, r.manipulability_optimized.avg) << c.start;
     }
-    if (c.chosen) EXPECT_EQ(c.manipulability.avg, r.manipulability_optimized.avg);
+    if (c.chosen) {
+      EXPECT_EQ(c.manipulability.avg, r.manipulability_optimized.avg);
+    }
   }
   EXPECT_EQ(chosen, 1);
   const PlanResult one = Solve("fig4_table_obstacle", {"solver.threads=1"});
@@ -236,7 +238,7 @@ TEST(CollisionPlannerTest, AnOptimumInCollisionFallsBackToACollisionFreeIterate)
   EXPECT_GT(r.min_clearance_initial, 0.0);
   EXPECT_GT(r.min_clearance_optimized, 0.0);
   EXPECT_FALSE(r.fallback.empty());
-  EXPECT_THAT(r.fallback, ::testing::HasSubstr("the optimum came within"));
+  EXPECT_THAT(r.fallback, ::testing::HasSubstr("the optimum had a least clearance of"));
   ASSERT_NE(Find(r, "collision_free"), nullptr);
   EXPECT_TRUE(Find(r, "collision_free")->met);
   EXPECT_EQ(r.status, PlanStatus::kSolved);
