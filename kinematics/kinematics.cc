@@ -57,7 +57,7 @@ void ComputeForwardKinematics(const RobotModel& model, const Eigen::Ref<const Ei
     data->joint_frames[k].translation() = position;
     data->joint_axes[k].noalias() = rotation * joint.axis;
   }
-  const Link& tip = model.links().back();
+  const Link& tip = model.tip();
   data->tip_pose = tip.joint < 0 ? tip.offset : data->joint_frames[tip.joint] * tip.offset;
 
   const Eigen::Vector3d& tip_position = data->tip_pose.translation();

@@ -64,7 +64,7 @@ std::string KinematicFingerprint(const RobotModel& model) {
     add(joint.sampling_lower());
     add(joint.sampling_upper());
   }
-  add_pose(model.links().back().offset);
+  add_pose(model.tip().offset);
   return key;
 }
 

@@ -5,6 +5,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -78,9 +79,12 @@ struct GeometryOptions {
   /// max_visual_triangles over the whole chain, and those beyond it are left out, described.
   bool load_visuals = false;
   long max_visual_triangles = 300000;
+  /// Positions of movable joints off the chain (a gripper's fingers: the config's
+  /// robot.fixed_joints), by joint name; the links beyond them are placed accordingly.
+  std::vector<std::pair<std::string, double>> held_positions;
 };
 
-/// One LinkGeometry per link of the chain, in RobotModel::links() order.
+/// One LinkGeometry per link that moves with the chain, in RobotModel::links() order.
 struct RobotGeometry {
   std::vector<LinkGeometry> links;
 };

@@ -197,7 +197,8 @@ struct TreeReleaser {
 struct Leaf {
   urdf::LinkConstSharedPtr link;
   urdf::LinkConstSharedPtr anchor;  // nearest ancestor reached by a moving joint (or the base)
-  int fixed_steps = 0;              // fixed joints between anchor and leaf
+  int fixed_steps = 0;              // fixed (or coupled) joints between anchor and leaf
+  bool on_gripper = false;          // beyond a joint coupled through <mimic> (a finger)
 };
 
 // Leaves below `link`. urdfdom accepts some cyclic trees (a joint whose parent is its child):
@@ -208,7 +209,7 @@ void CollectLeaves(const urdf::LinkConstSharedPtr& link, std::set<const urdf::Li
     throw Error("the URDF's kinematic tree has a cycle through link '" + link->name + "'", source);
   }
   if (link->child_links.empty()) {
-    Leaf leaf{link, link, 0};
+    Leaf leaf{link, link, 0, false};
     leaves->push_back(leaf);
     return;
   }
@@ -450,12 +451,30 @@ RobotModel RobotModel::FromUrdfString(const std::string& xml, const std::string&
     std::vector<Leaf> leaves;
     std::set<const urdf::Link*> visited;
     CollectLeaves(base_link, &visited, &leaves, source);
+    // A gripper's fingers hang off the hand by joints coupled through <mimic>: they count as
+    // fixed here, so that they do not make the tip ambiguous (they are held: HeldJoint).
+    std::set<std::string> coupled;
+    for (const auto& [name, joint] : urdf->joints_) {
+      if (joint && joint->mimic) {
+        coupled.insert(name);
+        coupled.insert(joint->mimic->joint_name);
+      }
+    }
     for (Leaf& leaf : leaves) {
       while (leaf.anchor != base_link && leaf.anchor->parent_joint &&
-             leaf.anchor->parent_joint->type == urdf::Joint::FIXED && leaf.anchor->getParent()) {
+             (leaf.anchor->parent_joint->type == urdf::Joint::FIXED ||
+              coupled.count(leaf.anchor->parent_joint->name)) &&
+             leaf.anchor->getParent()) {
+        leaf.on_gripper = leaf.on_gripper || coupled.count(leaf.anchor->parent_joint->name) > 0;
         leaf.anchor = leaf.anchor->getParent();
         ++leaf.fixed_steps;
       }
+    }
+    // A finger is never the tip while another leaf (the TCP, the flange) could be.
+    if (std::any_of(leaves.begin(), leaves.end(), [](const Leaf& l) { return !l.on_gripper; })) {
+      leaves.erase(
+          std::remove_if(leaves.begin(), leaves.end(), [](const Leaf& l) { return l.on_gripper; }),
+          leaves.end());
     }
     bool one_anchor = true;
     const Leaf* nearest = &leaves.front();
@@ -590,6 +609,99 @@ RobotModel RobotModel::FromUrdfString(const std::string& xml, const std::string&
     throw Error(
         "the chain from '" + base_link->name + "' to '" + tip_link->name + "' has no moving joint",
         source, "tip");
+  }
+  model.tip_index_ = static_cast<int>(model.links_.size()) - 1;
+
+  // Links off the chain (a hand beyond the tip, fingers, a camera mount) move with the chain
+  // link they hang from; movable joints among them are held (HeldJoint).
+  const std::vector<std::pair<std::string, double>>& given = geometry_options.held_positions;
+  auto held_position = [&](const urdf::Joint& joint, bool* was_given) {
+    for (const auto& [name, position] : given) {
+      if (name == joint.name) {
+        *was_given = true;
+        return position;
+      }
+    }
+    *was_given = false;
+    if (!joint.limits || joint.type == urdf::Joint::CONTINUOUS) return 0.0;
+    return std::clamp(0.0, joint.limits->lower, std::max(joint.limits->lower, joint.limits->upper));
+  };
+  std::set<const urdf::Link*> placed(on_chain);
+  std::vector<std::pair<urdf::LinkConstSharedPtr, int>> parents;  // (link, index in links_)
+  for (size_t i = 0; i < chain.size(); ++i) parents.emplace_back(chain[i], static_cast<int>(i));
+  for (size_t p = 0; p < parents.size(); ++p) {
+    const urdf::Link& parent = *parents[p].first;
+    const Link carried_by = model.links_[parents[p].second];
+    for (const urdf::JointSharedPtr& uj : parent.child_joints) {
+      if (!uj) continue;
+      const urdf::LinkConstSharedPtr child = urdf->getLink(uj->child_link_name);
+      if (!child || on_chain.count(child.get())) continue;
+      if (!placed.insert(child.get()).second) {
+        throw Error("the URDF's kinematic tree has a cycle through link '" + child->name + "'",
+                    source);
+      }
+      const int line = LineOfElement(xml, "joint", uj->name);
+      Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();
+      if (uj->type != urdf::Joint::FIXED) {
+        HeldJoint held;
+        held.name = uj->name;
+        const urdf::Joint* source_joint = uj.get();
+        double scale = 1.0, shift = 0.0;
+        if (uj->mimic) {  // a mimic finger follows the joint it mimics, held at its position
+          const urdf::JointConstSharedPtr mimicked = urdf->getJoint(uj->mimic->joint_name);
+          if (mimicked) source_joint = mimicked.get();
+          scale = uj->mimic->multiplier;
+          shift = uj->mimic->offset;
+        }
+        held.position = scale * held_position(*source_joint, &held.given) + shift;
+        if (uj->mimic) held.given = false;
+        if (!std::isfinite(held.position)) held.position = 0.0;
+        const Eigen::Vector3d axis(uj->axis.x, uj->axis.y, uj->axis.z);
+        if (uj->type == urdf::Joint::REVOLUTE || uj->type == urdf::Joint::CONTINUOUS) {
+          if (axis.norm() < 1e-9) {
+            throw Error("joint axis must be a finite non-zero vector", source, uj->name, line);
+          }
+          motion.linear() = Eigen::AngleAxisd(held.position, axis.normalized()).toRotationMatrix();
+        } else if (uj->type == urdf::Joint::PRISMATIC) {
+          if (axis.norm() < 1e-9) {
+            throw Error("joint axis must be a finite non-zero vector", source, uj->name, line);
+          }
+          motion.translation() = held.position * axis.normalized();
+        }  // floating and planar joints off the chain are held at their origin
+        model.held_joints_.push_back(held);
+      }
+      const Eigen::Isometry3d offset =
+          carried_by.offset * ToIsometry(uj->parent_to_joint_origin_transform) * motion;
+      if (!IsPhysical(offset)) {
+        throw Error("joint origin must be finite, at most 1e3 m from the parent frame", source,
+                    uj->name, line);
+      }
+      add_link(*child, carried_by.joint, offset);
+      model.links_.back().on_chain = false;
+      parents.emplace_back(child, static_cast<int>(model.links_.size()) - 1);
+    }
+  }
+  for (const std::pair<std::string, double>& entry : given) {
+    const std::string& name = entry.first;
+    const double position = entry.second;
+    const auto held = std::find_if(model.held_joints_.begin(), model.held_joints_.end(),
+                                   [&](const HeldJoint& h) { return h.name == name; });
+    const urdf::JointConstSharedPtr joint = urdf->getJoint(name);
+    if (held == model.held_joints_.end() || !held->given) {
+      throw Error("'" + name + "' is not a movable joint off the chain from '" + base_link->name +
+                      "' to '" + tip_link->name + "'" +
+                      (joint && joint->mimic
+                           ? " (it mimics '" + joint->mimic->joint_name + "': give that one)"
+                           : ""),
+                  source, "fixed_joints");
+    }
+    if (joint->limits && joint->type != urdf::Joint::CONTINUOUS &&
+        !(position >= joint->limits->lower && position <= joint->limits->upper)) {
+      throw Error("'" + name + "' held at " + std::to_string(position) + ", outside its limits [" +
+                      std::to_string(joint->limits->lower) + ", " +
+                      std::to_string(joint->limits->upper) + "]",
+                  source, "fixed_joints");
+    }
   }
   return model;
 }

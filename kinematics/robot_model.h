@@ -47,13 +47,27 @@ struct Joint {
   static constexpr double kPi = 3.14159265358979323846;
 };
 
-/// \brief A link on the chain, located relative to the moving joint that carries it.
+/// \brief A link that moves with the chain (on it, or fixed off it), located relative to the
+/// moving joint that carries it.
 struct Link {
   std::string name;
   /// Index of the last moving joint between the base and this link; -1 if none (fixed to base).
   int joint = -1;
   /// Pose of the link frame in that joint's frame (after its motion), or in the base frame.
   Eigen::Isometry3d offset = Eigen::Isometry3d::Identity();
+  /// False for a link off the chain: beyond the tip or branching off a chain link (a hand,
+  /// fingers, a camera mount), carried by the chain link it hangs from.
+  bool on_chain = true;
+};
+
+/// \brief A movable joint off the chain (a gripper's finger joint), held at one position so that
+/// the links beyond it move with the chain as if the joint were fixed.
+struct HeldJoint {
+  std::string name;
+  double position = 0.0;  ///< rad or m
+  /// True when GeometryOptions::held_positions (the config's robot.fixed_joints) gave it;
+  /// otherwise the joint's zero, or the limit nearest zero when zero lies outside them.
+  bool given = false;
 };
 
 /// \brief A serial chain from a URDF, validated on construction.
@@ -78,12 +92,17 @@ class RobotModel {
   const std::string& name() const { return name_; }
   int num_joints() const { return static_cast<int>(joints_.size()); }
   const std::vector<Joint>& joints() const { return joints_; }
-  /// The links of the chain in order, from the base (index 0) to the tip (last).
+  /// The links of the chain in order, from the base (index 0) to the tip (tip_index()), then
+  /// the links off the chain that move with it (Link::on_chain false), each after its parent.
   const std::vector<Link>& links() const { return links_; }
+  int tip_index() const { return tip_index_; }
+  const Link& tip() const { return links_[tip_index_]; }
   const std::string& base_link() const { return links_.front().name; }
-  const std::string& tip_link() const { return links_.back().name; }
+  const std::string& tip_link() const { return tip().name; }
+  /// The movable joints off the chain whose links are carried (held at a position).
+  const std::vector<HeldJoint>& held_joints() const { return held_joints_; }
   std::vector<std::string> joint_names() const;
-  /// Index into links(), or -1 if the link is not on the chain.
+  /// Index into links(), or -1 if the link does not move with the chain.
   int LinkIndex(const std::string& link_name) const;
   /// The links' collision geometry from the same URDF, beside the kinematics (which never use
   /// it); geometry().links[i] belongs to links()[i].
@@ -96,6 +115,8 @@ class RobotModel {
   std::string name_;
   std::vector<Joint> joints_;
   std::vector<Link> links_;
+  int tip_index_ = 0;
+  std::vector<HeldJoint> held_joints_;
   RobotGeometry geometry_;
 };
 

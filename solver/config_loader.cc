@@ -612,6 +612,16 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
   spec.robot.urdf = Resolve(r.String(robot["urdf"], "robot.urdf"), base_dir);
   if (robot["base"]) spec.robot.base = r.String(robot["base"], "robot.base");
   if (robot["tip"]) spec.robot.tip = r.String(robot["tip"], "robot.tip");
+  if (const YAML::Node held = robot["fixed_joints"]) {
+    if (!held.IsMap()) {
+      r.Fail(held, "robot.fixed_joints", "must be a mapping of joint names to positions");
+    }
+    for (const auto& entry : held) {
+      const std::string name = r.String(entry.first, "robot.fixed_joints");
+      spec.robot.fixed_joints.emplace_back(name,
+                                           r.Number(entry.second, "robot.fixed_joints." + name));
+    }
+  }
   if (const YAML::Node paths = robot["package_paths"]) {
     if (!paths.IsSequence()) r.Fail(paths, "robot.package_paths", "must be a list of folders");
     for (size_t i = 0; i < paths.size(); ++i) {
@@ -1032,11 +1042,13 @@ LoadedProblem LoadProblemFromString(const std::string& yaml_text, const std::str
     }
     geometry.fit = loaded.spec.collision.fit;
     geometry.load_visuals = loaded.spec.output.viewer;  // drawn by viewer.html, nothing else
+    geometry.held_positions = loaded.spec.robot.fixed_joints;
     loaded.robot = std::make_shared<const RobotModel>(RobotModel::FromUrdfFile(
         loaded.spec.robot.urdf, loaded.spec.robot.base, loaded.spec.robot.tip, geometry));
   } catch (const Error& e) {
-    const std::string key =
-        e.key() == "base" || e.key() == "tip" ? "robot." + e.key() : "robot.urdf";
+    const std::string key = e.key() == "base" || e.key() == "tip" || e.key() == "fixed_joints"
+                                ? "robot." + e.key()
+                                : "robot.urdf";
     reader.Fail(Reader::Find(root, key), key, e.what());
   }
   try {

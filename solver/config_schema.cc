@@ -17,6 +17,11 @@ const std::vector<ConfigKey>& ConfigSchema() {
        "folders searched for the URDF's `package://PKG/…` meshes, before `ROS_PACKAGE_PATH` and "
        "`AMENT_PREFIX_PATH` (relative to this file; docs/own_robot.md). The CLI's `--package-path` "
        "adds to them"},
+      {"robot.fixed_joints", "{}",
+       "positions of movable joints off the chain (a gripper's fingers), `{joint: position}` in "
+       "rad or m, within the joint's limits. The links beyond such joints move with the chain "
+       "link they hang from, held there; joints not given are held at zero (or the limit nearest "
+       "it); a joint that mimics another follows it. report.json lists them as `held_joints`"},
       {"trajectory", "", "", ConfigKey::Kind::kSection},
       {"trajectory.duration", "10",
        R"md(T [s], 1e-3 … 1e6; or `auto`: T = max(1 s, max_j \|θ_goal,j − θ_start,j\| / (0.25·v_max,j)), rounded up to a whole output step, from the goal configuration (with `goal.end_effector`, the chosen IK solution). The quarter leaves room for the rest-to-rest profile (peak ≈ 1.5× average) and the manipulability detour; more than 200000 output samples is an error)md"},

@@ -169,6 +169,8 @@ struct Report {
   /// Which robot geometry the dense check measured (report.json's min_clearance.geometry).
   std::string checked_geometry;
   long collision_samples = 0;  ///< configurations the optimised trajectory's check visited
+  /// Movable joints off the chain held still (a gripper's fingers: RobotModel::held_joints).
+  std::vector<HeldJoint> held_joints;
   /// Reaching a tip position: the IK solutions scored, and the best straight line's minimum m.
   int ik_solutions = 0;
   double ik_best_min_manipulability = 0.0;

@@ -34,6 +34,9 @@ struct RobotSpec {
   /// Folders searched for the URDF's package:// URIs before ROS_PACKAGE_PATH and
   /// AMENT_PREFIX_PATH (docs/own_robot.md).
   std::vector<std::string> package_paths;
+  /// Positions of movable joints off the chain (a gripper's fingers), by joint name; the others
+  /// are held at zero (RobotModel::held_joints).
+  std::vector<std::pair<std::string, double>> fixed_joints;
 };
 
 struct TrajectorySpec {

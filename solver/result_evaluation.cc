@@ -219,6 +219,7 @@ void EvaluateResult(const ProblemSpec& spec, const RobotModel& robot, const RunO
                     PlanResult* result, const CollisionScene* given_scene) {
   const Clock::time_point begin = Clock::now();
   Report& report = result->report;
+  report.held_joints = robot.held_joints();
   const int n = robot.num_joints();
   // limits.retime: where the trajectory overshoots a speed or acceleration limit, the same path
   // slower. A stretch by s divides speeds by s and accelerations by s².

@@ -2,12 +2,14 @@
 <!-- Franka Emika Panda arm, written for manipopt from the published modified DH parameters.
      Default tip: panda_link8 (the flange). The hand and its TCP (0.1034 m along z, -pi/4 yaw)
      are rigidly attached to the same body; they hang off panda_link7 beside panda_link8 so that
-     the flange stays the nearest leaf and thus the default tip (docs/kinematics.md). -->
+     the flange stays the nearest leaf and thus the default tip (docs/kinematics.md). The
+     fingers are held open: the gripper's prismatic finger joints (0 to 0.04 m each) are written
+     as fixed joints at 0.04 m, 8 cm between the fingers, since manipopt plans the arm alone. -->
 <robot name="panda">
   <!-- Collision bodies: spheres and cylinders (read as the capsules around them) fitted by
        manipopt to the collision meshes of frankaemika/franka_ros's franka_description
-       (meshes/collision/link0-7.stl and hand.stl, each in its link's frame); every mesh vertex
-       is inside them. docs/collision.md says how to refit. -->
+       (meshes/collision/link0-7.stl and hand.stl, and the finger.stl it had before its fingers
+       became boxes, each in its link's frame); every mesh vertex is inside them. docs/collision.md says how to refit. -->
   <link name="panda_link0">
     <collision><origin xyz="-0.028866 0.000024 0.036614" rpy="0.012816 1.123514 0.008067"/><geometry><cylinder radius="0.1056" length="0.0635"/></geometry></collision>
   </link>
@@ -42,6 +44,17 @@
     <collision><origin xyz="0.000495 0.011976 0.023520" rpy="-1.528520 0.011303 -0.010835"/><geometry><cylinder radius="0.0474" length="0.1187"/></geometry></collision>
   </link>
   <link name="panda_hand_tcp"/>
+  <link name="panda_leftfinger">
+    <collision><origin xyz="0.000000 0.014412 0.010724" rpy="0.000000 0.000000 0.000000"/><geometry><cylinder radius="0.0162" length="0.013881"/></geometry></collision>
+    <collision><origin xyz="0.000000 0.013981 0.031847" rpy="0.000000 1.570796 0.000000"/><geometry><cylinder radius="0.0052" length="0.016925"/></geometry></collision>
+    <collision><origin xyz="0.000000 0.008193 0.042388" rpy="0.000000 0.000000 0.000000"/><geometry><cylinder radius="0.0125" length="0.008892"/></geometry></collision>
+  </link>
+  <!-- The right finger is the left one turned by pi about z. -->
+  <link name="panda_rightfinger">
+    <collision><origin xyz="0.000000 -0.014412 0.010724" rpy="0.000000 0.000000 0.000000"/><geometry><cylinder radius="0.0162" length="0.013881"/></geometry></collision>
+    <collision><origin xyz="0.000000 -0.013981 0.031847" rpy="0.000000 1.570796 0.000000"/><geometry><cylinder radius="0.0052" length="0.016925"/></geometry></collision>
+    <collision><origin xyz="0.000000 -0.008193 0.042388" rpy="0.000000 0.000000 0.000000"/><geometry><cylinder radius="0.0125" length="0.008892"/></geometry></collision>
+  </link>
   <joint name="panda_joint1" type="revolute">
     <parent link="panda_link0"/>
     <child link="panda_link1"/>
@@ -105,5 +118,15 @@
     <parent link="panda_hand"/>
     <child link="panda_hand_tcp"/>
     <origin xyz="0 0 0.1034" rpy="0 0 0"/>
+  </joint>
+  <joint name="panda_finger_joint1" type="fixed">
+    <parent link="panda_hand"/>
+    <child link="panda_leftfinger"/>
+    <origin xyz="0 0.04 0.0584" rpy="0 0 0"/>
+  </joint>
+  <joint name="panda_finger_joint2" type="fixed">
+    <parent link="panda_hand"/>
+    <child link="panda_rightfinger"/>
+    <origin xyz="0 -0.04 0.0584" rpy="0 0 0"/>
   </joint>
 </robot>

@@ -263,6 +263,14 @@ void WriteReportJson(const Report& r, std::ostream& out) {
     json.Key("samples").Value(static_cast<double>(r.collision_samples));
     json.EndObject();
   }
+  if (!r.held_joints.empty()) {
+    json.Key("held_joints").BeginArray();
+    for (const HeldJoint& held : r.held_joints) {
+      json.BeginObject().Key("name").Value(held.name).Key("position").Value(held.position);
+      json.Key("from").Value(held.given ? "robot.fixed_joints" : "zero").EndObject();
+    }
+    json.EndArray();
+  }
   json.Key("factor_costs").BeginObject();
   for (const auto& [name, cost] : r.factor_costs) json.Key(name).Value(cost);
   json.EndObject();

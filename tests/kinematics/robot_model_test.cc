@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <string>
+#include <tuple>
+#include <vector>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -65,6 +67,121 @@ TEST(RobotModelTest, BaseAndTipCanBeChosen) {
       RobotModel::FromUrdfFile(test::RobotPath("ur10"), "upper_arm_link", "wrist_2_link");
   EXPECT_EQ(sub.num_joints(), 3);  // elbow, wrist 1, wrist 2
   EXPECT_EQ(sub.joint_names().front(), "elbow_joint");
+}
+
+// The manufacturer's layout of a hand on a flange: the hand fixed to the flange link, a TCP
+// frame, and two prismatic fingers coupled through <mimic>.
+std::string ArmWithGripper() {
+  return R"(<?xml version="1.0"?>
+<robot name="g">
+  <link name="base"/>
+  <link name="arm"/>
+  <link name="flange"/>
+  <link name="hand"><collision><geometry><sphere radius="0.04"/></geometry></collision></link>
+  <link name="tcp"/>
+  <link name="left"><collision><geometry><sphere radius="0.01"/></geometry></collision></link>
+  <link name="right"><collision><geometry><sphere radius="0.01"/></geometry></collision></link>
+  <joint name="shoulder" type="revolute"><parent link="base"/><child link="arm"/>
+    <axis xyz="0 0 1"/><limit lower="-3" upper="3" velocity="1" effort="1"/></joint>
+  <joint name="flange_joint" type="fixed"><parent link="arm"/><child link="flange"/>
+    <origin xyz="0.5 0 0"/></joint>
+  <joint name="hand_joint" type="fixed"><parent link="flange"/><child link="hand"/>
+    <origin xyz="0 0 0.1" rpy="0 0 0.5"/></joint>
+  <joint name="tcp_joint" type="fixed"><parent link="hand"/><child link="tcp"/>
+    <origin xyz="0 0 0.1"/></joint>
+  <joint name="finger1" type="prismatic"><parent link="hand"/><child link="left"/>
+    <origin xyz="0 0 0.05"/><axis xyz="0 1 0"/>
+    <limit lower="0" upper="0.04" velocity="0.2" effort="20"/></joint>
+  <joint name="finger2" type="prismatic"><parent link="hand"/><child link="right"/>
+    <origin xyz="0 0 0.05"/><axis xyz="0 -1 0"/>
+    <limit lower="0" upper="0.04" velocity="0.2" effort="20"/><mimic joint="finger1"/></joint>
+</robot>
+)";
+}
+
+TEST(RobotModelTest, FingersCoupledByMimicDoNotMakeTheTipAmbiguous) {
+  const RobotModel model = RobotModel::FromUrdfString(ArmWithGripper());
+  EXPECT_EQ(model.tip_link(), "tcp");
+  EXPECT_EQ(model.tip_index(), model.LinkIndex("tcp"));
+  EXPECT_TRUE(model.links()[model.LinkIndex("hand")].on_chain);
+  EXPECT_FALSE(model.links()[model.LinkIndex("left")].on_chain);
+}
+
+TEST(RobotModelTest, LinksOffTheChainMoveWithTheLinkTheyHangFrom) {
+  // With the flange as the tip, the hand, its TCP and both fingers hang beyond it.
+  const RobotModel model = RobotModel::FromUrdfString(ArmWithGripper(), "", "flange");
+  ASSERT_EQ(model.tip_link(), "flange");
+  ASSERT_EQ(model.links().size(), 7u);
+  for (const char* name : {"hand", "tcp", "left", "right"}) {
+    const int l = model.LinkIndex(name);
+    ASSERT_GE(l, 0) << name;
+    EXPECT_FALSE(model.links()[l].on_chain) << name;
+    EXPECT_EQ(model.links()[l].joint, 0) << name;
+  }
+  EXPECT_EQ(model.geometry().links[model.LinkIndex("hand")].collisions.size(), 1u);
+  EXPECT_EQ(model.geometry().links[model.LinkIndex("left")].collisions.size(), 1u);
+  const Eigen::Isometry3d& tcp = model.links()[model.LinkIndex("tcp")].offset;
+  EXPECT_NEAR((tcp.translation() - Eigen::Vector3d(0.5, 0, 0.2)).norm(), 0.0, 1e-12);
+
+  // Both fingers are held, at their zero by default.
+  ASSERT_EQ(model.held_joints().size(), 2u);
+  EXPECT_EQ(model.held_joints()[0].name, "finger1");
+  EXPECT_EQ(model.held_joints()[0].position, 0.0);
+  EXPECT_FALSE(model.held_joints()[0].given);
+  const Eigen::Vector3d left_closed = model.links()[model.LinkIndex("left")].offset.translation();
+  EXPECT_NEAR((left_closed - Eigen::Vector3d(0.5, 0, 0.15)).norm(), 0.0, 1e-12);
+
+  // Held open at 3 cm: the left finger moves along the hand's y (turned by 0.5 rad), the
+  // mimicking right one the other way.
+  GeometryOptions open;
+  open.held_positions = {{"finger1", 0.03}};
+  const RobotModel held = RobotModel::FromUrdfString(ArmWithGripper(), "", "flange", "g", open);
+  const Eigen::Vector3d y(-std::sin(0.5), std::cos(0.5), 0.0);
+  EXPECT_NEAR(
+      (held.links()[held.LinkIndex("left")].offset.translation() - left_closed - 0.03 * y).norm(),
+      0.0, 1e-12);
+  EXPECT_NEAR(
+      (held.links()[held.LinkIndex("right")].offset.translation() - left_closed + 0.03 * y).norm(),
+      0.0, 1e-12);
+  EXPECT_TRUE(held.held_joints()[0].given);
+  EXPECT_DOUBLE_EQ(held.held_joints()[1].position, 0.03);
+}
+
+TEST(RobotModelErrorTest, HeldPositionsNameAMovableJointOffTheChainWithinItsLimits) {
+  for (const auto& [joint, position, fragment] :
+       std::vector<std::tuple<std::string, double, std::string>>{
+           {"shoulder", 0.0, "not a movable joint off the chain"},
+           {"hand_joint", 0.0, "not a movable joint off the chain"},
+           {"no_such_joint", 0.0, "not a movable joint off the chain"},
+           {"finger2", 0.01, "mimics 'finger1'"},
+           {"finger1", 0.05, "outside its limits"}}) {
+    GeometryOptions options;
+    options.held_positions = {{joint, position}};
+    try {
+      RobotModel::FromUrdfString(ArmWithGripper(), "", "", "g.urdf", options);
+      ADD_FAILURE() << joint;
+    } catch (const Error& e) {
+      EXPECT_THAT(e.what(), HasSubstr(fragment)) << joint;
+      EXPECT_EQ(e.key(), "fixed_joints");
+    }
+  }
+}
+
+TEST(RobotModelTest, BundledPandaCarriesItsHandAndFingersBeyondTheFlange) {
+  const RobotModel panda = LoadRobot("panda");
+  ASSERT_EQ(panda.tip_link(), "panda_link8");
+  for (const char* name : {"panda_hand", "panda_leftfinger", "panda_rightfinger"}) {
+    const int l = panda.LinkIndex(name);
+    ASSERT_GE(l, 0) << name;
+    EXPECT_EQ(panda.links()[l].joint, 6) << name;
+    EXPECT_FALSE(panda.geometry().links[l].collisions.empty()) << name;
+  }
+  // Held open: 8 cm between the finger joints' frames.
+  const Eigen::Vector3d left =
+      panda.links()[panda.LinkIndex("panda_leftfinger")].offset.translation();
+  const Eigen::Vector3d right =
+      panda.links()[panda.LinkIndex("panda_rightfinger")].offset.translation();
+  EXPECT_NEAR((left - right).norm(), 0.08, 1e-12);
 }
 
 TEST(RobotModelTest, WithinLimits) {

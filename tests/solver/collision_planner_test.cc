@@ -9,6 +9,7 @@
 
 #include <manipopt/core/error.h>
 #include <manipopt/kinematics/collision_check.h>
+#include <manipopt/kinematics/kinematics.h>
 #include <manipopt/solver/config_loader.h>
 #include <manipopt/solver/initialization.h>
 #include <manipopt/solver/planner.h>
@@ -173,6 +174,36 @@ TEST(CollisionPlannerTest, DenseCheckReportsSelfCollision) {
   EXPECT_EQ(check.obstacle.substr(check.obstacle.size() - 7), " (self)") << check.obstacle;
   EXPECT_GT(check.time, 5.0);
   EXPECT_TRUE(check.complete);
+}
+
+TEST(CollisionPlannerTest, TheHandAndFingersBeyondTheDefaultTipAreChecked) {
+  // The Panda's default tip is its flange; a small ball sits where the straight line carries the
+  // left finger, far from every arm link. It is found on the initial path and avoided.
+  const std::string robot = std::string(MANIPOPT_SOURCE_DIR) + "/configs/robots/panda.urdf";
+  const std::string yaml = "robot: {urdf: " + robot +
+                           "}\n"
+                           "start: {position: [-0.3, -0.3, 0, -2.2, 0, 1.9, 0.785]}\n"
+                           "goal: {position: [0.3, -0.3, 0, -2.2, 0, 1.9, 0.785]}\n"
+                           "trajectory: {duration: 4}\n";
+  const LoadedProblem probe = LoadProblemFromString(yaml, "probe.yaml", ".");
+  KinematicsData data(*probe.robot);
+  const Eigen::VectorXd middle = 0.5 * (probe.spec.start.position + probe.spec.goal.position);
+  ComputeForwardKinematics(*probe.robot, middle, &data);
+  const Eigen::Vector3d finger =
+      LinkPose(*probe.robot, data, probe.robot->LinkIndex("panda_leftfinger")) *
+      Eigen::Vector3d(0, 0.008, 0.042);
+  std::ostringstream ball;
+  ball << "obstacles: [{name: ball, shape: sphere, radius: 0.015, position: [" << finger.x() << ", "
+       << finger.y() << ", " << finger.z() << "]}]\n";
+  const LoadedProblem loaded = LoadProblemFromString(yaml + ball.str(), "ball.yaml", ".");
+  const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
+  const Report& r = result.report;
+  ASSERT_TRUE(r.collision_checked);
+  EXPECT_LT(r.min_clearance_initial, 0.0);
+  EXPECT_GT(r.min_clearance_optimized, 0.0);
+  EXPECT_TRUE(Find(r, "collision_free")->met) << Find(r, "collision_free")->detail;
+  EXPECT_THAT(r.min_clearance_where,
+              ::testing::AnyOf(::testing::HasSubstr("finger"), ::testing::HasSubstr("panda_hand")));
 }
 
 TEST(CollisionPlannerTest, DegenerateJointRangeIsAFailedSearchNotACrash) {

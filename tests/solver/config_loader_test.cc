@@ -230,6 +230,43 @@ TEST(ConfigLoaderTest, SelfCollisionPairsParseAndAreChecked) {
               {"collision.self_pairs.0", "no collision body"});
 }
 
+TEST(ConfigLoaderTest, FixedJointsHoldAGrippersFingersAndAreReported) {
+  // One revolute joint and a gripper with a prismatic finger, written to a scratch folder.
+  const std::string urdf = test::ScratchPath("gripper.urdf");
+  std::ofstream(urdf) << R"(<robot name="g">
+  <link name="base"/><link name="arm"/>
+  <link name="finger"><collision><geometry><sphere radius="0.01"/></geometry></collision></link>
+  <joint name="shoulder" type="revolute"><parent link="base"/><child link="arm"/>
+    <axis xyz="0 0 1"/><limit lower="-3" upper="3" velocity="1" effort="1"/></joint>
+  <joint name="finger_joint" type="prismatic"><parent link="arm"/><child link="finger"/>
+    <origin xyz="0.5 0 0"/><axis xyz="0 1 0"/>
+    <limit lower="0" upper="0.04" velocity="0.2" effort="20"/></joint>
+</robot>
+)";
+  const std::string yaml = "robot:\n  urdf: " + urdf +
+                           "\n  tip: arm\n  fixed_joints: {finger_joint: 0.03}\n"
+                           "start: {position: [0]}\ngoal: {position: [1]}\n";
+  const LoadedProblem loaded = Load(yaml);
+  ASSERT_EQ(loaded.robot->held_joints().size(), 1u);
+  EXPECT_DOUBLE_EQ(loaded.robot->held_joints()[0].position, 0.03);
+  EXPECT_TRUE(loaded.robot->held_joints()[0].given);
+  EXPECT_NEAR(loaded.robot->links()[loaded.robot->LinkIndex("finger")].offset.translation().y(),
+              0.03, 1e-12);
+  const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
+  ASSERT_EQ(result.report.held_joints.size(), 1u);
+  EXPECT_EQ(result.report.held_joints[0].name, "finger_joint");
+
+  ExpectError("robot:\n  urdf: " + urdf + "\n  tip: arm\n  fixed_joints: {finger_joint: 0.05}\n" +
+                  "start: {position: [0]}\ngoal: {position: [1]}\n",
+              {"test.yaml:4", "robot.fixed_joints", "outside its limits"});
+  ExpectError("robot:\n  urdf: " + urdf + "\n  tip: arm\n  fixed_joints: {shoulder: 0}\n" +
+                  "start: {position: [0]}\ngoal: {position: [1]}\n",
+              {"robot.fixed_joints", "not a movable joint off the chain"});
+  ExpectError("robot:\n  urdf: " + urdf + "\n  tip: arm\n  fixed_joints: [finger_joint]\n" +
+                  "start: {position: [0]}\ngoal: {position: [1]}\n",
+              {"test.yaml:4", "robot.fixed_joints", "mapping"});
+}
+
 TEST(ConfigLoaderTest, ObstaclesNeedCollisionGeometry) {
   // The planar arm's URDF has no collision elements: obstacles without bodies are an error.
   ExpectError(
