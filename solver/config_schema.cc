@@ -24,7 +24,7 @@ const std::vector<ConfigKey>& ConfigSchema() {
        "it); a joint that mimics another follows it. report.json lists them as `held_joints`"},
       {"trajectory", "", "", ConfigKey::Kind::kSection},
       {"trajectory.duration", "10",
-       R"md(T [s], 1e-3 … 1e6; or `auto`: T = max(1 s, max_j \|θ_goal,j − θ_start,j\| / (0.25·v_max,j)), rounded up to a whole output step, from the goal configuration (with `goal.end_effector`, the chosen IK solution). The quarter leaves room for the rest-to-rest profile (peak ≈ 1.5× average) and the manipulability detour; more than 200000 output samples is an error)md"},
+       R"md(T [s], 1e-3 … 1e6; or `auto`: T = max(1 s, max_j \|θ_goal,j − θ_start,j\| / (0.25·v_max,j)), rounded up to a whole output step, from the goal configuration (with `goal.end_effector`, the chosen IK solution); with the planner's path, joint j's distance is the path's length times joint j's largest share of a segment. The quarter leaves room for the rest-to-rest profile (peak ≈ 1.5× average) and the manipulability detour; more than 200000 output samples is an error)md"},
       {"trajectory.support_states", "11", "N+1 support states (2 … 10000), equally spaced in time"},
       {"trajectory.interpolated_per_interval", "8",
        "interpolated evaluation points inside each interval (0 … 1000; at most 100000 evaluation "
@@ -68,7 +68,11 @@ const std::vector<ConfigKey>& ConfigSchema() {
        "the other factors pull the tip more than half `requirements.tip_tolerance` off the target, "
        "the end-effector factor is stiffened ×100 and the solve resumed, until it holds "
        "(docs/method.md §8); a pose's rotation likewise, to half its orientation tolerance. "
-       "Initialisation must be `straight_line`. A target no IK start reaches is an error (exit 2)",
+       "With obstacles, IK solutions nearer than `requirements.min_clearance` to them (or in "
+       "self-collision) are dropped first, and those within `initialization.planner.clearance` "
+       "ranked after the rest. With `initialization.method: planner` each candidate plans to a "
+       "ranked solution in turn (`initialization.candidates`). A target no IK start reaches, or "
+       "whose every solution collides, is an error (exit 2)",
        ConfigKey::Kind::kSection},
       {"goal.end_effector.position", "required",
        "with the map form of `goal.end_effector` (a pose goal): the tip position [x, y, z] [m]"},
@@ -311,7 +315,10 @@ const std::vector<ConfigKey>& ConfigSchema() {
        "RRT-Connect iterations before giving up (a count, not a time, so that the result does not "
        "depend on the machine)"},
       {"initialization.planner.clearance", "0.02",
-       "a configuration is valid when every body is farther than this from every obstacle [m]"},
+       "a configuration is valid when every body is farther than this from every obstacle and "
+       "every checked pair from each other [m]. A start or goal nearer than this (a grasp beside "
+       "its object) may still be left and reached: within 0.5 rad (joint space) of it the "
+       "clearance asked for ramps up from half its own"},
       {"initialization.planner.resolution", "0.01",
        "joint-space step (L2, rad) between the states checked along an edge; with the clearance it "
        "bounds what an edge can cut (0.01 rad moves a point 1.3 m out by 1.3 cm)"},

@@ -250,6 +250,7 @@ Initialisation Initialise(const ProblemSpec& spec, const RobotModel& robot,
                                                spec.trajectory.duration);
       initial.path.detail = "RRT-Connect path with " + std::to_string(path.points.size()) +
                             " waypoints after simplification";
+      initial.path_points = path.points;
     } else {
       // Optimise from the straight line all the same: the result may still be usable.
       initial.trajectory = InitialTrajectory(spec);

@@ -54,6 +54,8 @@ struct Initialisation {
   Trajectory trajectory;
   Requirement path{"initial_path_found", true, "not asked for"};
   std::vector<std::string> warnings;  ///< what the user should know about it
+  /// RRT-Connect's simplified path, when it gave the trajectory (else empty).
+  std::vector<Eigen::VectorXd> path_points;
 };
 
 /// \brief A warm start on the support grid; else, with an end_effector_path, inverse kinematics

@@ -9,6 +9,7 @@
 #include <map>
 #include <memory>
 #include <numeric>
+#include <optional>
 #include <ostream>
 #include <set>
 #include <string>
@@ -87,6 +88,12 @@ class IterateRecorder : public ceres::IterationCallback {
 
 // What the requirements say of a trajectory's path: collision-free by the dense check, and
 // within the position limits (the two that retiming cannot mend).
+struct ReachingGoals {
+  std::vector<Eigen::VectorXd> ranked;  ///< collision-free IK solutions, the best first
+  int found = 0, collision_free = 0;
+  double best_line_min_manipulability = 0.0;  ///< the straight line's to ranked.front()
+};
+
 struct PathFeasibility {
   bool clear = true, within_limits = true;
   double clearance = INFINITY;  ///< the dense check's least clearance [m]
@@ -187,11 +194,34 @@ ProblemSpec ReachingSpec(const ProblemSpec& spec, const Eigen::VectorXd& goal_co
   return resolved;
 }
 
-// The reaching initialisation (docs/method.md §8): inverse-kinematics solutions for the tip goal,
-// each scored by the minimum manipulability along the straight line to it from the start; the
-// best becomes the goal configuration, held softly (goal covariance), with the tip held by an
-// end-effector factor on the last state.
-ProblemSpec ResolveReachingGoal(const ProblemSpec& spec, const RobotModel& robot, Report* report) {
+// The least clearance of configuration q to the scene's obstacles and between its self-collision
+// pairs, and where.
+double ConfigurationClearance(const RobotModel& robot, const CollisionScene& scene,
+                              const Eigen::VectorXd& q, std::string* where) {
+  KinematicsData data(robot);
+  ComputeForwardKinematics(robot, q, &data);
+  int body = -1, obstacle = -1;
+  double least = LeastClearance(robot, data, scene.bodies, scene.obstacles, &body, &obstacle,
+                                CurrentTree(scene));
+  if (body >= 0) *where = scene.bodies[body].name + " to " + scene.obstacles[obstacle].name;
+  std::vector<PairClearance> pairs;
+  ComputePairClearances(robot, data, scene.bodies, scene.self_pairs, INFINITY, &pairs);
+  for (size_t k = 0; k < pairs.size(); ++k) {
+    if (pairs[k].distance < least) {
+      least = pairs[k].distance;
+      *where = scene.bodies[scene.self_pairs[k].first].name + " to " +
+               scene.bodies[scene.self_pairs[k].second].name + " (self)";
+    }
+  }
+  return least;
+}
+
+// The reaching initialisation (docs/method.md §8): inverse-kinematics solutions for the tip goal;
+// with obstacles, those closer to them than requirements.min_clearance are dropped, and those
+// within the planner's clearance ranked after the rest. Each is scored by the minimum
+// manipulability along the straight line to it from the start, the best first.
+ReachingGoals RankReachingGoals(const ProblemSpec& spec, const RobotModel& robot,
+                                const CollisionScene* scene) {
   PositionIkOptions options;
   options.solutions = spec.initialization.ik_solutions;
   options.attempts = 20 * spec.initialization.ik_solutions;
@@ -206,7 +236,38 @@ ProblemSpec ResolveReachingGoal(const ProblemSpec& spec, const RobotModel& robot
                     std::to_string(ik.attempts) + " attempts: the target may be out of reach",
                 "", "goal.end_effector");
   }
-  ProblemSpec resolved = ReachingSpec(spec, ik.solutions.front());
+  ReachingGoals goals;
+  goals.found = static_cast<int>(ik.solutions.size());
+  std::vector<Eigen::VectorXd> solutions;
+  std::vector<bool> roomy;  // clear by the planner's clearance too
+  double best_clearance = -INFINITY;
+  std::string best_where;
+  for (const Eigen::VectorXd& q : ik.solutions) {
+    if (!scene) {
+      solutions.push_back(q);
+      roomy.push_back(true);
+      continue;
+    }
+    std::string where;
+    const double clearance = ConfigurationClearance(robot, *scene, q, &where);
+    if (clearance > best_clearance) {
+      best_clearance = clearance;
+      best_where = where;
+    }
+    if (clearance < spec.requirements.min_clearance) continue;
+    solutions.push_back(q);
+    roomy.push_back(clearance >= spec.initialization.planner.clearance);
+  }
+  if (solutions.empty()) {
+    throw Error(Format("every one of the %.0f inverse-kinematics solutions is in collision (the "
+                       "clearest has %.3g m: ",
+                       goals.found, best_clearance) +
+                    best_where +
+                    "); move the target, or raise initialization.ik_solutions to search more",
+                "", "goal.end_effector");
+  }
+  goals.collision_free = static_cast<int>(solutions.size());
+  ProblemSpec line_spec = ReachingSpec(spec, solutions.front());
   // Scored where the optimiser evaluates the trajectory: support states and interpolated
   // states (at least 8 per interval, so that a line's dip between support states is seen).
   std::vector<double> score_times;
@@ -220,61 +281,45 @@ ProblemSpec ResolveReachingGoal(const ProblemSpec& spec, const RobotModel& robot
   score_times.push_back(spec.trajectory.duration);
   KinematicsData data(robot);
   Eigen::VectorXd q, v, a;
-  auto m_at = [&](const Trajectory& line, double t) {
-    line.Evaluate(t, &q, &v, &a);
-    ComputeForwardKinematics(robot, q, &data);
-    return Manipulability(data.jacobian, spec.manipulability.rows);
-  };
-  std::vector<Trajectory> lines;
-  for (const Eigen::VectorXd& candidate : ik.solutions) {
-    ProblemSpec line = resolved;
-    line.goal.position = candidate;
-    lines.push_back(InitialTrajectory(line));
-  }
-  // The pick is the line with the largest minimum (the first of equals). Lines are scored in
-  // the order of their minimum over every 8th point, so that the likely winners come first and
-  // the others stop as soon as they fall to the best minimum so far: the same pick, at a
-  // fraction of the kinematics.
-  std::vector<double> rough(lines.size(), INFINITY);
-  for (size_t c = 0; c < lines.size(); ++c) {
-    for (size_t k = 0; k < score_times.size(); k += 8) {
-      rough[c] = std::min(rough[c], m_at(lines[c], score_times[k]));
+  std::vector<double> line_min(solutions.size(), INFINITY);
+  for (size_t c = 0; c < solutions.size(); ++c) {
+    line_spec.goal.position = solutions[c];
+    const Trajectory line = InitialTrajectory(line_spec);
+    for (double t : score_times) {
+      line.Evaluate(t, &q, &v, &a);
+      ComputeForwardKinematics(robot, q, &data);
+      line_min[c] = std::min(line_min[c], Manipulability(data.jacobian, spec.manipulability.rows));
     }
   }
-  std::vector<size_t> order(lines.size());
+  std::vector<size_t> order(solutions.size());
   std::iota(order.begin(), order.end(), size_t{0});
-  std::stable_sort(order.begin(), order.end(),
-                   [&](size_t x, size_t y) { return rough[x] > rough[y]; });
-  double best = -1.0;
-  size_t best_index = lines.size();
-  auto can_win_with = [&](double worst, size_t c) {
-    return worst > best || (worst == best && c < best_index);
-  };
-  for (size_t c : order) {
-    if (!can_win_with(rough[c], c)) continue;  // its minimum is at most rough[c]
-    double worst = INFINITY;
-    for (size_t k = 0; k < score_times.size() && can_win_with(worst, c); ++k) {
-      worst = std::min(worst, m_at(lines[c], score_times[k]));
-    }
-    if (can_win_with(worst, c)) {
-      best = worst;
-      best_index = c;
-    }
-  }
-  resolved.goal.position = ik.solutions[best_index];
-  report->ik_solutions = static_cast<int>(ik.solutions.size());
-  report->ik_best_min_manipulability = best;
-  return resolved;
+  std::stable_sort(order.begin(), order.end(), [&](size_t x, size_t y) {
+    if (roomy[x] != roomy[y]) return static_cast<bool>(roomy[x]);
+    return line_min[x] > line_min[y];
+  });
+  for (size_t c : order) goals.ranked.push_back(solutions[c]);
+  goals.best_line_min_manipulability = line_min[order.front()];
+  return goals;
+}
+
+void NoteReachingGoals(const ReachingGoals& goals, Report* report) {
+  report->ik_solutions = goals.found;
+  report->ik_collision_free = goals.collision_free;
+  report->ik_best_min_manipulability = goals.best_line_min_manipulability;
 }
 
 // Phase 1, resolving the problem: with goal.end_effector, the goal configuration (the IK
 // pick, or a warm start's last state); `duration: auto`; m_max (the spec's, or the estimate).
 ProblemSpec ResolveProblem(const ProblemSpec& given, const RobotModel& robot,
-                           const Trajectory* warm_start, Report* report) {
+                           const CollisionScene* scene, const Trajectory* warm_start,
+                           Report* report) {
   ProblemSpec spec = given;
-  if (given.goal.reach) {
-    spec = warm_start ? ReachingSpec(given, warm_start->positions().back())
-                      : ResolveReachingGoal(given, robot, report);
+  if (given.goal.reach && warm_start) {
+    spec = ReachingSpec(given, warm_start->positions().back());
+  } else if (given.goal.reach) {
+    const ReachingGoals goals = RankReachingGoals(given, robot, scene);
+    spec = ReachingSpec(given, goals.ranked.front());
+    NoteReachingGoals(goals, report);
   }
   // A path moving at t = 0 needs the arm moving: unless start.velocity is given, it starts at
   // the least joint velocity that moves the tip with the path (no null-space motion yet).
@@ -294,6 +339,42 @@ ProblemSpec ResolveProblem(const ProblemSpec& given, const RobotModel& robot,
                       ? *spec.manipulability.m_max
                       : EstimateMaxManipulability(robot, spec.manipulability.rows);
   return spec;
+}
+
+// A tip goal the stiffened factor left more than half its tolerance off: once its weight
+// dominates hinges that pull the other way, LM's relative stopping test ends each resumed solve
+// at once. The goal's support state is then moved onto the target by inverse kinematics (within
+// the limits), if that takes less than kMaxGoalProjection rad; the dense check that follows
+// judges the result like any other, and a warning says so.
+constexpr double kMaxGoalProjection = 0.05;
+void ProjectOntoTipGoal(const ProblemSpec& spec, const RobotModel& robot, Trajectory* trajectory,
+                        Report* report) {
+  const EndEffectorSpec& goal = spec.end_effector;
+  if (!goal.enabled) return;
+  const int index = spec.EndEffectorIndex();
+  const TipTarget target = spec.EndEffectorTarget();
+  const TipError miss = TipMiss(robot, trajectory->positions()[index], target);
+  const double tolerance = goal.position_tolerance.value_or(spec.requirements.tip_tolerance);
+  if (miss.distance <= 0.5 * tolerance &&
+      (!goal.orientation || miss.angle <= 0.5 * goal.orientation_tolerance)) {
+    return;
+  }
+  PositionIkOptions options;
+  options.tolerance = 1e-7;
+  options.angle_tolerance = 1e-7;
+  options.max_iterations = 50;
+  Eigen::VectorXd q = trajectory->positions()[index];
+  if (!RefineTipIk(robot, target, options, &q)) return;
+  const double moved = (q - trajectory->positions()[index]).norm();
+  if (!(moved < kMaxGoalProjection)) return;
+  std::vector<Eigen::VectorXd> positions = trajectory->positions();
+  positions[index] = q;
+  *trajectory = Trajectory(trajectory->times(), positions, trajectory->velocities());
+  report->warnings.push_back(
+      Format("the tip ended %.3g m and %.3g rad from its goal", miss.distance, miss.angle) +
+      Format(" with the end-effector factor stiffened; its support state was moved %.3g rad "
+             "(joint space) onto the goal by inverse kinematics",
+             moved));
 }
 
 // Phases 3 and 4, building and optimising. A tip goal is a request, not a preference: if the
@@ -498,6 +579,9 @@ Optimisation Optimise(const ProblemSpec& spec, const std::shared_ptr<const Robot
     optimisation.final_trust_region_radius = summary.iterations.back().trust_region_radius;
   }
   optimisation.converged = summary.termination_type == ceres::CONVERGENCE;
+  if (final_level && optimisation.usable) {
+    ProjectOntoTipGoal(solve_spec, *robot, &optimisation.trajectory, report);
+  }
   // Never worse than the start: the last accepted iterate that is collision-free and within
   // the position limits, if the optimum is not.
   if (record && optimisation.usable) {
@@ -674,11 +758,24 @@ void SilenceBackendLogging() {
 }
 
 double AutoDuration(const ProblemSpec& spec, const RobotModel& robot) {
+  return AutoDurationAlong({spec.start.position, spec.goal.position}, spec, robot);
+}
+
+double AutoDurationAlong(const std::vector<Eigen::VectorXd>& points, const ProblemSpec& spec,
+                         const RobotModel& robot) {
+  double length = 0.0;
+  Eigen::VectorXd share = Eigen::VectorXd::Zero(robot.num_joints());
+  for (size_t s = 0; s + 1 < points.size(); ++s) {
+    const Eigen::VectorXd step = points[s + 1] - points[s];
+    const double norm = step.norm();
+    if (!(norm > 0.0)) continue;
+    length += norm;
+    share = share.cwiseMax(step.cwiseAbs() / norm);
+  }
   double duration = kAutoDurationMin;
   for (int j = 0; j < robot.num_joints(); ++j) {
-    const double distance = std::abs(spec.goal.position[j] - spec.start.position[j]);
-    duration =
-        std::max(duration, distance / (kAutoDurationSpeedFraction * spec.MaxVelocity(robot, j)));
+    duration = std::max(
+        duration, length * share[j] / (kAutoDurationSpeedFraction * spec.MaxVelocity(robot, j)));
   }
   const double steps = std::ceil(duration / spec.output.dt - 1e-9);
   if (!(steps <= kMaxOutputSamples)) {
@@ -793,18 +890,31 @@ PlanResult Planner::Solve(const Trajectory* warm_start) const {
 
 PlanResult Planner::SolveCandidates() const {
   const Clock::time_point start = Clock::now();
-  // The candidates: the planner's seeds in order, then the straight line.
+  // The candidates: the planner's seeds in order, then the straight line. A tip goal's seeds
+  // go to its ranked IK solutions in turn (seed k to solution k mod their number), the
+  // straight line to the best.
   std::vector<ProblemSpec> specs;
   std::vector<std::string> names;
+  std::optional<ReachingGoals> goals;
+  if (spec_.goal.reach) goals = RankReachingGoals(spec_, *robot_, scene_.get());
+  auto candidate = [&](int k) {
+    if (!goals) return spec_;
+    const size_t pick = static_cast<size_t>(k) % goals->ranked.size();
+    return ReachingSpec(spec_, goals->ranked[pick]);
+  };
+  auto to_goal = [&](int k) {
+    return goals ? " to IK solution " + std::to_string(k % goals->ranked.size() + 1)
+                 : std::string();
+  };
   const unsigned first_seed = spec_.initialization.planner.seed;
   for (int k = 0; k < spec_.initialization.candidates; ++k) {
-    specs.push_back(spec_);
+    specs.push_back(candidate(k));
     specs.back().initialization.planner.seed = first_seed + static_cast<unsigned>(k);
-    names.push_back("planner seed " + std::to_string(first_seed + k));
+    names.push_back("planner seed " + std::to_string(first_seed + k) + to_goal(k));
   }
-  specs.push_back(spec_);
+  specs.push_back(candidate(0));
   specs.back().initialization.kind = InitializationSpec::Kind::kStraightLine;
-  names.push_back("straight line");
+  names.push_back("straight line" + to_goal(0));
   std::vector<PlanResult> results(specs.size());
   ForEachOnWorkers(static_cast<int>(specs.size()), spec_.solver.threads,
                    [&](int k) { results[k] = SolveOnce(specs[k], nullptr); });
@@ -825,6 +935,7 @@ PlanResult Planner::SolveCandidates() const {
     outcomes.push_back(o);
   }
   result.report.candidates = std::move(outcomes);
+  if (goals) NoteReachingGoals(*goals, &result.report);
   result.report.timing_ms.total = Milliseconds(start, Clock::now());
   return result;
 }
@@ -834,8 +945,15 @@ PlanResult Planner::SolveOnce(const ProblemSpec& given, const Trajectory* warm_s
   PlanResult result;
   Report& report = result.report;
   report.method = ToString(given.planner.kind);
-  ProblemSpec spec = ResolveProblem(given, *robot_, warm_start, &report);
-  const Initialisation initial = Initialise(spec, *robot_, scene_.get(), warm_start);
+  ProblemSpec spec = ResolveProblem(given, *robot_, scene_.get(), warm_start, &report);
+  Initialisation initial = Initialise(spec, *robot_, scene_.get(), warm_start);
+  // `duration: auto` follows the planner's path, not the straight line it replaced.
+  if (given.trajectory.auto_duration && initial.path_points.size() > 2) {
+    spec.trajectory.duration = AutoDurationAlong(initial.path_points, spec, *robot_);
+    report.duration = spec.trajectory.duration;
+    initial.trajectory = TrajectoryAlongPath(initial.path_points, spec.trajectory.support_states,
+                                             spec.trajectory.duration);
+  }
   result.initial = initial.trajectory;
   // A free goal (with a tip path): the initialisation's end, which no prior holds.
   if (spec.goal.position_free) spec.goal.position = result.initial.positions().back();

@@ -25,9 +25,14 @@ constexpr double kAutoDurationSpeedFraction = 0.25;
 constexpr double kAutoDurationMin = 1.0;
 
 /// \brief T = max(kAutoDurationMin, max_j |goal_j − start_j| / (kAutoDurationSpeedFraction ·
-/// v_max,j)), rounded up to a whole number of output steps. Throws manipopt::Error (key
-/// trajectory.duration) when that gives more than 200000 output samples.
+/// v_max,j)) from the straight line, rounded up to a whole number of output steps. Throws
+/// manipopt::Error (key trajectory.duration) when that gives more than 200000 output samples.
 double AutoDuration(const ProblemSpec& spec, const RobotModel& robot);
+/// \brief The same along a joint-space polyline (the planner's path) timed rest to rest by arc
+/// length: joint j's |goal_j − start_j| becomes the path's length L times the largest share of
+/// joint j in a segment, max_s |Δθ_j,s| / ‖Δθ_s‖ (the two agree on a straight line).
+double AutoDurationAlong(const std::vector<Eigen::VectorXd>& points, const ProblemSpec& spec,
+                         const RobotModel& robot);
 
 /// solver.coarse_to_fine applies above this many support states: a first solve on a grid 4×
 /// coarser (recursively, down to this many or fewer) gives the full solve its start.
@@ -173,6 +178,7 @@ struct Report {
   std::vector<HeldJoint> held_joints;
   /// Reaching a tip position: the IK solutions scored, and the best straight line's minimum m.
   int ik_solutions = 0;
+  int ik_collision_free = 0;  ///< of those, the ones clear of the obstacles (all without any)
   double ik_best_min_manipulability = 0.0;
   std::map<std::string, double> factor_costs;
   std::vector<Requirement> requirements;

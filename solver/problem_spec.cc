@@ -159,9 +159,9 @@ void ProblemSpec::ValidateRanges(const RobotModel& robot) const {
     RequireCovariance(goal.velocity_covariance, "goal.velocity_covariance");
     Require(!end_effector.enabled, "end_effector",
             "goal.end_effector already sets the tip goal; drop one of the two");
-    Require(initialization.kind == InitializationSpec::Kind::kStraightLine, "initialization",
-            "goal.end_effector starts from straight lines to inverse-kinematics solutions; "
-            "waypoints and planner initialisation need a goal configuration");
+    Require(initialization.kind != InitializationSpec::Kind::kWaypoints, "initialization",
+            "goal.end_effector plans to inverse-kinematics solutions; joint-space waypoints "
+            "need a goal configuration");
     Require(initialization.ik_solutions >= 1 && initialization.ik_solutions <= 1000,
             "initialization.ik_solutions", "must be an integer from 1 to 1000");
   } else if (goal.position_free) {

@@ -53,6 +53,10 @@ Eigen::VectorXd ToVector(const ob::State* state, int n) {
 
 namespace {
 
+// How far (joint space, L2 rad) from a start or goal nearer than the clearance the clearance
+// asked for ramps back up to the full one.
+constexpr double kNearEnd = 0.5;
+
 SampledPath Plan(const RobotModel& robot, const CollisionScene& scene, const Eigen::VectorXd& start,
                  const Eigen::VectorXd& goal, const SamplingPlannerOptions& options) {
   // OMPL logs planner progress at INFO level on stderr; a library must stay quiet. Set once
@@ -78,18 +82,36 @@ SampledPath Plan(const RobotModel& robot, const CollisionScene& scene, const Eig
   const ObstacleTree* tree = CurrentTree(scene);
   std::vector<BodyClearance> clearances;
   std::vector<PairClearance> pairs;
-  auto valid = [&](const Eigen::VectorXd& q) {
+  auto least_clearance = [&](const Eigen::VectorXd& q) {
     ComputeForwardKinematics(robot, q, &data);
     ComputeClearances(robot, data, scene.bodies, scene.obstacles, options.clearance, &clearances,
                       tree);
     ComputePairClearances(robot, data, scene.bodies, scene.self_pairs, options.clearance, &pairs);
-    for (const BodyClearance& c : clearances) {
-      if (c.distance <= options.clearance) return false;
+    double least = INFINITY;
+    for (const BodyClearance& c : clearances) least = std::min(least, c.distance);
+    for (const PairClearance& c : pairs) least = std::min(least, c.distance);
+    return least;
+  };
+  // A start or goal nearer than the clearance (a grasp beside its object) may still be left and
+  // reached: within kNearEnd of it the clearance asked for ramps up from half its own.
+  struct End {
+    Eigen::VectorXd q;
+    double own = 0.0;
+  };
+  std::vector<End> near_ends;
+  for (const Eigen::VectorXd* end : {&start, &goal}) {
+    const double own = least_clearance(*end);
+    if (own > 0.0 && own <= options.clearance) near_ends.push_back({*end, 0.5 * own});
+  }
+  auto valid = [&](const Eigen::VectorXd& q) {
+    double needed = options.clearance;
+    for (const End& end : near_ends) {
+      const double d = (q - end.q).norm();
+      if (d < kNearEnd) {
+        needed = std::min(needed, end.own + (options.clearance - end.own) * d / kNearEnd);
+      }
     }
-    for (const PairClearance& c : pairs) {
-      if (c.distance <= options.clearance) return false;
-    }
-    return true;
+    return least_clearance(q) > needed;
   };
   setup.setStateValidityChecker(
       [&valid, n](const ob::State* state) { return valid(ToVector(state, n)); });
@@ -103,11 +125,11 @@ SampledPath Plan(const RobotModel& robot, const CollisionScene& scene, const Eig
 
   SampledPath result;
   if (!valid(start)) {
-    result.message = "the start is within the planner's clearance of an obstacle (or of itself)";
+    result.message = "the start is in contact with an obstacle (or with itself)";
     return result;
   }
   if (!valid(goal)) {
-    result.message = "the goal is within the planner's clearance of an obstacle (or of itself)";
+    result.message = "the goal is in contact with an obstacle (or with itself)";
     return result;
   }
   ob::ScopedState<> from(space), to(space);

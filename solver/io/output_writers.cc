@@ -251,6 +251,7 @@ void WriteReportJson(const Report& r, std::ostream& out) {
   if (r.ik_solutions > 0) {
     json.Key("ik").BeginObject();
     json.Key("solutions").Value(r.ik_solutions);
+    json.Key("collision_free").Value(r.ik_collision_free);
     json.Key("best_line_min_manipulability").Value(r.ik_best_min_manipulability);
     json.EndObject();
   }

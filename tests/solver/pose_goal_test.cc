@@ -77,6 +77,47 @@ TEST(PoseGoalTest, PoseIkSolutionsMeetTheTarget) {
   }
 }
 
+// A ball where the straight line's plan carries the wrist, halfway: the pose goal planned
+// through the planner to ranked collision-free IK solutions.
+TEST(PoseGoalTest, APoseGoalPlansThroughThePlannerAroundAnObstacle) {
+  const LoadedProblem free_space = LoadProblem(kPose);
+  const PlanResult line = Planner(free_space.spec, free_space.robot).Plan();
+  KinematicsData data(*free_space.robot);
+  ComputeForwardKinematics(*free_space.robot, line.optimized.positions()[5], &data);
+  const Eigen::Vector3d wrist =
+      LinkPose(*free_space.robot, data, free_space.robot->LinkIndex("wrist_2_link")).translation();
+  const std::string ball = "obstacles=[{name: ball, shape: sphere, radius: 0.08, position: [" +
+                           std::to_string(wrist.x()) + ", " + std::to_string(wrist.y()) + ", " +
+                           std::to_string(wrist.z()) + "]}]";
+  const LoadedProblem loaded = LoadProblem(kPose, {ball, "initialization.method=planner"});
+  const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
+  const Report& r = result.report;
+  EXPECT_EQ(r.status, PlanStatus::kSolved) << r.termination;
+  for (const Requirement& q : r.requirements) EXPECT_TRUE(q.met) << q.name << ": " << q.detail;
+  EXPECT_GT(r.min_clearance_optimized, 0.0);
+  EXPECT_GT(r.ik_solutions, 0);
+  EXPECT_LE(r.ik_collision_free, r.ik_solutions);
+  ASSERT_EQ(r.candidates.size(), 5u);
+  EXPECT_NE(r.candidates[1].start.find("to IK solution 2"), std::string::npos)
+      << r.candidates[1].start;
+  const Eigen::Isometry3d tip = FinalTip(result, *loaded.robot);
+  EXPECT_LT((tip.translation() - loaded.spec.goal.end_effector).norm(), 1e-3);
+}
+
+TEST(PoseGoalTest, ATargetWhoseEveryIkSolutionCollidesIsAnErrorNamingTheGoal) {
+  const LoadedProblem loaded = LoadProblem(
+      kPose, {"obstacles=[{name: block, shape: sphere, radius: 0.12, position: [0.6, 0.3, 0.5]}]"});
+  try {
+    Planner(loaded.spec, loaded.robot).Plan();
+    FAIL() << "planned to a target inside an obstacle";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.key(), "goal.end_effector");
+    EXPECT_NE(e.message().find("inverse-kinematics solutions is in collision"), std::string::npos)
+        << e.what();
+    EXPECT_NE(e.message().find("to block"), std::string::npos) << e.what();
+  }
+}
+
 TEST(PoseGoalTest, BadPoseKeysAreRefusedNamingTheKey) {
   // Overrides name their key (their source is the override, so no line).
   const std::vector<std::pair<std::string, std::string>> bad = {

@@ -157,7 +157,7 @@ TEST(ReachingTest, BadReachingInputIsAnErrorNamingTheKey) {
   expect_error(Reaching("end_effector: {position: [0.5, 0.6, 0.4], index: 5}\n"),
                "already sets the tip goal");
   expect_error(Reaching("initialization: {method: waypoints, waypoints: [[0, 0, 0, 0, 0, 0]]}\n"),
-               "straight lines to inverse-kinematics solutions");
+               "joint-space waypoints need a goal configuration");
   expect_error(Reaching("initialization: {method: straight_line, ik_solutions: 0}\n"),
                "initialization.ik_solutions");
   expect_error(Reaching("trajectory: {duration: soon}\n"),
