@@ -16,6 +16,7 @@ target_compile_options(manipopt_bench_planner PRIVATE ${MANIPOPT_WARNINGS})
 # The Table I / Fig. 5 harness: a small library (tested in tests/bench) and manipopt-bench.
 add_library(manipopt_harness STATIC
   harness/harness.cc
+  harness/clutter.cc
   harness/bar_chart.cc)
 find_package(Threads REQUIRED)  # --jobs
 target_link_libraries(manipopt_harness PUBLIC manipopt manipopt_arguments Threads::Threads)

@@ -14,6 +14,7 @@
 #include <manipopt/kinematics/inverse_kinematics.h>
 #include <manipopt/solver/cli/arguments.h>
 #include "harness/bar_chart.h"
+#include "harness/clutter.h"
 #include "harness/harness.h"
 
 namespace manipopt::bench {
@@ -23,6 +24,8 @@ const char* const kUsage =
     "usage: manipopt-bench table1 [COMMON] [--inits K] [--methods m1,m2,...]\n"
     "       manipopt-bench fig5   [COMMON] [--inits 1,5,10,20,50]\n"
     "       manipopt-bench sweep  zhang_qp|chiaverini_dls [COMMON]\n"
+    "       manipopt-bench clutter [--per-family 4] [--seed 1] [--robots panda,ur10,iiwa14]\n"
+    "                              [--methods m1,...] [--out DIR] [--set key=value]... [--jobs 1]\n"
     "  COMMON: [--robot URDF] [--problems 50] [--seed 1] [--goal x,y,z] [--interp 2]\n"
     "          [--out DIR] [--set key.path=value]... [--jobs 1]\n"
     "  --jobs N: N problems at once on N threads; the results are those of --jobs 1, the\n"
@@ -32,6 +35,10 @@ const char* const kUsage =
     "  fig5: gp_no_interp and gp_interp against the number of IK initialisations; writes\n"
     "  DIR/fig5.csv and DIR/fig5.svg (default DIR out/fig5).\n"
     "  sweep: a baseline over a grid of its gains; writes DIR/sweep_<method>.csv.\n"
+    "  clutter: seeded shelf, cubby, bin, cage and table scenes for each robot, planned by\n"
+    "  pose_planner, pose_straight_line, joint_planner, path_alone and zhang_qp; prints the\n"
+    "  table and writes DIR/clutter.md, DIR/clutter.csv and each problem's YAML under\n"
+    "  DIR/scenes (default DIR out/clutter).\n"
     "  Columns and \"solved\" are defined in docs/benchmarks.md.\n";
 
 void ShowProgress(int done, int total, const std::string& what) {
@@ -340,6 +347,59 @@ int RunSweep(const std::vector<std::string>& argv) {
   return 0;
 }
 
+int RunClutter(std::vector<std::string> argv) {
+  ClutterOptions options;
+  options.overrides = cli::TakeRepeated(&argv, "--set");
+  const cli::Arguments args(
+      argv, {"--per-family", "--seed", "--robots", "--methods", "--out", "--jobs"}, {"--help"});
+  if (args.Has("--help")) {
+    std::cout << kUsage;
+    return 0;
+  }
+  options.per_family = PositiveInteger(args, "--per-family", 4, 10000);
+  options.seed = static_cast<std::uint64_t>(PositiveInteger(args, "--seed", 1, 2000000000));
+  options.jobs = PositiveInteger(args, "--jobs", 1, 256);
+  auto split = [](const std::string& text) {
+    std::vector<std::string> items;
+    std::stringstream in(text);
+    for (std::string item; std::getline(in, item, ',');) items.push_back(item);
+    return items;
+  };
+  if (args.Has("--robots")) options.robots = split(args.Get("--robots"));
+  std::vector<ClutterMethod> methods = AllClutterMethods();
+  if (args.Has("--methods")) {
+    methods.clear();
+    for (const std::string& name : split(args.Get("--methods"))) {
+      ClutterMethod method;
+      if (!ParseClutterMethod(name, &method)) {
+        throw Error("unknown method '" + name +
+                        "' (pose_planner, pose_straight_line, joint_planner, path_alone, "
+                        "zhang_qp)",
+                    "", "--methods");
+      }
+      methods.push_back(method);
+    }
+  }
+  const std::string out_dir = args.Get("--out", "out/clutter");
+  std::vector<std::string> skipped;
+  const std::vector<ClutterProblem> problems = MakeClutterProblems(options, &skipped);
+  for (const std::string& note : skipped) std::fprintf(stderr, "skipped: %s\n", note.c_str());
+  for (const ClutterProblem& p : problems) {
+    OpenOutput(out_dir + "/scenes", p.name + "_pose.yaml") << p.pose_yaml;
+    OpenOutput(out_dir + "/scenes", p.name + "_joint.yaml") << p.joint_yaml;
+  }
+  const std::vector<ClutterOutcome> outcomes = RunClutter(problems, methods, options, ShowProgress);
+  std::ostringstream table;
+  WriteClutterTable(problems, methods, outcomes, table);
+  for (const std::string& note : skipped) table << "\nLeft out: " << note << ".\n";
+  std::cout << table.str();
+  OpenOutput(out_dir, "clutter.md") << table.str();
+  std::ofstream csv = OpenOutput(out_dir, "clutter.csv");
+  WriteClutterCsv(problems, outcomes, csv);
+  std::printf("wrote %s/{clutter.md, clutter.csv, scenes/}\n", out_dir.c_str());
+  return 0;
+}
+
 }  // namespace
 }  // namespace manipopt::bench
 
@@ -356,7 +416,9 @@ int main(int argc, char** argv) {
     if (args[0] == "table1") return RunTable1(rest);
     if (args[0] == "fig5") return RunFig5(rest);
     if (args[0] == "sweep") return RunSweep(rest);
-    std::cerr << "manipopt-bench: unknown command " << args[0] << " (table1, fig5, sweep)\n";
+    if (args[0] == "clutter") return RunClutter(rest);
+    std::cerr << "manipopt-bench: unknown command " << args[0]
+              << " (table1, fig5, sweep, clutter)\n";
     return 2;
   } catch (const manipopt::Error& e) {
     std::cerr << "manipopt-bench " << args[0] << ": " << manipopt::cli::InCommandLineTerms(e).what()

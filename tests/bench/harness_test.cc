@@ -2,6 +2,7 @@
 // same starts; the summaries follow the documented definitions; the CSVs have the documented
 // columns and never a "nan".
 #include "harness/harness.h"
+#include "harness/clutter.h"
 
 #include <algorithm>
 #include <limits>
@@ -11,8 +12,10 @@
 #include <gtest/gtest.h>
 
 #include <manipopt/core/error.h>
+#include <manipopt/kinematics/collision_model.h>
 #include <manipopt/kinematics/kinematics.h>
 #include <manipopt/solver/config_loader.h>
+#include <manipopt/solver/problem_builder.h>
 #include "cli/cli_support.h"
 
 namespace manipopt::bench {
@@ -293,6 +296,46 @@ TEST(HarnessCliTest, Fig5SaysWhichRobotSeedAndProblemsItRan) {
   const std::string svg = ReadAll(out + "/fig5.svg");
   EXPECT_THAT(svg, HasSubstr(">ur10, seed 3, 2 problems</text>"));
   EXPECT_EQ(svg.find("nan"), std::string::npos);
+}
+
+// The clutter generator: seeded (the same YAML for the same seed, other YAML for another), every
+// problem loads as written, its start and joint goal are collision-free, and the joint goal puts
+// the tip on the pose goal.
+TEST(ClutterTest, ProblemsAreSeededLoadAndHaveACollisionFreeGoalOnThePose) {
+  ClutterOptions options;
+  options.per_family = 1;
+  options.robots = {"panda", "ur10"};
+  std::vector<std::string> skipped;
+  const std::vector<ClutterProblem> problems = MakeClutterProblems(options, &skipped);
+  EXPECT_EQ(problems.size() + skipped.size(), 2 * ClutterFamilies().size());
+  EXPECT_GE(problems.size(), 8u);
+  std::vector<std::string> again_skipped;
+  const std::vector<ClutterProblem> again = MakeClutterProblems(options, &again_skipped);
+  ASSERT_EQ(again.size(), problems.size());
+  for (size_t k = 0; k < problems.size(); ++k) EXPECT_EQ(again[k].pose_yaml, problems[k].pose_yaml);
+  options.seed = 2;
+  EXPECT_NE(MakeClutterProblems(options, &again_skipped).front().pose_yaml,
+            problems.front().pose_yaml);
+  for (const ClutterProblem& p : problems) {
+    const LoadedProblem pose = LoadProblemFromString(p.pose_yaml, p.name + ".yaml", ".");
+    ASSERT_TRUE(pose.spec.goal.reach) << p.name;
+    EXPECT_GE(pose.spec.obstacles.size(), 3u) << p.name;
+    // The joint goal loads too (the loader refuses a goal in collision) and reaches the pose.
+    const LoadedProblem joint = LoadProblemFromString(p.joint_yaml, p.name + ".yaml", ".");
+    KinematicsData data(*joint.robot);
+    ComputeForwardKinematics(*joint.robot, joint.spec.goal.position, &data);
+    EXPECT_LT((data.tip_pose.translation() - pose.spec.goal.end_effector).norm(), 1e-4) << p.name;
+    const CollisionScene scene = MakeCollisionScene(joint.spec, *joint.robot);
+    int body = -1, obstacle = -1;
+    EXPECT_GE(LeastClearance(*joint.robot, data, scene.bodies, scene.obstacles, &body, &obstacle,
+                             CurrentTree(scene)),
+              0.01)
+        << p.name;
+    for (ClutterMethod method : AllClutterMethods()) {
+      EXPECT_NO_THROW(LoadProblemFromString(ClutterYaml(p, method), p.name + ".yaml", "."))
+          << p.name << " " << ToString(method);
+    }
+  }
 }
 
 }  // namespace
