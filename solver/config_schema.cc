@@ -183,7 +183,10 @@ const std::vector<ConfigKey>& ConfigSchema() {
        "bounds: LM's steps are projected onto them, docs/method.md §7)"},
       {"limits.interpolated", "true", "also on the interpolated states"},
       {"limits.covariance", "1e-6", "hinge variance (σ = 1e-3: stiff)"},
-      {"limits.margin", "0", "μ ≥ 0 moved inside the position limits"},
+      {"limits.margin", "0",
+       "μ ≥ 0 moved inside the position limits, for the interior of the trajectory (and "
+       "waypoints, state priors): a given start or goal may lie in the margin or at a limit, and "
+       "`position_limits` checks the limits themselves"},
       {"limits.velocity_margin", "0.03",
        "moved inside the speed limits [rad/s]: the hinge is soft, and between evaluation points "
        "the speed may overshoot it by up to 0.02 rad/s (measured on the Panda scenario; 0.01 was "

@@ -462,15 +462,16 @@ void ProblemSpec::ValidateFeasibility(const RobotModel& robot,
   // What the requirements check after solving, checked before it where the input alone decides
   // it: a start the limits or an obstacle already rule out can only fail.
   const int n = robot.num_joints();
-  auto within_limits = [&](const Eigen::VectorXd& q, const std::string& key) {
+  // limits.margin keeps the interior in from the limits; a given start or goal may sit at one.
+  auto within_limits = [&](const Eigen::VectorXd& q, const std::string& key, double margin) {
     for (int j = 0; j < n; ++j) {
       const Joint& joint = robot.joints()[j];
       if (!joint.has_position_limits()) continue;
-      const double lower = joint.lower + limits.margin, upper = joint.upper - limits.margin;
+      const double lower = joint.lower + margin, upper = joint.upper - margin;
       char text[240];
       std::snprintf(text, sizeof(text), "joint '%s' at %.6g is outside its limits [%.6g, %.6g]%s",
                     joint.name.c_str(), q[j], lower, upper,
-                    limits.margin > 0 ? " (moved in by limits.margin)" : "");
+                    margin > 0 ? " (moved in by limits.margin)" : "");
       Require(q[j] >= lower - 1e-12 && q[j] <= upper + 1e-12, key, text);
     }
   };
@@ -483,10 +484,10 @@ void ProblemSpec::ValidateFeasibility(const RobotModel& robot,
       Require(std::abs(b.velocity[j]) <= MaxVelocity(robot, j), key, text);
     }
   };
-  within_limits(start.position, "start.position");
+  within_limits(start.position, "start.position", 0.0);
   within_speeds(start, "start.velocity");
   const bool goal_configuration = !goal.reach && !goal.position_free;
-  if (goal_configuration) within_limits(goal.position, "goal.position");
+  if (goal_configuration) within_limits(goal.position, "goal.position", 0.0);
   within_speeds(goal, "goal.velocity");
   // A path that holds the tip at t = 0 (or T) must start (end) where a fixed start (goal)
   // configuration puts it.
@@ -514,11 +515,13 @@ void ProblemSpec::ValidateFeasibility(const RobotModel& robot,
     path_meets(goal.position, trajectory.duration, "goal", "goal.position");
   }
   for (size_t i = 0; i < initialization.waypoints.size(); ++i) {
-    within_limits(initialization.waypoints[i], "initialization.waypoints." + std::to_string(i));
+    within_limits(initialization.waypoints[i], "initialization.waypoints." + std::to_string(i),
+                  limits.margin);
   }
   for (size_t i = 0; i < state_priors.size(); ++i) {
     if (!state_priors[i].mean_from_initial) {
-      within_limits(state_priors[i].position, "state_priors." + std::to_string(i) + ".mean");
+      within_limits(state_priors[i].position, "state_priors." + std::to_string(i) + ".mean",
+                    limits.margin);
     }
   }
   if (!CollisionActive()) return;

@@ -310,9 +310,15 @@ TEST(SafetyTest, InfeasibleBoundaryStatesAreRefusedBeforeSolving) {
                 "start.position", "shoulder_pan_joint");
   ExpectRefused("fig3_goal_config", {"goal.position=[1.0, -1.4, 1.0, -1.2, -1.5707963, -6.5]"},
                 "goal.position", "wrist_3_joint");
+  // limits.margin keeps the interior in from the limits: a given goal inside it (or at the
+  // limit) is accepted, a waypoint inside it is not.
+  EXPECT_NO_THROW(
+      LoadProblem(Scenario("fig3_goal_config"),
+                  {"limits.margin=0.5", "goal.position=[1.0, -1.4, 1.0, -1.2, -1.5707963, 6.0]"}));
   ExpectRefused("fig3_goal_config",
-                {"limits.margin=0.5", "goal.position=[1.0, -1.4, 1.0, -1.2, -1.5707963, 6.0]"},
-                "goal.position", "limits.margin");
+                {"limits.margin=0.5",
+                 "initialization={method: waypoints, waypoints: [[0, 0, 0, 0, 0, 6.0]]}"},
+                "initialization.waypoints.0", "limits.margin");
   ExpectRefused("fig3_goal_config", {"start.velocity=[0, 0, 5, 0, 0, 0]"}, "start.velocity",
                 "speed limit");
   ExpectRefused("fig3_goal_config", {"goal.velocity=[0, 0, 0, 0, 0, -3.5]"}, "goal.velocity",
@@ -327,15 +333,23 @@ TEST(SafetyTest, InfeasibleBoundaryStatesAreRefusedBeforeSolving) {
   EXPECT_NO_THROW(LoadProblem(Scenario("fig3_goal_config"), {"start.velocity=free"}));
 }
 
+TEST(SafetyTest, AGoalAtAJointLimitIsPlannedWithAMarginForTheInterior) {
+  // Wrist 3 ends at its upper limit, 2π; the margin keeps the rest of the way inside.
+  const Report r = Solve("fig3_goal_config", {"limits.margin=0.05",
+                                              "goal.position=[1.0, -1.4, 1.0, -1.2, -1.5707963, "
+                                              "6.283185307179586]"});
+  for (const Requirement& q : r.requirements) EXPECT_TRUE(q.met) << q.name << ": " << q.detail;
+}
+
 TEST(SafetyTest, APlannerChosenSoftGoalInTheMarginIsNotRefused) {
   // A reaching spec's goal configuration is an inverse-kinematics pick, held softly: in the
-  // limits' margin it is the limit hinges' job to move it, not an input error. From a config
-  // the same goal is refused.
+  // limits' margin it is the limit hinges' job to move it, not an input error (a given goal
+  // there is accepted too: the margin is for the interior).
   const LoadedProblem loaded = LoadProblem(Scenario("fig3_goal_config"), {"limits.margin=0.5"});
   ProblemSpec spec = loaded.spec;
   spec.goal.fixed = false;
   spec.goal.position[5] = 6.0;  // within the URDF's ±2π, inside the 0.5 margin
-  EXPECT_THROW(spec.Validate(*loaded.robot), Error);
+  EXPECT_NO_THROW(spec.Validate(*loaded.robot));
   EXPECT_NO_THROW(spec.ValidateRanges(*loaded.robot));
   ProblemBuilder builder(spec, loaded.robot, 0.36);
   EXPECT_NO_THROW(builder.Build(InitialTrajectory(spec)));
