@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <manipopt/kinematics/collision_model.h>
 #include <manipopt/kinematics/kinematics.h>
@@ -23,59 +24,94 @@ void KeyPoints(const RobotModel& robot, const KinematicsData& data, const Collis
   }
 }
 
+// One configuration measured as the dense check measures each sample: bodies against obstacles
+// (with meshes, the links that have them by their meshes), and the self-collision pairs. The
+// workspace is kept between calls.
+class ConfigurationMeter {
+ public:
+  ConfigurationMeter(const RobotModel& robot, const CollisionScene& scene)
+      : robot_(robot), scene_(scene), tree_(CurrentTree(scene)), data_(robot) {
+    for (const RobotBody& body : scene.bodies) {
+      bool meshed = false;
+      for (const RobotMesh& mesh : scene.meshes) meshed = meshed || mesh.link == body.link;
+      if (!meshed) unmeshed_.push_back(body);
+    }
+  }
+  const KinematicsData& data() const { return data_; }
+
+  // The least clearance at q; `report` is told each candidate (distance, body, other).
+  template <typename Report>
+  double Measure(const Eigen::VectorXd& q, const Report& report) {
+    ComputeForwardKinematics(robot_, q, &data_);
+    const std::vector<RobotBody>& measured = scene_.meshes.empty() ? scene_.bodies : unmeshed_;
+    int body = -1, obstacle = -1, mesh = -1, mesh_obstacle = -1;
+    const double nearest =
+        LeastClearance(robot_, data_, measured, scene_.obstacles, &body, &obstacle, tree_);
+    double least = kAll;
+    auto update = [&](double distance, const std::string& a, const std::string& b) {
+      least = std::min(least, distance);
+      report(distance, a, b);
+    };
+    if (body >= 0) update(nearest, measured[body].name, scene_.obstacles[obstacle].name);
+    if (!scene_.meshes.empty()) {
+      const double nearest_mesh =
+          LeastMeshClearance(robot_, data_, scene_.meshes, scene_.obstacles, &mesh, &mesh_obstacle);
+      if (mesh >= 0) {
+        update(nearest_mesh, scene_.meshes[mesh].name + " (mesh)",
+               scene_.obstacles[mesh_obstacle].name);
+      }
+    }
+    ComputePairClearances(robot_, data_, scene_.bodies, scene_.self_pairs, kAll, &pairs_);
+    for (size_t k = 0; k < pairs_.size(); ++k) {
+      update(pairs_[k].distance, scene_.bodies[scene_.self_pairs[k].first].name,
+             scene_.bodies[scene_.self_pairs[k].second].name + " (self)");
+    }
+    return least;
+  }
+
+ private:
+  static constexpr double kAll = std::numeric_limits<double>::infinity();
+  const RobotModel& robot_;
+  const CollisionScene& scene_;
+  const ObstacleTree* tree_;
+  KinematicsData data_;
+  std::vector<RobotBody> unmeshed_;
+  std::vector<PairClearance> pairs_;
+};
+
 }  // namespace
+
+ConfigurationClearance MeasureConfiguration(const RobotModel& robot, const CollisionScene& scene,
+                                            const Eigen::VectorXd& q) {
+  ConfigurationClearance result;
+  ConfigurationMeter(robot, scene)
+      .Measure(q, [&](double distance, const std::string& body, const std::string& other) {
+        if (distance < result.clearance) result = {distance, body, other};
+      });
+  return result;
+}
 
 ClearanceCheck CheckClearance(const Trajectory& trajectory, const RobotModel& robot,
                               const CollisionScene& scene, const std::vector<double>& times,
                               double max_step, double max_samples) {
   ClearanceCheck check;
-  const ObstacleTree* tree = CurrentTree(scene);
-  // With meshes, the links that have them are measured by them; the other links by bodies.
-  std::vector<RobotBody> unmeshed;
-  for (const RobotBody& body : scene.bodies) {
-    bool meshed = false;
-    for (const RobotMesh& mesh : scene.meshes) meshed = meshed || mesh.link == body.link;
-    if (!meshed) unmeshed.push_back(body);
-  }
-  const std::vector<RobotBody>& measured = scene.meshes.empty() ? scene.bodies : unmeshed;
-  KinematicsData data(robot);
-  std::vector<PairClearance> pairs;
+  ConfigurationMeter meter(robot, scene);
+  const KinematicsData& data = meter.data();
   std::vector<Eigen::Vector3d> previous_points, points;
   Eigen::VectorXd q, v, a;
-  constexpr double kAll = std::numeric_limits<double>::infinity();
   // Least clearance at time t; updates the overall minimum.
   auto at = [&](double t) {
     trajectory.Evaluate(t, &q, &v, &a);
-    ComputeForwardKinematics(robot, q, &data);
-    int body = -1, obstacle = -1, mesh = -1, mesh_obstacle = -1;
-    const double nearest =
-        LeastClearance(robot, data, measured, scene.obstacles, &body, &obstacle, tree);
-    const double nearest_mesh =
-        scene.meshes.empty()
-            ? kAll
-            : LeastMeshClearance(robot, data, scene.meshes, scene.obstacles, &mesh, &mesh_obstacle);
     ++check.samples;
-    double least = kAll;
-    auto update = [&](double distance, const std::string& body, const std::string& other) {
-      least = std::min(least, distance);
-      if (distance < check.min_clearance) {
-        check.min_clearance = distance;
-        check.time = t;
-        check.body = body;
-        check.obstacle = other;
-      }
-    };
-    if (body >= 0) update(nearest, measured[body].name, scene.obstacles[obstacle].name);
-    if (mesh >= 0) {
-      update(nearest_mesh, scene.meshes[mesh].name + " (mesh)",
-             scene.obstacles[mesh_obstacle].name);
-    }
-    ComputePairClearances(robot, data, scene.bodies, scene.self_pairs, kAll, &pairs);
-    for (size_t k = 0; k < pairs.size(); ++k) {
-      update(pairs[k].distance, scene.bodies[scene.self_pairs[k].first].name,
-             scene.bodies[scene.self_pairs[k].second].name + " (self)");
-    }
-    return least;
+    return meter.Measure(q,
+                         [&](double distance, const std::string& body, const std::string& other) {
+                           if (distance < check.min_clearance) {
+                             check.min_clearance = distance;
+                             check.time = t;
+                             check.body = body;
+                             check.obstacle = other;
+                           }
+                         });
   };
   for (size_t k = 0; k < times.size(); ++k) {
     check.at_times.push_back(at(times[k]));

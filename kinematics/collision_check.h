@@ -30,6 +30,18 @@ struct ClearanceCheck {
   double incomplete_at = 0.0;
 };
 
+/// The least clearance of one configuration, and between what.
+struct ConfigurationClearance {
+  double clearance = std::numeric_limits<double>::infinity();  ///< [m]
+  std::string body, other;  ///< the body, and the obstacle or "<body> (self)"
+};
+
+/// \brief Configuration q measured as CheckClearance measures each sample: the bodies (with
+/// meshes, the links that have them by their meshes) against the obstacles, and the
+/// self-collision pairs.
+ConfigurationClearance MeasureConfiguration(const RobotModel& robot, const CollisionScene& scene,
+                                            const Eigen::VectorXd& q);
+
 /// \brief Checks `trajectory` at `times` (ascending) and, between consecutive ones, at enough
 /// intermediate times that the chord of every body's key points (sphere centres, capsule end
 /// points) is at most `max_step` metres, up to `max_samples` configurations (then it says so:

@@ -194,28 +194,6 @@ ProblemSpec ReachingSpec(const ProblemSpec& spec, const Eigen::VectorXd& goal_co
   return resolved;
 }
 
-// The least clearance of configuration q to the scene's obstacles and between its self-collision
-// pairs, and where.
-double ConfigurationClearance(const RobotModel& robot, const CollisionScene& scene,
-                              const Eigen::VectorXd& q, std::string* where) {
-  KinematicsData data(robot);
-  ComputeForwardKinematics(robot, q, &data);
-  int body = -1, obstacle = -1;
-  double least = LeastClearance(robot, data, scene.bodies, scene.obstacles, &body, &obstacle,
-                                CurrentTree(scene));
-  if (body >= 0) *where = scene.bodies[body].name + " to " + scene.obstacles[obstacle].name;
-  std::vector<PairClearance> pairs;
-  ComputePairClearances(robot, data, scene.bodies, scene.self_pairs, INFINITY, &pairs);
-  for (size_t k = 0; k < pairs.size(); ++k) {
-    if (pairs[k].distance < least) {
-      least = pairs[k].distance;
-      *where = scene.bodies[scene.self_pairs[k].first].name + " to " +
-               scene.bodies[scene.self_pairs[k].second].name + " (self)";
-    }
-  }
-  return least;
-}
-
 // The reaching initialisation (docs/method.md §8): inverse-kinematics solutions for the tip goal;
 // with obstacles, those closer to them than requirements.min_clearance are dropped, and those
 // within the planner's clearance ranked after the rest. Each is scored by the minimum
@@ -248,11 +226,11 @@ ReachingGoals RankReachingGoals(const ProblemSpec& spec, const RobotModel& robot
       roomy.push_back(true);
       continue;
     }
-    std::string where;
-    const double clearance = ConfigurationClearance(robot, *scene, q, &where);
+    const ConfigurationClearance measured = MeasureConfiguration(robot, *scene, q);
+    const double clearance = measured.clearance;
     if (clearance > best_clearance) {
       best_clearance = clearance;
-      best_where = where;
+      best_where = measured.body + " to " + measured.other;
     }
     if (clearance < spec.requirements.min_clearance) continue;
     solutions.push_back(q);

@@ -11,9 +11,8 @@
 #include <thread>
 
 #include <manipopt/core/error.h>
-#include <manipopt/kinematics/collision_model.h>
+#include <manipopt/kinematics/collision_check.h>
 #include <manipopt/kinematics/inverse_kinematics.h>
-#include <manipopt/kinematics/kinematics.h>
 #include <manipopt/solver/config_loader.h>
 
 namespace manipopt::bench {
@@ -262,16 +261,6 @@ Approach Table(Scene* scene, std::mt19937_64* rng, double s, double standoff) {
   return a;
 }
 
-// The least clearance of q to the loaded problem's obstacles.
-double Clearance(const LoadedProblem& loaded, const CollisionScene& scene,
-                 const Eigen::VectorXd& q) {
-  KinematicsData data(*loaded.robot);
-  ComputeForwardKinematics(*loaded.robot, q, &data);
-  int body = -1, obstacle = -1;
-  return LeastClearance(*loaded.robot, data, scene.bodies, scene.obstacles, &body, &obstacle,
-                        CurrentTree(scene));
-}
-
 std::string Vector(const Eigen::VectorXd& q) {
   std::string text = "[";
   for (Eigen::Index j = 0; j < q.size(); ++j) text += (j ? ", " : "") + Num(q[j]);
@@ -383,7 +372,7 @@ std::vector<ClutterProblem> MakeClutterProblems(const ClutterOptions& options,
             double best = kGoalClearance;
             Eigen::VectorXd chosen;
             for (const Eigen::VectorXd& q : SolveTipIk(*loaded.robot, target, ik).solutions) {
-              const double clearance = Clearance(loaded, collision, q);
+              const double clearance = MeasureConfiguration(*loaded.robot, collision, q).clearance;
               if (clearance > best) {
                 best = clearance;
                 chosen = q;
