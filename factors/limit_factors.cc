@@ -142,38 +142,42 @@ bool AccelerationLimitFactor::Evaluate(double const* const* parameters, double* 
          std::isfinite(residuals[2]) && std::isfinite(residuals[3]);
 }
 
-PositionPeakLimitFactor::PositionPeakLimitFactor(const LimitHinge& hinge, double interval)
-    : hinge_(hinge), dt_(interval), n_(CheckedSize(hinge)) {
+PeakLimitFactor::PeakLimitFactor(const LimitHinge& hinge, double interval, PeakOf quantity)
+    : hinge_(hinge), dt_(interval), quantity_(quantity), n_(CheckedSize(hinge)) {
   if (!(interval > 0.0) || !std::isfinite(interval) || n_ > kMaxJoints) {
-    throw std::invalid_argument("PositionPeakLimitFactor: interval > 0, at most kMaxJoints");
+    throw std::invalid_argument("PeakLimitFactor: interval > 0, at most kMaxJoints");
   }
   set_num_residuals(2);
   mutable_parameter_block_sizes()->assign(2, 2 * n_);
 }
 
-bool PositionPeakLimitFactor::Evaluate(double const* const* parameters, double* residuals,
-                                       double** jacobians) const {
+bool PeakLimitFactor::Evaluate(double const* const* parameters, double* residuals,
+                               double** jacobians) const {
   const int n = n_;
   const double* x0 = parameters[0];
   const double* x1 = parameters[1];
   for (int k = 0; k < 2 * n; ++k) {
     if (!std::isfinite(x0[k]) || !std::isfinite(x1[k])) return false;
   }
+  const bool speed = quantity_ == PeakOf::kSpeed;
   // Per joint: the signed excess, the peak's time (−1: none) and which end is the reference
-  // (−1: the limit, 0: θᵢ, 1: θᵢ₊₁).
+  // (−1: the limit, 0: the start's value, 1: the end's).
   double excess[kMaxJoints] = {};
   double peak_time[kMaxJoints];
   int reference[kMaxJoints];
   for (int j = 0; j < n; ++j) {
     peak_time[j] = -1.0;
     reference[j] = -1;
-    // In s = τ/Δ: θ(s) = h00 a + h10 b + h01 c + h11 d with b, d the velocities times Δ, and
-    // θ'(s) = A s² + B s + C.
+    // In s = τ/Δ: θ(s) = h00 a + h10 b + h01 c + h11 d with b, d the velocities times Δ,
+    // θ'(s) = A s² + B s + C and θ̇ = θ'/Δ.
     const double a = x0[j], b = x0[n + j] * dt_, c = x1[j], d = x1[n + j] * dt_;
     const double A = 6.0 * (a - c) + 3.0 * (b + d), B = 6.0 * (c - a) - 4.0 * b - 2.0 * d, C = b;
+    // The interior stationary points: of θ, the roots of θ'; of θ̇, the one root of θ''.
     double roots[2];
     int count = 0;
-    if (std::abs(A) > 1e-12 * (std::abs(B) + std::abs(C) + 1e-300)) {
+    if (speed) {
+      if (A != 0.0) roots[count++] = -B / (2.0 * A);
+    } else if (std::abs(A) > 1e-12 * (std::abs(B) + std::abs(C) + 1e-300)) {
       const double disc = B * B - 4.0 * A * C;
       if (disc >= 0.0) {
         // The stable pair of roots: q = −(B + sign(B)√disc)/2, s = q/A and C/q.
@@ -184,14 +188,16 @@ bool PositionPeakLimitFactor::Evaluate(double const* const* parameters, double* 
     } else if (B != 0.0) {
       roots[count++] = -C / B;
     }
-    const double hi = std::max({hinge_.upper[j] - hinge_.margin, a, c});
-    const double lo = std::min({hinge_.lower[j] + hinge_.margin, a, c});
+    const double start = speed ? x0[n + j] : a, end = speed ? x1[n + j] : c;
+    const double hi = std::max({hinge_.upper[j] - hinge_.margin, start, end});
+    const double lo = std::min({hinge_.lower[j] + hinge_.margin, start, end});
     for (int r = 0; r < count; ++r) {
       const double s = roots[r];
       if (!(s > 0.0 && s < 1.0)) continue;
       const double s2 = s * s, s3 = s2 * s;
-      const double value =
-          (1 - 3 * s2 + 2 * s3) * a + (s - 2 * s2 + s3) * b + (3 * s2 - 2 * s3) * c + (s3 - s2) * d;
+      const double value = speed ? (A * s2 + B * s + C) / dt_
+                                 : (1 - 3 * s2 + 2 * s3) * a + (s - 2 * s2 + s3) * b +
+                                       (3 * s2 - 2 * s3) * c + (s3 - s2) * d;
       const double over = value > hi ? value - hi : value < lo ? value - lo : 0.0;
       if (std::abs(over) > std::abs(excess[j])) {
         excess[j] = over;
@@ -199,7 +205,7 @@ bool PositionPeakLimitFactor::Evaluate(double const* const* parameters, double* 
         const double ref = over > 0.0 ? hi : lo;
         reference[j] =
             ref == hinge_.upper[j] - hinge_.margin || ref == hinge_.lower[j] + hinge_.margin ? -1
-            : ref == a                                                                       ? 0
+            : ref == start                                                                   ? 0
                                                                                              : 1;
       }
     }
@@ -213,16 +219,18 @@ bool PositionPeakLimitFactor::Evaluate(double const* const* parameters, double* 
   }
   for (int j = 0; j < n; ++j) {
     if (peak_time[j] < 0.0) continue;
-    // ∂excess_j/∂(θᵢ, θ̇ᵢ, θᵢ₊₁, θ̇ᵢ₊₁): the Hermite weights at the peak, less the reference end.
+    // ∂excess_j/∂(θᵢ, θ̇ᵢ, θᵢ₊₁, θ̇ᵢ₊₁): the Hermite weights of θ (or θ̇) at the peak, less the
+    // reference end's value.
     const HermiteWeights w = ComputeHermiteWeights(peak_time[j], dt_);
-    const double by[2][2] = {{w.lambda(0, 0) - (reference[j] == 0 ? 1.0 : 0.0), w.lambda(0, 1)},
-                             {w.psi(0, 0) - (reference[j] == 1 ? 1.0 : 0.0), w.psi(0, 1)}};
+    const int row = speed ? 1 : 0;
+    double by[2][2] = {{w.lambda(row, 0), w.lambda(row, 1)}, {w.psi(row, 0), w.psi(row, 1)}};
+    if (reference[j] >= 0) by[reference[j]][row] -= 1.0;
     for (int b = 0; b < 2; ++b) {
       double* J = jacobians[b];  // 2 × 2n, row-major
       if (!J) continue;
-      for (int row = 0; row < 2; ++row) {
-        J[row * 2 * n + j] = d_excess[row * n + j] * by[b][0];
-        J[row * 2 * n + n + j] = d_excess[row * n + j] * by[b][1];
+      for (int r = 0; r < 2; ++r) {
+        J[r * 2 * n + j] = d_excess[r * n + j] * by[b][0];
+        J[r * 2 * n + n + j] = d_excess[r * n + j] * by[b][1];
       }
     }
   }

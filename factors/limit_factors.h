@@ -72,26 +72,31 @@ class AccelerationLimitFactor : public ceres::CostFunction {
   int n_;
 };
 
-/// \brief Position limits between two support states, at the exact peaks of the continuous
-/// trajectory. On [tᵢ, tᵢ₊₁] each joint's θ(τ) is a cubic; its interior stationary points are
-/// the roots in (0, Δ) of the quadratic θ̇(τ) = 0. Per joint the excess is how far the highest
-/// peak rises above max(hi − μ, θᵢ, θᵢ₊₁) (or the lowest dips below min(lo + μ, θᵢ, θᵢ₊₁)), so
-/// it is zero, not a jump, as a peak leaves the interval through an end, and the ends are the
-/// support hinges' (the larger of the two excesses if a joint has both). Hinges at evaluation
-/// points alone let the cubic peak between them: a crossing by a few mrad that stiffening them
-/// could not move. Since θ̇(τ*) = 0, ∂θ(τ*)/∂x is the Hermite weights at τ* (the peak's move
-/// along τ adds nothing), less the end's unit row where an end is the reference. Two residuals,
-/// the largest excess and the rest (EvaluateLargestAndRest); blocks: the two support states
-/// [θ; θ̇] (2n values each).
-class PositionPeakLimitFactor : public ceres::CostFunction {
+/// Which quantity a PeakLimitFactor bounds.
+enum class PeakOf { kPosition, kSpeed };
+
+/// \brief Position (or speed) limits between two support states, at the exact peaks of the
+/// continuous trajectory. On [tᵢ, tᵢ₊₁] each joint's θ(τ) is a cubic: its interior stationary
+/// points are the roots in (0, Δ) of the quadratic θ̇(τ) = 0, and θ̇'s one extreme is where the
+/// linear θ̈ vanishes. Per joint the excess is how far the highest peak rises above
+/// max(hi − μ, end values) (or the lowest dips below min(lo + μ, end values)), so it is zero,
+/// not a jump, as a peak leaves the interval through an end, and the ends are the support
+/// hinges' (the larger of the two excesses if a joint has both). Hinges at evaluation points
+/// alone let the curve peak between them: a crossing by a few mrad (or a few 0.01 rad/s) that
+/// stiffening them could not move. At the peak the quantity's own time derivative is zero, so
+/// its derivative with respect to the states is the Hermite weights of θ (or θ̇) at τ*, less the
+/// end's unit row where an end is the reference. Two residuals, the largest excess and the rest
+/// (EvaluateLargestAndRest); blocks: the two support states [θ; θ̇] (2n values each).
+class PeakLimitFactor : public ceres::CostFunction {
  public:
-  PositionPeakLimitFactor(const LimitHinge& hinge, double interval);
+  PeakLimitFactor(const LimitHinge& hinge, double interval, PeakOf quantity);
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override;
 
  private:
   LimitHinge hinge_;
   double dt_;
+  PeakOf quantity_;
   int n_;
 };
 

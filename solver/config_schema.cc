@@ -210,8 +210,11 @@ const std::vector<ConfigKey>& ConfigSchema() {
        "quadratic between support states): the path and m along it are unchanged, every speed is "
        "divided by the factor (exact for the GP's Hermite interpolation), T grows. The report "
        "gives `retime_factor` and a warning. A stretch past 200000 output samples is not made (a "
-       "warning says so, and `velocity_limits` fails). `false` keeps the optimum as it is and "
-       "fails `velocity_limits` instead"},
+       "warning says so, and `velocity_limits` fails). Never with timed "
+       "`end_effector_waypoints` or an `end_effector_path`, whose times are the task's: there the "
+       "limit hinges are stiffened and the solve resumed until the limits hold, or the "
+       "requirement fails. `false` keeps the optimum as it is and fails `velocity_limits` "
+       "instead"},
       {"obstacles", "[]",
        "static obstacles in the base frame (docs/collision.md); a composite (a table: top and "
        "legs) is several entries",

@@ -456,6 +456,29 @@ Optimisation Optimise(const ProblemSpec& spec, const std::shared_ptr<const Robot
         limits.covariance /= kTipStiffening;
       }
     }
+    // Speeds and accelerations, where retiming may not mend them: timed waypoints fix the
+    // times.
+    if ((solve_spec.limits.velocity || solve_spec.HasAccelerationLimits()) &&
+        !solve_spec.MayRetime()) {
+      const LimitExtrema extrema = ComputeLimitExtrema(current, solve_spec, *robot);
+      LimitsSpec& limits = solve_spec.limits;
+      const bool speed = extrema.velocity_excess > 0.5 * solve_spec.requirements.limit_tolerance;
+      const bool acceleration =
+          extrema.acceleration_excess > 0.5 * solve_spec.requirements.limit_tolerance;
+      const char* what = speed ? "speed" : "acceleration";
+      const int joint = speed ? extrema.velocity_joint : extrema.acceleration_joint;
+      const double excess = speed ? extrema.velocity_excess : extrema.acceleration_excess;
+      const double time = speed ? extrema.velocity_time : extrema.acceleration_time;
+      if ((speed || acceleration) && limits.covariance / kTipStiffening >= kMinTipCovariance &&
+          stiffen(speed ? "velocity_limits" : "acceleration_limits", excess,
+                  std::string("the trajectory exceeded the ") + what + " limit of joint '" +
+                      robot->joints()[joint].name +
+                      Format("' by %.3g at t = %.4g s, and its times are fixed; re-solved with "
+                             "the limit hinges stiffened",
+                             excess, time))) {
+        limits.covariance /= kTipStiffening;
+      }
+    }
     // The goal pose (or position) on its support state.
     EndEffectorSpec& goal = solve_spec.end_effector;
     if (goal.enabled) {

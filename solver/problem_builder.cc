@@ -340,11 +340,18 @@ void ProblemBuilder::Build(const Trajectory& initial) {
           new AccelerationLimitFactor(acceleration_hinge, times_[i + 1] - times_[i]), i, true);
     }
   }
-  // Position limits at each interval's exact peaks (factors/limit_factors.h): the continuous
-  // trajectory, not only its evaluation points, is held within them.
-  if (spec_.limits.position) {
-    for (int i = 0; i + 1 < count; ++i) {
-      Add("joint_limits", new PositionPeakLimitFactor(position_hinge, times_[i + 1] - times_[i]), i,
+  // Position (and, where times are fixed, speed) limits at each interval's exact peaks
+  // (factors/limit_factors.h): the continuous trajectory, not only its evaluation points, is
+  // held within them.
+  for (int i = 0; i + 1 < count; ++i) {
+    const double interval = times_[i + 1] - times_[i];
+    if (spec_.limits.position) {
+      Add("joint_limits", new PeakLimitFactor(position_hinge, interval, PeakOf::kPosition), i,
+          true);
+    }
+    // Where retiming may mend a speed overshoot it does, keeping the path (and m along it).
+    if (spec_.limits.velocity && !spec_.MayRetime()) {
+      Add("velocity_limits", new PeakLimitFactor(velocity_hinge, interval, PeakOf::kSpeed), i,
           true);
     }
   }

@@ -325,6 +325,11 @@ struct ProblemSpec {
                                                : limits.max_acceleration[j];
   }
   bool HasAccelerationLimits() const { return limits.max_acceleration.size() > 0; }
+  /// Whether limits.retime may stretch the optimum's time: never with timed waypoints or a tip
+  /// path, whose times are the task's (the optimiser then holds speeds at their exact peaks).
+  bool MayRetime() const {
+    return limits.retime && end_effector_waypoints.empty() && !end_effector_path.enabled();
+  }
 
   /// The speed limit of joint j: limits.max_velocity (one value or per joint) or the URDF's.
   double MaxVelocity(const RobotModel& robot, int j) const {

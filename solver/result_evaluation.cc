@@ -223,9 +223,9 @@ void EvaluateResult(const ProblemSpec& spec, const RobotModel& robot, const RunO
   const int n = robot.num_joints();
   // limits.retime: where the trajectory overshoots a speed or acceleration limit, the same path
   // slower. A stretch by s divides speeds by s and accelerations by s².
-  // Not with a tip path: its times are part of the task (velocity_limits reports an overshoot).
-  const bool path = spec.end_effector_path.enabled();
-  if ((spec.limits.velocity || spec.HasAccelerationLimits()) && spec.limits.retime && !path) {
+  // Not with timed waypoints or a tip path: their times are part of the task (velocity_limits
+  // reports an overshoot the optimiser could not remove).
+  if ((spec.limits.velocity || spec.HasAccelerationLimits()) && spec.MayRetime()) {
     const LimitExtrema before = ComputeLimitExtrema(result->optimized, spec, robot);
     const double factor =
         std::max(spec.limits.velocity ? before.max_speed_ratio / kRetimeTarget : 0.0,
@@ -463,7 +463,7 @@ void EvaluateResult(const ProblemSpec& spec, const RobotModel& robot, const RunO
       MeasurePathTracking(result->initial, robot, tip_path, result->initial_samples.times);
   report.path_tracking_optimized =
       MeasurePathTracking(result->optimized, robot, tip_path, opt.times);
-  if (!path) {
+  if (!tip_path.enabled()) {
     report.requirements.push_back({"path_tracked", true, "no end_effector_path"});
   } else {
     const PathTracking& tracking = report.path_tracking_optimized;

@@ -1,5 +1,5 @@
 // LimitFactor: joint position and speed hinges on both sides and inside, pooled points;
-// AccelerationLimitFactor at an interval's ends; PositionPeakLimitFactor between them.
+// AccelerationLimitFactor at an interval's ends; PeakLimitFactor (positions, speeds) between them.
 #include <manipopt/factors/limit_factors.h>
 
 #include <algorithm>
@@ -166,14 +166,14 @@ TEST(AccelerationLimitFactorTest, EndsAreTheHermiteAccelerationsAndJacobiansMatc
 
 // The peaks between support states: a joint whose two ends are inside its limits but whose
 // cubic rises above (or dips below) them in between, against a dense scan of the trajectory.
-TEST(PositionPeakLimitFactorTest, PeaksBetweenSupportStatesAgainstADenseScanAndJacobians) {
+TEST(PeakLimitFactorTest, PositionPeaksBetweenSupportStatesAgainstADenseScanAndJacobians) {
   LimitHinge hinge;
   hinge.lower = {-1.0, -1.0, -INFINITY};
   hinge.upper = {1.0, 1.0, INFINITY};
   hinge.margin = 0.05;
   hinge.sigma = 0.01;
   const double dt = 0.8;
-  const PositionPeakLimitFactor factor(hinge, dt);
+  const PeakLimitFactor factor(hinge, dt, PeakOf::kPosition);
   ASSERT_EQ(factor.num_residuals(), 2);
   // Joint 1 leaves 0.9 rising and returns to 0.92 falling: a peak above 0.95 in between.
   // Joint 2 dips below −0.95 (or not, by the speed), joint 3 has no limits.
@@ -207,7 +207,50 @@ TEST(PositionPeakLimitFactorTest, PeaksBetweenSupportStatesAgainstADenseScanAndJ
       State(Eigen::Vector3d(0.99, 0.0, 0.0), Eigen::Vector3d(0.0, 0.0, 0.0)),
       State(Eigen::Vector3d(0.5, 0.0, 0.0), Eigen::Vector3d(0.0, 0.0, 0.0))};
   EXPECT_EQ(Evaluate(factor, at_end), std::vector<double>({0.0, 0.0}));
-  EXPECT_THROW(PositionPeakLimitFactor(hinge, 0.0), std::invalid_argument);
+  EXPECT_THROW(PeakLimitFactor(hinge, 0.0, PeakOf::kPosition), std::invalid_argument);
+}
+
+// Speeds between support states: θ̇ is quadratic on the interval, and its one extreme can lie
+// above the limit while both ends are within it, against a dense scan.
+TEST(PeakLimitFactorTest, SpeedPeaksBetweenSupportStatesAgainstADenseScanAndJacobians) {
+  LimitHinge hinge;
+  hinge.lower = {-1.0, -2.0, -1.5};
+  hinge.upper = {1.0, 2.0, 1.5};
+  hinge.margin = 0.03;
+  hinge.sigma = 0.01;
+  const double dt = 0.7;
+  const PeakLimitFactor factor(hinge, dt, PeakOf::kSpeed);
+  for (const auto& [rise, v_end] : std::vector<std::pair<double, double>>{
+           {0.8, 0.9}, {0.5, 0.2}, {0.1, 0.1}, {1.2, -0.5}, {-0.9, -0.95}}) {
+    // Joint 1 covers `rise` starting and ending at v_end: its mid-interval speed peaks above
+    // the ends; joint 2 goes the other way, joint 3 barely moves.
+    const Eigen::Vector3d q0(0.0, 0.0, 0.0), q1(rise, -1.5 * rise, 0.01);
+    const Eigen::Vector3d dq0(v_end, -1.8 * v_end, 0.0), dq1(v_end, -1.8 * v_end, 0.02);
+    const Trajectory curve({0.0, dt}, {q0, q1}, {dq0, dq1});
+    double expected[3] = {0.0, 0.0, 0.0};
+    Eigen::VectorXd q, v;
+    for (int k = 1; k < 20000; ++k) {
+      curve.Evaluate(dt * k / 20000.0, &q, &v);
+      for (int j = 0; j < 3; ++j) {
+        const double hi = std::max({hinge.upper[j] - 0.03, dq0[j], dq1[j]});
+        const double lo = std::min({hinge.lower[j] + 0.03, dq0[j], dq1[j]});
+        const double over = v[j] > hi ? v[j] - hi : v[j] < lo ? v[j] - lo : 0.0;
+        if (std::abs(over) > std::abs(expected[j])) expected[j] = over;
+      }
+    }
+    std::vector<double> sorted = {std::abs(expected[0]), std::abs(expected[1]),
+                                  std::abs(expected[2])};
+    std::sort(sorted.begin(), sorted.end());
+    const std::vector<std::vector<double>> blocks = {State(q0, dq0), State(q1, dq1)};
+    const std::vector<double> r = Evaluate(factor, blocks);
+    SCOPED_TRACE(::testing::Message() << "rise " << rise << ", end speed " << v_end);
+    EXPECT_NEAR(r[0], sorted[2] / 0.01, 1e-6);
+    EXPECT_NEAR(r[1], std::hypot(sorted[0], sorted[1]) / 0.01, 1e-6);
+    ExpectJacobiansMatchNumeric(factor, blocks, 1e-6);
+  }
+  EXPECT_GT(Evaluate(factor, {State(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0.9, 0, 0)),
+                              State(Eigen::Vector3d(0.8, 0, 0), Eigen::Vector3d(0.9, 0, 0))})[0],
+            0.0);  // 0.8 rad in 0.7 s from 0.9 rad/s at both ends peaks at 1.41 rad/s
 }
 
 // Obstacle hinge: a sphere placed beside the forearm capsule at a chosen clearance.

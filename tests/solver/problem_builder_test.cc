@@ -53,7 +53,8 @@ TEST(ProblemBuilderTest, EachKeyAddsItsResidualBlocks) {
   EXPECT_EQ(builder.num_residual_blocks("start_prior"), 0);  // held: no factor
   EXPECT_EQ(builder.num_residual_blocks("goal_prior"), 0);
   // Position-only factors skip the two held positions; velocity limits apply everywhere; the
-  // position limits' peak factors sit on every interval.
+  // position limits' peak factors sit on every interval (speed peaks only where retiming may not
+  // act: timed waypoints, a tip path).
   EXPECT_EQ(builder.num_residual_blocks("manipulability"), count - 2);
   EXPECT_EQ(builder.num_residual_blocks("joint_limits"), count - 2 + count - 1);
   EXPECT_EQ(builder.num_residual_blocks("velocity_limits"), count);
@@ -68,6 +69,11 @@ TEST(ProblemBuilderTest, EachKeyAddsItsResidualBlocks) {
   Built interpolated = Build("fig3_goal_config", {});
   EXPECT_EQ(interpolated.builder->num_residual_blocks("manipulability"), 2 * count - 3);
   EXPECT_EQ(interpolated.builder->num_residual_blocks("velocity_limits"), 2 * count - 1);
+  // With timed waypoints, one speed peak factor per interval besides.
+  Built timed = Build("ur10_tip_waypoints", {});
+  const int timed_count = timed.loaded.spec.trajectory.support_states;
+  EXPECT_EQ(timed.builder->num_residual_blocks("velocity_limits"),
+            2 * timed_count - 1 + timed_count - 1);
   // Keys that switch factors off or on.
   EXPECT_EQ(Build("fig3_goal_config",
                   {"trajectory.interpolated_per_interval=0", "manipulability.enabled=false"})

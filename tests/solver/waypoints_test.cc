@@ -26,19 +26,26 @@ TEST(WaypointsTest, TheTipPassesEachWaypointAtItsTimeWithinAMillimetre) {
        {std::vector<std::string>{},
         // A waypoint exactly on a support state (t = 5 s of 11 states over 10 s), and a strong
         // manipulability pull that the stiffening must overcome.
-        {"end_effector_waypoints.0.time=5.0", "manipulability.covariance=3e-5"}}) {
+        {"end_effector_waypoints.0.time=5.0", "manipulability.covariance=3e-5"},
+        // Speed limits the unconstrained plan exceeds: met by the optimiser, not by stretching
+        // time past the waypoints.
+        {"limits.max_velocity=1.5"}}) {
     const LoadedProblem loaded = LoadProblem(ScenarioPath("ur10_tip_waypoints"), overrides);
     const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
     EXPECT_EQ(result.report.status, PlanStatus::kSolved)
         << FindRequirement(result.report, "waypoints_reached").detail;
     ASSERT_EQ(result.report.waypoint_errors.size(), loaded.spec.end_effector_waypoints.size());
+    // The given duration is kept (no stretch), and the speed limits are met without one.
+    EXPECT_EQ(result.optimized.end_time(), loaded.spec.trajectory.duration);
+    EXPECT_LE(result.report.retime_factor, 1.0);
+    EXPECT_TRUE(FindRequirement(result.report, "velocity_limits").met)
+        << FindRequirement(result.report, "velocity_limits").detail;
     KinematicsData data(*loaded.robot);
     Eigen::VectorXd q;
     for (size_t k = 0; k < loaded.spec.end_effector_waypoints.size(); ++k) {
       const TipWaypoint& w = loaded.spec.end_effector_waypoints[k];
-      // Retimed trajectories move the waypoint's time with them.
-      const double t = w.time * (result.report.retime_factor > 0 ? result.report.retime_factor : 1);
-      result.optimized.Evaluate(t, &q);
+      // At its given time: retiming never moves a waypoint.
+      result.optimized.Evaluate(w.time, &q);
       ComputeForwardKinematics(*loaded.robot, q, &data);
       const TipError miss = MeasureTipError(data.tip_pose, w.target);
       EXPECT_LE(miss.distance, 1e-3) << k;
