@@ -308,10 +308,12 @@ const std::vector<ConfigKey>& ConfigSchema() {
        "0.1 rad apart)"},
       {"initialization.candidates", "4",
        "with `method: planner`: how many planner seeds (`planner.seed`, `planner.seed` + 1, …) "
-       "each start a solve, beside the straight line, on `solver.threads` workers; the plan "
+       "may each start a solve, beside the straight line, on `solver.threads` workers, in waves "
+       "of two (the first seed with the straight line first); after a wave that gave a plan "
+       "meeting every requirement with min m ≥ 0.1·m_max, no further seed starts. The plan "
        "returned is the best of those that meet every requirement: among those whose min m is "
        "at least half the largest min m, the one with the highest m avg (1 … 64; 1 is the "
-       "single seed and no straight line). The report lists every candidate"},
+       "single seed and no straight line). The report lists every candidate solved"},
       {"initialization.ik_seed", "1",
        "seeds the IK starts: the same seed gives the same solutions, and the first K of K' > K"},
       {"initialization.planner.seed", "1",

@@ -707,6 +707,11 @@ void ForEachOnWorkers(int count, int threads, Work work) {
 // A candidate whose min m is below this share of the best min m among those ranked is passed
 // over: its average may be high, but it crosses (or grazes) a singular pose.
 constexpr double kSingularGuard = 0.5;
+// Candidates are solved this many at a time (both cores of a small machine), and the search
+// ends after a wave that gave a plan meeting every requirement with min m at least this share
+// of m_max.
+constexpr size_t kCandidateWave = 2;
+constexpr double kEnoughMinManipulability = 0.1;
 
 // The ranking rule (docs/method.md, "Many starts"): among the candidates that meet every
 // requirement (if none does, those with the fewest unmet), those whose min m is at least
@@ -916,16 +921,36 @@ PlanResult Planner::SolveCandidates() const {
   specs.push_back(candidate(0));
   specs.back().initialization.kind = InitializationSpec::Kind::kStraightLine;
   names.push_back("straight line" + to_goal(0));
-  std::vector<PlanResult> results(specs.size());
-  ForEachOnWorkers(static_cast<int>(specs.size()), spec_.solver.threads,
-                   [&](int k) { results[k] = SolveOnce(specs[k], nullptr); });
+  // In waves of kCandidateWave, the first seed and the straight line first: once a wave leaves
+  // a plan that meets every requirement away from singular poses (min m at least
+  // kEnoughMinManipulability of m_max), the rest are not started. The waves do not depend on
+  // the number of threads, so neither does the result.
+  std::vector<int> order = {0, static_cast<int>(specs.size()) - 1};
+  for (int k = 1; k + 1 < static_cast<int>(specs.size()); ++k) order.push_back(k);
+  std::vector<PlanResult> results;
+  std::vector<int> ran;
+  for (size_t wave = 0; wave < order.size(); wave += kCandidateWave) {
+    const size_t size = std::min(kCandidateWave, order.size() - wave);
+    std::vector<PlanResult> solved(size);
+    ForEachOnWorkers(static_cast<int>(size), spec_.solver.threads,
+                     [&](int k) { solved[k] = SolveOnce(specs[order[wave + k]], nullptr); });
+    bool enough = false;
+    for (size_t k = 0; k < size; ++k) {
+      const Report& r = solved[k].report;
+      enough = enough || (r.all_requirements_met() &&
+                          r.manipulability_optimized.min >= kEnoughMinManipulability * r.m_max);
+      ran.push_back(order[wave + k]);
+      results.push_back(std::move(solved[k]));
+    }
+    if (enough) break;
+  }
   const size_t chosen = ChooseCandidate(results);
   PlanResult result = std::move(results[chosen]);
   std::vector<CandidateOutcome> outcomes;
   for (size_t k = 0; k < results.size(); ++k) {
     const PlanResult& r = k == chosen ? result : results[k];
     CandidateOutcome o;
-    o.start = names[k];
+    o.start = names[ran[k]];
     o.status = r.report.status;
     o.manipulability = r.report.manipulability_optimized;
     o.min_clearance = r.report.min_clearance_optimized;

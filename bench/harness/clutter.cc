@@ -49,9 +49,11 @@ double Uniform(std::mt19937_64* rng, double a, double b) {
   return a + (b - a) * static_cast<double>((*rng)() >> 11) * 0x1.0p-53;
 }
 
-std::string Num(double v) {
+// Scene numbers to 6 digits; configurations to 17, so that one at a joint limit reads back
+// exactly there (not rounded past it).
+std::string Num(double v, int digits = 6) {
   std::ostringstream out;
-  out.precision(6);
+  out.precision(digits);
   out << (std::abs(v) < 1e-12 ? 0.0 : v);
   return out.str();
 }
@@ -263,7 +265,7 @@ Approach Table(Scene* scene, std::mt19937_64* rng, double s, double standoff) {
 
 std::string Vector(const Eigen::VectorXd& q) {
   std::string text = "[";
-  for (Eigen::Index j = 0; j < q.size(); ++j) text += (j ? ", " : "") + Num(q[j]);
+  for (Eigen::Index j = 0; j < q.size(); ++j) text += (j ? ", " : "") + Num(q[j], 17);
   return text + "]";
 }
 

@@ -233,8 +233,11 @@ TEST(CollisionPlannerTest, Fig4ByDefaultTriesManyStartsAndPassesNoSingularPose) 
   const Report& r = two.report;
   EXPECT_EQ(r.status, PlanStatus::kSolved);
   EXPECT_GE(r.manipulability_optimized.min, 0.1);
-  ASSERT_EQ(r.candidates.size(), 5u);  // initialization.candidates = 4 seeds, the straight line
-  EXPECT_EQ(r.candidates.back().start, "straight line");
+  // The first wave, the shipped seed and the straight line, gives a plan away from singular
+  // poses, so the other three seeds are not started.
+  ASSERT_EQ(r.candidates.size(), 2u);
+  EXPECT_EQ(r.candidates[0].start, "planner seed 2");
+  EXPECT_EQ(r.candidates[1].start, "straight line");
   // The rule: of the solved candidates whose min m is at least half the largest min m among
   // them, the chosen one has the highest m avg.
   double best_min = 0.0;
@@ -252,6 +255,11 @@ TEST(CollisionPlannerTest, Fig4ByDefaultTriesManyStartsAndPassesNoSingularPose) 
     }
   }
   EXPECT_EQ(chosen, 1);
+  // One LM iteration: no candidate converges, so every wave runs, all 4 seeds and the line.
+  const Report none = Solve("fig4_table_obstacle", {"solver.max_iterations=1"}).report;
+  ASSERT_EQ(none.candidates.size(), 5u);
+  EXPECT_EQ(none.candidates[2].start, "planner seed 3");
+  EXPECT_EQ(none.candidates[4].start, "planner seed 5");
   const PlanResult one = Solve("fig4_table_obstacle", {"solver.threads=1"});
   ASSERT_EQ(one.optimized.num_support_states(), two.optimized.num_support_states());
   for (int i = 0; i < one.optimized.num_support_states(); ++i) {

@@ -97,11 +97,17 @@ TEST(PoseGoalTest, APoseGoalPlansThroughThePlannerAroundAnObstacle) {
   EXPECT_GT(r.min_clearance_optimized, 0.0);
   EXPECT_GT(r.ik_solutions, 0);
   EXPECT_LE(r.ik_collision_free, r.ik_solutions);
-  ASSERT_EQ(r.candidates.size(), 5u);
-  EXPECT_NE(r.candidates[1].start.find("to IK solution 2"), std::string::npos)
-      << r.candidates[1].start;
+  ASSERT_GE(r.candidates.size(), 2u);
+  EXPECT_EQ(r.candidates[0].start, "planner seed 1 to IK solution 1");
+  EXPECT_EQ(r.candidates[1].start, "straight line to IK solution 1");
   const Eigen::Isometry3d tip = FinalTip(result, *loaded.robot);
   EXPECT_LT((tip.translation() - loaded.spec.goal.end_effector).norm(), 1e-3);
+  // When no wave meets every requirement, every seed runs, each to the next ranked solution.
+  const LoadedProblem unmeetable =
+      LoadProblem(kPose, {ball, "initialization.method=planner", "solver.max_iterations=1"});
+  const Report all = Planner(unmeetable.spec, unmeetable.robot).Plan().report;
+  ASSERT_EQ(all.candidates.size(), 5u);
+  EXPECT_EQ(all.candidates[2].start, "planner seed 2 to IK solution 2");
 }
 
 TEST(PoseGoalTest, ATargetWhoseEveryIkSolutionCollidesIsAnErrorNamingTheGoal) {
