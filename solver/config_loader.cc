@@ -924,7 +924,9 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
       }
     }
     const std::string name = r.String(method, init.IsMap() ? k + ".method" : k);
-    if (name == "straight_line") {
+    if (name == "auto") {
+      spec.initialization.kind = InitializationSpec::Kind::kAuto;
+    } else if (name == "straight_line") {
       spec.initialization.kind = InitializationSpec::Kind::kStraightLine;
     } else if (name == "waypoints") {
       spec.initialization.kind = InitializationSpec::Kind::kWaypoints;
@@ -932,7 +934,7 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
       spec.initialization.kind = InitializationSpec::Kind::kPlanner;
     } else {
       r.Fail(method, init.IsMap() ? k + ".method" : k,
-             "must be straight_line, waypoints or planner");
+             "must be auto, straight_line, waypoints or planner");
     }
   }
 

@@ -290,15 +290,18 @@ const std::vector<ConfigKey>& ConfigSchema() {
       {"collision.bodies.K.rpy", "[0, 0, 0]", "orientation in the link frame [rad]"},
       {"collision.bodies.K.quaternion", "—", "orientation [x, y, z, w], instead of `rpy`"},
       {"collision.bodies.K.name", "the link", "named in the report where the clearance is least"},
-      {"initialization", "`straight_line`",
-       "`straight_line` (θ̇ = (θ_goal − θ_start)/T); `{method: waypoints, waypoints: [[…], …]}`: "
+      {"initialization", "`auto`",
+       "`auto`: `planner` where there are `obstacles` (and collision checking is on) and a goal "
+       "configuration or tip goal to plan to, else `straight_line`; the report names the one "
+       "used. `straight_line` (θ̇ = (θ_goal − θ_start)/T); `{method: waypoints, waypoints: [[…], "
+       "…]}`: "
        "piecewise linear through the interior joint-space waypoints, equal time per segment; or "
        "`{method: planner}`: a collision-free path from OMPL's RRT-Connect (needs `obstacles`), "
        "simplified, timed by joint-space arc length at rest at both ends (u = L·(3s² − 2s³), s = "
        "t/T)",
        ConfigKey::Kind::kSection},
-      {"initialization.method", "`straight_line`",
-       "`straight_line`, `waypoints` or `planner` (the forms above); `initialization: "
+      {"initialization.method", "`auto`",
+       "`auto`, `straight_line`, `waypoints` or `planner` (the forms above); `initialization: "
        "straight_line` is short for `{method: straight_line}`"},
       {"initialization.waypoints", "—",
        "with `method: waypoints`: the interior joint-space waypoints, a list of n-vectors"},

@@ -860,6 +860,7 @@ bool Report::all_requirements_met() const {
 Planner::Planner(ProblemSpec spec, std::shared_ptr<const RobotModel> robot)
     : spec_(std::move(spec)), robot_(std::move(robot)) {
   if (!robot_) throw Error("the planner needs a robot model, got a null pointer", "", "robot");
+  spec_.initialization.kind = spec_.InitializationKind();
   spec_.ValidateRanges(*robot_);
   if (spec_.CollisionActive()) {
     scene_ = std::make_shared<const CollisionScene>(MakeCollisionScene(spec_, *robot_));
@@ -891,7 +892,9 @@ PlanResult Planner::Solve(const Trajectory* warm_start) const {
   const bool many = !warm_start &&
                     spec_.initialization.kind == InitializationSpec::Kind::kPlanner &&
                     spec_.initialization.candidates > 1;
-  return many ? SolveCandidates() : SolveOnce(spec_, warm_start);
+  PlanResult result = many ? SolveCandidates() : SolveOnce(spec_, warm_start);
+  result.report.initialization = warm_start ? "warm_start" : ToString(spec_.initialization.kind);
+  return result;
 }
 
 PlanResult Planner::SolveCandidates() const {

@@ -135,6 +135,9 @@ struct CandidateOutcome {
 struct Report {
   PlanStatus status = PlanStatus::kFailed;
   std::string method;  ///< the planner: gp_manipulability, zhang_qp or chiaverini_dls
+  /// How the initial trajectory was made: straight_line, waypoints or planner (what `auto`
+  /// chose), with the planner's candidates listed under `candidates`.
+  std::string initialization;
   /// LM iterations (of every coarse-to-fine level and re-solve), or a controller's steps.
   int iterations = 0;
   std::string termination;    ///< Ceres' termination type and message

@@ -430,7 +430,7 @@ void ProblemSpec::ValidateTipPath() const {
           "(a configuration) or goal.position: free instead");
   Require(!trajectory.auto_duration, "trajectory.duration",
           "auto cannot be used with an end_effector_path: the path's times set the timing");
-  Require(initialization.kind == InitializationSpec::Kind::kStraightLine, "initialization",
+  Require(InitializationKind() == InitializationSpec::Kind::kStraightLine, "initialization",
           "an end_effector_path starts from inverse kinematics along the path; waypoints and "
           "planner initialisation do not apply");
   Require(path.times.size() >= 2 && path.times.size() <= 100000, key,
@@ -688,8 +688,17 @@ const char* ToString(MethodSpec::Kind kind) {
   return "gp_manipulability";
 }
 
+InitializationSpec::Kind ProblemSpec::InitializationKind() const {
+  if (initialization.kind != InitializationSpec::Kind::kAuto) return initialization.kind;
+  const bool plannable = collision.enabled && !obstacles.empty() && !end_effector_path.enabled() &&
+                         end_effector_waypoints.empty() && !goal.position_free;
+  return plannable ? InitializationSpec::Kind::kPlanner : InitializationSpec::Kind::kStraightLine;
+}
+
 const char* ToString(InitializationSpec::Kind kind) {
   switch (kind) {
+    case InitializationSpec::Kind::kAuto:
+      return "auto";
     case InitializationSpec::Kind::kWaypoints:
       return "waypoints";
     case InitializationSpec::Kind::kPlanner:

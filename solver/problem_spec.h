@@ -152,8 +152,10 @@ struct LimitsSpec {
 };
 
 struct InitializationSpec {
-  enum class Kind { kStraightLine, kWaypoints, kPlanner };
-  Kind kind = Kind::kStraightLine;
+  /// kAuto: the planner where there are obstacles to plan around, else the straight line
+  /// (ProblemSpec::InitializationKind).
+  enum class Kind { kAuto, kStraightLine, kWaypoints, kPlanner };
+  Kind kind = Kind::kAuto;
   std::vector<Eigen::VectorXd> waypoints;  ///< interior joint-space waypoints (kWaypoints)
   SamplingPlannerOptions planner;          ///< OMPL RRT-Connect (kPlanner)
   /// Reaching a tip position: how many inverse-kinematics solutions to score, and their seed.
@@ -340,6 +342,10 @@ struct ProblemSpec {
   /// speed limit); the report and `manipopt validate` print them.
   std::vector<std::string> Warnings(const RobotModel& robot) const;
   /// True when obstacle factors and the collision check apply.
+  /// \brief The initialisation kAuto stands for: kPlanner with obstacles and a goal to plan to
+  /// (a configuration or a tip goal, no tip path or timed tip waypoints), else kStraightLine;
+  /// any other kind as given.
+  InitializationSpec::Kind InitializationKind() const;
   bool CollisionActive() const {
     return collision.enabled && (!obstacles.empty() || !collision.self_pairs.empty());
   }

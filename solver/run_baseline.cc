@@ -108,6 +108,7 @@ PlanResult PlanWithBaseline(const ProblemSpec& spec, const RobotModel& robot,
   Report& r = result.report;
   r.iterations = static_cast<int>(run.positions.size()) - 1;
   r.method = ToString(spec.planner.kind);
+  r.initialization = "none";  // a controller starts from nothing but the start state
   r.linear_solver = "none";
   char detail[128];
   std::snprintf(detail, sizeof(detail),

@@ -404,12 +404,12 @@ std::vector<ClutterProblem> MakeClutterProblems(const ClutterOptions& options,
 
 std::string ClutterYaml(const ClutterProblem& problem, ClutterMethod method) {
   switch (method) {
-    case ClutterMethod::kPosePlanner:
-      return problem.pose_yaml + "initialization: {method: planner}\n";
-    case ClutterMethod::kPoseStraightLine:
+    case ClutterMethod::kPosePlanner:  // the defaults: `auto` plans around the obstacles
       return problem.pose_yaml;
+    case ClutterMethod::kPoseStraightLine:
+      return problem.pose_yaml + "initialization: straight_line\n";
     case ClutterMethod::kJointPlanner:
-      return problem.joint_yaml + "initialization: {method: planner}\n";
+      return problem.joint_yaml;
     case ClutterMethod::kPathAlone:
       return problem.joint_yaml +
              "initialization: {method: planner, candidates: 1}\nsolver: {max_iterations: 0}\n";

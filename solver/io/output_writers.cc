@@ -185,6 +185,7 @@ void WriteReportJson(const Report& r, std::ostream& out) {
   json.BeginObject();
   json.Key("status").Value(ToString(r.status));
   json.Key("method").Value(r.method);
+  json.Key("initialization").Value(r.initialization);
   json.Key("iterations").Value(r.iterations);
   json.Key("termination").Value(r.termination);
   json.Key("linear_solver").Value(r.linear_solver);

@@ -267,6 +267,26 @@ TEST(CollisionPlannerTest, Fig4ByDefaultTriesManyStartsAndPassesNoSingularPose) 
   }
 }
 
+// `initialization: auto` (the default) is the planner among obstacles and the straight line
+// without them, and the report names the one it chose.
+TEST(CollisionPlannerTest, AutoInitialisationPlansAroundObstaclesOnly) {
+  const PlanResult chosen = Solve("fig4_table_obstacle", {"initialization=auto"});
+  const PlanResult planner = Solve("fig4_table_obstacle");
+  EXPECT_EQ(chosen.report.initialization, "planner");
+  ASSERT_EQ(chosen.report.candidates.size(), planner.report.candidates.size());
+  ASSERT_EQ(chosen.optimized.num_support_states(), planner.optimized.num_support_states());
+  for (int i = 0; i < chosen.optimized.num_support_states(); ++i) {
+    EXPECT_EQ(chosen.optimized.positions()[i], planner.optimized.positions()[i]);
+  }
+  const PlanResult open = Solve("fig3_goal_config", {"initialization=auto"});
+  EXPECT_EQ(open.report.initialization, "straight_line");
+  EXPECT_TRUE(open.report.candidates.empty());
+  // With collision checking off there is nothing to plan around either.
+  const PlanResult unchecked =
+      Solve("fig4_table_obstacle", {"initialization=auto", "collision.enabled=false"});
+  EXPECT_EQ(unchecked.report.initialization, "straight_line");
+}
+
 // Never worse than the start: from planner seed 3, LM's optimum of Fig. 4 goes through the
 // table top (its long first steps jump it), while the initial path is clear. The plan returns
 // a collision-free trajectory instead and says so.

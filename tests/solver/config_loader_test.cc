@@ -79,6 +79,18 @@ TEST(ConfigLoaderTest, DefaultsApplyAndKeysParse) {
   EXPECT_TRUE(p.spec.start.fixed);
 }
 
+TEST(ConfigLoaderTest, InitialisationIsAutoUnlessGiven) {
+  const LoadedProblem open = Load(Minimal());
+  EXPECT_EQ(open.spec.initialization.kind, InitializationSpec::Kind::kAuto);
+  EXPECT_EQ(open.spec.InitializationKind(), InitializationSpec::Kind::kStraightLine);
+  const std::string ball = "obstacles:\n  - {shape: sphere, radius: 0.1, position: [1, 1, 1]}\n";
+  EXPECT_EQ(Load(Minimal(ball)).spec.InitializationKind(), InitializationSpec::Kind::kPlanner);
+  EXPECT_EQ(Load(Minimal(ball + "initialization: straight_line\n")).spec.InitializationKind(),
+            InitializationSpec::Kind::kStraightLine);
+  EXPECT_EQ(Load(Minimal(ball + "initialization: {method: auto}\n")).spec.InitializationKind(),
+            InitializationSpec::Kind::kPlanner);
+}
+
 TEST(ConfigLoaderTest, ErrorsNameFileKeyAndLine) {
   ExpectError(Minimal("trajectory:\n  duraton: 3\n"),
               {"test.yaml:8", "trajectory.duraton", "unknown key"});
@@ -114,7 +126,7 @@ TEST(ConfigLoaderTest, ErrorsNameFileKeyAndLine) {
   ExpectError(Minimal("limits:\n  velocity_margin: 5\n"),
               {"limits.velocity_margin", "speed limit"});
   ExpectError(Minimal("initialization: teleport\n"),
-              {"test.yaml:7", "initialization", "straight_line, waypoints or planner"});
+              {"test.yaml:7", "initialization", "auto, straight_line, waypoints or planner"});
   ExpectError(Minimal("initialization: waypoints\n"), {"initialization.waypoints", "at least one"});
   ExpectError(Minimal("solver:\n  linear_solver: magic\n"), {"solver.linear_solver"});
   ExpectError(Minimal("solver:\n  initial_trust_region_radius: 0\n"),
