@@ -24,11 +24,12 @@ PlanResult PlanWithBaseline(const ProblemSpec& spec, const RobotModel& robot,
         "gp_manipulability",
         "", "planner");
   }
-  if (spec.goal.reach && spec.goal.end_effector_orientation) {
-    // The Table I controllers servo the tip position; a pose goal would be half ignored.
+  if (spec.goal.reach && spec.goal.end_effector_orientation &&
+      spec.planner.kind != MethodSpec::Kind::kZhangQp) {
+    // The DLS controller servoes the tip position; a pose goal would be half ignored.
     throw Error(
-        "the baselines reach tip positions only; a pose goal needs planner: "
-        "gp_manipulability",
+        "chiaverini_dls reaches tip positions only; a pose goal needs planner: zhang_qp (with "
+        "the orientation rows) or gp_manipulability",
         "", "planner");
   }
   const TipPath& path = spec.end_effector_path;
@@ -56,7 +57,10 @@ PlanResult PlanWithBaseline(const ProblemSpec& spec, const RobotModel& robot,
   for (int j = 0; j < n; ++j) max_velocity[j] = spec.MaxVelocity(robot, j);
   ControllerLoop loop;
   loop.dt = spec.output.dt;
-  loop.tolerance = spec.requirements.tip_tolerance;
+  loop.tolerance =
+      spec.goal.reach
+          ? spec.goal.end_effector_position_tolerance.value_or(spec.requirements.tip_tolerance)
+          : spec.requirements.tip_tolerance;
   const double budget =
       spec.trajectory.auto_duration ? 50.0 : std::max(50.0, 5 * spec.trajectory.duration);
   loop.max_steps = static_cast<int>(std::ceil(budget / loop.dt));
@@ -77,7 +81,14 @@ PlanResult PlanWithBaseline(const ProblemSpec& spec, const RobotModel& robot,
   } else if (spec.planner.kind == MethodSpec::Kind::kZhangQp) {
     ZhangQpOptions options = spec.planner.zhang_qp;
     options.loop = loop;
-    run = RunZhangQp(robot, spec.start.position, target, max_velocity, options);
+    TipTarget pose;
+    pose.position = target;
+    if (spec.goal.reach) {
+      pose.orientation = spec.goal.end_effector_orientation;
+      pose.free_axis = spec.goal.end_effector_free_axis;
+    }
+    run = RunZhangQp(robot, spec.start.position, pose, max_velocity, options,
+                     spec.goal.end_effector_orientation_tolerance);
   } else {
     DlsOptions options = spec.planner.chiaverini_dls;
     options.loop = loop;
@@ -125,6 +136,11 @@ PlanResult PlanWithBaseline(const ProblemSpec& spec, const RobotModel& robot,
   outcome.goal_is_tip = true;
   outcome.tip_goal = !path.enabled();  // path_tracked checks a path
   outcome.tip_target = target;
+  if (spec.goal.reach && !path.enabled()) {
+    outcome.tip_orientation = spec.goal.end_effector_orientation;
+    outcome.tip_orientation_tolerance = spec.goal.end_effector_orientation_tolerance;
+    outcome.tip_position_tolerance = spec.goal.end_effector_position_tolerance;
+  }
   outcome.tip_state = -1;
   r.termination = outcome.termination;
   r.timing_ms.solve = std::chrono::duration<double, std::milli>(solved - begin).count();

@@ -35,8 +35,10 @@ ControllerRun RunChiaveriniDls(const RobotModel& robot, const Eigen::VectorXd& s
                                const Eigen::Vector3d& target, const Eigen::VectorXd& max_velocity,
                                const DlsOptions& options) {
   const int n = robot.num_joints();
-  return RunController(robot, start, target, options.loop, options.gain,
-                       [&](KinematicsData* data, const Eigen::Vector3d& tip_velocity) {
+  TipTarget position;
+  position.position = target;
+  return RunController(robot, start, position, options.loop, options.gain,
+                       [&](KinematicsData* data, const Eigen::VectorXd& tip_velocity) {
                          const Eigen::MatrixXd jv = data->jacobian.topRows<3>();
                          Eigen::VectorXd velocity =
                              FilteredDampedPseudoInverse(jv, options) * tip_velocity;

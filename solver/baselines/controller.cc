@@ -3,6 +3,10 @@
 
 #include <algorithm>
 
+#include <Eigen/Geometry>
+
+#include <manipopt/core/error.h>
+
 namespace manipopt {
 namespace {
 
@@ -18,23 +22,38 @@ void Step(const RobotModel& robot, double dt, const Eigen::VectorXd& velocity, E
 }  // namespace
 
 ControllerRun RunController(const RobotModel& robot, const Eigen::VectorXd& start,
-                            const Eigen::Vector3d& target, const ControllerLoop& loop, double gain,
-                            const VelocityLaw& law) {
+                            const TipTarget& target, const ControllerLoop& loop, double gain,
+                            const VelocityLaw& law, double orientation_tolerance) {
+  if (target.free_axis != FreeAxis::kNone) {
+    throw Error(
+        "the baseline controllers servo a full pose or a position; a free axis needs "
+        "planner: gp_manipulability",
+        "", "planner");
+  }
   const int n = robot.num_joints();
   ControllerRun run;
   KinematicsData data(robot);
   Eigen::VectorXd q = start;
+  Eigen::VectorXd command(target.orientation ? 6 : 3);
   for (int step = 0;; ++step) {
     ComputeForwardKinematics(robot, q, &data);
-    const Eigen::Vector3d error = target - data.tip_pose.translation();
+    const Eigen::Vector3d error = target.position - data.tip_pose.translation();
     run.positions.push_back(q);
     run.tip_error = error.norm();
-    if (run.tip_error < loop.tolerance) {
+    command.head<3>() = gain * error;
+    double angle = 0.0;
+    if (target.orientation) {
+      const Eigen::AngleAxisd turn(*target.orientation *
+                                   Eigen::Quaterniond(data.tip_pose.linear()).conjugate());
+      angle = turn.angle();
+      command.tail<3>() = gain * turn.angle() * turn.axis();
+    }
+    if (run.tip_error < loop.tolerance && angle < orientation_tolerance) {
       run.reached = true;
       break;
     }
     if (step == loop.max_steps) break;
-    const Eigen::VectorXd velocity = law(&data, gain * error);
+    const Eigen::VectorXd velocity = law(&data, command);
     run.velocities.push_back(velocity);
     Step(robot, loop.dt, velocity, &q);
   }
@@ -59,7 +78,7 @@ ControllerRun RunTrackingController(const RobotModel& robot, const Eigen::Vector
     run.positions.push_back(q);
     run.tip_error = std::max(run.tip_error, error.norm());
     if (step == steps) break;
-    const Eigen::VectorXd velocity = law(&data, feedforward + gain * error);
+    const Eigen::VectorXd velocity = law(&data, Eigen::VectorXd(feedforward + gain * error));
     run.velocities.push_back(velocity);
     Step(robot, loop.dt, velocity, &q);
   }

@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 
+#include <manipopt/kinematics/inverse_kinematics.h>
 #include <manipopt/kinematics/kinematics.h>
 #include <manipopt/kinematics/robot_model.h>
 
@@ -27,15 +28,19 @@ struct ControllerLoop {
 };
 
 /// The joint velocity for one step, from the kinematics at θ (FK done; the law may add ∂J in
-/// place) and the tip velocity to command (base frame, m/s).
+/// place) and the tip velocity to command (base frame): 3 rows, the linear velocity [m/s], or
+/// 6, with the angular velocity [rad/s] below it (the rows of J in the same order).
 using VelocityLaw =
-    std::function<Eigen::VectorXd(KinematicsData* data, const Eigen::Vector3d& tip_velocity)>;
+    std::function<Eigen::VectorXd(KinematicsData* data, const Eigen::VectorXd& tip_velocity)>;
 
-/// \brief Steps θ from `start` with `law` until the tip reaches `target`, commanding the tip
-/// velocity gain·(target − p); each step is clamped to the joint limits.
+/// \brief Steps θ from `start` with `law` until the tip reaches `target` (within
+/// loop.tolerance, and with an orientation within `orientation_tolerance` rad), commanding
+/// gain·(p_d − p) and, with an orientation, gain·log(R_d Rᵀ) (the rotation vector that takes
+/// the tip's orientation to the target's, base frame); each step is clamped to the joint
+/// limits. A free axis is not supported (Error).
 ControllerRun RunController(const RobotModel& robot, const Eigen::VectorXd& start,
-                            const Eigen::Vector3d& target, const ControllerLoop& loop, double gain,
-                            const VelocityLaw& law);
+                            const TipTarget& target, const ControllerLoop& loop, double gain,
+                            const VelocityLaw& law, double orientation_tolerance = 0.01);
 
 /// A moving tip target: its position and velocity (base frame) at time t.
 using TipReference =

@@ -19,14 +19,15 @@ VelocityLaw ZhangQpLaw(const RobotModel& robot, const Eigen::VectorXd& max_veloc
   Eigen::MatrixXd H = Eigen::MatrixXd::Identity(n + 1, n + 1);
   H(n, n) = options.elastic_weight;
   return [&robot, max_velocity, options, H, n](KinematicsData* data,
-                                               const Eigen::Vector3d& tip_velocity) {
+                                               const Eigen::VectorXd& tip_velocity) {
+    const int rows = static_cast<int>(tip_velocity.size());  // 3: position, 6: pose
     JointVector gradient;
     ManipulabilityWithGradient(*data, ManipulabilityRows::kAll, &gradient);
     Eigen::VectorXd g(n + 1), lower(n + 1), upper(n + 1);
     g.head(n) = -options.kappa * gradient;
     g[n] = -options.elastic_weight;
-    Eigen::MatrixXd A(3, n + 1);
-    A.leftCols(n) = data->jacobian.topRows<3>();
+    Eigen::MatrixXd A(rows, n + 1);
+    A.leftCols(n) = data->jacobian.topRows(rows);
     A.col(n) = -tip_velocity;
     for (int j = 0; j < n; ++j) {
       const Joint& joint = robot.joints()[j];
@@ -41,7 +42,7 @@ VelocityLaw ZhangQpLaw(const RobotModel& robot, const Eigen::VectorXd& max_veloc
     lower[n] = 0.0;
     upper[n] = 1.0;
     // θ̇ = 0, s = 0 is feasible: θ is within its limits, so ξ⁻ ≤ 0 ≤ ξ⁺.
-    const QpResult qp = SolveBoundedQp(H, g, A, Eigen::Vector3d::Zero(), lower, upper,
+    const QpResult qp = SolveBoundedQp(H, g, A, Eigen::VectorXd::Zero(rows), lower, upper,
                                        Eigen::VectorXd::Zero(n + 1));
     return Eigen::VectorXd(qp.x.head(n));
   };
@@ -50,10 +51,18 @@ VelocityLaw ZhangQpLaw(const RobotModel& robot, const Eigen::VectorXd& max_veloc
 }  // namespace
 
 ControllerRun RunZhangQp(const RobotModel& robot, const Eigen::VectorXd& start,
+                         const TipTarget& target, const Eigen::VectorXd& max_velocity,
+                         const ZhangQpOptions& options, double orientation_tolerance) {
+  return RunController(robot, start, target, options.loop, options.beta,
+                       ZhangQpLaw(robot, max_velocity, options), orientation_tolerance);
+}
+
+ControllerRun RunZhangQp(const RobotModel& robot, const Eigen::VectorXd& start,
                          const Eigen::Vector3d& target, const Eigen::VectorXd& max_velocity,
                          const ZhangQpOptions& options) {
-  return RunController(robot, start, target, options.loop, options.beta,
-                       ZhangQpLaw(robot, max_velocity, options));
+  TipTarget position;
+  position.position = target;
+  return RunZhangQp(robot, start, position, max_velocity, options);
 }
 
 ControllerRun TrackZhangQp(const RobotModel& robot, const Eigen::VectorXd& start,

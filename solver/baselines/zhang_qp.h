@@ -31,6 +31,13 @@ ControllerRun RunZhangQp(const RobotModel& robot, const Eigen::VectorXd& start,
                          const Eigen::Vector3d& target, const Eigen::VectorXd& max_velocity,
                          const ZhangQpOptions& options);
 
+/// \brief The same to a pose: the equality takes all six rows of J, J θ̇ = s·β[p_d − pₑ;
+/// log(R_d Rₑᵀ)] (the orientation rows), reached within options.loop.tolerance and
+/// `orientation_tolerance` [rad]; a target without orientation is the position case.
+ControllerRun RunZhangQp(const RobotModel& robot, const Eigen::VectorXd& start,
+                         const TipTarget& target, const Eigen::VectorXd& max_velocity,
+                         const ZhangQpOptions& options, double orientation_tolerance = 0.01);
+
 /// \brief Tracks a moving tip target for `steps` steps with the same QP, the equality
 /// J_v θ̇ = ṗ_d + tracking_gain·(p_d − pₑ): resolved-rate control with the manipulability
 /// gradient acting in the null space (the reactive baseline for end_effector_path).

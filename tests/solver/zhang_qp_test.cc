@@ -17,6 +17,13 @@
 namespace manipopt {
 namespace {
 
+// The UR10 start of the reaching scenarios.
+Eigen::VectorXd Ur10Start() {
+  Eigen::VectorXd start(6);
+  start << 0.3, -1.2, 1.0, -1.9, -1.5707963, 0.4;
+  return start;
+}
+
 double AverageManipulability(const RobotModel& robot, const ControllerRun& run) {
   KinematicsData data(robot);
   double sum = 0.0;
@@ -30,8 +37,7 @@ double AverageManipulability(const RobotModel& robot, const ControllerRun& run) 
 TEST(ZhangQpTest, ReachesTheTargetWithinLimitsAndItsGradientTermRaisesManipulability) {
   const RobotModel ur10 = test::LoadRobot("ur10");
   const Eigen::VectorXd v_max = Eigen::VectorXd::Constant(6, M_PI / 3);
-  Eigen::VectorXd start(6);
-  start << 0.3, -1.2, 1.0, -1.9, -1.5707963, 0.4;
+  const Eigen::VectorXd start = Ur10Start();
   const Eigen::Vector3d target(0.5, 0.6, 0.4);
   ZhangQpOptions options;
   const ControllerRun run = RunZhangQp(ur10, start, target, v_max, options);
@@ -55,8 +61,7 @@ TEST(ZhangQpTest, FarTargetsSaturateInsteadOfFailing) {
   // step solvable, at the speed limit.
   const RobotModel ur10 = test::LoadRobot("ur10");
   const Eigen::VectorXd v_max = Eigen::VectorXd::Constant(6, M_PI / 3);
-  Eigen::VectorXd start(6);
-  start << 0.3, -1.2, 1.0, -1.9, -1.5707963, 0.4;
+  const Eigen::VectorXd start = Ur10Start();
   ZhangQpOptions options;
   options.beta = 20.0;
   options.loop.max_steps = 400;
@@ -82,6 +87,51 @@ TEST(ZhangQpTest, PandaJointLimitsHoldThroughTheMuBounds) {
     for (const Eigen::VectorXd& q : run.positions)
       ASSERT_TRUE(panda.WithinLimits(q)) << q.transpose();
   }
+}
+
+TEST(ZhangQpTest, APoseGoalIsReachedThroughTheOrientationRows) {
+  // The tool straight down at a point in front: the six-row equality turns the tip as it
+  // moves, and both tolerances are met; the position-only run leaves the rotation wherever.
+  const RobotModel ur10 = test::LoadRobot("ur10");
+  const Eigen::VectorXd v_max = Eigen::VectorXd::Constant(6, M_PI / 3);
+  const Eigen::VectorXd start = Ur10Start();
+  TipTarget pose;
+  pose.position = Eigen::Vector3d(0.6, 0.3, 0.5);
+  pose.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()));
+  const ControllerRun run = RunZhangQp(ur10, start, pose, v_max, ZhangQpOptions(), 0.01);
+  ASSERT_TRUE(run.reached) << "tip error " << run.tip_error;
+  KinematicsData data(ur10);
+  ComputeForwardKinematics(ur10, run.positions.back(), &data);
+  EXPECT_LT((data.tip_pose.translation() - pose.position).norm(), 1e-3);
+  EXPECT_LT(
+      Eigen::AngleAxisd(Eigen::Quaterniond(data.tip_pose.linear()) * pose.orientation->conjugate())
+          .angle(),
+      0.01);
+  for (const Eigen::VectorXd& v : run.velocities) {
+    ASSERT_LE(v.lpNorm<Eigen::Infinity>(), M_PI / 3 + 1e-9);
+  }
+  TipTarget position;
+  position.position = pose.position;
+  const ControllerRun loose = RunZhangQp(ur10, start, position, v_max, ZhangQpOptions());
+  ComputeForwardKinematics(ur10, loose.positions.back(), &data);
+  EXPECT_GT(
+      Eigen::AngleAxisd(Eigen::Quaterniond(data.tip_pose.linear()) * pose.orientation->conjugate())
+          .angle(),
+      0.1);
+  // Through the planner: the pose config with planner: zhang_qp meets end_effector_reached,
+  // and chiaverini_dls (position rows only) refuses the pose.
+  const std::string scenario =
+      std::string(MANIPOPT_SOURCE_DIR) + "/configs/scenarios/ur10_reach_pose.yaml";
+  const LoadedProblem loaded = LoadProblem(scenario, {"planner=zhang_qp", "start.velocity=free"});
+  const Report r = Planner(loaded.spec, loaded.robot).Plan().report;
+  EXPECT_EQ(r.status, PlanStatus::kSolved) << r.termination;
+  EXPECT_LT(r.tip_orientation_error, 0.01);
+  const LoadedProblem dls =
+      LoadProblem(scenario, {"planner=chiaverini_dls", "start.velocity=free"});
+  EXPECT_THROW(Planner(dls.spec, dls.robot).Plan(), Error);
+  const LoadedProblem free_axis = LoadProblem(
+      scenario, {"planner=zhang_qp", "start.velocity=free", "goal.end_effector.free_axis=z"});
+  EXPECT_THROW(Planner(free_axis.spec, free_axis.robot).Plan(), Error);
 }
 
 TEST(BaselinePlannerTest, ConfigsRunEitherBaselineWithTheSameReport) {
