@@ -127,6 +127,7 @@ add_library(manipopt
   kinematics/point_cloud.cc
   kinematics/resource_locator.cc
   kinematics/robot_model.cc
+  kinematics/self_collision.cc
   kinematics/signed_distance.cc
   factors/end_effector_factor.cc
   factors/gp_prior_factor.cc

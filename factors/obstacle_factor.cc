@@ -27,10 +27,10 @@ ObstacleFactor::ObstacleFactor(std::shared_ptr<KinematicsCache> cache, std::vect
       tree_(CurrentTree(*scene_)),
       hinge_(hinge),
       num_hinges_(NumHinges(scene_)) {
-  if (scene_->bodies.empty() || num_hinges_ > kMaxResidualsPerPoint || !(hinge.sigma > 0.0) ||
-      !(hinge.epsilon >= 0.0)) {
+  if (scene_->bodies.empty() || num_hinges_ > kMaxCollisionHinges || !(hinge.sigma > 0.0) ||
+      !(hinge.epsilon >= 0.0) || !(hinge.self_epsilon >= 0.0)) {
     throw std::invalid_argument(
-        "ObstacleFactor: 1 to kMaxResidualsPerPoint bodies and pairs, sigma > 0, epsilon >= 0");
+        "ObstacleFactor: 1 to kMaxCollisionHinges bodies and pairs, sigma > 0, epsilon >= 0");
   }
 }
 
@@ -47,12 +47,12 @@ bool ObstacleFactor::EvaluateState(int p, const double* position, const double*,
   if (!current) {
     ComputeNearestClearances(model, data, scene_->bodies, scene_->obstacles, hinge_.epsilon,
                              kObstaclesPerBody, &memo.clearances, tree_);
-    ComputePairClearances(model, data, scene_->bodies, scene_->self_pairs, hinge_.epsilon,
+    ComputePairClearances(model, data, scene_->bodies, scene_->self_pairs, hinge_.self_epsilon,
                           &memo.pairs);
   }
   // Every hinge (bodies, then pairs) and, where active and wanted, its gradient row.
-  std::array<double, kMaxResidualsPerPoint> hinges;
-  std::array<JointVector, kMaxResidualsPerPoint> rows;
+  std::array<double, kMaxCollisionHinges> hinges;
+  std::array<JointVector, kMaxCollisionHinges> rows;
   PointJacobian jacobian_a(3, n), jacobian_b(3, n);
   const int num_bodies = static_cast<int>(scene_->bodies.size());
   for (int h = 0; h < num_hinges_; ++h) {
@@ -78,7 +78,7 @@ bool ObstacleFactor::EvaluateState(int p, const double* position, const double*,
       continue;
     }
     const PairClearance& c = memo.pairs[h - num_bodies];
-    const double excess = hinge_.epsilon - c.distance;  // −inf when nothing is in range
+    const double excess = hinge_.self_epsilon - c.distance;  // −inf when nothing is in range
     hinges[h] = excess > 0.0 ? excess / hinge_.sigma : 0.0;
     if (!d_position || excess <= 0.0) continue;
     const std::pair<int, int>& pair = scene_->self_pairs[h - num_bodies];
@@ -89,11 +89,14 @@ bool ObstacleFactor::EvaluateState(int p, const double* position, const double*,
 
   // Hinges in row order: as they are when each has a row, else largest first.
   const int num_rows = std::min(num_hinges_, kObstacleRowsPerPoint);
-  std::array<int, kMaxResidualsPerPoint> order;
+  std::array<int, kMaxCollisionHinges> order;
   std::iota(order.begin(), order.begin() + num_hinges_, 0);
   if (num_hinges_ > num_rows) {
-    std::stable_sort(order.begin(), order.begin() + num_hinges_,
-                     [&](int a, int b) { return hinges[a] > hinges[b]; });
+    // The largest first (ties by index, as a stable sort would leave them); only the rows
+    // ahead of the pooled one need their place, and partial_sort does not allocate.
+    std::partial_sort(
+        order.begin(), order.begin() + num_rows - 1, order.begin() + num_hinges_,
+        [&](int a, int b) { return hinges[a] > hinges[b] || (hinges[a] == hinges[b] && a < b); });
   }
   for (int k = 0; k < num_rows; ++k) {
     const bool pooled_row = k == num_rows - 1 && num_hinges_ > num_rows;

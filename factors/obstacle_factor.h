@@ -28,12 +28,16 @@ namespace manipopt {
 
 /// Most Jacobian rows an obstacle factor gives one point (see above).
 constexpr int kObstacleRowsPerPoint = 3;
+/// The most hinges (bodies plus self-collision body pairs) one point may have.
+constexpr int kMaxCollisionHinges = 256;
 /// How many of its nearest obstacles within ε each body's hinge counts.
 constexpr int kObstaclesPerBody = 3;
 
 struct ObstacleHinge {
   double epsilon = 0.1;  ///< ε ≥ 0: the clearance below which the hinge acts [m]
   double sigma = 1e-2;   ///< σ_obs > 0
+  /// The ε of the self-collision pairs: links two joints apart may pass close by design.
+  double self_epsilon = 0.01;
 };
 
 // Each point's clearances at the θ they were computed for: this halves the distance queries.

@@ -48,9 +48,10 @@ class ConfigurationMeter {
     const double nearest =
         LeastClearance(robot_, data_, measured, scene_.obstacles, &body, &obstacle, tree_);
     double least = kAll;
-    auto update = [&](double distance, const std::string& a, const std::string& b) {
+    auto update = [&](double distance, const std::string& a, const std::string& b,
+                      bool self = false) {
       least = std::min(least, distance);
-      report(distance, a, b);
+      report(distance, a, b, self);
     };
     if (body >= 0) update(nearest, measured[body].name, scene_.obstacles[obstacle].name);
     if (!scene_.meshes.empty()) {
@@ -64,7 +65,7 @@ class ConfigurationMeter {
     ComputePairClearances(robot_, data_, scene_.bodies, scene_.self_pairs, kAll, &pairs_);
     for (size_t k = 0; k < pairs_.size(); ++k) {
       update(pairs_[k].distance, scene_.bodies[scene_.self_pairs[k].first].name,
-             scene_.bodies[scene_.self_pairs[k].second].name + " (self)");
+             scene_.bodies[scene_.self_pairs[k].second].name + " (self)", true);
     }
     return least;
   }
@@ -81,13 +82,35 @@ class ConfigurationMeter {
 
 }  // namespace
 
+bool LineTouchesItself(const RobotModel& robot, const CollisionScene& scene,
+                       const Eigen::VectorXd& from, const Eigen::VectorXd& to, int steps) {
+  if (scene.self_pairs.empty()) return false;
+  KinematicsData data(robot);
+  std::vector<PairClearance> pairs;
+  for (int k = 0; k <= steps; ++k) {
+    ComputeForwardKinematics(robot, from + (to - from) * (static_cast<double>(k) / steps), &data);
+    ComputePairClearances(robot, data, scene.bodies, scene.self_pairs, 0.0, &pairs);
+    for (const PairClearance& pair : pairs) {
+      if (pair.distance <= 0.0) return true;
+    }
+  }
+  return false;
+}
+
 ConfigurationClearance MeasureConfiguration(const RobotModel& robot, const CollisionScene& scene,
                                             const Eigen::VectorXd& q) {
   ConfigurationClearance result;
   ConfigurationMeter(robot, scene)
-      .Measure(q, [&](double distance, const std::string& body, const std::string& other) {
-        if (distance < result.clearance) result = {distance, body, other};
-      });
+      .Measure(q,
+               [&](double distance, const std::string& body, const std::string& other, bool self) {
+                 if (distance < result.clearance) {
+                   result.clearance = distance;
+                   result.body = body;
+                   result.other = other;
+                 }
+                 if (!self)
+                   result.obstacle_clearance = std::min(result.obstacle_clearance, distance);
+               });
   return result;
 }
 
@@ -103,15 +126,15 @@ ClearanceCheck CheckClearance(const Trajectory& trajectory, const RobotModel& ro
   auto at = [&](double t) {
     trajectory.Evaluate(t, &q, &v, &a);
     ++check.samples;
-    return meter.Measure(q,
-                         [&](double distance, const std::string& body, const std::string& other) {
-                           if (distance < check.min_clearance) {
-                             check.min_clearance = distance;
-                             check.time = t;
-                             check.body = body;
-                             check.obstacle = other;
-                           }
-                         });
+    return meter.Measure(
+        q, [&](double distance, const std::string& body, const std::string& other, bool) {
+          if (distance < check.min_clearance) {
+            check.min_clearance = distance;
+            check.time = t;
+            check.body = body;
+            check.obstacle = other;
+          }
+        });
   };
   for (size_t k = 0; k < times.size(); ++k) {
     check.at_times.push_back(at(times[k]));

@@ -34,7 +34,15 @@ struct ClearanceCheck {
 struct ConfigurationClearance {
   double clearance = std::numeric_limits<double>::infinity();  ///< [m]
   std::string body, other;  ///< the body, and the obstacle or "<body> (self)"
+  /// The least clearance to the obstacles alone (the self-collision pairs left out) [m].
+  double obstacle_clearance = std::numeric_limits<double>::infinity();
 };
+
+/// \brief Whether the joint-space straight line from `from` to `to` (at `steps` + 1 evenly
+/// spaced configurations) brings a self-collision pair of the scene into contact: a UR elbow
+/// turned past ±π does, and no path between the two avoids it.
+bool LineTouchesItself(const RobotModel& robot, const CollisionScene& scene,
+                       const Eigen::VectorXd& from, const Eigen::VectorXd& to, int steps = 100);
 
 /// \brief Configuration q measured as CheckClearance measures each sample: the bodies (with
 /// meshes, the links that have them by their meshes) against the obstacles, and the

@@ -268,10 +268,17 @@ void ComputePairClearances(const RobotModel& model, const KinematicsData& data,
                            const std::vector<std::pair<int, int>>& pairs, double range,
                            std::vector<PairClearance>* clearances) {
   clearances->assign(pairs.size(), PairClearance());
+  if (pairs.empty()) return;
+  // Each body's pose once, not once per pair (a body is in many pairs). The workspace is the
+  // thread's, grown once and reused.
+  thread_local std::vector<Eigen::Isometry3d> poses;
+  poses.resize(bodies.size());
+  for (size_t i = 0; i < bodies.size(); ++i) poses[i] = BodyPose(model, data, bodies[i]);
   for (size_t k = 0; k < pairs.size(); ++k) {
     const RobotBody& a = bodies[pairs[k].first];
     const RobotBody& b = bodies[pairs[k].second];
-    const Eigen::Isometry3d pose_a = BodyPose(model, data, a), pose_b = BodyPose(model, data, b);
+    const Eigen::Isometry3d& pose_a = poses[pairs[k].first];
+    const Eigen::Isometry3d& pose_b = poses[pairs[k].second];
     const double spheres = (pose_a.translation() - pose_b.translation()).norm() -
                            a.geometry.shape.BoundingRadius() - b.geometry.shape.BoundingRadius();
     if (spheres > range) continue;

@@ -59,6 +59,9 @@ struct CollisionScene {
   std::vector<RobotMesh> meshes;
   std::vector<Obstacle> obstacles;
   std::vector<std::pair<int, int>> self_pairs;  ///< body index pairs checked for self-collision
+  /// What making the scene left out and a plan's report should say (a sampled self-collision
+  /// pair in contact at the start, say).
+  std::vector<std::string> warnings;
   /// The broadphase over `obstacles` (MakeCollisionScene builds it; after changing `obstacles`
   /// build it again). Consumers take it through CurrentTree(), which checks it exactly.
   ObstacleTree obstacle_tree;

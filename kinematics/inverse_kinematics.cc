@@ -137,4 +137,17 @@ PositionIkResult SolveTipIk(const RobotModel& robot, const TipTarget& target,
   return result;
 }
 
+Eigen::VectorXd WoundNearest(const RobotModel& robot, const Eigen::VectorXd& q,
+                             const Eigen::VectorXd& reference) {
+  constexpr double kTurn = 2.0 * Joint::kPi;
+  Eigen::VectorXd near = q;
+  for (int j = 0; j < near.size(); ++j) {
+    const Joint& joint = robot.joints()[j];
+    if (!joint.is_revolute()) continue;
+    const double wound = q[j] + std::round((reference[j] - q[j]) / kTurn) * kTurn;
+    if (wound >= joint.sampling_lower() && wound <= joint.sampling_upper()) near[j] = wound;
+  }
+  return near;
+}
+
 }  // namespace manipopt

@@ -69,4 +69,9 @@ PositionIkResult SolveTipIk(const RobotModel& robot, const TipTarget& target,
 bool RefineTipIk(const RobotModel& robot, const TipTarget& target, const PositionIkOptions& options,
                  Eigen::VectorXd* q);
 
+/// \brief q with every revolute joint turned by whole turns to lie nearest `reference`, where
+/// its limits allow: the same pose, without winding a joint once round on the way there.
+Eigen::VectorXd WoundNearest(const RobotModel& robot, const Eigen::VectorXd& q,
+                             const Eigen::VectorXd& reference);
+
 }  // namespace manipopt

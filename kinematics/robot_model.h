@@ -3,7 +3,10 @@
 // moving joints. Kinematic quantities live in KinematicsData (kinematics/kinematics.h).
 #pragma once
 
+#include <memory>
+#include <mutex>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -109,6 +112,10 @@ class RobotModel {
   const RobotGeometry& geometry() const { return geometry_; }
   /// True if every position lies within its limits (to 1e-12).
   bool WithinLimits(const Eigen::Ref<const Eigen::VectorXd>& q) const;
+  /// The link pairs (indices into links()) the default self-collision check covers: those of
+  /// SampleSelfCollisionPairs (kinematics/self_collision.h) over the URDF's bodies, sampled on
+  /// first use and kept (copies of the model share them).
+  const std::vector<std::pair<int, int>>& sampled_self_pairs() const;
 
  private:
   RobotModel() = default;
@@ -118,6 +125,11 @@ class RobotModel {
   int tip_index_ = 0;
   std::vector<HeldJoint> held_joints_;
   RobotGeometry geometry_;
+  struct SampledSelfPairs {
+    std::once_flag once;
+    std::vector<std::pair<int, int>> links;
+  };
+  std::shared_ptr<SampledSelfPairs> sampled_self_pairs_ = std::make_shared<SampledSelfPairs>();
 };
 
 }  // namespace manipopt

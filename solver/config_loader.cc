@@ -844,8 +844,21 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
       }
     }
     CollisionSpec& s = spec.collision;
+    if (const YAML::Node self = c["self_collision"]) {
+      const std::string name = r.String(self, k + ".self_collision");
+      if (name == "auto") {
+        s.self_collision = CollisionSpec::SelfCollision::kAuto;
+      } else if (name == "true") {
+        s.self_collision = CollisionSpec::SelfCollision::kOn;
+      } else if (name == "false") {
+        s.self_collision = CollisionSpec::SelfCollision::kOff;
+      } else {
+        r.Fail(self, k + ".self_collision", "must be auto, true or false");
+      }
+    }
     if (c["enabled"]) s.enabled = r.Bool(c["enabled"], k + ".enabled");
     if (c["epsilon"]) s.epsilon = r.Number(c["epsilon"], k + ".epsilon");
+    if (c["self_epsilon"]) s.self_epsilon = r.Number(c["self_epsilon"], k + ".self_epsilon");
     if (c["covariance"]) s.covariance = r.Number(c["covariance"], k + ".covariance");
     if (c["interpolated"]) s.interpolated = r.Bool(c["interpolated"], k + ".interpolated");
     if (c["check_step"]) s.check_step = r.Number(c["check_step"], k + ".check_step");
@@ -913,8 +926,7 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
         if (p["clearance"]) o.clearance = r.Number(p["clearance"], pk + ".clearance");
         if (p["resolution"]) o.resolution = r.Number(p["resolution"], pk + ".resolution");
       }
-      if (!init["method"]) r.Fail(init, k + ".method", "is required");
-      method.reset(init["method"]);
+      method.reset(init["method"] ? init["method"] : YAML::Node("auto"));
       if (const YAML::Node w = init["waypoints"]) {
         if (!w.IsSequence()) r.Fail(w, k + ".waypoints", "must be a list of configurations");
         for (size_t i = 0; i < w.size(); ++i) {

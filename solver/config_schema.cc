@@ -247,6 +247,8 @@ const std::vector<ConfigKey>& ConfigSchema() {
       {"collision.enabled", "true",
        "add the factors and the dense check (when there are obstacles or self pairs)"},
       {"collision.epsilon", "0.05", "ε [m], 0 … 10: the clearance the hinge asks for"},
+      {"collision.self_epsilon", "0.01",
+       "ε of the self-collision pairs [m], 0 … 10 (links two joints apart pass close by design)"},
       {"collision.covariance", "1e-6",
        "Σ_obs = σ² [m²] (σ = 1 mm, as stiff as the limit hinges; softer hinges let thin obstacles "
        "be tunnelled through, docs/results.md)"},
@@ -255,8 +257,16 @@ const std::vector<ConfigKey>& ConfigSchema() {
        "between support states)"},
       {"collision.self_pairs", "[]",
        "self-collision: `[[link, link], …]`, every body of one link against every body of the "
-       "other; the links must be moved by joints at least two apart. Turns collision on without "
-       "obstacles too. At most 32 bodies plus body pairs"},
+       "other; the links must be moved by joints at least two apart. Replaces the sampled pairs "
+       "of `self_collision` and turns collision on without obstacles too. At most 256 bodies "
+       "plus body pairs"},
+      {"collision.self_collision", "`auto`",
+       "without `self_pairs`, which link pairs are checked against each other: those at least "
+       "two joints apart, less those that 2000 seeded random configurations within the limits "
+       "never bring within 5 cm or always keep in contact (docs/collision.md). `auto`: when the "
+       "bodies are the URDF's and there are obstacles; `true`: always (free space and "
+       "`collision.bodies` too); `false`: none. A sampled pair in contact at the start or goal "
+       "configuration is left out with a warning"},
       {"collision.check_step", "0.005",
        "the dense check samples so that no body's key point moves farther than this between "
        "samples [m]; it visits at most 2e7 configurations, and if it stops there, `collision_free` "
@@ -327,9 +337,11 @@ const std::vector<ConfigKey>& ConfigSchema() {
        "depend on the machine)"},
       {"initialization.planner.clearance", "0.02",
        "a configuration is valid when every body is farther than this from every obstacle and "
-       "every checked pair from each other [m]. A start or goal nearer than this (a grasp beside "
+       "no self-collision pair touches [m]. A start or goal nearer than this (a grasp beside "
        "its object) may still be left and reached: within 0.5 rad (joint space) of it the "
-       "clearance asked for ramps up from half its own"},
+       "clearance asked for ramps up from half its own. When no path is found in "
+       "`max_iterations`, RRT-Connect tries once more at half the clearance (the "
+       "`initial_path_found` detail says so)"},
       {"initialization.planner.resolution", "0.01",
        "joint-space step (L2, rad) between the states checked along an edge; with the clearance it "
        "bounds what an edge can cut (0.01 rad moves a point 1.3 m out by 1.3 cm)"},

@@ -249,7 +249,8 @@ Initialisation Initialise(const ProblemSpec& spec, const RobotModel& robot,
       initial.trajectory = TrajectoryAlongPath(path.points, spec.trajectory.support_states,
                                                spec.trajectory.duration);
       initial.path.detail = "RRT-Connect path with " + std::to_string(path.points.size()) +
-                            " waypoints after simplification";
+                            " waypoints after simplification" +
+                            (path.message.empty() ? "" : ", " + path.message);
       initial.path_points = path.points;
     } else {
       // Optimise from the straight line all the same: the result may still be usable.

@@ -215,12 +215,22 @@ ReachingGoals RankReachingGoals(const ProblemSpec& spec, const RobotModel& robot
                 "", "goal.end_effector");
   }
   ReachingGoals goals;
-  goals.found = static_cast<int>(ik.solutions.size());
+  // Among obstacles, each solution also with every joint that allows it turned by whole turns
+  // to lie nearest the start (the same pose, a shorter way there): solvers spread their starts
+  // over the whole range, and a wrist wound a turn away sweeps the hand round the arm.
+  std::vector<Eigen::VectorXd> found = ik.solutions;
+  for (const Eigen::VectorXd& q : scene ? ik.solutions : std::vector<Eigen::VectorXd>()) {
+    const Eigen::VectorXd near = WoundNearest(robot, q, spec.start.position);
+    bool known = false;
+    for (const Eigen::VectorXd& other : found) known = known || (other - near).norm() < 0.1;
+    if (!known) found.push_back(near);
+  }
+  goals.found = static_cast<int>(found.size());
   std::vector<Eigen::VectorXd> solutions;
   std::vector<bool> roomy;  // clear by the planner's clearance too
   double best_clearance = -INFINITY;
   std::string best_where;
-  for (const Eigen::VectorXd& q : ik.solutions) {
+  for (const Eigen::VectorXd& q : found) {
     if (!scene) {
       solutions.push_back(q);
       roomy.push_back(true);
@@ -234,7 +244,9 @@ ReachingGoals RankReachingGoals(const ProblemSpec& spec, const RobotModel& robot
     }
     if (clearance < spec.requirements.min_clearance) continue;
     solutions.push_back(q);
-    roomy.push_back(clearance >= spec.initialization.planner.clearance);
+    // Roomy as RRT-Connect counts it: clear of the obstacles by its clearance (its
+    // self-collision pairs need only be apart, as `continue` above has checked).
+    roomy.push_back(measured.obstacle_clearance >= spec.initialization.planner.clearance);
   }
   if (solutions.empty()) {
     throw Error(Format("every one of the %.0f inverse-kinematics solutions is in collision (the "
@@ -260,6 +272,9 @@ ReachingGoals RankReachingGoals(const ProblemSpec& spec, const RobotModel& robot
   KinematicsData data(robot);
   Eigen::VectorXd q, v, a;
   std::vector<double> line_min(solutions.size(), INFINITY);
+  // Whether the arm passes through itself on the way (a UR elbow turned past ±π to reach a
+  // solution a turn away): no path avoids that.
+  std::vector<bool> line_folds(solutions.size(), false);
   for (size_t c = 0; c < solutions.size(); ++c) {
     line_spec.goal.position = solutions[c];
     const Trajectory line = InitialTrajectory(line_spec);
@@ -268,14 +283,21 @@ ReachingGoals RankReachingGoals(const ProblemSpec& spec, const RobotModel& robot
       ComputeForwardKinematics(robot, q, &data);
       line_min[c] = std::min(line_min[c], Manipulability(data.jacobian, spec.manipulability.rows));
     }
+    line_folds[c] = scene && LineTouchesItself(robot, *scene, spec.start.position, solutions[c]);
   }
   std::vector<size_t> order(solutions.size());
   std::iota(order.begin(), order.end(), size_t{0});
   std::stable_sort(order.begin(), order.end(), [&](size_t x, size_t y) {
+    if (line_folds[x] != line_folds[y]) return !line_folds[x];
     if (roomy[x] != roomy[y]) return static_cast<bool>(roomy[x]);
     return line_min[x] > line_min[y];
   });
-  for (size_t c : order) goals.ranked.push_back(solutions[c]);
+  // A solution only a fold reaches is kept only when every one is (the optimiser may yet
+  // find a way, and the dense check judges it); otherwise no candidate is spent on it.
+  const bool some_unfolded = !line_folds[order.front()];
+  for (size_t c : order) {
+    if (!(some_unfolded && line_folds[c])) goals.ranked.push_back(solutions[c]);
+  }
   goals.best_line_min_manipulability = line_min[order.front()];
   return goals;
 }

@@ -304,6 +304,7 @@ void ProblemBuilder::Build(const Trajectory& initial) {
   if (collision_on) {
     if (!scene) scene = std::make_shared<const CollisionScene>(MakeCollisionScene(spec_, *robot_));
     obstacle_hinge.epsilon = spec_.collision.epsilon;
+    obstacle_hinge.self_epsilon = spec_.collision.self_epsilon;
     obstacle_hinge.sigma = std::sqrt(spec_.collision.covariance);
   }
   // Support states: one factor of each kind per state.

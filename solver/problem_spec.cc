@@ -11,8 +11,10 @@
 #include <Eigen/Cholesky>
 
 #include <manipopt/core/error.h>
+#include <manipopt/factors/obstacle_factor.h>
 #include <manipopt/factors/point_factor.h>
 #include <manipopt/kinematics/point_cloud.h>
+#include <manipopt/kinematics/self_collision.h>
 
 namespace manipopt {
 namespace {
@@ -271,6 +273,7 @@ void ProblemSpec::ValidateRanges(const RobotModel& robot) const {
             "'" + obstacles[i].name + "' names an earlier obstacle too");
   }
   RequireInRange(collision.epsilon, 0.0, 10.0, "collision.epsilon");
+  RequireInRange(collision.self_epsilon, 0.0, 10.0, "collision.self_epsilon");
   RequireCovariance(collision.covariance, "collision.covariance");
   RequireInRange(collision.check_step, 1e-5, 1.0, "collision.check_step");
   Require(collision.fit.max_bodies >= 1 && collision.fit.max_bodies <= 8,
@@ -288,8 +291,8 @@ void ProblemSpec::ValidateRanges(const RobotModel& robot) const {
     ValidateShape(b.shape, key);
     ValidatePose(b.origin, key);
   }
-  Require(collision.bodies.size() <= size_t(kMaxResidualsPerPoint), "collision.bodies",
-          "more than " + std::to_string(kMaxResidualsPerPoint) + " bodies");
+  Require(collision.bodies.size() <= size_t(kMaxCollisionHinges), "collision.bodies",
+          "more than " + std::to_string(kMaxCollisionHinges) + " bodies");
   for (size_t i = 0; i < collision.self_pairs.size(); ++i) {
     const std::string key = "collision.self_pairs." + std::to_string(i);
     const auto& [first, second] = collision.self_pairs[i];
@@ -333,8 +336,8 @@ void ProblemSpec::ValidateRanges(const RobotModel& robot) const {
     Require(urdf_bodies > 0, "collision.bodies",
             "collision is on but the URDF gives the chain no collision geometry (spheres, "
             "boxes or cylinders); give bodies here or set collision.enabled: false");
-    Require(urdf_bodies <= size_t(kMaxResidualsPerPoint), "collision.bodies",
-            "the URDF gives more than " + std::to_string(kMaxResidualsPerPoint) +
+    Require(urdf_bodies <= size_t(kMaxCollisionHinges), "collision.bodies",
+            "the URDF gives more than " + std::to_string(kMaxCollisionHinges) +
                 " collision bodies; give fewer here");
   }
 
@@ -346,9 +349,9 @@ void ProblemSpec::ValidateRanges(const RobotModel& robot) const {
   }
   if (CollisionActive()) {
     const CollisionScene scene = MakeCollisionScene(*this, robot);
-    Require(scene.bodies.size() + scene.self_pairs.size() <= size_t(kMaxResidualsPerPoint),
+    Require(scene.bodies.size() + scene.self_pairs.size() <= size_t(kMaxCollisionHinges),
             "collision.self_pairs",
-            "bodies plus body pairs exceed " + std::to_string(kMaxResidualsPerPoint) +
+            "bodies plus body pairs exceed " + std::to_string(kMaxCollisionHinges) +
                 " (one hinge residual each per point)");
     for (size_t i = 0; i < collision.self_pairs.size(); ++i) {
       bool paired = false;
@@ -587,6 +590,57 @@ std::vector<std::string> ProblemSpec::Warnings(const RobotModel& robot) const {
   return warnings;
 }
 
+namespace {
+
+// The sampled self-collision pairs, less those in contact at the given start or goal
+// configuration: fitted bodies are a little larger than the links, and a pose the user gives
+// is taken as free of self-collision (the warning says which pairs go unchecked).
+void AddSampledSelfPairs(const ProblemSpec& spec, const RobotModel& robot, CollisionScene* scene) {
+  // The URDF's bodies: the model's pairs, sampled once; hand-written ones: sampled here.
+  SelfCollisionPairs sampled;
+  if (spec.collision.bodies.empty()) {
+    for (const auto& [a, b] : robot.sampled_self_pairs()) {
+      AppendBodyPairs(scene->bodies, a, b, &sampled.bodies);
+    }
+  } else {
+    sampled = SampleSelfCollisionPairs(robot, scene->bodies);
+  }
+  std::vector<const Eigen::VectorXd*> given;
+  const int n = robot.num_joints();
+  if (spec.start.position.size() == n) given.push_back(&spec.start.position);
+  if (!spec.goal.reach && !spec.goal.position_free && spec.goal.position.size() == n) {
+    given.push_back(&spec.goal.position);
+  }
+  std::vector<bool> touching(sampled.bodies.size(), false);
+  KinematicsData data(robot);
+  std::vector<PairClearance> clearances;
+  for (const Eigen::VectorXd* q : given) {
+    if (!q->allFinite()) continue;
+    ComputeForwardKinematics(robot, *q, &data);
+    ComputePairClearances(robot, data, scene->bodies, sampled.bodies, 0.0, &clearances);
+    for (size_t k = 0; k < clearances.size(); ++k)
+      touching[k] = touching[k] || clearances[k].distance <= 0.0;
+  }
+  std::vector<std::string> dropped;
+  for (size_t k = 0; k < sampled.bodies.size(); ++k) {
+    const auto& [a, b] = sampled.bodies[k];
+    if (!touching[k]) {
+      scene->self_pairs.push_back(sampled.bodies[k]);
+      continue;
+    }
+    dropped.push_back(scene->bodies[a].name + " and " + scene->bodies[b].name);
+  }
+  if (!dropped.empty()) {
+    std::string text = "self-collision: " + std::to_string(dropped.size()) +
+                       " sampled body pair(s) touch at the given start or goal and are not "
+                       "checked: ";
+    for (size_t k = 0; k < dropped.size(); ++k) text += (k ? ", " : "") + dropped[k];
+    scene->warnings.push_back(text);
+  }
+}
+
+}  // namespace
+
 CollisionScene MakeCollisionScene(const ProblemSpec& spec, const RobotModel& robot) {
   CollisionScene scene;
   if (spec.collision.bodies.empty()) {
@@ -615,15 +669,10 @@ CollisionScene MakeCollisionScene(const ProblemSpec& spec, const RobotModel& rob
     scene.meshes = MeshesFromUrdf(robot, spec.collision.ignore_links);
   }
   for (const auto& [first, second] : spec.collision.self_pairs) {
-    const int a = robot.LinkIndex(first), b = robot.LinkIndex(second);
-    for (size_t i = 0; i < scene.bodies.size(); ++i) {
-      for (size_t j = 0; j < scene.bodies.size(); ++j) {
-        if (scene.bodies[i].link == a && scene.bodies[j].link == b) {
-          scene.self_pairs.emplace_back(static_cast<int>(i), static_cast<int>(j));
-        }
-      }
-    }
+    AppendBodyPairs(scene.bodies, robot.LinkIndex(first), robot.LinkIndex(second),
+                    &scene.self_pairs);
   }
+  if (spec.SamplesSelfPairs()) AddSampledSelfPairs(spec, robot, &scene);
   return scene;
 }
 

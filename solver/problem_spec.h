@@ -244,9 +244,10 @@ struct CollisionBodySpec {
 /// The obstacle hinge factors (active when there are obstacles) and the dense check.
 struct CollisionSpec {
   bool enabled = true;
-  double epsilon = 0.05;     ///< ε: the clearance the hinge asks for [m]
-  double covariance = 1e-6;  ///< Σ_obs (σ² [m²]): stiff, as the limit hinges
-  bool interpolated = true;  ///< also on the interpolated states
+  double epsilon = 0.05;       ///< ε: the clearance the hinge asks for [m]
+  double self_epsilon = 0.01;  ///< ε of the self-collision pairs [m]
+  double covariance = 1e-6;    ///< Σ_obs (σ² [m²]): stiff, as the limit hinges
+  bool interpolated = true;    ///< also on the interpolated states
   /// Bodies replacing the URDF's collision elements; empty: the URDF's.
   std::vector<CollisionBodySpec> bodies;
   /// Chain links whose URDF collision geometry is left out on purpose (an explicit opt-out:
@@ -255,6 +256,11 @@ struct CollisionSpec {
   /// Link pairs checked for self-collision (every body of one against every body of the
   /// other); the links must be moved by joints at least two apart.
   std::vector<std::pair<std::string, std::string>> self_pairs;
+  /// Without `self_pairs`: kAuto checks the sampled pairs (SampleSelfCollisionPairs) when the
+  /// bodies are the URDF's and there are obstacles; kOn always (hand-written bodies too, and in
+  /// free space); kOff never. Given `self_pairs` are checked whatever this says.
+  enum class SelfCollision { kAuto, kOn, kOff };
+  SelfCollision self_collision = SelfCollision::kAuto;
   /// The dense check samples finely enough that no body point moves farther than this [m].
   double check_step = 0.005;
   /// How bodies are fitted to the URDF's collision meshes (docs/collision.md).
@@ -347,7 +353,15 @@ struct ProblemSpec {
   /// any other kind as given.
   InitializationSpec::Kind InitializationKind() const;
   bool CollisionActive() const {
-    return collision.enabled && (!obstacles.empty() || !collision.self_pairs.empty());
+    return collision.enabled && (!obstacles.empty() || !collision.self_pairs.empty() ||
+                                 collision.self_collision == CollisionSpec::SelfCollision::kOn);
+  }
+  /// \brief Whether the self-collision pairs are sampled (CollisionSpec::self_collision).
+  bool SamplesSelfPairs() const {
+    using S = CollisionSpec::SelfCollision;
+    return CollisionActive() && collision.self_pairs.empty() &&
+           (collision.self_collision == S::kOn ||
+            (collision.self_collision == S::kAuto && collision.bodies.empty()));
   }
   /// Qc as an n×n matrix.
   Eigen::MatrixXd QcMatrix(int num_joints) const;

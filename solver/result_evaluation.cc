@@ -364,6 +364,7 @@ void EvaluateResult(const ProblemSpec& spec, const RobotModel& robot, const RunO
     result->initial_samples.clearance = initial.at_times;
     opt.clearance = clearance.at_times;
     report.collision_checked = true;
+    for (const std::string& warning : scene.warnings) report.warnings.push_back(warning);
     report.min_clearance_initial = initial.min_clearance;
     report.min_clearance_optimized = clearance.min_clearance;
     report.min_clearance_where =

@@ -82,14 +82,18 @@ SampledPath Plan(const RobotModel& robot, const CollisionScene& scene, const Eig
   const ObstacleTree* tree = CurrentTree(scene);
   std::vector<BodyClearance> clearances;
   std::vector<PairClearance> pairs;
-  auto least_clearance = [&](const Eigen::VectorXd& q) {
+  // The least clearance to the obstacles, or −inf when the arm touches itself: self-collision
+  // pairs need only be apart (links two joints apart pass close by design).
+  auto least_clearance = [&](const Eigen::VectorXd& q) -> double {
     ComputeForwardKinematics(robot, q, &data);
+    ComputePairClearances(robot, data, scene.bodies, scene.self_pairs, 0.0, &pairs);
+    for (const PairClearance& c : pairs) {
+      if (c.distance <= 0.0) return -INFINITY;
+    }
     ComputeClearances(robot, data, scene.bodies, scene.obstacles, options.clearance, &clearances,
                       tree);
-    ComputePairClearances(robot, data, scene.bodies, scene.self_pairs, options.clearance, &pairs);
     double least = INFINITY;
     for (const BodyClearance& c : clearances) least = std::min(least, c.distance);
-    for (const PairClearance& c : pairs) least = std::min(least, c.distance);
     return least;
   };
   // A start or goal nearer than the clearance (a grasp beside its object) may still be left and
@@ -167,7 +171,21 @@ SampledPath PlanCollisionFreePath(const RobotModel& robot, const CollisionScene&
   // OMPL reports what it cannot do (degenerate bounds, say) by throwing: a failed search, not a
   // failed run.
   try {
-    return Plan(robot, scene, start, goal, options);
+    SampledPath path = Plan(robot, scene, start, goal, options);
+    if (path.found || !(options.clearance > 0.0)) return path;
+    // A narrow passage (a hand between a cage's bars) may admit no path at the full clearance:
+    // once more at half of it, with the same budget; the optimiser's hinges then widen the gap.
+    SamplingPlannerOptions narrower = options;
+    narrower.clearance *= 0.5;
+    SampledPath second = Plan(robot, scene, start, goal, narrower);
+    if (second.found) {
+      second.message = "found at half the clearance (" + std::to_string(narrower.clearance) +
+                       " m): none at the full clearance in " +
+                       std::to_string(options.max_iterations) + " iterations";
+      return second;
+    }
+    path.message += ", nor at half the clearance";
+    return path;
   } catch (const ompl::Exception& e) {
     SampledPath failed;
     failed.message = std::string("OMPL: ") + e.what();

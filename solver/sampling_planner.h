@@ -18,17 +18,18 @@ namespace manipopt {
 struct SamplingPlannerOptions {
   unsigned seed = 1;
   long max_iterations = 20000;  ///< RRT-Connect iterations before giving up
-  double clearance = 0.02;      ///< valid: every body this far from obstacles and its pairs [m]
+  double clearance = 0.02;      ///< valid: every body this far from obstacles, no pair touching [m]
   double resolution = 0.01;     ///< largest joint step between checked states on an edge [rad]
 };
 
 struct SampledPath {
   bool found = false;
-  std::string message;                  ///< why not, when not found
+  std::string message;  ///< why not, when not found; how, when found at half the clearance
   std::vector<Eigen::VectorXd> points;  ///< start, …, goal (found only)
 };
 
-/// \brief Plans from start to goal within the joint limits (±π for unlimited joints).
+/// \brief Plans from start to goal within the joint limits (±π for unlimited joints); when no
+/// path is found at options.clearance, once more at half of it (SampledPath::message says so).
 SampledPath PlanCollisionFreePath(const RobotModel& robot, const CollisionScene& scene,
                                   const Eigen::VectorXd& start, const Eigen::VectorXd& goal,
                                   const SamplingPlannerOptions& options);

@@ -30,7 +30,8 @@ manipopt_test(kinematics_test
   kinematics/point_cloud_test.cc
   kinematics/resource_locator_test.cc
   kinematics/body_fit_test.cc
-  kinematics/obstacle_geometry_test.cc)
+  kinematics/obstacle_geometry_test.cc
+  kinematics/self_collision_test.cc)
 manipopt_test(core_test
   core/gp_prior_test.cc)
 manipopt_test(factors_test
@@ -77,6 +78,7 @@ add_executable(no_allocation_test kinematics/no_allocation_test.cc
   ${PROJECT_SOURCE_DIR}/kinematics/kinematics.cc
   ${PROJECT_SOURCE_DIR}/kinematics/manipulability.cc
   ${PROJECT_SOURCE_DIR}/kinematics/collision_model.cc
+  ${PROJECT_SOURCE_DIR}/kinematics/self_collision.cc
   ${PROJECT_SOURCE_DIR}/kinematics/obstacle_tree.cc
   ${PROJECT_SOURCE_DIR}/factors/kinematics_cache.cc
   ${PROJECT_SOURCE_DIR}/factors/point_factor.cc

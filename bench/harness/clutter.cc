@@ -359,8 +359,7 @@ std::vector<ClutterProblem> MakeClutterProblems(const ClutterOptions& options,
           const std::string at_rest = "start: {position: " + setup.ready + "}";
           controller.replace(controller.find(at_rest), at_rest.size(),
                              "start: {position: " + setup.ready + ", velocity: free}");
-          p.position_yaml = controller + "goal: {end_effector: [" + Num(goal.x()) + ", " +
-                            Num(goal.y()) + ", " + Num(goal.z()) + "]}\n";
+          p.controller_yaml = controller + pose.str();
           try {
             const LoadedProblem loaded = LoadProblemFromString(p.pose_yaml, p.name + ".yaml", ".");
             const CollisionScene collision = MakeCollisionScene(loaded.spec, *loaded.robot);
@@ -373,10 +372,16 @@ std::vector<ClutterProblem> MakeClutterProblems(const ClutterOptions& options,
             ik.seed = static_cast<unsigned>(options.seed + draw);
             double best = kGoalClearance;
             Eigen::VectorXd chosen;
-            for (const Eigen::VectorXd& q : SolveTipIk(*loaded.robot, target, ik).solutions) {
-              const double clearance = MeasureConfiguration(*loaded.robot, collision, q).clearance;
-              if (clearance > best) {
-                best = clearance;
+            // The joint goal: clear of the arm itself, the clearest of the obstacles, each
+            // joint wound nearest the start, and not one only a fold of the arm reaches.
+            for (const Eigen::VectorXd& found : SolveTipIk(*loaded.robot, target, ik).solutions) {
+              const Eigen::VectorXd q =
+                  WoundNearest(*loaded.robot, found, loaded.spec.start.position);
+              const ConfigurationClearance measured =
+                  MeasureConfiguration(*loaded.robot, collision, q);
+              if (measured.clearance > 0.0 && measured.obstacle_clearance > best &&
+                  !LineTouchesItself(*loaded.robot, collision, loaded.spec.start.position, q)) {
+                best = measured.obstacle_clearance;
                 chosen = q;
               }
             }
@@ -414,7 +419,7 @@ std::string ClutterYaml(const ClutterProblem& problem, ClutterMethod method) {
       return problem.joint_yaml +
              "initialization: {method: planner, candidates: 1}\nsolver: {max_iterations: 0}\n";
     case ClutterMethod::kZhangQp:
-      return problem.position_yaml + "planner: zhang_qp\n";
+      return problem.controller_yaml + "planner: zhang_qp\n";
   }
   return problem.pose_yaml;
 }

@@ -31,7 +31,7 @@ struct ClutterProblem {
   std::string name;  ///< family_robot_index
   std::string family, robot;
   std::string pose_yaml, joint_yaml;
-  std::string position_yaml;  ///< the pose's position alone (for the Zhang QP)
+  std::string controller_yaml;  ///< the pose goal from a free start velocity (the Zhang QP)
 };
 
 /// \brief per_family problems for each family and robot, drawn from `seed` (a 64-bit Mersenne

@@ -297,7 +297,7 @@ class SelfCollisionFactorTest : public ::testing::Test {
     return scene;
   }
   std::shared_ptr<const RobotModel> robot_ = Ur10();
-  ObstacleHinge hinge_{0.1, 0.01};
+  ObstacleHinge hinge_{0.02, 0.01, 0.1};  // the pairs take self_epsilon, not epsilon
 };
 
 TEST_F(SelfCollisionFactorTest, HingeOnThePairDistanceAndItsJacobian) {
@@ -313,7 +313,8 @@ TEST_F(SelfCollisionFactorTest, HingeOnThePairDistanceAndItsJacobian) {
       const std::vector<double> r = Evaluate(factor, {State(q, Eigen::VectorXd::Zero(6))});
       EXPECT_EQ(r[0], 0.0);
       EXPECT_EQ(r[1], 0.0);
-      EXPECT_NEAR(r[2], gap < hinge_.epsilon ? (hinge_.epsilon - gap) / hinge_.sigma : 0.0, 1e-6);
+      const double epsilon = hinge_.self_epsilon;
+      EXPECT_NEAR(r[2], gap < epsilon ? (epsilon - gap) / hinge_.sigma : 0.0, 1e-6);
       SCOPED_TRACE(::testing::Message() << "elbow " << elbow << " gap " << gap);
       ExpectJacobiansMatchNumeric(factor, {State(q, Eigen::VectorXd::Zero(6))}, 1e-6);
     }

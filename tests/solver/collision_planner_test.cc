@@ -91,8 +91,10 @@ TEST(CollisionPlannerTest, ACollidingResultFailsTheCollisionRequirement) {
 TEST(CollisionPlannerTest, DenseCheckFindsAThinObstacleBetweenOutputSamples) {
   // A straight line whose forearm crosses the 5 cm table top: with output samples 1 s apart the
   // crossing falls between them, and only the step-bounded refinement sees it.
+  // The obstacles alone: the self-collision pairs bring the arm's own 8 mm gaps in.
   const LoadedProblem loaded =
-      LoadProblem(Scenario("fig4_table_obstacle"), {"initialization=straight_line"});
+      LoadProblem(Scenario("fig4_table_obstacle"),
+                  {"initialization=straight_line", "collision.self_collision=false"});
   const Trajectory line = InitialTrajectory(loaded.spec);
   const CollisionScene scene = MakeCollisionScene(loaded.spec, *loaded.robot);
   std::vector<double> coarse;
@@ -270,7 +272,7 @@ TEST(CollisionPlannerTest, Fig4ByDefaultTriesManyStartsAndPassesNoSingularPose) 
 // `initialization: auto` (the default) is the planner among obstacles and the straight line
 // without them, and the report names the one it chose.
 TEST(CollisionPlannerTest, AutoInitialisationPlansAroundObstaclesOnly) {
-  const PlanResult chosen = Solve("fig4_table_obstacle", {"initialization=auto"});
+  const PlanResult chosen = Solve("fig4_table_obstacle", {"initialization.method=auto"});
   const PlanResult planner = Solve("fig4_table_obstacle");
   EXPECT_EQ(chosen.report.initialization, "planner");
   ASSERT_EQ(chosen.report.candidates.size(), planner.report.candidates.size());
@@ -278,13 +280,43 @@ TEST(CollisionPlannerTest, AutoInitialisationPlansAroundObstaclesOnly) {
   for (int i = 0; i < chosen.optimized.num_support_states(); ++i) {
     EXPECT_EQ(chosen.optimized.positions()[i], planner.optimized.positions()[i]);
   }
-  const PlanResult open = Solve("fig3_goal_config", {"initialization=auto"});
+  const PlanResult open = Solve("fig3_goal_config", {"initialization.method=auto"});
   EXPECT_EQ(open.report.initialization, "straight_line");
   EXPECT_TRUE(open.report.candidates.empty());
   // With collision checking off there is nothing to plan around either.
   const PlanResult unchecked =
-      Solve("fig4_table_obstacle", {"initialization=auto", "collision.enabled=false"});
+      Solve("fig4_table_obstacle", {"initialization.method=auto", "collision.enabled=false"});
   EXPECT_EQ(unchecked.report.initialization, "straight_line");
+}
+
+// Self-collision is checked by default among obstacles: a straight line that turns the UR10's
+// elbow past π passes the forearm through the upper arm's end, which the sampled pairs see.
+TEST(CollisionPlannerTest, TheDefaultSelfCollisionPairsCatchAFoldedElbow) {
+  const std::string yaml =
+      "robot: {urdf: ur10.urdf}\n"
+      "trajectory: {duration: 6}\n"
+      "start: {position: [0, -1.5, 2.0, -1.571, -1.571, 0]}\n"
+      "goal: {position: [0, -1.5, 4.3, -1.571, -1.571, 0]}\n"
+      "obstacles: [{shape: sphere, radius: 0.05, position: [2.5, 0, 0]}]\n"
+      "initialization: straight_line\nsolver: {max_iterations: 0}\n";
+  const std::string robots = std::string(MANIPOPT_SOURCE_DIR) + "/configs/robots";
+  const LoadedProblem loaded = LoadProblemFromString(yaml, "fold.yaml", robots);
+  const Report folded = Planner(loaded.spec, loaded.robot).Plan().report;
+  ASSERT_NE(Find(folded, "collision_free"), nullptr);
+  EXPECT_FALSE(Find(folded, "collision_free")->met);
+  EXPECT_THAT(folded.min_clearance_where, ::testing::HasSubstr("(self)"));
+  const LoadedProblem unchecked =
+      LoadProblemFromString(yaml, "fold.yaml", robots, {"collision.self_collision=false"});
+  const Report blind = Planner(unchecked.spec, unchecked.robot).Plan().report;
+  EXPECT_TRUE(Find(blind, "collision_free")->met) << Find(blind, "collision_free")->detail;
+  // A start already folded onto itself: its touching pairs are left out, and a warning says so.
+  const LoadedProblem touching = LoadProblemFromString(
+      yaml, "fold.yaml", robots, {"start.position=[0, -1.5, 3.1, -1.571, -1.571, 0]"});
+  const Report warned = Planner(touching.spec, touching.robot).Plan().report;
+  bool said = false;
+  for (const std::string& w : warned.warnings)
+    said = said || w.find("touch at the given") != std::string::npos;
+  EXPECT_TRUE(said);
 }
 
 // Never worse than the start: from planner seed 3, LM's optimum of Fig. 4 goes through the

@@ -154,6 +154,7 @@ TEST_F(ViewerWriterTest, TheNearestBodyHasTheLeastClearanceOfTheFrame) {
   const CollisionScene scene = MakeCollisionScene(loaded_->spec, robot);
   KinematicsData data(robot);
   std::vector<BodyClearance> clearances;
+  std::vector<PairClearance> pairs;
   int checked = 0;
   for (const YAML::Node& frame : (*scene_)["frames"]) {
     ASSERT_TRUE(frame["nearest"]) << "Fig. 4 has obstacles within range at every time";
@@ -182,8 +183,14 @@ TEST_F(ViewerWriterTest, TheNearestBodyHasTheLeastClearanceOfTheFrame) {
     if (least > 0) {
       EXPECT_NEAR((a - b).norm(), least, 1e-5);
     }
-    // The dense check's clearance at the same row agrees.
-    EXPECT_NEAR(result_->optimized_samples.clearance[frame["row"].as<size_t>()], least, 1e-6);
+    // The dense check's clearance at the same row agrees (it counts the self-collision pairs
+    // too).
+    ComputePairClearances(robot, data, scene.bodies, scene.self_pairs,
+                          std::numeric_limits<double>::infinity(), &pairs);
+    double least_overall = least;
+    for (const PairClearance& pair : pairs) least_overall = std::min(least_overall, pair.distance);
+    EXPECT_NEAR(result_->optimized_samples.clearance[frame["row"].as<size_t>()], least_overall,
+                1e-6);
     ++checked;
   }
   EXPECT_GT(checked, 100);

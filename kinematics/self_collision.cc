@@ -1,0 +1,87 @@
+// Default self-collision pairs by sampling.
+#include <manipopt/kinematics/self_collision.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include <manipopt/core/random.h>
+#include <manipopt/kinematics/kinematics.h>
+
+namespace manipopt {
+
+void AppendBodyPairs(const std::vector<RobotBody>& bodies, int link_a, int link_b,
+                     std::vector<std::pair<int, int>>* pairs) {
+  for (size_t i = 0; i < bodies.size(); ++i) {
+    for (size_t j = 0; j < bodies.size(); ++j) {
+      if (bodies[i].link == link_a && bodies[j].link == link_b) {
+        pairs->emplace_back(static_cast<int>(i), static_cast<int>(j));
+      }
+    }
+  }
+}
+
+SelfCollisionPairs SampleSelfCollisionPairs(const RobotModel& robot,
+                                            const std::vector<RobotBody>& bodies,
+                                            const SelfCollisionSampling& sampling) {
+  // The candidates: links with bodies, moved by joints at least two apart (adjacent links
+  // touch at their joint by construction).
+  std::vector<int> linked;
+  for (const RobotBody& body : bodies) linked.push_back(body.link);
+  std::sort(linked.begin(), linked.end());
+  linked.erase(std::unique(linked.begin(), linked.end()), linked.end());
+  struct Candidate {
+    int a, b;
+    std::vector<std::pair<int, int>> bodies;
+    double nearest = INFINITY;
+    int touching = 0;
+  };
+  std::vector<Candidate> candidates;
+  for (size_t i = 0; i < linked.size(); ++i) {
+    for (size_t k = i + 1; k < linked.size(); ++k) {
+      const int a = linked[i], b = linked[k];
+      if (std::abs(robot.links()[a].joint - robot.links()[b].joint) < 2) continue;
+      Candidate c{a, b, {}};
+      AppendBodyPairs(bodies, a, b, &c.bodies);
+      candidates.push_back(std::move(c));
+    }
+  }
+  std::vector<std::pair<int, int>> all;
+  for (const Candidate& c : candidates) all.insert(all.end(), c.bodies.begin(), c.bodies.end());
+
+  const int n = robot.num_joints();
+  std::mt19937 generator(sampling.seed);
+  KinematicsData data(robot);
+  std::vector<PairClearance> clearances;
+  Eigen::VectorXd q(n);
+  for (int s = 0; s < sampling.samples && !all.empty(); ++s) {
+    for (int j = 0; j < n; ++j) {
+      const Joint& joint = robot.joints()[j];
+      q[j] = UniformReal(joint.sampling_lower(), joint.sampling_upper())(generator);
+    }
+    ComputeForwardKinematics(robot, q, &data);
+    ComputePairClearances(robot, data, bodies, all, sampling.never_near, &clearances);
+    size_t next = 0;
+    for (Candidate& c : candidates) {
+      double least = INFINITY;
+      for (size_t k = 0; k < c.bodies.size(); ++k)
+        least = std::min(least, clearances[next++].distance);
+      c.nearest = std::min(c.nearest, least);
+      c.touching += least <= 0.0;
+    }
+  }
+  SelfCollisionPairs chosen;
+  for (const Candidate& c : candidates) {
+    if (!(c.nearest <= sampling.never_near)) {
+      ++chosen.never_near;
+    } else if (c.touching == sampling.samples) {
+      ++chosen.always_touching;
+    } else {
+      chosen.links.emplace_back(c.a, c.b);
+      chosen.bodies.insert(chosen.bodies.end(), c.bodies.begin(), c.bodies.end());
+    }
+  }
+  return chosen;
+}
+
+}  // namespace manipopt
