@@ -70,9 +70,29 @@ SelfCollisionPairs SampleSelfCollisionPairs(const RobotModel& robot,
       c.touching += least <= 0.0;
     }
   }
+  // The robot's zero configuration (clamped into the limits), as MoveIt's "default" rule: a
+  // pair that touches there overlaps by the bodies' fit, not by a motion.
+  Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+  for (int j = 0; j < n; ++j) {
+    zero[j] =
+        std::clamp(0.0, robot.joints()[j].sampling_lower(), robot.joints()[j].sampling_upper());
+  }
+  ComputeForwardKinematics(robot, zero, &data);
+  ComputePairClearances(robot, data, bodies, all, 0.0, &clearances);
+  std::vector<bool> at_zero;
+  for (size_t next = 0, k = 0; k < candidates.size(); ++k) {
+    bool touching = false;
+    for (size_t b = 0; b < candidates[k].bodies.size(); ++b) {
+      touching = touching || clearances[next++].distance <= 0.0;
+    }
+    at_zero.push_back(touching);
+  }
   SelfCollisionPairs chosen;
-  for (const Candidate& c : candidates) {
-    if (!(c.nearest <= sampling.never_near)) {
+  for (size_t k = 0; k < candidates.size(); ++k) {
+    const Candidate& c = candidates[k];
+    if (at_zero[k]) {
+      ++chosen.touching_at_zero;
+    } else if (!(c.nearest <= sampling.never_near)) {
       ++chosen.never_near;
     } else if (c.touching == sampling.samples) {
       ++chosen.always_touching;

@@ -23,14 +23,16 @@ struct SelfCollisionPairs {
   std::vector<std::pair<int, int>> bodies;  ///< their body index pairs, every body of each link
   int never_near = 0;       ///< candidate link pairs left out: no sample brought them near
   int always_touching = 0;  ///< left out: in contact in every sample (they cannot part)
+  int touching_at_zero = 0;  ///< left out: in contact at the zero configuration (the fit's)
 };
 
 /// \brief Every pair (body of link_a, body of link_b), as indices into `bodies`, appended.
 void AppendBodyPairs(const std::vector<RobotBody>& bodies, int link_a, int link_b,
                      std::vector<std::pair<int, int>>* pairs);
 
-/// \brief The link pairs at least two moving joints apart, each with bodies, except those the
-/// samples show never come within `never_near` of each other or always touch.
+/// \brief The link pairs at least two moving joints apart, each with bodies, except those in
+/// contact at the zero configuration (clamped into the limits) and those the samples show
+/// never come within `never_near` of each other or always touch.
 SelfCollisionPairs SampleSelfCollisionPairs(const RobotModel& robot,
                                             const std::vector<RobotBody>& bodies,
                                             const SelfCollisionSampling& sampling = {});

@@ -262,8 +262,9 @@ const std::vector<ConfigKey>& ConfigSchema() {
        "plus body pairs"},
       {"collision.self_collision", "`auto`",
        "without `self_pairs`, which link pairs are checked against each other: those at least "
-       "two joints apart, less those that 2000 seeded random configurations within the limits "
-       "never bring within 5 cm or always keep in contact (docs/collision.md). `auto`: when the "
+       "two joints apart, less those in contact at the zero configuration and those that 2000 "
+       "seeded random configurations within the limits never bring within 5 cm or always keep "
+       "in contact (docs/collision.md). `auto`: when the "
        "bodies are the URDF's and there are obstacles; `true`: always (free space and "
        "`collision.bodies` too); `false`: none. A sampled pair in contact at the start or goal "
        "configuration is left out with a warning"},
