@@ -21,8 +21,8 @@ struct SelfCollisionSampling {
 struct SelfCollisionPairs {
   std::vector<std::pair<int, int>> links;   ///< link index pairs checked (RobotModel::links())
   std::vector<std::pair<int, int>> bodies;  ///< their body index pairs, every body of each link
-  int never_near = 0;       ///< candidate link pairs left out: no sample brought them near
-  int always_touching = 0;  ///< left out: in contact in every sample (they cannot part)
+  int never_near = 0;        ///< candidate link pairs left out: no sample brought them near
+  int always_touching = 0;   ///< left out: in contact in every sample (they cannot part)
   int touching_at_zero = 0;  ///< left out: in contact at the zero configuration (the fit's)
 };
 
