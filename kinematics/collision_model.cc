@@ -14,7 +14,11 @@ namespace manipopt {
 
 RobotBody::RobotBody(std::string body_name, int body_link, const Eigen::Isometry3d& body_origin,
                      const Shape& shape)
-    : name(std::move(body_name)), link(body_link), origin(body_origin), geometry(shape) {}
+    : name(std::move(body_name)),
+      link(body_link),
+      origin(body_origin),
+      geometry(shape),
+      bounding_radius(shape.BoundingRadius()) {}
 
 Obstacle::Obstacle(std::string obstacle_name, const Shape& shape, const Eigen::Isometry3d& at,
                    int part_of)
@@ -200,7 +204,7 @@ void ComputeNearestClearances(const RobotModel& model, const KinematicsData& dat
   for (size_t b = 0; b < bodies.size(); ++b) {
     const RobotBody& body = bodies[b];
     const Eigen::Isometry3d pose = BodyPose(model, data, body);
-    const double body_radius = body.geometry.shape.BoundingRadius();
+    const double body_radius = body.bounding_radius;
     // The body's slots, kept in ascending distance; the last one bounds what can still enter.
     BodyClearance* kept = clearances->data() + b * k_max;
     auto cutoff = [&] { return std::min(range, kept[k_max - 1].distance); };
@@ -242,7 +246,7 @@ double LeastClearance(const RobotModel& model, const KinematicsData& data,
   *body = *obstacle = -1;
   for (size_t b = 0; b < bodies.size(); ++b) {
     const Eigen::Isometry3d pose = BodyPose(model, data, bodies[b]);
-    const double body_radius = bodies[b].geometry.shape.BoundingRadius();
+    const double body_radius = bodies[b].bounding_radius;
     ForNearbyObstacles(obstacles, tree, pose.translation(), body_radius, least, [&](int o) {
       const Obstacle& ob = obstacles[o];
       if ((pose.translation() - ob.pose.translation()).norm() - body_radius - ob.bounding_radius >
@@ -280,7 +284,7 @@ void ComputePairClearances(const RobotModel& model, const KinematicsData& data,
     const Eigen::Isometry3d& pose_a = poses[pairs[k].first];
     const Eigen::Isometry3d& pose_b = poses[pairs[k].second];
     const double spheres = (pose_a.translation() - pose_b.translation()).norm() -
-                           a.geometry.shape.BoundingRadius() - b.geometry.shape.BoundingRadius();
+                           a.bounding_radius - b.bounding_radius;
     if (spheres > range) continue;
     PairClearance& c = (*clearances)[k];
     const SignedDistance d =

@@ -23,6 +23,7 @@ struct RobotBody {
   int link;                  ///< index into RobotModel::links()
   Eigen::Isometry3d origin;  ///< in the link frame
   BodyGeometry geometry;
+  double bounding_radius;  ///< of the shape about its origin (kept: queries test it often)
 };
 
 /// \brief A static obstacle in the base frame.

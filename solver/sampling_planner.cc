@@ -82,19 +82,22 @@ SampledPath Plan(const RobotModel& robot, const CollisionScene& scene, const Eig
   const ObstacleTree* tree = CurrentTree(scene);
   std::vector<BodyClearance> clearances;
   std::vector<PairClearance> pairs;
-  // The least clearance to the obstacles, or −inf when the arm touches itself: self-collision
-  // pairs need only be apart (links two joints apart pass close by design).
-  auto least_clearance = [&](const Eigen::VectorXd& q) -> double {
+  // The least clearance to the obstacles at q (kinematics left in `data`).
+  auto least_clearance = [&](const Eigen::VectorXd& q) {
     ComputeForwardKinematics(robot, q, &data);
-    ComputePairClearances(robot, data, scene.bodies, scene.self_pairs, 0.0, &pairs);
-    for (const PairClearance& c : pairs) {
-      if (c.distance <= 0.0) return -INFINITY;
-    }
     ComputeClearances(robot, data, scene.bodies, scene.obstacles, options.clearance, &clearances,
                       tree);
     double least = INFINITY;
     for (const BodyClearance& c : clearances) least = std::min(least, c.distance);
     return least;
+  };
+  // Self-collision pairs need only be apart (links two joints apart pass close by design).
+  auto apart = [&] {
+    ComputePairClearances(robot, data, scene.bodies, scene.self_pairs, 0.0, &pairs);
+    for (const PairClearance& c : pairs) {
+      if (c.distance <= 0.0) return false;
+    }
+    return true;
   };
   // A start or goal nearer than the clearance (a grasp beside its object) may still be left and
   // reached: within kNearEnd of it the clearance asked for ramps up from half its own.
@@ -105,7 +108,7 @@ SampledPath Plan(const RobotModel& robot, const CollisionScene& scene, const Eig
   std::vector<End> near_ends;
   for (const Eigen::VectorXd* end : {&start, &goal}) {
     const double own = least_clearance(*end);
-    if (own > 0.0 && own <= options.clearance) near_ends.push_back({*end, 0.5 * own});
+    if (own > 0.0 && own <= options.clearance && apart()) near_ends.push_back({*end, 0.5 * own});
   }
   auto valid = [&](const Eigen::VectorXd& q) {
     double needed = options.clearance;
@@ -115,7 +118,8 @@ SampledPath Plan(const RobotModel& robot, const CollisionScene& scene, const Eig
         needed = std::min(needed, end.own + (options.clearance - end.own) * d / kNearEnd);
       }
     }
-    return least_clearance(q) > needed;
+    // The obstacles first: among them most invalid states fail there, before the pairs.
+    return least_clearance(q) > needed && apart();
   };
   setup.setStateValidityChecker(
       [&valid, n](const ob::State* state) { return valid(ToVector(state, n)); });

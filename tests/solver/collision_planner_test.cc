@@ -58,9 +58,9 @@ void ExpectFig4Behaviour(const Report& r, double tip_speed_cut = 10.0) {
 }
 
 TEST(CollisionPlannerTest, Fig4FromRrtConnectIsCollisionFreeAndLeavesTheSingularity) {
-  // The shipped seed alone (candidates: 1); the many-start default is tested below. Alone,
-  // its path still grazes the elbow singularity after optimisation (min m 8e-4), so the tip
-  // speed is only cut, not cut tenfold: the reason many starts are the default.
+  // The shipped seed alone (candidates: 1); the many-start default is tested below. A single
+  // seed's path may flip the elbow branch and keep the crossing (docs/results.md, seeds 3–7),
+  // so here the tip speed is only asked not to rise, not to fall tenfold.
   const PlanResult result = Solve("fig4_table_obstacle", {"initialization.candidates=1"});
   ExpectFig4Behaviour(result.report, 1.0);
   ASSERT_NE(Find(result.report, "initial_path_found"), nullptr);
