@@ -6,6 +6,7 @@
 #include <limits>
 
 #include <manipopt/kinematics/collision_model.h>
+#include <manipopt/kinematics/inverse_kinematics.h>
 #include <manipopt/kinematics/kinematics.h>
 
 namespace manipopt {
@@ -95,6 +96,24 @@ bool LineTouchesItself(const RobotModel& robot, const CollisionScene& scene,
     }
   }
   return false;
+}
+
+Eigen::VectorXd UnfoldedNearest(const RobotModel& robot, const CollisionScene& scene,
+                                const Eigen::VectorXd& q, const Eigen::VectorXd& start) {
+  const Eigen::VectorXd near = WoundNearest(robot, q, start);
+  if (!LineTouchesItself(robot, scene, start, near)) return near;
+  constexpr double kTurn = 2.0 * Joint::kPi;
+  for (int j = 0; j < near.size(); ++j) {
+    const Joint& joint = robot.joints()[j];
+    Eigen::VectorXd other = near;
+    other[j] += near[j] > start[j] ? -kTurn : kTurn;
+    if (!joint.is_revolute() || other[j] < joint.sampling_lower() ||
+        other[j] > joint.sampling_upper()) {
+      continue;
+    }
+    if (!LineTouchesItself(robot, scene, start, other)) return other;
+  }
+  return near;
 }
 
 ConfigurationClearance MeasureConfiguration(const RobotModel& robot, const CollisionScene& scene,

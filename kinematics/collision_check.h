@@ -44,6 +44,12 @@ struct ConfigurationClearance {
 bool LineTouchesItself(const RobotModel& robot, const CollisionScene& scene,
                        const Eigen::VectorXd& from, const Eigen::VectorXd& to, int steps = 100);
 
+/// \brief q wound nearest `start` (WoundNearest); if the straight line there passes the arm
+/// through itself, the first single joint turned a whole turn the other way that avoids it (a
+/// UR elbow reached through ±π is reached through 0 instead); else the nearest.
+Eigen::VectorXd UnfoldedNearest(const RobotModel& robot, const CollisionScene& scene,
+                                const Eigen::VectorXd& q, const Eigen::VectorXd& start);
+
 /// \brief Configuration q measured as CheckClearance measures each sample: the bodies (with
 /// meshes, the links that have them by their meshes) against the obstacles, and the
 /// self-collision pairs.

@@ -320,10 +320,11 @@ const std::vector<ConfigKey>& ConfigSchema() {
        "with `goal.end_effector`: the distinct IK solutions to score (1 … 1000; multi-start damped "
        "least squares within the joint limits, at most 20 starts per solution, solutions at least "
        "0.1 rad apart)"},
-      {"initialization.candidates", "4",
+      {"initialization.candidates", "3",
        "with `method: planner`: how many planner seeds (`planner.seed`, `planner.seed` + 1, …) "
        "may each start a solve, beside the straight line, on `solver.threads` workers, in waves "
-       "of two (the first seed with the straight line first); after a wave that gave a plan "
+       "of two (the first seed with the straight line first; the default fills two waves); after a "
+       "wave that gave a plan "
        "meeting every requirement with min m ≥ 0.1·m_max, no further seed starts. The plan "
        "returned is the best of those that meet every requirement: among those whose min m is "
        "at least half the largest min m, the one with the highest m avg (1 … 64; 1 is the "

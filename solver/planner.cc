@@ -216,11 +216,12 @@ ReachingGoals RankReachingGoals(const ProblemSpec& spec, const RobotModel& robot
   }
   ReachingGoals goals;
   // Among obstacles, each solution also with every joint that allows it turned by whole turns
-  // to lie nearest the start (the same pose, a shorter way there): solvers spread their starts
-  // over the whole range, and a wrist wound a turn away sweeps the hand round the arm.
+  // to lie nearest the start (the same pose, a shorter way there), or the other way where
+  // that way folds the arm through itself: solvers spread their starts over the whole range,
+  // and a wrist wound a turn away sweeps the hand round the arm.
   std::vector<Eigen::VectorXd> found = ik.solutions;
   for (const Eigen::VectorXd& q : scene ? ik.solutions : std::vector<Eigen::VectorXd>()) {
-    const Eigen::VectorXd near = WoundNearest(robot, q, spec.start.position);
+    const Eigen::VectorXd near = UnfoldedNearest(robot, *scene, q, spec.start.position);
     bool known = false;
     for (const Eigen::VectorXd& other : found) known = known || (other - near).norm() < 0.1;
     if (!known) found.push_back(near);

@@ -163,7 +163,7 @@ struct InitializationSpec {
   unsigned ik_seed = 1;
   /// With the planner: how many of its seeds (planner.seed, planner.seed + 1, …) start a solve
   /// each, beside the straight line; the plan returned is the best (Planner::Plan's rule).
-  int candidates = 4;
+  int candidates = 3;
 };
 
 /// Which method plans: the GP trajectory optimiser, or one of the Table I baselines (velocity

@@ -376,7 +376,7 @@ std::vector<ClutterProblem> MakeClutterProblems(const ClutterOptions& options,
             // joint wound nearest the start, and not one only a fold of the arm reaches.
             for (const Eigen::VectorXd& found : SolveTipIk(*loaded.robot, target, ik).solutions) {
               const Eigen::VectorXd q =
-                  WoundNearest(*loaded.robot, found, loaded.spec.start.position);
+                  UnfoldedNearest(*loaded.robot, collision, found, loaded.spec.start.position);
               const ConfigurationClearance measured =
                   MeasureConfiguration(*loaded.robot, collision, q);
               if (measured.clearance > 0.0 && measured.obstacle_clearance > best &&

@@ -7,6 +7,10 @@
 
 #include <gtest/gtest.h>
 
+#include <manipopt/kinematics/collision_check.h>
+#include <manipopt/kinematics/inverse_kinematics.h>
+#include <manipopt/kinematics/kinematics.h>
+
 #include "test_support.h"
 
 namespace manipopt {
@@ -54,6 +58,30 @@ TEST(SelfCollisionTest, PairsAreTwoJointsApartMeetSomewhereAndAreTheSameEveryTim
   const RobotModel panda = test::LoadRobot("panda", "panda_hand_tcp");
   EXPECT_TRUE(HasPair(panda, SampleSelfCollisionPairs(panda, BodiesFromUrdf(panda)), "panda_link2",
                       "panda_hand"));
+}
+
+TEST(SelfCollisionTest, AGoalBeyondTheFoldedElbowIsReachedTheOtherWayRound) {
+  // The UR10's elbow at 4.78 rad from 2.0 passes π (the forearm folded onto the upper arm);
+  // the same pose at 4.78 − 2π is reached through 0 (stretched) instead.
+  const RobotModel ur10 = test::LoadRobot("ur10", "tool0");
+  CollisionScene scene;
+  scene.bodies = BodiesFromUrdf(ur10);
+  scene.self_pairs = SampleSelfCollisionPairs(ur10, scene.bodies).bodies;
+  Eigen::VectorXd start(6), goal(6);
+  start << 0, -2.0, 2.0, -1.571, -1.571, 0;
+  goal << 3.916, -1.529, 4.782, -3.257, -0.924, 4.715;
+  const Eigen::VectorXd wound = WoundNearest(ur10, goal, start);
+  EXPECT_NEAR(wound[2], 4.782, 1e-12);  // nearest the start's 2.0, through π
+  EXPECT_NEAR(wound[0], 3.916 - 2 * M_PI, 1e-12);
+  EXPECT_TRUE(LineTouchesItself(ur10, scene, start, wound));
+  const Eigen::VectorXd unfolded = UnfoldedNearest(ur10, scene, goal, start);
+  EXPECT_FALSE(LineTouchesItself(ur10, scene, start, unfolded));
+  KinematicsData a(ur10), b(ur10);
+  ComputeForwardKinematics(ur10, goal, &a);
+  ComputeForwardKinematics(ur10, unfolded, &b);
+  EXPECT_LT((a.tip_pose.matrix() - b.tip_pose.matrix()).norm(), 1e-9);  // the same pose
+  // Without pairs nothing folds: the nearest stands.
+  EXPECT_EQ(UnfoldedNearest(ur10, CollisionScene(), goal, start), wound);
 }
 
 }  // namespace

@@ -257,11 +257,11 @@ TEST(CollisionPlannerTest, Fig4ByDefaultTriesManyStartsAndPassesNoSingularPose) 
     }
   }
   EXPECT_EQ(chosen, 1);
-  // One LM iteration: no candidate converges, so every wave runs, all 4 seeds and the line.
+  // One LM iteration: no candidate converges, so every wave runs, all 3 seeds and the line.
   const Report none = Solve("fig4_table_obstacle", {"solver.max_iterations=1"}).report;
-  ASSERT_EQ(none.candidates.size(), 5u);
+  ASSERT_EQ(none.candidates.size(), 4u);
   EXPECT_EQ(none.candidates[2].start, "planner seed 3");
-  EXPECT_EQ(none.candidates[4].start, "planner seed 5");
+  EXPECT_EQ(none.candidates[3].start, "planner seed 4");
   const PlanResult one = Solve("fig4_table_obstacle", {"solver.threads=1"});
   ASSERT_EQ(one.optimized.num_support_states(), two.optimized.num_support_states());
   for (int i = 0; i < one.optimized.num_support_states(); ++i) {

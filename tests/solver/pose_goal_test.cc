@@ -106,7 +106,7 @@ TEST(PoseGoalTest, APoseGoalPlansThroughThePlannerAroundAnObstacle) {
   const LoadedProblem unmeetable =
       LoadProblem(kPose, {ball, "initialization.method=planner", "solver.max_iterations=1"});
   const Report all = Planner(unmeetable.spec, unmeetable.robot).Plan().report;
-  ASSERT_EQ(all.candidates.size(), 5u);
+  ASSERT_EQ(all.candidates.size(), 4u);
   EXPECT_EQ(all.candidates[2].start, "planner seed 2 to IK solution 2");
 }
 
