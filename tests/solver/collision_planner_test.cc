@@ -319,6 +319,36 @@ TEST(CollisionPlannerTest, TheDefaultSelfCollisionPairsCatchAFoldedElbow) {
   EXPECT_TRUE(said);
 }
 
+// The pattern of a thin pillar between start and goal, over a shelf board: the forearm swings
+// past a 6 cm pillar. Every planner seed alone gives a collision-free plan within the limits
+// (a step that would carry the forearm through the pillar is undone), and so do the defaults.
+TEST(CollisionPlannerTest, AThinPillarBetweenStartAndGoalIsPassedFromEverySeed) {
+  const std::string yaml =
+      "robot: {urdf: ur10.urdf}\n"
+      "trajectory: {duration: 10}\n"
+      "start: {position: [0.3, -1.2, 1.0, -1.9, -1.5707963, 0.4]}\n"
+      "goal: {position: [1.8, -1.2, 1.0, -1.9, -1.5707963, 0.4]}\n"
+      "obstacles:\n"
+      "  - {name: pillar, shape: cylinder, radius: 0.03, length: 1.6, position: [0.28, 0.75, "
+      "0.8]}\n"
+      "  - {name: board, shape: box, size: [0.4, 0.6, 0.02], position: [0.75, 0.25, 0.45]}\n";
+  const std::string robots = std::string(MANIPOPT_SOURCE_DIR) + "/configs/robots";
+  // The straight line runs the arm through the pillar: the scene needs the planner.
+  const LoadedProblem line = LoadProblemFromString(
+      yaml, "pillar.yaml", robots, {"initialization=straight_line", "solver.max_iterations=0"});
+  EXPECT_LT(Planner(line.spec, line.robot).Plan().report.min_clearance_initial, 0.0);
+  for (int seed = 1; seed <= 8; ++seed) {
+    const LoadedProblem loaded = LoadProblemFromString(
+        yaml, "pillar.yaml", robots,
+        {"initialization.candidates=1", "initialization.planner.seed=" + std::to_string(seed)});
+    const Report r = Planner(loaded.spec, loaded.robot).Plan().report;
+    EXPECT_EQ(r.status, PlanStatus::kSolved) << "seed " << seed << ": " << r.min_clearance_where;
+    EXPECT_GT(r.min_clearance_optimized, 0.0) << "seed " << seed;
+  }
+  const LoadedProblem defaults = LoadProblemFromString(yaml, "pillar.yaml", robots);
+  EXPECT_EQ(Planner(defaults.spec, defaults.robot).Plan().report.status, PlanStatus::kSolved);
+}
+
 // Never worse than the start: from planner seed 3, LM's optimum of Fig. 4 goes through the
 // table top (its long first steps jump it), while the initial path is clear. The plan returns
 // a collision-free trajectory instead and says so.
