@@ -220,8 +220,9 @@ ReachingGoals RankReachingGoals(const ProblemSpec& spec, const RobotModel& robot
   // that way folds the arm through itself: solvers spread their starts over the whole range,
   // and a wrist wound a turn away sweeps the hand round the arm.
   std::vector<Eigen::VectorXd> found = ik.solutions;
-  for (const Eigen::VectorXd& q : scene ? ik.solutions : std::vector<Eigen::VectorXd>()) {
-    const Eigen::VectorXd near = UnfoldedNearest(robot, *scene, q, spec.start.position);
+  for (size_t k = 0; scene && k < ik.solutions.size(); ++k) {
+    const Eigen::VectorXd near =
+        UnfoldedNearest(robot, *scene, ik.solutions[k], spec.start.position);
     bool known = false;
     for (const Eigen::VectorXd& other : found) known = known || (other - near).norm() < 0.1;
     if (!known) found.push_back(near);
