@@ -30,7 +30,9 @@ const char* const kInspectUsage =
     "  by commas or spaces. --json: one JSON object per configuration, in input order.\n"
     "  --collision: also lists the robot's collision bodies (the URDF's, or the config's\n"
     "  collision.bodies) and, with --obstacles, the signed distance [m] of each body to each\n"
-    "  obstacle of that config at each q (negative in penetration). The URDF's collision\n"
+    "  obstacle of that config at each q (negative in penetration), and the link pairs\n"
+    "  checked for self-collision (that config's, else the sampled pairs checked among\n"
+    "  obstacles by default; JSON: self_collision_pairs). The URDF's collision\n"
     "  meshes are read and fitted (package:// through --package-path, ROS_PACKAGE_PATH and\n"
     "  AMENT_PREFIX_PATH); the listing shows each link's meshes, fitted bodies and their fit.\n";
 
@@ -92,7 +94,23 @@ struct CollisionView {
   std::vector<std::pair<std::string, std::string>> skipped;
   // distances[c][b * obstacles + o] for configuration c.
   std::vector<std::vector<double>> distances;
+  // The link pairs checked for self-collision: the config's (with --obstacles), else those the
+  // default would check among obstacles.
+  std::vector<std::pair<std::string, std::string>> self_pairs;
+  bool from_config = false;  // --obstacles gave the problem the pairs belong to
 };
+
+// The links of the scene's self-collision body pairs, each link pair once.
+std::vector<std::pair<std::string, std::string>> SelfPairLinks(const RobotModel& model,
+                                                               const CollisionScene& scene) {
+  std::vector<std::pair<std::string, std::string>> links;
+  for (const auto& [a, b] : scene.self_pairs) {
+    const std::pair<std::string, std::string> pair(model.links()[scene.bodies[a].link].name,
+                                                   model.links()[scene.bodies[b].link].name);
+    if (std::find(links.begin(), links.end(), pair) == links.end()) links.push_back(pair);
+  }
+  return links;
+}
 
 CollisionView ViewCollisions(const Arguments& args, const std::vector<std::string>& package_paths,
                              const RobotModel& model,
@@ -107,6 +125,8 @@ CollisionView ViewCollisions(const Arguments& args, const std::vector<std::strin
       }
     }
     view.scene = MakeCollisionScene(loaded.spec, model);
+    view.self_pairs = SelfPairLinks(model, view.scene);
+    view.from_config = true;
     const std::vector<std::string>& ignored = loaded.spec.collision.ignore_links;
     for (size_t l = 0; l < model.links().size(); ++l) {
       const Link& link = model.links()[l];
@@ -128,6 +148,9 @@ CollisionView ViewCollisions(const Arguments& args, const std::vector<std::strin
       view.scene.bodies = BodiesFromUrdf(model, ignored, /*fixed_to_base=*/true);
     }
   } else {
+    for (const auto& [a, b] : model.sampled_self_pairs()) {
+      view.self_pairs.emplace_back(model.links()[a].name, model.links()[b].name);
+    }
     view.scene.bodies = BodiesFromUrdf(model, {}, /*fixed_to_base=*/true);
     for (size_t l = 0; l < model.links().size(); ++l) {
       for (const std::string& why : model.geometry().links[l].skipped) {
@@ -233,6 +256,9 @@ void PrintTable(const RobotModel& model, const std::vector<Inspection>& results,
                   mesh.mesh->vertices.size(), mesh.mesh->triangles.size(), mesh.path.c_str());
     }
   }
+  std::printf("\nself-collision pairs checked (%zu link pairs%s):\n", collision->self_pairs.size(),
+              collision->from_config ? "" : "; among obstacles, by default");
+  for (const auto& [a, b] : collision->self_pairs) std::printf("  %s - %s\n", a.c_str(), b.c_str());
   if (!collision->skipped.empty()) {
     std::printf("\nskipped collision geometry (%zu), not checked:\n", collision->skipped.size());
     for (const auto& [link, why] : collision->skipped) {
@@ -256,7 +282,8 @@ void PrintJson(const Inspection& r, const RobotModel& model, const CollisionView
                size_t index) {
   std::ostringstream out;
   if (view) {
-    const CollisionInspection collision{view->scene, view->skipped, view->distances[index]};
+    const CollisionInspection collision{view->scene, view->skipped, view->distances[index],
+                                        view->self_pairs};
     WriteInspectionJson(r, model, &collision, out);
   } else {
     WriteInspectionJson(r, model, nullptr, out);

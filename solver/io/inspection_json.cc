@@ -64,6 +64,9 @@ void WriteInspectionJson(const Inspection& r, const RobotModel& model,
       json.EndObject();
     }
     json.EndArray();
+    json.Key("self_collision_pairs").BeginArray();
+    for (const auto& [a, b] : collision->self_pairs) json.BeginArray().Value(a).Value(b).EndArray();
+    json.EndArray();
     json.Key("skipped_collision_geometry").BeginArray();
     for (const auto& [link, why] : collision->skipped) {
       json.BeginObject().Key("link").Value(link).Key("reason").Value(why).EndObject();

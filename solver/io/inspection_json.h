@@ -19,6 +19,8 @@ struct CollisionInspection {
   CollisionScene scene;
   std::vector<std::pair<std::string, std::string>> skipped;  ///< (link, why)
   std::vector<double> distances;                             ///< [body · obstacles + obstacle] [m]
+  /// The link pairs checked for self-collision (docs/collision.md, "Self-collision").
+  std::vector<std::pair<std::string, std::string>> self_pairs;
 };
 
 /// \brief Writes one JSON object, no newline: q, within_limits, tip pose, the three indices,

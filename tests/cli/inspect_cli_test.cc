@@ -130,10 +130,17 @@ TEST(InspectCliTest, CollisionListsBodiesAndSignedDistancesToAConfigsObstacles) 
   EXPECT_THAT(
       json.out,
       HasSubstr("{\"body\":\"forearm_link/0\",\"obstacle\":\"table_top\",\"distance\":-0.0965999"));
-  // Bodies alone, without a scene.
+  // The sampled self-collision pairs the Fig. 4 problem checks (it has obstacles), the folded
+  // elbow's among them.
+  EXPECT_THAT(json.out,
+              HasSubstr("\"self_collision_pairs\":[[\"shoulder_link\",\"forearm_link\"]"));
+  EXPECT_THAT(table.out, HasSubstr("self-collision pairs checked (10 link pairs):"));
+  // Bodies alone, without a scene: the pairs the default would check among obstacles.
   const CliRun bodies = Manipopt("inspect --robot " + Ur10() + q + " --collision");
   ASSERT_EQ(bodies.exit_code, 0) << bodies.err;
   EXPECT_THAT(bodies.out, HasSubstr("sphere on wrist_3_link"));
+  EXPECT_THAT(bodies.out, HasSubstr("(10 link pairs; among obstacles, by default)"));
+  EXPECT_THAT(bodies.out, HasSubstr("  shoulder_link - forearm_link\n"));
   EXPECT_THAT(bodies.out, Not(HasSubstr("signed distance")));
   ExpectUsageError(Manipopt("inspect --robot " + Ur10() + q + " --obstacles " + scene),
                    "needs --collision");
