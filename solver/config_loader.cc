@@ -641,6 +641,7 @@ ProblemSpec Parse(const Reader& r, const YAML::Node& root, const std::string& ba
           r.Fail(d, "trajectory.duration", "must be a number [s] or auto");
         }
         spec.trajectory.duration = r.Number(d, "trajectory.duration");
+        spec.trajectory.duration_given = true;
       }
     }
     if (t["support_states"]) {

@@ -24,7 +24,7 @@ const std::vector<ConfigKey>& ConfigSchema() {
        "it); a joint that mimics another follows it. report.json lists them as `held_joints`"},
       {"trajectory", "", "", ConfigKey::Kind::kSection},
       {"trajectory.duration", "10",
-       R"md(T [s], 1e-3 … 1e6; or `auto`: T = max(1 s, max_j \|θ_goal,j − θ_start,j\| / (0.25·v_max,j)), rounded up to a whole output step, from the goal configuration (with `goal.end_effector`, the chosen IK solution); with the planner's path, joint j's distance is the path's length times joint j's largest share of a segment. The quarter leaves room for the rest-to-rest profile (peak ≈ 1.5× average) and the manipulability detour; more than 200000 output samples is an error)md"},
+       R"md(T [s], 1e-3 … 1e6; or `auto`: T = max(1 s, max_j \|θ_goal,j − θ_start,j\| / (0.25·v_max,j)), rounded up to a whole output step, from the goal configuration (with `goal.end_effector`, the chosen IK solution); with the planner's path, joint j's distance is the path's length times joint j's largest share of a segment. The quarter leaves room for the rest-to-rest profile (peak ≈ 1.5× average) and the manipulability detour; more than 200000 output samples is an error). A number is the task's time: retiming never moves it (`limits.retime`); without the key, T is 10 s and may be retimed)md"},
       {"trajectory.support_states", "11", "N+1 support states (2 … 10000), equally spaced in time"},
       {"trajectory.interpolated_per_interval", "8",
        "interpolated evaluation points inside each interval (0 … 1000; at most 100000 evaluation "
@@ -210,9 +210,11 @@ const std::vector<ConfigKey>& ConfigSchema() {
        "quadratic between support states): the path and m along it are unchanged, every speed is "
        "divided by the factor (exact for the GP's Hermite interpolation), T grows. The report "
        "gives `retime_factor` and a warning. A stretch past 200000 output samples is not made (a "
-       "warning says so, and `velocity_limits` fails). Never with timed "
-       "`end_effector_waypoints` or an `end_effector_path`, whose times are the task's: there the "
-       "limit hinges are stiffened and the solve resumed until the limits hold, or the "
+       "warning says so, and `velocity_limits` fails). Only where the time is the planner's (no "
+       "`trajectory.duration` key, or `auto`); never with a `trajectory.duration` given as a "
+       "number, timed `end_effector_waypoints` or an `end_effector_path`, whose times are the "
+       "task's: there the speed peaks get hinges of their own, the limit hinges are stiffened and "
+       "the solve resumed until the limits hold, or the "
        "requirement fails. `false` keeps the optimum as it is and fails `velocity_limits` "
        "instead"},
       {"obstacles", "[]",

@@ -44,6 +44,9 @@ struct TrajectorySpec {
   /// `duration: auto`: the planner sets T from the start and (resolved) goal so that the speed
   /// limits are feasible (AutoDuration in solver/planner.h); `duration` is ignored until then.
   bool auto_duration = false;
+  /// Set when the config gives `duration` as a number: the task's time, which retiming never
+  /// moves (the limits are then met by the optimiser, or their requirement fails).
+  bool duration_given = false;
   int support_states = 11;            ///< N + 1 ≥ 2
   int interpolated_per_interval = 8;  ///< interpolated evaluation points inside each interval
   /// GP power-spectral density Qc: n×n SPD, or empty for qc_scale·I.
@@ -333,10 +336,12 @@ struct ProblemSpec {
                                                : limits.max_acceleration[j];
   }
   bool HasAccelerationLimits() const { return limits.max_acceleration.size() > 0; }
-  /// Whether limits.retime may stretch the optimum's time: never with timed waypoints or a tip
-  /// path, whose times are the task's (the optimiser then holds speeds at their exact peaks).
+  /// Whether limits.retime may stretch the optimum's time: never with a given duration, timed
+  /// waypoints or a tip path, whose times are the task's (the optimiser then holds speeds at
+  /// their exact peaks).
   bool MayRetime() const {
-    return limits.retime && end_effector_waypoints.empty() && !end_effector_path.enabled();
+    return limits.retime && !trajectory.duration_given && end_effector_waypoints.empty() &&
+           !end_effector_path.enabled();
   }
 
   /// The speed limit of joint j: limits.max_velocity (one value or per joint) or the URDF's.

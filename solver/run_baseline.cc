@@ -144,7 +144,11 @@ PlanResult PlanWithBaseline(const ProblemSpec& spec, const RobotModel& robot,
   outcome.tip_state = -1;
   r.termination = outcome.termination;
   r.timing_ms.solve = std::chrono::duration<double, std::milli>(solved - begin).count();
-  EvaluateResult(spec, robot, outcome, &result, scene);
+  // A controller runs until it reaches the goal, whatever trajectory.duration says: its times
+  // are its own, so retiming may stretch them where a command overshoots a limit.
+  ProblemSpec evaluated = spec;
+  evaluated.trajectory.duration_given = false;
+  EvaluateResult(evaluated, robot, outcome, &result, scene);
   r.timing_ms.total =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count();
   return result;

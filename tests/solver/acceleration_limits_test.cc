@@ -65,8 +65,9 @@ TEST(AccelerationLimitsTest, ExtremaAreTheOneSidedEndValuesOfEachInterval) {
 
 TEST(AccelerationLimitsTest, TheUr10KeepsTwoRadPerSecondSquaredOnTheContinuousTrajectory) {
   for (const char* scenario : {"fig3_goal_config", "ur10_reach_position"}) {
-    const LoadedProblem loaded =
-        LoadProblem(ScenarioPath(scenario), {"limits.max_acceleration=2.0"});
+    // Their durations left to the planner, so that retiming may finish what the hinges leave.
+    LoadedProblem loaded = LoadProblem(ScenarioPath(scenario), {"limits.max_acceleration=2.0"});
+    loaded.spec.trajectory.duration_given = false;
     const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
     const Report& r = result.report;
     EXPECT_EQ(r.status, PlanStatus::kSolved) << scenario << ": " << r.termination;
@@ -105,6 +106,7 @@ TEST(AccelerationLimitsTest, RetimingDividesAccelerationsByTheSquareOfTheStretch
   PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
   const double peak = result.report.max_joint_acceleration;
   ProblemSpec spec = loaded.spec;
+  spec.trajectory.duration_given = false;  // a given duration is never retimed
   spec.limits.max_acceleration = Eigen::VectorXd::Constant(1, peak / 4.0);
   RunOutcome outcome;
   outcome.termination = "test";

@@ -203,7 +203,10 @@ TEST(PlannerTest, PandaScenarioSolvesWithTheSameDefaults) {
 
 TEST(PlannerTest, RetimingNeverStretchesBeyondTheSampleLimit) {
   // 1e-4 rad/s would need a stretch to ~1e5 s, 1e7 output samples: not retimed, reported.
-  const PlanResult result = Solve({"limits.max_velocity=1e-4", "limits.velocity_margin=0"});
+  LoadedProblem loaded =
+      LoadProblem(kFig3, {"limits.max_velocity=1e-4", "limits.velocity_margin=0"});
+  loaded.spec.trajectory.duration_given = false;  // as if the config left the 10 s default
+  const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
   EXPECT_EQ(result.report.retime_factor, 1.0);
   EXPECT_DOUBLE_EQ(result.optimized.end_time(), 10.0);
   EXPECT_EQ(result.report.status, PlanStatus::kRequirementsNotMet);
@@ -211,6 +214,35 @@ TEST(PlannerTest, RetimingNeverStretchesBeyondTheSampleLimit) {
   for (const std::string& w : result.report.warnings)
     warned = warned || w.find("beyond what retiming") != std::string::npos;
   EXPECT_TRUE(warned);
+}
+
+TEST(PlannerTest, RetimingNeverMovesAGivenDuration) {
+  // Fig. 3 in 2 s at 0.3 rad/s: the same problem retimes when its duration is left to the
+  // planner, and holds T = 2 s when the config gives it (then the limit is met by the
+  // optimiser, or velocity_limits fails and says so).
+  const std::vector<std::string> fast = {"trajectory.duration=2", "limits.max_velocity=0.3"};
+  LoadedProblem loose = LoadProblem(kFig3, fast);
+  ASSERT_TRUE(loose.spec.trajectory.duration_given);
+  loose.spec.trajectory.duration_given = false;
+  const PlanResult retimed = Planner(loose.spec, loose.robot).Plan();
+  EXPECT_GT(retimed.report.retime_factor, 1.0);
+  EXPECT_GT(retimed.optimized.end_time(), 2.0);
+
+  const LoadedProblem given = LoadProblem(kFig3, fast);
+  const PlanResult held = Planner(given.spec, given.robot).Plan();
+  EXPECT_LE(held.report.retime_factor, 1.0);  // 0: retiming did not apply
+  EXPECT_DOUBLE_EQ(held.optimized.end_time(), 2.0);
+  EXPECT_DOUBLE_EQ(held.optimized_samples.times.back(), 2.0);
+  const Requirement* speed = nullptr;
+  for (const Requirement& q : held.report.requirements) {
+    if (q.name == "velocity_limits") speed = &q;
+  }
+  ASSERT_NE(speed, nullptr);
+  const double tolerance = given.spec.requirements.limit_tolerance;
+  EXPECT_EQ(speed->met, held.report.max_joint_speed <= 0.3 + tolerance) << speed->detail;
+  if (!speed->met) {
+    EXPECT_EQ(held.report.status, PlanStatus::kRequirementsNotMet);
+  }
 }
 
 TEST(PlannerTest, UnmetRequirementIsReported) {

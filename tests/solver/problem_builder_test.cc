@@ -44,8 +44,10 @@ double TotalCost(ProblemBuilder* builder) {
 }
 
 TEST(ProblemBuilderTest, EachKeyAddsItsResidualBlocks) {
-  // Fig. 3 without interpolated points: 11 support states, start and goal held.
-  const std::vector<std::string> base = {"trajectory.interpolated_per_interval=0"};
+  // Fig. 3 without interpolated points: 11 support states, start and goal held, its duration
+  // left to the planner (retiming may act).
+  const std::vector<std::string> base = {"trajectory.interpolated_per_interval=0",
+                                         "trajectory.duration=auto"};
   Built b = Build("fig3_goal_config", base);
   const int count = b.loaded.spec.trajectory.support_states;
   ProblemBuilder& builder = *b.builder;
@@ -54,7 +56,7 @@ TEST(ProblemBuilderTest, EachKeyAddsItsResidualBlocks) {
   EXPECT_EQ(builder.num_residual_blocks("goal_prior"), 0);
   // Position-only factors skip the two held positions; velocity limits apply everywhere; the
   // position limits' peak factors sit on every interval (speed peaks only where retiming may not
-  // act: timed waypoints, a tip path).
+  // act: a given duration, timed waypoints, a tip path).
   EXPECT_EQ(builder.num_residual_blocks("manipulability"), count - 2);
   EXPECT_EQ(builder.num_residual_blocks("joint_limits"), count - 2 + count - 1);
   EXPECT_EQ(builder.num_residual_blocks("velocity_limits"), count);
@@ -66,10 +68,13 @@ TEST(ProblemBuilderTest, EachKeyAddsItsResidualBlocks) {
   EXPECT_EQ(builder.num_parameters(), count * 12);
 
   // Interpolated points: one more block per interval and kind.
-  Built interpolated = Build("fig3_goal_config", {});
+  Built interpolated = Build("fig3_goal_config", {"trajectory.duration=auto"});
   EXPECT_EQ(interpolated.builder->num_residual_blocks("manipulability"), 2 * count - 3);
   EXPECT_EQ(interpolated.builder->num_residual_blocks("velocity_limits"), 2 * count - 1);
-  // With timed waypoints, one speed peak factor per interval besides.
+  // With the duration given (Fig. 3 as shipped), or timed waypoints, one speed peak factor per
+  // interval besides.
+  EXPECT_EQ(Build("fig3_goal_config", {}).builder->num_residual_blocks("velocity_limits"),
+            2 * count - 1 + count - 1);
   Built timed = Build("ur10_tip_waypoints", {});
   const int timed_count = timed.loaded.spec.trajectory.support_states;
   EXPECT_EQ(timed.builder->num_residual_blocks("velocity_limits"),

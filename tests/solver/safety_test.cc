@@ -465,9 +465,10 @@ TEST(SafetyTest, TheSolveBreakdownAccountsForTheSolve) {
 }
 
 TEST(SafetyTest, TheSvgOfARetimedTrajectoryPlotsEachSeriesOnItsOwnTimes) {
-  const LoadedProblem loaded =
+  LoadedProblem loaded =
       LoadProblem(Scenario("fig3_goal_config"),
                   {"trajectory.duration=2", "output.dt=0.05", "limits.max_velocity=0.3"});
+  loaded.spec.trajectory.duration_given = false;  // left to the planner, so retimed
   const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
   ASSERT_GT(result.report.retime_factor, 1.0);
   ASSERT_GT(result.optimized_samples.times.size(), result.initial_samples.times.size());
