@@ -267,6 +267,60 @@ double LeastClearance(const RobotModel& model, const KinematicsData& data,
   return least;
 }
 
+bool ClearOfObstacles(const RobotModel& model, const KinematicsData& data,
+                      const std::vector<RobotBody>& bodies, const std::vector<Obstacle>& obstacles,
+                      double needed, const ObstacleTree* tree, int* first_try) {
+  const int count = static_cast<int>(bodies.size());
+  const int first = first_try && *first_try >= 0 && *first_try < count ? *first_try : 0;
+  bool clear = true;
+  for (int k = 0; clear && k < count; ++k) {
+    const int b = (first + k) % count;  // from the hinted body on, round to the one before it
+    const RobotBody& body = bodies[b];
+    const Eigen::Isometry3d pose = BodyPose(model, data, body);
+    // A cutoff of -inf ends the tree's query once one obstacle is too near.
+    ForNearbyObstacles(
+        obstacles, tree, pose.translation(), body.bounding_radius, needed, [&](int o) {
+          if (!clear) return -std::numeric_limits<double>::infinity();
+          const Obstacle& ob = obstacles[o];
+          if ((pose.translation() - ob.pose.translation()).norm() - body.bounding_radius -
+                      ob.bounding_radius >
+                  needed ||
+              DistanceLowerBound(body, pose, ob) > needed) {
+            return needed;
+          }
+          clear =
+              ComputeSignedDistance(body.geometry, pose, ob.geometry, ob.pose).distance > needed;
+          return clear ? needed : -std::numeric_limits<double>::infinity();
+        });
+    if (!clear && first_try) *first_try = b;
+  }
+  return clear;
+}
+
+bool PairsApart(const RobotModel& model, const KinematicsData& data,
+                const std::vector<RobotBody>& bodies,
+                const std::vector<std::pair<int, int>>& pairs) {
+  if (pairs.empty()) return true;
+  // Each body's pose once, not once per pair (a body is in many pairs); the thread's workspace.
+  thread_local std::vector<Eigen::Isometry3d> poses;
+  poses.resize(bodies.size());
+  for (size_t i = 0; i < bodies.size(); ++i) poses[i] = BodyPose(model, data, bodies[i]);
+  Eigen::Vector3d point_b;
+  for (const auto& [first, second] : pairs) {
+    const RobotBody& a = bodies[first];
+    const RobotBody& b = bodies[second];
+    if ((poses[first].translation() - poses[second].translation()).norm() >
+        a.bounding_radius + b.bounding_radius) {
+      continue;
+    }
+    if (!(ComputeBodyDistance(a.geometry, poses[first], b.geometry, poses[second], &point_b)
+              .distance > 0.0)) {
+      return false;
+    }
+  }
+  return true;
+}
+
 void ComputePairClearances(const RobotModel& model, const KinematicsData& data,
                            const std::vector<RobotBody>& bodies,
                            const std::vector<std::pair<int, int>>& pairs, double range,

@@ -140,6 +140,15 @@ double LeastClearance(const RobotModel& model, const KinematicsData& data,
                       const std::vector<RobotBody>& bodies, const std::vector<Obstacle>& obstacles,
                       int* body, int* obstacle, const ObstacleTree* tree = nullptr);
 
+/// \brief Whether every body is farther than `needed` from every obstacle at the configuration
+/// in `data`: the least clearance is above `needed`. It stops at the first body nearer, so a
+/// state that fails (most of a sampling planner's, among clutter) costs a fraction of
+/// LeastClearance. With `first_try`, the body it names is tested first and, on a failure, it is
+/// set to the body that failed: neighbouring states tend to fail on the same body.
+bool ClearOfObstacles(const RobotModel& model, const KinematicsData& data,
+                      const std::vector<RobotBody>& bodies, const std::vector<Obstacle>& obstacles,
+                      double needed, const ObstacleTree* tree = nullptr, int* first_try = nullptr);
+
 /// \brief The clearance between two robot bodies (self-collision).
 struct PairClearance {
   double distance = std::numeric_limits<double>::infinity();  ///< +inf: not within range
@@ -155,6 +164,12 @@ void ComputePairClearances(const RobotModel& model, const KinematicsData& data,
                            const std::vector<RobotBody>& bodies,
                            const std::vector<std::pair<int, int>>& pairs, double range,
                            std::vector<PairClearance>* clearances);
+
+/// \brief Whether no body pair (indices into bodies) touches at the configuration in `data`
+/// (every distance above 0), stopping at the first that does.
+bool PairsApart(const RobotModel& model, const KinematicsData& data,
+                const std::vector<RobotBody>& bodies,
+                const std::vector<std::pair<int, int>>& pairs);
 
 /// The world pose of a body at the configuration in `data`.
 Eigen::Isometry3d BodyPose(const RobotModel& model, const KinematicsData& data,

@@ -343,9 +343,10 @@ const std::vector<ConfigKey>& ConfigSchema() {
        "a configuration is valid when every body is farther than this from every obstacle and "
        "no self-collision pair touches [m]. A start or goal nearer than this (a grasp beside "
        "its object) may still be left and reached: within 0.5 rad (joint space) of it the "
-       "clearance asked for ramps up from half its own. When no path is found in "
-       "`max_iterations`, RRT-Connect tries once more at half the clearance (the "
-       "`initial_path_found` detail says so)"},
+       "clearance asked for ramps up from half its own. RRT-Connect searches at this clearance "
+       "for half of `max_iterations`; when it finds no path there, it searches for "
+       "`max_iterations` more at half the clearance (the `initial_path_found` detail says "
+       "so)"},
       {"initialization.planner.resolution", "0.01",
        "joint-space step (L2, rad) between the states checked along an edge; with the clearance it "
        "bounds what an edge can cut (0.01 rad moves a point 1.3 m out by 1.3 cm)"},

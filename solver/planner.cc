@@ -733,7 +733,10 @@ void ForEachOnWorkers(int count, int threads, Work work) {
 constexpr double kSingularGuard = 0.5;
 // Candidates are solved this many at a time (both cores of a small machine), and the search
 // ends after a wave that gave a plan meeting every requirement with min m at least this share
-// of m_max.
+// of m_max, or, for a tip goal, at least kSingularGuard × the best min m of a straight line to
+// any of its collision-free IK solutions, where that is lower: a 6-joint arm whose every goal
+// lies past a singular pose from the start (an elbow or wrist flipped) has no path that avoids
+// it, and further seeds only cost time.
 constexpr size_t kCandidateWave = 2;
 constexpr double kEnoughMinManipulability = 0.1;
 
@@ -964,8 +967,11 @@ PlanResult Planner::SolveCandidates() const {
     bool enough = false;
     for (size_t k = 0; k < size; ++k) {
       const Report& r = solved[k].report;
-      enough = enough || (r.all_requirements_met() &&
-                          r.manipulability_optimized.min >= kEnoughMinManipulability * r.m_max);
+      double enough_min = kEnoughMinManipulability * r.m_max;
+      if (goals) {
+        enough_min = std::min(enough_min, kSingularGuard * goals->best_line_min_manipulability);
+      }
+      enough = enough || (r.all_requirements_met() && r.manipulability_optimized.min >= enough_min);
       ran.push_back(order[wave + k]);
       results.push_back(std::move(solved[k]));
     }

@@ -81,7 +81,6 @@ SampledPath Plan(const RobotModel& robot, const CollisionScene& scene, const Eig
   KinematicsData data(robot);  // the checker's workspace, reused for every state
   const ObstacleTree* tree = CurrentTree(scene);
   std::vector<BodyClearance> clearances;
-  std::vector<PairClearance> pairs;
   // The least clearance to the obstacles at q (kinematics left in `data`).
   auto least_clearance = [&](const Eigen::VectorXd& q) {
     ComputeForwardKinematics(robot, q, &data);
@@ -92,13 +91,7 @@ SampledPath Plan(const RobotModel& robot, const CollisionScene& scene, const Eig
     return least;
   };
   // Self-collision pairs need only be apart (links two joints apart pass close by design).
-  auto apart = [&] {
-    ComputePairClearances(robot, data, scene.bodies, scene.self_pairs, 0.0, &pairs);
-    for (const PairClearance& c : pairs) {
-      if (c.distance <= 0.0) return false;
-    }
-    return true;
-  };
+  auto apart = [&] { return PairsApart(robot, data, scene.bodies, scene.self_pairs); };
   // A start or goal nearer than the clearance (a grasp beside its object) may still be left and
   // reached: within kNearEnd of it the clearance asked for ramps up from half its own.
   struct End {
@@ -110,6 +103,7 @@ SampledPath Plan(const RobotModel& robot, const CollisionScene& scene, const Eig
     const double own = least_clearance(*end);
     if (own > 0.0 && own <= options.clearance && apart()) near_ends.push_back({*end, 0.5 * own});
   }
+  int last_blocked = 0;  // the body that failed the last check, tested first in the next
   auto valid = [&](const Eigen::VectorXd& q) {
     double needed = options.clearance;
     for (const End& end : near_ends) {
@@ -118,8 +112,12 @@ SampledPath Plan(const RobotModel& robot, const CollisionScene& scene, const Eig
         needed = std::min(needed, end.own + (options.clearance - end.own) * d / kNearEnd);
       }
     }
-    // The obstacles first: among them most invalid states fail there, before the pairs.
-    return least_clearance(q) > needed && apart();
+    // The obstacles first: among them most invalid states fail there, before the pairs; each
+    // test stops at the first body too near.
+    ComputeForwardKinematics(robot, q, &data);
+    return ClearOfObstacles(robot, data, scene.bodies, scene.obstacles, needed, tree,
+                            &last_blocked) &&
+           apart();
   };
   setup.setStateValidityChecker(
       [&valid, n](const ob::State* state) { return valid(ToVector(state, n)); });
@@ -175,17 +173,22 @@ SampledPath PlanCollisionFreePath(const RobotModel& robot, const CollisionScene&
   // OMPL reports what it cannot do (degenerate bounds, say) by throwing: a failed search, not a
   // failed run.
   try {
-    SampledPath path = Plan(robot, scene, start, goal, options);
-    if (path.found || !(options.clearance > 0.0)) return path;
+    if (!(options.clearance > 0.0)) return Plan(robot, scene, start, goal, options);
     // A narrow passage (a hand between a cage's bars) may admit no path at the full clearance:
-    // once more at half of it, with the same budget; the optimiser's hinges then widen the gap.
+    // half the budget there (where the search succeeds it mostly takes a few hundred
+    // iterations), then the whole budget at half the clearance; the optimiser's hinges then
+    // widen the gap.
+    SamplingPlannerOptions wide = options;
+    wide.max_iterations = std::max(1L, options.max_iterations / 2);
+    SampledPath path = Plan(robot, scene, start, goal, wide);
+    if (path.found) return path;
     SamplingPlannerOptions narrower = options;
     narrower.clearance *= 0.5;
     SampledPath second = Plan(robot, scene, start, goal, narrower);
     if (second.found) {
       second.message = "found at half the clearance (" + std::to_string(narrower.clearance) +
-                       " m): none at the full clearance in " +
-                       std::to_string(options.max_iterations) + " iterations";
+                       " m): none at the full clearance in " + std::to_string(wide.max_iterations) +
+                       " iterations";
       return second;
     }
     path.message += ", nor at half the clearance";

@@ -13,6 +13,7 @@
 
 #include <manipopt/core/random.h>
 #include <manipopt/kinematics/collision_model.h>
+#include <manipopt/kinematics/self_collision.h>
 #include "test_support.h"
 
 namespace manipopt {
@@ -153,6 +154,51 @@ TEST(ObstacleTreeTest, ClearancesThroughTheTreeEqualAScan) {
   ComputeClearances(robot, data, bodies, obstacles, INFINITY, &scanned);
   ComputeClearances(robot, data, bodies, obstacles, INFINITY, &indexed, &tree);
   for (size_t b = 0; b < bodies.size(); ++b) EXPECT_EQ(indexed[b].distance, scanned[b].distance);
+}
+
+TEST(ObstacleTreeTest, TheEarlyExitChecksAgreeWithTheClearances) {
+  // What a sampling planner asks: every body farther than `needed`, and no pair touching. The
+  // early-exit tests say what the full clearances say, with or without the tree and whichever
+  // body they are told to try first.
+  const RobotModel robot = test::LoadRobot("panda");
+  const std::vector<RobotBody> bodies = BodiesFromUrdf(robot);
+  const std::vector<std::pair<int, int>> pairs = SampleSelfCollisionPairs(robot, bodies).bodies;
+  ASSERT_FALSE(pairs.empty());
+  std::mt19937 rng(8);
+  UniformReal coordinate(-0.8, 0.8), size(0.005, 0.03);
+  std::vector<Obstacle> obstacles;
+  for (int i = 0; i < 150; ++i) {  // 100 or more: the tree is used
+    const Eigen::Vector3d p(coordinate(rng), coordinate(rng), coordinate(rng) + 0.5);
+    obstacles.emplace_back("o" + std::to_string(i), Shape::Sphere(size(rng)), At(p));
+  }
+  const ObstacleTree tree(obstacles);
+  KinematicsData data(robot);
+  std::vector<PairClearance> pair_clearances;
+  int clear = 0, blocked = 0, apart = 0, touching = 0, hint = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    ComputeForwardKinematics(robot, test::RandomConfiguration(robot, &rng), &data);
+    int body, obstacle;
+    const double least = LeastClearance(robot, data, bodies, obstacles, &body, &obstacle);
+    for (double needed : {0.0, 0.02, 0.1}) {
+      const bool expected = least > needed;
+      EXPECT_EQ(ClearOfObstacles(robot, data, bodies, obstacles, needed), expected) << trial;
+      EXPECT_EQ(ClearOfObstacles(robot, data, bodies, obstacles, needed, &tree), expected);
+      EXPECT_EQ(ClearOfObstacles(robot, data, bodies, obstacles, needed, &tree, &hint), expected);
+      ASSERT_GE(hint, 0);
+      ASSERT_LT(hint, static_cast<int>(bodies.size()));
+      (expected ? clear : blocked) += 1;
+    }
+    ComputePairClearances(robot, data, bodies, pairs, 0.0, &pair_clearances);
+    bool all_apart = true;
+    for (const PairClearance& c : pair_clearances) all_apart = all_apart && c.distance > 0.0;
+    EXPECT_EQ(PairsApart(robot, data, bodies, pairs), all_apart) << trial;
+    (all_apart ? apart : touching) += 1;
+  }
+  // Both answers were seen, so each comparison could have failed.
+  EXPECT_GT(clear, 50);
+  EXPECT_GT(blocked, 50);
+  EXPECT_GT(apart, 20);
+  EXPECT_GT(touching, 5);
 }
 
 }  // namespace

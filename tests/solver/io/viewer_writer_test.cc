@@ -2,6 +2,8 @@
 // nearest body against the clearances, and viewer.html's inlining and rewriting.
 #include <manipopt/solver/io/viewer_writer.h>
 
+#include <unistd.h>
+
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -67,8 +69,11 @@ class ViewerWriterTest : public ::testing::Test {
     loaded_ = new LoadedProblem(LoadProblem(
         std::string(MANIPOPT_SOURCE_DIR) + "/configs/scenarios/fig4_table_obstacle.yaml", {}));
     result_ = new PlanResult(Planner(loaded_->spec, loaded_->robot).Plan());
-    // No test is current here (test::ScratchPath needs one): the suite's own folder.
-    out_ = new std::string(::testing::TempDir() + "/manipopt_ViewerWriterTest_fig4");
+    // No test is current here (test::ScratchPath needs one): the suite's own folder, one per
+    // process, since ctest runs this suite's tests as parallel processes (one rewrites the page
+    // another reads).
+    out_ = new std::string(::testing::TempDir() + "/manipopt_ViewerWriterTest_fig4_" +
+                           std::to_string(::getpid()));
     WriteOutputs(*result_, loaded_->spec, *loaded_->robot, "fig4", *out_);
     scene_ = new YAML::Node(YAML::LoadFile(*out_ + "/scene.json"));
   }
