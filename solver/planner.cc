@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <map>
 #include <memory>
 #include <numeric>
@@ -175,11 +176,18 @@ std::vector<std::string> StuckAtSingularityWarnings(const Trajectory& initial,
 }
 
 // A reaching spec with its goal configuration chosen: the goal held softly (goal covariance) and
-// the tip by an end-effector factor on the last state.
+// the tip by an end-effector factor on the last state. Where the goal leaves the arm no
+// freedom (as many joints as the goal constrains, or fewer: a full pose for a 6-joint arm) its
+// IK solutions are isolated, so the chosen one is held exactly: a soft goal could only trade
+// the tip's accuracy for manipulability, and the tip goal would be stiffened back.
 ProblemSpec ReachingSpec(const ProblemSpec& spec, const Eigen::VectorXd& goal_configuration) {
   ProblemSpec resolved = spec;
+  const BoundarySpec& goal = spec.goal;
+  const int constrained = !goal.end_effector_orientation                   ? 3
+                          : goal.end_effector_free_axis == FreeAxis::kNone ? 6
+                                                                           : 5;
   resolved.goal.reach = false;
-  resolved.goal.fixed = false;
+  resolved.goal.fixed = goal_configuration.size() <= constrained;
   resolved.goal.position = goal_configuration;
   resolved.end_effector.enabled = true;
   resolved.end_effector.from_goal = true;
@@ -713,19 +721,31 @@ RunOutcome Outcome(const ProblemSpec& spec, const Optimisation& optimised,
 }
 
 // Runs work(0 … count − 1) on `threads` workers (0: one per core), each index once; the results
-// land where work puts them, so they do not depend on the thread count or timing.
+// land where work puts them, so they do not depend on the thread count or timing. An exception
+// thrown by work(k) is rethrown here, after every worker has stopped: that of the lowest k, so
+// which one does not depend on timing either.
 template <typename Work>
 void ForEachOnWorkers(int count, int threads, Work work) {
   int workers = threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency());
   workers = std::clamp(workers, 1, count);
   std::atomic<int> next{0};
+  std::vector<std::exception_ptr> failures(count);
   auto run = [&] {
-    for (int k = next++; k < count; k = next++) work(k);
+    for (int k = next++; k < count; k = next++) {
+      try {
+        work(k);
+      } catch (...) {
+        failures[k] = std::current_exception();
+      }
+    }
   };
   std::vector<std::thread> pool;
   for (int w = 1; w < workers; ++w) pool.emplace_back(run);
   run();
   for (std::thread& t : pool) t.join();
+  for (const std::exception_ptr& failure : failures) {
+    if (failure) std::rethrow_exception(failure);
+  }
 }
 
 // A candidate whose min m is below this share of the best min m among those ranked is passed

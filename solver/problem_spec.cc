@@ -218,12 +218,14 @@ void ProblemSpec::ValidateRanges(const RobotModel& robot) const {
             "must be -1 (the last state) or a support state index from 0 to " +
                 std::to_string(trajectory.support_states - 1));
     RequireCovariance(end_effector.covariance, "end_effector.covariance");
+    // The planner's own tip goal may sit on a held goal: an IK solution that leaves the arm no
+    // freedom, held exactly (the factor then only reports the tip's miss).
     const int index = EndEffectorIndex();
-    Require(
-        !((index == 0 && start.fixed) || (index == trajectory.support_states - 1 && goal.fixed)),
-        "end_effector.index",
-        "is on a state whose position is fixed, where the goal can have no effect; set "
-        "goal.fixed (or start.fixed) to false");
+    const bool held_end =
+        (index == 0 && start.fixed) || (index == trajectory.support_states - 1 && goal.fixed);
+    Require(!held_end || end_effector.from_goal, "end_effector.index",
+            "is on a state whose position is fixed, where the goal can have no effect; set "
+            "goal.fixed (or start.fixed) to false");
   }
 
   RequireCovariance(limits.covariance, "limits.covariance");

@@ -31,7 +31,7 @@ TEST(PoseGoalTest, TheUr10ReachesAFullPoseWithinAMillimetreAndTenMilliradians) {
   for (const std::vector<std::string>& overrides :
        {std::vector<std::string>{},
         {"goal.end_effector.rpy=[2.0, 0.5, -1.0]"},
-        // A strong manipulability pull: the goal is stiffened until it holds (361 iterations).
+        // A strong manipulability pull, against which a soft goal would give way.
         {"manipulability.covariance=1e-5", "solver.max_iterations=1000"}}) {
     const LoadedProblem loaded = LoadProblem(kPose, overrides);
     const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
@@ -43,6 +43,14 @@ TEST(PoseGoalTest, TheUr10ReachesAFullPoseWithinAMillimetreAndTenMilliradians) {
     EXPECT_NEAR(result.report.tip_orientation_error,
                 Eigen::AngleAxisd(goal.transpose() * tip.linear()).angle(), 1e-9);
     EXPECT_GT(result.report.manipulability_optimized.avg, result.report.manipulability_initial.avg);
+    // A full pose leaves the 6-joint arm no freedom: the chosen IK solution is held exactly,
+    // the tip as accurate as the IK (1e-6), with no stiffening rounds.
+    EXPECT_EQ(result.report.goal_error, 0.0);
+    EXPECT_LT(result.report.tip_error, 1e-6);
+    EXPECT_LT(result.report.tip_orientation_error, 1e-6);
+    for (const std::string& w : result.report.warnings) {
+      EXPECT_EQ(w.find("re-solved with the goal stiffened"), std::string::npos) << w;
+    }
   }
 }
 
@@ -53,6 +61,8 @@ TEST(PoseGoalTest, AFreeAxisHoldsOnlyThatToolAxis) {
   const Eigen::Isometry3d tip = FinalTip(result, *loaded.robot);
   // Pointing down (tool z along base −z) within 0.01 rad.
   EXPECT_GE(-tip.linear().col(2).z(), std::cos(0.01));
+  // Five rows leave the arm a turn about z: the goal configuration is soft, and moves.
+  EXPECT_GT(result.report.goal_error, 0.0);
 }
 
 TEST(PoseGoalTest, PoseIkSolutionsMeetTheTarget) {
@@ -108,6 +118,22 @@ TEST(PoseGoalTest, APoseGoalPlansThroughThePlannerAroundAnObstacle) {
   const Report all = Planner(unmeetable.spec, unmeetable.robot).Plan().report;
   ASSERT_EQ(all.candidates.size(), 4u);
   EXPECT_EQ(all.candidates[2].start, "planner seed 2 to IK solution 2");
+}
+
+TEST(PoseGoalTest, ACandidateThatFailsIsAnErrorNotACrash) {
+  // At 1e-4 rad/s, `duration: auto` over each candidate's path needs far more output samples
+  // than allowed: every candidate throws on its worker, and the plan throws that error.
+  const LoadedProblem loaded = LoadProblem(
+      kPose, {"obstacles=[{name: ball, shape: sphere, radius: 0.05, position: [0.9, -0.6, 0.2]}]",
+              "trajectory.duration=auto", "initialization.method=planner",
+              "limits.max_velocity=1e-4", "limits.velocity_margin=0"});
+  try {
+    Planner(loaded.spec, loaded.robot).Plan();
+    FAIL() << "planned a trajectory of more than 200000 output samples";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.key(), "trajectory.duration");
+    EXPECT_NE(e.message().find("output samples"), std::string::npos) << e.what();
+  }
 }
 
 TEST(PoseGoalTest, ATargetWhoseEveryIkSolutionCollidesIsAnErrorNamingTheGoal) {
