@@ -142,6 +142,24 @@ bool KeepsBoundaries(const Trajectory& trajectory, const ProblemSpec& spec) {
 // The fallback search checks at most this many LM iterates (latest first) densely for
 // collision: each check costs about as much as the plan's own.
 constexpr int kFallbackDenseChecks = 8;
+// Never nearer a singular pose than the start: an optimum whose least manipulability (over the
+// dense samples) falls below this share of the feasible start's takes the fallback too.
+constexpr double kKeptMinManipulability = 0.9;
+
+// The least manipulability over a trajectory's dense samples (output.dt), as the report has it
+// (SampleDensely; here without the other series).
+double DenseMinManipulability(const Trajectory& trajectory, const ProblemSpec& spec,
+                              const RobotModel& robot) {
+  KinematicsData data(robot);
+  Eigen::VectorXd q;
+  double least = INFINITY;
+  for (double t : trajectory.SampleTimes(spec.output.dt)) {
+    trajectory.Evaluate(t, &q);
+    ComputeForwardKinematics(robot, q, &data);
+    least = std::min(least, Manipulability(data.jacobian, spec.manipulability.rows));
+  }
+  return least;
+}
 
 // A stiffening round resumes the solve only while it makes progress: a miss that comes back
 // at least this close to its size in the round before is stiffened once more, unsaid (a
@@ -400,9 +418,10 @@ void ProjectOntoTipGoal(const ProblemSpec& spec, const RobotModel& robot, Trajec
 // re-solved its 13-state level six times, the excess stuck at 6.5 mrad).
 //
 // Never worse than the start: given `feasible_start` (the plan's initial trajectory, when it is
-// collision-free and within the position limits) and an optimum that is not, the last accepted
-// LM iterate of the final level that is both is returned instead (or the start itself), and the
-// report says so.
+// collision-free and within the position limits) and an optimum that is not, or that passes
+// nearer a singular pose (min m below kKeptMinManipulability of the start's), the last accepted
+// LM iterate of the final level that is neither is returned instead (or the start itself), and
+// the report says so.
 struct Optimisation {
   Trajectory trajectory;
   bool usable = false, converged = false;
@@ -614,22 +633,51 @@ Optimisation Optimise(const ProblemSpec& spec, const std::shared_ptr<const Robot
   optimisation.converged = summary.termination_type == ceres::CONVERGENCE;
   if (final_level && optimisation.usable) {
     ProjectOntoTipGoal(solve_spec, *robot, &optimisation.trajectory, report);
+    // The limit hinges are soft: where the optimum still crosses a position limit between
+    // support states, the joint's speeds at that interval's ends are lowered until it does not.
+    const LimitExtrema crossing = ComputeLimitExtrema(optimisation.trajectory, spec, *robot);
+    if (spec.limits.position && crossing.position_excess > 0.0) {
+      using Hold = BoundarySpec::VelocityHold;
+      const int changed = KeepWithinPositionLimits(
+          *robot, {spec.start.velocity_hold != Hold::kFree, spec.goal.velocity_hold != Hold::kFree},
+          &optimisation.trajectory);
+      if (changed > 0) {
+        report->warnings.push_back(
+            "the optimum crossed the position limit of joint '" +
+            robot->joints()[crossing.position_joint].name +
+            Format("' by %.3g at t = %.4g s between support states; the speeds at the ends of "
+                   "%.0f intervals were lowered to keep within the limits (positions unchanged)",
+                   crossing.position_excess, crossing.position_time, static_cast<double>(changed)));
+      }
+    }
   }
   // Never worse than the start: the last accepted iterate that is collision-free and within
   // the position limits, if the optimum is not.
   if (record && optimisation.usable) {
     const PathFeasibility end = CheckPath(optimisation.trajectory, spec, *robot, scene.get());
-    if (!(end.clear && end.within_limits)) {
+    const bool keep_m = spec.manipulability.enabled;
+    const double least_m =
+        keep_m ? kKeptMinManipulability * DenseMinManipulability(*feasible_start, spec, *robot)
+               : 0.0;
+    const double optimum_m =
+        keep_m ? DenseMinManipulability(optimisation.trajectory, spec, *robot) : 0.0;
+    if (!(end.clear && end.within_limits) || optimum_m < least_m) {
       const std::string why =
           !end.clear
               ? Format("had a least clearance of %.3g m", end.clearance) + " (" + end.where + ")"
-              : std::string("crossed a position limit");
-      // The cheap tests (limits, boundaries) first; the dense check on the few that pass.
+          : !end.within_limits
+              ? std::string("crossed a position limit")
+              : Format(
+                    "passed nearer a singular pose than the initial trajectory (min m %.3g, "
+                    "below %.2g of its %.3g)",
+                    optimum_m, kKeptMinManipulability, least_m / kKeptMinManipulability);
+      // The cheap tests (limits, boundaries, m) first; the dense check on the few that pass.
       int chosen = -1, dense_checks = 0;
       for (int k = static_cast<int>(iterates.size()) - 1;
            k >= 0 && chosen < 0 && dense_checks < kFallbackDenseChecks; --k) {
         if (!CheckPath(iterates[k], spec, *robot, nullptr).within_limits ||
-            !KeepsBoundaries(iterates[k], spec)) {
+            !KeepsBoundaries(iterates[k], spec) ||
+            (keep_m && DenseMinManipulability(iterates[k], spec, *robot) < least_m)) {
           continue;
         }
         ++dense_checks;
@@ -639,15 +687,15 @@ Optimisation Optimise(const ProblemSpec& spec, const std::shared_ptr<const Robot
         optimisation.trajectory = iterates[chosen];
         report->fallback = "the optimum " + why +
                            Format(
-                               "; returned LM iterate %.0f of %.0f, the last collision-free "
-                               "and within the position limits",
+                               "; returned LM iterate %.0f of %.0f, the last collision-free, "
+                               "within the position limits and no nearer a singular pose",
                                chosen + 1.0, static_cast<double>(iterates.size()));
       } else {
         optimisation.trajectory = *feasible_start;
         report->fallback = "the optimum " + why +
                            "; no recent LM iterate was collision-free, within the position "
-                           "limits and at the start and goal, so the initial trajectory is "
-                           "returned";
+                           "limits, no nearer a singular pose and at the start and goal, so "
+                           "the initial trajectory is returned";
       }
       report->warnings.push_back(report->fallback);
     }

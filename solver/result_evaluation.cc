@@ -117,6 +117,66 @@ struct MagnitudePeak {
 
 }  // namespace
 
+int KeepWithinPositionLimits(const RobotModel& robot, std::pair<bool, bool> keep_ends,
+                             Trajectory* trajectory) {
+  const std::vector<double>& times = trajectory->times();
+  const int n = robot.num_joints();
+  for (const Eigen::VectorXd& q : trajectory->positions()) {
+    for (int j = 0; j < n; ++j) {
+      if (!(q[j] >= robot.joints()[j].lower && q[j] <= robot.joints()[j].upper)) return -1;
+    }
+  }
+  std::vector<Eigen::VectorXd> velocities = trajectory->velocities();
+  std::vector<double> roots;
+  roots.reserve(2);
+  const size_t last = times.size() - 1;
+  // The factor support state k's velocity takes when its interval's are scaled by `scale`.
+  auto factor = [&](size_t k, double scale) {
+    return (k == 0 && keep_ends.first) || (k == last && keep_ends.second) ? 1.0 : scale;
+  };
+  // Joint j's excess on interval i with its end velocities scaled by `scale` (Hermite cubic as
+  // in ComputeLimitExtrema).
+  auto excess = [&](size_t i, int j, double scale) {
+    const double dt = times[i + 1] - times[i];
+    const double q0 = trajectory->positions()[i][j], q1 = trajectory->positions()[i + 1][j];
+    const double v0 = factor(i, scale) * velocities[i][j];
+    const double v1 = factor(i + 1, scale) * velocities[i + 1][j];
+    const double d = (q1 - q0) / dt;
+    const double b = 6 * d - 4 * v0 - 2 * v1, a = 3 * (v0 + v1) - 6 * d;
+    RootsInUnitInterval(a, b, v0, &roots);
+    double over = 0.0;
+    for (double s : roots) {
+      const double q = q0 + dt * s * (v0 + s * (b / 2 + s * a / 3));
+      over = std::max({over, robot.joints()[j].lower - q, q - robot.joints()[j].upper});
+    }
+    return over;
+  };
+  int changed = 0;
+  // Scaling a shared end down may tip the neighbouring interval over, so sweep until a pass
+  // changes nothing; each change scales toward zero, where every interval is within.
+  for (int pass = 0; pass < 4; ++pass) {
+    bool any = false;
+    for (size_t i = 0; i + 1 < times.size(); ++i) {
+      for (int j = 0; j < n; ++j) {
+        // Past the limit with only a held end's velocity left: nothing to scale.
+        if (excess(i, j, 1.0) <= 0.0 || excess(i, j, 0.0) > 0.0) continue;
+        double low = 0.0, high = 1.0;  // excess(low) ≤ 0 < excess(high)
+        for (int step = 0; step < 40; ++step) {
+          const double middle = 0.5 * (low + high);
+          (excess(i, j, middle) <= 0.0 ? low : high) = middle;
+        }
+        velocities[i][j] *= factor(i, low);
+        velocities[i + 1][j] *= factor(i + 1, low);
+        ++changed;
+        any = true;
+      }
+    }
+    if (!any) break;
+  }
+  *trajectory = Trajectory(times, trajectory->positions(), velocities);
+  return changed;
+}
+
 LimitExtrema ComputeLimitExtrema(const Trajectory& trajectory, const ProblemSpec& spec,
                                  const RobotModel& robot) {
   // On an interval of length Δ, with s = (t − tᵢ)/Δ ∈ [0, 1] and d = (q₁ − q₀)/Δ, the Hermite

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 
 #include <manipopt/core/trajectory.h>
 #include <manipopt/kinematics/robot_model.h>
@@ -37,6 +38,18 @@ struct LimitExtrema {
 };
 LimitExtrema ComputeLimitExtrema(const Trajectory& trajectory, const ProblemSpec& spec,
                                  const RobotModel& robot);
+
+/// \brief Brings a trajectory whose support states lie within the position limits back within
+/// them between support states too. A Hermite interval overshoots a limit only through the
+/// velocities at its ends (with both zero it is monotone between its end positions), so the
+/// joint's velocity at the interval's two ends is scaled down, by the largest factor in [0, 1]
+/// that keeps the interval within (bisection on the exact extreme), interval by interval until
+/// none crosses. The first and last velocities stay as they are where `keep_ends` says so (a
+/// held boundary velocity; a zero one stays zero anyway); positions never move.
+/// \return the number of interval changes made, or −1 if a support state itself is past a
+/// limit (the trajectory is then unchanged).
+int KeepWithinPositionLimits(const RobotModel& robot, std::pair<bool, bool> keep_ends,
+                             Trajectory* trajectory);
 
 /// \brief How closely `trajectory` follows `path` at `times` (those in the path's span, and the
 /// span's two ends): the tip's distance and angle to the path's target, max and RMS.

@@ -212,6 +212,57 @@ TEST(SafetyTest, LimitExtremaAreExactBetweenSamples) {
   EXPECT_LT(q[1][0], planar.joints()[0].upper);
 }
 
+TEST(SafetyTest, LoweredSpeedsKeepACrossingTrajectoryWithinThePositionLimits) {
+  // Three states of the planar arm near joint 0's upper limit (π), the middle one's velocity
+  // carrying both intervals past it, joint 1 crossing its lower limit on the second interval;
+  // joint 2 within everywhere.
+  const RobotModel planar = test::LoadRobot("planar3");
+  const double top = planar.joints()[0].upper, bottom = planar.joints()[1].lower;
+  const std::vector<Eigen::VectorXd> q = {Eigen::Vector3d(top - 0.3, 0.0, 0.0),
+                                          Eigen::Vector3d(top - 0.05, bottom + 0.1, 0.5),
+                                          Eigen::Vector3d(top - 0.2, bottom + 0.02, 1.0)};
+  const std::vector<Eigen::VectorXd> v = {Eigen::Vector3d(0.5, 0.0, 0.0),
+                                          Eigen::Vector3d(1.5, -0.8, 0.5),
+                                          Eigen::Vector3d(0.0, 0.0, 0.5)};
+  const Trajectory crossing({0.0, 1.0, 2.0}, q, v);
+  ProblemSpec spec;
+  ASSERT_GT(ComputeLimitExtrema(crossing, spec, planar).position_excess, 0.05);
+  for (const std::pair<bool, bool>& keep : {std::pair{false, false}, std::pair{true, true}}) {
+    Trajectory kept = crossing;
+    EXPECT_GE(KeepWithinPositionLimits(planar, keep, &kept), 2);
+    const LimitExtrema e = ComputeLimitExtrema(kept, spec, planar);
+    EXPECT_LE(e.position_excess, 0.0);
+    // Not lowered further than it needs: each changed interval touches its limit (to 1e-9).
+    Eigen::VectorXd p;
+    double highest = -INFINITY, lowest = INFINITY;
+    for (int k = 0; k <= 20000; ++k) {
+      kept.Evaluate(k / 10000.0, &p);
+      highest = std::max(highest, p[0]);
+      lowest = std::min(lowest, p[1]);
+    }
+    EXPECT_NEAR(highest, top, 1e-6);
+    EXPECT_NEAR(lowest, bottom, 1e-6);
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_EQ(kept.positions()[i], q[i]);         // positions never move
+      EXPECT_EQ(kept.velocities()[i][2], v[i][2]);  // a joint within is left alone
+      EXPECT_LE(kept.velocities()[i].cwiseAbs().maxCoeff(), v[i].cwiseAbs().maxCoeff());
+    }
+    // Held ends keep their velocities; free ones may be lowered with their interval.
+    if (keep.first) {
+      EXPECT_EQ(kept.velocities()[0], v[0]);
+    }
+    if (keep.second) {
+      EXPECT_EQ(kept.velocities()[2], v[2]);
+    }
+  }
+  // A support state past a limit cannot be mended by speeds: unchanged, and said.
+  std::vector<Eigen::VectorXd> past = q;
+  past[1][0] = top + 0.01;
+  Trajectory outside({0.0, 1.0, 2.0}, past, v);
+  EXPECT_EQ(KeepWithinPositionLimits(planar, {false, false}, &outside), -1);
+  EXPECT_EQ(outside.velocities()[1], v[1]);
+}
+
 TEST(SafetyTest, TheLimitVerdictDoesNotDependOnTheOutputStep) {
   // Too fast for its duration, with neither speed hinges nor retiming: the speed limit is
   // exceeded, and said so at every --dt.
