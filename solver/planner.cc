@@ -246,6 +246,17 @@ ReachingGoals RankReachingGoals(const ProblemSpec& spec, const RobotModel& robot
   // that way folds the arm through itself: solvers spread their starts over the whole range,
   // and a wrist wound a turn away sweeps the hand round the arm.
   std::vector<Eigen::VectorXd> found = ik.solutions;
+  // Among obstacles, the start's own branch too: one descent from the start configuration. The
+  // random starts can miss it, and a goal past a flipped wrist or elbow is reached only through
+  // a singular pose. (Without obstacles the K random solutions stay the paper's protocol.)
+  Eigen::VectorXd from_start = spec.start.position;
+  if (scene && RefineTipIk(robot, target, options, &from_start)) {
+    bool known = false;
+    for (const Eigen::VectorXd& other : found) {
+      known = known || (other - from_start).norm() < options.min_separation;
+    }
+    if (!known) found.push_back(from_start);
+  }
   for (size_t k = 0; scene && k < ik.solutions.size(); ++k) {
     const Eigen::VectorXd near =
         UnfoldedNearest(robot, *scene, ik.solutions[k], spec.start.position);
