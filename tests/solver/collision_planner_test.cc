@@ -370,33 +370,8 @@ TEST(CollisionPlannerTest, AnOptimumNearerASingularPoseThanItsStartFallsBack) {
   // passes a flipped wrist closer to singular than that path did, so an earlier LM iterate is
   // returned. Whatever the plan returns, its least manipulability (before retiming, sampled as
   // the report samples) keeps 0.9 of the initial path's.
-  const std::string yaml =
-      "description: a UR10 reaching into the middle cubby of a shelf unit (clutter benchmark, seed "
-      "1, cubby_ur10_0)\n"
-      "robot: {urdf: configs/robots/ur10.urdf, tip: tool0}\n"
-      "trajectory: {duration: auto}\n"
-      "start: {position: [0, -2.0, 2.0, -1.571, -1.571, 0]}\n"
-      "obstacles:\n"
-      "  - {name: shelf_0, shape: box, size: [0.435, 0.812, 0.02], position: [0.66651, 0.375238, "
-      "0.184], rpy: [0, 0, 0.512761]}\n"
-      "  - {name: wall_0, shape: box, size: [0.435, 0.02, 0.812], position: [0.860782, 0.0301659, "
-      "0.58], rpy: [0, 0, 0.512761]}\n"
-      "  - {name: shelf_1, shape: box, size: [0.435, 0.812, 0.02], position: [0.66651, 0.375238, "
-      "0.58], rpy: [0, 0, 0.512761]}\n"
-      "  - {name: wall_1, shape: box, size: [0.435, 0.02, 0.812], position: [0.66651, 0.375238, "
-      "0.58], rpy: [0, 0, 0.512761]}\n"
-      "  - {name: shelf_2, shape: box, size: [0.435, 0.812, 0.02], position: [0.66651, 0.375238, "
-      "0.976], rpy: [0, 0, 0.512761]}\n"
-      "  - {name: wall_2, shape: box, size: [0.435, 0.02, 0.812], position: [0.472238, 0.72031, "
-      "0.58], rpy: [0, 0, 0.512761]}\n"
-      "  - {name: back, shape: box, size: [0.02, 0.812, 0.812], position: [0.864752, 0.486846, "
-      "0.58], rpy: [0, 0, 0.512761]}\n"
-      "  - {name: target, shape: cylinder, radius: 0.0316243, length: 0.133185, position: "
-      "[0.468229, 0.485954, 0.656592], rpy: [0, 0, 0.512761]}\n"
-      "goal: {position: [0.57508404242772893, -1.7137890965049341, 1.6451721807018718, "
-      "0.068620239725374413, -4.6500659056814211, -1.5707961549995448]}\n";
   const LoadedProblem loaded =
-      LoadProblemFromString(yaml, "cubby_ur10_0.yaml", MANIPOPT_SOURCE_DIR);
+      LoadProblem(std::string(MANIPOPT_SOURCE_DIR) + "/tests/solver/scenes/cubby_ur10.yaml");
   const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
   const Report& r = result.report;
   EXPECT_EQ(r.status, PlanStatus::kSolved) << r.termination;

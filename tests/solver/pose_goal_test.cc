@@ -187,33 +187,8 @@ TEST(PoseGoalTest, AmongObstaclesTheStartsOwnIkBranchIsACandidate) {
   // A grasp from above, reachable with the start's elbow and wrist. The random IK starts
   // find only solutions with the shoulder, elbow or wrist flipped, each reached through a
   // singular pose (min m 3e-4); the descent from the start adds the start's own branch.
-  const std::string yaml =
-      "description: a UR10 picking a can from above, among objects on a table (clutter benchmark, "
-      "seed 2, table_ur10_3)\n"
-      "robot: {urdf: configs/robots/ur10.urdf, tip: tool0}\n"
-      "trajectory: {duration: auto}\n"
-      "start: {position: [0, -2.0, 2.0, -1.571, -1.571, 0]}\n"
-      "obstacles:\n"
-      "  - {name: table, shape: box, size: [1.015, 1.45, 0.04], position: [1.04692, 0.0597336, "
-      "-0.03], rpy: [0, 0, 0.0569948]}\n"
-      "  - {name: target, shape: cylinder, radius: 0.0279606, length: 0.113539, position: "
-      "[0.791592, -0.228067, 0.0467696], rpy: [0, 0, 0.0569948]}\n"
-      "  - {name: object_1, shape: cylinder, radius: 0.0325638, length: 0.0641082, position: "
-      "[0.851412, 0.43648, 0.0220541], rpy: [0, 0, 0.0569948]}\n"
-      "  - {name: object_2, shape: box, size: [0.034285, 0.034285, 0.122953], position: [1.05384, "
-      "0.160375, 0.0514767], rpy: [0, 0, 0.0569948]}\n"
-      "  - {name: object_3, shape: box, size: [0.0419537, 0.0419537, 0.105098], position: "
-      "[0.983134, 0.26262, 0.042549], rpy: [0, 0, 0.0569948]}\n"
-      "  - {name: object_4, shape: box, size: [0.0293647, 0.0293647, 0.184764], position: "
-      "[1.25562, 0.579693, 0.0823819], rpy: [0, 0, 0.0569948]}\n"
-      "  - {name: object_5, shape: cylinder, radius: 0.0234225, length: 0.150887, position: "
-      "[1.03769, -0.0973513, 0.0654433], rpy: [0, 0, 0.0569948]}\n"
-      "goal:\n"
-      "  end_effector:\n"
-      "    position: [0.791592, -0.228067, 0.153539]\n"
-      "    rpy: [3.14159, 0, 0.0569948]\n";
   const LoadedProblem loaded =
-      LoadProblemFromString(yaml, "table_ur10_3.yaml", MANIPOPT_SOURCE_DIR);
+      LoadProblem(std::string(MANIPOPT_SOURCE_DIR) + "/tests/solver/scenes/table_ur10.yaml");
   const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
   const Report& r = result.report;
   EXPECT_EQ(r.status, PlanStatus::kSolved) << r.termination;
