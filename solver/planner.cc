@@ -820,24 +820,35 @@ constexpr size_t kCandidateWave = 2;
 constexpr double kEnoughMinManipulability = 0.1;
 
 // The ranking rule (docs/method.md, "Many starts"): among the candidates that meet every
-// requirement (if none does, those with the fewest unmet), those whose min m is at least
-// kSingularGuard × the largest min m among them; of those, the highest m avg; ties to the
-// earlier candidate.
+// requirement (if none does, those with the fewest unmet), those that pass no nearer a singular
+// pose than their own initial trajectory (min m at least kKeptMinManipulability of its), where
+// any does; of those, the ones whose min m is at least kSingularGuard × the largest min m among
+// them; of those, the highest m avg; ties to the earlier candidate.
 size_t ChooseCandidate(const std::vector<PlanResult>& results) {
   auto unmet = [](const PlanResult& r) {
     return std::count_if(r.report.requirements.begin(), r.report.requirements.end(),
                          [](const Requirement& q) { return !q.met; });
   };
+  auto keeps_floor = [](const PlanResult& r) {
+    return r.report.manipulability_optimized.min >=
+           kKeptMinManipulability * r.report.manipulability_initial.min;
+  };
   long fewest = unmet(results.front());
   for (const PlanResult& r : results) fewest = std::min(fewest, unmet(r));
+  bool any_keeps = false;
+  for (const PlanResult& r : results)
+    any_keeps = any_keeps || (unmet(r) == fewest && keeps_floor(r));
+  auto ranked = [&](const PlanResult& r) {
+    return unmet(r) == fewest && (!any_keeps || keeps_floor(r));
+  };
   double best_min = -INFINITY;
   for (const PlanResult& r : results) {
-    if (unmet(r) == fewest) best_min = std::max(best_min, r.report.manipulability_optimized.min);
+    if (ranked(r)) best_min = std::max(best_min, r.report.manipulability_optimized.min);
   }
   size_t chosen = results.size();
   for (size_t k = 0; k < results.size(); ++k) {
     const Statistic& m = results[k].report.manipulability_optimized;
-    if (unmet(results[k]) != fewest || m.min < kSingularGuard * best_min) continue;
+    if (!ranked(results[k]) || m.min < kSingularGuard * best_min) continue;
     if (chosen == results.size() || m.avg > results[chosen].report.manipulability_optimized.avg) {
       chosen = k;
     }

@@ -388,5 +388,22 @@ TEST(CollisionPlannerTest, AnOptimumNearerASingularPoseThanItsStartFallsBack) {
   EXPECT_GT(r.manipulability_optimized.avg, r.manipulability_initial.avg);
 }
 
+TEST(CollisionPlannerTest, TheChosenCandidatePassesNoNearerASingularPoseThanItsStart) {
+  // Every candidate must pass a flipped wrist. Three optimised planner seeds raise m avg but
+  // pass it at half their paths' min m; the straight line's candidate keeps its start's, and
+  // the ranking prefers it.
+  const LoadedProblem loaded =
+      LoadProblem(std::string(MANIPOPT_SOURCE_DIR) + "/tests/solver/scenes/shelf_ur10.yaml");
+  const Report r = Planner(loaded.spec, loaded.robot).Plan().report;
+  EXPECT_EQ(r.status, PlanStatus::kSolved) << r.termination;
+  EXPECT_GE(r.manipulability_optimized.min, 0.9 * r.manipulability_initial.min);
+  bool passed_over = false;  // a solved candidate with a higher m avg was not chosen
+  for (const CandidateOutcome& c : r.candidates) {
+    passed_over = passed_over || (!c.chosen && c.status == PlanStatus::kSolved &&
+                                  c.manipulability.avg > r.manipulability_optimized.avg);
+  }
+  EXPECT_TRUE(passed_over);
+}
+
 }  // namespace
 }  // namespace manipopt
