@@ -193,6 +193,15 @@ std::vector<std::string> StuckAtSingularityWarnings(const Trajectory& initial,
   return warnings;
 }
 
+// A tip goal (goal.end_effector) as an IK target.
+TipTarget GoalTarget(const ProblemSpec& spec) {
+  TipTarget target;
+  target.position = spec.goal.end_effector;
+  target.orientation = spec.goal.end_effector_orientation;
+  target.free_axis = spec.goal.end_effector_free_axis;
+  return target;
+}
+
 // A reaching spec with its goal configuration chosen: the goal held softly (goal covariance) and
 // the tip by an end-effector factor on the last state. Where the goal leaves the arm no
 // freedom (as many joints as the goal constrains, or fewer: a full pose for a 6-joint arm) its
@@ -230,10 +239,7 @@ ReachingGoals RankReachingGoals(const ProblemSpec& spec, const RobotModel& robot
   options.solutions = spec.initialization.ik_solutions;
   options.attempts = 20 * spec.initialization.ik_solutions;
   options.seed = spec.initialization.ik_seed;
-  TipTarget target;
-  target.position = spec.goal.end_effector;
-  target.orientation = spec.goal.end_effector_orientation;
-  target.free_axis = spec.goal.end_effector_free_axis;
+  const TipTarget target = GoalTarget(spec);
   const PositionIkResult ik = SolveTipIk(robot, target, options);
   if (ik.solutions.empty()) {
     throw Error("no inverse-kinematics solution within the joint limits in " +
@@ -354,7 +360,13 @@ ProblemSpec ResolveProblem(const ProblemSpec& given, const RobotModel& robot,
                            Report* report) {
   ProblemSpec spec = given;
   if (given.goal.reach && warm_start) {
-    spec = ReachingSpec(given, warm_start->positions().back());
+    // The warm start ends at the last plan's goal; the target may have moved since. One IK
+    // descent takes it onto this target; where that does not converge the goal stays soft, for
+    // the end-effector factor to pull.
+    Eigen::VectorXd goal = warm_start->positions().back();
+    const bool on_target = RefineTipIk(robot, GoalTarget(given), PositionIkOptions(), &goal);
+    spec = ReachingSpec(given, on_target ? goal : warm_start->positions().back());
+    if (!on_target) spec.goal.fixed = false;
   } else if (given.goal.reach) {
     const ReachingGoals goals = RankReachingGoals(given, robot, scene);
     spec = ReachingSpec(given, goals.ranked.front());

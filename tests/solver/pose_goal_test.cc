@@ -120,6 +120,20 @@ TEST(PoseGoalTest, APoseGoalPlansThroughThePlannerAroundAnObstacle) {
   EXPECT_EQ(all.candidates[2].start, "planner seed 2 to IK solution 2");
 }
 
+TEST(PoseGoalTest, AWarmStartReachesAPoseGoalThatMoved) {
+  // Replanning after the target moved 5 cm: the previous plan ends at the old pose, and the
+  // held goal is taken onto the new one by inverse kinematics from there.
+  const LoadedProblem first = LoadProblem(kPose);
+  const PlanResult before = Planner(first.spec, first.robot).Plan();
+  ASSERT_EQ(before.report.status, PlanStatus::kSolved);
+  const LoadedProblem moved = LoadProblem(kPose, {"goal.end_effector.position=[0.65, 0.3, 0.5]"});
+  const PlanResult after = Planner(moved.spec, moved.robot).Plan(before.optimized);
+  EXPECT_EQ(after.report.status, PlanStatus::kSolved) << after.report.termination;
+  const Eigen::Isometry3d tip = FinalTip(after, *moved.robot);
+  EXPECT_LT((tip.translation() - Eigen::Vector3d(0.65, 0.3, 0.5)).norm(), 1e-3);
+  EXPECT_LT(after.report.tip_error, 1e-3);
+}
+
 TEST(PoseGoalTest, ACandidateThatFailsIsAnErrorNotACrash) {
   // At 1e-4 rad/s, `duration: auto` over each candidate's path needs far more output samples
   // than allowed: every candidate throws on its worker, and the plan throws that error.
