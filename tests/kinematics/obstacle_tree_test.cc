@@ -167,9 +167,14 @@ TEST(ObstacleTreeTest, TheEarlyExitChecksAgreeWithTheClearances) {
   std::mt19937 rng(8);
   UniformReal coordinate(-0.8, 0.8), size(0.005, 0.03);
   std::vector<Obstacle> obstacles;
-  for (int i = 0; i < 150; ++i) {  // 100 or more: the tree is used
-    const Eigen::Vector3d p(coordinate(rng), coordinate(rng), coordinate(rng) + 0.5);
-    obstacles.emplace_back("o" + std::to_string(i), Shape::Sphere(size(rng)), At(p));
+  while (obstacles.size() < 150) {  // 100 or more: the tree is used
+    // One draw per statement: the order of a call's arguments differs between compilers.
+    const double x = coordinate(rng), y = coordinate(rng), z = coordinate(rng) + 0.5;
+    const double radius = size(rng);
+    // Away from the column of the first links, which no configuration moves out of a sphere.
+    if (std::hypot(x, y) < 0.3) continue;
+    obstacles.emplace_back("o" + std::to_string(obstacles.size()), Shape::Sphere(radius),
+                           At({x, y, z}));
   }
   const ObstacleTree tree(obstacles);
   KinematicsData data(robot);
