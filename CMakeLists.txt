@@ -137,13 +137,14 @@ add_library(manipopt
   factors/obstacle_factor.cc
   factors/point_factor.cc
   factors/state_prior_factor.cc
-  solver/config_loader.cc
-  solver/config_schema.cc
+  solver/spec/config_loader.cc
+  solver/spec/config_schema.cc
+  solver/spec/spec_fields.cc
   solver/initialization.cc
   solver/planner.cc
   solver/problem_builder.cc
-  solver/problem_spec.cc
-  solver/tip_path.cc
+  solver/spec/problem_spec.cc
+  solver/spec/tip_path.cc
   solver/receding_horizon.cc
   solver/result_evaluation.cc
   solver/run_baseline.cc

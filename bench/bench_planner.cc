@@ -11,10 +11,10 @@
 #include <ceres/solver.h>
 
 #include <manipopt/kinematics/max_manipulability.h>
-#include <manipopt/solver/config_loader.h>
 #include <manipopt/solver/initialization.h>
 #include <manipopt/solver/planner.h>
 #include <manipopt/solver/problem_builder.h>
+#include <manipopt/solver/spec/config_loader.h>
 
 namespace manipopt {
 namespace {

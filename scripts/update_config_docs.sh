@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Regenerates the key table of docs/config.md from the config schema (solver/config_schema.cc)
+# Regenerates the key table of docs/config.md from the config schema (solver/spec/spec_fields.cc)
 # with `manipopt keys`; the test ConfigSchemaTest.DocsTableIsGenerated fails until this is run
 # after a schema change. Needs a built build/bin/manipopt (bash scripts/build.sh manipopt_cli).
 set -euo pipefail

@@ -12,6 +12,7 @@
 #include <manipopt/kinematics/inverse_kinematics.h>
 #include <manipopt/kinematics/kinematics.h>
 #include <manipopt/solver/sampling_planner.h>
+#include <manipopt/solver/spec/config_schema.h>
 
 namespace manipopt {
 namespace {
@@ -57,7 +58,7 @@ void RequireGoalConfiguration(const ProblemSpec& spec, const char* who) {
   }
   if (spec.trajectory.support_states < 2) {
     throw Error(std::string(who) + " needs at least two support states", "",
-                "trajectory.support_states");
+                KeyOf(spec, &spec.trajectory.support_states));
   }
   if (spec.initialization.kind == InitializationSpec::Kind::kWaypoints) {
     for (const Eigen::VectorXd& w : spec.initialization.waypoints) {

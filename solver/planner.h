@@ -10,7 +10,7 @@
 
 #include <manipopt/core/trajectory.h>
 #include <manipopt/kinematics/robot_model.h>
-#include <manipopt/solver/problem_spec.h>
+#include <manipopt/solver/spec/problem_spec.h>
 
 namespace manipopt {
 

@@ -3,7 +3,7 @@
 #pragma once
 
 #include <manipopt/core/trajectory.h>
-#include <manipopt/solver/problem_spec.h>
+#include <manipopt/solver/spec/problem_spec.h>
 
 namespace manipopt {
 

@@ -11,6 +11,7 @@
 #include <manipopt/core/error.h>
 #include <manipopt/kinematics/collision_check.h>
 #include <manipopt/kinematics/kinematics.h>
+#include <manipopt/solver/spec/config_schema.h>
 
 namespace manipopt {
 namespace {
@@ -398,8 +399,8 @@ void EvaluateResult(const ProblemSpec& spec, const RobotModel& robot, const RunO
           ? limit_requirement("acceleration_limits", limits.acceleration_excess,
                               limits.acceleration_joint, limits.acceleration_time)
           : Requirement{"acceleration_limits", true,
-                        "no acceleration limits (limits.max_acceleration not set; a URDF "
-                        "carries none)"});
+                        "no acceleration limits (" + KeyOf(spec, &spec.limits.max_acceleration) +
+                            " not set; a URDF carries none)"});
   // Every report lists the same twelve requirements in the same order, whatever the planner or
   // problem; one that does not apply is met and says why.
   report.requirements.push_back(outcome.initial_path_asked

@@ -12,16 +12,9 @@
 
 #include <manipopt/kinematics/collision_model.h>
 #include <manipopt/kinematics/robot_model.h>
+#include <manipopt/solver/spec/method_options.h>
 
 namespace manipopt {
-
-struct SamplingPlannerOptions {
-  unsigned seed = 1;
-  /// RRT-Connect iterations before giving up at half the clearance (half of them at the full one)
-  long max_iterations = 20000;
-  double clearance = 0.02;   ///< valid: every body this far from obstacles, no pair touching [m]
-  double resolution = 0.01;  ///< largest joint step between checked states on an edge [rad]
-};
 
 struct SampledPath {
   bool found = false;

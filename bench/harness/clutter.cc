@@ -13,7 +13,7 @@
 #include <manipopt/core/error.h>
 #include <manipopt/kinematics/collision_check.h>
 #include <manipopt/kinematics/inverse_kinematics.h>
-#include <manipopt/solver/config_loader.h>
+#include <manipopt/solver/spec/config_loader.h>
 
 namespace manipopt::bench {
 namespace {

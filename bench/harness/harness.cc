@@ -15,7 +15,7 @@
 #include <manipopt/kinematics/kinematics.h>
 #include <manipopt/kinematics/manipulability.h>
 #include <manipopt/kinematics/max_manipulability.h>
-#include <manipopt/solver/config_loader.h>
+#include <manipopt/solver/spec/config_loader.h>
 
 namespace manipopt::bench {
 namespace {

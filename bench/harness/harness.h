@@ -14,7 +14,7 @@
 
 #include <manipopt/kinematics/robot_model.h>
 #include <manipopt/solver/planner.h>
-#include <manipopt/solver/problem_spec.h>
+#include <manipopt/solver/spec/problem_spec.h>
 
 namespace manipopt::bench {
 

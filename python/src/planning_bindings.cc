@@ -13,10 +13,10 @@
 
 #include <manipopt/core/error.h>
 #include <manipopt/core/trajectory.h>
-#include <manipopt/solver/config_loader.h>
-#include <manipopt/solver/config_schema.h>
 #include <manipopt/solver/io/output_writers.h>
 #include <manipopt/solver/planner.h>
+#include <manipopt/solver/spec/config_loader.h>
+#include <manipopt/solver/spec/config_schema.h>
 
 #include "arrays.h"
 #include "bindings.h"

@@ -11,15 +11,6 @@
 
 namespace manipopt {
 
-struct DlsOptions {
-  ControllerLoop loop;  ///< T, step budget, tolerance
-  // Defaults: the best of the Table I sweep (docs/baselines.md).
-  double gain = 0.25;       ///< K_p [1/s] on the tip position error
-  double beta = 0.0;        ///< β: damping on every singular value
-  double epsilon = 0.2;     ///< ε: below this the smallest singular value is filtered
-  double lambda_max = 0.2;  ///< λ_max: the filter's largest damping
-};
-
 /// \brief The damped least-squares pseudo-inverse of a k×n Jacobian block (k ≤ n) with
 /// Chiaverini's filter on its smallest singular value:
 /// J# = Σ_{i<k} σᵢ/(σᵢ² + β²) vᵢuᵢᵀ + σ_k/(σ_k² + β² + λ²) v_k u_kᵀ,

@@ -11,6 +11,7 @@
 #include <manipopt/kinematics/inverse_kinematics.h>
 #include <manipopt/kinematics/kinematics.h>
 #include <manipopt/kinematics/robot_model.h>
+#include <manipopt/solver/spec/method_options.h>
 
 namespace manipopt {
 
@@ -19,12 +20,6 @@ struct ControllerRun {
   std::vector<Eigen::VectorXd> positions;   ///< θₖ, k = 0 … steps
   std::vector<Eigen::VectorXd> velocities;  ///< θ̇ₖ applied over step k (zero after the last)
   double tip_error = 0.0;                   ///< at the last θ [m]
-};
-
-struct ControllerLoop {
-  double dt = 0.02;         ///< T [s]: θₖ₊₁ = θₖ + T·θ̇ₖ
-  int max_steps = 2500;     ///< budget (50 s at T = 0.02 s)
-  double tolerance = 1e-3;  ///< tip distance that counts as reached [m]
 };
 
 /// The joint velocity for one step, from the kinematics at θ (FK done; the law may add ∂J in

@@ -14,17 +14,6 @@
 
 namespace manipopt {
 
-struct ZhangQpOptions {
-  ControllerLoop loop;  ///< T, step budget, tolerance
-  // Defaults: the best of the Table I sweep (docs/baselines.md).
-  double kappa = 200.0;         ///< κ: weight of the manipulability gradient [rad/s per unit ∇m]
-  double beta = 0.5;            ///< β [1/s]: tip position gain
-  double mu = 5.0;              ///< μ [1/s]: joint-limit gain
-  double elastic_weight = 1e6;  ///< W: the price of not commanding the full tip velocity
-  /// Tracking a path: the gain on the tip error added to the path's velocity [1/s].
-  double tracking_gain = 10.0;
-};
-
 /// \brief Drives the tip from `start` to `target` (base frame) with the QP scheme above;
 /// `max_velocity` has one value per joint.
 ControllerRun RunZhangQp(const RobotModel& robot, const Eigen::VectorXd& start,

@@ -8,7 +8,7 @@
 #include <filesystem>
 
 #include <manipopt/core/error.h>
-#include <manipopt/solver/config_loader.h>
+#include <manipopt/solver/spec/config_loader.h>
 
 namespace manipopt::cli {
 

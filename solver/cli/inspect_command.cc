@@ -13,9 +13,9 @@
 #include <manipopt/kinematics/inspection.h>
 #include <manipopt/solver/cli/arguments.h>
 #include <manipopt/solver/cli/commands.h>
-#include <manipopt/solver/config_loader.h>
 #include <manipopt/solver/io/inspection_json.h>
-#include <manipopt/solver/problem_spec.h>
+#include <manipopt/solver/spec/config_loader.h>
+#include <manipopt/solver/spec/problem_spec.h>
 
 namespace manipopt::cli {
 

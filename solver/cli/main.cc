@@ -9,8 +9,8 @@
 #include <manipopt/core/version.h>
 #include <manipopt/solver/cli/arguments.h>
 #include <manipopt/solver/cli/commands.h>
-#include <manipopt/solver/config_schema.h>
 #include <manipopt/solver/planner.h>
+#include <manipopt/solver/spec/config_schema.h>
 
 namespace {
 

@@ -6,9 +6,9 @@
 #include <manipopt/core/error.h>
 #include <manipopt/solver/cli/arguments.h>
 #include <manipopt/solver/cli/commands.h>
-#include <manipopt/solver/config_loader.h>
 #include <manipopt/solver/io/output_writers.h>
 #include <manipopt/solver/planner.h>
+#include <manipopt/solver/spec/config_loader.h>
 
 namespace manipopt::cli {
 

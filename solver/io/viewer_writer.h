@@ -8,7 +8,7 @@
 #include <string>
 
 #include <manipopt/solver/planner.h>
-#include <manipopt/solver/problem_spec.h>
+#include <manipopt/solver/spec/problem_spec.h>
 
 namespace manipopt {
 

@@ -16,8 +16,8 @@
 #include <manipopt/kinematics/obstacle_geometry.h>
 #include <manipopt/kinematics/point_cloud.h>
 #include <manipopt/kinematics/robot_model.h>
-#include <manipopt/solver/config_loader.h>
-#include <manipopt/solver/problem_spec.h>
+#include <manipopt/solver/spec/config_loader.h>
+#include <manipopt/solver/spec/problem_spec.h>
 
 namespace manipopt::fuzz {
 

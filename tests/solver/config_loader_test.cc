@@ -1,6 +1,6 @@
 // The YAML loader: a valid scenario loads; every kind of bad input is an Error naming the file,
 // the key path and the line; --set overrides any key.
-#include <manipopt/solver/config_loader.h>
+#include <manipopt/solver/spec/config_loader.h>
 
 #include <fstream>
 

@@ -1,6 +1,6 @@
 // The config schema: the docs' key table is the generated one, and the loader's allowed keys
 // come from it.
-#include <manipopt/solver/config_schema.h>
+#include <manipopt/solver/spec/config_schema.h>
 
 #include <algorithm>
 #include <fstream>
@@ -10,7 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <manipopt/core/error.h>
-#include <manipopt/solver/config_loader.h>
+#include <manipopt/solver/spec/config_loader.h>
 
 namespace manipopt {
 namespace {

@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <manipopt/core/error.h>
-#include <manipopt/solver/config_loader.h>
+#include <manipopt/solver/spec/config_loader.h>
 #include "test_support.h"
 
 namespace manipopt {

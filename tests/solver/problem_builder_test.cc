@@ -14,8 +14,8 @@
 
 #include <manipopt/core/error.h>
 #include <manipopt/kinematics/max_manipulability.h>
-#include <manipopt/solver/config_loader.h>
 #include <manipopt/solver/initialization.h>
+#include <manipopt/solver/spec/config_loader.h>
 
 namespace manipopt {
 namespace {

@@ -10,8 +10,8 @@
 #include <gtest/gtest.h>
 
 #include <manipopt/core/error.h>
-#include <manipopt/solver/config_loader.h>
 #include <manipopt/solver/planner.h>
+#include <manipopt/solver/spec/config_loader.h>
 
 namespace manipopt::test {
 

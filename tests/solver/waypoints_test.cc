@@ -9,8 +9,8 @@
 #include <manipopt/core/error.h>
 #include <manipopt/kinematics/inverse_kinematics.h>
 #include <manipopt/kinematics/kinematics.h>
-#include <manipopt/solver/config_loader.h>
 #include <manipopt/solver/planner.h>
+#include <manipopt/solver/spec/config_loader.h>
 #include "solver/solver_test_support.h"
 #include "test_support.h"
 

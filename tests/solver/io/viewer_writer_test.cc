@@ -20,9 +20,9 @@
 #include <manipopt/kinematics/collision_model.h>
 #include <manipopt/kinematics/kinematics.h>
 #include <manipopt/kinematics/mesh.h>
-#include <manipopt/solver/config_loader.h>
 #include <manipopt/solver/io/output_writers.h>
 #include <manipopt/solver/planner.h>
+#include <manipopt/solver/spec/config_loader.h>
 
 #include "test_support.h"
 

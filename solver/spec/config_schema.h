@@ -1,6 +1,7 @@
-// The config schema, written once: each key of a scenario YAML with its default and its
-// meaning. The loader takes its allowed keys from it (unknown-key errors), and docs/config.md's
-// key table is generated from it (`manipopt keys`; a test fails when the two differ).
+// The config schema: every key of a scenario YAML with its default and meaning, as
+// ProblemSpec::Serialize lists them (spec_fields.cc). docs/config.md's key table is generated
+// from it (`manipopt keys`; a test fails when the two differ), Python takes its typed defaults
+// from it, and KeyOf names a member's key for errors raised outside the loader.
 #pragma once
 
 #include <string>
@@ -8,6 +9,8 @@
 #include <vector>
 
 namespace manipopt {
+
+struct ProblemSpec;
 
 struct ConfigKey {
   enum class Kind {
@@ -20,6 +23,9 @@ struct ConfigKey {
   std::string doc;           ///< what it means (Markdown, one table cell)
   Kind kind = Kind::kKey;
   std::string same_as;  ///< kSameAs: the section whose keys apply
+  /// The default-constructed member's value as JSON ("11", "true", "\"auto\"", "null" where
+  /// the default is not a plain value): Python's typed defaults.
+  std::string value_json = "null";
 
   ConfigKey(std::string key_path, std::string default_value, std::string meaning,
             Kind key_kind = Kind::kKey, std::string same_as_section = "")
@@ -39,5 +45,9 @@ std::vector<std::string> AllowedKeys(const std::string& section);
 
 /// docs/config.md's key table (Markdown), generated from the schema.
 std::string ConfigKeyTable();
+
+/// \brief The key path of a member of `spec` ("solver.threads",
+/// "state_priors.2.index"), found by its address; empty if `member` is none of its fields.
+std::string KeyOf(const ProblemSpec& spec, const void* member);
 
 }  // namespace manipopt

@@ -1,5 +1,6 @@
-// ProblemSpec::Validate: one place for every semantic check, with the key path of each.
-#include <manipopt/solver/problem_spec.h>
+// ProblemSpec::Validate: each field's range from its Serialize (the range check below), then
+// the checks among fields, in named phases, with the key path of each.
+#include <manipopt/solver/spec/problem_spec.h>
 
 #include <algorithm>
 #include <cmath>
@@ -15,6 +16,8 @@
 #include <manipopt/factors/point_factor.h>
 #include <manipopt/kinematics/point_cloud.h>
 #include <manipopt/kinematics/self_collision.h>
+#include <manipopt/solver/spec/archive.h>
+#include <manipopt/solver/spec/config_schema.h>
 
 namespace manipopt {
 namespace {
@@ -23,19 +26,15 @@ void Require(bool ok, const std::string& key, const std::string& message) {
   if (!ok) throw Error(message, "", key);
 }
 
-void RequirePositive(double value, const std::string& key) {
-  Require(std::isfinite(value) && value > 0.0, key, "must be a finite number > 0");
-}
-
-// Bounds that keep every derived quantity (Δ^{-3/2}, Qc⁻¹, 1/σ) finite in double precision.
-void RequireInRange(double value, double lo, double hi, const std::string& key) {
+std::string Printed(const char* format, double a, double b = 0.0) {
   char text[96];
-  std::snprintf(text, sizeof(text), "must be a number from %g to %g", lo, hi);
-  Require(std::isfinite(value) && value >= lo && value <= hi, key, text);
+  std::snprintf(text, sizeof(text), format, a, b);
+  return text;
 }
 
-void RequireCovariance(double value, const std::string& key) {
-  RequireInRange(value, 1e-15, 1e15, key);
+void RequireInRange(double value, double lo, double hi, const std::string& key) {
+  Require(std::isfinite(value) && value >= lo && value <= hi, key,
+          Printed("must be a number from %g to %g", lo, hi));
 }
 
 void RequireJointVector(const Eigen::VectorXd& v, int n, const std::string& key) {
@@ -45,24 +44,56 @@ void RequireJointVector(const Eigen::VectorXd& v, int n, const std::string& key)
   Require(v.allFinite(), key, "values must be finite");
 }
 
-void RequireMagnitude(const Eigen::VectorXd& v, double bound, const std::string& key) {
-  char text[96];
-  std::snprintf(text, sizeof(text), "values must be at most %g in magnitude", bound);
-  Require(v.size() == 0 || v.cwiseAbs().maxCoeff() <= bound, key, text);
-}
+// Every field's range, as its Serialize gives it, and every per-joint vector's length.
+class RangeCheck final : public KeyPathArchive {
+ public:
+  explicit RangeCheck(int joints) : joints_(joints) {}
 
-// Joint positions beyond this are no configuration (rad or m), speeds beyond it no motion.
-constexpr double kMaxJointValue = 1e4;
-constexpr double kMaxJointSpeed = 1e6;
+  void Visit(const Field&, bool*) override {}
+  void Visit(const Field& f, double* v) override { Number(f, *v); }
+  void Visit(const Field& f, long* v) override {
+    if (!f.has_range || (*v >= f.lo && *v <= f.hi)) return;
+    Require(false, PathOf(f),
+            !f.range_message.empty() ? f.range_message
+                                     : Printed("must be an integer from %.0f to %.0f", f.lo, f.hi));
+  }
+  void Visit(const Field&, std::string*) override {}
+  void Visit(const Field& f, std::optional<double>* v) override {
+    if (*v) Number(f, **v);
+  }
+  void Visit(const Field& f, Eigen::VectorXd* v) override {
+    const bool one_for_all = f.broadcast && v->size() == 1;
+    if (f.per_joint && (v->size() > 0 || f.required) && !one_for_all) {
+      RequireJointVector(*v, joints_, PathOf(f));
+    }
+    for (Eigen::Index i = 0; i < v->size() && f.has_range; ++i) {
+      Require(InRange(f, (*v)[i]), PathOf(f),
+              !f.range_message.empty() ? f.range_message
+                                       : Printed("values must be from %g to %g", f.lo, f.hi));
+    }
+  }
+  void Visit(const Field&, std::vector<std::string>*) override {}
 
-void ValidateBoundary(const BoundarySpec& b, int n, const std::string& key) {
-  RequireJointVector(b.position, n, key + ".position");
-  RequireMagnitude(b.position, kMaxJointValue, key + ".position");
-  if (b.velocity.size() > 0) RequireJointVector(b.velocity, n, key + ".velocity");
-  RequireMagnitude(b.velocity, kMaxJointSpeed, key + ".velocity");
-  RequireCovariance(b.covariance, key + ".covariance");
-  RequireCovariance(b.velocity_covariance, key + ".velocity_covariance");
-}
+ private:
+  static bool InRange(const Field& f, double x) {
+    return std::isfinite(x) && (f.lo_open ? x > f.lo : x >= f.lo) && x <= f.hi;
+  }
+  void Number(const Field& f, double value) const {
+    if (!f.has_range || InRange(f, value)) return;
+    std::string message = f.range_message;
+    if (message.empty() && std::isinf(f.hi)) {
+      message = Printed(
+          f.lo_open ? "must be a finite number > %g" : "must be a finite number >= %g", f.lo);
+    } else if (message.empty()) {
+      message =
+          Printed(f.lo_open ? "must be a number in (%g, %g]" : "must be a number from %g to %g",
+                  f.lo, f.hi);
+    }
+    Require(false, PathOf(f), message);
+  }
+
+  int joints_;
+};
 
 // Sizes in metres: positive and at most 1 km (anything larger is a unit mistake).
 void ValidateShape(const Shape& shape, const std::string& key) {
@@ -80,20 +111,238 @@ void ValidatePose(const Eigen::Isometry3d& pose, const std::string& key) {
   Require(pose.linear().allFinite(), key + ".rpy", "the orientation must be finite");
 }
 
-// A tip target's `tolerance.position`, `tolerance.orientation`, `covariance` and
-// `orientation_covariance` under `key` (a waypoint, the path).
-void ValidateTipWeights(const std::optional<double>& position_tolerance,
-                        double orientation_tolerance, double covariance,
-                        double orientation_covariance, const std::string& key) {
-  if (position_tolerance) {
-    Require(std::isfinite(*position_tolerance) && *position_tolerance > 0.0,
-            key + ".tolerance.position", "must be a finite number > 0");
+std::string NotALink(const std::string& name, const RobotModel& robot) {
+  return "'" + name + "' is not a link of the chain from '" + robot.base_link() + "' to '" +
+         robot.tip_link() + "'";
+}
+
+// The evaluation grid and the GP's Qc.
+void ValidateTrajectory(const ProblemSpec& spec, int n) {
+  const TrajectorySpec& t = spec.trajectory;
+  const double points =
+      double(t.support_states) + double(t.support_states - 1) * t.interpolated_per_interval;
+  Require(points <= 100000, KeyOf(spec, &t.interpolated_per_interval),
+          "gives more than 100000 evaluation points in all (support_states + intervals × "
+          "interpolated_per_interval)");
+  const std::string qc = "trajectory.qc";
+  if (t.qc.size() == 0) return RequireInRange(t.qc_scale, 1e-12, 1e12, qc);
+  Require(t.qc.rows() == n && t.qc.cols() == n, qc,
+          "a matrix Qc must be " + std::to_string(n) + "×" + std::to_string(n));
+  Require(t.qc.allFinite() && t.qc.cwiseAbs().maxCoeff() <= 1e12, qc,
+          "values must be finite and at most 1e12 in magnitude");
+  Require((t.qc - t.qc.transpose()).norm() <= 1e-12 * t.qc.norm(), qc, "must be symmetric");
+  Require(
+      t.qc.llt().info() == Eigen::Success && t.qc.llt().matrixLLT().diagonal().minCoeff() > 1e-6,
+      qc, "must be positive definite (eigenvalues above 1e-12)");
+}
+
+// A goal is a configuration, a tip target (goal.end_effector) or free along a tip path.
+void ValidateGoal(const ProblemSpec& spec, int n) {
+  const BoundarySpec& goal = spec.goal;
+  if (goal.reach) {
+    Require(goal.position.size() == 0, "goal.end_effector",
+            "give goal.position or goal.end_effector, not both");
+    Require(goal.end_effector.allFinite(), "goal.end_effector", "values must be finite");
+    if (goal.end_effector_orientation) {
+      Require(goal.end_effector_orientation->coeffs().allFinite() &&
+                  std::abs(goal.end_effector_orientation->norm() - 1.0) < 1e-6,
+              "goal.end_effector.orientation", "must be a finite unit quaternion");
+    }
+    Require(!spec.end_effector.enabled, "end_effector",
+            "goal.end_effector already sets the tip goal; drop one of the two");
+    Require(spec.initialization.kind != InitializationSpec::Kind::kWaypoints, "initialization",
+            "goal.end_effector plans to inverse-kinematics solutions; joint-space waypoints "
+            "need a goal configuration");
+  } else if (goal.position_free) {
+    Require(spec.end_effector_path.enabled(), "goal.position",
+            "free needs an end_effector_path (without one nothing says where the arm goes)");
+    Require(!goal.fixed, "goal.fixed", "contradicts goal.position: free");
+  } else {
+    RequireJointVector(goal.position, n, "goal.position");
   }
-  Require(std::isfinite(orientation_tolerance) && orientation_tolerance > 0.0 &&
-              orientation_tolerance <= 3.14159,
-          key + ".tolerance.orientation", "must be a number in (0, π) [rad]");
-  RequireCovariance(covariance, key + ".covariance");
-  RequireCovariance(orientation_covariance, key + ".orientation_covariance");
+}
+
+void ValidateTargets(const ProblemSpec& spec, int n) {
+  const int states = spec.trajectory.support_states;
+  for (size_t i = 0; i < spec.state_priors.size(); ++i) {
+    const StatePriorSpec& p = spec.state_priors[i];
+    Require(p.index >= 0 && p.index < states, KeyOf(spec, &p.index),
+            "must be a support state index from 0 to " + std::to_string(states - 1));
+    if (!p.mean_from_initial) RequireJointVector(p.position, n, KeyOf(spec, &p.position));
+  }
+  Require(spec.end_effector_waypoints.size() <= 10000, "end_effector_waypoints",
+          "at most 10000 waypoints");
+  for (const TipWaypoint& w : spec.end_effector_waypoints) {
+    const std::string key = KeyOf(spec, &w.time);
+    Require(!spec.trajectory.auto_duration, key,
+            "needs a fixed trajectory.duration (not auto) to be placed in time");
+    Require(std::isfinite(w.time) && w.time >= 0.0 && w.time <= spec.trajectory.duration, key,
+            "must be within [0, trajectory.duration]");
+    Require(w.target.position.allFinite(), key.substr(0, key.rfind('.')) + ".position",
+            "values must be finite");
+  }
+  const EndEffectorSpec& e = spec.end_effector;
+  if (!e.enabled) return;
+  Require(e.position.allFinite(), "end_effector.position", "values must be finite");
+  Require(e.index >= -1 && e.index < states, KeyOf(spec, &e.index),
+          "must be -1 (the last state) or a support state index from 0 to " +
+              std::to_string(states - 1));
+  // The planner's own tip goal may sit on a held goal: an IK solution that leaves the arm no
+  // freedom, held exactly (the factor then only reports the tip's miss).
+  const int index = spec.EndEffectorIndex();
+  const bool held_end =
+      (index == 0 && spec.start.fixed) || (index == states - 1 && spec.goal.fixed);
+  Require(!held_end || e.from_goal, KeyOf(spec, &e.index),
+          "is on a state whose position is fixed, where the goal can have no effect; set "
+          "goal.fixed (or start.fixed) to false");
+}
+
+void ValidateLimits(const ProblemSpec& spec, const RobotModel& robot) {
+  const LimitsSpec& limits = spec.limits;
+  if (limits.max_acceleration.size() > 0) {
+    Require(limits.max_acceleration.minCoeff() > limits.acceleration_margin,
+            KeyOf(spec, &limits.max_acceleration),
+            "values must be finite and above limits.acceleration_margin (> 0)");
+  }
+  for (int j = 0; j < robot.num_joints(); ++j) {
+    const Joint& joint = robot.joints()[j];
+    if (limits.velocity) {
+      Require(spec.MaxVelocity(robot, j) > limits.velocity_margin,
+              KeyOf(spec, &limits.velocity_margin),
+              "is not below the speed limit of joint '" + joint.name + "'");
+    }
+    if (joint.has_position_limits() && limits.position) {
+      Require(joint.upper - joint.lower > 2 * limits.margin, KeyOf(spec, &limits.margin),
+              "leaves no room between the limits of joint '" + joint.name + "'");
+    }
+  }
+}
+
+void ValidateObstacles(const ProblemSpec& spec) {
+  std::unordered_set<std::string> names;  // a set: linear in the number of obstacles
+  for (size_t i = 0; i < spec.obstacles.size(); ++i) {
+    const ObstacleSpec& obstacle = spec.obstacles[i];
+    const std::string key = "obstacles." + std::to_string(i);
+    if (obstacle.parts) {
+      Require(!obstacle.parts->empty(), key + ".file", "the obstacle has no parts");
+    } else {
+      ValidateShape(obstacle.shape, key);
+    }
+    ValidatePose(obstacle.pose, key);
+    Require(names.insert(obstacle.name).second, key + ".name",
+            "'" + obstacle.name + "' names an earlier obstacle too");
+  }
+}
+
+// The robot's bodies and pairs: the config's, or the URDF's where it gives them.
+void ValidateCollisionBodies(const ProblemSpec& spec, const RobotModel& robot) {
+  const CollisionSpec& collision = spec.collision;
+  for (size_t i = 0; i < collision.bodies.size(); ++i) {
+    const CollisionBodySpec& b = collision.bodies[i];
+    const std::string key = "collision.bodies." + std::to_string(i);
+    Require(robot.LinkIndex(b.link) >= 0, key + ".link", NotALink(b.link, robot));
+    Require(b.shape.kind == Shape::Kind::kSphere || b.shape.kind == Shape::Kind::kCapsule,
+            key + ".shape", "robot bodies must be spheres or capsules");
+    ValidateShape(b.shape, key);
+    ValidatePose(b.origin, key);
+  }
+  Require(collision.bodies.size() <= size_t(kMaxCollisionHinges), "collision.bodies",
+          "more than " + std::to_string(kMaxCollisionHinges) + " bodies");
+  for (size_t i = 0; i < collision.self_pairs.size(); ++i) {
+    const std::string key = "collision.self_pairs." + std::to_string(i);
+    const auto& [first, second] = collision.self_pairs[i];
+    for (const std::string* name : {&first, &second}) {
+      Require(robot.LinkIndex(*name) >= 0, key, NotALink(*name, robot));
+    }
+    const int a = robot.LinkIndex(first), b = robot.LinkIndex(second);
+    const int joints_apart = std::abs(robot.links()[a].joint - robot.links()[b].joint);
+    Require(joints_apart >= 2, key,
+            "'" + first + "' and '" + second + "' are " +
+                (joints_apart == 0 ? "one rigid body" : "adjacent (one joint apart)") +
+                ": self-collision pairs must be at least two joints apart");
+  }
+  for (size_t i = 0; i < collision.ignore_links.size(); ++i) {
+    const std::string& name = collision.ignore_links[i];
+    Require(robot.LinkIndex(name) >= 0, "collision.ignore_links." + std::to_string(i),
+            NotALink(name, robot));
+  }
+}
+
+// With collision on, every link's geometry gives bodies (or is opted out), and the hinges fit.
+void ValidateCollisionGeometry(const ProblemSpec& spec, const RobotModel& robot) {
+  const CollisionSpec& collision = spec.collision;
+  if (!spec.CollisionActive()) return;
+  if (collision.bodies.empty()) {
+    const std::string urdf_name = spec.robot.urdf.empty() ? "the URDF" : spec.robot.urdf;
+    // A link whose collision geometry gives no body would pass through obstacles unseen: refuse
+    // it unless the user replaces the bodies or opts the link out by name.
+    const std::vector<std::string>& ignored = collision.ignore_links;
+    for (size_t l = 0; l < robot.links().size(); ++l) {
+      const Link& link = robot.links()[l];
+      const std::vector<std::string>& skipped = robot.geometry().links[l].skipped;
+      if (skipped.empty() ||
+          std::find(ignored.begin(), ignored.end(), link.name) != ignored.end()) {
+        continue;
+      }
+      Require(false, "collision.bodies",
+              "link '" + link.name + "' of " + urdf_name + " has collision geometry " +
+                  "that gives no body (" + skipped.front() +
+                  "); give spheres or capsules for the robot in collision.bodies, or leave " +
+                  "the link out with collision.ignore_links: [" + link.name + "]");
+    }
+    const size_t urdf_bodies = BodiesFromUrdf(robot, collision.ignore_links).size();
+    Require(urdf_bodies > 0, "collision.bodies",
+            "collision is on but the URDF gives the chain no collision geometry (spheres, "
+            "boxes or cylinders); give bodies here or set collision.enabled: false");
+    Require(urdf_bodies <= size_t(kMaxCollisionHinges), "collision.bodies",
+            "the URDF gives more than " + std::to_string(kMaxCollisionHinges) +
+                " collision bodies; give fewer here");
+  }
+  if (collision.check_geometry == CollisionSpec::CheckGeometry::kMeshes) {
+    Require(collision.bodies.empty(), "collision.check_geometry",
+            "meshes are the URDF's: with collision.bodies there are none to check");
+    Require(!MeshesFromUrdf(robot, collision.ignore_links).empty(), "collision.check_geometry",
+            "the URDF gives the chain's moving links no collision mesh to check");
+  }
+  const CollisionScene scene = MakeCollisionScene(spec, robot);
+  Require(scene.bodies.size() + scene.self_pairs.size() <= size_t(kMaxCollisionHinges),
+          "collision.self_pairs",
+          "bodies plus body pairs exceed " + std::to_string(kMaxCollisionHinges) +
+              " (one hinge residual each per point)");
+  for (size_t i = 0; i < collision.self_pairs.size(); ++i) {
+    bool paired = false;
+    for (const auto& [a, b] : scene.self_pairs) {
+      paired = paired || (scene.bodies[a].link == robot.LinkIndex(collision.self_pairs[i].first) &&
+                          scene.bodies[b].link == robot.LinkIndex(collision.self_pairs[i].second));
+    }
+    Require(paired, "collision.self_pairs." + std::to_string(i),
+            "a link of this pair has no collision body");
+  }
+}
+
+// The initialisation's own inputs, the baselines' path gain and the output's sample count.
+void ValidateMethods(const ProblemSpec& spec, int n) {
+  const InitializationSpec& init = spec.initialization;
+  if (init.kind == InitializationSpec::Kind::kWaypoints) {
+    Require(!init.waypoints.empty(), "initialization.waypoints",
+            "`waypoints` initialisation needs at least one waypoint");
+  }
+  if (init.kind == InitializationSpec::Kind::kPlanner) {
+    Require(!spec.obstacles.empty(), "initialization.method",
+            "`planner` initialisation plans around obstacles: the config has none");
+  }
+  for (size_t i = 0; i < init.waypoints.size(); ++i) {
+    RequireJointVector(init.waypoints[i], n, "initialization.waypoints." + std::to_string(i));
+  }
+  // Tracking a path at output.dt, the error shrinks by 1 − gain·dt per step: monotone below 1/dt.
+  if (spec.end_effector_path.enabled()) {
+    RequireInRange(spec.planner.zhang_qp.tracking_gain, 0.0, 1.0 / spec.output.dt,
+                   KeyOf(spec, &spec.planner.zhang_qp.tracking_gain));
+  }
+  Require(spec.trajectory.duration / spec.output.dt <= kMaxOutputSamples,
+          KeyOf(spec, &spec.output.dt),
+          "gives more than " + std::to_string(static_cast<long>(kMaxOutputSamples)) +
+              " samples over the duration");
 }
 
 }  // namespace
@@ -110,314 +359,18 @@ void ProblemSpec::Validate(const RobotModel& robot) const {
 
 void ProblemSpec::ValidateRanges(const RobotModel& robot) const {
   const int n = robot.num_joints();
-  RequireInRange(trajectory.duration, 1e-3, 1e6, "trajectory.duration");
-  Require(trajectory.support_states >= 2 && trajectory.support_states <= 10000,
-          "trajectory.support_states", "must be an integer from 2 to 10000");
-  Require(trajectory.interpolated_per_interval >= 0 && trajectory.interpolated_per_interval <= 1000,
-          "trajectory.interpolated_per_interval", "must be an integer from 0 to 1000");
-  const double points =
-      double(trajectory.support_states) +
-      double(trajectory.support_states - 1) * trajectory.interpolated_per_interval;
-  Require(points <= 100000, "trajectory.interpolated_per_interval",
-          "gives more than 100000 evaluation points in all (support_states + intervals × "
-          "interpolated_per_interval)");
-  if (trajectory.qc.size() > 0) {
-    Require(trajectory.qc.rows() == n && trajectory.qc.cols() == n, "trajectory.qc",
-            "a matrix Qc must be " + std::to_string(n) + "×" + std::to_string(n));
-    Require(trajectory.qc.allFinite() && trajectory.qc.cwiseAbs().maxCoeff() <= 1e12,
-            "trajectory.qc", "values must be finite and at most 1e12 in magnitude");
-    Require((trajectory.qc - trajectory.qc.transpose()).norm() <= 1e-12 * trajectory.qc.norm(),
-            "trajectory.qc", "must be symmetric");
-    Require(trajectory.qc.llt().info() == Eigen::Success &&
-                trajectory.qc.llt().matrixLLT().diagonal().minCoeff() > 1e-6,
-            "trajectory.qc", "must be positive definite (eigenvalues above 1e-12)");
-  } else {
-    RequireInRange(trajectory.qc_scale, 1e-12, 1e12, "trajectory.qc");
-  }
-  ValidateBoundary(start, n, "start");
-  if (goal.reach) {
-    Require(goal.position.size() == 0, "goal.end_effector",
-            "give goal.position or goal.end_effector, not both");
-    Require(goal.end_effector.allFinite(), "goal.end_effector", "values must be finite");
-    RequireCovariance(goal.end_effector_covariance, "goal.end_effector_covariance");
-    if (goal.end_effector_orientation) {
-      Require(goal.end_effector_orientation->coeffs().allFinite() &&
-                  std::abs(goal.end_effector_orientation->norm() - 1.0) < 1e-6,
-              "goal.end_effector.orientation", "must be a finite unit quaternion");
-      RequireCovariance(goal.end_effector_orientation_covariance,
-                        "goal.end_effector_orientation_covariance");
-    }
-    if (goal.end_effector_position_tolerance) {
-      Require(std::isfinite(*goal.end_effector_position_tolerance) &&
-                  *goal.end_effector_position_tolerance > 0.0,
-              "goal.end_effector.tolerance.position", "must be a finite number > 0");
-    }
-    Require(std::isfinite(goal.end_effector_orientation_tolerance) &&
-                goal.end_effector_orientation_tolerance > 0.0 &&
-                goal.end_effector_orientation_tolerance <= 3.14159,
-            "goal.end_effector.tolerance.orientation", "must be a number in (0, π) [rad]");
-    if (goal.velocity.size() > 0) RequireJointVector(goal.velocity, n, "goal.velocity");
-    RequireCovariance(goal.covariance, "goal.covariance");
-    RequireCovariance(goal.velocity_covariance, "goal.velocity_covariance");
-    Require(!end_effector.enabled, "end_effector",
-            "goal.end_effector already sets the tip goal; drop one of the two");
-    Require(initialization.kind != InitializationSpec::Kind::kWaypoints, "initialization",
-            "goal.end_effector plans to inverse-kinematics solutions; joint-space waypoints "
-            "need a goal configuration");
-    Require(initialization.ik_solutions >= 1 && initialization.ik_solutions <= 1000,
-            "initialization.ik_solutions", "must be an integer from 1 to 1000");
-  } else if (goal.position_free) {
-    Require(end_effector_path.enabled(), "goal.position",
-            "free needs an end_effector_path (without one nothing says where the arm goes)");
-    Require(!goal.fixed, "goal.fixed", "contradicts goal.position: free");
-    if (goal.position.size() > 0) RequireJointVector(goal.position, n, "goal.position");
-    if (goal.velocity.size() > 0) RequireJointVector(goal.velocity, n, "goal.velocity");
-    RequireMagnitude(goal.velocity, kMaxJointSpeed, "goal.velocity");
-    RequireCovariance(goal.velocity_covariance, "goal.velocity_covariance");
-  } else {
-    ValidateBoundary(goal, n, "goal");
-  }
+  RangeCheck ranges(n);
+  // Visiting writes nothing (Archive::Choice and the integer conversions write only changes).
+  const_cast<ProblemSpec*>(this)->Serialize(&ranges);
+  ValidateTrajectory(*this, n);
+  ValidateGoal(*this, n);
   ValidateTipPath();
-
-  RequireCovariance(manipulability.covariance, "manipulability.covariance");
-  RequireInRange(manipulability.c, 1e-12, 1e6, "manipulability.c");
-  if (manipulability.m_max) {
-    RequireInRange(*manipulability.m_max, 1e-12, 1e6, "manipulability.m_max");
-  }
-
-  for (size_t i = 0; i < state_priors.size(); ++i) {
-    const StatePriorSpec& p = state_priors[i];
-    const std::string key = "state_priors." + std::to_string(i);
-    Require(
-        p.index >= 0 && p.index < trajectory.support_states, key + ".index",
-        "must be a support state index from 0 to " + std::to_string(trajectory.support_states - 1));
-    if (!p.mean_from_initial) RequireJointVector(p.position, n, key + ".mean");
-    RequireCovariance(p.covariance, key + ".covariance");
-    if (p.velocity_covariance) {
-      RequireCovariance(*p.velocity_covariance, key + ".velocity_covariance");
-    }
-  }
-
-  Require(end_effector_waypoints.size() <= 10000, "end_effector_waypoints",
-          "at most 10000 waypoints");
-  for (size_t k = 0; k < end_effector_waypoints.size(); ++k) {
-    const TipWaypoint& w = end_effector_waypoints[k];
-    const std::string key = "end_effector_waypoints." + std::to_string(k);
-    Require(!trajectory.auto_duration, key + ".time",
-            "needs a fixed trajectory.duration (not auto) to be placed in time");
-    Require(std::isfinite(w.time) && w.time >= 0.0 && w.time <= trajectory.duration, key + ".time",
-            "must be within [0, trajectory.duration]");
-    Require(w.target.position.allFinite(), key + ".position", "values must be finite");
-    ValidateTipWeights(w.position_tolerance, w.orientation_tolerance, w.covariance,
-                       w.orientation_covariance, key);
-  }
-  if (end_effector.enabled) {
-    Require(end_effector.position.allFinite(), "end_effector.position", "values must be finite");
-    Require(end_effector.index >= -1 && end_effector.index < trajectory.support_states,
-            "end_effector.index",
-            "must be -1 (the last state) or a support state index from 0 to " +
-                std::to_string(trajectory.support_states - 1));
-    RequireCovariance(end_effector.covariance, "end_effector.covariance");
-    // The planner's own tip goal may sit on a held goal: an IK solution that leaves the arm no
-    // freedom, held exactly (the factor then only reports the tip's miss).
-    const int index = EndEffectorIndex();
-    const bool held_end =
-        (index == 0 && start.fixed) || (index == trajectory.support_states - 1 && goal.fixed);
-    Require(!held_end || end_effector.from_goal, "end_effector.index",
-            "is on a state whose position is fixed, where the goal can have no effect; set "
-            "goal.fixed (or start.fixed) to false");
-  }
-
-  RequireCovariance(limits.covariance, "limits.covariance");
-  Require(std::isfinite(limits.margin) && limits.margin >= 0.0, "limits.margin",
-          "must be a finite number >= 0");
-  Require(std::isfinite(limits.velocity_margin) && limits.velocity_margin >= 0.0,
-          "limits.velocity_margin", "must be a finite number >= 0");
-  if (limits.max_velocity.size() > 1) {
-    RequireJointVector(limits.max_velocity, n, "limits.max_velocity");
-  }
-  if (limits.max_velocity.size() > 0) {
-    Require(limits.max_velocity.minCoeff() > 0.0, "limits.max_velocity", "values must be > 0");
-  }
-  Require(std::isfinite(limits.acceleration_margin) && limits.acceleration_margin >= 0.0,
-          "limits.acceleration_margin", "must be a finite number >= 0");
-  if (limits.max_acceleration.size() > 1) {
-    RequireJointVector(limits.max_acceleration, n, "limits.max_acceleration");
-  }
-  if (limits.max_acceleration.size() > 0) {
-    Require(limits.max_acceleration.allFinite() &&
-                limits.max_acceleration.minCoeff() > limits.acceleration_margin,
-            "limits.max_acceleration",
-            "values must be finite and above limits.acceleration_margin (> 0)");
-  }
-  for (int j = 0; j < n; ++j) {
-    const Joint& joint = robot.joints()[j];
-    if (limits.velocity) {
-      Require(MaxVelocity(robot, j) > limits.velocity_margin, "limits.velocity_margin",
-              "is not below the speed limit of joint '" + joint.name + "'");
-    }
-    if (joint.has_position_limits() && limits.position) {
-      Require(joint.upper - joint.lower > 2 * limits.margin, "limits.margin",
-              "leaves no room between the limits of joint '" + joint.name + "'");
-    }
-  }
-
-  std::unordered_set<std::string> obstacle_names;  // a set: linear in the number of obstacles
-  for (size_t i = 0; i < obstacles.size(); ++i) {
-    const std::string key = "obstacles." + std::to_string(i);
-    if (obstacles[i].parts) {
-      Require(!obstacles[i].parts->empty(), key + ".file", "the obstacle has no parts");
-    } else {
-      ValidateShape(obstacles[i].shape, key);
-    }
-    ValidatePose(obstacles[i].pose, key);
-    Require(obstacle_names.insert(obstacles[i].name).second, key + ".name",
-            "'" + obstacles[i].name + "' names an earlier obstacle too");
-  }
-  RequireInRange(collision.epsilon, 0.0, 10.0, "collision.epsilon");
-  RequireInRange(collision.self_epsilon, 0.0, 10.0, "collision.self_epsilon");
-  RequireCovariance(collision.covariance, "collision.covariance");
-  RequireInRange(collision.check_step, 1e-5, 1.0, "collision.check_step");
-  Require(collision.fit.max_bodies >= 1 && collision.fit.max_bodies <= 8,
-          "collision.fit.max_bodies", "must be an integer from 1 to 8");
-  RequireInRange(collision.fit.volume_ratio, 1.0, 100.0, "collision.fit.volume_ratio");
-  RequireInRange(collision.fit.padding, 0.0, 0.1, "collision.fit.padding");
-  for (size_t i = 0; i < collision.bodies.size(); ++i) {
-    const CollisionBodySpec& b = collision.bodies[i];
-    const std::string key = "collision.bodies." + std::to_string(i);
-    Require(robot.LinkIndex(b.link) >= 0, key + ".link",
-            "'" + b.link + "' is not a link of the chain from '" + robot.base_link() + "' to '" +
-                robot.tip_link() + "'");
-    Require(b.shape.kind == Shape::Kind::kSphere || b.shape.kind == Shape::Kind::kCapsule,
-            key + ".shape", "robot bodies must be spheres or capsules");
-    ValidateShape(b.shape, key);
-    ValidatePose(b.origin, key);
-  }
-  Require(collision.bodies.size() <= size_t(kMaxCollisionHinges), "collision.bodies",
-          "more than " + std::to_string(kMaxCollisionHinges) + " bodies");
-  for (size_t i = 0; i < collision.self_pairs.size(); ++i) {
-    const std::string key = "collision.self_pairs." + std::to_string(i);
-    const auto& [first, second] = collision.self_pairs[i];
-    const int a = robot.LinkIndex(first), b = robot.LinkIndex(second);
-    for (const std::string* name : {&first, &second}) {
-      Require(robot.LinkIndex(*name) >= 0, key,
-              "'" + *name + "' is not a link of the chain from '" + robot.base_link() + "' to '" +
-                  robot.tip_link() + "'");
-    }
-    const int joints_apart = std::abs(robot.links()[a].joint - robot.links()[b].joint);
-    Require(joints_apart >= 2, key,
-            "'" + first + "' and '" + second + "' are " +
-                (joints_apart == 0 ? "one rigid body" : "adjacent (one joint apart)") +
-                ": self-collision pairs must be at least two joints apart");
-  }
-  for (size_t i = 0; i < collision.ignore_links.size(); ++i) {
-    const std::string& name = collision.ignore_links[i];
-    Require(robot.LinkIndex(name) >= 0, "collision.ignore_links." + std::to_string(i),
-            "'" + name + "' is not a link of the chain from '" + robot.base_link() + "' to '" +
-                robot.tip_link() + "'");
-  }
-  if (CollisionActive() && collision.bodies.empty()) {
-    const std::string urdf_name = this->robot.urdf.empty() ? "the URDF" : this->robot.urdf;
-    // A link whose collision geometry gives no body would pass through obstacles unseen: refuse
-    // it unless the user replaces the bodies or opts the link out by name.
-    for (size_t l = 0; l < robot.links().size(); ++l) {
-      const Link& link = robot.links()[l];
-      const std::vector<std::string>& skipped = robot.geometry().links[l].skipped;
-      const std::vector<std::string>& ignored = collision.ignore_links;
-      if (skipped.empty() ||
-          std::find(ignored.begin(), ignored.end(), link.name) != ignored.end()) {
-        continue;
-      }
-      Require(false, "collision.bodies",
-              "link '" + link.name + "' of " + urdf_name + " has collision geometry " +
-                  "that gives no body (" + skipped.front() +
-                  "); give spheres or capsules for the robot in collision.bodies, or leave " +
-                  "the link out with collision.ignore_links: [" + link.name + "]");
-    }
-    size_t urdf_bodies = BodiesFromUrdf(robot, collision.ignore_links).size();
-    Require(urdf_bodies > 0, "collision.bodies",
-            "collision is on but the URDF gives the chain no collision geometry (spheres, "
-            "boxes or cylinders); give bodies here or set collision.enabled: false");
-    Require(urdf_bodies <= size_t(kMaxCollisionHinges), "collision.bodies",
-            "the URDF gives more than " + std::to_string(kMaxCollisionHinges) +
-                " collision bodies; give fewer here");
-  }
-
-  if (CollisionActive() && collision.check_geometry == CollisionSpec::CheckGeometry::kMeshes) {
-    Require(collision.bodies.empty(), "collision.check_geometry",
-            "meshes are the URDF's: with collision.bodies there are none to check");
-    Require(!MeshesFromUrdf(robot, collision.ignore_links).empty(), "collision.check_geometry",
-            "the URDF gives the chain's moving links no collision mesh to check");
-  }
-  if (CollisionActive()) {
-    const CollisionScene scene = MakeCollisionScene(*this, robot);
-    Require(scene.bodies.size() + scene.self_pairs.size() <= size_t(kMaxCollisionHinges),
-            "collision.self_pairs",
-            "bodies plus body pairs exceed " + std::to_string(kMaxCollisionHinges) +
-                " (one hinge residual each per point)");
-    for (size_t i = 0; i < collision.self_pairs.size(); ++i) {
-      bool paired = false;
-      for (const auto& [a, b] : scene.self_pairs) {
-        paired =
-            paired || (scene.bodies[a].link == robot.LinkIndex(collision.self_pairs[i].first) &&
-                       scene.bodies[b].link == robot.LinkIndex(collision.self_pairs[i].second));
-      }
-      Require(paired, "collision.self_pairs." + std::to_string(i),
-              "a link of this pair has no collision body");
-    }
-  }
-  if (initialization.kind == InitializationSpec::Kind::kWaypoints) {
-    Require(!initialization.waypoints.empty(), "initialization.waypoints",
-            "`waypoints` initialisation needs at least one waypoint");
-  }
-  if (initialization.kind == InitializationSpec::Kind::kPlanner) {
-    Require(!obstacles.empty(), "initialization.method",
-            "`planner` initialisation plans around obstacles: the config has none");
-    const SamplingPlannerOptions& p = initialization.planner;
-    Require(p.max_iterations >= 1 && p.max_iterations <= 10000000,
-            "initialization.planner.max_iterations", "must be an integer from 1 to 10000000");
-    RequireInRange(p.clearance, 0.0, 1.0, "initialization.planner.clearance");
-    RequireInRange(p.resolution, 1e-4, 1.0, "initialization.planner.resolution");
-  }
-  for (size_t i = 0; i < initialization.waypoints.size(); ++i) {
-    RequireJointVector(initialization.waypoints[i], n,
-                       "initialization.waypoints." + std::to_string(i));
-  }
-
-  const ZhangQpOptions& zhang = planner.zhang_qp;
-  RequireInRange(zhang.kappa, 0.0, 1e6, "baselines.zhang_qp.kappa");
-  RequireInRange(zhang.beta, 1e-6, 1e3, "baselines.zhang_qp.beta");
-  RequireInRange(zhang.mu, 1e-6, 1e3, "baselines.zhang_qp.mu");
-  // Tracking a path at output.dt, the error shrinks by 1 − gain·dt per step: monotone below 1/dt.
-  RequireInRange(zhang.tracking_gain, 0.0, end_effector_path.enabled() ? 1.0 / output.dt : 1e3,
-                 "baselines.zhang_qp.tracking_gain");
-  const DlsOptions& dls = planner.chiaverini_dls;
-  RequireInRange(dls.gain, 1e-6, 1e3, "baselines.chiaverini_dls.gain");
-  RequireInRange(dls.beta, 0.0, 10.0, "baselines.chiaverini_dls.beta");
-  RequireInRange(dls.epsilon, 1e-9, 10.0, "baselines.chiaverini_dls.epsilon");
-  RequireInRange(dls.lambda_max, 0.0, 10.0, "baselines.chiaverini_dls.lambda_max");
-
-  Require(initialization.candidates >= 1 && initialization.candidates <= 64,
-          "initialization.candidates", "must be an integer from 1 to 64");
-  Require(solver.threads >= 0 && solver.threads <= 64, "solver.threads",
-          "must be an integer from 0 (one per core) to 64");
-  Require(solver.max_iterations >= 0 && solver.max_iterations <= 100000, "solver.max_iterations",
-          "must be an integer from 0 to 100000");
-  RequirePositive(solver.function_tolerance, "solver.function_tolerance");
-  RequirePositive(solver.gradient_tolerance, "solver.gradient_tolerance");
-  RequirePositive(solver.parameter_tolerance, "solver.parameter_tolerance");
-  RequireInRange(solver.initial_trust_region_radius, kMinInitialTrustRegionRadius,
-                 kMaxInitialTrustRegionRadius, "solver.initial_trust_region_radius");
-
-  RequirePositive(output.dt, "output.dt");
-  Require(trajectory.duration / output.dt <= kMaxOutputSamples, "output.dt",
-          "gives more than " + std::to_string(static_cast<long>(kMaxOutputSamples)) +
-              " samples over the duration");
-  RequirePositive(requirements.boundary_tolerance, "requirements.boundary_tolerance");
-  Require(std::isfinite(requirements.limit_tolerance) && requirements.limit_tolerance >= 0.0,
-          "requirements.limit_tolerance", "must be a finite number >= 0");
-  RequirePositive(requirements.tip_tolerance, "requirements.tip_tolerance");
-  RequireInRange(requirements.min_clearance, -10.0, 10.0, "requirements.min_clearance");
+  ValidateTargets(*this, n);
+  ValidateLimits(*this, robot);
+  ValidateObstacles(*this);
+  ValidateCollisionBodies(*this, robot);
+  ValidateCollisionGeometry(*this, robot);
+  ValidateMethods(*this, n);
 }
 
 void ProblemSpec::ValidateTipPath() const {
@@ -458,8 +411,6 @@ void ProblemSpec::ValidateTipPath() const {
   }
   Require(path.free_axis == FreeAxis::kNone || path.has_orientation(), key + ".free_axis",
           "needs orientations on the points (qx, qy, qz, qw)");
-  ValidateTipWeights(path.position_tolerance, path.orientation_tolerance, path.covariance,
-                     path.orientation_covariance, key);
 }
 
 void ProblemSpec::ValidateFeasibility(const RobotModel& robot,

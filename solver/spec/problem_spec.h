@@ -20,12 +20,12 @@
 #include <manipopt/kinematics/obstacle_geometry.h>
 #include <manipopt/kinematics/robot_model.h>
 #include <manipopt/kinematics/signed_distance.h>
-#include <manipopt/solver/baselines/chiaverini_dls.h>
-#include <manipopt/solver/baselines/zhang_qp.h>
-#include <manipopt/solver/sampling_planner.h>
-#include <manipopt/solver/tip_path.h>
+#include <manipopt/solver/spec/method_options.h>
+#include <manipopt/solver/spec/tip_path.h>
 
 namespace manipopt {
+
+class Archive;
 
 struct RobotSpec {
   std::string urdf;  ///< path (relative paths in YAML are resolved against the YAML file)
@@ -37,6 +37,7 @@ struct RobotSpec {
   /// Positions of movable joints off the chain (a gripper's fingers), by joint name; the others
   /// are held at zero (RobotModel::held_joints).
   std::vector<std::pair<std::string, double>> fixed_joints;
+  void Serialize(Archive* a);  ///< its keys (spec_fields.cc)
 };
 
 struct TrajectorySpec {
@@ -52,6 +53,7 @@ struct TrajectorySpec {
   /// GP power-spectral density Qc: n×n SPD, or empty for qc_scale·I.
   Eigen::MatrixXd qc;
   double qc_scale = 1e5;
+  void Serialize(Archive* a);  ///< its keys (spec_fields.cc)
 };
 
 /// A start or goal state: position required, velocity given or free.
@@ -85,6 +87,8 @@ struct BoundarySpec {
   /// The requirement's tolerances: position [m] (none: requirements.tip_tolerance) and angle.
   std::optional<double> end_effector_position_tolerance;
   double end_effector_orientation_tolerance = 0.01;  ///< [rad]
+  /// Its keys (spec_fields.cc); the goal has end_effector keys of its own.
+  void Serialize(Archive* a, bool goal);
 };
 
 struct ManipulabilitySpec {
@@ -94,7 +98,8 @@ struct ManipulabilitySpec {
   /// m_max; none (`auto`): estimate it for the robot (EstimateMaxManipulability).
   std::optional<double> m_max;
   ManipulabilityRows rows = ManipulabilityRows::kAll;
-  bool interpolated = true;  ///< also on the interpolated states
+  bool interpolated = true;    ///< also on the interpolated states
+  void Serialize(Archive* a);  ///< its keys (spec_fields.cc)
 };
 
 struct StatePriorSpec {
@@ -104,6 +109,7 @@ struct StatePriorSpec {
   double covariance = 1e-3;
   /// Velocity prior covariance; none: no velocity prior.
   std::optional<double> velocity_covariance;
+  void Serialize(Archive* a);  ///< its keys (spec_fields.cc)
 };
 
 /// An end-effector position goal on one support state (the tip origin, base frame).
@@ -119,7 +125,8 @@ struct EndEffectorSpec {
   std::optional<double> position_tolerance;  ///< none: requirements.tip_tolerance
   double orientation_tolerance = 0.01;       ///< [rad]
   int index = -1;                            ///< support state; -1 means the last
-  double covariance = 1e-8;  ///< σ² [m²]: σ = 0.1 mm, stiff against the manipulability pull
+  double covariance = 1e-8;    ///< σ² [m²]: σ = 0.1 mm, stiff against the manipulability pull
+  void Serialize(Archive* a);  ///< its keys (spec_fields.cc)
 };
 
 /// A tip target at a given time (end_effector_waypoints): on the support or interpolated state
@@ -131,6 +138,7 @@ struct TipWaypoint {
   double orientation_tolerance = 0.01;       ///< [rad]
   double covariance = 1e-8;                  ///< σ² [m²]
   double orientation_covariance = 1e-6;      ///< σ² [rad²]
+  void Serialize(Archive* a);                ///< its keys (spec_fields.cc)
 };
 
 struct LimitsSpec {
@@ -152,6 +160,7 @@ struct LimitsSpec {
   /// Where the optimum still overshoots a speed limit, stretch its time uniformly until it does
   /// not (the path is unchanged; the duration grows by the overshoot ratio).
   bool retime = true;
+  void Serialize(Archive* a);  ///< its keys (spec_fields.cc)
 };
 
 struct InitializationSpec {
@@ -167,6 +176,7 @@ struct InitializationSpec {
   /// With the planner: how many of its seeds (planner.seed, planner.seed + 1, …) start a solve
   /// each, beside the straight line; the plan returned is the best (Planner::Plan's rule).
   int candidates = 3;
+  void Serialize(Archive* a);  ///< its keys (spec_fields.cc)
 };
 
 /// Which method plans: the GP trajectory optimiser, or one of the Table I baselines (velocity
@@ -201,6 +211,7 @@ struct SolverSpec {
   bool coarse_to_fine = true;
   /// Worker threads for the candidate solves (initialization.candidates); 0: one per core.
   int threads = 0;
+  void Serialize(Archive* a);  ///< its keys (spec_fields.cc)
 };
 
 /// The most samples an output (trajectory.csv, the dense report) may have over the duration:
@@ -208,8 +219,9 @@ struct SolverSpec {
 constexpr double kMaxOutputSamples = 200000;
 
 struct OutputSpec {
-  double dt = 0.02;    ///< dense sampling step of the outputs [s]
-  bool viewer = true;  ///< write scene.json and viewer.html beside the other outputs
+  double dt = 0.02;            ///< dense sampling step of the outputs [s]
+  bool viewer = true;          ///< write scene.json and viewer.html beside the other outputs
+  void Serialize(Archive* a);  ///< its keys (spec_fields.cc)
 };
 
 /// A static obstacle at a pose in the base frame: a box, sphere, cylinder or capsule, or a mesh
@@ -222,6 +234,7 @@ struct ObstacleSpec {
   /// into, in the obstacle's frame (kinematics/obstacle_geometry.h). Null for a primitive.
   std::string file;
   std::shared_ptr<const std::vector<ObstaclePart>> parts;
+  void Serialize(Archive* a);  ///< its keys (spec_fields.cc)
 };
 
 /// \brief A mesh obstacle (STL, OBJ, COLLADA, PLY): the convex hulls of the file's connected
@@ -242,6 +255,7 @@ struct CollisionBodySpec {
   std::string link;
   Shape shape;
   Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  ///< in the link frame
+  void Serialize(Archive* a);                                ///< its keys (spec_fields.cc)
 };
 
 /// The obstacle hinge factors (active when there are obstacles) and the dense check.
@@ -272,6 +286,7 @@ struct CollisionSpec {
   /// the links' meshes themselves where the URDF gives them.
   enum class CheckGeometry { kBodies, kMeshes };
   CheckGeometry check_geometry = CheckGeometry::kBodies;
+  void Serialize(Archive* a);  ///< its keys (spec_fields.cc)
 };
 
 /// Hard requirements checked after solving (exit code 1 if one fails).
@@ -280,6 +295,7 @@ struct RequirementsSpec {
   double limit_tolerance = 1e-3;     ///< allowed excess over position/velocity limits
   double tip_tolerance = 1e-3;       ///< max tip distance to end_effector.position [m]
   double min_clearance = 0.0;        ///< least clearance the dense check must find [m]
+  void Serialize(Archive* a);        ///< its keys (spec_fields.cc)
 };
 
 struct ProblemSpec {
@@ -300,6 +316,10 @@ struct ProblemSpec {
   SolverSpec solver;
   OutputSpec output;
   RequirementsSpec requirements;
+
+  /// Every key of the config, once (spec_fields.cc): what the YAML reader, the range check,
+  /// the docs table and Python's defaults visit.
+  void Serialize(Archive* a);
 
   /// \brief Checks every value against its range and every vector against the robot's joint
   /// count. Throws manipopt::Error whose key() is the offending key path (e.g. "start.position").

@@ -1,5 +1,5 @@
 // TipPath's interpolation and its file reader.
-#include <manipopt/solver/tip_path.h>
+#include <manipopt/solver/spec/tip_path.h>
 
 #include <algorithm>
 #include <cmath>
