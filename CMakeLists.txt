@@ -126,6 +126,7 @@ add_library(manipopt
   kinematics/obstacle_tree.cc
   kinematics/point_cloud.cc
   kinematics/resource_locator.cc
+  kinematics/robot_cache.cc
   kinematics/robot_model.cc
   kinematics/self_collision.cc
   kinematics/signed_distance.cc

@@ -58,29 +58,16 @@ def _yaml_value(value: Any) -> str:
         raise Error(str(e)) from None
 
 
-def _schema() -> Dict[str, Tuple[str, str, bool]]:
+def _schema() -> Dict[str, Tuple[str, str, bool, Any]]:
+    """path -> (default text, doc, is_section, default value), from the C++ spec."""
     if not hasattr(_schema, "cache"):
-        _schema.cache = {p: (d, doc, s) for p, d, doc, s in _manipopt._config_schema()}
+        _schema.cache = {p: (d, doc, s, v) for p, d, doc, s, v in _manipopt._config_schema()}
     return _schema.cache
 
 
 def _schema_path(key: str) -> str:
     """ "obstacles.0.radius" -> "obstacles.K.radius" (the schema's list-item spelling)."""
     return ".".join("K" if part.isdigit() else part for part in key.split("."))
-
-
-def _parse_default(text: str) -> Any:
-    text = text.strip().strip("`")
-    if text in ("", "required", "—", "-"):
-        return None
-    if text in ("true", "false"):
-        return text == "true"
-    for kind in (int, float):
-        try:
-            return kind(text)
-        except ValueError:
-            pass
-    return text if " " not in text else None
 
 
 _MISSING = object()
@@ -95,26 +82,6 @@ def _lookup(tree: Any, parts: Sequence[str]) -> Any:
         else:
             return _MISSING
     return tree
-
-
-def _assign(tree: Dict[str, Any], parts: Sequence[str], value: Any) -> None:
-    for i, part in enumerate(parts):
-        last = i == len(parts) - 1
-        if isinstance(tree, list) and part.isdigit():
-            index = int(part)
-            while len(tree) <= index:
-                tree.append({})
-            if last:
-                tree[index] = value
-            else:
-                tree = tree[index]
-        else:
-            if last:
-                tree[part] = value
-            else:
-                if not isinstance(tree.get(part), (dict, list)):
-                    tree[part] = {}
-                tree = tree[part]
 
 
 class _Section:
@@ -235,7 +202,7 @@ class Problem:
             if default is not _MISSING:
                 return default
             raise Error("unknown config key (docs/config.md lists them)", self._source, key)
-        return _parse_default(entry[0])
+        return copy.deepcopy(entry[3])
 
     def __getitem__(self, key: str) -> Any:
         return self.get(key)
@@ -271,16 +238,13 @@ class Problem:
     def config(self) -> Dict[str, Any]:
         """The config as given (file or dict) with every set key applied, as plain values."""
         if self._text is not None:
-            tree = json.loads(self._text)
+            text = self._text
         else:
             with open(self._path, encoding="utf-8") as f:
-                tree = _manipopt._parse_yaml(f.read(), self._path)
-        tree = tree if isinstance(tree, dict) else {}
-        for key, value in self._overrides:
-            plain = (_manipopt._parse_yaml(value, "override") if isinstance(value, _YamlText)
-                     else json.loads(_yaml_value(value)))
-            _assign(tree, key.split("."), plain)
-        return tree
+                text = f.read()
+        texts = [f"{key}={_yaml_value(value)}" for key, value in self._overrides]
+        tree = _manipopt._config_tree(text, self._source, texts)
+        return tree if isinstance(tree, dict) else {}
 
     @property
     def robot(self) -> Robot:

@@ -13,6 +13,7 @@
 
 #include <manipopt/core/error.h>
 #include <manipopt/core/trajectory.h>
+#include <manipopt/kinematics/robot_cache.h>
 #include <manipopt/solver/io/output_writers.h>
 #include <manipopt/solver/planner.h>
 #include <manipopt/solver/spec/config_loader.h>
@@ -388,14 +389,27 @@ dense samples, and write() for the CLI's output files.)doc")
       "_config_schema",
       [] {
         py::list out;
+        const py::object loads = py::module_::import("json").attr("loads");
         for (const ConfigKey& key : ConfigSchema()) {
           if (key.kind == ConfigKey::Kind::kSameAs) continue;
           out.append(py::make_tuple(key.path, key.default_text, key.doc,
-                                    key.kind == ConfigKey::Kind::kSection));
+                                    key.kind == ConfigKey::Kind::kSection, loads(key.value_json)));
         }
         return out;
       },
-      "(path, default, doc, is_section) for every key of the config schema.");
+      "(path, default text, doc, is_section, default value) for every key of the config "
+      "schema; the value is the default-constructed spec's (None where it is not a plain "
+      "value).");
+  m.def(
+      "_config_tree",
+      [](const std::string& text, const std::string& source,
+         const std::vector<std::string>& overrides) {
+        return ParseYaml(ApplyOverrides(text, source, overrides), source);
+      },
+      py::arg("text"), py::arg("source"), py::arg("overrides"),
+      "The config as Python values with the overrides applied as the loader applies them.");
+  m.def("_robot_load_count", &RobotLoadCount,
+        "How many robots were read from their URDF in this process (the rest were shared).");
   m.def("_allowed_keys", &AllowedKeys, py::arg("section"));
 }
 

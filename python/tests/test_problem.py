@@ -126,3 +126,32 @@ def test_copies_are_independent():
     twin = problem.with_overrides({"trajectory.support_states": 21})
     assert twin.trajectory.support_states == 21
     assert problem.trajectory.support_states == 11
+
+
+def test_defaults_are_typed_values_of_the_cpp_spec():
+    problem = manipopt.Problem.from_yaml(FIG3)
+    assert problem.get("initialization.candidates") == 3
+    assert isinstance(problem.get("initialization.candidates"), int)
+    assert problem.get("collision.epsilon") == 0.05
+    assert problem.get("limits.retime") is True
+    assert problem.get("manipulability.m_max") == "auto"
+    assert problem.get("collision.self_collision") == "auto"
+    assert problem.get("limits.max_acceleration") is None  # none by default
+
+
+def test_overrides_follow_the_cli_rules_for_list_items():
+    problem = manipopt.Problem.from_yaml(FIG3)
+    # One past the end appends an item, as --set does; further out is refused the same way.
+    problem.set("state_priors.0.index", 5)
+    assert problem.config["state_priors"] == [{"index": 5}]
+    with pytest.raises(manipopt.Error, match="list index out of range"):
+        problem.set("state_priors.3.index", 5)
+
+
+def test_setting_keys_one_by_one_loads_the_robot_once():
+    problem = manipopt.Problem.from_yaml(FIG3)
+    loads = manipopt._manipopt._robot_load_count()
+    for k in range(100):
+        problem.trajectory.support_states = 11 + k % 5
+    assert manipopt._manipopt._robot_load_count() == loads
+    assert problem.trajectory.support_states == 15

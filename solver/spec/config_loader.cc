@@ -13,6 +13,7 @@
 
 #include <manipopt/core/error.h>
 #include <manipopt/core/text_file.h>
+#include <manipopt/kinematics/robot_cache.h>
 #include <manipopt/solver/spec/archive.h>
 
 namespace manipopt {
@@ -498,8 +499,8 @@ LoadedProblem LoadProblemFromString(const std::string& yaml_text, const std::str
     geometry.fit = loaded.spec.collision.fit;
     geometry.load_visuals = loaded.spec.output.viewer;  // drawn by viewer.html, nothing else
     geometry.held_positions = loaded.spec.robot.fixed_joints;
-    loaded.robot = std::make_shared<const RobotModel>(RobotModel::FromUrdfFile(
-        loaded.spec.robot.urdf, loaded.spec.robot.base, loaded.spec.robot.tip, geometry));
+    loaded.robot = LoadSharedRobot(loaded.spec.robot.urdf, loaded.spec.robot.base,
+                                   loaded.spec.robot.tip, geometry);
   } catch (const Error& e) {
     const std::string key = e.key() == "base" || e.key() == "tip" || e.key() == "fixed_joints"
                                 ? "robot." + e.key()
@@ -512,6 +513,22 @@ LoadedProblem LoadProblemFromString(const std::string& yaml_text, const std::str
     origin->Fail(Find(root, e.key()), e.key(), e.message());
   }
   return loaded;
+}
+
+std::string ApplyOverrides(const std::string& yaml_text, const std::string& source,
+                           const std::vector<std::string>& overrides) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw Error("invalid YAML: " + e.msg, source, "", e.mark.line >= 0 ? e.mark.line + 1 : 0);
+  }
+  if (!root.IsMap()) root = YAML::Node(YAML::NodeType::Map);
+  std::vector<std::string> overridden;
+  for (const std::string& assignment : overrides) ApplyOverride(root, assignment, &overridden);
+  YAML::Emitter out;
+  out << root;
+  return out.c_str();
 }
 
 Error LocateError(const LoadedProblem& problem, const Error& error) {

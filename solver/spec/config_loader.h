@@ -31,6 +31,11 @@ Error LocateError(const LoadedProblem& problem, const Error& error);
 /// What errors in an override ("key.path=value") name as their source (the CLI says --set).
 inline constexpr char kOverrideSource[] = "override";
 
+/// \brief The config text with `overrides` applied as LoadProblem applies them, as YAML text
+/// (Python's Problem.config). Throws manipopt::Error for an override that cannot apply.
+std::string ApplyOverrides(const std::string& yaml_text, const std::string& source,
+                           const std::vector<std::string>& overrides);
+
 /// \brief Reads, overrides, parses, loads the robot and validates.
 /// \param[in] overrides "key.path=value" strings (the CLI's --set), applied before parsing;
 /// value is YAML ("2e-4", "[0, 1.2, 0]", "auto"). List items are addressed by index

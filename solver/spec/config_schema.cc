@@ -64,7 +64,7 @@ class SchemaArchive final : public Archive {
     Keyword(f);
   }
   void Visit(const Field& f, Eigen::VectorXd* v) override {
-    if (v->size() == 0) return Keyword(f);
+    if (v->size() == 0) return Leaf(f, "none", "null");  // no plain value: the docs say
     std::string text;
     for (Eigen::Index i = 0; i < v->size(); ++i) text += (i ? ", " : "") + ShortestNumber((*v)[i]);
     Leaf(f, "[" + text + "]", "[" + text + "]");
