@@ -43,18 +43,24 @@ void TimeSolves(benchmark::State& state, const LoadedProblem& loaded, double m_m
 }
 
 // Plan() end to end (m_max memoised after the first call, as in any process that plans twice).
-void BM_fig3_Plan(benchmark::State& state, std::vector<std::string> overrides) {
+void BM_fig3_Plan(benchmark::State& state, std::vector<std::string> overrides,
+                  bool figures = true) {
   const LoadedProblem loaded = Fig3(overrides);
-  const Planner planner(loaded.spec, loaded.robot);
-  double solve_ms = 0.0;
+  Planner planner(loaded.spec, loaded.robot);
+  planner.set_figures(figures);
+  PlanTiming timing;
   int iterations = 0;
   for (auto _ : state) {
     const PlanResult result = planner.Plan();
-    solve_ms = result.report.timing_ms.solve;
+    timing = result.report.timing_ms;
     iterations = result.report.iterations;
     benchmark::ClobberMemory();
   }
-  state.counters["solve_ms"] = solve_ms;
+  // The phases of the last plan [ms]: the total against the solve is what the report costs.
+  state.counters["solve_ms"] = timing.solve;
+  state.counters["build_ms"] = timing.build;
+  state.counters["report_ms"] = timing.report;
+  state.counters["total_per_solve"] = timing.total / timing.solve;
   state.counters["lm_iterations"] = iterations;
 }
 
@@ -80,6 +86,9 @@ BENCHMARK_CAPTURE(BM_fig3_SigmaS, 1e-4, std::string("1e-4"))->Unit(benchmark::kM
 BENCHMARK_CAPTURE(BM_fig3_SigmaS, 2e-4, std::string("2e-4"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_fig3_SigmaS, 3e-4, std::string("3e-4"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_fig3_Plan, default, std::vector<std::string>{})->Unit(benchmark::kMillisecond);
+// A replanning loop's plan: the trajectory and its requirements, no dense figures.
+BENCHMARK_CAPTURE(BM_fig3_Plan, no_figures, std::vector<std::string>{}, false)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_fig3_Plan, dense_normal_cholesky,
                   std::vector<std::string>{"solver.linear_solver=dense_normal_cholesky"})
     ->Unit(benchmark::kMillisecond);

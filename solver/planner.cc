@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <future>
 #include <map>
 #include <memory>
 #include <numeric>
@@ -941,31 +942,61 @@ Trajectory Stretched(const Trajectory& trajectory, double factor) {
 }
 
 DenseSamples SampleDensely(const Trajectory& trajectory, const RobotModel& robot,
-                           ManipulabilityRows rows, double dt) {
-  DenseSamples s;
-  s.times = trajectory.SampleTimes(dt);
-  const size_t count = s.times.size();
-  for (auto* series : {&s.positions, &s.velocities, &s.accelerations}) series->reserve(count);
-  for (auto* series : {&s.manipulability, &s.sigma_min, &s.joint_speed_for_tip}) {
-    series->reserve(count);
-  }
-  KinematicsData data(robot);
-  Eigen::VectorXd q, v, a;
+                           ManipulabilityRows rows, double dt, int threads, bool figures) {
   if (trajectory.num_joints() != robot.num_joints()) {
     throw Error("the trajectory has " + std::to_string(trajectory.num_joints()) +
                 " joints, the robot " + std::to_string(robot.num_joints()));
   }
-  for (double t : s.times) {
-    trajectory.Evaluate(t, &q, &v, &a);
-    s.positions.push_back(q);
-    s.velocities.push_back(v);
-    s.accelerations.push_back(a);
-    ComputeForwardKinematics(robot, q, &data);
-    s.manipulability.push_back(Manipulability(data.jacobian, rows));
-    const SigmaMinAndJointSpeed conditioning =
-        ComputeSigmaMinAndJointSpeed(data.jacobian, kTipTwist);
-    s.sigma_min.push_back(conditioning.sigma_min);
-    s.joint_speed_for_tip.push_back(conditioning.joint_speed);
+  DenseSamples s;
+  s.times = trajectory.SampleTimes(dt);
+  if (!figures) return s;
+  const size_t count = s.times.size();
+  for (auto* series : {&s.positions, &s.velocities, &s.accelerations}) series->resize(count);
+  for (auto* series : {&s.manipulability, &s.sigma_min, &s.joint_speed_for_tip}) {
+    series->resize(count);
+  }
+  // Every parts-th block of kBlock samples from block `part` on: each sample is independent of
+  // the others, and interleaved blocks share out the costly near-singular stretches.
+  constexpr size_t kBlock = 8;
+  auto sample = [&](size_t part, size_t parts) {
+    KinematicsData data(robot);
+    Eigen::VectorXd q, v, a;
+    for (size_t first = part * kBlock; first < count; first += parts * kBlock) {
+      for (size_t i = first; i < std::min(count, first + kBlock); ++i) {
+        trajectory.Evaluate(s.times[i], &q, &v, &a);
+        s.positions[i] = q;
+        s.velocities[i] = v;
+        s.accelerations[i] = a;
+        ComputeForwardKinematics(robot, q, &data);
+        s.manipulability[i] = Manipulability(data.jacobian, rows);
+        const SigmaMinAndJointSpeed conditioning =
+            ComputeSigmaMinAndJointSpeed(data.jacobian, kTipTwist);
+        s.sigma_min[i] = conditioning.sigma_min;
+        s.joint_speed_for_tip[i] = conditioning.joint_speed;
+      }
+    }
+  };
+  // A thread (about 30 µs to start) is worth it for a hundred samples (about 1 µs each).
+  const size_t parts = std::max<size_t>(1, std::min<size_t>(threads, count / 128));
+  std::vector<std::exception_ptr> errors(parts);
+  std::vector<std::thread> helpers;
+  for (size_t k = 1; k < parts; ++k) {
+    helpers.emplace_back([&, k] {
+      try {
+        sample(k, parts);
+      } catch (...) {
+        errors[k] = std::current_exception();
+      }
+    });
+  }
+  try {
+    sample(0, parts);
+  } catch (...) {
+    errors[0] = std::current_exception();
+  }
+  for (std::thread& helper : helpers) helper.join();
+  for (const std::exception_ptr& error : errors) {
+    if (error) std::rethrow_exception(error);
   }
   return s;
 }
@@ -1021,7 +1052,7 @@ PlanResult Planner::Solve(const Trajectory* warm_start) const {
   const bool many = !warm_start &&
                     spec_.initialization.kind == InitializationSpec::Kind::kPlanner &&
                     spec_.initialization.candidates > 1;
-  PlanResult result = many ? SolveCandidates() : SolveOnce(spec_, warm_start);
+  PlanResult result = many ? SolveCandidates() : SolveOnce(spec_, warm_start, /*alone=*/true);
   result.report.initialization = warm_start ? "warm_start" : ToString(spec_.initialization.kind);
   return result;
 }
@@ -1065,7 +1096,7 @@ PlanResult Planner::SolveCandidates() const {
     const size_t size = std::min(kCandidateWave, order.size() - wave);
     std::vector<PlanResult> solved(size);
     ForEachOnWorkers(static_cast<int>(size), spec_.solver.threads,
-                     [&](int k) { solved[k] = SolveOnce(specs[order[wave + k]], nullptr); });
+                     [&](int k) { solved[k] = SolveOnce(specs[order[wave + k]], nullptr, false); });
     bool enough = false;
     for (size_t k = 0; k < size; ++k) {
       const Report& r = solved[k].report;
@@ -1101,7 +1132,8 @@ PlanResult Planner::SolveCandidates() const {
   return result;
 }
 
-PlanResult Planner::SolveOnce(const ProblemSpec& given, const Trajectory* warm_start) const {
+PlanResult Planner::SolveOnce(const ProblemSpec& given, const Trajectory* warm_start,
+                              bool alone) const {
   const Clock::time_point start = Clock::now();
   PlanResult result;
   Report& report = result.report;
@@ -1131,6 +1163,13 @@ PlanResult Planner::SolveOnce(const ProblemSpec& given, const Trajectory* warm_s
     feasible_start = start_path.clear && start_path.within_limits;
   }
   const Trajectory* fallback = feasible_start ? &result.initial : nullptr;
+  // Planning alone, the second core samples the initial trajectory for the report meanwhile.
+  std::future<DenseSamples> initial_samples;
+  if (alone && figures_) {
+    initial_samples = std::async(std::launch::async, [&] {
+      return SampleDensely(result.initial, *robot_, spec.manipulability.rows, spec.output.dt);
+    });
+  }
   const Optimisation optimised =
       warm_start
           ? Optimise(spec, robot_, scene_, result.initial, &report, /*final_level=*/true, fallback)
@@ -1138,7 +1177,7 @@ PlanResult Planner::SolveOnce(const ProblemSpec& given, const Trajectory* warm_s
                                  /*final_level=*/true, fallback);
   result.optimized = optimised.trajectory;
   EvaluateResult(spec, *robot_, Outcome(spec, optimised, initial, report.termination), &result,
-                 scene_.get());
+                 scene_.get(), {&initial_samples, alone ? 2 : 1, figures_});
   report.timing_ms.init = Milliseconds(start, initialised);
   report.timing_ms.build = optimised.build_ms;
   report.timing_ms.solve = optimised.solve_ms;

@@ -64,8 +64,12 @@ struct DenseSamples {
   std::vector<double> clearance;
 };
 
+/// \brief The trajectory sampled every dt, with the kinematic figures at each sample (without
+/// `figures`, the times only); on up to `threads` threads (the samples are the same whatever the
+/// count).
 DenseSamples SampleDensely(const Trajectory& trajectory, const RobotModel& robot,
-                           ManipulabilityRows rows, double dt);
+                           ManipulabilityRows rows, double dt, int threads = 1,
+                           bool figures = true);
 
 /// How closely a trajectory follows an end_effector_path (MeasurePathTracking).
 struct PathTracking {
@@ -227,19 +231,27 @@ class Planner {
   /// wrong joint count, fewer than two states, no time span or a non-finite value.
   PlanResult Plan(const Trajectory& initial) const;
 
+  /// \brief Off: plans compute no dense figures (the report's manipulability, σ_min and
+  /// tip-speed statistics stay zero and PlanResult's samples hold their times only), for loops
+  /// that need only the trajectory, such as replanning. Requirements are checked all the same.
+  /// On by default; the writers (solver/io) need it on.
+  void set_figures(bool on) { figures_ = on; }
+
   const ProblemSpec& spec() const { return spec_; }
   const RobotModel& robot() const { return *robot_; }
 
  private:
   PlanResult Solve(const Trajectory* warm_start) const;
-  /// One plan of `spec` (this planner's spec, or a candidate's variant of it).
-  PlanResult SolveOnce(const ProblemSpec& spec, const Trajectory* warm_start) const;
+  /// One plan of `spec` (this planner's spec, or a candidate's variant of it). `alone`: no other
+  /// solve runs beside it, so its report may use the second core.
+  PlanResult SolveOnce(const ProblemSpec& spec, const Trajectory* warm_start, bool alone) const;
   /// initialization.candidates > 1 with the planner: every candidate solved, the best returned.
   PlanResult SolveCandidates() const;
 
   ProblemSpec spec_;
   std::shared_ptr<const RobotModel> robot_;
   std::shared_ptr<const CollisionScene> scene_;  ///< null when collision is not active
+  bool figures_ = true;                          ///< set_figures
 };
 
 }  // namespace manipopt

@@ -277,7 +277,8 @@ PathTracking MeasurePathTracking(const Trajectory& trajectory, const RobotModel&
 }
 
 void EvaluateResult(const ProblemSpec& spec, const RobotModel& robot, const RunOutcome& outcome,
-                    PlanResult* result, const CollisionScene* given_scene) {
+                    PlanResult* result, const CollisionScene* given_scene,
+                    const EvaluationOptions& options) {
   const Clock::time_point begin = Clock::now();
   Report& report = result->report;
   report.held_joints = robot.held_joints();
@@ -310,8 +311,13 @@ void EvaluateResult(const ProblemSpec& spec, const RobotModel& robot, const RunO
     }
   }
   const double dt = spec.output.dt;
-  result->initial_samples = SampleDensely(result->initial, robot, spec.manipulability.rows, dt);
-  result->optimized_samples = SampleDensely(result->optimized, robot, spec.manipulability.rows, dt);
+  const ManipulabilityRows rows = spec.manipulability.rows;
+  result->initial_samples =
+      options.initial_samples && options.initial_samples->valid()
+          ? options.initial_samples->get()
+          : SampleDensely(result->initial, robot, rows, dt, options.threads, options.figures);
+  result->optimized_samples =
+      SampleDensely(result->optimized, robot, rows, dt, options.threads, options.figures);
   DenseSamples& opt = result->optimized_samples;
   report.duration = result->optimized.end_time() - result->optimized.start_time();
   report.manipulability_initial = Summarise(result->initial_samples.manipulability);

@@ -4,6 +4,7 @@
 // the status. An exit code of 0 rests on this list.
 #pragma once
 
+#include <future>
 #include <string>
 #include <utility>
 
@@ -79,6 +80,17 @@ struct RunOutcome {
   Requirement initial_path;
 };
 
+/// How EvaluateResult may work.
+struct EvaluationOptions {
+  /// result->initial's dense samples being made elsewhere (beside the solve), else sampled here.
+  std::future<DenseSamples>* initial_samples = nullptr;
+  int threads = 1;  ///< for the dense sampling
+  /// Off: the dense figures (manipulability, σ_min and tip-speed statistics, and the samples'
+  /// kinematic series) are left empty; the samples keep their times and every requirement is
+  /// checked all the same. For callers that need only the trajectory (Planner::set_figures).
+  bool figures = true;
+};
+
 /// \brief Retimes result->optimized first where it overshoots a speed or acceleration limit
 /// (limits.retime), then fills result->report's figures, requirements, status and warnings from
 /// the trajectories in *result (initial, optimized) and `outcome`, and the dense samples. Adds
@@ -89,6 +101,7 @@ struct RunOutcome {
 /// `scene`: the spec's MakeCollisionScene when the caller has it (else made here when collision is
 /// active).
 void EvaluateResult(const ProblemSpec& spec, const RobotModel& robot, const RunOutcome& outcome,
-                    PlanResult* result, const CollisionScene* scene = nullptr);
+                    PlanResult* result, const CollisionScene* scene = nullptr,
+                    const EvaluationOptions& options = {});
 
 }  // namespace manipopt

@@ -25,17 +25,19 @@ class ConfigNode;
 struct Field {
   explicit Field(const char* key_name) : name(key_name) {}
 
+  // Texts are literals, so that visiting a spec allocates nothing (the range check runs on
+  // every build).
   const char* name;
-  std::string doc;
+  const char* doc = "";
   /// The docs' default column; empty: the default-constructed member's value.
-  std::string default_text;
+  const char* default_text = "";
   /// Numbers (every value of a vector) must lie in [lo, hi], or (lo, hi] when lo_open.
   double lo = -std::numeric_limits<double>::infinity();
   double hi = std::numeric_limits<double>::infinity();
   bool lo_open = false;
   bool has_range = false;
   /// The range check's message instead of the one made from lo and hi.
-  std::string range_message;
+  const char* range_message = "";
   /// A word the key may give instead of a value (`auto`, `free`, `initial`), and where the
   /// reader records that it was given; an optional member takes the word as "none".
   const char* keyword = nullptr;
@@ -57,8 +59,8 @@ struct Field {
   bool section = false;
   const char* same_as = nullptr;
 
-  Field&& Doc(std::string text) && { return doc = std::move(text), std::move(*this); }
-  Field&& Default(std::string text) && { return default_text = std::move(text), std::move(*this); }
+  Field&& Doc(const char* text) && { return doc = text, std::move(*this); }
+  Field&& Default(const char* text) && { return default_text = text, std::move(*this); }
   Field&& Range(double low, double high) && {
     return lo = low, hi = high, has_range = true, std::move(*this);
   }
@@ -66,7 +68,7 @@ struct Field {
   Field&& Above(double low, double high = std::numeric_limits<double>::infinity()) && {
     return lo = low, hi = high, lo_open = true, has_range = true, std::move(*this);
   }
-  Field&& Message(std::string text) && { return range_message = std::move(text), std::move(*this); }
+  Field&& Message(const char* text) && { return range_message = text, std::move(*this); }
   Field&& Keyword(const char* word, bool* given_flag = nullptr) && {
     return keyword = word, keyword_given = given_flag, std::move(*this);
   }

@@ -97,7 +97,7 @@ class SchemaArchive final : public Archive {
   }
   void ListOf(const Field& f, size_t size, const std::function<void(size_t)>& resize,
               const std::function<void(size_t, Archive*)>& item) override {
-    Row(f, f.default_text.empty() ? "[]" : f.default_text, ConfigKey::Kind::kSection);
+    Row(f, *f.default_text ? f.default_text : "[]", ConfigKey::Kind::kSection);
     // The keys of an item, from a default one ("obstacles.K.radius").
     resize(size + 1);
     path_.push_back(std::string(f.name) + ".K");
@@ -127,7 +127,7 @@ class SchemaArchive final : public Archive {
         if (key.path == twin && key.doc == f.doc) return;
       }
     }
-    ConfigKey key(Path(f.name), f.default_text.empty() ? text : f.default_text, f.doc);
+    ConfigKey key(Path(f.name), *f.default_text ? f.default_text : text, f.doc);
     key.value_json = json;
     keys.push_back(key);
   }

@@ -54,8 +54,8 @@ class RangeCheck final : public KeyPathArchive {
   void Visit(const Field& f, long* v) override {
     if (!f.has_range || (*v >= f.lo && *v <= f.hi)) return;
     Require(false, PathOf(f),
-            !f.range_message.empty() ? f.range_message
-                                     : Printed("must be an integer from %.0f to %.0f", f.lo, f.hi));
+            *f.range_message ? std::string(f.range_message)
+                             : Printed("must be an integer from %.0f to %.0f", f.lo, f.hi));
   }
   void Visit(const Field&, std::string*) override {}
   void Visit(const Field& f, std::optional<double>* v) override {
@@ -68,8 +68,8 @@ class RangeCheck final : public KeyPathArchive {
     }
     for (Eigen::Index i = 0; i < v->size() && f.has_range; ++i) {
       Require(InRange(f, (*v)[i]), PathOf(f),
-              !f.range_message.empty() ? f.range_message
-                                       : Printed("values must be from %g to %g", f.lo, f.hi));
+              *f.range_message ? std::string(f.range_message)
+                               : Printed("values must be from %g to %g", f.lo, f.hi));
     }
   }
   void Visit(const Field&, std::vector<std::string>*) override {}

@@ -38,6 +38,30 @@ TEST(PlannerTest, Fig3RaisesManipulabilityAndMeetsEveryRequirement) {
   }
 }
 
+TEST(PlannerTest, WithoutFiguresThePlanAndItsRequirementsAreTheSame) {
+  const LoadedProblem loaded =
+      LoadProblem(std::string(MANIPOPT_SOURCE_DIR) + "/configs/scenarios/fig4_table_obstacle.yaml");
+  Planner planner(loaded.spec, loaded.robot);
+  const PlanResult full = planner.Plan();
+  planner.set_figures(false);
+  const PlanResult lean = planner.Plan();
+  ASSERT_EQ(lean.optimized.num_support_states(), full.optimized.num_support_states());
+  for (int i = 0; i < full.optimized.num_support_states(); ++i) {
+    EXPECT_EQ(lean.optimized.positions()[i], full.optimized.positions()[i]);
+  }
+  ASSERT_EQ(lean.report.requirements.size(), full.report.requirements.size());
+  for (size_t k = 0; k < full.report.requirements.size(); ++k) {
+    EXPECT_EQ(lean.report.requirements[k].met, full.report.requirements[k].met);
+    EXPECT_EQ(lean.report.requirements[k].detail, full.report.requirements[k].detail);
+  }
+  EXPECT_EQ(lean.report.status, full.report.status);
+  // The figures are left out, the sample times (where the checks looked) kept.
+  EXPECT_GT(full.report.manipulability_optimized.avg, 0.0);
+  EXPECT_EQ(lean.report.manipulability_optimized.avg, 0.0);
+  EXPECT_TRUE(lean.optimized_samples.manipulability.empty());
+  EXPECT_EQ(lean.optimized_samples.times, full.optimized_samples.times);
+}
+
 TEST(PlannerTest, FineGridsSolveCoarseToFineAndKeepTheCoarseQuality) {
   // 641 support states: from the straight line, LM's relative stopping test ended at m avg
   // 0.291 (0.86× the 41-state optimum); coarse to fine (161, then 41 states first) keeps it.
