@@ -138,11 +138,14 @@ add_library(manipopt
   factors/obstacle_factor.cc
   factors/point_factor.cc
   factors/state_prior_factor.cc
+  solver/spec/archive.cc
   solver/spec/config_loader.cc
   solver/spec/config_schema.cc
   solver/spec/spec_fields.cc
   solver/initialization.cc
+  solver/backend_logging.cc
   solver/planner.cc
+  solver/report.cc
   solver/problem_builder.cc
   solver/spec/problem_spec.cc
   solver/spec/tip_path.cc
@@ -150,10 +153,12 @@ add_library(manipopt
   solver/result_evaluation.cc
   solver/run_baseline.cc
   solver/sampling_planner.cc
+  solver/timing.cc
   solver/baselines/active_set_qp.cc
   solver/baselines/chiaverini_dls.cc
   solver/baselines/controller.cc
   solver/baselines/zhang_qp.cc
+  solver/io/file_output.cc
   solver/io/inspection_json.cc
   solver/io/json_writer.cc
   solver/io/output_writers.cc

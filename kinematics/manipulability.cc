@@ -479,4 +479,13 @@ SigmaMinAndJointSpeed ComputeSigmaMinAndJointSpeed(const Jacobian& jacobian, con
   return out;
 }
 
+std::string ManipulabilityUnit(const RobotModel& robot, ManipulabilityRows rows) {
+  for (const Joint& joint : robot.joints()) {
+    if (!joint.is_revolute()) return "mixed units";  // a prismatic column is dimensionless
+  }
+  // Each translational row of J is in m/rad, each rotational one dimensionless, and
+  // m = √det(J Jᵀ) takes one factor per row.
+  return rows == ManipulabilityRows::kRotational ? "1" : "m³";
+}
+
 }  // namespace manipopt

@@ -65,4 +65,8 @@ struct SigmaMinAndJointSpeed {
 };
 SigmaMinAndJointSpeed ComputeSigmaMinAndJointSpeed(const Jacobian& jacobian, const Twist& twist);
 
+/// The unit of the manipulability index of `robot` over `rows` (m³ for a revolute chain's
+/// translational rows, 1 for the rotational ones alone), for a chart's axis.
+std::string ManipulabilityUnit(const RobotModel& robot, ManipulabilityRows rows);
+
 }  // namespace manipopt

@@ -23,10 +23,6 @@ struct TriangleMesh {
                            const Eigen::Vector3d& scale = Eigen::Vector3d::Ones()) const;
 };
 
-/// The largest mesh or point-cloud file manipopt reads [bytes]: bigger files are refused
-/// before reading (a robot link's mesh is a few MB, a 100 000-point cloud a few).
-constexpr long kMaxGeometryFileBytes = 512L << 20;
-
 /// \brief Reads a mesh file through assimp: every triangle of every mesh in the file, with the
 /// file's node transforms and unit scale applied (COLLADA's up axis is ignored, as ROS does:
 /// the file's z is z). Vertices at the same position are merged. Throws manipopt::Error naming

@@ -4,42 +4,30 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-
-#include <manipopt/kinematics/collision_model.h>
+#include <utility>
 
 namespace manipopt {
 
-ObstacleTree::ObstacleTree(const std::vector<Obstacle>& obstacles)
-    : size_(static_cast<int>(obstacles.size())) {
-  if (obstacles.empty()) return;
+ObstacleTree::ObstacleTree(std::vector<Eigen::Vector4d> spheres)
+    : size_(static_cast<int>(spheres.size())) {
+  if (spheres.empty()) return;
   std::vector<Eigen::Vector3d> centres;
   std::vector<double> radii;
-  for (const Obstacle& o : obstacles) {
+  for (const Eigen::Vector4d& sphere : spheres) {
     // Not finite (only reachable from C++): no tree, so queries fall back to a scan, which
     // reports what such an obstacle gives.
-    if (!o.pose.translation().allFinite() || !std::isfinite(o.bounding_radius)) {
+    if (!sphere.allFinite()) {
       size_ = -1;
       return;
     }
-    centres.push_back(o.pose.translation());
-    radii.push_back(o.bounding_radius);
-    indexed_.emplace_back(centres.back().x(), centres.back().y(), centres.back().z(),
-                          o.bounding_radius);
+    centres.push_back(sphere.head<3>());
+    radii.push_back(sphere[3]);
   }
-  order_.resize(obstacles.size());
+  indexed_ = std::move(spheres);
+  order_.resize(indexed_.size());
   std::iota(order_.begin(), order_.end(), 0);
-  nodes_.reserve(2 * obstacles.size());
+  nodes_.reserve(2 * indexed_.size());
   Build(centres, radii, 0, size_);
-}
-
-bool ObstacleTree::Indexes(const std::vector<Obstacle>& obstacles) const {
-  if (size_ < 0 || static_cast<size_t>(size_) != obstacles.size()) return false;
-  for (size_t o = 0; o < obstacles.size(); ++o) {
-    const Eigen::Vector3d& c = obstacles[o].pose.translation();
-    const Eigen::Vector4d now(c.x(), c.y(), c.z(), obstacles[o].bounding_radius);
-    if (now != indexed_[o]) return false;
-  }
-  return true;
 }
 
 int ObstacleTree::Build(const std::vector<Eigen::Vector3d>& centres,

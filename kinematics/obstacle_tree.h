@@ -14,13 +14,15 @@
 
 namespace manipopt {
 
-struct Obstacle;
-
 class ObstacleTree {
  public:
   ObstacleTree() = default;
-  /// Indexes `obstacles` by their bounding spheres (centre = pose translation).
-  explicit ObstacleTree(const std::vector<Obstacle>& obstacles);
+  /// Indexes `obstacles` (Obstacle, kinematics/collision_model.h: anything with a pose and a
+  /// bounding_radius) by their bounding spheres (centre = pose translation).
+  template <typename Obstacles>
+  explicit ObstacleTree(const Obstacles& obstacles) : ObstacleTree(Spheres(obstacles)) {}
+  /// The same from the spheres (x, y, z, radius) themselves.
+  explicit ObstacleTree(std::vector<Eigen::Vector4d> spheres);
 
   /// Number of obstacles indexed (−1 when a pose was not finite: nothing is); a query is only
   /// meaningful for that same list.
@@ -29,7 +31,14 @@ class ObstacleTree {
   /// \brief True when the tree indexes exactly these obstacles: the same count, centres and
   /// bounding radii, compared bit for bit (O(n)). A scene whose obstacles were edited or
   /// replaced after the tree was built fails it; CurrentTree() then falls back to a scan.
-  bool Indexes(const std::vector<Obstacle>& obstacles) const;
+  template <typename Obstacles>
+  bool Indexes(const Obstacles& obstacles) const {
+    if (size_ < 0 || static_cast<size_t>(size_) != obstacles.size()) return false;
+    for (size_t o = 0; o < obstacles.size(); ++o) {
+      if (Sphere(obstacles[o]) != indexed_[o]) return false;
+    }
+    return true;
+  }
 
   /// \brief Calls `visit(o)` for (at least) every obstacle o whose bounding sphere's signed
   /// distance to the sphere (centre, radius) may be at most `cutoff`, leaf by leaf, nearer leaves
@@ -39,6 +48,18 @@ class ObstacleTree {
   void Query(const Eigen::Vector3d& centre, double radius, double cutoff, Visit visit) const;
 
  private:
+  template <typename O>
+  static Eigen::Vector4d Sphere(const O& obstacle) {
+    const Eigen::Vector3d c = obstacle.pose.translation();
+    return Eigen::Vector4d(c.x(), c.y(), c.z(), obstacle.bounding_radius);
+  }
+  template <typename Obstacles>
+  static std::vector<Eigen::Vector4d> Spheres(const Obstacles& obstacles) {
+    std::vector<Eigen::Vector4d> spheres;
+    spheres.reserve(obstacles.size());
+    for (const auto& o : obstacles) spheres.push_back(Sphere(o));
+    return spheres;
+  }
   struct Node {
     Eigen::Vector3d lower, upper;  ///< box around the sphere centres below this node
     double max_radius = 0.0;       ///< their largest bounding radius

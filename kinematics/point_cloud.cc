@@ -13,7 +13,6 @@
 #include <sstream>
 
 #include <manipopt/core/error.h>
-#include <manipopt/kinematics/mesh.h>
 
 namespace manipopt {
 namespace {

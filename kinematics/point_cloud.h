@@ -9,6 +9,10 @@
 
 namespace manipopt {
 
+/// The largest mesh or point-cloud file manipopt reads [bytes]: bigger files are refused
+/// before reading (a robot link's mesh is a few MB, a 100 000-point cloud a few).
+constexpr long kMaxGeometryFileBytes = 512L << 20;
+
 /// The most points a cloud file may hold.
 constexpr long kMaxCloudPoints = 20000000;
 

@@ -15,8 +15,6 @@
 
 #include <manipopt/core/error.h>
 #include <manipopt/core/text_file.h>
-#include <manipopt/kinematics/collision_model.h>
-#include <manipopt/kinematics/self_collision.h>
 
 namespace manipopt {
 namespace {
@@ -730,13 +728,6 @@ bool RobotModel::WithinLimits(const Eigen::Ref<const Eigen::VectorXd>& q) const 
     }
   }
   return true;
-}
-
-const std::vector<std::pair<int, int>>& RobotModel::sampled_self_pairs() const {
-  std::call_once(sampled_self_pairs_->once, [this] {
-    sampled_self_pairs_->links = SampleSelfCollisionPairs(*this, BodiesFromUrdf(*this)).links;
-  });
-  return sampled_self_pairs_->links;
 }
 
 }  // namespace manipopt

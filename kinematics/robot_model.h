@@ -112,10 +112,13 @@ class RobotModel {
   const RobotGeometry& geometry() const { return geometry_; }
   /// True if every position lies within its limits (to 1e-12).
   bool WithinLimits(const Eigen::Ref<const Eigen::VectorXd>& q) const;
-  /// The link pairs (indices into links()) the default self-collision check covers: those of
-  /// SampleSelfCollisionPairs (kinematics/self_collision.h) over the URDF's bodies, sampled on
-  /// first use and kept (copies of the model share them).
-  const std::vector<std::pair<int, int>>& sampled_self_pairs() const;
+  /// What is derived from the model once, on first use, and kept with it (copies share it):
+  /// the default self-collision pairs (SampledSelfPairs, kinematics/self_collision.h).
+  struct Derived {
+    std::once_flag self_pairs_once;
+    std::vector<std::pair<int, int>> self_pairs;
+  };
+  Derived& derived() const { return *derived_; }
 
  private:
   RobotModel() = default;
@@ -125,11 +128,7 @@ class RobotModel {
   int tip_index_ = 0;
   std::vector<HeldJoint> held_joints_;
   RobotGeometry geometry_;
-  struct SampledSelfPairs {
-    std::once_flag once;
-    std::vector<std::pair<int, int>> links;
-  };
-  std::shared_ptr<SampledSelfPairs> sampled_self_pairs_ = std::make_shared<SampledSelfPairs>();
+  std::shared_ptr<Derived> derived_ = std::make_shared<Derived>();
 };
 
 }  // namespace manipopt

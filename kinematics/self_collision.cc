@@ -104,4 +104,12 @@ SelfCollisionPairs SampleSelfCollisionPairs(const RobotModel& robot,
   return chosen;
 }
 
+const std::vector<std::pair<int, int>>& SampledSelfPairs(const RobotModel& robot) {
+  RobotModel::Derived& derived = robot.derived();
+  std::call_once(derived.self_pairs_once, [&] {
+    derived.self_pairs = SampleSelfCollisionPairs(robot, BodiesFromUrdf(robot)).links;
+  });
+  return derived.self_pairs;
+}
+
 }  // namespace manipopt

@@ -37,4 +37,9 @@ SelfCollisionPairs SampleSelfCollisionPairs(const RobotModel& robot,
                                             const std::vector<RobotBody>& bodies,
                                             const SelfCollisionSampling& sampling = {});
 
+/// \brief The link pairs (indices into robot.links()) the default self-collision check covers:
+/// SampleSelfCollisionPairs over the URDF's bodies, sampled on first use and kept with the model
+/// (RobotModel::derived; copies of the model share them). Thread-safe.
+const std::vector<std::pair<int, int>>& SampledSelfPairs(const RobotModel& robot);
+
 }  // namespace manipopt

@@ -12,7 +12,7 @@
 #include <manipopt/kinematics/inverse_kinematics.h>
 #include <manipopt/kinematics/kinematics.h>
 #include <manipopt/solver/sampling_planner.h>
-#include <manipopt/solver/spec/config_schema.h>
+#include <manipopt/solver/spec/archive.h>
 
 namespace manipopt {
 namespace {

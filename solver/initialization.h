@@ -11,7 +11,7 @@
 #include <manipopt/core/trajectory.h>
 #include <manipopt/kinematics/collision_model.h>
 #include <manipopt/kinematics/robot_model.h>
-#include <manipopt/solver/planner.h>
+#include <manipopt/solver/report.h>
 #include <manipopt/solver/spec/problem_spec.h>
 
 namespace manipopt {

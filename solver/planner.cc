@@ -37,6 +37,10 @@
 namespace manipopt {
 namespace {
 
+/// solver.coarse_to_fine applies above this many support states: a first solve on a grid 4×
+/// coarser (recursively, down to this many or fewer) gives the full solve its start.
+constexpr int kCoarseToFineAbove = 41;
+
 using Clock = std::chrono::steady_clock;
 
 double Milliseconds(Clock::time_point from, Clock::time_point to) {
@@ -168,9 +172,6 @@ double DenseMinManipulability(const Trajectory& trajectory, const ProblemSpec& s
 // at acceleration limits held 6 mm at 1e-10 and met its goal at 1e-12), and a second such
 // round ends the loop (said once).
 constexpr double kStiffeningProgress = 0.99;
-
-// 1 cm/s along base x, no rotation: the paper's Fig. 4 singularity example.
-const Twist kTipTwist = (Twist() << 0.01, 0, 0, 0, 0, 0).finished();
 
 // Where m vanishes to second order (two singular values at once, or two singularities sharing
 // one singular direction, as the UR10's straight elbow with wrist 2 at 0), ∇m = 0: the log
@@ -870,152 +871,6 @@ size_t ChooseCandidate(const std::vector<PlanResult>& results) {
 }
 
 }  // namespace
-
-const char* ToString(PlanStatus status) {
-  switch (status) {
-    case PlanStatus::kSolved:
-      return "solved";
-    case PlanStatus::kNotConverged:
-      return "not_converged";
-    case PlanStatus::kRequirementsNotMet:
-      return "requirements_not_met";
-    case PlanStatus::kFailed:
-      break;
-  }
-  return "failed";
-}
-
-std::ostream& operator<<(std::ostream& out, PlanStatus status) { return out << ToString(status); }
-
-void SilenceBackendLogging() {
-  FLAGS_minloglevel = google::GLOG_FATAL;
-  FLAGS_stderrthreshold = google::GLOG_FATAL;
-  FLAGS_logtostderr = false;
-}
-
-double AutoDuration(const ProblemSpec& spec, const RobotModel& robot) {
-  return AutoDurationAlong({spec.start.position, spec.goal.position}, spec, robot);
-}
-
-double AutoDurationAlong(const std::vector<Eigen::VectorXd>& points, const ProblemSpec& spec,
-                         const RobotModel& robot) {
-  double length = 0.0;
-  Eigen::VectorXd share = Eigen::VectorXd::Zero(robot.num_joints());
-  for (size_t s = 0; s + 1 < points.size(); ++s) {
-    const Eigen::VectorXd step = points[s + 1] - points[s];
-    const double norm = step.norm();
-    if (!(norm > 0.0)) continue;
-    length += norm;
-    share = share.cwiseMax(step.cwiseAbs() / norm);
-  }
-  double duration = kAutoDurationMin;
-  for (int j = 0; j < robot.num_joints(); ++j) {
-    duration = std::max(
-        duration, length * share[j] / (kAutoDurationSpeedFraction * spec.MaxVelocity(robot, j)));
-  }
-  const double steps = std::ceil(duration / spec.output.dt - 1e-9);
-  if (!(steps <= kMaxOutputSamples)) {
-    throw Error(Format("auto gives T = %.6g s, more than %.0f output samples; set a duration or "
-                       "a larger output.dt",
-                       duration, kMaxOutputSamples),
-                "", "trajectory.duration");
-  }
-  return steps * spec.output.dt;
-}
-
-double SpeedLimitOvershoot(const Trajectory& trajectory, const ProblemSpec& spec,
-                           const RobotModel& robot) {
-  return ComputeLimitExtrema(trajectory, spec, robot).max_speed_ratio;
-}
-
-Trajectory Stretched(const Trajectory& trajectory, double factor) {
-  // The GP interpolation is cubic Hermite in (θ, θ̇): scaling the support times by s and the
-  // velocities by 1/s gives exactly θ(t/s), so every speed is divided by s and the path kept.
-  std::vector<double> times = trajectory.times();
-  std::vector<Eigen::VectorXd> velocities = trajectory.velocities();
-  if (!(factor > 0.0) || !std::isfinite(factor)) {
-    throw Error("a trajectory is stretched by a finite factor > 0");
-  }
-  for (double& t : times) t = trajectory.start_time() + factor * (t - trajectory.start_time());
-  for (Eigen::VectorXd& v : velocities) v /= factor;
-  return Trajectory(times, trajectory.positions(), velocities);
-}
-
-DenseSamples SampleDensely(const Trajectory& trajectory, const RobotModel& robot,
-                           ManipulabilityRows rows, double dt, int threads, bool figures) {
-  if (trajectory.num_joints() != robot.num_joints()) {
-    throw Error("the trajectory has " + std::to_string(trajectory.num_joints()) +
-                " joints, the robot " + std::to_string(robot.num_joints()));
-  }
-  DenseSamples s;
-  s.times = trajectory.SampleTimes(dt);
-  if (!figures) return s;
-  const size_t count = s.times.size();
-  for (auto* series : {&s.positions, &s.velocities, &s.accelerations}) series->resize(count);
-  for (auto* series : {&s.manipulability, &s.sigma_min, &s.joint_speed_for_tip}) {
-    series->resize(count);
-  }
-  // Every parts-th block of kBlock samples from block `part` on: each sample is independent of
-  // the others, and interleaved blocks share out the costly near-singular stretches.
-  constexpr size_t kBlock = 8;
-  auto sample = [&](size_t part, size_t parts) {
-    KinematicsData data(robot);
-    Eigen::VectorXd q, v, a;
-    for (size_t first = part * kBlock; first < count; first += parts * kBlock) {
-      for (size_t i = first; i < std::min(count, first + kBlock); ++i) {
-        trajectory.Evaluate(s.times[i], &q, &v, &a);
-        s.positions[i] = q;
-        s.velocities[i] = v;
-        s.accelerations[i] = a;
-        ComputeForwardKinematics(robot, q, &data);
-        s.manipulability[i] = Manipulability(data.jacobian, rows);
-        const SigmaMinAndJointSpeed conditioning =
-            ComputeSigmaMinAndJointSpeed(data.jacobian, kTipTwist);
-        s.sigma_min[i] = conditioning.sigma_min;
-        s.joint_speed_for_tip[i] = conditioning.joint_speed;
-      }
-    }
-  };
-  // A thread (about 30 µs to start) is worth it for a hundred samples (about 1 µs each).
-  const size_t parts = std::max<size_t>(1, std::min<size_t>(threads, count / 128));
-  std::vector<std::exception_ptr> errors(parts);
-  std::vector<std::thread> helpers;
-  for (size_t k = 1; k < parts; ++k) {
-    helpers.emplace_back([&, k] {
-      try {
-        sample(k, parts);
-      } catch (...) {
-        errors[k] = std::current_exception();
-      }
-    });
-  }
-  try {
-    sample(0, parts);
-  } catch (...) {
-    errors[0] = std::current_exception();
-  }
-  for (std::thread& helper : helpers) helper.join();
-  for (const std::exception_ptr& error : errors) {
-    if (error) std::rethrow_exception(error);
-  }
-  return s;
-}
-
-Statistic Summarise(const std::vector<double>& values) {
-  Statistic s;
-  if (values.empty()) return s;
-  s.min = *std::min_element(values.begin(), values.end());
-  s.max = *std::max_element(values.begin(), values.end());
-  double sum = 0.0;
-  for (double v : values) sum += v;
-  s.avg = sum / values.size();
-  return s;
-}
-
-bool Report::all_requirements_met() const {
-  return std::all_of(requirements.begin(), requirements.end(),
-                     [](const Requirement& r) { return r.met; });
-}
 
 Planner::Planner(ProblemSpec spec, std::shared_ptr<const RobotModel> robot)
     : spec_(std::move(spec)), robot_(std::move(robot)) {

@@ -11,10 +11,13 @@
 #include <manipopt/core/error.h>
 #include <manipopt/kinematics/collision_check.h>
 #include <manipopt/kinematics/kinematics.h>
-#include <manipopt/solver/spec/config_schema.h>
+#include <manipopt/solver/spec/archive.h>
 
 namespace manipopt {
 namespace {
+
+// 1 cm/s along base x, no rotation: the paper's Fig. 4 singularity example.
+const Twist kTipTwist = (Twist() << 0.01, 0, 0, 0, 0, 0).finished();
 
 // What the dense check measured, in the user's terms: the config's bodies, or the URDF's
 // primitives and the bodies fitted to its meshes (which contain every mesh vertex).
@@ -580,6 +583,71 @@ void EvaluateResult(const ProblemSpec& spec, const RobotModel& robot, const RunO
   const Clock::time_point end = Clock::now();
   report.timing_ms.check += Milliseconds(checked_limits, checked);
   report.timing_ms.report += Milliseconds(begin, checked_limits) + Milliseconds(checked, end);
+}
+
+double SpeedLimitOvershoot(const Trajectory& trajectory, const ProblemSpec& spec,
+                           const RobotModel& robot) {
+  return ComputeLimitExtrema(trajectory, spec, robot).max_speed_ratio;
+}
+
+DenseSamples SampleDensely(const Trajectory& trajectory, const RobotModel& robot,
+                           ManipulabilityRows rows, double dt, int threads, bool figures) {
+  if (trajectory.num_joints() != robot.num_joints()) {
+    throw Error("the trajectory has " + std::to_string(trajectory.num_joints()) +
+                " joints, the robot " + std::to_string(robot.num_joints()));
+  }
+  DenseSamples s;
+  s.times = trajectory.SampleTimes(dt);
+  if (!figures) return s;
+  const size_t count = s.times.size();
+  for (auto* series : {&s.positions, &s.velocities, &s.accelerations}) series->resize(count);
+  for (auto* series : {&s.manipulability, &s.sigma_min, &s.joint_speed_for_tip}) {
+    series->resize(count);
+  }
+  // Every parts-th block of kBlock samples from block `part` on: each sample is independent of
+  // the others, and interleaved blocks share out the costly near-singular stretches.
+  constexpr size_t kBlock = 8;
+  auto sample = [&](size_t part, size_t parts) {
+    KinematicsData data(robot);
+    Eigen::VectorXd q, v, a;
+    for (size_t first = part * kBlock; first < count; first += parts * kBlock) {
+      for (size_t i = first; i < std::min(count, first + kBlock); ++i) {
+        trajectory.Evaluate(s.times[i], &q, &v, &a);
+        s.positions[i] = q;
+        s.velocities[i] = v;
+        s.accelerations[i] = a;
+        ComputeForwardKinematics(robot, q, &data);
+        s.manipulability[i] = Manipulability(data.jacobian, rows);
+        const SigmaMinAndJointSpeed conditioning =
+            ComputeSigmaMinAndJointSpeed(data.jacobian, kTipTwist);
+        s.sigma_min[i] = conditioning.sigma_min;
+        s.joint_speed_for_tip[i] = conditioning.joint_speed;
+      }
+    }
+  };
+  // A thread (about 30 µs to start) is worth it for a hundred samples (about 1 µs each).
+  const size_t parts = std::max<size_t>(1, std::min<size_t>(threads, count / 128));
+  std::vector<std::exception_ptr> errors(parts);
+  std::vector<std::thread> helpers;
+  for (size_t k = 1; k < parts; ++k) {
+    helpers.emplace_back([&, k] {
+      try {
+        sample(k, parts);
+      } catch (...) {
+        errors[k] = std::current_exception();
+      }
+    });
+  }
+  try {
+    sample(0, parts);
+  } catch (...) {
+    errors[0] = std::current_exception();
+  }
+  for (std::thread& helper : helpers) helper.join();
+  for (const std::exception_ptr& error : errors) {
+    if (error) std::rethrow_exception(error);
+  }
+  return s;
 }
 
 }  // namespace manipopt

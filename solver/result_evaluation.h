@@ -10,8 +10,9 @@
 
 #include <manipopt/core/trajectory.h>
 #include <manipopt/kinematics/robot_model.h>
-#include <manipopt/solver/planner.h>
+#include <manipopt/solver/report.h>
 #include <manipopt/solver/spec/problem_spec.h>
+#include <manipopt/solver/timing.h>
 
 namespace manipopt {
 
@@ -79,6 +80,18 @@ struct RunOutcome {
   bool initial_path_asked = false;
   Requirement initial_path;
 };
+
+/// \brief The trajectory sampled every dt, with the kinematic figures at each sample (without
+/// `figures`, the times only); on up to `threads` threads (the samples are the same whatever the
+/// count).
+DenseSamples SampleDensely(const Trajectory& trajectory, const RobotModel& robot,
+                           ManipulabilityRows rows, double dt, int threads = 1,
+                           bool figures = true);
+
+/// \brief The largest |θ̇_j(t)| / v_max,j over the whole trajectory, exactly (the Hermite
+/// velocity is quadratic on each interval).
+double SpeedLimitOvershoot(const Trajectory& trajectory, const ProblemSpec& spec,
+                           const RobotModel& robot);
 
 /// How EvaluateResult may work.
 struct EvaluationOptions {

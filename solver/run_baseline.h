@@ -4,7 +4,7 @@
 #pragma once
 
 #include <manipopt/kinematics/robot_model.h>
-#include <manipopt/solver/planner.h>
+#include <manipopt/solver/report.h>
 #include <manipopt/solver/spec/problem_spec.h>
 
 namespace manipopt {

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include <manipopt/solver/io/output_writers.h>
+#include <manipopt/solver/io/file_output.h>
 
 namespace manipopt::bench {
 namespace {

@@ -12,6 +12,7 @@
 
 #include <manipopt/core/error.h>
 #include <manipopt/kinematics/inverse_kinematics.h>
+#include <manipopt/solver/backend_logging.h>
 #include <manipopt/solver/cli/arguments.h>
 #include "harness/bar_chart.h"
 #include "harness/clutter.h"

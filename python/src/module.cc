@@ -3,6 +3,7 @@
 
 #include <manipopt/core/error.h>
 #include <manipopt/core/version.h>
+#include <manipopt/solver/backend_logging.h>
 #include <manipopt/solver/planner.h>
 
 #include "bindings.h"

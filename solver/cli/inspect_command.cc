@@ -11,6 +11,7 @@
 #include <manipopt/core/text_file.h>
 #include <manipopt/kinematics/collision_model.h>
 #include <manipopt/kinematics/inspection.h>
+#include <manipopt/kinematics/self_collision.h>
 #include <manipopt/solver/cli/arguments.h>
 #include <manipopt/solver/cli/commands.h>
 #include <manipopt/solver/io/inspection_json.h>
@@ -148,7 +149,7 @@ CollisionView ViewCollisions(const Arguments& args, const std::vector<std::strin
       view.scene.bodies = BodiesFromUrdf(model, ignored, /*fixed_to_base=*/true);
     }
   } else {
-    for (const auto& [a, b] : model.sampled_self_pairs()) {
+    for (const auto& [a, b] : SampledSelfPairs(model)) {
       view.self_pairs.emplace_back(model.links()[a].name, model.links()[b].name);
     }
     view.scene.bodies = BodiesFromUrdf(model, {}, /*fixed_to_base=*/true);

@@ -7,6 +7,7 @@
 
 #include <manipopt/core/error.h>
 #include <manipopt/core/version.h>
+#include <manipopt/solver/backend_logging.h>
 #include <manipopt/solver/cli/arguments.h>
 #include <manipopt/solver/cli/commands.h>
 #include <manipopt/solver/planner.h>

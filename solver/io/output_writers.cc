@@ -1,8 +1,6 @@
 // Output writers.
 #include <manipopt/solver/io/output_writers.h>
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -14,6 +12,7 @@
 #include <vector>
 
 #include <manipopt/core/error.h>
+#include <manipopt/solver/io/file_output.h>
 #include <manipopt/solver/io/json_writer.h>
 #include <manipopt/solver/io/viewer_writer.h>
 
@@ -125,23 +124,6 @@ void Panel(std::ostream& out, double top, const std::string& label,
 }
 
 }  // namespace
-
-std::string XmlEscape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    if (c == '&')
-      out += "&amp;";
-    else if (c == '<')
-      out += "&lt;";
-    else if (c == '>')
-      out += "&gt;";
-    else if (c == '\'')
-      out += "&apos;";
-    else
-      out += c;
-  }
-  return out;
-}
 
 void WriteTrajectoryCsv(const DenseSamples& s, const RobotModel& robot, std::ostream& out) {
   out << "t";
@@ -312,15 +294,6 @@ void WriteReportJson(const Report& r, std::ostream& out) {
   out << "\n";
 }
 
-std::string ManipulabilityUnit(const RobotModel& robot, ManipulabilityRows rows) {
-  for (const Joint& joint : robot.joints()) {
-    if (!joint.is_revolute()) return "mixed units";  // a prismatic column is dimensionless
-  }
-  // Each translational row of J is in m/rad, each rotational one dimensionless, and
-  // m = √det(J Jᵀ) takes one factor per row.
-  return rows == ManipulabilityRows::kRotational ? "1" : "m³";
-}
-
 void WriteManipulabilitySvg(const PlanResult& result, const std::string& title,
                             const std::string& unit, std::ostream& out) {
   const DenseSamples& a = result.initial_samples;
@@ -345,39 +318,6 @@ void WriteManipulabilitySvg(const PlanResult& result, const std::string& title,
       << legend + 4 << "' font-size='12'>initial</text>\n<line x1='580' x2='610' y1='" << legend
       << "' y2='" << legend << "' stroke='#1f77b4' stroke-width='2'/><text x='615' y='"
       << legend + 4 << "' font-size='12'>optimised</text>\n</svg>\n";
-}
-
-namespace {
-
-// "<path>.tmp.<pid>.<counter>": unique per process and call, in the target's folder (a rename
-// across file systems would not be atomic).
-std::string UniqueTemporaryPath(const std::string& path) {
-  static std::atomic<unsigned> counter{0};
-  return path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
-}
-
-}  // namespace
-
-void WriteFileAtomically(const std::string& path,
-                         const std::function<void(std::ostream&)>& writer) {
-  std::error_code error;
-  const std::string temporary = UniqueTemporaryPath(path);
-  {
-    std::ofstream out(temporary, std::ios::binary);
-    if (out) writer(out);
-    out.flush();
-    if (!out) {
-      out.close();
-      std::filesystem::remove(temporary, error);
-      throw Error("cannot write file", path);
-    }
-  }
-  std::filesystem::rename(temporary, path, error);
-  if (error) {
-    std::error_code ignored;
-    std::filesystem::remove(temporary, ignored);
-    throw Error("cannot write file: " + error.message(), path);
-  }
 }
 
 void WriteOutputs(const PlanResult& result, const ProblemSpec& spec, const RobotModel& robot,

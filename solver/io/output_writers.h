@@ -7,7 +7,9 @@
 #include <ostream>
 #include <string>
 
-#include <manipopt/solver/planner.h>
+#include <manipopt/solver/io/file_output.h>
+#include <manipopt/solver/report.h>
+#include <manipopt/solver/spec/problem_spec.h>
 
 namespace manipopt {
 
@@ -19,22 +21,10 @@ void WriteReportJson(const Report& report, std::ostream& out);
 void WriteManipulabilitySvg(const PlanResult& result, const std::string& title,
                             const std::string& unit, std::ostream& out);
 
-/// The unit of the manipulability index of `robot` over `rows` (m³ for a revolute chain's
-/// translational rows, 1 for the rotational ones alone), for a chart's axis.
-std::string ManipulabilityUnit(const RobotModel& robot, ManipulabilityRows rows);
-
 /// \brief Writes them all into `directory` (created if missing); scene.json and viewer.html only
 /// with spec.output.viewer. `spec` and `robot` are those the plan was made from. Throws
 /// manipopt::Error if a file cannot be written.
 void WriteOutputs(const PlanResult& result, const ProblemSpec& spec, const RobotModel& robot,
                   const std::string& title, const std::string& directory);
-
-/// \brief Writes `path` whole or not at all: into a temporary file in the same folder, renamed
-/// over `path` (atomic on POSIX), so that a reader, a concurrent run or a full disk never sees
-/// half a file. Throws manipopt::Error naming `path` if it cannot be written.
-void WriteFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& writer);
-
-/// Text safe inside SVG/XML elements and single-quoted attributes.
-std::string XmlEscape(const std::string& text);
 
 }  // namespace manipopt

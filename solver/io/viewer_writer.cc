@@ -17,8 +17,8 @@
 #include <manipopt/core/text_file.h>
 #include <manipopt/kinematics/collision_model.h>
 #include <manipopt/kinematics/kinematics.h>
+#include <manipopt/solver/io/file_output.h>
 #include <manipopt/solver/io/json_writer.h>
-#include <manipopt/solver/io/output_writers.h>
 #include <manipopt/solver/io/viewer_assets.h>
 
 namespace manipopt {

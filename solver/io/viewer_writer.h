@@ -7,7 +7,7 @@
 #include <ostream>
 #include <string>
 
-#include <manipopt/solver/planner.h>
+#include <manipopt/solver/report.h>
 #include <manipopt/solver/spec/problem_spec.h>
 
 namespace manipopt {

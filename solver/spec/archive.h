@@ -193,6 +193,18 @@ class KeyPathArchive : public Archive {
   std::vector<std::string> path_;
 };
 
+/// \brief The key path of `member` among the fields `serialize` visits ("limits.max_acceleration",
+/// "state_priors.2.index"), found by its address; empty if it is none of them.
+std::string KeyPath(const std::function<void(Archive*)>& serialize, const void* member);
+
+/// \brief The same for a member of `spec` (a ProblemSpec): errors raised outside the loader name
+/// their key without spelling it again.
+template <typename Spec>
+std::string KeyOf(const Spec& spec, const void* member) {
+  // Visiting writes nothing (Archive::Choice and the integer conversions write only changes).
+  return KeyPath([&spec](Archive* a) { const_cast<Spec&>(spec).Serialize(a); }, member);
+}
+
 /// \brief A value of the config being read: a YAML node with its key path and line. Every
 /// accessor that finds the wrong type throws manipopt::Error naming the file, key and line.
 class ConfigNode {

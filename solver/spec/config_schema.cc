@@ -136,31 +136,6 @@ class SchemaArchive final : public Archive {
   std::vector<std::string> same_as_;
 };
 
-// The key path of one member, by its address.
-class KeyFinder final : public KeyPathArchive {
- public:
-  explicit KeyFinder(const void* member) : member_(member) {}
-  std::string key;
-
-  void Visit(const Field& f, bool* v) override { Match(f, v); }
-  void Visit(const Field& f, double* v) override { Match(f, v); }
-  void Visit(const Field& f, long* v) override { Match(f, v); }
-  void Visit(const Field& f, std::string* v) override { Match(f, v); }
-  void Visit(const Field& f, std::optional<double>* v) override { Match(f, v); }
-  void Visit(const Field& f, Eigen::VectorXd* v) override { Match(f, v); }
-  void Visit(const Field& f, std::vector<std::string>* v) override { Match(f, v); }
-
- protected:
-  void Member(const Field& f, const void* member) override { Match(f, member); }
-
- private:
-  void Match(const Field& f, const void* member) {
-    if (member == member_ && key.empty()) key = PathOf(f);
-  }
-
-  const void* member_;
-};
-
 }  // namespace
 
 const std::vector<ConfigKey>& ConfigSchema() {
@@ -171,13 +146,6 @@ const std::vector<ConfigKey>& ConfigSchema() {
     return schema.keys;
   }();
   return keys;
-}
-
-std::string KeyOf(const ProblemSpec& spec, const void* member) {
-  KeyFinder finder(member);
-  // Visiting writes nothing (Archive::Choice and the integer conversions write only changes).
-  const_cast<ProblemSpec&>(spec).Serialize(&finder);
-  return finder.key;
 }
 
 std::vector<std::string> AllowedKeys(const std::string& section) {

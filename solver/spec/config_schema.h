@@ -1,7 +1,7 @@
 // The config schema: every key of a scenario YAML with its default and meaning, as
 // ProblemSpec::Serialize lists them (spec_fields.cc). docs/config.md's key table is generated
-// from it (`manipopt keys`; a test fails when the two differ), Python takes its typed defaults
-// from it, and KeyOf names a member's key for errors raised outside the loader.
+// from it (`manipopt keys`; a test fails when the two differ), and Python takes its typed
+// defaults from it.
 #pragma once
 
 #include <string>
@@ -9,8 +9,6 @@
 #include <vector>
 
 namespace manipopt {
-
-struct ProblemSpec;
 
 struct ConfigKey {
   enum class Kind {
@@ -45,9 +43,5 @@ std::vector<std::string> AllowedKeys(const std::string& section);
 
 /// docs/config.md's key table (Markdown), generated from the schema.
 std::string ConfigKeyTable();
-
-/// \brief The key path of a member of `spec` ("solver.threads",
-/// "state_priors.2.index"), found by its address; empty if `member` is none of its fields.
-std::string KeyOf(const ProblemSpec& spec, const void* member);
 
 }  // namespace manipopt

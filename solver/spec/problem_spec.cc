@@ -17,7 +17,6 @@
 #include <manipopt/kinematics/point_cloud.h>
 #include <manipopt/kinematics/self_collision.h>
 #include <manipopt/solver/spec/archive.h>
-#include <manipopt/solver/spec/config_schema.h>
 
 namespace manipopt {
 namespace {
@@ -552,7 +551,7 @@ void AddSampledSelfPairs(const ProblemSpec& spec, const RobotModel& robot, Colli
   // The URDF's bodies: the model's pairs, sampled once; hand-written ones: sampled here.
   SelfCollisionPairs sampled;
   if (spec.collision.bodies.empty()) {
-    for (const auto& [a, b] : robot.sampled_self_pairs()) {
+    for (const auto& [a, b] : SampledSelfPairs(robot)) {
       AppendBodyPairs(scene->bodies, a, b, &sampled.bodies);
     }
   } else {

@@ -44,7 +44,7 @@ TEST(SelfCollisionTest, PairsAreTwoJointsApartMeetSomewhereAndAreTheSameEveryTim
     EXPECT_EQ(pairs.bodies.size(), expected);
     const SelfCollisionPairs again = SampleSelfCollisionPairs(robot, bodies);
     EXPECT_EQ(again.links, pairs.links);
-    EXPECT_EQ(robot.sampled_self_pairs(), pairs.links);
+    EXPECT_EQ(SampledSelfPairs(robot), pairs.links);
     // A draw that never comes near: every pair is left out.
     SelfCollisionSampling none;
     none.never_near = -1.0;

@@ -13,8 +13,10 @@
 #include <manipopt/solver/initialization.h>
 #include <manipopt/solver/planner.h>
 #include <manipopt/solver/problem_builder.h>
+#include <manipopt/solver/result_evaluation.h>
 #include <manipopt/solver/sampling_planner.h>
 #include <manipopt/solver/spec/config_loader.h>
+#include <manipopt/solver/timing.h>
 
 namespace manipopt {
 namespace {

@@ -1,5 +1,6 @@
 // The planner on the Fig. 3 scenario: what the paper's figure shows, asserted.
 #include <manipopt/solver/planner.h>
+#include <manipopt/solver/timing.h>
 
 #include <algorithm>
 #include <cmath>

@@ -8,7 +8,9 @@
 #include <manipopt/core/error.h>
 #include <manipopt/kinematics/kinematics.h>
 #include <manipopt/solver/planner.h>
+#include <manipopt/solver/result_evaluation.h>
 #include <manipopt/solver/spec/config_loader.h>
+#include <manipopt/solver/timing.h>
 #include "test_support.h"
 
 namespace manipopt {

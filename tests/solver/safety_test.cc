@@ -23,6 +23,7 @@
 #include <manipopt/solver/problem_builder.h>
 #include <manipopt/solver/result_evaluation.h>
 #include <manipopt/solver/spec/config_loader.h>
+#include <manipopt/solver/timing.h>
 #include "test_support.h"
 
 namespace manipopt {
