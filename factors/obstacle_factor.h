@@ -28,8 +28,6 @@ namespace manipopt {
 
 /// Most Jacobian rows an obstacle factor gives one point (see above).
 constexpr int kObstacleRowsPerPoint = 3;
-/// The most hinges (bodies plus self-collision body pairs) one point may have.
-constexpr int kMaxCollisionHinges = 256;
 /// How many of its nearest obstacles within ε each body's hinge counts.
 constexpr int kObstaclesPerBody = 3;
 

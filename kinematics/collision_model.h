@@ -16,6 +16,10 @@
 
 namespace manipopt {
 
+/// The most hinges (bodies plus self-collision body pairs) one point may have: what a scene may
+/// hold (the obstacle factor gives each a residual).
+constexpr int kMaxCollisionHinges = 256;
+
 /// \brief A collision body: a sphere or capsule fixed to a link of the chain.
 struct RobotBody {
   RobotBody(std::string name, int link, const Eigen::Isometry3d& origin, const Shape& shape);

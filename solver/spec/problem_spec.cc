@@ -12,8 +12,7 @@
 #include <Eigen/Cholesky>
 
 #include <manipopt/core/error.h>
-#include <manipopt/factors/obstacle_factor.h>
-#include <manipopt/factors/point_factor.h>
+#include <manipopt/kinematics/collision_model.h>
 #include <manipopt/kinematics/point_cloud.h>
 #include <manipopt/kinematics/self_collision.h>
 #include <manipopt/solver/spec/archive.h>
