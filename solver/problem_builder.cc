@@ -84,7 +84,31 @@ void ProblemBuilder::Add(const std::string& group, ceres::CostFunction* cost, in
   groups_[group].push_back(id);
 }
 
+// What the point factors share: the limit hinges, the manipulability cost and the obstacle
+// hinge with its scene.
+struct ProblemBuilder::PointCosts {
+  LimitHinge position, velocity;
+  ManipulabilityCost manipulability;
+  bool collision_on = false;
+  std::shared_ptr<const CollisionScene> scene;
+  ObstacleHinge obstacle;
+};
+
 void ProblemBuilder::Build(const Trajectory& initial) {
+  AddStates(initial);
+  AddGpPriors();
+  AddBoundaryPriors();
+  BoundSupportStates();
+  AddStatePriors(initial);
+  const EvaluationSlots slots = ReserveSlots();
+  AddTipTargets(slots);
+  const PointCosts costs = MakePointCosts();
+  AddSupportFactors(slots, costs);
+  AddIntervalFactors(slots, costs);
+}
+
+// The support states [θᵢ; θ̇ᵢ] from the initial trajectory, each a parameter block.
+void ProblemBuilder::AddStates(const Trajectory& initial) {
   const int n = robot_->num_joints();
   const int count = initial.num_support_states();
   if (initial.num_joints() != n || count != spec_.trajectory.support_states) {
@@ -107,14 +131,20 @@ void ProblemBuilder::Build(const Trajectory& initial) {
   groups_.clear();
   cache_ = std::make_shared<KinematicsCache>(robot_);
   for (int i = 0; i < count; ++i) problem_->AddParameterBlock(states_[i].data(), 2 * n);
+}
 
-  // GP prior between neighbours.
+void ProblemBuilder::AddGpPriors() {
+  const int n = robot_->num_joints();
+  const int count = static_cast<int>(states_.size());
   const Eigen::MatrixXd qc = spec_.QcMatrix(n);
   for (int i = 0; i + 1 < count; ++i) {
     Add("gp_prior", new GpPriorFactor(times_[i + 1] - times_[i], qc), i, true);
   }
+}
 
-  // Start and goal priors.
+void ProblemBuilder::AddBoundaryPriors() {
+  const int n = robot_->num_joints();
+  const int count = static_cast<int>(states_.size());
   auto boundary = [&](const BoundarySpec& b, int index, const std::string& group) {
     Eigen::VectorXd mean(2 * n), sigma(2 * n);
     mean.head(n) = b.position;
@@ -143,13 +173,17 @@ void ProblemBuilder::Build(const Trajectory& initial) {
   };
   boundary(spec_.start, 0, "start_prior");
   boundary(spec_.goal, count - 1, "goal_prior");
+}
 
-  // Support states bounded as Ceres parameter bounds: positions within the joint limits,
-  // speeds within ±v_max. A step past them is projected back onto them and searched along,
-  // where a step into a stiff hinge was refused (the Gauss–Newton model of an inactive hinge
-  // cannot see it coming), and a tip goal at a joint limit could hold a support state past it.
-  // The hinges stay, pulling inside the margins, and they limit the interpolated states. Held
-  // components are constants and keep their values; Ceres starts from a feasible point.
+// Support states bounded as Ceres parameter bounds: positions within the joint limits,
+// speeds within ±v_max. A step past them is projected back onto them and searched along,
+// where a step into a stiff hinge was refused (the Gauss–Newton model of an inactive hinge
+// cannot see it coming), and a tip goal at a joint limit could hold a support state past it.
+// The hinges stay, pulling inside the margins, and they limit the interpolated states. Held
+// components are constants and keep their values; Ceres starts from a feasible point.
+void ProblemBuilder::BoundSupportStates() {
+  const int n = robot_->num_joints();
+  const int count = static_cast<int>(states_.size());
   auto bound = [&](int i, int k, double lower, double upper) {
     if (!std::isfinite(lower) || !std::isfinite(upper)) return;
     states_[i][k] = std::clamp(states_[i][k], lower, upper);
@@ -172,8 +206,10 @@ void ProblemBuilder::Build(const Trajectory& initial) {
       }
     }
   }
+}
 
-  // Intermediate priors.
+void ProblemBuilder::AddStatePriors(const Trajectory& initial) {
+  const int n = robot_->num_joints();
   for (const StatePriorSpec& p : spec_.state_priors) {
     Eigen::VectorXd mean(2 * n), sigma(2 * n);
     mean.head(n) = p.mean_from_initial ? initial.positions()[p.index] : p.position;
@@ -182,19 +218,34 @@ void ProblemBuilder::Build(const Trajectory& initial) {
     sigma.tail(n).setConstant(p.velocity_covariance ? std::sqrt(*p.velocity_covariance) : INFINITY);
     Add("state_prior", new StatePriorFactor(mean, sigma), p.index);
   }
+}
 
-  // One kinematics-cache slot per evaluation point, shared by every factor on it.
+// One kinematics-cache slot per evaluation point, shared by every factor on it.
+ProblemBuilder::EvaluationSlots ProblemBuilder::ReserveSlots() {
+  const int count = static_cast<int>(states_.size());
   const int per_interval = spec_.trajectory.interpolated_per_interval;
   const bool own_path_points = spec_.end_effector_path.enabled() && per_interval == 0;
   cache_->Reserve(count + (count - 1) * (own_path_points ? kPathPointsPerInterval : per_interval) +
                   static_cast<int>(spec_.end_effector_waypoints.size()));
-  std::vector<int> support_slots(count);
-  std::vector<std::vector<int>> interval_slots(count - 1);
+  EvaluationSlots slots;
+  std::vector<int>& support_slots = slots.support;
+  std::vector<std::vector<int>>& interval_slots = slots.interval;
+  support_slots.resize(count);
+  interval_slots.resize(count - 1);
   for (int i = 0; i < count; ++i) support_slots[i] = cache_->AddSlot();
   for (int i = 0; i + 1 < count; ++i) {
     for (int k = 0; k < per_interval; ++k) interval_slots[i].push_back(cache_->AddSlot());
   }
 
+  return slots;
+}
+
+// The tip targets: the end-effector goal, the timed waypoints and the tip path.
+void ProblemBuilder::AddTipTargets(const EvaluationSlots& slots) {
+  const int count = static_cast<int>(states_.size());
+  const std::vector<int>& support_slots = slots.support;
+  const std::vector<std::vector<int>>& interval_slots = slots.interval;
+  const int per_interval = spec_.trajectory.interpolated_per_interval;
   // End-effector position goal.
   if (spec_.end_effector.enabled && spec_.end_effector.orientation) {
     const EndEffectorSpec& goal = spec_.end_effector;
@@ -270,63 +321,79 @@ void ProblemBuilder::Build(const Trajectory& initial) {
           true);
     }
   }
+}
 
-  // Point factors on every support state and, where asked, on interpolated states.
-  LimitHinge position_hinge, velocity_hinge;
+ProblemBuilder::PointCosts ProblemBuilder::MakePointCosts() const {
+  const int n = robot_->num_joints();
+  PointCosts costs;
   for (const Joint& joint : robot_->joints()) {
-    position_hinge.lower.push_back(joint.lower);
-    position_hinge.upper.push_back(joint.upper);
+    costs.position.lower.push_back(joint.lower);
+    costs.position.upper.push_back(joint.upper);
   }
   for (int j = 0; j < n; ++j) {
     const double v = spec_.MaxVelocity(*robot_, j);
-    velocity_hinge.lower.push_back(-v);
-    velocity_hinge.upper.push_back(v);
+    costs.velocity.lower.push_back(-v);
+    costs.velocity.upper.push_back(v);
   }
-  position_hinge.margin = spec_.limits.margin;
-  velocity_hinge.margin = spec_.limits.velocity_margin;
-  position_hinge.sigma = velocity_hinge.sigma = std::sqrt(spec_.limits.covariance);
+  costs.position.margin = spec_.limits.margin;
+  costs.velocity.margin = spec_.limits.velocity_margin;
+  costs.position.sigma = costs.velocity.sigma = std::sqrt(spec_.limits.covariance);
 
-  ManipulabilityCost manipulability;
-  manipulability.rows = spec_.manipulability.rows;
-  manipulability.m_max = m_max_;
-  manipulability.c = spec_.manipulability.c;
-  manipulability.covariance = spec_.manipulability.covariance;
+  costs.manipulability.rows = spec_.manipulability.rows;
+  costs.manipulability.m_max = m_max_;
+  costs.manipulability.c = spec_.manipulability.c;
+  costs.manipulability.covariance = spec_.manipulability.covariance;
 
-  // A support state whose position is held fixed gets no position-only factors: they would be
-  // constants.
-  auto fixed_position = [&](int i) {
-    return (i == 0 && spec_.start.fixed) || (i == count - 1 && spec_.goal.fixed);
-  };
+  costs.collision_on = spec_.CollisionActive();
+  costs.scene = scene_;
+  if (costs.collision_on) {
+    if (!costs.scene)
+      costs.scene = std::make_shared<const CollisionScene>(MakeCollisionScene(spec_, *robot_));
+    costs.obstacle.epsilon = spec_.collision.epsilon;
+    costs.obstacle.self_epsilon = spec_.collision.self_epsilon;
+    costs.obstacle.sigma = std::sqrt(spec_.collision.covariance);
+  }
+  return costs;
+}
+
+// A support state whose position is held fixed gets no position-only factors: they would be
+// constants.
+bool ProblemBuilder::FixedPosition(int i) const {
+  const int count = static_cast<int>(states_.size());
+  return (i == 0 && spec_.start.fixed) || (i == count - 1 && spec_.goal.fixed);
+}
+
+// Point factors on every support state.
+void ProblemBuilder::AddSupportFactors(const EvaluationSlots& slots, const PointCosts& costs) {
+  const int count = static_cast<int>(states_.size());
   const bool manipulability_on = spec_.manipulability.enabled;
-  const bool collision_on = spec_.CollisionActive();
-  std::shared_ptr<const CollisionScene> scene = scene_;
-  ObstacleHinge obstacle_hinge;
-  if (collision_on) {
-    if (!scene) scene = std::make_shared<const CollisionScene>(MakeCollisionScene(spec_, *robot_));
-    obstacle_hinge.epsilon = spec_.collision.epsilon;
-    obstacle_hinge.self_epsilon = spec_.collision.self_epsilon;
-    obstacle_hinge.sigma = std::sqrt(spec_.collision.covariance);
-  }
-  // Support states: one factor of each kind per state.
   for (int i = 0; i < count; ++i) {
     const std::vector<EvaluationPoint> support = {EvaluationPoint::Support()};
-    if (manipulability_on && !fixed_position(i)) {
+    if (manipulability_on && !FixedPosition(i)) {
       Add("manipulability",
-          new ManipulabilityFactor(cache_, support_slots[i], support[0], manipulability), i);
+          new ManipulabilityFactor(cache_, slots.support[i], support[0], costs.manipulability), i);
     }
-    if (collision_on && !fixed_position(i)) {
+    if (costs.collision_on && !FixedPosition(i)) {
       Add("obstacles",
-          new ObstacleFactor(cache_, {support_slots[i]}, support, scene, obstacle_hinge), i);
+          new ObstacleFactor(cache_, {slots.support[i]}, support, costs.scene, costs.obstacle), i);
     }
-    if (spec_.limits.position && !fixed_position(i)) {
+    if (spec_.limits.position && !FixedPosition(i)) {
       Add("joint_limits",
-          new LimitFactor(LimitFactor::Quantity::kPosition, position_hinge, support), i);
+          new LimitFactor(LimitFactor::Quantity::kPosition, costs.position, support), i);
     }
     if (spec_.limits.velocity) {
       Add("velocity_limits",
-          new LimitFactor(LimitFactor::Quantity::kVelocity, velocity_hinge, support), i);
+          new LimitFactor(LimitFactor::Quantity::kVelocity, costs.velocity, support), i);
     }
   }
+}
+
+// The factors of each interval: acceleration limits, exact peaks, and the interpolated states.
+void ProblemBuilder::AddIntervalFactors(const EvaluationSlots& slots, const PointCosts& costs) {
+  const int n = robot_->num_joints();
+  const int count = static_cast<int>(states_.size());
+  const int per_interval = spec_.trajectory.interpolated_per_interval;
+  const bool manipulability_on = spec_.manipulability.enabled;
   // Acceleration limits: one factor per interval bounds θ̈ on all of it (factors/limit_factors.h).
   if (spec_.HasAccelerationLimits()) {
     LimitHinge acceleration_hinge;
@@ -347,12 +414,12 @@ void ProblemBuilder::Build(const Trajectory& initial) {
   for (int i = 0; i + 1 < count; ++i) {
     const double interval = times_[i + 1] - times_[i];
     if (spec_.limits.position) {
-      Add("joint_limits", new PeakLimitFactor(position_hinge, interval, PeakOf::kPosition), i,
+      Add("joint_limits", new PeakLimitFactor(costs.position, interval, PeakOf::kPosition), i,
           true);
     }
     // Where retiming may mend a speed overshoot it does, keeping the path (and m along it).
     if (spec_.limits.velocity && !spec_.MayRetime()) {
-      Add("velocity_limits", new PeakLimitFactor(velocity_hinge, interval, PeakOf::kSpeed), i,
+      Add("velocity_limits", new PeakLimitFactor(costs.velocity, interval, PeakOf::kSpeed), i,
           true);
     }
   }
@@ -366,19 +433,21 @@ void ProblemBuilder::Build(const Trajectory& initial) {
     }
     if (manipulability_on && spec_.manipulability.interpolated) {
       Add("manipulability",
-          new ManipulabilityFactor(cache_, interval_slots[i], points, manipulability), i, true);
+          new ManipulabilityFactor(cache_, slots.interval[i], points, costs.manipulability), i,
+          true);
     }
-    if (collision_on && spec_.collision.interpolated) {
-      Add("obstacles", new ObstacleFactor(cache_, interval_slots[i], points, scene, obstacle_hinge),
-          i, true);
+    if (costs.collision_on && spec_.collision.interpolated) {
+      Add("obstacles",
+          new ObstacleFactor(cache_, slots.interval[i], points, costs.scene, costs.obstacle), i,
+          true);
     }
     if (spec_.limits.interpolated && spec_.limits.position) {
-      Add("joint_limits", new LimitFactor(LimitFactor::Quantity::kPosition, position_hinge, points),
+      Add("joint_limits", new LimitFactor(LimitFactor::Quantity::kPosition, costs.position, points),
           i, true);
     }
     if (spec_.limits.interpolated && spec_.limits.velocity) {
       Add("velocity_limits",
-          new LimitFactor(LimitFactor::Quantity::kVelocity, velocity_hinge, points), i, true);
+          new LimitFactor(LimitFactor::Quantity::kVelocity, costs.velocity, points), i, true);
     }
   }
 }

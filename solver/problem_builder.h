@@ -55,8 +55,27 @@ class ProblemBuilder {
   int num_residual_blocks(const std::string& group) const;
 
  private:
+  /// The kinematics-cache slots of the support states and of each interval's interpolated ones.
+  struct EvaluationSlots {
+    std::vector<int> support;
+    std::vector<std::vector<int>> interval;
+  };
+  struct PointCosts;  // problem_builder.cc
+
   void Add(const std::string& group, ceres::CostFunction* cost, int first_state,
            bool two_states = false);
+  // Build's phases, in the order the residual blocks are added.
+  void AddStates(const Trajectory& initial);
+  void AddGpPriors();
+  void AddBoundaryPriors();
+  void BoundSupportStates();
+  void AddStatePriors(const Trajectory& initial);
+  EvaluationSlots ReserveSlots();
+  void AddTipTargets(const EvaluationSlots& slots);
+  PointCosts MakePointCosts() const;
+  bool FixedPosition(int i) const;
+  void AddSupportFactors(const EvaluationSlots& slots, const PointCosts& costs);
+  void AddIntervalFactors(const EvaluationSlots& slots, const PointCosts& costs);
 
   ProblemSpec spec_;  // a copy: the builder may outlive the spec it was given
   std::shared_ptr<const RobotModel> robot_;

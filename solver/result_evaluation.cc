@@ -119,6 +119,347 @@ struct MagnitudePeak {
   }
 };
 
+// limits.retime: where the trajectory overshoots a speed or acceleration limit, the same path
+// slower. A stretch by s divides speeds by s and accelerations by s².
+// Not with timed waypoints or a tip path: their times are part of the task (velocity_limits
+// reports an overshoot the optimiser could not remove).
+void RetimeWhereAllowed(const ProblemSpec& spec, const RobotModel& robot, PlanResult* result) {
+  Report& report = result->report;
+  if ((spec.limits.velocity || spec.HasAccelerationLimits()) && spec.MayRetime()) {
+    const LimitExtrema before = ComputeLimitExtrema(result->optimized, spec, robot);
+    const double factor =
+        std::max(spec.limits.velocity ? before.max_speed_ratio / kRetimeTarget : 0.0,
+                 std::sqrt(before.max_acceleration_ratio / kRetimeTarget));
+    const double duration = result->optimized.end_time() - result->optimized.start_time();
+    report.retime_factor = 1.0;
+    if (factor > 1.0 && factor * duration / spec.output.dt <= kMaxOutputSamples) {
+      report.retime_factor = factor;
+      result->optimized = Stretched(result->optimized, factor);
+      report.warnings.push_back(
+          Format("the trajectory overshot a speed or acceleration limit: its time was "
+                 "stretched by a factor %.6g to T = %.6g s (limits.retime)",
+                 factor, factor * duration));
+    } else if (factor > 1.0 || std::isnan(factor)) {
+      // Not stretched into a huge (or undefined) duration: velocity_limits or
+      // acceleration_limits reports the excess.
+      report.warnings.push_back(
+          Format("the trajectory overshoots a speed or acceleration limit: it needs a stretch "
+                 "by a factor %.6g, beyond what retiming makes (%.0f output samples)",
+                 factor, kMaxOutputSamples));
+    }
+  }
+}
+
+// Both trajectories sampled densely, once: the figures here, the checks and writers after.
+void SampleFigures(const ProblemSpec& spec, const RobotModel& robot,
+                   const EvaluationOptions& options, PlanResult* result) {
+  Report& report = result->report;
+  const DenseSamples& opt = result->optimized_samples;
+  const int n = robot.num_joints();
+  const double dt = spec.output.dt;
+  const ManipulabilityRows rows = spec.manipulability.rows;
+  result->initial_samples =
+      options.initial_samples && options.initial_samples->valid()
+          ? options.initial_samples->get()
+          : SampleDensely(result->initial, robot, rows, dt, options.threads, options.figures);
+  result->optimized_samples =
+      SampleDensely(result->optimized, robot, rows, dt, options.threads, options.figures);
+  report.duration = result->optimized.end_time() - result->optimized.start_time();
+  report.manipulability_initial = Summarise(result->initial_samples.manipulability);
+  report.manipulability_optimized = Summarise(opt.manipulability);
+  report.sigma_min_initial = Summarise(result->initial_samples.sigma_min);
+  report.sigma_min_optimized = Summarise(opt.sigma_min);
+  const Eigen::MatrixXd qc = spec.QcMatrix(n);
+  report.smoothness_initial = result->initial.SmoothnessCost(qc);
+  report.smoothness_optimized = result->optimized.SmoothnessCost(qc);
+  report.tip_speed_joint_initial = MaxOf(result->initial_samples.joint_speed_for_tip);
+  report.tip_speed_joint_optimized = MaxOf(opt.joint_speed_for_tip);
+}
+
+bool IsFinite(const Trajectory& trajectory) {
+  bool finite = true;
+  for (size_t i = 0; i < trajectory.times().size(); ++i) {
+    finite =
+        finite && trajectory.positions()[i].allFinite() && trajectory.velocities()[i].allFinite();
+  }
+  return finite;
+}
+
+// solver_usable, converged, start_kept, goal_kept, the three limits and initial_path_found.
+void CheckSolveBoundariesAndLimits(const ProblemSpec& spec, const RobotModel& robot,
+                                   const RunOutcome& outcome, bool finite, PlanResult* result) {
+  Report& report = result->report;
+  const int n = robot.num_joints();
+  // Limits of the continuous trajectory, not of the printed samples.
+  const LimitExtrema limits = ComputeLimitExtrema(result->optimized, spec, robot);
+  report.max_joint_speed = limits.max_speed;
+  report.max_joint_acceleration = limits.max_acceleration;
+
+  // Boundary states: positions where held, velocities where held (the default).
+  Eigen::VectorXd q0, v0, q1, v1;
+  result->optimized.Evaluate(result->optimized.start_time(), &q0, &v0);
+  result->optimized.Evaluate(result->optimized.end_time(), &q1, &v1);
+  auto velocity_error = [n](const BoundarySpec& b, const Eigen::VectorXd& v) {
+    const Eigen::VectorXd wanted = b.velocity.size() ? b.velocity : Eigen::VectorXd::Zero(n);
+    return (v - wanted).lpNorm<Eigen::Infinity>();
+  };
+  report.start_error = (q0 - spec.start.position).lpNorm<Eigen::Infinity>();
+  report.start_velocity_error = velocity_error(spec.start, v0);
+  if (spec.goal.position.size() == n && !spec.goal.position_free) {
+    report.goal_error = (q1 - spec.goal.position).lpNorm<Eigen::Infinity>();
+  }
+  report.goal_velocity_error = velocity_error(spec.goal, v1);
+  const double boundary = spec.requirements.boundary_tolerance;
+  auto boundary_requirement = [&](const char* name, const BoundarySpec& b, bool check_position,
+                                  double position_error, double velocity_error) {
+    const bool held_velocity = b.velocity_hold == BoundarySpec::VelocityHold::kExact;
+    const bool position_ok = !check_position || position_error <= boundary;
+    const bool velocity_ok = !held_velocity || velocity_error <= boundary;
+    std::string detail =
+        check_position ? Format("max |q - wanted| = %.3g", position_error) : "position not held";
+    detail += held_velocity ? Format(", max |qd - wanted| = %.3g", velocity_error)
+                            : ", velocity not held";
+    detail += Format(" (tolerance %.3g)", boundary);
+    return Requirement{name, position_ok && velocity_ok, detail};
+  };
+
+  report.requirements.clear();
+  report.requirements.push_back(
+      {"solver_usable", outcome.usable && finite,
+       finite ? outcome.termination : outcome.termination + "; the trajectory is not finite"});
+  const bool accept_early = spec.solver.accept_early_stop;
+  report.requirements.push_back(
+      {"converged", outcome.converged || accept_early,
+       outcome.converged ? "converged"
+       : accept_early    ? "stopped before converging (accepted: solver.accept_early_stop)"
+                         : "stopped before converging: " + outcome.termination});
+  if (!outcome.converged) {
+    const bool optimiser = spec.planner.kind == MethodSpec::Kind::kGpManipulability;
+    report.warnings.push_back(
+        "stopped before converging (" + outcome.termination +
+        (optimiser ? Format("; solver.max_iterations = %.0f)", spec.solver.max_iterations)
+                   : std::string(")")));
+  }
+  report.requirements.push_back(boundary_requirement(
+      "start_kept", spec.start, spec.start.fixed, report.start_error, report.start_velocity_error));
+  report.requirements.push_back(boundary_requirement(
+      "goal_kept", spec.goal, spec.goal.fixed && !outcome.goal_is_tip && !spec.goal.reach,
+      report.goal_error, report.goal_velocity_error));
+  auto limit_requirement = [&](const char* name, double excess, int joint, double time) {
+    const std::string by =
+        std::isfinite(excess) ? Format("exceeded by %.3g", excess) : std::string("not finite");
+    return Requirement{name, excess <= spec.requirements.limit_tolerance,
+                       joint >= 0 ? by + " (" + Where(robot, joint, time) + ")" : "within limits"};
+  };
+  report.requirements.push_back(limit_requirement("position_limits", limits.position_excess,
+                                                  limits.position_joint, limits.position_time));
+  report.requirements.push_back(limit_requirement("velocity_limits", limits.velocity_excess,
+                                                  limits.velocity_joint, limits.velocity_time));
+  report.requirements.push_back(
+      spec.HasAccelerationLimits()
+          ? limit_requirement("acceleration_limits", limits.acceleration_excess,
+                              limits.acceleration_joint, limits.acceleration_time)
+          : Requirement{"acceleration_limits", true,
+                        "no acceleration limits (" + KeyOf(spec, &spec.limits.max_acceleration) +
+                            " not set; a URDF carries none)"});
+  // Every report lists the same twelve requirements in the same order, whatever the planner or
+  // problem; one that does not apply is met and says why.
+  report.requirements.push_back(outcome.initial_path_asked
+                                    ? outcome.initial_path
+                                    : Requirement{"initial_path_found", true,
+                                                  "not asked for (initialization is not planner)"});
+}
+
+// collision_free: the dense check of both trajectories against the real geometry.
+void CheckCollision(const ProblemSpec& spec, const RobotModel& robot, bool finite,
+                    const CollisionScene* given_scene, PlanResult* result) {
+  Report& report = result->report;
+  DenseSamples& opt = result->optimized_samples;
+  if (spec.CollisionActive() && !finite) {
+    // No distance query on non-finite configurations (FCL asserts on them): said, not skipped.
+    report.requirements.push_back(
+        {"collision_free", false, "not checked: the trajectory is not finite"});
+  } else if (spec.CollisionActive()) {
+    std::optional<CollisionScene> made;
+    if (!given_scene) made = MakeCollisionScene(spec, robot);
+    const CollisionScene& scene = given_scene ? *given_scene : *made;
+    const double step = spec.collision.check_step;
+    const ClearanceCheck initial =
+        CheckClearance(result->initial, robot, scene, result->initial_samples.times, step);
+    const ClearanceCheck clearance =
+        CheckClearance(result->optimized, robot, scene, opt.times, step);
+    result->initial_samples.clearance = initial.at_times;
+    opt.clearance = clearance.at_times;
+    report.collision_checked = true;
+    for (const std::string& warning : scene.warnings) report.warnings.push_back(warning);
+    report.min_clearance_initial = initial.min_clearance;
+    report.min_clearance_optimized = clearance.min_clearance;
+    report.min_clearance_where =
+        clearance.body + " to " + clearance.obstacle + Format(" at t = %.3f s", clearance.time);
+    report.collision_samples = clearance.samples;
+    report.checked_geometry = CheckedGeometry(spec, robot);
+    const double needed = spec.requirements.min_clearance;
+    std::string detail = Format("least clearance %.3g m", clearance.min_clearance) + " (" +
+                         report.min_clearance_where + Format("; required %.3g m)", needed);
+    if (!clearance.complete) {
+      detail = Format(
+                   "the dense check stopped at %.0f configurations at t = %.3f s, before the "
+                   "end: the rest is unchecked; ",
+                   kMaxCollisionCheckSamples, clearance.incomplete_at) +
+               detail;
+      report.warnings.push_back("the dense collision check did not finish (" + detail + ")");
+    }
+    report.requirements.push_back(
+        {"collision_free", clearance.complete && clearance.min_clearance >= needed, detail});
+  }
+  if (!spec.CollisionActive()) {
+    report.requirements.push_back(
+        {"collision_free", true,
+         spec.collision.enabled
+             ? "no obstacles and no self-collision pairs: nothing to collide with"
+             : "not checked: collision.enabled is false"});
+  }
+}
+
+// end_effector_reached: the tip goal on its support state.
+void CheckTipGoal(const ProblemSpec& spec, const RobotModel& robot, const RunOutcome& outcome,
+                  PlanResult* result) {
+  Report& report = result->report;
+  if (outcome.tip_goal) {
+    KinematicsData data(robot);
+    const int state =
+        outcome.tip_state < 0 ? result->optimized.num_support_states() - 1 : outcome.tip_state;
+    ComputeForwardKinematics(robot, result->optimized.positions()[state], &data);
+    TipTarget target;
+    target.position = outcome.tip_target;
+    target.orientation = outcome.tip_orientation;
+    target.free_axis = outcome.tip_free_axis;
+    const TipError miss = MeasureTipError(data.tip_pose, target);
+    report.tip_error = miss.distance;
+    report.tip_orientation_error = miss.angle;
+    const double tolerance =
+        outcome.tip_position_tolerance.value_or(spec.requirements.tip_tolerance);
+    if (outcome.tip_orientation) {
+      const double angle_tolerance = outcome.tip_orientation_tolerance;
+      report.requirements.push_back(
+          {"end_effector_reached", miss.distance <= tolerance && miss.angle <= angle_tolerance,
+           Format("tip %.3g m and %.3g rad from the goal pose (tolerance %.3g m, %.3g rad)",
+                  miss.distance, miss.angle, tolerance, angle_tolerance)});
+    } else {
+      report.requirements.push_back(
+          {"end_effector_reached", miss.distance <= tolerance,
+           Format("tip %.3g m from the goal (tolerance %.3g m)", miss.distance, tolerance)});
+    }
+  } else {
+    report.requirements.push_back({"end_effector_reached", true, "no tip goal"});
+  }
+}
+
+// waypoints_reached: each tip waypoint at its time (stretched with the trajectory if it was
+// retimed).
+void CheckWaypoints(const ProblemSpec& spec, const RobotModel& robot, PlanResult* result) {
+  Report& report = result->report;
+  const double stretch = report.retime_factor > 0.0 ? report.retime_factor : 1.0;
+  report.waypoint_errors.clear();
+  Requirement waypoints{"waypoints_reached", true,
+                        spec.end_effector_waypoints.empty() ? "no tip waypoints" : ""};
+  KinematicsData waypoint_data(robot);
+  Eigen::VectorXd q_at;
+  for (size_t k = 0; k < spec.end_effector_waypoints.size(); ++k) {
+    const TipWaypoint& w = spec.end_effector_waypoints[k];
+    const double t = result->optimized.start_time() + stretch * w.time;
+    result->optimized.Evaluate(t, &q_at);
+    ComputeForwardKinematics(robot, q_at, &waypoint_data);
+    const TipError miss = MeasureTipError(waypoint_data.tip_pose, w.target);
+    report.waypoint_errors.push_back({t, miss.distance, miss.angle});
+    const double tolerance = w.position_tolerance.value_or(spec.requirements.tip_tolerance);
+    const bool hit = miss.distance <= tolerance &&
+                     (!w.target.orientation || miss.angle <= w.orientation_tolerance);
+    if (!hit && waypoints.met) {
+      waypoints.met = false;
+      waypoints.detail =
+          "end_effector_waypoints." + std::to_string(k) +
+          (w.target.orientation
+               ? Format(" missed at t = %.4g s: the tip %.3g m and %.3g rad from it", t,
+                        miss.distance, miss.angle) +
+                     Format(" (tolerance %.3g m, %.3g rad)", tolerance, w.orientation_tolerance)
+               : Format(" missed at t = %.4g s: the tip %.3g m from it (tolerance %.3g m)", t,
+                        miss.distance, tolerance));
+    }
+  }
+  if (waypoints.met && !spec.end_effector_waypoints.empty()) {
+    waypoints.detail =
+        std::to_string(spec.end_effector_waypoints.size()) + " waypoints within their tolerances" +
+        (stretch != 1.0 ? Format(" (times stretched ×%.6g by retiming)", stretch) : std::string());
+  }
+  report.requirements.push_back(waypoints);
+}
+
+// path_tracked: the tip path at every dense sample in its span.
+void CheckTipPath(const ProblemSpec& spec, const RobotModel& robot, bool finite,
+                  PlanResult* result) {
+  Report& report = result->report;
+  const DenseSamples& opt = result->optimized_samples;
+  const TipPath& tip_path = spec.end_effector_path;
+  report.path_tracking_initial =
+      MeasurePathTracking(result->initial, robot, tip_path, result->initial_samples.times);
+  report.path_tracking_optimized =
+      MeasurePathTracking(result->optimized, robot, tip_path, opt.times);
+  if (!tip_path.enabled()) {
+    report.requirements.push_back({"path_tracked", true, "no end_effector_path"});
+  } else {
+    const PathTracking& tracking = report.path_tracking_optimized;
+    const double tolerance = tip_path.position_tolerance.value_or(spec.requirements.tip_tolerance);
+    const bool oriented = tip_path.has_orientation();
+    const bool met = finite && tracking.max_distance <= tolerance &&
+                     (!oriented || tracking.max_angle <= tip_path.orientation_tolerance);
+    std::string detail =
+        oriented ? Format("the tip within %.3g m and %.3g rad of the path", tracking.max_distance,
+                          tracking.max_angle) +
+                       Format(" (RMS %.3g m, %.3g rad; tolerance %.3g m, %.3g rad)",
+                              tracking.rms_distance, tracking.rms_angle, tolerance,
+                              tip_path.orientation_tolerance)
+                 : Format("the tip within %.3g m of the path (RMS %.3g m; tolerance %.3g m)",
+                          tracking.max_distance, tracking.rms_distance, tolerance);
+    detail +=
+        Format(" over %.0f samples; worst at t = %.4g s", tracking.samples, tracking.worst_time);
+    report.requirements.push_back({"path_tracked", met, detail});
+    // A free boundary velocity lets the arm start (or stop) in motion with the path: say so.
+    auto moving = [&](const BoundarySpec& b, const Eigen::VectorXd& v, const char* where) {
+      const double speed = v.lpNorm<Eigen::Infinity>();
+      if (b.velocity_hold != BoundarySpec::VelocityHold::kFree || !(speed > 1e-6)) return;
+      report.warnings.push_back(
+          Format("the arm moves at up to %.3g rad/s at ", speed) + where +
+          ": the end_effector_path moves there and the velocity is free; give the path a ramp "
+          "and set the velocity (e.g. 0) if the arm must be at rest");
+    };
+    Eigen::VectorXd q0, v0, q1, v1;
+    result->optimized.Evaluate(result->optimized.start_time(), &q0, &v0);
+    result->optimized.Evaluate(result->optimized.end_time(), &q1, &v1);
+    moving(spec.start, v0, "t = 0");
+    moving(spec.goal, v1, "the end");
+  }
+}
+
+// The warnings of the spec, and the status from the requirements (docs/method.md §13).
+void DecideStatus(const ProblemSpec& spec, const RobotModel& robot, Report* report_out) {
+  Report& report = *report_out;
+  for (const std::string& warning : spec.Warnings(robot)) report.warnings.push_back(warning);
+
+  auto unmet = [&](const std::string& name) {
+    for (const Requirement& q : report.requirements) {
+      if (q.name == name) return !q.met;
+    }
+    return false;
+  };
+  int unmet_count = 0;
+  for (const Requirement& q : report.requirements) unmet_count += q.met ? 0 : 1;
+  report.status = unmet("solver_usable")                   ? PlanStatus::kFailed
+                  : unmet_count == 0                       ? PlanStatus::kSolved
+                  : unmet_count == 1 && unmet("converged") ? PlanStatus::kNotConverged
+                                                           : PlanStatus::kRequirementsNotMet;
+}
+
 }  // namespace
 
 int KeepWithinPositionLimits(const RobotModel& robot, std::pair<bool, bool> keep_ends,
@@ -285,301 +626,17 @@ void EvaluateResult(const ProblemSpec& spec, const RobotModel& robot, const RunO
   const Clock::time_point begin = Clock::now();
   Report& report = result->report;
   report.held_joints = robot.held_joints();
-  const int n = robot.num_joints();
-  // limits.retime: where the trajectory overshoots a speed or acceleration limit, the same path
-  // slower. A stretch by s divides speeds by s and accelerations by s².
-  // Not with timed waypoints or a tip path: their times are part of the task (velocity_limits
-  // reports an overshoot the optimiser could not remove).
-  if ((spec.limits.velocity || spec.HasAccelerationLimits()) && spec.MayRetime()) {
-    const LimitExtrema before = ComputeLimitExtrema(result->optimized, spec, robot);
-    const double factor =
-        std::max(spec.limits.velocity ? before.max_speed_ratio / kRetimeTarget : 0.0,
-                 std::sqrt(before.max_acceleration_ratio / kRetimeTarget));
-    const double duration = result->optimized.end_time() - result->optimized.start_time();
-    report.retime_factor = 1.0;
-    if (factor > 1.0 && factor * duration / spec.output.dt <= kMaxOutputSamples) {
-      report.retime_factor = factor;
-      result->optimized = Stretched(result->optimized, factor);
-      report.warnings.push_back(
-          Format("the trajectory overshot a speed or acceleration limit: its time was "
-                 "stretched by a factor %.6g to T = %.6g s (limits.retime)",
-                 factor, factor * duration));
-    } else if (factor > 1.0 || std::isnan(factor)) {
-      // Not stretched into a huge (or undefined) duration: velocity_limits or
-      // acceleration_limits reports the excess.
-      report.warnings.push_back(
-          Format("the trajectory overshoots a speed or acceleration limit: it needs a stretch "
-                 "by a factor %.6g, beyond what retiming makes (%.0f output samples)",
-                 factor, kMaxOutputSamples));
-    }
-  }
-  const double dt = spec.output.dt;
-  const ManipulabilityRows rows = spec.manipulability.rows;
-  result->initial_samples =
-      options.initial_samples && options.initial_samples->valid()
-          ? options.initial_samples->get()
-          : SampleDensely(result->initial, robot, rows, dt, options.threads, options.figures);
-  result->optimized_samples =
-      SampleDensely(result->optimized, robot, rows, dt, options.threads, options.figures);
-  DenseSamples& opt = result->optimized_samples;
-  report.duration = result->optimized.end_time() - result->optimized.start_time();
-  report.manipulability_initial = Summarise(result->initial_samples.manipulability);
-  report.manipulability_optimized = Summarise(opt.manipulability);
-  report.sigma_min_initial = Summarise(result->initial_samples.sigma_min);
-  report.sigma_min_optimized = Summarise(opt.sigma_min);
-  const Eigen::MatrixXd qc = spec.QcMatrix(n);
-  report.smoothness_initial = result->initial.SmoothnessCost(qc);
-  report.smoothness_optimized = result->optimized.SmoothnessCost(qc);
-  report.tip_speed_joint_initial = MaxOf(result->initial_samples.joint_speed_for_tip);
-  report.tip_speed_joint_optimized = MaxOf(opt.joint_speed_for_tip);
-
-  bool finite = true;
-  for (size_t i = 0; i < result->optimized.times().size(); ++i) {
-    finite = finite && result->optimized.positions()[i].allFinite() &&
-             result->optimized.velocities()[i].allFinite();
-  }
-  // Limits of the continuous trajectory, not of the printed samples.
-  const LimitExtrema limits = ComputeLimitExtrema(result->optimized, spec, robot);
-  report.max_joint_speed = limits.max_speed;
-  report.max_joint_acceleration = limits.max_acceleration;
-
-  // Boundary states: positions where held, velocities where held (the default).
-  Eigen::VectorXd q0, v0, q1, v1;
-  result->optimized.Evaluate(result->optimized.start_time(), &q0, &v0);
-  result->optimized.Evaluate(result->optimized.end_time(), &q1, &v1);
-  auto velocity_error = [n](const BoundarySpec& b, const Eigen::VectorXd& v) {
-    const Eigen::VectorXd wanted = b.velocity.size() ? b.velocity : Eigen::VectorXd::Zero(n);
-    return (v - wanted).lpNorm<Eigen::Infinity>();
-  };
-  report.start_error = (q0 - spec.start.position).lpNorm<Eigen::Infinity>();
-  report.start_velocity_error = velocity_error(spec.start, v0);
-  if (spec.goal.position.size() == n && !spec.goal.position_free) {
-    report.goal_error = (q1 - spec.goal.position).lpNorm<Eigen::Infinity>();
-  }
-  report.goal_velocity_error = velocity_error(spec.goal, v1);
-  const double boundary = spec.requirements.boundary_tolerance;
-  auto boundary_requirement = [&](const char* name, const BoundarySpec& b, bool check_position,
-                                  double position_error, double velocity_error) {
-    const bool held_velocity = b.velocity_hold == BoundarySpec::VelocityHold::kExact;
-    const bool position_ok = !check_position || position_error <= boundary;
-    const bool velocity_ok = !held_velocity || velocity_error <= boundary;
-    std::string detail =
-        check_position ? Format("max |q - wanted| = %.3g", position_error) : "position not held";
-    detail += held_velocity ? Format(", max |qd - wanted| = %.3g", velocity_error)
-                            : ", velocity not held";
-    detail += Format(" (tolerance %.3g)", boundary);
-    return Requirement{name, position_ok && velocity_ok, detail};
-  };
-
-  report.requirements.clear();
-  report.requirements.push_back(
-      {"solver_usable", outcome.usable && finite,
-       finite ? outcome.termination : outcome.termination + "; the trajectory is not finite"});
-  const bool accept_early = spec.solver.accept_early_stop;
-  report.requirements.push_back(
-      {"converged", outcome.converged || accept_early,
-       outcome.converged ? "converged"
-       : accept_early    ? "stopped before converging (accepted: solver.accept_early_stop)"
-                         : "stopped before converging: " + outcome.termination});
-  if (!outcome.converged) {
-    const bool optimiser = spec.planner.kind == MethodSpec::Kind::kGpManipulability;
-    report.warnings.push_back(
-        "stopped before converging (" + outcome.termination +
-        (optimiser ? Format("; solver.max_iterations = %.0f)", spec.solver.max_iterations)
-                   : std::string(")")));
-  }
-  report.requirements.push_back(boundary_requirement(
-      "start_kept", spec.start, spec.start.fixed, report.start_error, report.start_velocity_error));
-  report.requirements.push_back(boundary_requirement(
-      "goal_kept", spec.goal, spec.goal.fixed && !outcome.goal_is_tip && !spec.goal.reach,
-      report.goal_error, report.goal_velocity_error));
-  auto limit_requirement = [&](const char* name, double excess, int joint, double time) {
-    const std::string by =
-        std::isfinite(excess) ? Format("exceeded by %.3g", excess) : std::string("not finite");
-    return Requirement{name, excess <= spec.requirements.limit_tolerance,
-                       joint >= 0 ? by + " (" + Where(robot, joint, time) + ")" : "within limits"};
-  };
-  report.requirements.push_back(limit_requirement("position_limits", limits.position_excess,
-                                                  limits.position_joint, limits.position_time));
-  report.requirements.push_back(limit_requirement("velocity_limits", limits.velocity_excess,
-                                                  limits.velocity_joint, limits.velocity_time));
-  report.requirements.push_back(
-      spec.HasAccelerationLimits()
-          ? limit_requirement("acceleration_limits", limits.acceleration_excess,
-                              limits.acceleration_joint, limits.acceleration_time)
-          : Requirement{"acceleration_limits", true,
-                        "no acceleration limits (" + KeyOf(spec, &spec.limits.max_acceleration) +
-                            " not set; a URDF carries none)"});
-  // Every report lists the same twelve requirements in the same order, whatever the planner or
-  // problem; one that does not apply is met and says why.
-  report.requirements.push_back(outcome.initial_path_asked
-                                    ? outcome.initial_path
-                                    : Requirement{"initial_path_found", true,
-                                                  "not asked for (initialization is not planner)"});
-
+  RetimeWhereAllowed(spec, robot, result);
+  SampleFigures(spec, robot, options, result);
+  const bool finite = IsFinite(result->optimized);
+  CheckSolveBoundariesAndLimits(spec, robot, outcome, finite, result);
   const Clock::time_point checked_limits = Clock::now();
-  if (spec.CollisionActive() && !finite) {
-    // No distance query on non-finite configurations (FCL asserts on them): said, not skipped.
-    report.requirements.push_back(
-        {"collision_free", false, "not checked: the trajectory is not finite"});
-  } else if (spec.CollisionActive()) {
-    std::optional<CollisionScene> made;
-    if (!given_scene) made = MakeCollisionScene(spec, robot);
-    const CollisionScene& scene = given_scene ? *given_scene : *made;
-    const double step = spec.collision.check_step;
-    const ClearanceCheck initial =
-        CheckClearance(result->initial, robot, scene, result->initial_samples.times, step);
-    const ClearanceCheck clearance =
-        CheckClearance(result->optimized, robot, scene, opt.times, step);
-    result->initial_samples.clearance = initial.at_times;
-    opt.clearance = clearance.at_times;
-    report.collision_checked = true;
-    for (const std::string& warning : scene.warnings) report.warnings.push_back(warning);
-    report.min_clearance_initial = initial.min_clearance;
-    report.min_clearance_optimized = clearance.min_clearance;
-    report.min_clearance_where =
-        clearance.body + " to " + clearance.obstacle + Format(" at t = %.3f s", clearance.time);
-    report.collision_samples = clearance.samples;
-    report.checked_geometry = CheckedGeometry(spec, robot);
-    const double needed = spec.requirements.min_clearance;
-    std::string detail = Format("least clearance %.3g m", clearance.min_clearance) + " (" +
-                         report.min_clearance_where + Format("; required %.3g m)", needed);
-    if (!clearance.complete) {
-      detail = Format(
-                   "the dense check stopped at %.0f configurations at t = %.3f s, before the "
-                   "end: the rest is unchecked; ",
-                   kMaxCollisionCheckSamples, clearance.incomplete_at) +
-               detail;
-      report.warnings.push_back("the dense collision check did not finish (" + detail + ")");
-    }
-    report.requirements.push_back(
-        {"collision_free", clearance.complete && clearance.min_clearance >= needed, detail});
-  }
-  if (!spec.CollisionActive()) {
-    report.requirements.push_back(
-        {"collision_free", true,
-         spec.collision.enabled
-             ? "no obstacles and no self-collision pairs: nothing to collide with"
-             : "not checked: collision.enabled is false"});
-  }
+  CheckCollision(spec, robot, finite, given_scene, result);
   const Clock::time_point checked = Clock::now();
-
-  if (outcome.tip_goal) {
-    KinematicsData data(robot);
-    const int state =
-        outcome.tip_state < 0 ? result->optimized.num_support_states() - 1 : outcome.tip_state;
-    ComputeForwardKinematics(robot, result->optimized.positions()[state], &data);
-    TipTarget target;
-    target.position = outcome.tip_target;
-    target.orientation = outcome.tip_orientation;
-    target.free_axis = outcome.tip_free_axis;
-    const TipError miss = MeasureTipError(data.tip_pose, target);
-    report.tip_error = miss.distance;
-    report.tip_orientation_error = miss.angle;
-    const double tolerance =
-        outcome.tip_position_tolerance.value_or(spec.requirements.tip_tolerance);
-    if (outcome.tip_orientation) {
-      const double angle_tolerance = outcome.tip_orientation_tolerance;
-      report.requirements.push_back(
-          {"end_effector_reached", miss.distance <= tolerance && miss.angle <= angle_tolerance,
-           Format("tip %.3g m and %.3g rad from the goal pose (tolerance %.3g m, %.3g rad)",
-                  miss.distance, miss.angle, tolerance, angle_tolerance)});
-    } else {
-      report.requirements.push_back(
-          {"end_effector_reached", miss.distance <= tolerance,
-           Format("tip %.3g m from the goal (tolerance %.3g m)", miss.distance, tolerance)});
-    }
-  } else {
-    report.requirements.push_back({"end_effector_reached", true, "no tip goal"});
-  }
-  // Tip waypoints, each at its time (stretched with the trajectory if it was retimed).
-  const double stretch = report.retime_factor > 0.0 ? report.retime_factor : 1.0;
-  report.waypoint_errors.clear();
-  Requirement waypoints{"waypoints_reached", true,
-                        spec.end_effector_waypoints.empty() ? "no tip waypoints" : ""};
-  KinematicsData waypoint_data(robot);
-  Eigen::VectorXd q_at;
-  for (size_t k = 0; k < spec.end_effector_waypoints.size(); ++k) {
-    const TipWaypoint& w = spec.end_effector_waypoints[k];
-    const double t = result->optimized.start_time() + stretch * w.time;
-    result->optimized.Evaluate(t, &q_at);
-    ComputeForwardKinematics(robot, q_at, &waypoint_data);
-    const TipError miss = MeasureTipError(waypoint_data.tip_pose, w.target);
-    report.waypoint_errors.push_back({t, miss.distance, miss.angle});
-    const double tolerance = w.position_tolerance.value_or(spec.requirements.tip_tolerance);
-    const bool hit = miss.distance <= tolerance &&
-                     (!w.target.orientation || miss.angle <= w.orientation_tolerance);
-    if (!hit && waypoints.met) {
-      waypoints.met = false;
-      waypoints.detail =
-          "end_effector_waypoints." + std::to_string(k) +
-          (w.target.orientation
-               ? Format(" missed at t = %.4g s: the tip %.3g m and %.3g rad from it", t,
-                        miss.distance, miss.angle) +
-                     Format(" (tolerance %.3g m, %.3g rad)", tolerance, w.orientation_tolerance)
-               : Format(" missed at t = %.4g s: the tip %.3g m from it (tolerance %.3g m)", t,
-                        miss.distance, tolerance));
-    }
-  }
-  if (waypoints.met && !spec.end_effector_waypoints.empty()) {
-    waypoints.detail =
-        std::to_string(spec.end_effector_waypoints.size()) + " waypoints within their tolerances" +
-        (stretch != 1.0 ? Format(" (times stretched ×%.6g by retiming)", stretch) : std::string());
-  }
-  report.requirements.push_back(waypoints);
-
-  // The tip path, at every dense sample in its span.
-  const TipPath& tip_path = spec.end_effector_path;
-  report.path_tracking_initial =
-      MeasurePathTracking(result->initial, robot, tip_path, result->initial_samples.times);
-  report.path_tracking_optimized =
-      MeasurePathTracking(result->optimized, robot, tip_path, opt.times);
-  if (!tip_path.enabled()) {
-    report.requirements.push_back({"path_tracked", true, "no end_effector_path"});
-  } else {
-    const PathTracking& tracking = report.path_tracking_optimized;
-    const double tolerance = tip_path.position_tolerance.value_or(spec.requirements.tip_tolerance);
-    const bool oriented = tip_path.has_orientation();
-    const bool met = finite && tracking.max_distance <= tolerance &&
-                     (!oriented || tracking.max_angle <= tip_path.orientation_tolerance);
-    std::string detail =
-        oriented ? Format("the tip within %.3g m and %.3g rad of the path", tracking.max_distance,
-                          tracking.max_angle) +
-                       Format(" (RMS %.3g m, %.3g rad; tolerance %.3g m, %.3g rad)",
-                              tracking.rms_distance, tracking.rms_angle, tolerance,
-                              tip_path.orientation_tolerance)
-                 : Format("the tip within %.3g m of the path (RMS %.3g m; tolerance %.3g m)",
-                          tracking.max_distance, tracking.rms_distance, tolerance);
-    detail +=
-        Format(" over %.0f samples; worst at t = %.4g s", tracking.samples, tracking.worst_time);
-    report.requirements.push_back({"path_tracked", met, detail});
-    // A free boundary velocity lets the arm start (or stop) in motion with the path: say so.
-    auto moving = [&](const BoundarySpec& b, const Eigen::VectorXd& v, const char* where) {
-      const double speed = v.lpNorm<Eigen::Infinity>();
-      if (b.velocity_hold != BoundarySpec::VelocityHold::kFree || !(speed > 1e-6)) return;
-      report.warnings.push_back(
-          Format("the arm moves at up to %.3g rad/s at ", speed) + where +
-          ": the end_effector_path moves there and the velocity is free; give the path a ramp "
-          "and set the velocity (e.g. 0) if the arm must be at rest");
-    };
-    moving(spec.start, v0, "t = 0");
-    moving(spec.goal, v1, "the end");
-  }
-
-  for (const std::string& warning : spec.Warnings(robot)) report.warnings.push_back(warning);
-
-  auto unmet = [&](const std::string& name) {
-    for (const Requirement& q : report.requirements) {
-      if (q.name == name) return !q.met;
-    }
-    return false;
-  };
-  int unmet_count = 0;
-  for (const Requirement& q : report.requirements) unmet_count += q.met ? 0 : 1;
-  report.status = unmet("solver_usable")                   ? PlanStatus::kFailed
-                  : unmet_count == 0                       ? PlanStatus::kSolved
-                  : unmet_count == 1 && unmet("converged") ? PlanStatus::kNotConverged
-                                                           : PlanStatus::kRequirementsNotMet;
+  CheckTipGoal(spec, robot, outcome, result);
+  CheckWaypoints(spec, robot, result);
+  CheckTipPath(spec, robot, finite, result);
+  DecideStatus(spec, robot, &report);
   const Clock::time_point end = Clock::now();
   report.timing_ms.check += Milliseconds(checked_limits, checked);
   report.timing_ms.report += Milliseconds(begin, checked_limits) + Milliseconds(checked, end);
