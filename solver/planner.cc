@@ -453,6 +453,271 @@ struct Optimisation {
   double build_ms = 0.0, solve_ms = 0.0;   ///< summed over coarse-to-fine levels
   double final_trust_region_radius = 0.0;  ///< LM's trust radius where it stopped
 };
+// Stiffen-and-resume's bookkeeping: each miss's size when it was last stiffened, by what
+// missed, and those that made no progress in the round before. A miss is stiffened (and said)
+// when it is new or smaller than the last time; else it is noted as stalled.
+class Stiffener {
+ public:
+  explicit Stiffener(Report* report) : report_(report) {}
+  /// Starts a round: nothing stiffened or stalled yet.
+  void NewRound() {
+    stiffened_ = false;
+    stalled_.clear();
+  }
+  bool Stiffen(const std::string& key, double miss, const std::string& warning) {
+    const auto last = last_miss_.find(key);
+    if (last != last_miss_.end() && miss >= kStiffeningProgress * last->second) {
+      if (!no_progress_.insert(key).second) {
+        stalled_.push_back(key);
+        return false;
+      }
+    } else {
+      no_progress_.erase(key);
+      last_miss_[key] = miss;
+      report_->warnings.push_back(warning);
+    }
+    stiffened_ = true;
+    return true;
+  }
+  bool stiffened() const { return stiffened_; }
+  /// Says which misses stalled, when the round stiffened nothing.
+  void WarnStalled() const {
+    if (stalled_.empty()) return;
+    std::string names;
+    for (const std::string& key : stalled_) names += (names.empty() ? "" : ", ") + key;
+    report_->warnings.push_back("stiffening made no progress on " + names +
+                                " in the last two rounds; stopped re-solving");
+  }
+
+ private:
+  Report* report_;
+  std::map<std::string, double> last_miss_;
+  std::set<std::string> no_progress_;
+  std::vector<std::string> stalled_;
+  bool stiffened_ = false;
+};
+
+// The limits the optimum `current` misses, with their hinges stiffened in *spec.
+void StiffenLimits(const RobotModel& robot_model, const Trajectory& current, ProblemSpec* spec,
+                   Stiffener* stiffener) {
+  const RobotModel* robot = &robot_model;
+  // The position limits, at the exact extremes of the continuous trajectory: the hinges are
+  // soft, and retiming (which mends speeds and accelerations) cannot move a position.
+  if (spec->limits.position) {
+    const LimitExtrema extrema = ComputeLimitExtrema(current, (*spec), *robot);
+    LimitsSpec& limits = spec->limits;
+    if (extrema.position_excess > 0.5 * spec->requirements.limit_tolerance &&
+        limits.covariance / kTipStiffening >= kMinTipCovariance &&
+        stiffener->Stiffen(
+            "position_limits", extrema.position_excess,
+            "the trajectory crossed the position limit of joint '" +
+                robot->joints()[extrema.position_joint].name +
+                Format("' by %.3g at t = %.4g s; re-solved with the limit hinges stiffened",
+                       extrema.position_excess, extrema.position_time))) {
+      limits.covariance /= kTipStiffening;
+    }
+  }
+  // Speeds and accelerations, where retiming may not mend them: timed waypoints fix the
+  // times.
+  if ((spec->limits.velocity || spec->HasAccelerationLimits()) && !spec->MayRetime()) {
+    const LimitExtrema extrema = ComputeLimitExtrema(current, (*spec), *robot);
+    LimitsSpec& limits = spec->limits;
+    const bool speed = extrema.velocity_excess > 0.5 * spec->requirements.limit_tolerance;
+    const bool acceleration =
+        extrema.acceleration_excess > 0.5 * spec->requirements.limit_tolerance;
+    const char* what = speed ? "speed" : "acceleration";
+    const int joint = speed ? extrema.velocity_joint : extrema.acceleration_joint;
+    const double excess = speed ? extrema.velocity_excess : extrema.acceleration_excess;
+    const double time = speed ? extrema.velocity_time : extrema.acceleration_time;
+    if ((speed || acceleration) && limits.covariance / kTipStiffening >= kMinTipCovariance &&
+        stiffener->Stiffen(
+            speed ? "velocity_limits" : "acceleration_limits", excess,
+            std::string("the trajectory exceeded the ") + what + " limit of joint '" +
+                robot->joints()[joint].name +
+                Format("' by %.3g at t = %.4g s, and its times are fixed; re-solved with "
+                       "the limit hinges stiffened",
+                       excess, time))) {
+      limits.covariance /= kTipStiffening;
+    }
+  }
+}
+
+// The tip targets `current` misses (goal, waypoints, path), stiffened in *spec.
+void StiffenTipTargets(const RobotModel& robot_model, const Trajectory& current, ProblemSpec* spec,
+                       Stiffener* stiffener) {
+  const RobotModel* robot = &robot_model;
+  const double tip_tolerance = spec->requirements.tip_tolerance;
+  // The goal pose (or position) on its support state.
+  EndEffectorSpec& goal = spec->end_effector;
+  if (goal.enabled) {
+    const TipError miss =
+        TipMiss(*robot, current.positions()[spec->EndEffectorIndex()], spec->EndEffectorTarget());
+    const double position_share =
+        miss.distance / (0.5 * goal.position_tolerance.value_or(tip_tolerance));
+    const double angle_share =
+        goal.orientation ? miss.angle / (0.5 * goal.orientation_tolerance) : 0.0;
+    if (std::max(position_share, angle_share) > 1.0 &&
+        goal.covariance / kTipStiffening >= kMinTipCovariance &&
+        stiffener->Stiffen(
+            "end_effector", std::max(position_share, angle_share),
+            goal.orientation
+                ? Format("the tip ended %.3g m and %.3g rad from its goal pose at "
+                         "end-effector covariance %.3g; re-solved with the goal stiffened",
+                         miss.distance, miss.angle, goal.covariance)
+                : Format("the tip ended %.3g m from its goal at end-effector "
+                         "covariance %.3g; re-solved with the goal stiffened",
+                         miss.distance, goal.covariance))) {
+      goal.covariance /= kTipStiffening;
+      goal.orientation_covariance =
+          std::max(goal.orientation_covariance / kTipStiffening, kMinTipCovariance);
+    }
+  }
+  // Waypoints: each one off by more than half its tolerance is stiffened.
+  Eigen::VectorXd q;
+  for (size_t k = 0; k < spec->end_effector_waypoints.size(); ++k) {
+    TipWaypoint& w = spec->end_effector_waypoints[k];
+    current.Evaluate(w.time, &q);
+    const TipError miss = TipMiss(*robot, q, w.target);
+    const double share =
+        std::max(miss.distance / (0.5 * w.position_tolerance.value_or(tip_tolerance)),
+                 w.target.orientation ? miss.angle / (0.5 * w.orientation_tolerance) : 0.0);
+    if (share <= 1.0 || w.covariance / kTipStiffening < kMinTipCovariance) continue;
+    const std::string text =
+        w.target.orientation
+            ? Format(
+                  "end_effector_waypoints.%.0f: the tip passed %.3g m and %.3g rad from it; "
+                  "re-solved with it stiffened",
+                  static_cast<double>(k), miss.distance, miss.angle)
+            : Format(
+                  "end_effector_waypoints.%.0f: the tip passed %.3g m from it; re-solved "
+                  "with it stiffened",
+                  static_cast<double>(k), miss.distance);
+    if (!stiffener->Stiffen("end_effector_waypoints." + std::to_string(k), share, text)) continue;
+    w.covariance /= kTipStiffening;
+    w.orientation_covariance =
+        std::max(w.orientation_covariance / kTipStiffening, kMinTipCovariance);
+  }
+  // The tip path, over the dense samples.
+  TipPath& path = spec->end_effector_path;
+  if (path.enabled()) {
+    const PathTracking tracking =
+        MeasurePathTracking(current, *robot, path, current.SampleTimes(spec->output.dt));
+    const double share = std::max(
+        tracking.max_distance / (0.5 * path.position_tolerance.value_or(tip_tolerance)),
+        path.has_orientation() ? tracking.max_angle / (0.5 * path.orientation_tolerance) : 0.0);
+    if (share > 1.0 && path.covariance / kTipStiffening >= kMinTipCovariance &&
+        stiffener->Stiffen(
+            "end_effector_path", share,
+            Format("end_effector_path: the tip strayed %.3g m and %.3g rad from it (worst "
+                   "at t = %.4g s); re-solved with it stiffened",
+                   tracking.max_distance, tracking.max_angle, tracking.worst_time))) {
+      path.covariance /= kTipStiffening;
+      path.orientation_covariance =
+          std::max(path.orientation_covariance / kTipStiffening, kMinTipCovariance);
+    }
+  }
+}
+
+// A collision the dense check finds in `current`: the obstacle hinges stiffened in *spec.
+void StiffenCollision(const RobotModel& robot_model, const CollisionScene* scene,
+                      const Trajectory& current, ProblemSpec* spec, Stiffener* stiffener) {
+  const RobotModel* robot = &robot_model;
+  // A collision the dense check finds: the obstacle hinges stiffened. The miss is how far
+  // below the required clearance the trajectory goes.
+  if (scene && spec->collision.covariance / kTipStiffening >= kMinTipCovariance) {
+    const PathFeasibility f = CheckPath(current, (*spec), *robot, scene);
+    const double depth = spec->requirements.min_clearance - f.clearance;
+    if (!f.clear && depth > 0.0 &&
+        stiffener->Stiffen(
+            "collision_free", depth,
+            Format("the trajectory came %.3g m below the required clearance", depth) + " (" +
+                f.where + "); re-solved with the obstacle hinges stiffened")) {
+      spec->collision.covariance /= kTipStiffening;
+    }
+  }
+}
+
+// The final level's optimum, tidied: held on its tip goal, and within the position limits
+// between support states (the hinges are soft).
+void FinishOptimum(const ProblemSpec& spec, const ProblemSpec& solve_spec,
+                   const RobotModel& robot_model, Report* report, Optimisation* optimisation_out) {
+  const RobotModel* robot = &robot_model;
+  Optimisation& optimisation = *optimisation_out;
+  ProjectOntoTipGoal(solve_spec, *robot, &optimisation.trajectory, report);
+  // The limit hinges are soft: where the optimum still crosses a position limit between
+  // support states, the joint's speeds at that interval's ends are lowered until it does not.
+  const LimitExtrema crossing = ComputeLimitExtrema(optimisation.trajectory, spec, *robot);
+  if (spec.limits.position && crossing.position_excess > 0.0) {
+    using Hold = BoundarySpec::VelocityHold;
+    const int changed = KeepWithinPositionLimits(
+        *robot, {spec.start.velocity_hold != Hold::kFree, spec.goal.velocity_hold != Hold::kFree},
+        &optimisation.trajectory);
+    if (changed > 0) {
+      report->warnings.push_back(
+          "the optimum crossed the position limit of joint '" +
+          robot->joints()[crossing.position_joint].name +
+          Format("' by %.3g at t = %.4g s between support states; the speeds at the ends of "
+                 "%.0f intervals were lowered to keep within the limits (positions unchanged)",
+                 crossing.position_excess, crossing.position_time, static_cast<double>(changed)));
+    }
+  }
+}
+
+// Never worse than the start: the last accepted iterate that is collision-free, within the
+// position limits and no nearer a singular pose, if the optimum is not (else the start).
+void FallBackIfWorse(const ProblemSpec& spec, const RobotModel& robot_model,
+                     const CollisionScene* scene, const Trajectory& feasible_start_trajectory,
+                     const std::vector<Trajectory>& iterates, Report* report,
+                     Optimisation* optimisation_out) {
+  const RobotModel* robot = &robot_model;
+  const Trajectory* feasible_start = &feasible_start_trajectory;
+  Optimisation& optimisation = *optimisation_out;
+  const PathFeasibility end = CheckPath(optimisation.trajectory, spec, *robot, scene);
+  const bool keep_m = spec.manipulability.enabled;
+  const double least_m =
+      keep_m ? kKeptMinManipulability * DenseMinManipulability(*feasible_start, spec, *robot) : 0.0;
+  const double optimum_m =
+      keep_m ? DenseMinManipulability(optimisation.trajectory, spec, *robot) : 0.0;
+  if (!(end.clear && end.within_limits) || optimum_m < least_m) {
+    const std::string why =
+        !end.clear
+            ? Format("had a least clearance of %.3g m", end.clearance) + " (" + end.where + ")"
+        : !end.within_limits
+            ? std::string("crossed a position limit")
+            : Format(
+                  "passed nearer a singular pose than the initial trajectory (min m %.3g, "
+                  "below %.2g of its %.3g)",
+                  optimum_m, kKeptMinManipulability, least_m / kKeptMinManipulability);
+    // The cheap tests (limits, boundaries, m) first; the dense check on the few that pass.
+    int chosen = -1, dense_checks = 0;
+    for (int k = static_cast<int>(iterates.size()) - 1;
+         k >= 0 && chosen < 0 && dense_checks < kFallbackDenseChecks; --k) {
+      if (!CheckPath(iterates[k], spec, *robot, nullptr).within_limits ||
+          !KeepsBoundaries(iterates[k], spec) ||
+          (keep_m && DenseMinManipulability(iterates[k], spec, *robot) < least_m)) {
+        continue;
+      }
+      ++dense_checks;
+      if (CheckPath(iterates[k], spec, *robot, scene).clear) chosen = k;
+    }
+    if (chosen >= 0) {
+      optimisation.trajectory = iterates[chosen];
+      report->fallback = "the optimum " + why +
+                         Format(
+                             "; returned LM iterate %.0f of %.0f, the last collision-free, "
+                             "within the position limits and no nearer a singular pose",
+                             chosen + 1.0, static_cast<double>(iterates.size()));
+    } else {
+      optimisation.trajectory = *feasible_start;
+      report->fallback = "the optimum " + why +
+                         "; no recent LM iterate was collision-free, within the position "
+                         "limits, no nearer a singular pose and at the start and goal, so "
+                         "the initial trajectory is returned";
+    }
+    report->warnings.push_back(report->fallback);
+  }
+}
+
 Optimisation Optimise(const ProblemSpec& spec, const std::shared_ptr<const RobotModel>& robot,
                       const std::shared_ptr<const CollisionScene>& scene, const Trajectory& initial,
                       Report* report, bool final_level,
@@ -467,10 +732,7 @@ Optimisation Optimise(const ProblemSpec& spec, const std::shared_ptr<const Robot
   // The final level's accepted iterates, every round's, when a fallback may be needed.
   const bool record = final_level && scene && feasible_start;
   std::vector<Trajectory> iterates;
-  // Each miss's size when it was last stiffened, by what missed, and those that made no
-  // progress in the round before.
-  std::map<std::string, double> last_miss;
-  std::set<std::string> no_progress;
+  Stiffener stiffener(report);
   const Clock::time_point begin = Clock::now();
   Clock::time_point built = begin;
   for (int round = 0;; ++round) {
@@ -497,150 +759,12 @@ Optimisation Optimise(const ProblemSpec& spec, const std::shared_ptr<const Robot
     for (Trajectory& t : recorder.iterates()) iterates.push_back(std::move(t));
     if (!summary.IsSolutionUsable() || !final_level) break;
     const Trajectory current = builder->CurrentTrajectory();
-    const double tip_tolerance = solve_spec.requirements.tip_tolerance;
-    bool stiffened = false;
-    std::vector<std::string> stalled;
-    // A miss is stiffened (and said) when it is new or smaller than the last time; else it is
-    // noted as stalled.
-    auto stiffen = [&](const std::string& key, double miss, const std::string& warning) {
-      const auto last = last_miss.find(key);
-      if (last != last_miss.end() && miss >= kStiffeningProgress * last->second) {
-        if (!no_progress.insert(key).second) {
-          stalled.push_back(key);
-          return false;
-        }
-      } else {
-        no_progress.erase(key);
-        last_miss[key] = miss;
-        report->warnings.push_back(warning);
-      }
-      stiffened = true;
-      return true;
-    };
-    // The position limits, at the exact extremes of the continuous trajectory: the hinges are
-    // soft, and retiming (which mends speeds and accelerations) cannot move a position.
-    if (solve_spec.limits.position) {
-      const LimitExtrema extrema = ComputeLimitExtrema(current, solve_spec, *robot);
-      LimitsSpec& limits = solve_spec.limits;
-      if (extrema.position_excess > 0.5 * solve_spec.requirements.limit_tolerance &&
-          limits.covariance / kTipStiffening >= kMinTipCovariance &&
-          stiffen("position_limits", extrema.position_excess,
-                  "the trajectory crossed the position limit of joint '" +
-                      robot->joints()[extrema.position_joint].name +
-                      Format("' by %.3g at t = %.4g s; re-solved with the limit hinges stiffened",
-                             extrema.position_excess, extrema.position_time))) {
-        limits.covariance /= kTipStiffening;
-      }
-    }
-    // Speeds and accelerations, where retiming may not mend them: timed waypoints fix the
-    // times.
-    if ((solve_spec.limits.velocity || solve_spec.HasAccelerationLimits()) &&
-        !solve_spec.MayRetime()) {
-      const LimitExtrema extrema = ComputeLimitExtrema(current, solve_spec, *robot);
-      LimitsSpec& limits = solve_spec.limits;
-      const bool speed = extrema.velocity_excess > 0.5 * solve_spec.requirements.limit_tolerance;
-      const bool acceleration =
-          extrema.acceleration_excess > 0.5 * solve_spec.requirements.limit_tolerance;
-      const char* what = speed ? "speed" : "acceleration";
-      const int joint = speed ? extrema.velocity_joint : extrema.acceleration_joint;
-      const double excess = speed ? extrema.velocity_excess : extrema.acceleration_excess;
-      const double time = speed ? extrema.velocity_time : extrema.acceleration_time;
-      if ((speed || acceleration) && limits.covariance / kTipStiffening >= kMinTipCovariance &&
-          stiffen(speed ? "velocity_limits" : "acceleration_limits", excess,
-                  std::string("the trajectory exceeded the ") + what + " limit of joint '" +
-                      robot->joints()[joint].name +
-                      Format("' by %.3g at t = %.4g s, and its times are fixed; re-solved with "
-                             "the limit hinges stiffened",
-                             excess, time))) {
-        limits.covariance /= kTipStiffening;
-      }
-    }
-    // The goal pose (or position) on its support state.
-    EndEffectorSpec& goal = solve_spec.end_effector;
-    if (goal.enabled) {
-      const TipError miss = TipMiss(*robot, current.positions()[solve_spec.EndEffectorIndex()],
-                                    solve_spec.EndEffectorTarget());
-      const double position_share =
-          miss.distance / (0.5 * goal.position_tolerance.value_or(tip_tolerance));
-      const double angle_share =
-          goal.orientation ? miss.angle / (0.5 * goal.orientation_tolerance) : 0.0;
-      if (std::max(position_share, angle_share) > 1.0 &&
-          goal.covariance / kTipStiffening >= kMinTipCovariance &&
-          stiffen("end_effector", std::max(position_share, angle_share),
-                  goal.orientation
-                      ? Format("the tip ended %.3g m and %.3g rad from its goal pose at "
-                               "end-effector covariance %.3g; re-solved with the goal stiffened",
-                               miss.distance, miss.angle, goal.covariance)
-                      : Format("the tip ended %.3g m from its goal at end-effector "
-                               "covariance %.3g; re-solved with the goal stiffened",
-                               miss.distance, goal.covariance))) {
-        goal.covariance /= kTipStiffening;
-        goal.orientation_covariance =
-            std::max(goal.orientation_covariance / kTipStiffening, kMinTipCovariance);
-      }
-    }
-    // Waypoints: each one off by more than half its tolerance is stiffened.
-    Eigen::VectorXd q;
-    for (size_t k = 0; k < solve_spec.end_effector_waypoints.size(); ++k) {
-      TipWaypoint& w = solve_spec.end_effector_waypoints[k];
-      current.Evaluate(w.time, &q);
-      const TipError miss = TipMiss(*robot, q, w.target);
-      const double share =
-          std::max(miss.distance / (0.5 * w.position_tolerance.value_or(tip_tolerance)),
-                   w.target.orientation ? miss.angle / (0.5 * w.orientation_tolerance) : 0.0);
-      if (share <= 1.0 || w.covariance / kTipStiffening < kMinTipCovariance) continue;
-      const std::string text =
-          w.target.orientation
-              ? Format(
-                    "end_effector_waypoints.%.0f: the tip passed %.3g m and %.3g rad from it; "
-                    "re-solved with it stiffened",
-                    static_cast<double>(k), miss.distance, miss.angle)
-              : Format(
-                    "end_effector_waypoints.%.0f: the tip passed %.3g m from it; re-solved "
-                    "with it stiffened",
-                    static_cast<double>(k), miss.distance);
-      if (!stiffen("end_effector_waypoints." + std::to_string(k), share, text)) continue;
-      w.covariance /= kTipStiffening;
-      w.orientation_covariance =
-          std::max(w.orientation_covariance / kTipStiffening, kMinTipCovariance);
-    }
-    // The tip path, over the dense samples.
-    TipPath& path = solve_spec.end_effector_path;
-    if (path.enabled()) {
-      const PathTracking tracking =
-          MeasurePathTracking(current, *robot, path, current.SampleTimes(solve_spec.output.dt));
-      const double share = std::max(
-          tracking.max_distance / (0.5 * path.position_tolerance.value_or(tip_tolerance)),
-          path.has_orientation() ? tracking.max_angle / (0.5 * path.orientation_tolerance) : 0.0);
-      if (share > 1.0 && path.covariance / kTipStiffening >= kMinTipCovariance &&
-          stiffen("end_effector_path", share,
-                  Format("end_effector_path: the tip strayed %.3g m and %.3g rad from it (worst "
-                         "at t = %.4g s); re-solved with it stiffened",
-                         tracking.max_distance, tracking.max_angle, tracking.worst_time))) {
-        path.covariance /= kTipStiffening;
-        path.orientation_covariance =
-            std::max(path.orientation_covariance / kTipStiffening, kMinTipCovariance);
-      }
-    }
-    // A collision the dense check finds: the obstacle hinges stiffened. The miss is how far
-    // below the required clearance the trajectory goes.
-    if (scene && solve_spec.collision.covariance / kTipStiffening >= kMinTipCovariance) {
-      const PathFeasibility f = CheckPath(current, solve_spec, *robot, scene.get());
-      const double depth = solve_spec.requirements.min_clearance - f.clearance;
-      if (!f.clear && depth > 0.0 &&
-          stiffen("collision_free", depth,
-                  Format("the trajectory came %.3g m below the required clearance", depth) + " (" +
-                      f.where + "); re-solved with the obstacle hinges stiffened")) {
-        solve_spec.collision.covariance /= kTipStiffening;
-      }
-    }
-    if (!stiffened) {
-      if (!stalled.empty()) {
-        std::string names;
-        for (const std::string& key : stalled) names += (names.empty() ? "" : ", ") + key;
-        report->warnings.push_back("stiffening made no progress on " + names +
-                                   " in the last two rounds; stopped re-solving");
-      }
+    stiffener.NewRound();
+    StiffenLimits(*robot, current, &solve_spec, &stiffener);
+    StiffenTipTargets(*robot, current, &solve_spec, &stiffener);
+    StiffenCollision(*robot, scene.get(), current, &solve_spec, &stiffener);
+    if (!stiffener.stiffened()) {
+      stiffener.WarnStalled();
       break;
     }
     start_from = current;
@@ -657,73 +781,10 @@ Optimisation Optimise(const ProblemSpec& spec, const std::shared_ptr<const Robot
   }
   optimisation.converged = summary.termination_type == ceres::CONVERGENCE;
   if (final_level && optimisation.usable) {
-    ProjectOntoTipGoal(solve_spec, *robot, &optimisation.trajectory, report);
-    // The limit hinges are soft: where the optimum still crosses a position limit between
-    // support states, the joint's speeds at that interval's ends are lowered until it does not.
-    const LimitExtrema crossing = ComputeLimitExtrema(optimisation.trajectory, spec, *robot);
-    if (spec.limits.position && crossing.position_excess > 0.0) {
-      using Hold = BoundarySpec::VelocityHold;
-      const int changed = KeepWithinPositionLimits(
-          *robot, {spec.start.velocity_hold != Hold::kFree, spec.goal.velocity_hold != Hold::kFree},
-          &optimisation.trajectory);
-      if (changed > 0) {
-        report->warnings.push_back(
-            "the optimum crossed the position limit of joint '" +
-            robot->joints()[crossing.position_joint].name +
-            Format("' by %.3g at t = %.4g s between support states; the speeds at the ends of "
-                   "%.0f intervals were lowered to keep within the limits (positions unchanged)",
-                   crossing.position_excess, crossing.position_time, static_cast<double>(changed)));
-      }
-    }
+    FinishOptimum(spec, solve_spec, *robot, report, &optimisation);
   }
-  // Never worse than the start: the last accepted iterate that is collision-free and within
-  // the position limits, if the optimum is not.
   if (record && optimisation.usable) {
-    const PathFeasibility end = CheckPath(optimisation.trajectory, spec, *robot, scene.get());
-    const bool keep_m = spec.manipulability.enabled;
-    const double least_m =
-        keep_m ? kKeptMinManipulability * DenseMinManipulability(*feasible_start, spec, *robot)
-               : 0.0;
-    const double optimum_m =
-        keep_m ? DenseMinManipulability(optimisation.trajectory, spec, *robot) : 0.0;
-    if (!(end.clear && end.within_limits) || optimum_m < least_m) {
-      const std::string why =
-          !end.clear
-              ? Format("had a least clearance of %.3g m", end.clearance) + " (" + end.where + ")"
-          : !end.within_limits
-              ? std::string("crossed a position limit")
-              : Format(
-                    "passed nearer a singular pose than the initial trajectory (min m %.3g, "
-                    "below %.2g of its %.3g)",
-                    optimum_m, kKeptMinManipulability, least_m / kKeptMinManipulability);
-      // The cheap tests (limits, boundaries, m) first; the dense check on the few that pass.
-      int chosen = -1, dense_checks = 0;
-      for (int k = static_cast<int>(iterates.size()) - 1;
-           k >= 0 && chosen < 0 && dense_checks < kFallbackDenseChecks; --k) {
-        if (!CheckPath(iterates[k], spec, *robot, nullptr).within_limits ||
-            !KeepsBoundaries(iterates[k], spec) ||
-            (keep_m && DenseMinManipulability(iterates[k], spec, *robot) < least_m)) {
-          continue;
-        }
-        ++dense_checks;
-        if (CheckPath(iterates[k], spec, *robot, scene.get()).clear) chosen = k;
-      }
-      if (chosen >= 0) {
-        optimisation.trajectory = iterates[chosen];
-        report->fallback = "the optimum " + why +
-                           Format(
-                               "; returned LM iterate %.0f of %.0f, the last collision-free, "
-                               "within the position limits and no nearer a singular pose",
-                               chosen + 1.0, static_cast<double>(iterates.size()));
-      } else {
-        optimisation.trajectory = *feasible_start;
-        report->fallback = "the optimum " + why +
-                           "; no recent LM iterate was collision-free, within the position "
-                           "limits, no nearer a singular pose and at the start and goal, so "
-                           "the initial trajectory is returned";
-      }
-      report->warnings.push_back(report->fallback);
-    }
+    FallBackIfWorse(spec, *robot, scene.get(), *feasible_start, iterates, report, &optimisation);
   }
   return optimisation;
 }
