@@ -405,16 +405,8 @@ void ReadCollisions(const urdf::Link& link, const std::string& source, const std
   }
 }
 
-}  // namespace
-
-RobotModel RobotModel::FromUrdfFile(const std::string& path, const std::string& base,
-                                    const std::string& tip, const GeometryOptions& geometry) {
-  return FromUrdfString(ReadTextFile(path, "URDF"), base, tip, path, geometry);
-}
-
-RobotModel RobotModel::FromUrdfString(const std::string& xml, const std::string& base,
-                                      const std::string& tip, const std::string& source,
-                                      const GeometryOptions& geometry_options) {
+// Text urdfdom must not see: invalid UTF-8, and '%' where its messages would print it.
+void CheckUrdfText(const std::string& xml, const std::string& source) {
   if (const size_t bad = FirstInvalidUtf8(xml); bad != std::string::npos) {
     throw Error("the URDF is not UTF-8 text (byte " + std::to_string(bad) + ")", source, "",
                 1 + static_cast<int>(std::count(xml.begin(), xml.begin() + bad, '\n')));
@@ -425,6 +417,238 @@ RobotModel RobotModel::FromUrdfString(const std::string& xml, const std::string&
         "read it as a printf directive",
         source, "", 1 + static_cast<int>(std::count(xml.begin(), xml.begin() + percent, '\n')));
   }
+}
+
+// The default tip: the unique leaf below the base. Tool frames hung off the flange by fixed
+// joints (e.g. the Panda's hand TCP) do not make the choice ambiguous: among leaves that share
+// the same last moving link, the one fewest fixed joints away (the flange) is chosen.
+urdf::LinkConstSharedPtr DefaultTip(const urdf::ModelInterface& urdf,
+                                    const urdf::LinkConstSharedPtr& base_link,
+                                    const std::string& source) {
+  std::vector<Leaf> leaves;
+  std::set<const urdf::Link*> visited;
+  CollectLeaves(base_link, &visited, &leaves, source);
+  // A gripper's fingers hang off the hand by joints coupled through <mimic>: they count as
+  // fixed here, so that they do not make the tip ambiguous (they are held: HeldJoint).
+  std::set<std::string> coupled;
+  for (const auto& [name, joint] : urdf.joints_) {
+    if (joint && joint->mimic) {
+      coupled.insert(name);
+      coupled.insert(joint->mimic->joint_name);
+    }
+  }
+  for (Leaf& leaf : leaves) {
+    while (leaf.anchor != base_link && leaf.anchor->parent_joint &&
+           (leaf.anchor->parent_joint->type == urdf::Joint::FIXED ||
+            coupled.count(leaf.anchor->parent_joint->name)) &&
+           leaf.anchor->getParent()) {
+      leaf.on_gripper = leaf.on_gripper || coupled.count(leaf.anchor->parent_joint->name) > 0;
+      leaf.anchor = leaf.anchor->getParent();
+      ++leaf.fixed_steps;
+    }
+  }
+  // A finger is never the tip while another leaf (the TCP, the flange) could be.
+  if (std::any_of(leaves.begin(), leaves.end(), [](const Leaf& l) { return !l.on_gripper; })) {
+    leaves.erase(
+        std::remove_if(leaves.begin(), leaves.end(), [](const Leaf& l) { return l.on_gripper; }),
+        leaves.end());
+  }
+  bool one_anchor = true;
+  const Leaf* nearest = &leaves.front();
+  int nearest_count = 0;
+  for (const Leaf& leaf : leaves) {
+    one_anchor = one_anchor && leaf.anchor == leaves.front().anchor;
+    if (leaf.fixed_steps < nearest->fixed_steps) {
+      nearest = &leaf;
+      nearest_count = 0;
+    }
+    if (leaf.fixed_steps == nearest->fixed_steps) ++nearest_count;
+  }
+  if (!one_anchor || nearest_count != 1) {
+    std::string names;
+    for (const Leaf& leaf : leaves) names += (names.empty() ? "" : ", ") + leaf.link->name;
+    throw Error("the tip link is ambiguous (leaf links: " + names + "); give it explicitly", source,
+                "tip");
+  }
+  return nearest->link;
+}
+
+// The links from the base down to the tip (the walk goes up from the tip), each once.
+std::vector<urdf::LinkConstSharedPtr> ChainFromBase(const std::string& xml,
+                                                    const urdf::LinkConstSharedPtr& base_link,
+                                                    const urdf::LinkConstSharedPtr& tip_link,
+                                                    const std::string& source,
+                                                    std::set<const urdf::Link*>* on_chain_out) {
+  std::set<const urdf::Link*>& on_chain = *on_chain_out;
+  std::vector<urdf::LinkConstSharedPtr> chain;  // base ... tip
+  for (urdf::LinkConstSharedPtr link = tip_link; link; link = link->getParent()) {
+    if (!on_chain.insert(link.get()).second) {
+      throw Error("the URDF's kinematic tree has a cycle through link '" + link->name + "'", source,
+                  "tip");
+    }
+    chain.insert(chain.begin(), link);
+    if (link == base_link) break;
+  }
+  if (chain.front() != base_link) {
+    throw Error(
+        "tip link '" + tip_link->name + "' is not below base link '" + base_link->name + "'",
+        source, "tip", LineOfElement(xml, "link", tip_link->name));
+  }
+
+  return chain;
+}
+
+// A moving joint of the chain, its type, axis and limits checked; `origin` is its pose after
+// the previous moving joint.
+Joint ReadJoint(const urdf::Joint& joint_element, const Eigen::Isometry3d& origin,
+                const std::string& source, int line) {
+  const urdf::Joint* uj = &joint_element;
+  const Eigen::Isometry3d& since_last_joint = origin;
+  Joint joint;
+  joint.name = uj->name;
+  switch (uj->type) {
+    case urdf::Joint::REVOLUTE:
+      joint.type = JointType::kRevolute;
+      break;
+    case urdf::Joint::CONTINUOUS:
+      joint.type = JointType::kContinuous;
+      break;
+    case urdf::Joint::PRISMATIC:
+      joint.type = JointType::kPrismatic;
+      break;
+    case urdf::Joint::FLOATING:
+      throw Error("floating joints are not supported on the chain", source, uj->name, line);
+    case urdf::Joint::PLANAR:
+      throw Error("planar joints are not supported on the chain", source, uj->name, line);
+    default:
+      throw Error("unknown joint type", source, uj->name, line);
+  }
+  joint.origin = since_last_joint;
+  joint.axis << uj->axis.x, uj->axis.y, uj->axis.z;
+  const double axis_norm = joint.axis.norm();
+  if (!std::isfinite(axis_norm) || axis_norm < 1e-9) {
+    throw Error("joint axis must be a finite non-zero vector", source, uj->name, line);
+  }
+  joint.axis /= axis_norm;
+
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  joint.lower = -kInf;
+  joint.upper = kInf;
+  joint.max_velocity = kInf;
+  if (uj->limits) {
+    const double velocity = uj->limits->velocity;
+    if (!std::isfinite(velocity) || velocity <= 0.0 || velocity > kMaxJointVelocity) {
+      throw Error("joint velocity limit must be a positive number of at most 1e6", source, uj->name,
+                  line);
+    }
+    joint.max_velocity = velocity;
+    if (joint.has_position_limits()) {
+      joint.lower = uj->limits->lower;
+      joint.upper = uj->limits->upper;
+      const double bound = joint.is_revolute() ? kMaxAngle : kMaxLength;
+      if (!std::isfinite(joint.lower) || !std::isfinite(joint.upper) || joint.lower > joint.upper ||
+          std::abs(joint.lower) > bound || std::abs(joint.upper) > bound) {
+        throw Error(
+            "joint position limits must be finite with lower <= upper, within ±1e3 "
+            "(rad or m)",
+            source, uj->name, line);
+      }
+    }
+  } else if (joint.has_position_limits()) {
+    throw Error("revolute and prismatic joints need a <limit> element", source, uj->name, line);
+  }
+  return joint;
+}
+
+// Where a movable joint off the chain is held: the position given (robot.fixed_joints), else
+// its zero, or the limit nearest zero.
+double HeldPosition(const urdf::Joint& joint,
+                    const std::vector<std::pair<std::string, double>>& given, bool* was_given) {
+  for (const auto& [name, position] : given) {
+    if (name == joint.name) {
+      *was_given = true;
+      return position;
+    }
+  }
+  *was_given = false;
+  if (!joint.limits || joint.type == urdf::Joint::CONTINUOUS) return 0.0;
+  return std::clamp(0.0, joint.limits->lower, std::max(joint.limits->lower, joint.limits->upper));
+}
+
+// The motion of a held joint off the chain (a mimic follows the joint it mimics), recorded in
+// *held.
+Eigen::Isometry3d HeldMotion(const urdf::ModelInterface& urdf, const urdf::JointSharedPtr& uj,
+                             const std::vector<std::pair<std::string, double>>& given,
+                             const std::string& source, int line, HeldJoint* held_out) {
+  HeldJoint& held = *held_out;
+  Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();
+  const urdf::Joint* source_joint = uj.get();
+  double scale = 1.0, shift = 0.0;
+  if (uj->mimic) {  // a mimic finger follows the joint it mimics, held at its position
+    const urdf::JointConstSharedPtr mimicked = urdf.getJoint(uj->mimic->joint_name);
+    if (mimicked) source_joint = mimicked.get();
+    scale = uj->mimic->multiplier;
+    shift = uj->mimic->offset;
+  }
+  held.position = scale * HeldPosition(*source_joint, given, &held.given) + shift;
+  if (uj->mimic) held.given = false;
+  if (!std::isfinite(held.position)) held.position = 0.0;
+  const Eigen::Vector3d axis(uj->axis.x, uj->axis.y, uj->axis.z);
+  if (uj->type == urdf::Joint::REVOLUTE || uj->type == urdf::Joint::CONTINUOUS) {
+    if (axis.norm() < 1e-9) {
+      throw Error("joint axis must be a finite non-zero vector", source, uj->name, line);
+    }
+    motion.linear() = Eigen::AngleAxisd(held.position, axis.normalized()).toRotationMatrix();
+  } else if (uj->type == urdf::Joint::PRISMATIC) {
+    if (axis.norm() < 1e-9) {
+      throw Error("joint axis must be a finite non-zero vector", source, uj->name, line);
+    }
+    motion.translation() = held.position * axis.normalized();
+  }  // floating and planar joints off the chain are held at their origin
+  return motion;
+}
+
+// Every joint robot.fixed_joints names is a movable joint off the chain, held within its limits.
+void CheckGivenHeldJoints(const urdf::ModelInterface& urdf,
+                          const std::vector<std::pair<std::string, double>>& given,
+                          const std::vector<HeldJoint>& held_joints,
+                          const urdf::LinkConstSharedPtr& base_link,
+                          const urdf::LinkConstSharedPtr& tip_link, const std::string& source) {
+  for (const std::pair<std::string, double>& entry : given) {
+    const std::string& name = entry.first;
+    const double position = entry.second;
+    const auto held = std::find_if(held_joints.begin(), held_joints.end(),
+                                   [&](const HeldJoint& h) { return h.name == name; });
+    const urdf::JointConstSharedPtr joint = urdf.getJoint(name);
+    if (held == held_joints.end() || !held->given) {
+      throw Error("'" + name + "' is not a movable joint off the chain from '" + base_link->name +
+                      "' to '" + tip_link->name + "'" +
+                      (joint && joint->mimic
+                           ? " (it mimics '" + joint->mimic->joint_name + "': give that one)"
+                           : ""),
+                  source, "fixed_joints");
+    }
+    if (joint->limits && joint->type != urdf::Joint::CONTINUOUS &&
+        !(position >= joint->limits->lower && position <= joint->limits->upper)) {
+      throw Error("'" + name + "' held at " + std::to_string(position) + ", outside its limits [" +
+                      std::to_string(joint->limits->lower) + ", " +
+                      std::to_string(joint->limits->upper) + "]",
+                  source, "fixed_joints");
+    }
+  }
+}
+
+}  // namespace
+
+RobotModel RobotModel::FromUrdfFile(const std::string& path, const std::string& base,
+                                    const std::string& tip, const GeometryOptions& geometry) {
+  return FromUrdfString(ReadTextFile(path, "URDF"), base, tip, path, geometry);
+}
+
+RobotModel RobotModel::FromUrdfString(const std::string& xml, const std::string& base,
+                                      const std::string& tip, const std::string& source,
+                                      const GeometryOptions& geometry_options) {
+  CheckUrdfText(xml, source);
   std::string parse_error;
   const urdf::ModelInterfaceSharedPtr urdf = ParseUrdf(xml, &parse_error);
   const TreeReleaser release_tree{urdf};
@@ -440,78 +664,18 @@ RobotModel RobotModel::FromUrdfString(const std::string& xml, const std::string&
     if (!base_link) throw Error("no link named '" + base + "' in the URDF", source, "base");
   }
 
-  // Tip link: given, or the unique leaf below the base. Tool frames hung off the flange by
-  // fixed joints (e.g. the Panda's hand TCP) do not make the choice ambiguous: among leaves that
-  // share the same last moving link, the one fewest fixed joints away (the flange) is chosen.
+  // Tip link: given, or the default (DefaultTip).
   urdf::LinkConstSharedPtr tip_link;
   if (!tip.empty()) {
     tip_link = urdf->getLink(tip);
     if (!tip_link) throw Error("no link named '" + tip + "' in the URDF", source, "tip");
   } else {
-    std::vector<Leaf> leaves;
-    std::set<const urdf::Link*> visited;
-    CollectLeaves(base_link, &visited, &leaves, source);
-    // A gripper's fingers hang off the hand by joints coupled through <mimic>: they count as
-    // fixed here, so that they do not make the tip ambiguous (they are held: HeldJoint).
-    std::set<std::string> coupled;
-    for (const auto& [name, joint] : urdf->joints_) {
-      if (joint && joint->mimic) {
-        coupled.insert(name);
-        coupled.insert(joint->mimic->joint_name);
-      }
-    }
-    for (Leaf& leaf : leaves) {
-      while (leaf.anchor != base_link && leaf.anchor->parent_joint &&
-             (leaf.anchor->parent_joint->type == urdf::Joint::FIXED ||
-              coupled.count(leaf.anchor->parent_joint->name)) &&
-             leaf.anchor->getParent()) {
-        leaf.on_gripper = leaf.on_gripper || coupled.count(leaf.anchor->parent_joint->name) > 0;
-        leaf.anchor = leaf.anchor->getParent();
-        ++leaf.fixed_steps;
-      }
-    }
-    // A finger is never the tip while another leaf (the TCP, the flange) could be.
-    if (std::any_of(leaves.begin(), leaves.end(), [](const Leaf& l) { return !l.on_gripper; })) {
-      leaves.erase(
-          std::remove_if(leaves.begin(), leaves.end(), [](const Leaf& l) { return l.on_gripper; }),
-          leaves.end());
-    }
-    bool one_anchor = true;
-    const Leaf* nearest = &leaves.front();
-    int nearest_count = 0;
-    for (const Leaf& leaf : leaves) {
-      one_anchor = one_anchor && leaf.anchor == leaves.front().anchor;
-      if (leaf.fixed_steps < nearest->fixed_steps) {
-        nearest = &leaf;
-        nearest_count = 0;
-      }
-      if (leaf.fixed_steps == nearest->fixed_steps) ++nearest_count;
-    }
-    if (!one_anchor || nearest_count != 1) {
-      std::string names;
-      for (const Leaf& leaf : leaves) names += (names.empty() ? "" : ", ") + leaf.link->name;
-      throw Error("the tip link is ambiguous (leaf links: " + names + "); give it explicitly",
-                  source, "tip");
-    }
-    tip_link = nearest->link;
+    tip_link = DefaultTip(*urdf, base_link, source);
   }
 
-  // Walk up from the tip to the base, then fold the chain from the base down.
-  std::vector<urdf::LinkConstSharedPtr> chain;  // base ... tip
   std::set<const urdf::Link*> on_chain;
-  for (urdf::LinkConstSharedPtr link = tip_link; link; link = link->getParent()) {
-    if (!on_chain.insert(link.get()).second) {
-      throw Error("the URDF's kinematic tree has a cycle through link '" + link->name + "'", source,
-                  "tip");
-    }
-    chain.insert(chain.begin(), link);
-    if (link == base_link) break;
-  }
-  if (chain.front() != base_link) {
-    throw Error(
-        "tip link '" + tip_link->name + "' is not below base link '" + base_link->name + "'",
-        source, "tip", LineOfElement(xml, "link", tip_link->name));
-  }
+  const std::vector<urdf::LinkConstSharedPtr> chain =
+      ChainFromBase(xml, base_link, tip_link, source, &on_chain);
 
   RobotModel model;
   model.name_ = urdf->getName();
@@ -543,60 +707,7 @@ RobotModel RobotModel::FromUrdfString(const std::string& xml, const std::string&
       add_link(*chain[i], model.num_joints() - 1, since_last_joint);
       continue;
     }
-    Joint joint;
-    joint.name = uj->name;
-    switch (uj->type) {
-      case urdf::Joint::REVOLUTE:
-        joint.type = JointType::kRevolute;
-        break;
-      case urdf::Joint::CONTINUOUS:
-        joint.type = JointType::kContinuous;
-        break;
-      case urdf::Joint::PRISMATIC:
-        joint.type = JointType::kPrismatic;
-        break;
-      case urdf::Joint::FLOATING:
-        throw Error("floating joints are not supported on the chain", source, uj->name, line);
-      case urdf::Joint::PLANAR:
-        throw Error("planar joints are not supported on the chain", source, uj->name, line);
-      default:
-        throw Error("unknown joint type", source, uj->name, line);
-    }
-    joint.origin = since_last_joint;
-    joint.axis << uj->axis.x, uj->axis.y, uj->axis.z;
-    const double axis_norm = joint.axis.norm();
-    if (!std::isfinite(axis_norm) || axis_norm < 1e-9) {
-      throw Error("joint axis must be a finite non-zero vector", source, uj->name, line);
-    }
-    joint.axis /= axis_norm;
-
-    constexpr double kInf = std::numeric_limits<double>::infinity();
-    joint.lower = -kInf;
-    joint.upper = kInf;
-    joint.max_velocity = kInf;
-    if (uj->limits) {
-      const double velocity = uj->limits->velocity;
-      if (!std::isfinite(velocity) || velocity <= 0.0 || velocity > kMaxJointVelocity) {
-        throw Error("joint velocity limit must be a positive number of at most 1e6", source,
-                    uj->name, line);
-      }
-      joint.max_velocity = velocity;
-      if (joint.has_position_limits()) {
-        joint.lower = uj->limits->lower;
-        joint.upper = uj->limits->upper;
-        const double bound = joint.is_revolute() ? kMaxAngle : kMaxLength;
-        if (!std::isfinite(joint.lower) || !std::isfinite(joint.upper) ||
-            joint.lower > joint.upper || std::abs(joint.lower) > bound ||
-            std::abs(joint.upper) > bound) {
-          throw Error(
-              "joint position limits must be finite with lower <= upper, within ±1e3 "
-              "(rad or m)",
-              source, uj->name, line);
-        }
-      }
-    } else if (joint.has_position_limits()) {
-      throw Error("revolute and prismatic joints need a <limit> element", source, uj->name, line);
-    }
+    const Joint joint = ReadJoint(*uj, since_last_joint, source, line);
     if (model.num_joints() == kMaxJoints) {
       throw Error("the chain has more than " + std::to_string(kMaxJoints) + " moving joints",
                   source, uj->name, line);
@@ -615,17 +726,6 @@ RobotModel RobotModel::FromUrdfString(const std::string& xml, const std::string&
   // Links off the chain (a hand beyond the tip, fingers, a camera mount) move with the chain
   // link they hang from; movable joints among them are held (HeldJoint).
   const std::vector<std::pair<std::string, double>>& given = geometry_options.held_positions;
-  auto held_position = [&](const urdf::Joint& joint, bool* was_given) {
-    for (const auto& [name, position] : given) {
-      if (name == joint.name) {
-        *was_given = true;
-        return position;
-      }
-    }
-    *was_given = false;
-    if (!joint.limits || joint.type == urdf::Joint::CONTINUOUS) return 0.0;
-    return std::clamp(0.0, joint.limits->lower, std::max(joint.limits->lower, joint.limits->upper));
-  };
   std::set<const urdf::Link*> placed(on_chain);
   std::vector<std::pair<urdf::LinkConstSharedPtr, int>> parents;  // (link, index in links_)
   for (size_t i = 0; i < chain.size(); ++i) parents.emplace_back(chain[i], static_cast<int>(i));
@@ -645,29 +745,7 @@ RobotModel RobotModel::FromUrdfString(const std::string& xml, const std::string&
       if (uj->type != urdf::Joint::FIXED) {
         HeldJoint held;
         held.name = uj->name;
-        const urdf::Joint* source_joint = uj.get();
-        double scale = 1.0, shift = 0.0;
-        if (uj->mimic) {  // a mimic finger follows the joint it mimics, held at its position
-          const urdf::JointConstSharedPtr mimicked = urdf->getJoint(uj->mimic->joint_name);
-          if (mimicked) source_joint = mimicked.get();
-          scale = uj->mimic->multiplier;
-          shift = uj->mimic->offset;
-        }
-        held.position = scale * held_position(*source_joint, &held.given) + shift;
-        if (uj->mimic) held.given = false;
-        if (!std::isfinite(held.position)) held.position = 0.0;
-        const Eigen::Vector3d axis(uj->axis.x, uj->axis.y, uj->axis.z);
-        if (uj->type == urdf::Joint::REVOLUTE || uj->type == urdf::Joint::CONTINUOUS) {
-          if (axis.norm() < 1e-9) {
-            throw Error("joint axis must be a finite non-zero vector", source, uj->name, line);
-          }
-          motion.linear() = Eigen::AngleAxisd(held.position, axis.normalized()).toRotationMatrix();
-        } else if (uj->type == urdf::Joint::PRISMATIC) {
-          if (axis.norm() < 1e-9) {
-            throw Error("joint axis must be a finite non-zero vector", source, uj->name, line);
-          }
-          motion.translation() = held.position * axis.normalized();
-        }  // floating and planar joints off the chain are held at their origin
+        motion = HeldMotion(*urdf, uj, given, source, line, &held);
         model.held_joints_.push_back(held);
       }
       const Eigen::Isometry3d offset =
@@ -681,28 +759,7 @@ RobotModel RobotModel::FromUrdfString(const std::string& xml, const std::string&
       parents.emplace_back(child, static_cast<int>(model.links_.size()) - 1);
     }
   }
-  for (const std::pair<std::string, double>& entry : given) {
-    const std::string& name = entry.first;
-    const double position = entry.second;
-    const auto held = std::find_if(model.held_joints_.begin(), model.held_joints_.end(),
-                                   [&](const HeldJoint& h) { return h.name == name; });
-    const urdf::JointConstSharedPtr joint = urdf->getJoint(name);
-    if (held == model.held_joints_.end() || !held->given) {
-      throw Error("'" + name + "' is not a movable joint off the chain from '" + base_link->name +
-                      "' to '" + tip_link->name + "'" +
-                      (joint && joint->mimic
-                           ? " (it mimics '" + joint->mimic->joint_name + "': give that one)"
-                           : ""),
-                  source, "fixed_joints");
-    }
-    if (joint->limits && joint->type != urdf::Joint::CONTINUOUS &&
-        !(position >= joint->limits->lower && position <= joint->limits->upper)) {
-      throw Error("'" + name + "' held at " + std::to_string(position) + ", outside its limits [" +
-                      std::to_string(joint->limits->lower) + ", " +
-                      std::to_string(joint->limits->upper) + "]",
-                  source, "fixed_joints");
-    }
-  }
+  CheckGivenHeldJoints(*urdf, given, model.held_joints_, base_link, tip_link, source);
   return model;
 }
 
