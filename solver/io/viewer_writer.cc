@@ -155,22 +155,9 @@ void Replace(std::string* page, const std::string& marker, const std::string& te
   page->replace(at, marker.size(), text);
 }
 
-}  // namespace
-
-void WriteSceneJson(const PlanResult& result, const ProblemSpec& spec, const RobotModel& robot,
-                    std::ostream& out) {
-  const CollisionScene scene = MakeCollisionScene(spec, robot);
-  // The robot's bodies as drawn: the config's, else every body the URDF gives, the links fixed
-  // to the base included (drawn, though their clearance is never checked).
-  const std::vector<RobotBody> drawn = spec.collision.bodies.empty()
-                                           ? BodiesFromUrdf(robot, {}, /*fixed_to_base=*/true)
-                                           : scene.bodies;
-  const DenseSamples& samples = result.optimized_samples;
+// The robot: its names, speed limits and the manipulability index's unit.
+void WriteRobot(JsonWriter& json, const ProblemSpec& spec, const RobotModel& robot) {
   const int n = robot.num_joints();
-  KinematicsData data(robot);
-
-  JsonWriter json(out);
-  json.BeginObject().Key("format").Value(kSceneFormat);
   json.Key("robot").BeginObject().Key("name").Value(robot.name());
   json.Key("joints").BeginArray();
   for (const Joint& joint : robot.joints()) json.Value(joint.name);
@@ -182,7 +169,10 @@ void WriteSceneJson(const PlanResult& result, const ProblemSpec& spec, const Rob
       .Key("manipulability_unit")
       .Value(ManipulabilityUnit(robot, spec.manipulability.rows));
   json.EndObject();
+}
 
+// The robot's bodies as drawn.
+void WriteBodies(JsonWriter& json, const std::vector<RobotBody>& drawn) {
   json.Key("bodies").BeginArray();
   for (const RobotBody& body : drawn) {
     json.BeginObject().Key("name").Value(body.name).Key("link").Value(body.link);
@@ -192,9 +182,11 @@ void WriteSceneJson(const PlanResult& result, const ProblemSpec& spec, const Rob
     json.EndObject();
   }
   json.EndArray();
+}
 
-  // The URDF's <visual> elements, where they were loaded; the page draws a link from them if
-  // it has any, else from its bodies.
+// The URDF's <visual> elements, where they were loaded; the page draws a link from them if it
+// has any, else from its bodies; and what the page should tell its reader it could not draw.
+void WriteVisuals(JsonWriter& json, const RobotModel& robot) {
   json.Key("visuals").BeginArray();
   for (int l = 0; l < static_cast<int>(robot.links().size()); ++l) {
     for (const LinkVisual& visual : robot.geometry().links[l].visuals) {
@@ -223,12 +215,74 @@ void WriteSceneJson(const PlanResult& result, const ProblemSpec& spec, const Rob
     }
   }
   json.EndArray();
-  // What the page should tell its reader it could not draw.
   json.Key("notes").BeginArray();
   for (const LinkGeometry& link : robot.geometry().links) {
     for (const std::string& why : link.visuals_skipped) json.Value("not drawn: " + why);
   }
   json.EndArray();
+}
+
+// The translational manipulability ellipsoid: J_v J_vᵀ = U diag(σ²) Uᵀ, semi-axes σ_i (J_v's
+// singular values) along U's columns, largest first.
+void WriteEllipsoid(JsonWriter& json, const KinematicsData& data) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> gram(data.jacobian.topRows<3>() *
+                                                            data.jacobian.topRows<3>().transpose());
+  const Eigen::Vector3d sigma = gram.eigenvalues().reverse().cwiseMax(0.0).cwiseSqrt();
+  Eigen::Matrix3d axes = gram.eigenvectors().rowwise().reverse();
+  if (axes.determinant() < 0) axes.col(2) = -axes.col(2);
+  const Eigen::Quaterniond orientation(axes);
+  json.Key("ellipsoid");
+  Numbers(json, {sigma.x(), sigma.y(), sigma.z(), orientation.x(), orientation.y(), orientation.z(),
+                 orientation.w()});
+}
+
+// The body nearest an obstacle at this frame, with the witness points on both.
+void WriteNearest(JsonWriter& json, const RobotModel& robot, const KinematicsData& data,
+                  const CollisionScene& scene, const ObstacleTree* tree,
+                  std::vector<BodyClearance>* clearances_out) {
+  std::vector<BodyClearance>& clearances = *clearances_out;
+  ComputeClearances(robot, data, scene.bodies, scene.obstacles,
+                    std::numeric_limits<double>::infinity(), &clearances, tree);
+  int nearest = -1;
+  for (int b = 0; b < static_cast<int>(clearances.size()); ++b) {
+    if (nearest < 0 || clearances[b].distance < clearances[nearest].distance) nearest = b;
+  }
+  const BodyClearance& c = clearances[nearest];
+  if (std::isfinite(c.distance)) {
+    // The witness is on the body's core: its surface and the obstacle lie along −direction.
+    const RobotBody& body = scene.bodies[nearest];
+    const double radius = body.geometry.shape.radius;
+    const Eigen::Vector3d on_body = c.point - radius * c.direction;
+    const Eigen::Vector3d on_obstacle = c.point - (radius + c.distance) * c.direction;
+    json.Key("nearest").BeginObject().Key("body").Value(body.name);
+    json.Key("link").Value(body.link).Key("obstacle").Value(scene.obstacles[c.obstacle].name);
+    json.Key("clearance").Value(Rounded(c.distance)).Key("on_body");
+    Numbers(json, {on_body.x(), on_body.y(), on_body.z()});
+    json.Key("on_obstacle");
+    Numbers(json, {on_obstacle.x(), on_obstacle.y(), on_obstacle.z()});
+    json.EndObject();
+  }
+}
+
+}  // namespace
+
+void WriteSceneJson(const PlanResult& result, const ProblemSpec& spec, const RobotModel& robot,
+                    std::ostream& out) {
+  const CollisionScene scene = MakeCollisionScene(spec, robot);
+  // The robot's bodies as drawn: the config's, else every body the URDF gives, the links fixed
+  // to the base included (drawn, though their clearance is never checked).
+  const std::vector<RobotBody> drawn = spec.collision.bodies.empty()
+                                           ? BodiesFromUrdf(robot, {}, /*fixed_to_base=*/true)
+                                           : scene.bodies;
+  const DenseSamples& samples = result.optimized_samples;
+  const int n = robot.num_joints();
+  KinematicsData data(robot);
+
+  JsonWriter json(out);
+  json.BeginObject().Key("format").Value(kSceneFormat);
+  WriteRobot(json, spec, robot);
+  WriteBodies(json, drawn);
+  WriteVisuals(json, robot);
 
   json.Key("obstacles").BeginArray();
   for (const Obstacle& obstacle : scene.obstacles) {
@@ -259,40 +313,8 @@ void WriteSceneJson(const PlanResult& result, const ProblemSpec& spec, const Rob
     const Eigen::Vector3d tip = data.tip_pose.translation();
     json.Key("tip");
     Numbers(json, {tip.x(), tip.y(), tip.z()});
-    // The translational manipulability ellipsoid: J_v J_vᵀ = U diag(σ²) Uᵀ, semi-axes σ_i
-    // (J_v's singular values) along U's columns, largest first.
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> gram(
-        data.jacobian.topRows<3>() * data.jacobian.topRows<3>().transpose());
-    const Eigen::Vector3d sigma = gram.eigenvalues().reverse().cwiseMax(0.0).cwiseSqrt();
-    Eigen::Matrix3d axes = gram.eigenvectors().rowwise().reverse();
-    if (axes.determinant() < 0) axes.col(2) = -axes.col(2);
-    const Eigen::Quaterniond orientation(axes);
-    json.Key("ellipsoid");
-    Numbers(json, {sigma.x(), sigma.y(), sigma.z(), orientation.x(), orientation.y(),
-                   orientation.z(), orientation.w()});
-    if (obstacles) {
-      ComputeClearances(robot, data, scene.bodies, scene.obstacles,
-                        std::numeric_limits<double>::infinity(), &clearances, tree);
-      int nearest = -1;
-      for (int b = 0; b < static_cast<int>(clearances.size()); ++b) {
-        if (nearest < 0 || clearances[b].distance < clearances[nearest].distance) nearest = b;
-      }
-      const BodyClearance& c = clearances[nearest];
-      if (std::isfinite(c.distance)) {
-        // The witness is on the body's core: its surface and the obstacle lie along −direction.
-        const RobotBody& body = scene.bodies[nearest];
-        const double radius = body.geometry.shape.radius;
-        const Eigen::Vector3d on_body = c.point - radius * c.direction;
-        const Eigen::Vector3d on_obstacle = c.point - (radius + c.distance) * c.direction;
-        json.Key("nearest").BeginObject().Key("body").Value(body.name);
-        json.Key("link").Value(body.link).Key("obstacle").Value(scene.obstacles[c.obstacle].name);
-        json.Key("clearance").Value(Rounded(c.distance)).Key("on_body");
-        Numbers(json, {on_body.x(), on_body.y(), on_body.z()});
-        json.Key("on_obstacle");
-        Numbers(json, {on_obstacle.x(), on_obstacle.y(), on_obstacle.z()});
-        json.EndObject();
-      }
-    }
+    WriteEllipsoid(json, data);
+    if (obstacles) WriteNearest(json, robot, data, scene, tree, &clearances);
     json.EndObject();
   }
   json.EndArray();
