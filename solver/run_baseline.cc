@@ -14,10 +14,10 @@
 
 namespace manipopt {
 
-PlanResult PlanWithBaseline(const ProblemSpec& spec, const RobotModel& robot,
-                            const CollisionScene* scene) {
-  const auto begin = std::chrono::steady_clock::now();
-  const int n = robot.num_joints();
+namespace {
+
+// What the baselines cannot do, refused with the method to use instead.
+void CheckBaselineApplies(const ProblemSpec& spec) {
   if (!spec.end_effector_waypoints.empty()) {
     throw Error(
         "the baselines drive the tip to one target; end_effector_waypoints need planner: "
@@ -45,6 +45,11 @@ PlanResult PlanWithBaseline(const ProblemSpec& spec, const RobotModel& robot,
         "planner: gp_manipulability",
         "", "planner");
   }
+}
+
+// Where the controller drives the tip: the goal's tip position, or the path's end.
+Eigen::Vector3d BaselineTarget(const ProblemSpec& spec, const RobotModel& robot) {
+  const TipPath& path = spec.end_effector_path;
   Eigen::Vector3d target = spec.goal.end_effector;
   if (path.enabled()) {
     target = path.At(path.times.back()).position;
@@ -53,6 +58,39 @@ PlanResult PlanWithBaseline(const ProblemSpec& spec, const RobotModel& robot,
     ComputeForwardKinematics(robot, spec.goal.position, &data);
     target = data.tip_pose.translation();
   }
+  return target;
+}
+
+// The controller's run as a trajectory. It holds θ̇ₖ over step k; the trajectory through its
+// states is C¹ with each inner state's velocity the mean of the steps on either side. It leaves
+// at its first command (a velocity controller does not start from rest: start_kept says so
+// unless the config sets start.velocity: free) and stops at the last state (the command after
+// the last step is 0). A run reached at the start gets a second, resting state in *run.
+Trajectory RunAsTrajectory(double dt, int n, ControllerRun* run) {
+  std::vector<double> times;
+  for (size_t k = 0; k < run->positions.size(); ++k) times.push_back(k * dt);
+  if (times.size() < 2) {  // reached at the start: a trajectory needs two states
+    times.push_back(dt);
+    run->positions.push_back(run->positions.back());
+    run->velocities.push_back(Eigen::VectorXd::Zero(n));
+  }
+  std::vector<Eigen::VectorXd> velocities(run->positions.size(), Eigen::VectorXd::Zero(n));
+  velocities.front() = run->velocities.front();
+  for (size_t k = 1; k + 1 < run->positions.size(); ++k) {
+    velocities[k] = 0.5 * (run->velocities[k - 1] + run->velocities[k]);
+  }
+  return Trajectory(times, run->positions, velocities);
+}
+
+}  // namespace
+
+PlanResult PlanWithBaseline(const ProblemSpec& spec, const RobotModel& robot,
+                            const CollisionScene* scene) {
+  const auto begin = std::chrono::steady_clock::now();
+  const int n = robot.num_joints();
+  CheckBaselineApplies(spec);
+  const TipPath& path = spec.end_effector_path;
+  const Eigen::Vector3d target = BaselineTarget(spec, robot);
   Eigen::VectorXd max_velocity(n);
   for (int j = 0; j < n; ++j) max_velocity[j] = spec.MaxVelocity(robot, j);
   ControllerLoop loop;
@@ -97,25 +135,8 @@ PlanResult PlanWithBaseline(const ProblemSpec& spec, const RobotModel& robot,
   const auto solved = std::chrono::steady_clock::now();
 
   PlanResult result;
-  std::vector<double> times;
-  for (size_t k = 0; k < run.positions.size(); ++k) times.push_back(k * loop.dt);
-  if (times.size() < 2) {  // reached at the start: a trajectory needs two states
-    times.push_back(loop.dt);
-    run.positions.push_back(run.positions.back());
-    run.velocities.push_back(Eigen::VectorXd::Zero(n));
-  }
-  // The controller holds θ̇ₖ over step k; the trajectory through its states is C¹ with each
-  // inner state's velocity the mean of the steps on either side. It leaves at its first command
-  // (a velocity controller does not start from rest: start_kept says so unless the config sets
-  // start.velocity: free) and stops at the last state (the command after the last step is 0).
-  std::vector<Eigen::VectorXd> velocities(run.positions.size(), Eigen::VectorXd::Zero(n));
-  velocities.front() = run.velocities.front();
-  for (size_t k = 1; k + 1 < run.positions.size(); ++k) {
-    velocities[k] = 0.5 * (run.velocities[k - 1] + run.velocities[k]);
-  }
-  result.optimized = Trajectory(times, run.positions, velocities);
+  result.optimized = RunAsTrajectory(loop.dt, n, &run);
   result.initial = result.optimized;
-
   Report& r = result.report;
   r.iterations = static_cast<int>(run.positions.size()) - 1;
   r.method = ToString(spec.planner.kind);

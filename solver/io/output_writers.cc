@@ -123,6 +123,87 @@ void Panel(std::ostream& out, double top, const std::string& label,
   polyline(optimized_times, optimized, "stroke='#1f77b4' stroke-width='2'");
 }
 
+// How long each phase took and where LM's time went.
+void WriteTimings(JsonWriter& json, const Report& r) {
+  json.Key("timing_ms").BeginObject();
+  json.Key("init").Value(r.timing_ms.init).Key("build").Value(r.timing_ms.build);
+  json.Key("solve").Value(r.timing_ms.solve).Key("check").Value(r.timing_ms.check);
+  json.Key("report").Value(r.timing_ms.report).Key("total").Value(r.timing_ms.total);
+  json.EndObject();
+  const SolveBreakdown& b = r.solve_breakdown;
+  json.Key("solve_breakdown").BeginObject();
+  json.Key("residual_evaluations").Value(b.residual_evaluations);
+  json.Key("jacobian_evaluations").Value(b.jacobian_evaluations);
+  json.Key("rejected_steps").Value(b.rejected_steps);
+  json.Key("preprocess_ms").Value(b.preprocess).Key("residuals_ms").Value(b.residuals);
+  json.Key("jacobians_ms").Value(b.jacobians).Key("linear_solver_ms").Value(b.linear_solver);
+  json.EndObject();
+}
+
+// With a tip path: how closely each trajectory follows it.
+void WritePathTracking(JsonWriter& json, const Report& r) {
+  if (!r.path_tracking_optimized.checked) return;
+  json.Key("path_tracking").BeginObject();
+  for (const auto& [name, t] :
+       {std::pair<const char*, const PathTracking*>{"initial", &r.path_tracking_initial},
+        {"optimized", &r.path_tracking_optimized}}) {
+    json.Key(name).BeginObject();
+    json.Key("max_error").Value(t->max_distance).Key("rms_error").Value(t->rms_distance);
+    json.Key("max_orientation_error").Value(t->max_angle);
+    json.Key("rms_orientation_error").Value(t->rms_angle);
+    json.Key("worst_time").Value(t->worst_time).Key("samples").Value(t->samples);
+    json.EndObject();
+  }
+  json.EndObject();
+}
+
+// The sections only some plans have: IK goals, the collision check, held joints.
+void WriteWhereApplicable(JsonWriter& json, const Report& r) {
+  if (r.ik_solutions > 0) {
+    json.Key("ik").BeginObject();
+    json.Key("solutions").Value(r.ik_solutions);
+    json.Key("collision_free").Value(r.ik_collision_free);
+    json.Key("best_line_min_manipulability").Value(r.ik_best_min_manipulability);
+    json.EndObject();
+  }
+  if (r.collision_checked) {
+    json.Key("min_clearance").BeginObject();
+    json.Key("initial").Value(r.min_clearance_initial);
+    json.Key("optimized").Value(r.min_clearance_optimized);
+    json.Key("where").Value(r.min_clearance_where);
+    json.Key("geometry").Value(r.checked_geometry);
+    json.Key("samples").Value(static_cast<double>(r.collision_samples));
+    json.EndObject();
+  }
+  if (!r.held_joints.empty()) {
+    json.Key("held_joints").BeginArray();
+    for (const HeldJoint& held : r.held_joints) {
+      json.BeginObject().Key("name").Value(held.name).Key("position").Value(held.position);
+      json.Key("from").Value(held.given ? "robot.fixed_joints" : "zero").EndObject();
+    }
+    json.EndArray();
+  }
+}
+
+// A many-start plan's candidates in order (empty for a single start).
+void WriteCandidates(JsonWriter& json, const Report& r) {
+  json.Key("candidates").BeginArray();
+  for (const CandidateOutcome& c : r.candidates) {
+    json.BeginObject();
+    json.Key("start").Value(c.start);
+    json.Key("status").Value(ToString(c.status));
+    json.Key("manipulability_avg").Value(c.manipulability.avg);
+    json.Key("manipulability_min").Value(c.manipulability.min);
+    json.Key("min_clearance").Value(c.min_clearance);
+    json.Key("unmet").BeginArray();
+    for (const std::string& name : c.unmet) json.Value(name);
+    json.EndArray();
+    json.Key("chosen").Value(c.chosen);
+    json.EndObject();
+  }
+  json.EndArray();
+}
+
 }  // namespace
 
 void WriteTrajectoryCsv(const DenseSamples& s, const RobotModel& robot, std::ostream& out) {
@@ -174,19 +255,7 @@ void WriteReportJson(const Report& r, std::ostream& out) {
   json.Key("m_max").Value(r.m_max);
   json.Key("duration").Value(r.duration);
   json.Key("retime_factor").Value(r.retime_factor);
-  json.Key("timing_ms").BeginObject();
-  json.Key("init").Value(r.timing_ms.init).Key("build").Value(r.timing_ms.build);
-  json.Key("solve").Value(r.timing_ms.solve).Key("check").Value(r.timing_ms.check);
-  json.Key("report").Value(r.timing_ms.report).Key("total").Value(r.timing_ms.total);
-  json.EndObject();
-  const SolveBreakdown& b = r.solve_breakdown;
-  json.Key("solve_breakdown").BeginObject();
-  json.Key("residual_evaluations").Value(b.residual_evaluations);
-  json.Key("jacobian_evaluations").Value(b.jacobian_evaluations);
-  json.Key("rejected_steps").Value(b.rejected_steps);
-  json.Key("preprocess_ms").Value(b.preprocess).Key("residuals_ms").Value(b.residuals);
-  json.Key("jacobians_ms").Value(b.jacobians).Key("linear_solver_ms").Value(b.linear_solver);
-  json.EndObject();
+  WriteTimings(json, r);
   json.Key("manipulability").BeginObject();
   WriteStatistic(json, "initial", r.manipulability_initial);
   WriteStatistic(json, "optimized", r.manipulability_optimized);
@@ -212,49 +281,13 @@ void WriteReportJson(const Report& r, std::ostream& out) {
     json.Key("orientation_error").Value(w.angle).EndObject();
   }
   json.EndArray();
-  if (r.path_tracking_optimized.checked) {
-    json.Key("path_tracking").BeginObject();
-    for (const auto& [name, t] :
-         {std::pair<const char*, const PathTracking*>{"initial", &r.path_tracking_initial},
-          {"optimized", &r.path_tracking_optimized}}) {
-      json.Key(name).BeginObject();
-      json.Key("max_error").Value(t->max_distance).Key("rms_error").Value(t->rms_distance);
-      json.Key("max_orientation_error").Value(t->max_angle);
-      json.Key("rms_orientation_error").Value(t->rms_angle);
-      json.Key("worst_time").Value(t->worst_time).Key("samples").Value(t->samples);
-      json.EndObject();
-    }
-    json.EndObject();
-  }
+  WritePathTracking(json, r);
   // null where a 1 cm/s tip motion along x is impossible (J has lost that direction).
   json.Key("max_joint_speed_for_tip_cm_per_s").BeginObject();
   json.Key("initial").Value(r.tip_speed_joint_initial);
   json.Key("optimized").Value(r.tip_speed_joint_optimized);
   json.EndObject();
-  if (r.ik_solutions > 0) {
-    json.Key("ik").BeginObject();
-    json.Key("solutions").Value(r.ik_solutions);
-    json.Key("collision_free").Value(r.ik_collision_free);
-    json.Key("best_line_min_manipulability").Value(r.ik_best_min_manipulability);
-    json.EndObject();
-  }
-  if (r.collision_checked) {
-    json.Key("min_clearance").BeginObject();
-    json.Key("initial").Value(r.min_clearance_initial);
-    json.Key("optimized").Value(r.min_clearance_optimized);
-    json.Key("where").Value(r.min_clearance_where);
-    json.Key("geometry").Value(r.checked_geometry);
-    json.Key("samples").Value(static_cast<double>(r.collision_samples));
-    json.EndObject();
-  }
-  if (!r.held_joints.empty()) {
-    json.Key("held_joints").BeginArray();
-    for (const HeldJoint& held : r.held_joints) {
-      json.BeginObject().Key("name").Value(held.name).Key("position").Value(held.position);
-      json.Key("from").Value(held.given ? "robot.fixed_joints" : "zero").EndObject();
-    }
-    json.EndArray();
-  }
+  WriteWhereApplicable(json, r);
   json.Key("factor_costs").BeginObject();
   for (const auto& [name, cost] : r.factor_costs) json.Key(name).Value(cost);
   json.EndObject();
@@ -271,22 +304,7 @@ void WriteReportJson(const Report& r, std::ostream& out) {
   } else {
     json.Value(r.fallback);
   }
-  // A many-start plan's candidates in order (empty for a single start).
-  json.Key("candidates").BeginArray();
-  for (const CandidateOutcome& c : r.candidates) {
-    json.BeginObject();
-    json.Key("start").Value(c.start);
-    json.Key("status").Value(ToString(c.status));
-    json.Key("manipulability_avg").Value(c.manipulability.avg);
-    json.Key("manipulability_min").Value(c.manipulability.min);
-    json.Key("min_clearance").Value(c.min_clearance);
-    json.Key("unmet").BeginArray();
-    for (const std::string& name : c.unmet) json.Value(name);
-    json.EndArray();
-    json.Key("chosen").Value(c.chosen);
-    json.EndObject();
-  }
-  json.EndArray();
+  WriteCandidates(json, r);
   json.Key("warnings").BeginArray();
   for (const std::string& w : r.warnings) json.Value(w);
   json.EndArray();
