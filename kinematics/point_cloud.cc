@@ -180,15 +180,20 @@ int FaceIndex(double value, const std::string& name) {
   return static_cast<int>(value);
 }
 
-}  // namespace
-
-std::vector<Eigen::Vector3d> ParsePly(const std::string& text, const std::string& name,
-                                      std::vector<std::vector<int>>* faces) {
-  Lines lines(text, 0, 1);
-  std::string row;
-  if (!lines.Next(&row) || row != "ply") throw Error("not a PLY file (no 'ply' line)", name, "", 1);
+// A PLY header: its format, elements, and which element and properties hold x, y and z.
+struct PlyHeader {
   std::string format;
   std::vector<PlyElement> elements;
+  int vertex = -1;  ///< the vertex element, in elements
+  int xyz[3] = {-1, -1, -1};
+};
+
+PlyHeader ReadPlyHeader(Lines* lines_in, const std::string& name) {
+  Lines& lines = *lines_in;
+  std::string row;
+  PlyHeader header;
+  std::string& format = header.format;
+  std::vector<PlyElement>& elements = header.elements;
   bool ended = false;
   while (lines.Next(&row)) {
     const std::vector<std::string> w = Words(row);
@@ -235,11 +240,11 @@ std::vector<Eigen::Vector3d> ParsePly(const std::string& text, const std::string
   }
   if (!ended) throw Error("the PLY header has no end_header line", name);
   if (format.empty()) throw Error("the PLY header has no format line", name);
-  const PlyElement* vertex_element = nullptr;
-  int xyz[3] = {-1, -1, -1};
-  for (const PlyElement& e : elements) {
+  int* xyz = header.xyz;
+  for (size_t v = 0; v < elements.size(); ++v) {
+    const PlyElement& e = elements[v];
     if (e.name != "vertex") continue;
-    vertex_element = &e;
+    header.vertex = static_cast<int>(v);
     for (size_t k = 0; k < e.properties.size(); ++k) {
       for (int a = 0; a < 3; ++a) {
         if (e.properties[k].name == std::string(1, "xyz"[a]) && !e.properties[k].list)
@@ -247,96 +252,153 @@ std::vector<Eigen::Vector3d> ParsePly(const std::string& text, const std::string
       }
     }
   }
-  if (!vertex_element || xyz[0] < 0 || xyz[1] < 0 || xyz[2] < 0) {
+  if (header.vertex < 0 || xyz[0] < 0 || xyz[1] < 0 || xyz[2] < 0) {
     throw Error("the PLY file has no vertex element with x, y and z", name);
   }
-  std::vector<Eigen::Vector3d> points;
-  if (format == "ascii") {
-    for (const PlyElement& e : elements) {
-      for (long i = 0; i < e.count; ++i) {
-        if (!lines.Next(&row))
-          throw Error("the file ends before its " + e.name + " data do (truncated?)", name);
-        const std::vector<std::string> w = Words(row);
-        size_t at = 0;
-        Eigen::Vector3d p = Eigen::Vector3d::Zero();
-        std::vector<int> face;
-        for (size_t k = 0; k < e.properties.size(); ++k) {
-          const PlyProperty& property = e.properties[k];
-          long items = 1;
-          if (property.list) {
-            double count = 0;
-            if (at >= w.size() || !ParseDouble(w[at++], &count) || count < 0 || count > 1e6) {
-              throw Error("bad list length", name, "", lines.line());
-            }
-            items = static_cast<long>(count);
-          }
-          for (long j = 0; j < items; ++j) {
-            double value = 0;
-            if (at >= w.size() || !ParseDouble(w[at++], &value)) {
-              throw Error(
-                  "expected " + std::to_string(e.properties.size()) + " values for the " + e.name,
-                  name, "", lines.line());
-            }
-            for (int a = 0; a < 3; ++a) {
-              if (&e == vertex_element && static_cast<int>(k) == xyz[a]) p[a] = value;
-            }
-            if (IsFaceIndex(e, property)) face.push_back(FaceIndex(value, name));
-          }
-        }
-        if (&e == vertex_element) Add(p, name, lines.line(), &points);
-        if (faces && !face.empty()) faces->push_back(std::move(face));
-      }
+  return header;
+}
+
+// The ASCII body: one item per line.
+class AsciiPlyData {
+ public:
+  AsciiPlyData(Lines* lines, const std::string& name) : lines_(*lines), name_(name) {}
+  void BeginItem(const PlyElement& e) {
+    std::string row;
+    if (!lines_.Next(&row)) {
+      throw Error("the file ends before its " + e.name + " data do (truncated?)", name_);
     }
-    return points;
+    words_ = Words(row);
+    at_ = 0;
   }
-  const bool big_endian = format == "binary_big_endian";
-  const auto* data = reinterpret_cast<const unsigned char*>(text.data());
-  size_t at = lines.offset();
-  const auto need = [&](size_t bytes) {
-    if (at + bytes > text.size())
-      throw Error("the file ends before its binary data do (truncated?)", name);
-  };
-  for (const PlyElement& e : elements) {
+  long ListLength(const PlyElement&, const PlyProperty&) {
+    double count = 0;
+    if (at_ >= words_.size() || !ParseDouble(words_[at_++], &count) || count < 0 || count > 1e6) {
+      throw Error("bad list length", name_, "", lines_.line());
+    }
+    return static_cast<long>(count);
+  }
+  void Reserve(const PlyProperty&, long) {}
+  double Value(const PlyElement& e, const PlyProperty&) {
+    double value = 0;
+    if (at_ >= words_.size() || !ParseDouble(words_[at_++], &value)) {
+      throw Error("expected " + std::to_string(e.properties.size()) + " values for the " + e.name,
+                  name_, "", lines_.line());
+    }
+    return value;
+  }
+  int line() const { return lines_.line(); }
+
+ private:
+  Lines& lines_;
+  const std::string& name_;
+  std::vector<std::string> words_;
+  size_t at_ = 0;
+};
+
+// The binary body, little- or big-endian, from `offset` on.
+class BinaryPlyData {
+ public:
+  BinaryPlyData(const std::string& text, size_t offset, bool big_endian, const std::string& name)
+      : text_(text), at_(offset), big_endian_(big_endian), name_(name) {}
+  void BeginItem(const PlyElement&) {}
+  long ListLength(const PlyElement&, const PlyProperty& property) {
+    Need(property.count_type.bytes);
+    const double count = Read(property.count_type);
+    if (count < 0 || count > 1e6) throw Error("bad list length in the binary data", name_);
+    return static_cast<long>(count);
+  }
+  void Reserve(const PlyProperty& property, long items) {
+    Need(static_cast<size_t>(items) * property.type.bytes);
+  }
+  double Value(const PlyElement&, const PlyProperty& property) { return Read(property.type); }
+  int line() const { return 0; }
+
+ private:
+  void Need(size_t bytes) const {
+    if (at_ + bytes > text_.size()) {
+      throw Error("the file ends before its binary data do (truncated?)", name_);
+    }
+  }
+  double Read(const Scalar& type) {
+    const double value =
+        ReadScalar(reinterpret_cast<const unsigned char*>(text_.data()) + at_, type, big_endian_);
+    at_ += type.bytes;
+    return value;
+  }
+
+  const std::string& text_;
+  size_t at_;
+  bool big_endian_;
+  const std::string& name_;
+};
+
+// The elements' items, from either body: the vertices' x, y, z and the faces' index lists.
+template <typename Data>
+std::vector<Eigen::Vector3d> ReadPlyItems(const PlyHeader& header, const std::string& name,
+                                          Data* data, std::vector<std::vector<int>>* faces) {
+  std::vector<Eigen::Vector3d> points;
+  for (size_t v = 0; v < header.elements.size(); ++v) {
+    const PlyElement& e = header.elements[v];
+    const bool vertices = static_cast<int>(v) == header.vertex;
     for (long i = 0; i < e.count; ++i) {
+      data->BeginItem(e);
       Eigen::Vector3d p = Eigen::Vector3d::Zero();
       std::vector<int> face;
       for (size_t k = 0; k < e.properties.size(); ++k) {
         const PlyProperty& property = e.properties[k];
-        long items = 1;
-        if (property.list) {
-          need(property.count_type.bytes);
-          const double count = ReadScalar(data + at, property.count_type, big_endian);
-          at += property.count_type.bytes;
-          if (count < 0 || count > 1e6) throw Error("bad list length in the binary data", name);
-          items = static_cast<long>(count);
-        }
-        need(static_cast<size_t>(items) * property.type.bytes);
+        const long items = property.list ? data->ListLength(e, property) : 1;
+        data->Reserve(property, items);
         for (long j = 0; j < items; ++j) {
-          const double value = ReadScalar(data + at, property.type, big_endian);
-          at += property.type.bytes;
+          const double value = data->Value(e, property);
           for (int a = 0; a < 3; ++a) {
-            if (&e == vertex_element && static_cast<int>(k) == xyz[a]) p[a] = value;
+            if (vertices && static_cast<int>(k) == header.xyz[a]) p[a] = value;
           }
           if (IsFaceIndex(e, property)) face.push_back(FaceIndex(value, name));
         }
       }
-      if (&e == vertex_element) Add(p, name, 0, &points);
+      if (vertices) Add(p, name, data->line(), &points);
       if (faces && !face.empty()) faces->push_back(std::move(face));
     }
   }
   return points;
 }
 
-namespace {
+}  // namespace
 
-std::vector<Eigen::Vector3d> ParsePcd(const std::string& text, const std::string& name) {
+std::vector<Eigen::Vector3d> ParsePly(const std::string& text, const std::string& name,
+                                      std::vector<std::vector<int>>* faces) {
   Lines lines(text, 0, 1);
   std::string row;
+  if (!lines.Next(&row) || row != "ply") throw Error("not a PLY file (no 'ply' line)", name, "", 1);
+  const PlyHeader header = ReadPlyHeader(&lines, name);
+  if (header.format == "ascii") {
+    AsciiPlyData data(&lines, name);
+    return ReadPlyItems(header, name, &data, faces);
+  }
+  BinaryPlyData data(text, lines.offset(), header.format == "binary_big_endian", name);
+  return ReadPlyItems(header, name, &data, faces);
+}
+
+namespace {
+
+// A PCD header: the fields with their types and counts, the point count and the data format.
+struct PcdHeader {
   std::vector<std::string> fields;
   std::vector<Scalar> types;
   std::vector<long> counts;
   long width = -1, height = 1, declared = -1;
   std::string data_format;
+};
+
+PcdHeader ReadPcdHeader(Lines* lines_in, const std::string& name) {
+  Lines& lines = *lines_in;
+  std::string row;
+  PcdHeader header;
+  std::vector<std::string>& fields = header.fields;
+  std::vector<Scalar>& types = header.types;
+  std::vector<long>& counts = header.counts;
+  long &width = header.width, &height = header.height, &declared = header.declared;
+  std::string& data_format = header.data_format;
   while (lines.Next(&row)) {
     const std::vector<std::string> w = Words(row);
     if (w.empty() || w[0][0] == '#') continue;
@@ -393,6 +455,18 @@ std::vector<Eigen::Vector3d> ParsePcd(const std::string& text, const std::string
     if (t.bytes == 0 || (t.kind == 'F' && t.bytes != 4 && t.bytes != 8))
       throw Error("a PCD field has no valid SIZE/TYPE", name);
   }
+  return header;
+}
+
+std::vector<Eigen::Vector3d> ParsePcd(const std::string& text, const std::string& name) {
+  Lines lines(text, 0, 1);
+  std::string row;
+  const PcdHeader header = ReadPcdHeader(&lines, name);
+  const std::vector<std::string>& fields = header.fields;
+  const std::vector<Scalar>& types = header.types;
+  const std::vector<long>& counts = header.counts;
+  const long width = header.width, height = header.height, declared = header.declared;
+  const std::string& data_format = header.data_format;
   long points_count = declared >= 0 ? declared : (width >= 0 ? width * height : -1);
   if (points_count < 0) throw Error("the PCD header gives neither POINTS nor WIDTH", name);
   if (points_count > kMaxCloudPoints)

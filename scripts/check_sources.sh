@@ -2,7 +2,8 @@
 # Source checks CI runs: every C++ file formatted by the project's .clang-format, no include
 # cycle between folders (a folder depends on another when one of its files includes
 # <manipopt/that/folder/...>), and none between the library's components (a .h/.cc pair is one
-# component; it depends on another when either file includes the other's header).
+# component; it depends on another when either file includes the other's header), and no
+# function over 120 lines outside the tests (scripts/check_function_length.py).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
@@ -40,4 +41,7 @@ if ! echo "$components" | tsort >/dev/null 2>"$root/.tsort.err"; then
   exit 1
 fi
 rm -f "$root/.tsort.err"
+
+echo "-- function lengths"
+python3 "$root/scripts/check_function_length.py"
 echo "-- sources ok"

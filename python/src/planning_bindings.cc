@@ -210,9 +210,8 @@ ResultHandle MakeResult(const ProblemHandle& handle, PlanResult result) {
   return ResultHandle{std::move(result), problem.robot, std::move(title), problem.spec};
 }
 
-}  // namespace
-
-void BindPlanning(py::module_& m) {
+// manipopt.Trajectory: a plan's support states, sampled at any times.
+void BindTrajectory(py::module_& m) {
   py::class_<Trajectory>(m, "Trajectory", R"doc(
 A continuous-time trajectory: support states [θ; θ̇] at increasing times, queried at any time
 by the GP's cubic Hermite interpolation.)doc")
@@ -248,7 +247,10 @@ by the GP's cubic Hermite interpolation.)doc")
                " support states, " + std::to_string(t.num_joints()) + " joints, " +
                std::to_string(t.end_time() - t.start_time()) + " s>";
       });
+}
 
+// manipopt._manipopt.LoadedProblem: a validated problem with its robot.
+void BindLoadedProblem(py::module_& m) {
   py::class_<ProblemHandle>(m, "LoadedProblem", "A validated problem, its robot and planner.")
       .def_static(
           "from_yaml",
@@ -282,7 +284,10 @@ by the GP's cubic Hermite interpolation.)doc")
       .def_property_readonly("warnings", [](const ProblemHandle& p) {
         return p.loaded.spec.Warnings(*p.loaded.robot);
       });
+}
 
+// manipopt.Result: a plan's trajectories, samples and report.
+void BindResult(py::module_& m) {
   py::class_<ResultHandle>(m, "Result", R"doc(
 A plan: its report (the keys of report.json), the optimised and initial trajectories, their
 dense samples, and write() for the CLI's output files.)doc")
@@ -336,7 +341,10 @@ dense samples, and write() for the CLI's output files.)doc")
                std::to_string(report.iterations) + " iterations, m avg " +
                std::to_string(report.manipulability_optimized.avg) + ">";
       });
+}
 
+// _plan and _plan_many, the GIL released while planning.
+void BindPlanFunctions(py::module_& m) {
   m.def(
       "_plan",
       [](const ProblemHandle& problem, const Trajectory* initial) {
@@ -381,7 +389,10 @@ dense samples, and write() for the CLI's output files.)doc")
         return out;
       },
       py::arg("problems"), py::arg("threads"));
+}
 
+// The config's YAML, schema, overrides and robot cache, for manipopt.Problem.
+void BindConfigHelpers(py::module_& m) {
   m.def("_parse_yaml", &ParseYaml, py::arg("text"), py::arg("source"),
         "The YAML text as Python values, scalars read as the loader reads them.");
 
@@ -411,6 +422,16 @@ dense samples, and write() for the CLI's output files.)doc")
   m.def("_robot_load_count", &RobotLoadCount,
         "How many robots were read from their URDF in this process (the rest were shared).");
   m.def("_allowed_keys", &AllowedKeys, py::arg("section"));
+}
+
+}  // namespace
+
+void BindPlanning(py::module_& m) {
+  BindTrajectory(m);
+  BindLoadedProblem(m);
+  BindResult(m);
+  BindPlanFunctions(m);
+  BindConfigHelpers(m);
 }
 
 }  // namespace manipopt::python
