@@ -169,8 +169,8 @@ add_library(manipopt::manipopt ALIAS manipopt)
 target_include_directories(manipopt PUBLIC
   $<BUILD_INTERFACE:${MANIPOPT_INCLUDE_ROOT}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-# Only Eigen is part of the API; the backends stay behind it (an application that includes
-# factors/ or solver/problem_builder.h to build its own Ceres problem links Ceres itself).
+# Only Eigen is part of the API; the backends stay behind it (an application that builds its
+# own Ceres problem from factors/ and solver/problem_builder.h links manipopt::factors).
 target_link_libraries(manipopt
   PUBLIC Eigen3::Eigen
   PRIVATE Ceres::ceres urdfdom::urdfdom_model yaml-cpp fcl manipopt::ompl assimp::assimp
@@ -199,13 +199,40 @@ target_link_libraries(manipopt_cli PRIVATE manipopt_arguments)
 target_compile_options(manipopt_cli PRIVATE ${MANIPOPT_WARNINGS})
 
 # ---------------------------------------------------------------------------- install, export
-install(TARGETS manipopt manipopt_cli EXPORT manipoptTargets
+# manipopt::factors: the library with Ceres as part of its interface, for applications that
+# build their own factor graph from factors/ and solver/problem_builder.h.
+add_library(manipopt_factors INTERFACE)
+add_library(manipopt::factors ALIAS manipopt_factors)
+set_target_properties(manipopt_factors PROPERTIES EXPORT_NAME factors)
+target_link_libraries(manipopt_factors INTERFACE manipopt Ceres::ceres)
+install(TARGETS manipopt manipopt_cli manipopt_factors EXPORT manipoptTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-foreach(module ${MANIPOPT_MODULES})
-  install(DIRECTORY ${module}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/manipopt/${module}
-    FILES_MATCHING PATTERN "*.h" PATTERN "cli" EXCLUDE)
+# Only the public headers are installed: those of <manipopt/manipopt.h> and what they include
+# (Eigen only), and, for building one's own Ceres graph, the factors and the problem builder
+# (manipopt::factors, which links Ceres). The other headers are the library's own.
+set(MANIPOPT_PUBLIC_HEADERS
+  core/error.h core/trajectory.h core/version.h
+  kinematics/body_fit.h kinematics/collision_model.h kinematics/inspection.h
+  kinematics/inverse_kinematics.h kinematics/kinematics.h kinematics/manipulability.h
+  kinematics/mesh.h kinematics/obstacle_geometry.h kinematics/obstacle_tree.h
+  kinematics/resource_locator.h kinematics/robot_geometry.h kinematics/robot_model.h
+  kinematics/signed_distance.h
+  solver/backend_logging.h solver/planner.h solver/receding_horizon.h solver/report.h
+  solver/result_evaluation.h solver/timing.h
+  solver/io/file_output.h solver/io/output_writers.h
+  solver/spec/config_loader.h solver/spec/method_options.h solver/spec/problem_spec.h
+  solver/spec/tip_path.h)
+set(MANIPOPT_FACTOR_HEADERS
+  core/gp_prior.h
+  factors/end_effector_factor.h factors/gp_prior_factor.h factors/kinematic_point_factor.h
+  factors/kinematics_cache.h factors/limit_factors.h factors/manipulability_factor.h
+  factors/obstacle_factor.h factors/point_factor.h factors/state_prior_factor.h
+  solver/problem_builder.h)
+foreach(header ${MANIPOPT_PUBLIC_HEADERS} ${MANIPOPT_FACTOR_HEADERS})
+  get_filename_component(folder ${header} DIRECTORY)
+  install(FILES ${header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/manipopt/${folder})
 endforeach()
 install(FILES ${MANIPOPT_INCLUDE_ROOT}/manipopt/manipopt.h
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/manipopt)

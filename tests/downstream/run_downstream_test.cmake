@@ -1,8 +1,9 @@
 # The package as a downstream project sees it. Installs the built project into a scratch
 # prefix, then, against the install tree and against the build tree (-Dmanipopt_DIR), builds
-# tests/downstream (the umbrella header and every docs/examples program) and runs the programs.
-# Checks that <manipopt/manipopt.h> pulls in no backend header and that no exported CMake file
-# names a dependency's library by absolute path.
+# tests/downstream (the umbrella header, a factor graph of its own and every docs/examples
+# program) and runs the programs. Checks that only the public headers are installed, that
+# <manipopt/manipopt.h> pulls in no backend header and that no exported CMake file names a
+# dependency's library by absolute path.
 # Inputs: SOURCE_DIR, BUILD_DIR, WORK_DIR, CXX, EIGEN_INCLUDE, FLAGS (compile and link flags).
 file(REMOVE_RECURSE ${WORK_DIR})
 set(prefix ${WORK_DIR}/install)
@@ -16,6 +17,14 @@ run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
 if(NOT EXISTS ${prefix}/include/manipopt/manipopt.h)
   message(FATAL_ERROR "the install tree has no include/manipopt/manipopt.h")
 endif()
+# Only the public headers are installed (CMakeLists.txt, MANIPOPT_PUBLIC_HEADERS and
+# MANIPOPT_FACTOR_HEADERS): not the library's own.
+foreach(internal solver/spec/config_schema.h solver/spec/archive.h solver/io/viewer_assets.h
+                 solver/initialization.h kinematics/robot_cache.h solver/cli/commands.h)
+  if(EXISTS ${prefix}/include/manipopt/${internal})
+    message(FATAL_ERROR "the install tree holds the internal header ${internal}")
+  endif()
+endforeach()
 file(GLOB libraries ${prefix}/lib*/libmanipopt.*)
 message(STATUS "installed: ${libraries}")
 
@@ -61,6 +70,7 @@ foreach(tree install build)
       "-DCMAKE_CXX_FLAGS=${FLAGS}" "-DCMAKE_EXE_LINKER_FLAGS=${FLAGS}")
   run(${CMAKE_COMMAND} --build ${out} -j2)
   run(${out}/umbrella_only ${urdf})
+  run(${out}/own_graph)
   run(${out}/plan_in_code/plan_in_code ${urdf})
   run(${out}/replan_warm/replan_warm ${scenario})
   run(${out}/inspect_kinematics/inspect_kinematics ${urdf})
