@@ -142,17 +142,17 @@ add_library(manipopt
   solver/spec/config_loader.cc
   solver/spec/config_schema.cc
   solver/spec/spec_fields.cc
-  solver/initialization.cc
+  solver/gp/initialization.cc
   solver/backend_logging.cc
   solver/planner.cc
   solver/report.cc
-  solver/problem_builder.cc
+  solver/gp/problem_builder.cc
   solver/spec/problem_spec.cc
   solver/spec/tip_path.cc
   solver/receding_horizon.cc
   solver/result_evaluation.cc
   solver/run_baseline.cc
-  solver/sampling_planner.cc
+  solver/gp/sampling_planner.cc
   solver/timing.cc
   solver/baselines/active_set_qp.cc
   solver/baselines/chiaverini_dls.cc
@@ -170,7 +170,7 @@ target_include_directories(manipopt PUBLIC
   $<BUILD_INTERFACE:${MANIPOPT_INCLUDE_ROOT}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # Only Eigen is part of the API; the backends stay behind it (an application that builds its
-# own Ceres problem from factors/ and solver/problem_builder.h links manipopt::factors).
+# own Ceres problem from factors/ and solver/gp/problem_builder.h links manipopt::factors).
 target_link_libraries(manipopt
   PUBLIC Eigen3::Eigen
   PRIVATE Ceres::ceres urdfdom::urdfdom_model yaml-cpp fcl manipopt::ompl assimp::assimp
@@ -200,7 +200,7 @@ target_compile_options(manipopt_cli PRIVATE ${MANIPOPT_WARNINGS})
 
 # ---------------------------------------------------------------------------- install, export
 # manipopt::factors: the library with Ceres as part of its interface, for applications that
-# build their own factor graph from factors/ and solver/problem_builder.h.
+# build their own factor graph from factors/ and solver/gp/problem_builder.h.
 add_library(manipopt_factors INTERFACE)
 add_library(manipopt::factors ALIAS manipopt_factors)
 set_target_properties(manipopt_factors PROPERTIES EXPORT_NAME factors)
@@ -223,13 +223,14 @@ set(MANIPOPT_PUBLIC_HEADERS
   solver/result_evaluation.h solver/timing.h
   solver/io/file_output.h solver/io/output_writers.h
   solver/spec/config_loader.h solver/spec/method_options.h solver/spec/problem_spec.h
+  solver/spec/requirement.h
   solver/spec/tip_path.h)
 set(MANIPOPT_FACTOR_HEADERS
   core/gp_prior.h
   factors/end_effector_factor.h factors/gp_prior_factor.h factors/kinematic_point_factor.h
   factors/kinematics_cache.h factors/limit_factors.h factors/manipulability_factor.h
   factors/obstacle_factor.h factors/point_factor.h factors/state_prior_factor.h
-  solver/problem_builder.h)
+  solver/gp/problem_builder.h)
 foreach(header ${MANIPOPT_PUBLIC_HEADERS} ${MANIPOPT_FACTOR_HEADERS})
   get_filename_component(folder ${header} DIRECTORY)
   install(FILES ${header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/manipopt/${folder})

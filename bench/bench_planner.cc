@@ -11,9 +11,9 @@
 #include <ceres/solver.h>
 
 #include <manipopt/kinematics/max_manipulability.h>
-#include <manipopt/solver/initialization.h>
+#include <manipopt/solver/gp/initialization.h>
+#include <manipopt/solver/gp/problem_builder.h>
 #include <manipopt/solver/planner.h>
-#include <manipopt/solver/problem_builder.h>
 #include <manipopt/solver/spec/config_loader.h>
 
 namespace manipopt {

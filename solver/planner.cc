@@ -28,11 +28,11 @@
 #include <manipopt/kinematics/kinematics.h>
 #include <manipopt/kinematics/manipulability.h>
 #include <manipopt/kinematics/max_manipulability.h>
-#include <manipopt/solver/initialization.h>
-#include <manipopt/solver/problem_builder.h>
+#include <manipopt/solver/gp/initialization.h>
+#include <manipopt/solver/gp/problem_builder.h>
+#include <manipopt/solver/gp/sampling_planner.h>
 #include <manipopt/solver/result_evaluation.h>
 #include <manipopt/solver/run_baseline.h>
-#include <manipopt/solver/sampling_planner.h>
 
 namespace manipopt {
 namespace {

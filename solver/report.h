@@ -10,6 +10,7 @@
 
 #include <manipopt/core/trajectory.h>
 #include <manipopt/kinematics/robot_model.h>
+#include <manipopt/solver/spec/requirement.h>
 
 namespace manipopt {
 
@@ -39,13 +40,6 @@ struct Statistic {
   double avg = 0.0, min = 0.0, max = 0.0;
 };
 Statistic Summarise(const std::vector<double>& values);
-
-/// A hard requirement on the result; any unmet one makes `manipopt solve` exit with 1.
-struct Requirement {
-  std::string name;
-  bool met = false;
-  std::string detail;
-};
 
 /// How a plan ended.
 enum class PlanStatus {

@@ -5,7 +5,7 @@
 
 namespace manipopt {
 
-/// OMPL RRT-Connect's settings (solver/sampling_planner.h).
+/// OMPL RRT-Connect's settings (solver/gp/sampling_planner.h).
 struct SamplingPlannerOptions {
   unsigned seed = 1;
   /// RRT-Connect iterations before giving up at half the clearance (half of them at the full one)

@@ -14,7 +14,7 @@
 #include <manipopt/core/error.h>
 #include <manipopt/kinematics/collision_model.h>
 #include <manipopt/kinematics/kinematics.h>
-#include <manipopt/solver/problem_builder.h>
+#include <manipopt/solver/gp/problem_builder.h>
 #include <manipopt/solver/spec/config_loader.h>
 #include "cli/cli_support.h"
 

@@ -9,8 +9,8 @@
 #include <gtest/gtest.h>
 
 #include <manipopt/core/error.h>
+#include <manipopt/solver/gp/problem_builder.h>
 #include <manipopt/solver/planner.h>
-#include <manipopt/solver/problem_builder.h>
 #include <manipopt/solver/result_evaluation.h>
 #include <manipopt/solver/spec/config_loader.h>
 #include "solver/solver_test_support.h"

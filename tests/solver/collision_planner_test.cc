@@ -10,11 +10,11 @@
 #include <manipopt/core/error.h>
 #include <manipopt/kinematics/collision_check.h>
 #include <manipopt/kinematics/kinematics.h>
-#include <manipopt/solver/initialization.h>
+#include <manipopt/solver/gp/initialization.h>
+#include <manipopt/solver/gp/problem_builder.h>
+#include <manipopt/solver/gp/sampling_planner.h>
 #include <manipopt/solver/planner.h>
-#include <manipopt/solver/problem_builder.h>
 #include <manipopt/solver/result_evaluation.h>
-#include <manipopt/solver/sampling_planner.h>
 #include <manipopt/solver/spec/config_loader.h>
 #include <manipopt/solver/timing.h>
 

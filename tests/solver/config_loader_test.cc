@@ -8,8 +8,8 @@
 #include <gtest/gtest.h>
 
 #include <manipopt/core/error.h>
+#include <manipopt/solver/gp/problem_builder.h>
 #include <manipopt/solver/planner.h>
-#include <manipopt/solver/problem_builder.h>
 #include "test_support.h"
 
 namespace manipopt {

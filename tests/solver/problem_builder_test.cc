@@ -1,6 +1,6 @@
 // ProblemBuilder: which residual blocks each key adds, how held boundary states enter the
 // problem, and that the per-factor costs add up to the total.
-#include <manipopt/solver/problem_builder.h>
+#include <manipopt/solver/gp/problem_builder.h>
 
 #include <cmath>
 #include <limits>
@@ -14,7 +14,7 @@
 
 #include <manipopt/core/error.h>
 #include <manipopt/kinematics/max_manipulability.h>
-#include <manipopt/solver/initialization.h>
+#include <manipopt/solver/gp/initialization.h>
 #include <manipopt/solver/spec/config_loader.h>
 
 namespace manipopt {

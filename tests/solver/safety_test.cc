@@ -17,10 +17,10 @@
 #include <manipopt/kinematics/collision_check.h>
 #include <manipopt/kinematics/kinematics.h>
 #include <manipopt/kinematics/max_manipulability.h>
-#include <manipopt/solver/initialization.h>
+#include <manipopt/solver/gp/initialization.h>
+#include <manipopt/solver/gp/problem_builder.h>
 #include <manipopt/solver/io/output_writers.h>
 #include <manipopt/solver/planner.h>
-#include <manipopt/solver/problem_builder.h>
 #include <manipopt/solver/result_evaluation.h>
 #include <manipopt/solver/spec/config_loader.h>
 #include <manipopt/solver/timing.h>

@@ -14,9 +14,9 @@
 #include <manipopt/kinematics/inverse_kinematics.h>
 #include <manipopt/kinematics/kinematics.h>
 #include <manipopt/solver/baselines/zhang_qp.h>
-#include <manipopt/solver/initialization.h>
+#include <manipopt/solver/gp/initialization.h>
+#include <manipopt/solver/gp/problem_builder.h>
 #include <manipopt/solver/planner.h>
-#include <manipopt/solver/problem_builder.h>
 #include <manipopt/solver/spec/config_loader.h>
 #include "solver/solver_test_support.h"
 #include "test_support.h"

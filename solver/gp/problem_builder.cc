@@ -1,5 +1,5 @@
 // ProblemBuilder: wires the factors to the support states.
-#include <manipopt/solver/problem_builder.h>
+#include <manipopt/solver/gp/problem_builder.h>
 
 #include <algorithm>
 #include <cmath>
@@ -16,7 +16,7 @@
 #include <manipopt/factors/obstacle_factor.h>
 #include <manipopt/factors/point_factor.h>
 #include <manipopt/factors/state_prior_factor.h>
-#include <manipopt/solver/initialization.h>
+#include <manipopt/solver/gp/initialization.h>
 
 namespace manipopt {
 

@@ -1,5 +1,5 @@
 // The initial trajectory, in one place: the straight line or waypoints (equal time per
-// segment), RRT-Connect's collision-free path (OMPL: solver/sampling_planner.h) timed by arc
+// segment), RRT-Connect's collision-free path (OMPL: solver/gp/sampling_planner.h) timed by arc
 // length, or a warm start moved onto the support grid.
 #pragma once
 
@@ -11,8 +11,8 @@
 #include <manipopt/core/trajectory.h>
 #include <manipopt/kinematics/collision_model.h>
 #include <manipopt/kinematics/robot_model.h>
-#include <manipopt/solver/report.h>
 #include <manipopt/solver/spec/problem_spec.h>
+#include <manipopt/solver/spec/requirement.h>
 
 namespace manipopt {
 

@@ -1,5 +1,5 @@
 // RRT-Connect through OMPL, made deterministic.
-#include <manipopt/solver/sampling_planner.h>
+#include <manipopt/solver/gp/sampling_planner.h>
 
 #include <algorithm>
 #include <cmath>

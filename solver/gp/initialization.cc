@@ -1,5 +1,5 @@
 // The initial trajectory: straight line, waypoints, RRT-Connect's path, a warm start.
-#include <manipopt/solver/initialization.h>
+#include <manipopt/solver/gp/initialization.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -11,7 +11,7 @@
 #include <manipopt/core/error.h>
 #include <manipopt/kinematics/inverse_kinematics.h>
 #include <manipopt/kinematics/kinematics.h>
-#include <manipopt/solver/sampling_planner.h>
+#include <manipopt/solver/gp/sampling_planner.h>
 #include <manipopt/solver/spec/archive.h>
 
 namespace manipopt {
