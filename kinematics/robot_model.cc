@@ -500,13 +500,11 @@ std::vector<urdf::LinkConstSharedPtr> ChainFromBase(const std::string& xml,
 
 // A moving joint of the chain, its type, axis and limits checked; `origin` is its pose after
 // the previous moving joint.
-Joint ReadJoint(const urdf::Joint& joint_element, const Eigen::Isometry3d& origin,
+Joint ReadJoint(const urdf::Joint& uj, const Eigen::Isometry3d& since_last_joint,
                 const std::string& source, int line) {
-  const urdf::Joint* uj = &joint_element;
-  const Eigen::Isometry3d& since_last_joint = origin;
   Joint joint;
-  joint.name = uj->name;
-  switch (uj->type) {
+  joint.name = uj.name;
+  switch (uj.type) {
     case urdf::Joint::REVOLUTE:
       joint.type = JointType::kRevolute;
       break;
@@ -517,17 +515,17 @@ Joint ReadJoint(const urdf::Joint& joint_element, const Eigen::Isometry3d& origi
       joint.type = JointType::kPrismatic;
       break;
     case urdf::Joint::FLOATING:
-      throw Error("floating joints are not supported on the chain", source, uj->name, line);
+      throw Error("floating joints are not supported on the chain", source, uj.name, line);
     case urdf::Joint::PLANAR:
-      throw Error("planar joints are not supported on the chain", source, uj->name, line);
+      throw Error("planar joints are not supported on the chain", source, uj.name, line);
     default:
-      throw Error("unknown joint type", source, uj->name, line);
+      throw Error("unknown joint type", source, uj.name, line);
   }
   joint.origin = since_last_joint;
-  joint.axis << uj->axis.x, uj->axis.y, uj->axis.z;
+  joint.axis << uj.axis.x, uj.axis.y, uj.axis.z;
   const double axis_norm = joint.axis.norm();
   if (!std::isfinite(axis_norm) || axis_norm < 1e-9) {
-    throw Error("joint axis must be a finite non-zero vector", source, uj->name, line);
+    throw Error("joint axis must be a finite non-zero vector", source, uj.name, line);
   }
   joint.axis /= axis_norm;
 
@@ -535,27 +533,27 @@ Joint ReadJoint(const urdf::Joint& joint_element, const Eigen::Isometry3d& origi
   joint.lower = -kInf;
   joint.upper = kInf;
   joint.max_velocity = kInf;
-  if (uj->limits) {
-    const double velocity = uj->limits->velocity;
+  if (uj.limits) {
+    const double velocity = uj.limits->velocity;
     if (!std::isfinite(velocity) || velocity <= 0.0 || velocity > kMaxJointVelocity) {
-      throw Error("joint velocity limit must be a positive number of at most 1e6", source, uj->name,
+      throw Error("joint velocity limit must be a positive number of at most 1e6", source, uj.name,
                   line);
     }
     joint.max_velocity = velocity;
     if (joint.has_position_limits()) {
-      joint.lower = uj->limits->lower;
-      joint.upper = uj->limits->upper;
+      joint.lower = uj.limits->lower;
+      joint.upper = uj.limits->upper;
       const double bound = joint.is_revolute() ? kMaxAngle : kMaxLength;
       if (!std::isfinite(joint.lower) || !std::isfinite(joint.upper) || joint.lower > joint.upper ||
           std::abs(joint.lower) > bound || std::abs(joint.upper) > bound) {
         throw Error(
             "joint position limits must be finite with lower <= upper, within ±1e3 "
             "(rad or m)",
-            source, uj->name, line);
+            source, uj.name, line);
       }
     }
   } else if (joint.has_position_limits()) {
-    throw Error("revolute and prismatic joints need a <limit> element", source, uj->name, line);
+    throw Error("revolute and prismatic joints need a <limit> element", source, uj.name, line);
   }
   return joint;
 }

@@ -498,20 +498,19 @@ class Stiffener {
 };
 
 // The limits the optimum `current` misses, with their hinges stiffened in *spec.
-void StiffenLimits(const RobotModel& robot_model, const Trajectory& current, ProblemSpec* spec,
+void StiffenLimits(const RobotModel& robot, const Trajectory& current, ProblemSpec* spec,
                    Stiffener* stiffener) {
-  const RobotModel* robot = &robot_model;
   // The position limits, at the exact extremes of the continuous trajectory: the hinges are
   // soft, and retiming (which mends speeds and accelerations) cannot move a position.
   if (spec->limits.position) {
-    const LimitExtrema extrema = ComputeLimitExtrema(current, (*spec), *robot);
+    const LimitExtrema extrema = ComputeLimitExtrema(current, *spec, robot);
     LimitsSpec& limits = spec->limits;
     if (extrema.position_excess > 0.5 * spec->requirements.limit_tolerance &&
         limits.covariance / kTipStiffening >= kMinTipCovariance &&
         stiffener->Stiffen(
             "position_limits", extrema.position_excess,
             "the trajectory crossed the position limit of joint '" +
-                robot->joints()[extrema.position_joint].name +
+                robot.joints()[extrema.position_joint].name +
                 Format("' by %.3g at t = %.4g s; re-solved with the limit hinges stiffened",
                        extrema.position_excess, extrema.position_time))) {
       limits.covariance /= kTipStiffening;
@@ -520,7 +519,7 @@ void StiffenLimits(const RobotModel& robot_model, const Trajectory& current, Pro
   // Speeds and accelerations, where retiming may not mend them: timed waypoints fix the
   // times.
   if ((spec->limits.velocity || spec->HasAccelerationLimits()) && !spec->MayRetime()) {
-    const LimitExtrema extrema = ComputeLimitExtrema(current, (*spec), *robot);
+    const LimitExtrema extrema = ComputeLimitExtrema(current, *spec, robot);
     LimitsSpec& limits = spec->limits;
     const bool speed = extrema.velocity_excess > 0.5 * spec->requirements.limit_tolerance;
     const bool acceleration =
@@ -533,7 +532,7 @@ void StiffenLimits(const RobotModel& robot_model, const Trajectory& current, Pro
         stiffener->Stiffen(
             speed ? "velocity_limits" : "acceleration_limits", excess,
             std::string("the trajectory exceeded the ") + what + " limit of joint '" +
-                robot->joints()[joint].name +
+                robot.joints()[joint].name +
                 Format("' by %.3g at t = %.4g s, and its times are fixed; re-solved with "
                        "the limit hinges stiffened",
                        excess, time))) {
@@ -543,15 +542,14 @@ void StiffenLimits(const RobotModel& robot_model, const Trajectory& current, Pro
 }
 
 // The tip targets `current` misses (goal, waypoints, path), stiffened in *spec.
-void StiffenTipTargets(const RobotModel& robot_model, const Trajectory& current, ProblemSpec* spec,
+void StiffenTipTargets(const RobotModel& robot, const Trajectory& current, ProblemSpec* spec,
                        Stiffener* stiffener) {
-  const RobotModel* robot = &robot_model;
   const double tip_tolerance = spec->requirements.tip_tolerance;
   // The goal pose (or position) on its support state.
   EndEffectorSpec& goal = spec->end_effector;
   if (goal.enabled) {
     const TipError miss =
-        TipMiss(*robot, current.positions()[spec->EndEffectorIndex()], spec->EndEffectorTarget());
+        TipMiss(robot, current.positions()[spec->EndEffectorIndex()], spec->EndEffectorTarget());
     const double position_share =
         miss.distance / (0.5 * goal.position_tolerance.value_or(tip_tolerance));
     const double angle_share =
@@ -577,7 +575,7 @@ void StiffenTipTargets(const RobotModel& robot_model, const Trajectory& current,
   for (size_t k = 0; k < spec->end_effector_waypoints.size(); ++k) {
     TipWaypoint& w = spec->end_effector_waypoints[k];
     current.Evaluate(w.time, &q);
-    const TipError miss = TipMiss(*robot, q, w.target);
+    const TipError miss = TipMiss(robot, q, w.target);
     const double share =
         std::max(miss.distance / (0.5 * w.position_tolerance.value_or(tip_tolerance)),
                  w.target.orientation ? miss.angle / (0.5 * w.orientation_tolerance) : 0.0);
@@ -601,7 +599,7 @@ void StiffenTipTargets(const RobotModel& robot_model, const Trajectory& current,
   TipPath& path = spec->end_effector_path;
   if (path.enabled()) {
     const PathTracking tracking =
-        MeasurePathTracking(current, *robot, path, current.SampleTimes(spec->output.dt));
+        MeasurePathTracking(current, robot, path, current.SampleTimes(spec->output.dt));
     const double share = std::max(
         tracking.max_distance / (0.5 * path.position_tolerance.value_or(tip_tolerance)),
         path.has_orientation() ? tracking.max_angle / (0.5 * path.orientation_tolerance) : 0.0);
@@ -619,13 +617,12 @@ void StiffenTipTargets(const RobotModel& robot_model, const Trajectory& current,
 }
 
 // A collision the dense check finds in `current`: the obstacle hinges stiffened in *spec.
-void StiffenCollision(const RobotModel& robot_model, const CollisionScene* scene,
+void StiffenCollision(const RobotModel& robot, const CollisionScene* scene,
                       const Trajectory& current, ProblemSpec* spec, Stiffener* stiffener) {
-  const RobotModel* robot = &robot_model;
   // A collision the dense check finds: the obstacle hinges stiffened. The miss is how far
   // below the required clearance the trajectory goes.
   if (scene && spec->collision.covariance / kTipStiffening >= kMinTipCovariance) {
-    const PathFeasibility f = CheckPath(current, (*spec), *robot, scene);
+    const PathFeasibility f = CheckPath(current, *spec, robot, scene);
     const double depth = spec->requirements.min_clearance - f.clearance;
     if (!f.clear && depth > 0.0 &&
         stiffener->Stiffen(
@@ -639,23 +636,22 @@ void StiffenCollision(const RobotModel& robot_model, const CollisionScene* scene
 
 // The final level's optimum, tidied: held on its tip goal, and within the position limits
 // between support states (the hinges are soft).
-void FinishOptimum(const ProblemSpec& spec, const ProblemSpec& solve_spec,
-                   const RobotModel& robot_model, Report* report, Optimisation* optimisation_out) {
-  const RobotModel* robot = &robot_model;
+void FinishOptimum(const ProblemSpec& spec, const ProblemSpec& solve_spec, const RobotModel& robot,
+                   Report* report, Optimisation* optimisation_out) {
   Optimisation& optimisation = *optimisation_out;
-  ProjectOntoTipGoal(solve_spec, *robot, &optimisation.trajectory, report);
+  ProjectOntoTipGoal(solve_spec, robot, &optimisation.trajectory, report);
   // The limit hinges are soft: where the optimum still crosses a position limit between
   // support states, the joint's speeds at that interval's ends are lowered until it does not.
-  const LimitExtrema crossing = ComputeLimitExtrema(optimisation.trajectory, spec, *robot);
+  const LimitExtrema crossing = ComputeLimitExtrema(optimisation.trajectory, spec, robot);
   if (spec.limits.position && crossing.position_excess > 0.0) {
     using Hold = BoundarySpec::VelocityHold;
     const int changed = KeepWithinPositionLimits(
-        *robot, {spec.start.velocity_hold != Hold::kFree, spec.goal.velocity_hold != Hold::kFree},
+        robot, {spec.start.velocity_hold != Hold::kFree, spec.goal.velocity_hold != Hold::kFree},
         &optimisation.trajectory);
     if (changed > 0) {
       report->warnings.push_back(
           "the optimum crossed the position limit of joint '" +
-          robot->joints()[crossing.position_joint].name +
+          robot.joints()[crossing.position_joint].name +
           Format("' by %.3g at t = %.4g s between support states; the speeds at the ends of "
                  "%.0f intervals were lowered to keep within the limits (positions unchanged)",
                  crossing.position_excess, crossing.position_time, static_cast<double>(changed)));
@@ -665,19 +661,16 @@ void FinishOptimum(const ProblemSpec& spec, const ProblemSpec& solve_spec,
 
 // Never worse than the start: the last accepted iterate that is collision-free, within the
 // position limits and no nearer a singular pose, if the optimum is not (else the start).
-void FallBackIfWorse(const ProblemSpec& spec, const RobotModel& robot_model,
-                     const CollisionScene* scene, const Trajectory& feasible_start_trajectory,
-                     const std::vector<Trajectory>& iterates, Report* report,
-                     Optimisation* optimisation_out) {
-  const RobotModel* robot = &robot_model;
-  const Trajectory* feasible_start = &feasible_start_trajectory;
+void FallBackIfWorse(const ProblemSpec& spec, const RobotModel& robot, const CollisionScene* scene,
+                     const Trajectory& feasible_start, const std::vector<Trajectory>& iterates,
+                     Report* report, Optimisation* optimisation_out) {
   Optimisation& optimisation = *optimisation_out;
-  const PathFeasibility end = CheckPath(optimisation.trajectory, spec, *robot, scene);
+  const PathFeasibility end = CheckPath(optimisation.trajectory, spec, robot, scene);
   const bool keep_m = spec.manipulability.enabled;
   const double least_m =
-      keep_m ? kKeptMinManipulability * DenseMinManipulability(*feasible_start, spec, *robot) : 0.0;
+      keep_m ? kKeptMinManipulability * DenseMinManipulability(feasible_start, spec, robot) : 0.0;
   const double optimum_m =
-      keep_m ? DenseMinManipulability(optimisation.trajectory, spec, *robot) : 0.0;
+      keep_m ? DenseMinManipulability(optimisation.trajectory, spec, robot) : 0.0;
   if (!(end.clear && end.within_limits) || optimum_m < least_m) {
     const std::string why =
         !end.clear
@@ -692,13 +685,13 @@ void FallBackIfWorse(const ProblemSpec& spec, const RobotModel& robot_model,
     int chosen = -1, dense_checks = 0;
     for (int k = static_cast<int>(iterates.size()) - 1;
          k >= 0 && chosen < 0 && dense_checks < kFallbackDenseChecks; --k) {
-      if (!CheckPath(iterates[k], spec, *robot, nullptr).within_limits ||
+      if (!CheckPath(iterates[k], spec, robot, nullptr).within_limits ||
           !KeepsBoundaries(iterates[k], spec) ||
-          (keep_m && DenseMinManipulability(iterates[k], spec, *robot) < least_m)) {
+          (keep_m && DenseMinManipulability(iterates[k], spec, robot) < least_m)) {
         continue;
       }
       ++dense_checks;
-      if (CheckPath(iterates[k], spec, *robot, scene).clear) chosen = k;
+      if (CheckPath(iterates[k], spec, robot, scene).clear) chosen = k;
     }
     if (chosen >= 0) {
       optimisation.trajectory = iterates[chosen];
@@ -708,7 +701,7 @@ void FallBackIfWorse(const ProblemSpec& spec, const RobotModel& robot_model,
                              "within the position limits and no nearer a singular pose",
                              chosen + 1.0, static_cast<double>(iterates.size()));
     } else {
-      optimisation.trajectory = *feasible_start;
+      optimisation.trajectory = feasible_start;
       report->fallback = "the optimum " + why +
                          "; no recent LM iterate was collision-free, within the position "
                          "limits, no nearer a singular pose and at the start and goal, so "

@@ -193,7 +193,7 @@ class KeyPathArchive : public Archive {
   std::vector<std::string> path_;
 };
 
-/// \brief The key path of `member` among the fields `serialize` visits ("limits.max_acceleration",
+/// \brief The key path of `member` among the fields `serialize` visits ("solver.threads",
 /// "state_priors.2.index"), found by its address; empty if it is none of them.
 std::string KeyPath(const std::function<void(Archive*)>& serialize, const void* member);
 

@@ -388,6 +388,15 @@ ProblemSpec Read(const YAML::Node& root, const std::shared_ptr<const Source>& so
   return spec;
 }
 
+// The config text as a YAML tree; a syntax error names the source and line.
+YAML::Node ParseYaml(const std::string& yaml_text, const std::string& source) {
+  try {
+    return YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw Error("invalid YAML: " + e.msg, source, "", e.mark.line >= 0 ? e.mark.line + 1 : 0);
+  }
+}
+
 void ApplyOverride(YAML::Node root, const std::string& assignment,
                    std::vector<std::string>* overridden) {
   const size_t equals = assignment.find('=');
@@ -461,12 +470,7 @@ LoadedProblem LoadProblemFromString(const std::string& yaml_text, const std::str
                                     const std::string& base_dir,
                                     const std::vector<std::string>& overrides,
                                     const std::vector<std::string>& package_paths) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw Error("invalid YAML: " + e.msg, source, "", e.mark.line >= 0 ? e.mark.line + 1 : 0);
-  }
+  YAML::Node root = ParseYaml(yaml_text, source);
   if (!root.IsDefined() || root.IsNull()) throw Error("the config is empty", source);
   if (!root.IsMap()) throw Error("the config must be a mapping of keys to values", source);
 
@@ -517,12 +521,7 @@ LoadedProblem LoadProblemFromString(const std::string& yaml_text, const std::str
 
 std::string ApplyOverrides(const std::string& yaml_text, const std::string& source,
                            const std::vector<std::string>& overrides) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw Error("invalid YAML: " + e.msg, source, "", e.mark.line >= 0 ? e.mark.line + 1 : 0);
-  }
+  YAML::Node root = ParseYaml(yaml_text, source);
   if (!root.IsMap()) root = YAML::Node(YAML::NodeType::Map);
   std::vector<std::string> overridden;
   for (const std::string& assignment : overrides) ApplyOverride(root, assignment, &overridden);
