@@ -127,7 +127,9 @@ add_library(manipopt
   kinematics/point_cloud.cc
   kinematics/resource_locator.cc
   kinematics/robot_cache.cc
+  kinematics/robot_geometry.cc
   kinematics/robot_model.cc
+  kinematics/urdf_document.cc
   kinematics/self_collision.cc
   kinematics/signed_distance.cc
   factors/end_effector_factor.cc
@@ -217,7 +219,8 @@ set(MANIPOPT_PUBLIC_HEADERS
   kinematics/body_fit.h kinematics/collision_model.h kinematics/inspection.h
   kinematics/inverse_kinematics.h kinematics/kinematics.h kinematics/manipulability.h
   kinematics/mesh.h kinematics/obstacle_geometry.h kinematics/obstacle_tree.h
-  kinematics/resource_locator.h kinematics/robot_geometry.h kinematics/robot_model.h
+  kinematics/resource_locator.h kinematics/robot_cache.h kinematics/robot_geometry.h
+  kinematics/robot_model.h
   kinematics/signed_distance.h
   solver/backend_logging.h solver/planner.h solver/receding_horizon.h solver/report.h
   solver/result_evaluation.h solver/timing.h

@@ -38,9 +38,14 @@ std::vector<Eigen::VectorXd> Configurations(const RobotModel& model) {
   return out;
 }
 
-RobotModel Load(const std::string& stem) {
-  return RobotModel::FromUrdfFile(std::string(MANIPOPT_SOURCE_DIR) + "/configs/robots/" + stem +
-                                  ".urdf");
+std::string UrdfPath(const std::string& stem) {
+  return std::string(MANIPOPT_SOURCE_DIR) + "/configs/robots/" + stem + ".urdf";
+}
+
+RobotModel Load(const std::string& stem) { return RobotModel::FromUrdfFile(UrdfPath(stem)); }
+
+RobotGeometry LoadGeometry(const RobotModel& model, const std::string& stem) {
+  return RobotGeometry::FromUrdfFile(model, UrdfPath(stem));
 }
 
 // kSample: what the dense report evaluates per output sample (FK, J, index, σ_min and the joint
@@ -128,7 +133,7 @@ void TimeClearances(benchmark::State& state, const RobotModel& model,
 // 5–15 cm scattered 1.5–4 m from the base, at the factors' range ε = 0.05 m.
 void Clearances(benchmark::State& state, bool indexed) {
   const RobotModel model = Load("ur10");
-  const std::vector<RobotBody> bodies = BodiesFromUrdf(model);
+  const std::vector<RobotBody> bodies = BodiesFromUrdf(model, LoadGeometry(model, "ur10"));
   std::vector<Obstacle> obstacles;
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   pose.translation() = Eigen::Vector3d(0.95, 0.0, 0.15);
@@ -184,7 +189,7 @@ void BM_CloudToObstacles(benchmark::State& state) {
 // The UR10's clearances at ε = 0.05 m against that cloud's boxes, per configuration (FK too).
 void BM_ur10_Clearances_Cloud(benchmark::State& state) {
   const RobotModel model = Load("ur10");
-  const std::vector<RobotBody> bodies = BodiesFromUrdf(model);
+  const std::vector<RobotBody> bodies = BodiesFromUrdf(model, LoadGeometry(model, "ur10"));
   std::vector<Obstacle> obstacles;
   for (const ObstaclePart& part :
        VoxelObstacleParts(TableCloud(static_cast<int>(state.range(0))), 0.02)) {

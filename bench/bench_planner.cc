@@ -46,7 +46,7 @@ void TimeSolves(benchmark::State& state, const LoadedProblem& loaded, double m_m
 void BM_fig3_Plan(benchmark::State& state, std::vector<std::string> overrides,
                   bool figures = true) {
   const LoadedProblem loaded = Fig3(overrides);
-  Planner planner(loaded.spec, loaded.robot);
+  Planner planner(loaded.spec, loaded.robot, loaded.geometry);
   planner.set_figures(figures);
   PlanTiming timing;
   int iterations = 0;
@@ -67,7 +67,7 @@ void BM_fig3_Plan(benchmark::State& state, std::vector<std::string> overrides,
 // The Fig. 3 sweep over Σ_S (docs/results.md): quality figures as counters beside the time.
 void BM_fig3_SigmaS(benchmark::State& state, const std::string& covariance) {
   const LoadedProblem loaded = Fig3({"manipulability.covariance=" + covariance});
-  const Planner planner(loaded.spec, loaded.robot);
+  const Planner planner(loaded.spec, loaded.robot, loaded.geometry);
   Report report;
   for (auto _ : state) {
     report = planner.Plan().report;
@@ -108,7 +108,7 @@ void BM_fig4_Plan(benchmark::State& state, std::string scenario,
                   std::vector<std::string> overrides) {
   const LoadedProblem loaded = LoadProblem(
       std::string(MANIPOPT_SOURCE_DIR) + "/configs/scenarios/" + scenario + ".yaml", overrides);
-  const Planner planner(loaded.spec, loaded.robot);
+  const Planner planner(loaded.spec, loaded.robot, loaded.geometry);
   Report report;
   for (auto _ : state) {
     report = planner.Plan().report;
@@ -143,7 +143,7 @@ BENCHMARK_CAPTURE(BM_fig4_Plan, waypoints_support_only,
 void BM_fig4_PhaseSolve(benchmark::State& state, std::vector<std::string> overrides) {
   const LoadedProblem loaded = LoadProblem(
       std::string(MANIPOPT_SOURCE_DIR) + "/configs/scenarios/fig4_table_obstacle.yaml", overrides);
-  const PlanResult planned = Planner(loaded.spec, loaded.robot).Plan();
+  const PlanResult planned = Planner(loaded.spec, loaded.robot, loaded.geometry).Plan();
   TimeSolves(state, loaded, planned.report.m_max, planned.initial);
 }
 BENCHMARK_CAPTURE(BM_fig4_PhaseSolve, interpolated, std::vector<std::string>{})
@@ -201,9 +201,9 @@ BENCHMARK_CAPTURE(BM_fig3_PhaseSolve, ftol_1e - 3,
 // (from the previous plan), in the same process.
 void BM_fig3_Replan(benchmark::State& state, bool warm) {
   const LoadedProblem loaded = Fig3();
-  const Trajectory previous = Planner(loaded.spec, loaded.robot).Plan().optimized;
+  const Trajectory previous = Planner(loaded.spec, loaded.robot, loaded.geometry).Plan().optimized;
   const LoadedProblem moved = Fig3({"goal.position=[1.05, -1.4, 0.95, -1.2, -1.5707963, 0.5]"});
-  const Planner planner(moved.spec, moved.robot);
+  const Planner planner(moved.spec, moved.robot, moved.geometry);
   Report report;
   for (auto _ : state) {
     report = (warm ? planner.Plan(previous) : planner.Plan()).report;

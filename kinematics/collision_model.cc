@@ -10,7 +10,21 @@
 #include <fcl/math/bv/OBBRSS.h>
 #include <fcl/narrowphase/distance.h>
 
+#include <manipopt/core/error.h>
+
 namespace manipopt {
+namespace {
+
+// A geometry read for another model would index past its links.
+void CheckGeometryFits(const RobotModel& model, const RobotGeometry& geometry) {
+  if (geometry.links.size() != model.links().size()) {
+    throw Error("the robot geometry has " + std::to_string(geometry.links.size()) +
+                " links, the model '" + model.name() + "' " + std::to_string(model.links().size()) +
+                ": read it for this model");
+  }
+}
+
+}  // namespace
 
 RobotBody::RobotBody(std::string body_name, int body_link, const Eigen::Isometry3d& body_origin,
                      const Shape& shape)
@@ -45,12 +59,13 @@ RobotMesh::RobotMesh(std::string mesh_name, int mesh_link, std::shared_ptr<const
   for (const Eigen::Vector3d& v : mesh->vertices) radius = std::max(radius, (v - centre).norm());
 }
 
-std::vector<RobotMesh> MeshesFromUrdf(const RobotModel& model,
+std::vector<RobotMesh> MeshesFromUrdf(const RobotModel& model, const RobotGeometry& geometry,
                                       const std::vector<std::string>& ignore_links) {
+  CheckGeometryFits(model, geometry);
   std::vector<RobotMesh> meshes;
   for (size_t l = 0; l < model.links().size(); ++l) {
     const Link& link = model.links()[l];
-    const std::vector<LinkMesh>& link_meshes = model.geometry().links[l].meshes;
+    const std::vector<LinkMesh>& link_meshes = geometry.links[l].meshes;
     if (link_meshes.empty() || link.joint < 0 ||
         std::find(ignore_links.begin(), ignore_links.end(), link.name) != ignore_links.end()) {
       continue;
@@ -107,9 +122,10 @@ double LeastMeshClearance(const RobotModel& model, const KinematicsData& data,
   return least;
 }
 
-std::vector<RobotBody> BodiesFromUrdf(const RobotModel& model,
+std::vector<RobotBody> BodiesFromUrdf(const RobotModel& model, const RobotGeometry& geometry,
                                       const std::vector<std::string>& ignore_links,
                                       bool fixed_to_base) {
+  CheckGeometryFits(model, geometry);
   std::vector<RobotBody> bodies;
   for (size_t l = 0; l < model.links().size(); ++l) {
     const Link& link = model.links()[l];
@@ -117,7 +133,7 @@ std::vector<RobotBody> BodiesFromUrdf(const RobotModel& model,
         (link.joint < 0 && !fixed_to_base)) {
       continue;
     }
-    const std::vector<CollisionPrimitive>& collisions = model.geometry().links[l].collisions;
+    const std::vector<CollisionPrimitive>& collisions = geometry.links[l].collisions;
     for (size_t k = 0; k < collisions.size(); ++k) {
       const std::string name =
           collisions.size() == 1 ? link.name : link.name + "/" + std::to_string(k);

@@ -11,6 +11,7 @@
 #include <manipopt/kinematics/kinematics.h>
 #include <manipopt/kinematics/mesh.h>
 #include <manipopt/kinematics/obstacle_tree.h>
+#include <manipopt/kinematics/robot_geometry.h>
 #include <manipopt/kinematics/robot_model.h>
 #include <manipopt/kinematics/signed_distance.h>
 
@@ -67,6 +68,8 @@ struct CollisionScene {
   /// What making the scene left out and a plan's report should say (a sampled self-collision
   /// pair in contact at the start, say).
   std::vector<std::string> warnings;
+  /// What the bodies (and meshes) are, in the user's terms: the report's checked_geometry.
+  std::string checked_geometry;
   /// The broadphase over `obstacles` (MakeCollisionScene builds it; after changing `obstacles`
   /// build it again). Consumers take it through CurrentTree(), which checks it exactly.
   ObstacleTree obstacle_tree;
@@ -88,13 +91,13 @@ double DistanceLowerBound(const RobotBody& body, const Eigen::Isometry3d& pose,
 /// to its meshes), named "<link>" (or "<link>/<k>" for a link's k-th body when it has several),
 /// except those of the links in `ignore_links` and, unless `fixed_to_base`, those of links no
 /// joint moves (their clearance cannot change; docs/collision.md).
-std::vector<RobotBody> BodiesFromUrdf(const RobotModel& model,
+std::vector<RobotBody> BodiesFromUrdf(const RobotModel& model, const RobotGeometry& geometry,
                                       const std::vector<std::string>& ignore_links = {},
                                       bool fixed_to_base = false);
 
-/// Each moving link's collision meshes (those the URDF gives and RobotModel loaded), except
+/// Each moving link's collision meshes (those the URDF gives and RobotGeometry loaded), except
 /// the links in `ignore_links`.
-std::vector<RobotMesh> MeshesFromUrdf(const RobotModel& model,
+std::vector<RobotMesh> MeshesFromUrdf(const RobotModel& model, const RobotGeometry& geometry,
                                       const std::vector<std::string>& ignore_links = {});
 
 /// \brief The least clearance between the meshes at the configuration in `data` and the

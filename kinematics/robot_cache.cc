@@ -1,7 +1,8 @@
-// The robot cache: a short list of (key, model), most recently used first.
+// The robot caches: short lists of (key, value), most recently used first.
 #include <manipopt/kinematics/robot_cache.h>
 
 #include <cstdio>
+#include <functional>
 #include <list>
 #include <mutex>
 #include <utility>
@@ -11,63 +12,104 @@
 namespace manipopt {
 namespace {
 
-std::mutex cache_mutex;
-std::list<std::pair<std::string, std::shared_ptr<const RobotModel>>> cache;
-long load_count = 0;
-
-// Everything the model depends on, as one string: NUL separates the parts, which hold none.
-std::string CacheKey(const std::string& path, const std::string& urdf_text, const std::string& base,
-                     const std::string& tip, const GeometryOptions& g) {
-  std::string key = path + '\0' + base + '\0' + tip + '\0';
-  auto number = [&key](double value) {
+// A key is everything a value depends on, as one string: NUL separates the parts, which hold
+// none (names and paths), and the URDF text comes last.
+class KeyWriter {
+ public:
+  void Add(const std::string& part) { key_ += part + '\0'; }
+  void Add(double value) {
     char text[32];
     std::snprintf(text, sizeof(text), "%.17g", value);
-    key += std::string(text) + '\0';
-  };
-  key += g.load_meshes ? "meshes\0" : "no meshes\0";
-  key += g.load_visuals ? "visuals\0" : "no visuals\0";
-  for (const std::string& link : g.ignore_links) key += "ignore " + link + '\0';
-  for (const std::string& folder : g.packages.Folders()) key += "package " + folder + '\0';
-  number(g.fit.max_bodies);
-  number(g.fit.volume_ratio);
-  number(g.fit.padding);
-  number(static_cast<double>(g.max_visual_triangles));
-  for (const auto& [joint, position] : g.held_positions) {
-    key += "held " + joint + '\0';
-    number(position);
+    Add(std::string(text));
   }
-  return key + urdf_text;
+  std::string Finish(const std::string& urdf_text) { return key_ + urdf_text; }
+
+ private:
+  std::string key_;
+};
+
+template <typename T>
+class SharedCache {
+ public:
+  std::shared_ptr<const T> Get(const std::string& key, const std::function<T()>& load) {
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      for (auto it = entries_.begin(); it != entries_.end(); ++it) {
+        if (it->first != key) continue;
+        entries_.splice(entries_.begin(), entries_, it);
+        return entries_.front().second;
+      }
+    }
+    auto value = std::make_shared<const T>(load());  // outside the lock: loads take long
+    const std::lock_guard<std::mutex> lock(mutex_);
+    ++loads_;
+    entries_.emplace_front(key, value);
+    if (entries_.size() > size_t(kRobotCacheSize)) entries_.pop_back();
+    return value;
+  }
+  long loads() const {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return loads_;
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  std::list<std::pair<std::string, std::shared_ptr<const T>>> entries_;
+  long loads_ = 0;
+};
+
+SharedCache<RobotModel>& Models() {
+  static SharedCache<RobotModel> cache;
+  return cache;
+}
+
+SharedCache<RobotGeometry>& Geometries() {
+  static SharedCache<RobotGeometry> cache;
+  return cache;
 }
 
 }  // namespace
 
 std::shared_ptr<const RobotModel> LoadSharedRobot(const std::string& path, const std::string& base,
                                                   const std::string& tip,
-                                                  const GeometryOptions& geometry) {
+                                                  const HeldPositions& held_positions) {
   // The text is read here so that an edited URDF is loaded afresh; FromUrdfString names the
   // path in its errors as FromUrdfFile does.
   const std::string text = ReadTextFile(path, "URDF");
-  const std::string key = CacheKey(path, text, base, tip, geometry);
-  {
-    const std::lock_guard<std::mutex> lock(cache_mutex);
-    for (auto it = cache.begin(); it != cache.end(); ++it) {
-      if (it->first != key) continue;
-      cache.splice(cache.begin(), cache, it);
-      return cache.front().second;
-    }
+  KeyWriter key;
+  key.Add(path);
+  key.Add(base);
+  key.Add(tip);
+  for (const auto& [joint, position] : held_positions) {
+    key.Add("held " + joint);
+    key.Add(position);
   }
-  auto robot = std::make_shared<const RobotModel>(
-      RobotModel::FromUrdfString(text, base, tip, path, geometry));
-  const std::lock_guard<std::mutex> lock(cache_mutex);
-  ++load_count;
-  cache.emplace_front(key, robot);
-  if (cache.size() > size_t(kRobotCacheSize)) cache.pop_back();
-  return robot;
+  return Models().Get(key.Finish(text), [&] {
+    return RobotModel::FromUrdfString(text, base, tip, path, held_positions);
+  });
 }
 
-long RobotLoadCount() {
-  const std::lock_guard<std::mutex> lock(cache_mutex);
-  return load_count;
+std::shared_ptr<const RobotGeometry> LoadSharedGeometry(const std::string& path,
+                                                        const RobotModel& model,
+                                                        const GeometryOptions& options) {
+  const std::string text = ReadTextFile(path, "URDF");
+  KeyWriter key;
+  key.Add(path);
+  for (const Link& link : model.links()) key.Add("link " + link.name);
+  key.Add(options.load_meshes ? "meshes" : "no meshes");
+  key.Add(options.load_visuals ? "visuals" : "no visuals");
+  for (const std::string& link : options.ignore_links) key.Add("ignore " + link);
+  for (const std::string& folder : options.packages.Folders()) key.Add("package " + folder);
+  key.Add(options.fit.max_bodies);
+  key.Add(options.fit.volume_ratio);
+  key.Add(options.fit.padding);
+  key.Add(static_cast<double>(options.max_visual_triangles));
+  return Geometries().Get(
+      key.Finish(text), [&] { return RobotGeometry::FromUrdfString(model, text, path, options); });
 }
+
+long RobotLoadCount() { return Models().loads(); }
+
+long GeometryLoadCount() { return Geometries().loads(); }
 
 }  // namespace manipopt

@@ -1,9 +1,11 @@
-// RobotGeometry: the collision geometry of a chain's links as the URDF gives it, kept beside the
-// kinematic model (as Pinocchio keeps its GeometryModel beside its Model): FK, Jacobians and the
-// factors never read it; the collision scene is made from it (kinematics/collision_model.h).
+// RobotGeometry: the collision (and, for drawing, visual) geometry of a chain's links as the URDF
+// gives it, read beside the kinematic model (as Pinocchio builds its GeometryModel beside its
+// Model): FK, Jacobians and the factors never read it; the collision scene is made from it
+// (kinematics/collision_model.h).
 #pragma once
 
 #include <memory>
+#include <mutex>
 #include <string>
 #include <utility>
 #include <vector>
@@ -16,6 +18,8 @@
 #include <manipopt/kinematics/signed_distance.h>
 
 namespace manipopt {
+
+class RobotModel;
 
 /// \brief A collision body of a link, from a URDF <collision> element: a sphere stays a
 /// sphere, a cylinder becomes the capsule around it, and a box the capsule around it along its
@@ -79,14 +83,38 @@ struct GeometryOptions {
   /// max_visual_triangles over the whole chain, and those beyond it are left out, described.
   bool load_visuals = false;
   long max_visual_triangles = 300000;
-  /// Positions of movable joints off the chain (a gripper's fingers: the config's
-  /// robot.fixed_joints), by joint name; the links beyond them are placed accordingly.
-  std::vector<std::pair<std::string, double>> held_positions;
 };
 
 /// One LinkGeometry per link that moves with the chain, in RobotModel::links() order.
 struct RobotGeometry {
   std::vector<LinkGeometry> links;
+
+  /// What is derived from the geometry once, on first use, and kept with it (copies share it):
+  /// the default self-collision pairs (SampledSelfPairs, kinematics/self_collision.h). Change
+  /// `links` on a fresh RobotGeometry, not on one that has been used.
+  struct Derived {
+    std::once_flag self_pairs_once;
+    std::vector<std::pair<int, int>> self_pairs;
+  };
+  Derived& derived() const { return *derived_; }
+
+  /// \brief Reads the geometry of `model`'s links from the URDF the model was read from.
+  /// Throws manipopt::Error for a mesh that cannot be found or read, a collision element of no
+  /// or unphysical size, or a link of the model the URDF does not have.
+  /// \param[in] path the URDF file; relative mesh paths are resolved against its folder.
+  static RobotGeometry FromUrdfFile(const RobotModel& model, const std::string& path,
+                                    const GeometryOptions& options = {});
+  /// \param[in] source_name how errors name the source; relative mesh paths are resolved against
+  /// its folder.
+  static RobotGeometry FromUrdfString(const RobotModel& model, const std::string& xml,
+                                      const std::string& source_name = "<string>",
+                                      const GeometryOptions& options = {});
+  /// No geometry: an empty LinkGeometry for each of `model`'s links (a robot checked against
+  /// hand-placed collision.bodies only, or not at all).
+  static RobotGeometry None(const RobotModel& model);
+
+ private:
+  std::shared_ptr<Derived> derived_ = std::make_shared<Derived>();
 };
 
 }  // namespace manipopt

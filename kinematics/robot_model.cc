@@ -1,198 +1,22 @@
-// Reads a URDF with urdfdom and folds the base-to-tip chain into RobotModel.
+// Folds a URDF's base-to-tip chain into RobotModel (the links' geometry is read by
+// robot_geometry.cc).
 #include <manipopt/kinematics/robot_model.h>
 
 #include <algorithm>
-#include <array>
-#include <cctype>
 #include <cmath>
-#include <filesystem>
 #include <limits>
-#include <mutex>
 #include <set>
-
-#include <console_bridge/console.h>
-#include <urdf_parser/urdf_parser.h>
 
 #include <manipopt/core/error.h>
 #include <manipopt/core/text_file.h>
+#include <manipopt/kinematics/urdf_document.h>
 
 namespace manipopt {
 namespace {
 
-// urdfdom reports parse errors through console_bridge; collect them so that our exception can
-// say why, instead of letting them go to stderr.
-class CollectingOutputHandler : public console_bridge::OutputHandler {
- public:
-  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
-    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && first_error_.empty()) {
-      first_error_ = text;
-    }
-  }
-  const std::string& first_error() const { return first_error_; }
-
- private:
-  std::string first_error_;
-};
-
-urdf::ModelInterfaceSharedPtr ParseUrdf(const std::string& xml, std::string* error) {
-  static std::mutex console_mutex;  // console_bridge's handler is process-global
-  std::lock_guard<std::mutex> lock(console_mutex);
-  CollectingOutputHandler handler;
-  console_bridge::OutputHandler* previous = console_bridge::getOutputHandler();
-  console_bridge::useOutputHandler(&handler);
-  urdf::ModelInterfaceSharedPtr model;
-  try {
-    model = urdf::parseURDF(xml);
-  } catch (const std::exception& e) {
-    model.reset();
-    if (handler.first_error().empty()) *error = e.what();
-  }
-  console_bridge::useOutputHandler(previous);
-  if (!model && error->empty()) *error = handler.first_error();
-  return model;
-}
-
-// Offset of the first '%' that could reach urdfdom's error logging, or npos. urdfdom builds
-// some error messages from attribute values and hands them to console_bridge as the printf
-// format, so a "%n" in, say, an rpy value writes through a garbage pointer (found by the URDF
-// fuzzer). Comments are never logged, and a mesh filename only when it is missing, so '%' stays
-// allowed there (URL escapes such as %20).
-size_t FirstLoggablePercent(const std::string& xml) {
-  const size_t n = xml.size();
-  bool in_tag = false;
-  for (size_t i = 0; i < n;) {
-    if (!in_tag) {
-      if (xml.compare(i, 4, "<!--") == 0) {
-        const size_t end = xml.find("-->", i + 4);
-        if (end == std::string::npos) return std::string::npos;  // a parse error, not logged
-        i = end + 3;
-      } else if (xml[i] == '<') {
-        in_tag = true;
-        ++i;
-      } else if (xml[i] == '%') {
-        return i;
-      } else {
-        ++i;
-      }
-      continue;
-    }
-    if (xml[i] == '>') {
-      in_tag = false;
-      ++i;
-    } else if (xml[i] == '"' || xml[i] == '\'') {
-      // The attribute's name: the word before the '=' before the quote.
-      size_t j = i;
-      while (j > 0 && std::isspace(static_cast<unsigned char>(xml[j - 1]))) --j;
-      std::string name;
-      if (j > 0 && xml[j - 1] == '=') {
-        --j;
-        while (j > 0 && std::isspace(static_cast<unsigned char>(xml[j - 1]))) --j;
-        const size_t end = j;
-        while (j > 0 && (std::isalnum(static_cast<unsigned char>(xml[j - 1])) ||
-                         xml[j - 1] == '_' || xml[j - 1] == ':' || xml[j - 1] == '-')) {
-          --j;
-        }
-        name = xml.substr(j, end - j);
-      }
-      const size_t close = xml.find(xml[i], i + 1);
-      if (close == std::string::npos) return std::string::npos;
-      const size_t percent = xml.find('%', i + 1);
-      if (name != "filename" && percent < close) return percent;
-      i = close + 1;
-    } else if (xml[i] == '%') {
-      return i;
-    } else {
-      ++i;
-    }
-  }
-  return std::string::npos;
-}
-
-// Offset of the first byte that breaks UTF-8 (a stray continuation byte, a truncated or
-// overlong sequence, a NUL), or npos. TinyXML 2.6 (under urdfdom) steps over multi-byte
-// sequences by their lead byte and so reads past the end of a text that ends inside one
-// (found by the URDF fuzzer): such input must not reach it.
-size_t FirstInvalidUtf8(const std::string& text) {
-  const auto* bytes = reinterpret_cast<const unsigned char*>(text.data());
-  const size_t size = text.size();
-  for (size_t i = 0; i < size;) {
-    const unsigned char lead = bytes[i];
-    const int length = lead == 0             ? 0
-                       : lead < 0x80         ? 1
-                       : (lead >> 5) == 0x6  ? 2
-                       : (lead >> 4) == 0xE  ? 3
-                       : (lead >> 3) == 0x1E ? 4
-                                             : 0;
-    if (length == 0 || i + length > size || (length == 2 && lead < 0xC2) ||
-        (length == 4 && lead > 0xF4)) {
-      return i;
-    }
-    for (int k = 1; k < length; ++k) {
-      if ((bytes[i + k] & 0xC0) != 0x80) return i;
-    }
-    i += length;
-  }
-  return std::string::npos;
-}
-
-// 1-based line of the element <tag ... name="value">, 0 if it cannot be found.
-int LineOfElement(const std::string& xml, const std::string& tag, const std::string& value) {
-  const std::string open = "<" + tag;
-  for (size_t at = xml.find(open); at != std::string::npos; at = xml.find(open, at + 1)) {
-    if (at + open.size() >= xml.size() ||
-        !std::isspace(static_cast<unsigned char>(xml[at + open.size()]))) {
-      continue;
-    }
-    const size_t end = xml.find('>', at);
-    const std::string element = xml.substr(at, end == std::string::npos ? end : end - at);
-    for (const char quote : {'"', '\''}) {
-      const std::string attribute = "name=" + std::string(1, quote) + value + quote;
-      const size_t found = element.find(attribute);
-      if (found != std::string::npos &&
-          std::isspace(static_cast<unsigned char>(element[found - 1]))) {
-        return 1 + static_cast<int>(std::count(xml.begin(), xml.begin() + at, '\n'));
-      }
-    }
-  }
-  return 0;
-}
-
-Eigen::Isometry3d ToIsometry(const urdf::Pose& pose) {
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.translation() << pose.position.x, pose.position.y, pose.position.z;
-  t.linear() =
-      Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z)
-          .normalized()
-          .toRotationMatrix();
-  return t;
-}
-
-bool IsFinite(const Eigen::Isometry3d& t) { return t.matrix().allFinite(); }
-
-// Physical magnitudes (docs/kinematics.md): anything beyond them is a unit or typing mistake,
-// and would make the kinematics lose every digit (an origin of 1e300 m turns J into rounding).
-constexpr double kMaxLength = 1e3;         // [m]: origins, body sizes, prismatic limits
+// Physical magnitudes beside kMaxUrdfLength (docs/kinematics.md).
 constexpr double kMaxAngle = 1e3;          // [rad]: revolute limits
 constexpr double kMaxJointVelocity = 1e6;  // [rad/s or m/s]
-
-bool IsPhysical(const Eigen::Isometry3d& t) {
-  return IsFinite(t) && t.translation().cwiseAbs().maxCoeff() <= kMaxLength;
-}
-
-// urdfdom links hold their children by shared_ptr, so a URDF whose joints form a cycle (which
-// urdfdom accepts and CollectLeaves refuses) would never be freed: on leaving, every link lets
-// go of its children (found by the URDF fuzzer).
-struct TreeReleaser {
-  urdf::ModelInterfaceSharedPtr model;
-  ~TreeReleaser() {
-    if (!model) return;
-    for (auto& [name, link] : model->links_) {
-      if (!link) continue;
-      link->child_links.clear();
-      link->child_joints.clear();
-    }
-  }
-};
 
 struct Leaf {
   urdf::LinkConstSharedPtr link;
@@ -214,209 +38,6 @@ void CollectLeaves(const urdf::LinkConstSharedPtr& link, std::set<const urdf::Li
     return;
   }
   for (const auto& child : link->child_links) CollectLeaves(child, visited, leaves, source);
-}
-
-// The <collision> (or <visual>: `element_kind`) mesh of a link, found, read and put in the link
-// frame.
-LinkMesh ReadLinkMesh(const urdf::Link& link, const urdf::Mesh& mesh,
-                      const Eigen::Isometry3d& origin, int line, const std::string& source,
-                      const GeometryOptions& options, const char* element_kind = "collision") {
-  LinkMesh loaded;
-  loaded.uri = mesh.filename;
-  loaded.line = line;
-  const std::string element = std::string("<") + element_kind + "> mesh '" + mesh.filename + "'";
-  const Eigen::Vector3d scale(mesh.scale.x, mesh.scale.y, mesh.scale.z);
-  if (!scale.allFinite() || scale.cwiseAbs().minCoeff() < 1e-6 ||
-      scale.cwiseAbs().maxCoeff() > 1e6) {
-    throw Error(element + ": scale must be finite, 1e-6 to 1e6 in size", source, link.name, line);
-  }
-  std::string why;
-  const std::string base_dir = std::filesystem::path(source).parent_path().string();
-  loaded.path = ResolveUri(mesh.filename, base_dir, options.packages, &why);
-  if (loaded.path.empty()) throw Error(element + ": " + why, source, link.name, line);
-  try {
-    loaded.mesh =
-        std::make_shared<const TriangleMesh>(ReadMesh(loaded.path).Transformed(origin, scale));
-  } catch (const Error& e) {
-    throw Error(element + ": " + e.what(), source, link.name, line);
-  }
-  for (const Eigen::Vector3d& v : loaded.mesh->vertices) {
-    if (v.cwiseAbs().maxCoeff() > kMaxLength) {
-      throw Error(element + ": a vertex is more than 1e3 m from the link frame (units?)", source,
-                  link.name, line);
-    }
-  }
-  return loaded;
-}
-
-// The link's <visual> elements, for drawing. One that cannot be loaded (a missing mesh, a bad
-// size, the triangle budget spent) is described in geometry->visuals_skipped, never an error:
-// the robot plans the same without it.
-void ReadVisuals(const urdf::Link& link, const std::string& source, const std::string& xml,
-                 const GeometryOptions& options, long* triangles, LinkGeometry* geometry) {
-  const int line = LineOfElement(xml, "link", link.name);
-  const std::string where = " (link '" + link.name + "' at line " + std::to_string(line) + ")";
-  for (const urdf::VisualSharedPtr& visual : link.visual_array) {
-    if (!visual || !visual->geometry) continue;
-    LinkVisual drawn;
-    drawn.origin = ToIsometry(visual->origin);
-    if (visual->material) {
-      const urdf::Color& c = visual->material->color;
-      const Eigen::Vector4d rgba(c.r, c.g, c.b, c.a);
-      if (rgba.allFinite() && rgba.minCoeff() >= 0.0 && rgba.maxCoeff() <= 1.0) drawn.rgba = rgba;
-    }
-    const urdf::Geometry& g = *visual->geometry;
-    switch (g.type) {
-      case urdf::Geometry::BOX: {
-        const urdf::Vector3& d = static_cast<const urdf::Box&>(g).dim;
-        drawn.kind = LinkVisual::Kind::kBox;
-        drawn.size << d.x, d.y, d.z;
-        break;
-      }
-      case urdf::Geometry::CYLINDER:
-        drawn.kind = LinkVisual::Kind::kCylinder;
-        drawn.radius = static_cast<const urdf::Cylinder&>(g).radius;
-        drawn.length = static_cast<const urdf::Cylinder&>(g).length;
-        break;
-      case urdf::Geometry::SPHERE:
-        drawn.kind = LinkVisual::Kind::kSphere;
-        drawn.radius = static_cast<const urdf::Sphere&>(g).radius;
-        break;
-      case urdf::Geometry::MESH: {
-        const auto& mesh = static_cast<const urdf::Mesh&>(g);
-        try {
-          LinkMesh loaded = ReadLinkMesh(link, mesh, drawn.origin, line, source, options, "visual");
-          const long count = static_cast<long>(loaded.mesh->triangles.size());
-          if (*triangles + count > options.max_visual_triangles) {
-            geometry->visuals_skipped.push_back(
-                "visual mesh '" + mesh.filename + "'" + where + ": over the viewer's budget of " +
-                std::to_string(options.max_visual_triangles) + " triangles");
-            continue;
-          }
-          *triangles += count;
-          drawn.kind = LinkVisual::Kind::kMesh;
-          drawn.mesh = loaded.mesh;
-          drawn.origin = Eigen::Isometry3d::Identity();
-        } catch (const Error& e) {
-          geometry->visuals_skipped.push_back(e.message() + where);
-          continue;
-        }
-        break;
-      }
-      default:
-        geometry->visuals_skipped.push_back("a visual of an unsupported geometry type" + where);
-        continue;
-    }
-    const double extent = std::max({drawn.size.maxCoeff(), drawn.radius, drawn.length});
-    if (!IsPhysical(drawn.origin) || !std::isfinite(extent) || extent > kMaxLength ||
-        drawn.size.minCoeff() < 0.0 || drawn.radius < 0.0 || drawn.length < 0.0 ||
-        (drawn.kind != LinkVisual::Kind::kMesh && !(extent > 0.0))) {
-      geometry->visuals_skipped.push_back("a visual of no size, or more than 1e3 m" + where);
-      continue;
-    }
-    geometry->visuals.push_back(drawn);
-  }
-}
-
-// The link's URDF collision elements as robot bodies (see CollisionPrimitive) and its meshes
-// with the bodies fitted to them; elements that give none are described in geometry->skipped.
-void ReadCollisions(const urdf::Link& link, const std::string& source, const std::string& xml,
-                    const GeometryOptions& options, LinkGeometry* geometry) {
-  std::vector<CollisionPrimitive>& bodies = geometry->collisions;
-  std::vector<std::string>* skipped = &geometry->skipped;
-  const int line = LineOfElement(xml, "link", link.name);
-  for (const urdf::CollisionSharedPtr& collision : link.collision_array) {
-    if (!collision) continue;
-    if (!collision->geometry) {
-      skipped->push_back("a <collision> element without geometry (link at line " +
-                         std::to_string(line) + ")");
-      continue;
-    }
-    CollisionPrimitive body;
-    body.origin = ToIsometry(collision->origin);
-    const urdf::Geometry& g = *collision->geometry;
-    double radius = 0.0, length = 0.0;
-    switch (g.type) {
-      case urdf::Geometry::SPHERE:
-        radius = static_cast<const urdf::Sphere&>(g).radius;
-        break;
-      case urdf::Geometry::CYLINDER:
-        radius = static_cast<const urdf::Cylinder&>(g).radius;
-        length = static_cast<const urdf::Cylinder&>(g).length;
-        break;
-      case urdf::Geometry::BOX: {
-        const urdf::Vector3& d = static_cast<const urdf::Box&>(g).dim;
-        Eigen::Vector3d size(d.x, d.y, d.z);
-        int longest = 0;
-        size.maxCoeff(&longest);
-        // The capsule's axis is z: turn the box's longest side onto it.
-        body.origin = body.origin * Eigen::Quaterniond::FromTwoVectors(
-                                        Eigen::Vector3d::UnitZ(), Eigen::Vector3d::Unit(longest));
-        length = size[longest];
-        size[longest] = 0.0;
-        radius = 0.5 * size.norm();
-        break;
-      }
-      case urdf::Geometry::MESH:
-        if (options.load_meshes &&
-            std::find(options.ignore_links.begin(), options.ignore_links.end(), link.name) ==
-                options.ignore_links.end()) {
-          geometry->meshes.push_back(ReadLinkMesh(link, static_cast<const urdf::Mesh&>(g),
-                                                  body.origin, line, source, options));
-        } else {
-          skipped->push_back("mesh '" + static_cast<const urdf::Mesh&>(g).filename +
-                             "' (link at line " + std::to_string(line) + "): not loaded");
-        }
-        continue;
-      default:
-        skipped->push_back("an unsupported geometry type (link at line " + std::to_string(line) +
-                           ")");
-        continue;
-    }
-    if (!IsPhysical(body.origin) || !std::isfinite(radius) || !std::isfinite(length) ||
-        radius <= 0.0 || length < 0.0 || radius > kMaxLength || length > kMaxLength) {
-      throw Error(
-          "collision geometry must have a positive size of at most 1e3 m, at most 1e3 m "
-          "from the link frame",
-          source, link.name, line);
-    }
-    body.shape =
-        g.type == urdf::Geometry::SPHERE ? Shape::Sphere(radius) : Shape::Capsule(radius, length);
-    bodies.push_back(body);
-  }
-  if (geometry->meshes.empty()) return;
-  // One fit over all the link's meshes: housings of one link often come as several files.
-  TriangleMesh all;
-  for (const LinkMesh& m : geometry->meshes) {
-    const int offset = static_cast<int>(all.vertices.size());
-    all.vertices.insert(all.vertices.end(), m.mesh->vertices.begin(), m.mesh->vertices.end());
-    for (std::array<int, 3> t : m.mesh->triangles) {
-      for (int& v : t) v += offset;
-      all.triangles.push_back(t);
-    }
-  }
-  geometry->fit = FitBodies(all, options.fit);
-  for (const FittedBody& fitted : geometry->fit.bodies) {
-    CollisionPrimitive body;
-    body.shape = fitted.shape;
-    body.origin = fitted.origin;
-    body.fitted = true;
-    bodies.push_back(body);
-  }
-}
-
-// Text urdfdom must not see: invalid UTF-8, and '%' where its messages would print it.
-void CheckUrdfText(const std::string& xml, const std::string& source) {
-  if (const size_t bad = FirstInvalidUtf8(xml); bad != std::string::npos) {
-    throw Error("the URDF is not UTF-8 text (byte " + std::to_string(bad) + ")", source, "",
-                1 + static_cast<int>(std::count(xml.begin(), xml.begin() + bad, '\n')));
-  }
-  if (const size_t percent = FirstLoggablePercent(xml); percent != std::string::npos) {
-    throw Error(
-        "'%' outside a comment or a mesh filename is refused: urdfdom's error messages would "
-        "read it as a printf directive",
-        source, "", 1 + static_cast<int>(std::count(xml.begin(), xml.begin() + percent, '\n')));
-  }
 }
 
 // The default tip: the unique leaf below the base. Tool frames hung off the flange by fixed
@@ -543,7 +164,7 @@ Joint ReadJoint(const urdf::Joint& uj, const Eigen::Isometry3d& since_last_joint
     if (joint.has_position_limits()) {
       joint.lower = uj.limits->lower;
       joint.upper = uj.limits->upper;
-      const double bound = joint.is_revolute() ? kMaxAngle : kMaxLength;
+      const double bound = joint.is_revolute() ? kMaxAngle : kMaxUrdfLength;
       if (!std::isfinite(joint.lower) || !std::isfinite(joint.upper) || joint.lower > joint.upper ||
           std::abs(joint.lower) > bound || std::abs(joint.upper) > bound) {
         throw Error(
@@ -639,21 +260,15 @@ void CheckGivenHeldJoints(const urdf::ModelInterface& urdf,
 }  // namespace
 
 RobotModel RobotModel::FromUrdfFile(const std::string& path, const std::string& base,
-                                    const std::string& tip, const GeometryOptions& geometry) {
-  return FromUrdfString(ReadTextFile(path, "URDF"), base, tip, path, geometry);
+                                    const std::string& tip, const HeldPositions& held_positions) {
+  return FromUrdfString(ReadTextFile(path, "URDF"), base, tip, path, held_positions);
 }
 
 RobotModel RobotModel::FromUrdfString(const std::string& xml, const std::string& base,
                                       const std::string& tip, const std::string& source,
-                                      const GeometryOptions& geometry_options) {
-  CheckUrdfText(xml, source);
-  std::string parse_error;
-  const urdf::ModelInterfaceSharedPtr urdf = ParseUrdf(xml, &parse_error);
-  const TreeReleaser release_tree{urdf};
-  if (!urdf || !urdf->getRoot()) {
-    throw Error("invalid URDF" + (parse_error.empty() ? std::string() : ": " + parse_error),
-                source);
-  }
+                                      const HeldPositions& held_positions) {
+  const UrdfDocument document(xml, source);
+  const urdf::ModelInterface* urdf = &document.model();
 
   // Base link.
   urdf::LinkConstSharedPtr base_link = urdf->getRoot();
@@ -677,15 +292,8 @@ RobotModel RobotModel::FromUrdfString(const std::string& xml, const std::string&
 
   RobotModel model;
   model.name_ = urdf->getName();
-  long visual_triangles = 0;  // the visual meshes' share of GeometryOptions::max_visual_triangles
-  auto add_link = [&](const urdf::Link& link, int joint, const Eigen::Isometry3d& offset) {
+  auto add_link = [&model](const urdf::Link& link, int joint, const Eigen::Isometry3d& offset) {
     model.links_.push_back(Link{link.name, joint, offset});
-    LinkGeometry geometry;
-    ReadCollisions(link, source, xml, geometry_options, &geometry);
-    if (geometry_options.load_visuals) {
-      ReadVisuals(link, source, xml, geometry_options, &visual_triangles, &geometry);
-    }
-    model.geometry_.links.push_back(std::move(geometry));
   };
   add_link(*base_link, -1, Eigen::Isometry3d::Identity());
   Eigen::Isometry3d since_last_joint = Eigen::Isometry3d::Identity();
@@ -723,7 +331,7 @@ RobotModel RobotModel::FromUrdfString(const std::string& xml, const std::string&
 
   // Links off the chain (a hand beyond the tip, fingers, a camera mount) move with the chain
   // link they hang from; movable joints among them are held (HeldJoint).
-  const std::vector<std::pair<std::string, double>>& given = geometry_options.held_positions;
+  const HeldPositions& given = held_positions;
   std::set<const urdf::Link*> placed(on_chain);
   std::vector<std::pair<urdf::LinkConstSharedPtr, int>> parents;  // (link, index in links_)
   for (size_t i = 0; i < chain.size(); ++i) parents.emplace_back(chain[i], static_cast<int>(i));

@@ -1,18 +1,16 @@
-// RobotModel: the immutable description of a serial chain (base link to tip link) read from a
-// URDF. Fixed joints are folded into constant transforms so that kinematics only visits the
-// moving joints. Kinematic quantities live in KinematicsData (kinematics/kinematics.h).
+// RobotModel: the immutable kinematic description of a serial chain (base link to tip link) read
+// from a URDF. Fixed joints are folded into constant transforms so that kinematics only visits
+// the moving joints. Kinematic quantities live in KinematicsData (kinematics/kinematics.h); the
+// links' collision and visual geometry in RobotGeometry (kinematics/robot_geometry.h), beside it.
 #pragma once
 
 #include <memory>
-#include <mutex>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-
-#include <manipopt/kinematics/robot_geometry.h>
 
 namespace manipopt {
 
@@ -68,10 +66,15 @@ struct Link {
 struct HeldJoint {
   std::string name;
   double position = 0.0;  ///< rad or m
-  /// True when GeometryOptions::held_positions (the config's robot.fixed_joints) gave it;
+  /// True when the held positions the model was loaded with (the config's robot.fixed_joints)
+  /// gave it;
   /// otherwise the joint's zero, or the limit nearest zero when zero lies outside them.
   bool given = false;
 };
+
+/// Positions of movable joints off the chain (a gripper's fingers: the config's
+/// robot.fixed_joints), by joint name; the links beyond them are placed accordingly.
+using HeldPositions = std::vector<std::pair<std::string, double>>;
 
 /// \brief A serial chain from a URDF, validated on construction.
 ///
@@ -82,15 +85,16 @@ class RobotModel {
   /// \param[in] path URDF file.
   /// \param[in] base base link name; empty means the URDF root link.
   /// \param[in] tip tip link name; empty means the default tip (see docs/kinematics.md).
-  /// \param[in] geometry how collision meshes are found and fitted (docs/own_robot.md).
+  /// \param[in] held_positions where movable joints off the chain are held (HeldJoint).
   static RobotModel FromUrdfFile(const std::string& path, const std::string& base = "",
-                                 const std::string& tip = "", const GeometryOptions& geometry = {});
+                                 const std::string& tip = "",
+                                 const HeldPositions& held_positions = {});
   /// \param[in] source_name how errors name the source (a file name or "<string>"); relative
   /// mesh paths are resolved against its folder.
   static RobotModel FromUrdfString(const std::string& xml, const std::string& base = "",
                                    const std::string& tip = "",
                                    const std::string& source_name = "<string>",
-                                   const GeometryOptions& geometry = {});
+                                   const HeldPositions& held_positions = {});
 
   const std::string& name() const { return name_; }
   int num_joints() const { return static_cast<int>(joints_.size()); }
@@ -107,18 +111,8 @@ class RobotModel {
   std::vector<std::string> joint_names() const;
   /// Index into links(), or -1 if the link does not move with the chain.
   int LinkIndex(const std::string& link_name) const;
-  /// The links' collision geometry from the same URDF, beside the kinematics (which never use
-  /// it); geometry().links[i] belongs to links()[i].
-  const RobotGeometry& geometry() const { return geometry_; }
   /// True if every position lies within its limits (to 1e-12).
   bool WithinLimits(const Eigen::Ref<const Eigen::VectorXd>& q) const;
-  /// What is derived from the model once, on first use, and kept with it (copies share it):
-  /// the default self-collision pairs (SampledSelfPairs, kinematics/self_collision.h).
-  struct Derived {
-    std::once_flag self_pairs_once;
-    std::vector<std::pair<int, int>> self_pairs;
-  };
-  Derived& derived() const { return *derived_; }
 
  private:
   RobotModel() = default;
@@ -127,8 +121,6 @@ class RobotModel {
   std::vector<Link> links_;
   int tip_index_ = 0;
   std::vector<HeldJoint> held_joints_;
-  RobotGeometry geometry_;
-  std::shared_ptr<Derived> derived_ = std::make_shared<Derived>();
 };
 
 }  // namespace manipopt

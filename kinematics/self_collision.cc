@@ -104,10 +104,11 @@ SelfCollisionPairs SampleSelfCollisionPairs(const RobotModel& robot,
   return chosen;
 }
 
-const std::vector<std::pair<int, int>>& SampledSelfPairs(const RobotModel& robot) {
-  RobotModel::Derived& derived = robot.derived();
+const std::vector<std::pair<int, int>>& SampledSelfPairs(const RobotModel& robot,
+                                                         const RobotGeometry& geometry) {
+  RobotGeometry::Derived& derived = geometry.derived();
   std::call_once(derived.self_pairs_once, [&] {
-    derived.self_pairs = SampleSelfCollisionPairs(robot, BodiesFromUrdf(robot)).links;
+    derived.self_pairs = SampleSelfCollisionPairs(robot, BodiesFromUrdf(robot, geometry)).links;
   });
   return derived.self_pairs;
 }

@@ -38,8 +38,9 @@ SelfCollisionPairs SampleSelfCollisionPairs(const RobotModel& robot,
                                             const SelfCollisionSampling& sampling = {});
 
 /// \brief The link pairs (indices into robot.links()) the default self-collision check covers:
-/// SampleSelfCollisionPairs over the URDF's bodies, sampled on first use and kept with the model
-/// (RobotModel::derived; copies of the model share them). Thread-safe.
-const std::vector<std::pair<int, int>>& SampledSelfPairs(const RobotModel& robot);
+/// SampleSelfCollisionPairs over the URDF's bodies, sampled on first use and kept with the
+/// geometry (RobotGeometry::derived; copies share them). Thread-safe.
+const std::vector<std::pair<int, int>>& SampledSelfPairs(const RobotModel& robot,
+                                                         const RobotGeometry& geometry);
 
 }  // namespace manipopt

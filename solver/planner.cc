@@ -926,15 +926,18 @@ size_t ChooseCandidate(const std::vector<PlanResult>& results) {
 
 }  // namespace
 
-Planner::Planner(ProblemSpec spec, std::shared_ptr<const RobotModel> robot)
-    : spec_(std::move(spec)), robot_(std::move(robot)) {
+Planner::Planner(ProblemSpec spec, std::shared_ptr<const RobotModel> robot,
+                 std::shared_ptr<const RobotGeometry> geometry)
+    : spec_(std::move(spec)), robot_(std::move(robot)), geometry_(std::move(geometry)) {
   if (!robot_) throw Error("the planner needs a robot model, got a null pointer", "", "robot");
+  if (!geometry_) geometry_ = std::make_shared<const RobotGeometry>(RobotGeometry::None(*robot_));
   spec_.initialization.kind = spec_.InitializationKind();
   spec_.ValidateRanges(*robot_);
+  spec_.ValidateGeometry(*robot_, *geometry_);
   if (spec_.CollisionActive()) {
-    scene_ = std::make_shared<const CollisionScene>(MakeCollisionScene(spec_, *robot_));
+    scene_ = std::make_shared<const CollisionScene>(MakeCollisionScene(spec_, *robot_, *geometry_));
   }
-  spec_.ValidateFeasibility(*robot_, scene_.get());
+  spec_.ValidateFeasibility(*robot_, *geometry_, scene_.get());
 }
 
 PlanResult Planner::Plan() const { return Solve(nullptr); }

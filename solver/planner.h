@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <manipopt/core/trajectory.h>
+#include <manipopt/kinematics/robot_geometry.h>
 #include <manipopt/kinematics/robot_model.h>
 #include <manipopt/solver/report.h>
 #include <manipopt/solver/spec/problem_spec.h>
@@ -20,10 +21,15 @@ struct CollisionScene;
 
 class Planner {
  public:
-  /// \param[in] spec a spec that passed spec.Validate(*robot) (the constructor checks again).
-  /// Throws manipopt::Error for a null robot or a spec that fails Validate. The collision scene
-  /// (robot bodies and obstacles) is made here, once, and shared by every plan.
-  Planner(ProblemSpec spec, std::shared_ptr<const RobotModel> robot);
+  /// \param[in] spec a spec that passed spec.Validate(*robot, *geometry) (the constructor checks
+  /// again).
+  /// \param[in] geometry the robot's collision geometry, read with GeometryOptionsFor(spec)
+  /// (LoadSharedGeometry or RobotGeometry::FromUrdfFile); null: none, for a spec that checks no
+  /// collision or gives its own collision.bodies (with collision on and neither, Validate
+  /// refuses it). Throws manipopt::Error for a null robot or a spec that fails Validate. The
+  /// collision scene (robot bodies and obstacles) is made here, once, and shared by every plan.
+  Planner(ProblemSpec spec, std::shared_ptr<const RobotModel> robot,
+          std::shared_ptr<const RobotGeometry> geometry = nullptr);
 
   PlanResult Plan() const;
 
@@ -43,6 +49,7 @@ class Planner {
 
   const ProblemSpec& spec() const { return spec_; }
   const RobotModel& robot() const { return *robot_; }
+  const RobotGeometry& geometry() const { return *geometry_; }
 
  private:
   PlanResult Solve(const Trajectory* warm_start) const;
@@ -54,8 +61,9 @@ class Planner {
 
   ProblemSpec spec_;
   std::shared_ptr<const RobotModel> robot_;
-  std::shared_ptr<const CollisionScene> scene_;  ///< null when collision is not active
-  bool figures_ = true;                          ///< set_figures
+  std::shared_ptr<const RobotGeometry> geometry_;  ///< never null (RobotGeometry::None)
+  std::shared_ptr<const CollisionScene> scene_;    ///< null when collision is not active
+  bool figures_ = true;                            ///< set_figures
 };
 
 }  // namespace manipopt

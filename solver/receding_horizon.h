@@ -17,7 +17,7 @@ struct Replan {
 /// trajectory): the state at `now` becomes the start, position and velocity, held exactly;
 /// the remaining time, previous.end_time() − now, becomes the duration (on the same number of
 /// support states); everything else is `spec`'s, so move the goal or the obstacles in the
-/// returned spec, then plan with `Planner(replan.spec, robot).Plan(replan.warm_start)`.
+/// returned spec, then plan with `Planner(replan.spec, robot, geometry).Plan(replan.warm_start)`.
 /// State priors and an end-effector target on support states at or before `now` are behind
 /// the robot and dropped; later ones move to the nearest support state of the new grid.
 /// End-effector waypoints and an end_effector_path keep their clock: their times move back by

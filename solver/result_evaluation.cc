@@ -19,33 +19,6 @@ namespace {
 // 1 cm/s along base x, no rotation: the paper's Fig. 4 singularity example.
 const Twist kTipTwist = (Twist() << 0.01, 0, 0, 0, 0, 0).finished();
 
-// What the dense check measured, in the user's terms: the config's bodies, or the URDF's
-// primitives and the bodies fitted to its meshes (which contain every mesh vertex).
-std::string CheckedGeometry(const ProblemSpec& spec, const RobotModel& robot) {
-  if (!spec.collision.bodies.empty()) return "the config's collision.bodies";
-  if (spec.collision.check_geometry == CollisionSpec::CheckGeometry::kMeshes) {
-    return "the URDF's collision meshes against obstacles (links without meshes: their bodies; "
-           "self-collision pairs: bodies); links fixed to the base are not checked";
-  }
-  bool fitted = false, primitives = false, fixed = false;
-  for (size_t l = 0; l < robot.links().size(); ++l) {
-    for (const CollisionPrimitive& c : robot.geometry().links[l].collisions) {
-      if (robot.links()[l].joint < 0) {
-        fixed = true;
-      } else {
-        (c.fitted ? fitted : primitives) = true;
-      }
-    }
-  }
-  std::string what = fitted && primitives ? "the URDF's primitives and the bodies fitted to its "
-                                            "collision meshes (containing every mesh vertex)"
-                     : fitted ? "bodies fitted to the URDF's collision meshes (containing every "
-                                "mesh vertex)"
-                              : "the URDF's collision primitives";
-  if (fixed) what += "; links fixed to the base are not checked";
-  return what;
-}
-
 using Clock = std::chrono::steady_clock;
 
 double Milliseconds(Clock::time_point from, Clock::time_point to) {
@@ -279,10 +252,11 @@ void CheckCollision(const ProblemSpec& spec, const RobotModel& robot, bool finit
     // No distance query on non-finite configurations (FCL asserts on them): said, not skipped.
     report.requirements.push_back(
         {"collision_free", false, "not checked: the trajectory is not finite"});
+  } else if (spec.CollisionActive() && !given_scene) {
+    report.requirements.push_back(
+        {"collision_free", false, "not checked: no collision scene was given to check against"});
   } else if (spec.CollisionActive()) {
-    std::optional<CollisionScene> made;
-    if (!given_scene) made = MakeCollisionScene(spec, robot);
-    const CollisionScene& scene = given_scene ? *given_scene : *made;
+    const CollisionScene& scene = *given_scene;
     const double step = spec.collision.check_step;
     const ClearanceCheck initial =
         CheckClearance(result->initial, robot, scene, result->initial_samples.times, step);
@@ -297,7 +271,7 @@ void CheckCollision(const ProblemSpec& spec, const RobotModel& robot, bool finit
     report.min_clearance_where =
         clearance.body + " to " + clearance.obstacle + Format(" at t = %.3f s", clearance.time);
     report.collision_samples = clearance.samples;
-    report.checked_geometry = CheckedGeometry(spec, robot);
+    report.checked_geometry = scene.checked_geometry;
     const double needed = spec.requirements.min_clearance;
     std::string detail = Format("least clearance %.3g m", clearance.min_clearance) + " (" +
                          report.min_clearance_where + Format("; required %.3g m)", needed);

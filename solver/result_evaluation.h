@@ -111,8 +111,8 @@ struct EvaluationOptions {
 /// twelve in this order (one that does not apply is met and says so): solver_usable, converged,
 /// start_kept, goal_kept, position_limits, velocity_limits, acceleration_limits,
 /// initial_path_found, collision_free, end_effector_reached, waypoints_reached, path_tracked.
-/// `scene`: the spec's MakeCollisionScene when the caller has it (else made here when collision is
-/// active).
+/// `scene`: the spec's MakeCollisionScene, needed when collision is active (without it,
+/// collision_free is unmet: not checked).
 void EvaluateResult(const ProblemSpec& spec, const RobotModel& robot, const RunOutcome& outcome,
                     PlanResult* result, const CollisionScene* scene = nullptr,
                     const EvaluationOptions& options = {});

@@ -71,6 +71,8 @@ add_executable(no_allocation_test kinematics/no_allocation_test.cc
   ${PROJECT_SOURCE_DIR}/core/gp_prior.cc
   ${PROJECT_SOURCE_DIR}/core/text_file.cc
   ${PROJECT_SOURCE_DIR}/kinematics/robot_model.cc
+  ${PROJECT_SOURCE_DIR}/kinematics/robot_geometry.cc
+  ${PROJECT_SOURCE_DIR}/kinematics/urdf_document.cc
   ${PROJECT_SOURCE_DIR}/kinematics/resource_locator.cc
   ${PROJECT_SOURCE_DIR}/kinematics/mesh.cc
   ${PROJECT_SOURCE_DIR}/kinematics/point_cloud.cc

@@ -11,6 +11,7 @@
 
 #include <manipopt/core/random.h>
 #include <manipopt/kinematics/collision_model.h>
+#include <manipopt/kinematics/robot_geometry.h>
 #include <manipopt/kinematics/robot_model.h>
 
 namespace manipopt::test {
@@ -53,6 +54,12 @@ inline RobotModel LoadRobot(const std::string& stem, const std::string& tip = ""
   return RobotModel::FromUrdfFile(RobotPath(stem), "", tip);
 }
 
+/// The URDF geometry of LoadRobot(stem) (meshes loaded and fitted); none for "prismatic".
+inline RobotGeometry LoadGeometry(const RobotModel& robot, const std::string& stem) {
+  if (stem == "prismatic") return RobotGeometry::None(robot);
+  return RobotGeometry::FromUrdfFile(robot, RobotPath(stem));
+}
+
 /// Uniform within the limits (±π for unlimited joints), from a generator the caller seeds.
 inline Eigen::VectorXd RandomConfiguration(const RobotModel& model, std::mt19937* rng) {
   Eigen::VectorXd q(model.num_joints());
@@ -67,9 +74,10 @@ inline Eigen::VectorXd RandomConfiguration(const RobotModel& model, std::mt19937
 
 /// The robot's URDF bodies and one sphere (radius 0.3 m) at (0.5, 0.3, 0.4) in the base frame:
 /// near the UR10's forearm in ordinary configurations, so that obstacle hinges act.
-inline std::shared_ptr<const CollisionScene> BallScene(const RobotModel& robot) {
+inline std::shared_ptr<const CollisionScene> BallScene(const RobotModel& robot,
+                                                       const RobotGeometry& geometry) {
   auto scene = std::make_shared<CollisionScene>();
-  scene->bodies = BodiesFromUrdf(robot);
+  scene->bodies = BodiesFromUrdf(robot, geometry);
   Eigen::Isometry3d at = Eigen::Isometry3d::Identity();
   at.translation() << 0.5, 0.3, 0.4;
   scene->obstacles.emplace_back("ball", Shape::Sphere(0.3), at);

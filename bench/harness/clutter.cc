@@ -362,7 +362,8 @@ std::vector<ClutterProblem> MakeClutterProblems(const ClutterOptions& options,
           p.controller_yaml = controller + pose.str();
           try {
             const LoadedProblem loaded = LoadProblemFromString(p.pose_yaml, p.name + ".yaml", ".");
-            const CollisionScene collision = MakeCollisionScene(loaded.spec, *loaded.robot);
+            const CollisionScene collision =
+                MakeCollisionScene(loaded.spec, *loaded.robot, *loaded.geometry);
             TipTarget target;
             target.position = goal;
             target.orientation = loaded.spec.goal.end_effector_orientation;
@@ -446,7 +447,7 @@ std::vector<ClutterOutcome> RunClutter(const std::vector<ClutterProblem>& proble
       try {
         const LoadedProblem loaded = LoadProblemFromString(
             ClutterYaml(problem, o.method), problem.name + ".yaml", ".", options.overrides);
-        const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
+        const PlanResult result = Planner(loaded.spec, loaded.robot, loaded.geometry).Plan();
         const Report& report = result.report;
         o.time_s = report.timing_ms.total / 1e3;
         o.m_avg = report.manipulability_optimized.avg;

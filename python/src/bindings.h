@@ -7,6 +7,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include <manipopt/kinematics/robot_geometry.h>
 #include <manipopt/kinematics/robot_model.h>
 
 namespace manipopt::python {
@@ -16,6 +17,7 @@ namespace py = pybind11;
 /// A robot shared by the Python objects (problems, results) that use it.
 struct RobotHandle {
   std::shared_ptr<const RobotModel> model;
+  std::shared_ptr<const RobotGeometry> geometry;  ///< its collision bodies
 };
 
 /// A copy of v as a (size,) float64 array.

@@ -36,7 +36,7 @@ struct ProblemHandle {
   ProblemHandle(LoadedProblem problem, bool internal_text)
       : loaded(std::move(problem)), text_is_internal(internal_text) {
     try {
-      planner = std::make_shared<const Planner>(loaded.spec, loaded.robot);
+      planner = std::make_shared<const Planner>(loaded.spec, loaded.robot, loaded.geometry);
     } catch (const Error& e) {
       throw Locate(e);
     }
@@ -58,6 +58,7 @@ struct ProblemHandle {
 struct ResultHandle {
   PlanResult result;
   std::shared_ptr<const RobotModel> robot;
+  std::shared_ptr<const RobotGeometry> geometry;
   std::string title;
   ProblemSpec spec;  ///< the plan's (the viewer draws its obstacles and limits)
 };
@@ -207,7 +208,8 @@ ResultHandle MakeResult(const ProblemHandle& handle, PlanResult result) {
   std::string title = std::filesystem::path(problem.source).filename().string() + ": m(t), " +
                       (result.report.collision_checked ? "σ_min(t) and clearance" : "σ_min(t)") +
                       ", initial and optimised";
-  return ResultHandle{std::move(result), problem.robot, std::move(title), problem.spec};
+  return ResultHandle{std::move(result), problem.robot, problem.geometry, std::move(title),
+                      problem.spec};
 }
 
 // manipopt.Trajectory: a plan's support states, sampled at any times.
@@ -276,7 +278,9 @@ void BindLoadedProblem(py::module_& m) {
           py::arg("text"), py::arg("source"), py::arg("base_dir"), py::arg("overrides"),
           py::arg("package_paths"), py::arg("text_is_internal"))
       .def_property_readonly("robot",
-                             [](const ProblemHandle& p) { return RobotHandle{p.loaded.robot}; })
+                             [](const ProblemHandle& p) {
+                               return RobotHandle{p.loaded.robot, p.loaded.geometry};
+                             })
       .def_property_readonly("source", [](const ProblemHandle& p) { return p.loaded.source; })
       .def_property_readonly(
           "support_states",
@@ -329,7 +333,7 @@ dense samples, and write() for the CLI's output files.)doc")
             const std::string out_dir = PathArgument(out_dir_in, "out_dir");
             const std::string text = title.is_none() ? r.title : TextArgument(title, "title");
             py::gil_scoped_release release;
-            WriteOutputs(r.result, r.spec, *r.robot, text, out_dir);
+            WriteOutputs(r.result, r.spec, *r.robot, *r.geometry, text, out_dir);
           },
           py::arg("out_dir"), py::arg("title") = py::none(),
           "Writes trajectory.csv, trajectory.json, report.json, manipulability.svg and, unless "

@@ -147,9 +147,9 @@ py::object WithinLimits(const RobotModel& model, const py::handle& value) {
   return std::move(out);
 }
 
-py::list CollisionBodies(const RobotModel& model) {
+py::list CollisionBodies(const RobotModel& model, const RobotGeometry& geometry) {
   py::list out;
-  for (const RobotBody& body : BodiesFromUrdf(model)) {
+  for (const RobotBody& body : BodiesFromUrdf(model, geometry)) {
     const Shape& shape = body.geometry.shape;
     const Eigen::Quaterniond rotation(body.origin.linear());
     py::dict entry;
@@ -187,11 +187,15 @@ shape; a batch runs in C++ without per-configuration Python overhead.
           "from_urdf",
           [](const py::object& path, const py::object& base, const py::object& tip,
              const std::vector<std::string>& package_paths) {
-            GeometryOptions geometry;
-            geometry.packages.package_paths = package_paths;
-            return RobotHandle{std::make_shared<const RobotModel>(RobotModel::FromUrdfFile(
-                PathArgument(path, "path"), base.is_none() ? "" : TextArgument(base, "base"),
-                tip.is_none() ? "" : TextArgument(tip, "tip"), geometry))};
+            const std::string urdf = PathArgument(path, "path");
+            auto model = std::make_shared<const RobotModel>(
+                RobotModel::FromUrdfFile(urdf, base.is_none() ? "" : TextArgument(base, "base"),
+                                         tip.is_none() ? "" : TextArgument(tip, "tip")));
+            GeometryOptions options;
+            options.packages.package_paths = package_paths;
+            auto geometry = std::make_shared<const RobotGeometry>(
+                RobotGeometry::FromUrdfFile(*model, urdf, options));
+            return RobotHandle{std::move(model), std::move(geometry)};
           },
           py::arg("path"), py::arg("base") = py::none(), py::arg("tip") = py::none(),
           py::arg("package_paths") = std::vector<std::string>{},
@@ -265,7 +269,8 @@ ROS_PACKAGE_PATH and AMENT_PREFIX_PATH. Raises manipopt.Error naming the file an
           py::arg("q"),
           "Everything ``manipopt inspect --json`` prints for q, as a dict (a list for a batch).")
       .def_property_readonly(
-          "collision_bodies", [](const RobotHandle& r) { return CollisionBodies(*r.model); },
+          "collision_bodies",
+          [](const RobotHandle& r) { return CollisionBodies(*r.model, *r.geometry); },
           R"doc(The planning bodies from the URDF's <collision> elements (meshes get fitted
 spheres and capsules): dicts with link, name, shape (sphere|capsule), radius, length, position
 and quaternion_xyzw in the link frame, a capsule's core along its local z.)doc")

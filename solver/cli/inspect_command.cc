@@ -99,6 +99,7 @@ struct CollisionView {
   // default would check among obstacles.
   std::vector<std::pair<std::string, std::string>> self_pairs;
   bool from_config = false;  // --obstacles gave the problem the pairs belong to
+  RobotGeometry geometry;    // the URDF's, read for --collision
 };
 
 // The links of the scene's self-collision body pairs, each link pair once.
@@ -114,9 +115,10 @@ std::vector<std::pair<std::string, std::string>> SelfPairLinks(const RobotModel&
 }
 
 CollisionView ViewCollisions(const Arguments& args, const std::vector<std::string>& package_paths,
-                             const RobotModel& model,
+                             const RobotModel& model, const RobotGeometry& urdf_geometry,
                              const std::vector<Configuration>& configurations) {
   CollisionView view;
+  view.geometry = urdf_geometry;
   if (args.Has("--obstacles")) {
     const LoadedProblem loaded = LoadProblem(args.Get("--obstacles"), {}, package_paths);
     for (const CollisionBodySpec& b : loaded.spec.collision.bodies) {
@@ -125,13 +127,13 @@ CollisionView ViewCollisions(const Arguments& args, const std::vector<std::strin
                     args.Get("--obstacles"), "collision.bodies");
       }
     }
-    view.scene = MakeCollisionScene(loaded.spec, model);
+    view.scene = MakeCollisionScene(loaded.spec, model, urdf_geometry);
     view.self_pairs = SelfPairLinks(model, view.scene);
     view.from_config = true;
     const std::vector<std::string>& ignored = loaded.spec.collision.ignore_links;
     for (size_t l = 0; l < model.links().size(); ++l) {
       const Link& link = model.links()[l];
-      const LinkGeometry& geometry = model.geometry().links[l];
+      const LinkGeometry& geometry = urdf_geometry.links[l];
       if (!loaded.spec.collision.bodies.empty()) {
         if (!geometry.collisions.empty() || !geometry.skipped.empty()) {
           view.skipped.emplace_back(link.name,
@@ -146,15 +148,15 @@ CollisionView ViewCollisions(const Arguments& args, const std::vector<std::strin
     }
     if (loaded.spec.collision.bodies.empty()) {
       // Also the bodies of links fixed to the base, which planning leaves out: all are listed.
-      view.scene.bodies = BodiesFromUrdf(model, ignored, /*fixed_to_base=*/true);
+      view.scene.bodies = BodiesFromUrdf(model, urdf_geometry, ignored, /*fixed_to_base=*/true);
     }
   } else {
-    for (const auto& [a, b] : SampledSelfPairs(model)) {
+    for (const auto& [a, b] : SampledSelfPairs(model, urdf_geometry)) {
       view.self_pairs.emplace_back(model.links()[a].name, model.links()[b].name);
     }
-    view.scene.bodies = BodiesFromUrdf(model, {}, /*fixed_to_base=*/true);
+    view.scene.bodies = BodiesFromUrdf(model, urdf_geometry, {}, /*fixed_to_base=*/true);
     for (size_t l = 0; l < model.links().size(); ++l) {
-      for (const std::string& why : model.geometry().links[l].skipped) {
+      for (const std::string& why : urdf_geometry.links[l].skipped) {
         view.skipped.emplace_back(model.links()[l].name, why);
       }
     }
@@ -241,7 +243,7 @@ void PrintTable(const RobotModel& model, const std::vector<Inspection>& results,
   }
   bool any_mesh = false;
   for (size_t l = 0; l < model.links().size(); ++l) {
-    const LinkGeometry& geometry = model.geometry().links[l];
+    const LinkGeometry& geometry = collision->geometry.links[l];
     if (geometry.meshes.empty()) continue;
     if (!any_mesh) std::printf("\ncollision meshes and the bodies fitted to them:\n");
     any_mesh = true;
@@ -284,7 +286,7 @@ void PrintJson(const Inspection& r, const RobotModel& model, const CollisionView
   std::ostringstream out;
   if (view) {
     const CollisionInspection collision{view->scene, view->skipped, view->distances[index],
-                                        view->self_pairs};
+                                        view->self_pairs, &view->geometry};
     WriteInspectionJson(r, model, &collision, out);
   } else {
     WriteInspectionJson(r, model, nullptr, out);
@@ -306,11 +308,8 @@ int RunInspect(const std::vector<std::string>& argv) {
   if (!args.positional().empty()) throw Error("unexpected argument '" + args.positional()[0] + "'");
   if (!args.Has("--robot")) throw Error("is required", "", "--robot");
   if (args.Has("--q") == args.Has("--q-file")) throw Error("give exactly one of --q and --q-file");
-  GeometryOptions geometry;
-  geometry.load_meshes = args.Has("--collision");
-  geometry.packages.package_paths = package_paths;
-  const RobotModel model = RobotModel::FromUrdfFile(args.Get("--robot"), args.Get("--base"),
-                                                    args.Get("--tip"), geometry);
+  const RobotModel model =
+      RobotModel::FromUrdfFile(args.Get("--robot"), args.Get("--base"), args.Get("--tip"));
   if (args.Has("--obstacles") && !args.Has("--collision")) {
     throw Error("needs --collision", "", "--obstacles");
   }
@@ -319,8 +318,11 @@ int RunInspect(const std::vector<std::string>& argv) {
   for (const Configuration& c : configurations) results.push_back(Inspect(model, c.q));
   std::unique_ptr<CollisionView> collision;
   if (args.Has("--collision")) {
-    collision =
-        std::make_unique<CollisionView>(ViewCollisions(args, package_paths, model, configurations));
+    GeometryOptions options;
+    options.packages.package_paths = package_paths;
+    const RobotGeometry geometry = RobotGeometry::FromUrdfFile(model, args.Get("--robot"), options);
+    collision = std::make_unique<CollisionView>(
+        ViewCollisions(args, package_paths, model, geometry, configurations));
   }
   if (args.Has("--json")) {
     for (size_t i = 0; i < results.size(); ++i) PrintJson(results[i], model, collision.get(), i);

@@ -119,7 +119,7 @@ int RunSolve(const std::vector<std::string>& argv) {
   const LoadedProblem loaded = LoadProblem(config, overrides, package_paths);
   PlanResult result;
   try {
-    result = Planner(loaded.spec, loaded.robot).Plan();
+    result = Planner(loaded.spec, loaded.robot, loaded.geometry).Plan();
   } catch (const Error& e) {
     throw LocateError(loaded, e);  // e.g. goal.end_effector out of reach: name its line
   }
@@ -129,7 +129,7 @@ int RunSolve(const std::vector<std::string>& argv) {
       (result.report.collision_checked ? "σ_min(t) and clearance" : "σ_min(t)") +
       ", initial and optimised";
   try {
-    WriteOutputs(result, loaded.spec, *loaded.robot, title, out_dir);
+    WriteOutputs(result, loaded.spec, *loaded.robot, *loaded.geometry, title, out_dir);
   } catch (const Error& e) {
     throw Error(e.message(), e.file(), "--out", e.line());
   }

@@ -241,10 +241,9 @@ Initialisation Initialise(const ProblemSpec& spec, const RobotModel& robot,
     initial.trajectory = TrajectoryAlongTipPath(spec, robot, &warning);
     if (!warning.empty()) initial.warnings.push_back(warning);
   } else if (spec.initialization.kind == InitializationSpec::Kind::kPlanner) {
-    std::optional<CollisionScene> made;
-    if (!scene) made = MakeCollisionScene(spec, robot);
+    const CollisionScene nothing_to_avoid;
     const SampledPath path =
-        PlanCollisionFreePath(robot, scene ? *scene : *made, spec.start.position,
+        PlanCollisionFreePath(robot, scene ? *scene : nothing_to_avoid, spec.start.position,
                               spec.goal.position, spec.initialization.planner);
     if (path.found) {
       initial.trajectory = TrajectoryAlongPath(path.points, spec.trajectory.support_states,

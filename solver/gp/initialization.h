@@ -60,8 +60,8 @@ struct Initialisation {
 
 /// \brief A warm start on the support grid; else, with an end_effector_path, inverse kinematics
 /// along it; else, for `initialization: planner`, RRT-Connect's path in `scene` (the straight
-/// line, and an unmet initial_path_found, when none is found); else the straight line or
-/// waypoints.
+/// line, and an unmet initial_path_found, when none is found; a null scene, collision off, has
+/// nothing to avoid); else the straight line or waypoints.
 Initialisation Initialise(const ProblemSpec& spec, const RobotModel& robot,
                           const CollisionScene* scene, const Trajectory* warm_start);
 

@@ -52,6 +52,11 @@ ProblemBuilder::ProblemBuilder(const ProblemSpec& spec, std::shared_ptr<const Ro
   // configuration is the planner's inverse-kinematics pick, held softly, and may lie in the
   // limits' margin, which the limit hinges then leave.)
   spec_.ValidateRanges(*robot_);
+  if (spec_.CollisionActive() && !scene_) {
+    throw Error(
+        "collision is on: ProblemBuilder needs the problem's collision scene (MakeCollisionScene)",
+        "", "collision");
+  }
   if (!(m_max_ > 0.0) || !std::isfinite(m_max_)) {
     throw Error("ProblemBuilder needs a finite m_max > 0", "", "manipulability.m_max");
   }
@@ -347,8 +352,6 @@ ProblemBuilder::PointCosts ProblemBuilder::MakePointCosts() const {
   costs.collision_on = spec_.CollisionActive();
   costs.scene = scene_;
   if (costs.collision_on) {
-    if (!costs.scene)
-      costs.scene = std::make_shared<const CollisionScene>(MakeCollisionScene(spec_, *robot_));
     costs.obstacle.epsilon = spec_.collision.epsilon;
     costs.obstacle.self_epsilon = spec_.collision.self_epsilon;
     costs.obstacle.sigma = std::sqrt(spec_.collision.covariance);

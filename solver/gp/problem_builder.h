@@ -32,7 +32,8 @@ ceres::Solver::Options MakeSolverOptions(const SolverSpec& solver, int num_param
 class ProblemBuilder {
  public:
   /// \param[in] m_max the resolved manipulability bound (the spec's, or the estimate).
-  /// \param[in] scene the spec's MakeCollisionScene, shared (null: made here when needed).
+  /// \param[in] scene the spec's MakeCollisionScene, shared; needed when collision is on (the
+  /// scene holds the robot's bodies, read from its geometry), else ignored.
   ProblemBuilder(const ProblemSpec& spec, std::shared_ptr<const RobotModel> robot, double m_max,
                  std::shared_ptr<const CollisionScene> scene = nullptr);
 

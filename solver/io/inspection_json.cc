@@ -42,8 +42,8 @@ void WriteInspectionJson(const Inspection& r, const RobotModel& model,
     json.EndArray();
     // Each link's meshes and how its fitted bodies cover them.
     json.Key("collision_meshes").BeginArray();
-    for (size_t l = 0; l < model.links().size(); ++l) {
-      const LinkGeometry& geometry = model.geometry().links[l];
+    for (size_t l = 0; collision->geometry && l < collision->geometry->links.size(); ++l) {
+      const LinkGeometry& geometry = collision->geometry->links[l];
       if (geometry.meshes.empty()) continue;
       json.BeginObject().Key("link").Value(model.links()[l].name);
       json.Key("meshes").BeginArray();

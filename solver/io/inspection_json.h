@@ -21,6 +21,8 @@ struct CollisionInspection {
   std::vector<double> distances;                             ///< [body · obstacles + obstacle] [m]
   /// The link pairs checked for self-collision (docs/collision.md, "Self-collision").
   std::vector<std::pair<std::string, std::string>> self_pairs;
+  /// The URDF's geometry (its meshes and the bodies fitted to them are listed).
+  const RobotGeometry* geometry = nullptr;
 };
 
 /// \brief Writes one JSON object, no newline: q, within_limits, tip pose, the three indices,

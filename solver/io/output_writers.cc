@@ -339,7 +339,8 @@ void WriteManipulabilitySvg(const PlanResult& result, const std::string& title,
 }
 
 void WriteOutputs(const PlanResult& result, const ProblemSpec& spec, const RobotModel& robot,
-                  const std::string& title, const std::string& directory) {
+                  const RobotGeometry& geometry, const std::string& title,
+                  const std::string& directory) {
   std::error_code error;
   std::filesystem::create_directories(directory, error);
   if (error) throw Error("cannot create output folder: " + error.message(), directory);
@@ -366,7 +367,7 @@ void WriteOutputs(const PlanResult& result, const ProblemSpec& spec, const Robot
   });
   if (spec.output.viewer) {
     const std::string scene =
-        text([&](std::ostream& o) { WriteSceneJson(result, spec, robot, o); });
+        text([&](std::ostream& o) { WriteSceneJson(result, spec, robot, geometry, o); });
     write("scene.json", scene);
     WriteFileAtomically(directory + "/viewer.html",
                         [&](std::ostream& o) { WriteViewerHtml(scene, report, csv, o); });

@@ -22,9 +22,10 @@ void WriteManipulabilitySvg(const PlanResult& result, const std::string& title,
                             const std::string& unit, std::ostream& out);
 
 /// \brief Writes them all into `directory` (created if missing); scene.json and viewer.html only
-/// with spec.output.viewer. `spec` and `robot` are those the plan was made from. Throws
-/// manipopt::Error if a file cannot be written.
+/// with spec.output.viewer. `spec`, `robot` and `geometry` are those the plan was made from.
+/// Throws manipopt::Error if a file cannot be written.
 void WriteOutputs(const PlanResult& result, const ProblemSpec& spec, const RobotModel& robot,
-                  const std::string& title, const std::string& directory);
+                  const RobotGeometry& geometry, const std::string& title,
+                  const std::string& directory);
 
 }  // namespace manipopt

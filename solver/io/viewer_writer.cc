@@ -186,10 +186,10 @@ void WriteBodies(JsonWriter& json, const std::vector<RobotBody>& drawn) {
 
 // The URDF's <visual> elements, where they were loaded; the page draws a link from them if it
 // has any, else from its bodies; and what the page should tell its reader it could not draw.
-void WriteVisuals(JsonWriter& json, const RobotModel& robot) {
+void WriteVisuals(JsonWriter& json, const RobotGeometry& geometry) {
   json.Key("visuals").BeginArray();
-  for (int l = 0; l < static_cast<int>(robot.links().size()); ++l) {
-    for (const LinkVisual& visual : robot.geometry().links[l].visuals) {
+  for (int l = 0; l < static_cast<int>(geometry.links.size()); ++l) {
+    for (const LinkVisual& visual : geometry.links[l].visuals) {
       json.BeginObject().Key("link").Value(l);
       switch (visual.kind) {
         case LinkVisual::Kind::kBox:
@@ -216,7 +216,7 @@ void WriteVisuals(JsonWriter& json, const RobotModel& robot) {
   }
   json.EndArray();
   json.Key("notes").BeginArray();
-  for (const LinkGeometry& link : robot.geometry().links) {
+  for (const LinkGeometry& link : geometry.links) {
     for (const std::string& why : link.visuals_skipped) json.Value("not drawn: " + why);
   }
   json.EndArray();
@@ -267,13 +267,13 @@ void WriteNearest(JsonWriter& json, const RobotModel& robot, const KinematicsDat
 }  // namespace
 
 void WriteSceneJson(const PlanResult& result, const ProblemSpec& spec, const RobotModel& robot,
-                    std::ostream& out) {
-  const CollisionScene scene = MakeCollisionScene(spec, robot);
+                    const RobotGeometry& geometry, std::ostream& out) {
+  const CollisionScene scene = MakeCollisionScene(spec, robot, geometry);
   // The robot's bodies as drawn: the config's, else every body the URDF gives, the links fixed
   // to the base included (drawn, though their clearance is never checked).
-  const std::vector<RobotBody> drawn = spec.collision.bodies.empty()
-                                           ? BodiesFromUrdf(robot, {}, /*fixed_to_base=*/true)
-                                           : scene.bodies;
+  const std::vector<RobotBody> drawn =
+      spec.collision.bodies.empty() ? BodiesFromUrdf(robot, geometry, {}, /*fixed_to_base=*/true)
+                                    : scene.bodies;
   const DenseSamples& samples = result.optimized_samples;
   const int n = robot.num_joints();
   KinematicsData data(robot);
@@ -282,7 +282,7 @@ void WriteSceneJson(const PlanResult& result, const ProblemSpec& spec, const Rob
   json.BeginObject().Key("format").Value(kSceneFormat);
   WriteRobot(json, spec, robot);
   WriteBodies(json, drawn);
-  WriteVisuals(json, robot);
+  WriteVisuals(json, geometry);
 
   json.Key("obstacles").BeginArray();
   for (const Obstacle& obstacle : scene.obstacles) {

@@ -16,10 +16,10 @@ namespace manipopt {
 /// last), so that a long plan still gives a page a browser opens quickly.
 constexpr int kMaxViewerFrames = 1000;
 
-/// \brief scene.json of a plan made from `spec` and `robot` (the spec's obstacles and robot
-/// bodies, as the planner's collision scene has them).
+/// \brief scene.json of a plan made from `spec`, `robot` and `geometry` (the spec's obstacles and
+/// robot bodies, as the planner's collision scene has them, and the visuals loaded).
 void WriteSceneJson(const PlanResult& result, const ProblemSpec& spec, const RobotModel& robot,
-                    std::ostream& out);
+                    const RobotGeometry& geometry, std::ostream& out);
 
 /// \brief viewer.html from the texts of scene.json, report.json and trajectory.csv.
 void WriteViewerHtml(const std::string& scene_json, const std::string& report_json,

@@ -492,19 +492,10 @@ LoadedProblem LoadProblemFromString(const std::string& yaml_text, const std::str
                 e.mark.line >= 0 ? e.mark.line + 1 : 0);
   }
   try {
-    // Meshes are read and fitted only when something is checked against them.
-    GeometryOptions geometry;
-    geometry.load_meshes = loaded.spec.CollisionActive() && loaded.spec.collision.bodies.empty();
-    geometry.ignore_links = loaded.spec.collision.ignore_links;
-    geometry.packages.package_paths = package_paths;
-    for (const std::string& folder : loaded.spec.robot.package_paths) {
-      geometry.packages.package_paths.push_back(folder);
-    }
-    geometry.fit = loaded.spec.collision.fit;
-    geometry.load_visuals = loaded.spec.output.viewer;  // drawn by viewer.html, nothing else
-    geometry.held_positions = loaded.spec.robot.fixed_joints;
     loaded.robot = LoadSharedRobot(loaded.spec.robot.urdf, loaded.spec.robot.base,
-                                   loaded.spec.robot.tip, geometry);
+                                   loaded.spec.robot.tip, loaded.spec.robot.fixed_joints);
+    loaded.geometry = LoadSharedGeometry(loaded.spec.robot.urdf, *loaded.robot,
+                                         GeometryOptionsFor(loaded.spec, package_paths));
   } catch (const Error& e) {
     const std::string key = e.key() == "base" || e.key() == "tip" || e.key() == "fixed_joints"
                                 ? "robot." + e.key()
@@ -512,7 +503,7 @@ LoadedProblem LoadProblemFromString(const std::string& yaml_text, const std::str
     origin->Fail(Find(root, key), key, e.what());
   }
   try {
-    loaded.spec.Validate(*loaded.robot);
+    loaded.spec.Validate(*loaded.robot, *loaded.geometry);
   } catch (const Error& e) {
     origin->Fail(Find(root, e.key()), e.key(), e.message());
   }

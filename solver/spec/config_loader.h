@@ -9,6 +9,7 @@
 #include <vector>
 
 #include <manipopt/core/error.h>
+#include <manipopt/kinematics/robot_geometry.h>
 #include <manipopt/kinematics/robot_model.h>
 #include <manipopt/solver/spec/problem_spec.h>
 
@@ -18,6 +19,8 @@ namespace manipopt {
 struct LoadedProblem {
   ProblemSpec spec;
   std::shared_ptr<const RobotModel> robot;
+  /// The robot's geometry, read as the spec asks (GeometryOptionsFor).
+  std::shared_ptr<const RobotGeometry> geometry;
   /// Where the spec came from, so that an error found later (e.g. while planning: no inverse-
   /// kinematics solution for goal.end_effector) can name the file and line of its key.
   std::string source, yaml_text;

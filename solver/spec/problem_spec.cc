@@ -266,10 +266,16 @@ void ValidateCollisionBodies(const ProblemSpec& spec, const RobotModel& robot) {
   }
 }
 
-// With collision on, every link's geometry gives bodies (or is opted out), and the hinges fit.
-void ValidateCollisionGeometry(const ProblemSpec& spec, const RobotModel& robot) {
-  const CollisionSpec& collision = spec.collision;
+}  // namespace
+
+void ProblemSpec::ValidateGeometry(const RobotModel& robot, const RobotGeometry& geometry) const {
+  const ProblemSpec& spec = *this;
   if (!spec.CollisionActive()) return;
+  const CollisionSpec& collision = spec.collision;
+  Require(geometry.links.size() == robot.links().size(), "robot.urdf",
+          "the robot geometry was read for another model (" +
+              std::to_string(geometry.links.size()) + " links, the model " +
+              std::to_string(robot.links().size()) + ")");
   if (collision.bodies.empty()) {
     const std::string urdf_name = spec.robot.urdf.empty() ? "the URDF" : spec.robot.urdf;
     // A link whose collision geometry gives no body would pass through obstacles unseen: refuse
@@ -277,7 +283,7 @@ void ValidateCollisionGeometry(const ProblemSpec& spec, const RobotModel& robot)
     const std::vector<std::string>& ignored = collision.ignore_links;
     for (size_t l = 0; l < robot.links().size(); ++l) {
       const Link& link = robot.links()[l];
-      const std::vector<std::string>& skipped = robot.geometry().links[l].skipped;
+      const std::vector<std::string>& skipped = geometry.links[l].skipped;
       if (skipped.empty() ||
           std::find(ignored.begin(), ignored.end(), link.name) != ignored.end()) {
         continue;
@@ -288,10 +294,11 @@ void ValidateCollisionGeometry(const ProblemSpec& spec, const RobotModel& robot)
                   "); give spheres or capsules for the robot in collision.bodies, or leave " +
                   "the link out with collision.ignore_links: [" + link.name + "]");
     }
-    const size_t urdf_bodies = BodiesFromUrdf(robot, collision.ignore_links).size();
+    const size_t urdf_bodies = BodiesFromUrdf(robot, geometry, collision.ignore_links).size();
     Require(urdf_bodies > 0, "collision.bodies",
-            "collision is on but the URDF gives the chain no collision geometry (spheres, "
-            "boxes or cylinders); give bodies here or set collision.enabled: false");
+            "collision is on but the chain has no collision geometry (the URDF gives no spheres, "
+            "boxes, cylinders or meshes, or the planner was given no RobotGeometry); give bodies "
+            "here or set collision.enabled: false");
     Require(urdf_bodies <= size_t(kMaxCollisionHinges), "collision.bodies",
             "the URDF gives more than " + std::to_string(kMaxCollisionHinges) +
                 " collision bodies; give fewer here");
@@ -299,10 +306,11 @@ void ValidateCollisionGeometry(const ProblemSpec& spec, const RobotModel& robot)
   if (collision.check_geometry == CollisionSpec::CheckGeometry::kMeshes) {
     Require(collision.bodies.empty(), "collision.check_geometry",
             "meshes are the URDF's: with collision.bodies there are none to check");
-    Require(!MeshesFromUrdf(robot, collision.ignore_links).empty(), "collision.check_geometry",
+    Require(!MeshesFromUrdf(robot, geometry, collision.ignore_links).empty(),
+            "collision.check_geometry",
             "the URDF gives the chain's moving links no collision mesh to check");
   }
-  const CollisionScene scene = MakeCollisionScene(spec, robot);
+  const CollisionScene scene = MakeCollisionScene(spec, robot, geometry);
   Require(scene.bodies.size() + scene.self_pairs.size() <= size_t(kMaxCollisionHinges),
           "collision.self_pairs",
           "bodies plus body pairs exceed " + std::to_string(kMaxCollisionHinges) +
@@ -317,6 +325,8 @@ void ValidateCollisionGeometry(const ProblemSpec& spec, const RobotModel& robot)
             "a link of this pair has no collision body");
   }
 }
+
+namespace {
 
 // The initialisation's own inputs, the baselines' path gain and the output's sample count.
 void ValidateMethods(const ProblemSpec& spec, int n) {
@@ -350,9 +360,10 @@ Eigen::MatrixXd ProblemSpec::QcMatrix(int num_joints) const {
   return trajectory.qc_scale * Eigen::MatrixXd::Identity(num_joints, num_joints);
 }
 
-void ProblemSpec::Validate(const RobotModel& robot) const {
+void ProblemSpec::Validate(const RobotModel& robot, const RobotGeometry& geometry) const {
   ValidateRanges(robot);
-  ValidateFeasibility(robot);
+  ValidateGeometry(robot, geometry);
+  ValidateFeasibility(robot, geometry);
 }
 
 void ProblemSpec::ValidateRanges(const RobotModel& robot) const {
@@ -367,7 +378,6 @@ void ProblemSpec::ValidateRanges(const RobotModel& robot) const {
   ValidateLimits(*this, robot);
   ValidateObstacles(*this);
   ValidateCollisionBodies(*this, robot);
-  ValidateCollisionGeometry(*this, robot);
   ValidateMethods(*this, n);
 }
 
@@ -411,7 +421,7 @@ void ProblemSpec::ValidateTipPath() const {
           "needs orientations on the points (qx, qy, qz, qw)");
 }
 
-void ProblemSpec::ValidateFeasibility(const RobotModel& robot,
+void ProblemSpec::ValidateFeasibility(const RobotModel& robot, const RobotGeometry& geometry,
                                       const CollisionScene* given_scene) const {
   // What the requirements check after solving, checked before it where the input alone decides
   // it: a start the limits or an obstacle already rule out can only fail.
@@ -480,7 +490,7 @@ void ProblemSpec::ValidateFeasibility(const RobotModel& robot,
   }
   if (!CollisionActive()) return;
   std::optional<CollisionScene> made;
-  if (!given_scene) made = MakeCollisionScene(*this, robot);
+  if (!given_scene) made = MakeCollisionScene(*this, robot, geometry);
   const CollisionScene& scene = given_scene ? *given_scene : *made;
   KinematicsData data(robot);
   std::vector<PairClearance> pairs;
@@ -543,14 +553,43 @@ std::vector<std::string> ProblemSpec::Warnings(const RobotModel& robot) const {
 
 namespace {
 
+// What the dense check measured, in the user's terms: the config's bodies, or the URDF's
+// primitives and the bodies fitted to its meshes (which contain every mesh vertex).
+std::string CheckedGeometry(const ProblemSpec& spec, const RobotModel& robot,
+                            const RobotGeometry& geometry) {
+  if (!spec.collision.bodies.empty()) return "the config's collision.bodies";
+  if (spec.collision.check_geometry == CollisionSpec::CheckGeometry::kMeshes) {
+    return "the URDF's collision meshes against obstacles (links without meshes: their bodies; "
+           "self-collision pairs: bodies); links fixed to the base are not checked";
+  }
+  bool fitted = false, primitives = false, fixed = false;
+  for (size_t l = 0; l < robot.links().size(); ++l) {
+    for (const CollisionPrimitive& c : geometry.links[l].collisions) {
+      if (robot.links()[l].joint < 0) {
+        fixed = true;
+      } else {
+        (c.fitted ? fitted : primitives) = true;
+      }
+    }
+  }
+  std::string what = fitted && primitives ? "the URDF's primitives and the bodies fitted to its "
+                                            "collision meshes (containing every mesh vertex)"
+                     : fitted ? "bodies fitted to the URDF's collision meshes (containing every "
+                                "mesh vertex)"
+                              : "the URDF's collision primitives";
+  if (fixed) what += "; links fixed to the base are not checked";
+  return what;
+}
+
 // The sampled self-collision pairs, less those in contact at the given start or goal
 // configuration: fitted bodies are a little larger than the links, and a pose the user gives
 // is taken as free of self-collision (the warning says which pairs go unchecked).
-void AddSampledSelfPairs(const ProblemSpec& spec, const RobotModel& robot, CollisionScene* scene) {
+void AddSampledSelfPairs(const ProblemSpec& spec, const RobotModel& robot,
+                         const RobotGeometry& geometry, CollisionScene* scene) {
   // The URDF's bodies: the model's pairs, sampled once; hand-written ones: sampled here.
   SelfCollisionPairs sampled;
   if (spec.collision.bodies.empty()) {
-    for (const auto& [a, b] : SampledSelfPairs(robot)) {
+    for (const auto& [a, b] : SampledSelfPairs(robot, geometry)) {
       AppendBodyPairs(scene->bodies, a, b, &sampled.bodies);
     }
   } else {
@@ -592,10 +631,11 @@ void AddSampledSelfPairs(const ProblemSpec& spec, const RobotModel& robot, Colli
 
 }  // namespace
 
-CollisionScene MakeCollisionScene(const ProblemSpec& spec, const RobotModel& robot) {
+CollisionScene MakeCollisionScene(const ProblemSpec& spec, const RobotModel& robot,
+                                  const RobotGeometry& geometry) {
   CollisionScene scene;
   if (spec.collision.bodies.empty()) {
-    scene.bodies = BodiesFromUrdf(robot, spec.collision.ignore_links);
+    scene.bodies = BodiesFromUrdf(robot, geometry, spec.collision.ignore_links);
   } else {
     for (const CollisionBodySpec& b : spec.collision.bodies) {
       scene.bodies.emplace_back(b.name.empty() ? b.link : b.name, robot.LinkIndex(b.link), b.origin,
@@ -617,14 +657,29 @@ CollisionScene MakeCollisionScene(const ProblemSpec& spec, const RobotModel& rob
   scene.obstacle_tree = ObstacleTree(scene.obstacles);
   if (spec.collision.check_geometry == CollisionSpec::CheckGeometry::kMeshes &&
       spec.collision.bodies.empty()) {
-    scene.meshes = MeshesFromUrdf(robot, spec.collision.ignore_links);
+    scene.meshes = MeshesFromUrdf(robot, geometry, spec.collision.ignore_links);
   }
   for (const auto& [first, second] : spec.collision.self_pairs) {
     AppendBodyPairs(scene.bodies, robot.LinkIndex(first), robot.LinkIndex(second),
                     &scene.self_pairs);
   }
-  if (spec.SamplesSelfPairs()) AddSampledSelfPairs(spec, robot, &scene);
+  if (spec.SamplesSelfPairs()) AddSampledSelfPairs(spec, robot, geometry, &scene);
+  scene.checked_geometry = CheckedGeometry(spec, robot, geometry);
   return scene;
+}
+
+GeometryOptions GeometryOptionsFor(const ProblemSpec& spec,
+                                   const std::vector<std::string>& extra_package_paths) {
+  GeometryOptions options;
+  options.load_meshes = spec.CollisionActive() && spec.collision.bodies.empty();
+  options.ignore_links = spec.collision.ignore_links;
+  options.packages.package_paths = extra_package_paths;
+  for (const std::string& folder : spec.robot.package_paths) {
+    options.packages.package_paths.push_back(folder);
+  }
+  options.fit = spec.collision.fit;
+  options.load_visuals = spec.output.viewer;  // drawn by viewer.html, nothing else
+  return options;
 }
 
 ObstacleSpec MeshObstacle(const std::string& name, const std::string& path,

@@ -18,6 +18,7 @@
 #include <manipopt/kinematics/inverse_kinematics.h>  // FreeAxis, TipTarget
 #include <manipopt/kinematics/manipulability.h>
 #include <manipopt/kinematics/obstacle_geometry.h>
+#include <manipopt/kinematics/robot_geometry.h>
 #include <manipopt/kinematics/robot_model.h>
 #include <manipopt/kinematics/signed_distance.h>
 #include <manipopt/solver/spec/method_options.h>
@@ -322,11 +323,17 @@ struct ProblemSpec {
   void Serialize(Archive* a);
 
   /// \brief Checks every value against its range and every vector against the robot's joint
-  /// count. Throws manipopt::Error whose key() is the offending key path (e.g. "start.position").
-  void Validate(const RobotModel& robot) const;
+  /// count, the collision geometry and the feasibility below. Throws manipopt::Error whose
+  /// key() is the offending key path (e.g. "start.position").
+  /// \param[in] geometry the robot's, read with GeometryOptionsFor(*this) (or
+  /// RobotGeometry::None when the URDF's geometry is not used).
+  void Validate(const RobotModel& robot, const RobotGeometry& geometry) const;
   /// \brief The part of Validate that checks values, ranges and sizes only (what every factor
-  /// and index relies on), without the feasibility checks below.
+  /// and index relies on), without the geometry and feasibility checks below.
   void ValidateRanges(const RobotModel& robot) const;
+  /// \brief The part of Validate that checks the collision geometry, when collision is on:
+  /// every link's geometry gives bodies (or the link is opted out), and the hinges fit.
+  void ValidateGeometry(const RobotModel& robot, const RobotGeometry& geometry) const;
   /// \brief The end_effector_path part of ValidateRanges.
   void ValidateTipPath() const;
   /// \brief The part of Validate that checks the problem can be solved at all: start, goal,
@@ -334,7 +341,8 @@ struct ProblemSpec {
   /// start and goal velocities within the speed limits, start and goal configurations clear of
   /// obstacles and of self-collision by requirements.min_clearance. Throws manipopt::Error.
   /// `scene`: the problem's MakeCollisionScene when the caller has it (else made here).
-  void ValidateFeasibility(const RobotModel& robot, const CollisionScene* scene = nullptr) const;
+  void ValidateFeasibility(const RobotModel& robot, const RobotGeometry& geometry,
+                           const CollisionScene* scene = nullptr) const;
 
   /// The end-effector factor's target (end_effector.position and, for a pose, orientation).
   TipTarget EndEffectorTarget() const {
@@ -392,8 +400,17 @@ struct ProblemSpec {
   Eigen::MatrixXd QcMatrix(int num_joints) const;
 };
 
-/// The robot bodies (the config's, else the URDF's) and the obstacles of a validated spec.
-CollisionScene MakeCollisionScene(const ProblemSpec& spec, const RobotModel& robot);
+/// The robot bodies (the config's, else the URDF's in `geometry`) and the obstacles of a
+/// validated spec.
+CollisionScene MakeCollisionScene(const ProblemSpec& spec, const RobotModel& robot,
+                                  const RobotGeometry& geometry);
+
+/// \brief How the spec wants the URDF's geometry read: meshes loaded and fitted only when
+/// something is checked against them (collision on, no collision.bodies), collision.ignore_links
+/// and collision.fit, visuals for output.viewer, package folders `extra_package_paths` (the CLI's
+/// --package-path) then robot.package_paths.
+GeometryOptions GeometryOptionsFor(const ProblemSpec& spec,
+                                   const std::vector<std::string>& extra_package_paths = {});
 
 const char* ToString(SolverSpec::LinearSolver solver);
 const char* ToString(InitializationSpec::Kind kind);

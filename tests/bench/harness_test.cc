@@ -325,7 +325,7 @@ TEST(ClutterTest, ProblemsAreSeededLoadAndHaveACollisionFreeGoalOnThePose) {
     KinematicsData data(*joint.robot);
     ComputeForwardKinematics(*joint.robot, joint.spec.goal.position, &data);
     EXPECT_LT((data.tip_pose.translation() - pose.spec.goal.end_effector).norm(), 1e-4) << p.name;
-    const CollisionScene scene = MakeCollisionScene(joint.spec, *joint.robot);
+    const CollisionScene scene = MakeCollisionScene(joint.spec, *joint.robot, *joint.geometry);
     int body = -1, obstacle = -1;
     EXPECT_GE(LeastClearance(*joint.robot, data, scene.bodies, scene.obstacles, &body, &obstacle,
                              CurrentTree(scene)),

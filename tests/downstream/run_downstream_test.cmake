@@ -20,7 +20,7 @@ endif()
 # Only the public headers are installed (CMakeLists.txt, MANIPOPT_PUBLIC_HEADERS and
 # MANIPOPT_FACTOR_HEADERS): not the library's own.
 foreach(internal solver/spec/config_schema.h solver/spec/archive.h solver/io/viewer_assets.h
-                 solver/gp/initialization.h kinematics/robot_cache.h solver/cli/commands.h)
+                 solver/gp/initialization.h kinematics/urdf_document.h solver/cli/commands.h)
   if(EXISTS ${prefix}/include/manipopt/${internal})
     message(FATAL_ERROR "the install tree holds the internal header ${internal}")
   endif()

@@ -95,7 +95,9 @@ class FactorContractTest : public ::testing::Test {
     hinge.sigma = 0.01;
     return hinge;
   }
-  std::shared_ptr<const CollisionScene> Scene() const { return test::BallScene(*robot_); }
+  std::shared_ptr<const CollisionScene> Scene() const {
+    return test::BallScene(*robot_, test::LoadGeometry(*robot_, "ur10"));
+  }
 };
 
 TEST_F(FactorContractTest, EveryFactorServesAnySubsetOfJacobianBlocks) {

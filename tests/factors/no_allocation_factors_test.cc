@@ -27,7 +27,8 @@ TEST(NoAllocationTest, FactorEvaluation) {
   LimitHinge hinge;
   hinge.lower.assign(6, -0.2);
   hinge.upper.assign(6, 0.2);  // exceeded: the hinges are active
-  const std::shared_ptr<const CollisionScene> scene = test::BallScene(*robot);
+  const std::shared_ptr<const CollisionScene> scene =
+      test::BallScene(*robot, test::LoadGeometry(*robot, "ur10"));
   ObstacleHinge obstacle;
   obstacle.epsilon = 0.2;
 

@@ -29,7 +29,7 @@ class ObstacleFactorTest : public ::testing::Test {
   std::shared_ptr<const CollisionScene> SceneWithGap(const Eigen::VectorXd& q, double gap,
                                                      const std::string& kind = "ball") {
     auto scene = std::make_shared<CollisionScene>();
-    scene->bodies = BodiesFromUrdf(*robot_);
+    scene->bodies = BodiesFromUrdf(*robot_, LoadGeometry(*robot_, "ur10"));
     KinematicsData data(*robot_);
     ComputeForwardKinematics(*robot_, q, &data);
     for (const RobotBody& body : scene->bodies) {
@@ -200,7 +200,7 @@ TEST_F(ObstacleFactorTest, ABodyBetweenTwoWallsHasAHingeAgainstEach) {
   const Eigen::VectorXd q = Ur10Q(1.2);
   KinematicsData data(*robot_);
   ComputeForwardKinematics(*robot_, q, &data);
-  auto bodies = BodiesFromUrdf(*robot_);
+  auto bodies = BodiesFromUrdf(*robot_, LoadGeometry(*robot_, "ur10"));
   const auto forearm = std::find_if(bodies.begin(), bodies.end(),
                                     [](const RobotBody& b) { return b.name == "forearm_link/0"; });
   ASSERT_NE(forearm, bodies.end());

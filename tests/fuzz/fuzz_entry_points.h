@@ -29,7 +29,7 @@ inline void LoadConfig(const uint8_t* data, size_t size, const std::string& robo
     const LoadedProblem loaded = LoadProblemFromString(
         std::string(reinterpret_cast<const char*>(data), size), "fuzz.yaml", robots_dir);
     if (!loaded.spec.CollisionActive()) return;
-    const CollisionScene scene = MakeCollisionScene(loaded.spec, *loaded.robot);
+    const CollisionScene scene = MakeCollisionScene(loaded.spec, *loaded.robot, *loaded.geometry);
     KinematicsData kinematics(*loaded.robot);
     ComputeForwardKinematics(*loaded.robot, loaded.spec.start.position, &kinematics);
     std::vector<BodyClearance> clearances;
@@ -39,22 +39,18 @@ inline void LoadConfig(const uint8_t* data, size_t size, const std::string& robo
   }
 }
 
-/// A URDF as XML text, with the default and with explicit base and tip links, and with its
-/// visual elements loaded.
+/// A URDF as XML text, with the default and with explicit base and tip links, and the geometry
+/// of a chain that loads, with its visual elements (as the viewer loads them).
 inline void LoadUrdf(const uint8_t* data, size_t size) {
   const std::string xml(reinterpret_cast<const char*>(data), size);
-  for (const char* tip : {"", "tool0", "b"}) {
-    try {
-      RobotModel::FromUrdfString(xml, "", tip, "fuzz.urdf");
-    } catch (const Error&) {
-    }
-  }
-  // The <visual> elements too, as the viewer loads them.
   GeometryOptions visuals;
   visuals.load_visuals = true;
-  try {
-    RobotModel::FromUrdfString(xml, "", "", "fuzz.urdf", visuals);
-  } catch (const Error&) {
+  for (const char* tip : {"", "tool0", "b"}) {
+    try {
+      const RobotModel model = RobotModel::FromUrdfString(xml, "", tip, "fuzz.urdf");
+      RobotGeometry::FromUrdfString(model, xml, "fuzz.urdf", visuals);
+    } catch (const Error&) {
+    }
   }
 }
 

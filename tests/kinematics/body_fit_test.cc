@@ -171,19 +171,24 @@ namespace {
 
 // The example arm (configs/robots/example_arm_description), its meshes found through
 // GeometryOptions' package paths.
-RobotModel ExampleArm() {
+std::string ExampleArmUrdf() {
+  return std::string(MANIPOPT_SOURCE_DIR) +
+         "/configs/robots/example_arm_description/urdf/example_arm.urdf";
+}
+
+RobotModel ExampleArm() { return RobotModel::FromUrdfFile(ExampleArmUrdf()); }
+
+RobotGeometry ExampleArmGeometry(const RobotModel& arm) {
   GeometryOptions options;
   options.packages.package_paths = {std::string(MANIPOPT_SOURCE_DIR) + "/configs/robots"};
-  return RobotModel::FromUrdfFile(
-      std::string(MANIPOPT_SOURCE_DIR) +
-          "/configs/robots/example_arm_description/urdf/example_arm.urdf",
-      "", "", options);
+  return RobotGeometry::FromUrdfFile(arm, ExampleArmUrdf(), options);
 }
 
 TEST(MeshClearanceTest, TheMeshesAreNeverNearerThanTheBodiesFittedToThem) {
   const RobotModel arm = ExampleArm();
-  const std::vector<RobotBody> bodies = BodiesFromUrdf(arm);
-  const std::vector<RobotMesh> meshes = MeshesFromUrdf(arm);
+  const RobotGeometry geometry = ExampleArmGeometry(arm);
+  const std::vector<RobotBody> bodies = BodiesFromUrdf(arm, geometry);
+  const std::vector<RobotMesh> meshes = MeshesFromUrdf(arm, geometry);
   ASSERT_EQ(meshes.size(), 4u);  // the base plate does not move
   std::mt19937 rng(4);
   UniformReal u(-1.0, 1.0);

@@ -95,7 +95,7 @@ TEST(ObstacleTreeTest, EmptyAndShrinkingCutoffQueries) {
 
 TEST(ObstacleTreeTest, ClearancesThroughTheTreeEqualAScan) {
   const RobotModel robot = test::LoadRobot("ur10");
-  const std::vector<RobotBody> bodies = BodiesFromUrdf(robot);
+  const std::vector<RobotBody> bodies = BodiesFromUrdf(robot, test::LoadGeometry(robot, "ur10"));
   ASSERT_FALSE(bodies.empty());
   std::mt19937 rng(7);
   std::vector<Obstacle> obstacles = Clutter(300, &rng);
@@ -161,7 +161,7 @@ TEST(ObstacleTreeTest, TheEarlyExitChecksAgreeWithTheClearances) {
   // early-exit tests say what the full clearances say, with or without the tree and whichever
   // body they are told to try first.
   const RobotModel robot = test::LoadRobot("panda");
-  const std::vector<RobotBody> bodies = BodiesFromUrdf(robot);
+  const std::vector<RobotBody> bodies = BodiesFromUrdf(robot, test::LoadGeometry(robot, "panda"));
   const std::vector<std::pair<int, int>> pairs = SampleSelfCollisionPairs(robot, bodies).bodies;
   ASSERT_FALSE(pairs.empty());
   std::mt19937 rng(8);

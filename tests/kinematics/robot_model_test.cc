@@ -118,8 +118,9 @@ TEST(RobotModelTest, LinksOffTheChainMoveWithTheLinkTheyHangFrom) {
     EXPECT_FALSE(model.links()[l].on_chain) << name;
     EXPECT_EQ(model.links()[l].joint, 0) << name;
   }
-  EXPECT_EQ(model.geometry().links[model.LinkIndex("hand")].collisions.size(), 1u);
-  EXPECT_EQ(model.geometry().links[model.LinkIndex("left")].collisions.size(), 1u);
+  const RobotGeometry geometry = RobotGeometry::FromUrdfString(model, ArmWithGripper());
+  EXPECT_EQ(geometry.links[model.LinkIndex("hand")].collisions.size(), 1u);
+  EXPECT_EQ(geometry.links[model.LinkIndex("left")].collisions.size(), 1u);
   const Eigen::Isometry3d& tcp = model.links()[model.LinkIndex("tcp")].offset;
   EXPECT_NEAR((tcp.translation() - Eigen::Vector3d(0.5, 0, 0.2)).norm(), 0.0, 1e-12);
 
@@ -133,9 +134,8 @@ TEST(RobotModelTest, LinksOffTheChainMoveWithTheLinkTheyHangFrom) {
 
   // Held open at 3 cm: the left finger moves along the hand's y (turned by 0.5 rad), the
   // mimicking right one the other way.
-  GeometryOptions open;
-  open.held_positions = {{"finger1", 0.03}};
-  const RobotModel held = RobotModel::FromUrdfString(ArmWithGripper(), "", "flange", "g", open);
+  const RobotModel held =
+      RobotModel::FromUrdfString(ArmWithGripper(), "", "flange", "g", {{"finger1", 0.03}});
   const Eigen::Vector3d y(-std::sin(0.5), std::cos(0.5), 0.0);
   EXPECT_NEAR(
       (held.links()[held.LinkIndex("left")].offset.translation() - left_closed - 0.03 * y).norm(),
@@ -155,10 +155,8 @@ TEST(RobotModelErrorTest, HeldPositionsNameAMovableJointOffTheChainWithinItsLimi
            {"no_such_joint", 0.0, "not a movable joint off the chain"},
            {"finger2", 0.01, "mimics 'finger1'"},
            {"finger1", 0.05, "outside its limits"}}) {
-    GeometryOptions options;
-    options.held_positions = {{joint, position}};
     try {
-      RobotModel::FromUrdfString(ArmWithGripper(), "", "", "g.urdf", options);
+      RobotModel::FromUrdfString(ArmWithGripper(), "", "", "g.urdf", {{joint, position}});
       ADD_FAILURE() << joint;
     } catch (const Error& e) {
       EXPECT_THAT(e.what(), HasSubstr(fragment)) << joint;
@@ -169,12 +167,13 @@ TEST(RobotModelErrorTest, HeldPositionsNameAMovableJointOffTheChainWithinItsLimi
 
 TEST(RobotModelTest, BundledPandaCarriesItsHandAndFingersBeyondTheFlange) {
   const RobotModel panda = LoadRobot("panda");
+  const RobotGeometry geometry = test::LoadGeometry(panda, "panda");
   ASSERT_EQ(panda.tip_link(), "panda_link8");
   for (const char* name : {"panda_hand", "panda_leftfinger", "panda_rightfinger"}) {
     const int l = panda.LinkIndex(name);
     ASSERT_GE(l, 0) << name;
     EXPECT_EQ(panda.links()[l].joint, 6) << name;
-    EXPECT_FALSE(panda.geometry().links[l].collisions.empty()) << name;
+    EXPECT_FALSE(geometry.links[l].collisions.empty()) << name;
   }
   // Held open: 8 cm between the finger joints' frames.
   const Eigen::Vector3d left =

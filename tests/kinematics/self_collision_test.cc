@@ -27,7 +27,8 @@ TEST(SelfCollisionTest, PairsAreTwoJointsApartMeetSomewhereAndAreTheSameEveryTim
            {"panda", "panda_hand_tcp"}, {"ur10", "tool0"}, {"iiwa14", "iiwa_link_ee"}}) {
     SCOPED_TRACE(stem);
     const RobotModel robot = test::LoadRobot(stem, tip);
-    const std::vector<RobotBody> bodies = BodiesFromUrdf(robot);
+    const RobotGeometry geometry = test::LoadGeometry(robot, stem);
+    const std::vector<RobotBody> bodies = BodiesFromUrdf(robot, geometry);
     const SelfCollisionPairs pairs = SampleSelfCollisionPairs(robot, bodies);
     ASSERT_FALSE(pairs.links.empty());
     for (const auto& [a, b] : pairs.links) {
@@ -44,7 +45,7 @@ TEST(SelfCollisionTest, PairsAreTwoJointsApartMeetSomewhereAndAreTheSameEveryTim
     EXPECT_EQ(pairs.bodies.size(), expected);
     const SelfCollisionPairs again = SampleSelfCollisionPairs(robot, bodies);
     EXPECT_EQ(again.links, pairs.links);
-    EXPECT_EQ(SampledSelfPairs(robot), pairs.links);
+    EXPECT_EQ(SampledSelfPairs(robot, geometry), pairs.links);
     // A draw that never comes near: every pair is left out.
     SelfCollisionSampling none;
     none.never_near = -1.0;
@@ -53,11 +54,14 @@ TEST(SelfCollisionTest, PairsAreTwoJointsApartMeetSomewhereAndAreTheSameEveryTim
   // The UR10's folded elbow brings the wrist onto the shoulder; the Panda's hand can reach its
   // upper arm.
   const RobotModel ur10 = test::LoadRobot("ur10", "tool0");
-  EXPECT_TRUE(HasPair(ur10, SampleSelfCollisionPairs(ur10, BodiesFromUrdf(ur10)), "shoulder_link",
-                      "wrist_2_link"));
+  EXPECT_TRUE(HasPair(
+      ur10, SampleSelfCollisionPairs(ur10, BodiesFromUrdf(ur10, test::LoadGeometry(ur10, "ur10"))),
+      "shoulder_link", "wrist_2_link"));
   const RobotModel panda = test::LoadRobot("panda", "panda_hand_tcp");
-  EXPECT_TRUE(HasPair(panda, SampleSelfCollisionPairs(panda, BodiesFromUrdf(panda)), "panda_link2",
-                      "panda_hand"));
+  EXPECT_TRUE(HasPair(
+      panda,
+      SampleSelfCollisionPairs(panda, BodiesFromUrdf(panda, test::LoadGeometry(panda, "panda"))),
+      "panda_link2", "panda_hand"));
 }
 
 TEST(SelfCollisionTest, AGoalBeyondTheFoldedElbowIsReachedTheOtherWayRound) {
@@ -65,7 +69,7 @@ TEST(SelfCollisionTest, AGoalBeyondTheFoldedElbowIsReachedTheOtherWayRound) {
   // the same pose at 4.78 − 2π is reached through 0 (stretched) instead.
   const RobotModel ur10 = test::LoadRobot("ur10", "tool0");
   CollisionScene scene;
-  scene.bodies = BodiesFromUrdf(ur10);
+  scene.bodies = BodiesFromUrdf(ur10, test::LoadGeometry(ur10, "ur10"));
   scene.self_pairs = SampleSelfCollisionPairs(ur10, scene.bodies).bodies;
   Eigen::VectorXd start(6), goal(6);
   start << 0, -2.0, 2.0, -1.571, -1.571, 0;

@@ -68,7 +68,7 @@ TEST(AccelerationLimitsTest, TheUr10KeepsTwoRadPerSecondSquaredOnTheContinuousTr
     // Their durations left to the planner, so that retiming may finish what the hinges leave.
     LoadedProblem loaded = LoadProblem(ScenarioPath(scenario), {"limits.max_acceleration=2.0"});
     loaded.spec.trajectory.duration_given = false;
-    const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
+    const PlanResult result = Planner(loaded.spec, loaded.robot, loaded.geometry).Plan();
     const Report& r = result.report;
     EXPECT_EQ(r.status, PlanStatus::kSolved) << scenario << ": " << r.termination;
     EXPECT_TRUE(FindRequirement(r, "acceleration_limits").met)
@@ -78,21 +78,23 @@ TEST(AccelerationLimitsTest, TheUr10KeepsTwoRadPerSecondSquaredOnTheContinuousTr
     EXPECT_LE(MaxSampledAcceleration(result.optimized_samples), 2.0 * 1.01) << scenario;
     // Unlimited, the same problems accelerate harder: the limit did something.
     const LoadedProblem free = LoadProblem(ScenarioPath(scenario));
-    EXPECT_GT(Planner(free.spec, free.robot).Plan().report.max_joint_acceleration, 2.5) << scenario;
+    EXPECT_GT(Planner(free.spec, free.robot, free.geometry).Plan().report.max_joint_acceleration,
+              2.5)
+        << scenario;
   }
 }
 
 TEST(AccelerationLimitsTest, PerJointLimitsAndWhatTheReportSaysWithoutThem) {
   const LoadedProblem loaded = LoadProblem(ScenarioPath("fig3_goal_config"),
                                            {"limits.max_acceleration=[3, 1.5, 3, 4, 4, 4]"});
-  const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
+  const PlanResult result = Planner(loaded.spec, loaded.robot, loaded.geometry).Plan();
   EXPECT_EQ(result.report.status, PlanStatus::kSolved);
   for (const JointVector& a : result.optimized_samples.accelerations) {
     EXPECT_LE(std::abs(a[1]), 1.5 * 1.01);
     EXPECT_LE(std::abs(a[0]), 3.0 * 1.01);
   }
   const LoadedProblem plain = LoadProblem(ScenarioPath("fig3_goal_config"));
-  const Report none = Planner(plain.spec, plain.robot).Plan().report;
+  const Report none = Planner(plain.spec, plain.robot, plain.geometry).Plan().report;
   EXPECT_TRUE(FindRequirement(none, "acceleration_limits").met);
   EXPECT_THAT(FindRequirement(none, "acceleration_limits").detail,
               HasSubstr("no acceleration limits"));
@@ -103,7 +105,7 @@ TEST(AccelerationLimitsTest, RetimingDividesAccelerationsByTheSquareOfTheStretch
   // An optimum planned without acceleration limits, evaluated against a quarter of its peak:
   // retiming alone must bring it within, by a stretch of exactly √4 = 2.
   const LoadedProblem loaded = LoadProblem(ScenarioPath("fig3_goal_config"));
-  PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
+  PlanResult result = Planner(loaded.spec, loaded.robot, loaded.geometry).Plan();
   const double peak = result.report.max_joint_acceleration;
   ProblemSpec spec = loaded.spec;
   spec.trajectory.duration_given = false;  // a given duration is never retimed
@@ -128,7 +130,7 @@ TEST(AccelerationLimitsTest, OneFactorPerIntervalAndBadValuesAreRefused) {
   const LoadedProblem loaded =
       LoadProblem(ScenarioPath("fig3_goal_config"), {"limits.max_acceleration=2"});
   ProblemBuilder builder(loaded.spec, loaded.robot, 1.0);
-  builder.Build(Planner(loaded.spec, loaded.robot).Plan().initial);
+  builder.Build(Planner(loaded.spec, loaded.robot, loaded.geometry).Plan().initial);
   EXPECT_EQ(builder.num_residual_blocks("acceleration_limits"),
             loaded.spec.trajectory.support_states - 1);
   const std::vector<std::pair<std::string, std::string>> bad = {

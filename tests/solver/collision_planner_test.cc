@@ -34,7 +34,7 @@ std::string Scenario(const std::string& name) {
 
 PlanResult Solve(const std::string& scenario, const std::vector<std::string>& overrides = {}) {
   const LoadedProblem loaded = LoadProblem(Scenario(scenario), overrides);
-  return Planner(loaded.spec, loaded.robot).Plan();
+  return Planner(loaded.spec, loaded.robot, loaded.geometry).Plan();
 }
 
 const Requirement* Find(const Report& r, const std::string& name) {
@@ -98,7 +98,7 @@ TEST(CollisionPlannerTest, DenseCheckFindsAThinObstacleBetweenOutputSamples) {
       LoadProblem(Scenario("fig4_table_obstacle"),
                   {"initialization=straight_line", "collision.self_collision=false"});
   const Trajectory line = InitialTrajectory(loaded.spec);
-  const CollisionScene scene = MakeCollisionScene(loaded.spec, *loaded.robot);
+  const CollisionScene scene = MakeCollisionScene(loaded.spec, *loaded.robot, *loaded.geometry);
   std::vector<double> coarse;
   for (int k = 0; k <= 10; ++k) coarse.push_back(k);
   const ClearanceCheck check = CheckClearance(line, *loaded.robot, scene, coarse, 0.005);
@@ -113,7 +113,7 @@ TEST(CollisionPlannerTest, DenseCheckFindsAThinObstacleBetweenOutputSamples) {
 
 TEST(CollisionPlannerTest, RrtConnectIsDeterministicWithinAProcessAndBySeed) {
   const LoadedProblem loaded = LoadProblem(Scenario("fig4_table_obstacle"));
-  const CollisionScene scene = MakeCollisionScene(loaded.spec, *loaded.robot);
+  const CollisionScene scene = MakeCollisionScene(loaded.spec, *loaded.robot, *loaded.geometry);
   SamplingPlannerOptions options = loaded.spec.initialization.planner;
   const SampledPath a = PlanCollisionFreePath(*loaded.robot, scene, loaded.spec.start.position,
                                               loaded.spec.goal.position, options);
@@ -169,7 +169,7 @@ TEST(CollisionPlannerTest, DenseCheckReportsSelfCollision) {
   const LoadedProblem loaded = LoadProblem(Scenario("fig3_goal_config"), pair);
   ProblemSpec spec = loaded.spec;
   ParseJointList(folded, &spec.goal.position);
-  const CollisionScene scene = MakeCollisionScene(spec, *loaded.robot);
+  const CollisionScene scene = MakeCollisionScene(spec, *loaded.robot, *loaded.geometry);
   const Trajectory line = InitialTrajectory(spec);
   const ClearanceCheck check = CheckClearance(line, *loaded.robot, scene, {0.0, 5.0, 10.0}, 0.005);
   EXPECT_LT(check.min_clearance, 0.0);
@@ -200,7 +200,7 @@ TEST(CollisionPlannerTest, TheHandAndFingersBeyondTheDefaultTipAreChecked) {
   ball << "obstacles: [{name: ball, shape: sphere, radius: 0.015, position: [" << finger.x() << ", "
        << finger.y() << ", " << finger.z() << "]}]\n";
   const LoadedProblem loaded = LoadProblemFromString(yaml + ball.str(), "ball.yaml", ".");
-  const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
+  const PlanResult result = Planner(loaded.spec, loaded.robot, loaded.geometry).Plan();
   const Report& r = result.report;
   ASSERT_TRUE(r.collision_checked);
   EXPECT_LT(r.min_clearance_initial, 0.0);
@@ -212,14 +212,15 @@ TEST(CollisionPlannerTest, TheHandAndFingersBeyondTheDefaultTipAreChecked) {
 
 TEST(CollisionPlannerTest, DegenerateJointRangeIsAFailedSearchNotACrash) {
   // One joint whose limits coincide: nothing to sample; said so instead of an OMPL exception.
-  const RobotModel robot = RobotModel::FromUrdfString(
+  const std::string urdf =
       "<robot name='stuck'><link name='base'/><link name='arm'><collision><geometry>"
       "<sphere radius='0.1'/></geometry></collision></link>"
       "<joint name='j' type='revolute'><parent link='base'/><child link='arm'/>"
       "<axis xyz='0 0 1'/><limit lower='0.5' upper='0.5' velocity='1' effort='1'/></joint>"
-      "</robot>");
+      "</robot>";
+  const RobotModel robot = RobotModel::FromUrdfString(urdf);
   CollisionScene scene;
-  scene.bodies = BodiesFromUrdf(robot);
+  scene.bodies = BodiesFromUrdf(robot, RobotGeometry::FromUrdfString(robot, urdf));
   Eigen::Isometry3d far = Eigen::Isometry3d::Identity();
   far.translation() << 5, 0, 0;
   scene.obstacles.emplace_back("ball", Shape::Sphere(0.2), far);
@@ -303,18 +304,18 @@ TEST(CollisionPlannerTest, TheDefaultSelfCollisionPairsCatchAFoldedElbow) {
       "initialization: straight_line\nsolver: {max_iterations: 0}\n";
   const std::string robots = std::string(MANIPOPT_SOURCE_DIR) + "/configs/robots";
   const LoadedProblem loaded = LoadProblemFromString(yaml, "fold.yaml", robots);
-  const Report folded = Planner(loaded.spec, loaded.robot).Plan().report;
+  const Report folded = Planner(loaded.spec, loaded.robot, loaded.geometry).Plan().report;
   ASSERT_NE(Find(folded, "collision_free"), nullptr);
   EXPECT_FALSE(Find(folded, "collision_free")->met);
   EXPECT_THAT(folded.min_clearance_where, ::testing::HasSubstr("(self)"));
   const LoadedProblem unchecked =
       LoadProblemFromString(yaml, "fold.yaml", robots, {"collision.self_collision=false"});
-  const Report blind = Planner(unchecked.spec, unchecked.robot).Plan().report;
+  const Report blind = Planner(unchecked.spec, unchecked.robot, unchecked.geometry).Plan().report;
   EXPECT_TRUE(Find(blind, "collision_free")->met) << Find(blind, "collision_free")->detail;
   // A start already folded onto itself: its touching pairs are left out, and a warning says so.
   const LoadedProblem touching = LoadProblemFromString(
       yaml, "fold.yaml", robots, {"start.position=[0, -1.5, 3.1, -1.571, -1.571, 0]"});
-  const Report warned = Planner(touching.spec, touching.robot).Plan().report;
+  const Report warned = Planner(touching.spec, touching.robot, touching.geometry).Plan().report;
   bool said = false;
   for (const std::string& w : warned.warnings)
     said = said || w.find("touch at the given") != std::string::npos;
@@ -338,17 +339,18 @@ TEST(CollisionPlannerTest, AThinPillarBetweenStartAndGoalIsPassedFromEverySeed) 
   // The straight line runs the arm through the pillar: the scene needs the planner.
   const LoadedProblem line = LoadProblemFromString(
       yaml, "pillar.yaml", robots, {"initialization=straight_line", "solver.max_iterations=0"});
-  EXPECT_LT(Planner(line.spec, line.robot).Plan().report.min_clearance_initial, 0.0);
+  EXPECT_LT(Planner(line.spec, line.robot, line.geometry).Plan().report.min_clearance_initial, 0.0);
   for (int seed = 1; seed <= 8; ++seed) {
     const LoadedProblem loaded = LoadProblemFromString(
         yaml, "pillar.yaml", robots,
         {"initialization.candidates=1", "initialization.planner.seed=" + std::to_string(seed)});
-    const Report r = Planner(loaded.spec, loaded.robot).Plan().report;
+    const Report r = Planner(loaded.spec, loaded.robot, loaded.geometry).Plan().report;
     EXPECT_EQ(r.status, PlanStatus::kSolved) << "seed " << seed << ": " << r.min_clearance_where;
     EXPECT_GT(r.min_clearance_optimized, 0.0) << "seed " << seed;
   }
   const LoadedProblem defaults = LoadProblemFromString(yaml, "pillar.yaml", robots);
-  EXPECT_EQ(Planner(defaults.spec, defaults.robot).Plan().report.status, PlanStatus::kSolved);
+  EXPECT_EQ(Planner(defaults.spec, defaults.robot, defaults.geometry).Plan().report.status,
+            PlanStatus::kSolved);
 }
 
 // Never worse than the start: from planner seed 3, LM's optimum of Fig. 4 goes through the
@@ -374,7 +376,7 @@ TEST(CollisionPlannerTest, AnOptimumNearerASingularPoseThanItsStartFallsBack) {
   // the report samples) keeps 0.9 of the initial path's.
   const LoadedProblem loaded =
       LoadProblem(std::string(MANIPOPT_SOURCE_DIR) + "/tests/solver/scenes/cubby_ur10.yaml");
-  const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
+  const PlanResult result = Planner(loaded.spec, loaded.robot, loaded.geometry).Plan();
   const Report& r = result.report;
   EXPECT_EQ(r.status, PlanStatus::kSolved) << r.termination;
   EXPECT_GE(r.min_clearance_initial, loaded.spec.requirements.min_clearance);
@@ -396,7 +398,7 @@ TEST(CollisionPlannerTest, TheChosenCandidatePassesNoNearerASingularPoseThanItsS
   // the ranking prefers it.
   const LoadedProblem loaded =
       LoadProblem(std::string(MANIPOPT_SOURCE_DIR) + "/tests/solver/scenes/shelf_ur10.yaml");
-  const Report r = Planner(loaded.spec, loaded.robot).Plan().report;
+  const Report r = Planner(loaded.spec, loaded.robot, loaded.geometry).Plan().report;
   EXPECT_EQ(r.status, PlanStatus::kSolved) << r.termination;
   EXPECT_GE(r.manipulability_optimized.min, 0.9 * r.manipulability_initial.min);
   bool passed_over = false;  // a solved candidate with a higher m avg was not chosen

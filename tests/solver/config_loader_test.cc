@@ -175,9 +175,10 @@ TEST(ConfigLoaderTest, ObstaclesCollisionAndPlannerKeysParse) {
   EXPECT_DOUBLE_EQ(p.spec.requirements.min_clearance, 0.01);
   EXPECT_TRUE(p.spec.CollisionActive());
   // The config's bodies replace the URDF's.
-  EXPECT_EQ(MakeCollisionScene(p.spec, *p.robot).bodies.size(), 1u);
+  EXPECT_EQ(MakeCollisionScene(p.spec, *p.robot, *p.geometry).bodies.size(), 1u);
   // The bundled UR10's: 9 on the moving links (its base's are not checked).
-  EXPECT_EQ(MakeCollisionScene(Load(Minimal()).spec, *p.robot).bodies.size(), 9u);
+  const LoadedProblem minimal = Load(Minimal());
+  EXPECT_EQ(MakeCollisionScene(minimal.spec, *minimal.robot, *minimal.geometry).bodies.size(), 9u);
 }
 
 TEST(ConfigLoaderTest, ObstacleAndCollisionErrorsNameTheKey) {
@@ -226,7 +227,7 @@ TEST(ConfigLoaderTest, SelfCollisionPairsParseAndAreChecked) {
   ASSERT_EQ(p.spec.collision.self_pairs.size(), 2u);
   EXPECT_EQ(p.spec.collision.self_pairs[1].second, "wrist_3_link");
   EXPECT_TRUE(p.spec.CollisionActive());  // self pairs alone turn collision on
-  const CollisionScene scene = MakeCollisionScene(p.spec, *p.robot);
+  const CollisionScene scene = MakeCollisionScene(p.spec, *p.robot, *p.geometry);
   // Every body of one link against every body of the other: 1 × 2 + 3 × 1.
   ASSERT_EQ(scene.self_pairs.size(), 5u);
   EXPECT_EQ(scene.bodies[scene.self_pairs[0].first].name, "shoulder_link");
@@ -264,7 +265,7 @@ TEST(ConfigLoaderTest, FixedJointsHoldAGrippersFingersAndAreReported) {
   EXPECT_TRUE(loaded.robot->held_joints()[0].given);
   EXPECT_NEAR(loaded.robot->links()[loaded.robot->LinkIndex("finger")].offset.translation().y(),
               0.03, 1e-12);
-  const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
+  const PlanResult result = Planner(loaded.spec, loaded.robot, loaded.geometry).Plan();
   ASSERT_EQ(result.report.held_joints.size(), 1u);
   EXPECT_EQ(result.report.held_joints[0].name, "finger_joint");
 

@@ -19,7 +19,7 @@ const std::string kFig3 =
 
 PlanResult Solve(const std::vector<std::string>& overrides = {}) {
   const LoadedProblem loaded = LoadProblem(kFig3, overrides);
-  return Planner(loaded.spec, loaded.robot).Plan();
+  return Planner(loaded.spec, loaded.robot, loaded.geometry).Plan();
 }
 
 TEST(PlannerTest, Fig3RaisesManipulabilityAndMeetsEveryRequirement) {
@@ -42,7 +42,7 @@ TEST(PlannerTest, Fig3RaisesManipulabilityAndMeetsEveryRequirement) {
 TEST(PlannerTest, WithoutFiguresThePlanAndItsRequirementsAreTheSame) {
   const LoadedProblem loaded =
       LoadProblem(std::string(MANIPOPT_SOURCE_DIR) + "/configs/scenarios/fig4_table_obstacle.yaml");
-  Planner planner(loaded.spec, loaded.robot);
+  Planner planner(loaded.spec, loaded.robot, loaded.geometry);
   const PlanResult full = planner.Plan();
   planner.set_figures(false);
   const PlanResult lean = planner.Plan();
@@ -131,7 +131,7 @@ TEST(PlannerTest, SupportStatesNeverExceedTheSpeedLimitWhereItBinds) {
   for (const char* hinge : {"limits.covariance=1e-6", "limits.covariance=1e-2"}) {
     const LoadedProblem loaded =
         LoadProblem(kFig3, {"trajectory.qc=1e5", "limits.retime=false", hinge});
-    const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
+    const PlanResult result = Planner(loaded.spec, loaded.robot, loaded.geometry).Plan();
     double fastest = 0.0;
     for (const Eigen::VectorXd& v : result.optimized.velocities()) {
       for (int j = 0; j < v.size(); ++j) {
@@ -190,7 +190,7 @@ TEST(PlannerTest, UnusualButValidConfigsSolveToFiniteResults) {
   for (const std::string& yaml : configs) {
     SCOPED_TRACE(yaml);
     const LoadedProblem loaded = LoadProblemFromString(yaml, "test.yaml", robots);
-    const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
+    const PlanResult result = Planner(loaded.spec, loaded.robot, loaded.geometry).Plan();
     EXPECT_NE(result.report.status, PlanStatus::kFailed) << result.report.termination;
     EXPECT_TRUE(std::isfinite(result.report.manipulability_optimized.avg));
     EXPECT_TRUE(std::isfinite(result.report.smoothness_optimized));
@@ -219,7 +219,7 @@ TEST(PlannerTest, EndEffectorGoalIsReachedWithAFreeGoalState) {
 TEST(PlannerTest, PandaScenarioSolvesWithTheSameDefaults) {
   const LoadedProblem loaded =
       LoadProblem(std::string(MANIPOPT_SOURCE_DIR) + "/configs/scenarios/panda_goal_config.yaml");
-  const Report report = Planner(loaded.spec, loaded.robot).Plan().report;
+  const Report report = Planner(loaded.spec, loaded.robot, loaded.geometry).Plan().report;
   EXPECT_EQ(report.status, PlanStatus::kSolved) << report.termination;
   for (const Requirement& q : report.requirements) EXPECT_TRUE(q.met) << q.name << ": " << q.detail;
   EXPECT_GT(report.manipulability_optimized.avg, 1.3 * report.manipulability_initial.avg);
@@ -231,7 +231,7 @@ TEST(PlannerTest, RetimingNeverStretchesBeyondTheSampleLimit) {
   LoadedProblem loaded =
       LoadProblem(kFig3, {"limits.max_velocity=1e-4", "limits.velocity_margin=0"});
   loaded.spec.trajectory.duration_given = false;  // as if the config left the 10 s default
-  const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
+  const PlanResult result = Planner(loaded.spec, loaded.robot, loaded.geometry).Plan();
   EXPECT_EQ(result.report.retime_factor, 1.0);
   EXPECT_DOUBLE_EQ(result.optimized.end_time(), 10.0);
   EXPECT_EQ(result.report.status, PlanStatus::kRequirementsNotMet);
@@ -249,12 +249,12 @@ TEST(PlannerTest, RetimingNeverMovesAGivenDuration) {
   LoadedProblem loose = LoadProblem(kFig3, fast);
   ASSERT_TRUE(loose.spec.trajectory.duration_given);
   loose.spec.trajectory.duration_given = false;
-  const PlanResult retimed = Planner(loose.spec, loose.robot).Plan();
+  const PlanResult retimed = Planner(loose.spec, loose.robot, loose.geometry).Plan();
   EXPECT_GT(retimed.report.retime_factor, 1.0);
   EXPECT_GT(retimed.optimized.end_time(), 2.0);
 
   const LoadedProblem given = LoadProblem(kFig3, fast);
-  const PlanResult held = Planner(given.spec, given.robot).Plan();
+  const PlanResult held = Planner(given.spec, given.robot, given.geometry).Plan();
   EXPECT_LE(held.report.retime_factor, 1.0);  // 0: retiming did not apply
   EXPECT_DOUBLE_EQ(held.optimized.end_time(), 2.0);
   EXPECT_DOUBLE_EQ(held.optimized_samples.times.back(), 2.0);
@@ -291,11 +291,11 @@ namespace {
 
 TEST(WarmStartTest, ReplanningFromThePreviousPlanIsFasterAndAsGood) {
   const LoadedProblem loaded = LoadProblem(kFig3);
-  const PlanResult first = Planner(loaded.spec, loaded.robot).Plan();
+  const PlanResult first = Planner(loaded.spec, loaded.robot, loaded.geometry).Plan();
   // The goal moves by 0.05 rad on two joints: replan cold and from the previous plan.
   const LoadedProblem moved =
       LoadProblem(kFig3, {"goal.position=[1.05, -1.4, 0.95, -1.2, -1.5707963, 0.5]"});
-  const Planner replanner(moved.spec, moved.robot);
+  const Planner replanner(moved.spec, moved.robot, moved.geometry);
   const PlanResult cold = replanner.Plan();
   const PlanResult warm = replanner.Plan(first.optimized);
   EXPECT_EQ(warm.report.status, PlanStatus::kSolved) << warm.report.termination;
@@ -307,19 +307,20 @@ TEST(WarmStartTest, ReplanningFromThePreviousPlanIsFasterAndAsGood) {
   // The held goal is the new one, not the warm start's.
   EXPECT_LT((warm.optimized.positions().back() - moved.spec.goal.position).norm(), 1e-12);
   // From its own optimum a plan stays there.
-  const PlanResult again = Planner(loaded.spec, loaded.robot).Plan(first.optimized);
+  const PlanResult again =
+      Planner(loaded.spec, loaded.robot, loaded.geometry).Plan(first.optimized);
   EXPECT_LT(again.report.iterations, first.report.iterations);
   EXPECT_GE(again.report.manipulability_optimized.avg,
             first.report.manipulability_optimized.avg - 1e-4);
 
   // A warm start of another length is stretched onto the grid.
   const PlanResult stretched =
-      Planner(loaded.spec, loaded.robot).Plan(Stretched(first.optimized, 2.0));
+      Planner(loaded.spec, loaded.robot, loaded.geometry).Plan(Stretched(first.optimized, 2.0));
   EXPECT_EQ(stretched.report.status, PlanStatus::kSolved);
   EXPECT_DOUBLE_EQ(stretched.optimized.end_time(), loaded.spec.trajectory.duration);
 
   // Unusable warm starts are errors naming "initial".
-  const Planner planner(loaded.spec, loaded.robot);
+  const Planner planner(loaded.spec, loaded.robot, loaded.geometry);
   for (const Trajectory& bad :
        {Trajectory(),
         Trajectory({0.0, 1.0}, {Eigen::VectorXd::Zero(3), Eigen::VectorXd::Zero(3)},
@@ -339,9 +340,9 @@ TEST(WarmStartTest, ReachingKeepsTheWarmStartsGoalConfiguration) {
   const std::string scenario =
       std::string(MANIPOPT_SOURCE_DIR) + "/configs/scenarios/ur10_reach_position.yaml";
   const LoadedProblem loaded = LoadProblem(scenario);
-  const PlanResult first = Planner(loaded.spec, loaded.robot).Plan();
+  const PlanResult first = Planner(loaded.spec, loaded.robot, loaded.geometry).Plan();
   const LoadedProblem moved = LoadProblem(scenario, {"goal.end_effector=[0.52, 0.6, 0.4]"});
-  const PlanResult warm = Planner(moved.spec, moved.robot).Plan(first.optimized);
+  const PlanResult warm = Planner(moved.spec, moved.robot, moved.geometry).Plan(first.optimized);
   EXPECT_EQ(warm.report.status, PlanStatus::kSolved) << warm.report.termination;
   EXPECT_EQ(warm.report.ik_solutions, 0);  // no inverse kinematics
   EXPECT_LT(warm.report.tip_error, moved.spec.requirements.tip_tolerance);

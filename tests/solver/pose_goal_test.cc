@@ -34,7 +34,7 @@ TEST(PoseGoalTest, TheUr10ReachesAFullPoseWithinAMillimetreAndTenMilliradians) {
         // A strong manipulability pull, against which a soft goal would give way.
         {"manipulability.covariance=1e-5", "solver.max_iterations=1000"}}) {
     const LoadedProblem loaded = LoadProblem(kPose, overrides);
-    const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
+    const PlanResult result = Planner(loaded.spec, loaded.robot, loaded.geometry).Plan();
     EXPECT_EQ(result.report.status, PlanStatus::kSolved) << ::testing::PrintToString(overrides);
     const Eigen::Isometry3d tip = FinalTip(result, *loaded.robot);
     const Eigen::Matrix3d goal = loaded.spec.goal.end_effector_orientation->toRotationMatrix();
@@ -56,7 +56,7 @@ TEST(PoseGoalTest, TheUr10ReachesAFullPoseWithinAMillimetreAndTenMilliradians) {
 
 TEST(PoseGoalTest, AFreeAxisHoldsOnlyThatToolAxis) {
   const LoadedProblem loaded = LoadProblem(kPose, {"goal.end_effector.free_axis=z"});
-  const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
+  const PlanResult result = Planner(loaded.spec, loaded.robot, loaded.geometry).Plan();
   EXPECT_EQ(result.report.status, PlanStatus::kSolved);
   const Eigen::Isometry3d tip = FinalTip(result, *loaded.robot);
   // Pointing down (tool z along base −z) within 0.01 rad.
@@ -91,7 +91,7 @@ TEST(PoseGoalTest, PoseIkSolutionsMeetTheTarget) {
 // through the planner to ranked collision-free IK solutions.
 TEST(PoseGoalTest, APoseGoalPlansThroughThePlannerAroundAnObstacle) {
   const LoadedProblem free_space = LoadProblem(kPose);
-  const PlanResult line = Planner(free_space.spec, free_space.robot).Plan();
+  const PlanResult line = Planner(free_space.spec, free_space.robot, free_space.geometry).Plan();
   KinematicsData data(*free_space.robot);
   ComputeForwardKinematics(*free_space.robot, line.optimized.positions()[5], &data);
   const Eigen::Vector3d wrist =
@@ -100,7 +100,7 @@ TEST(PoseGoalTest, APoseGoalPlansThroughThePlannerAroundAnObstacle) {
                            std::to_string(wrist.x()) + ", " + std::to_string(wrist.y()) + ", " +
                            std::to_string(wrist.z()) + "]}]";
   const LoadedProblem loaded = LoadProblem(kPose, {ball, "initialization.method=planner"});
-  const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
+  const PlanResult result = Planner(loaded.spec, loaded.robot, loaded.geometry).Plan();
   const Report& r = result.report;
   EXPECT_EQ(r.status, PlanStatus::kSolved) << r.termination;
   for (const Requirement& q : r.requirements) EXPECT_TRUE(q.met) << q.name << ": " << q.detail;
@@ -115,7 +115,7 @@ TEST(PoseGoalTest, APoseGoalPlansThroughThePlannerAroundAnObstacle) {
   // When no wave meets every requirement, every seed runs, each to the next ranked solution.
   const LoadedProblem unmeetable =
       LoadProblem(kPose, {ball, "initialization.method=planner", "solver.max_iterations=1"});
-  const Report all = Planner(unmeetable.spec, unmeetable.robot).Plan().report;
+  const Report all = Planner(unmeetable.spec, unmeetable.robot, unmeetable.geometry).Plan().report;
   ASSERT_EQ(all.candidates.size(), 4u);
   EXPECT_EQ(all.candidates[2].start, "planner seed 2 to IK solution 2");
 }
@@ -124,10 +124,10 @@ TEST(PoseGoalTest, AWarmStartReachesAPoseGoalThatMoved) {
   // Replanning after the target moved 5 cm: the previous plan ends at the old pose, and the
   // held goal is taken onto the new one by inverse kinematics from there.
   const LoadedProblem first = LoadProblem(kPose);
-  const PlanResult before = Planner(first.spec, first.robot).Plan();
+  const PlanResult before = Planner(first.spec, first.robot, first.geometry).Plan();
   ASSERT_EQ(before.report.status, PlanStatus::kSolved);
   const LoadedProblem moved = LoadProblem(kPose, {"goal.end_effector.position=[0.65, 0.3, 0.5]"});
-  const PlanResult after = Planner(moved.spec, moved.robot).Plan(before.optimized);
+  const PlanResult after = Planner(moved.spec, moved.robot, moved.geometry).Plan(before.optimized);
   EXPECT_EQ(after.report.status, PlanStatus::kSolved) << after.report.termination;
   const Eigen::Isometry3d tip = FinalTip(after, *moved.robot);
   EXPECT_LT((tip.translation() - Eigen::Vector3d(0.65, 0.3, 0.5)).norm(), 1e-3);
@@ -142,7 +142,7 @@ TEST(PoseGoalTest, ACandidateThatFailsIsAnErrorNotACrash) {
               "trajectory.duration=auto", "initialization.method=planner",
               "limits.max_velocity=1e-4", "limits.velocity_margin=0"});
   try {
-    Planner(loaded.spec, loaded.robot).Plan();
+    Planner(loaded.spec, loaded.robot, loaded.geometry).Plan();
     FAIL() << "planned a trajectory of more than 200000 output samples";
   } catch (const Error& e) {
     EXPECT_EQ(e.key(), "trajectory.duration");
@@ -154,7 +154,7 @@ TEST(PoseGoalTest, ATargetWhoseEveryIkSolutionCollidesIsAnErrorNamingTheGoal) {
   const LoadedProblem loaded = LoadProblem(
       kPose, {"obstacles=[{name: block, shape: sphere, radius: 0.12, position: [0.6, 0.3, 0.5]}]"});
   try {
-    Planner(loaded.spec, loaded.robot).Plan();
+    Planner(loaded.spec, loaded.robot, loaded.geometry).Plan();
     FAIL() << "planned to a target inside an obstacle";
   } catch (const Error& e) {
     EXPECT_EQ(e.key(), "goal.end_effector");
@@ -203,7 +203,7 @@ TEST(PoseGoalTest, AmongObstaclesTheStartsOwnIkBranchIsACandidate) {
   // singular pose (min m 3e-4); the descent from the start adds the start's own branch.
   const LoadedProblem loaded =
       LoadProblem(std::string(MANIPOPT_SOURCE_DIR) + "/tests/solver/scenes/table_ur10.yaml");
-  const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
+  const PlanResult result = Planner(loaded.spec, loaded.robot, loaded.geometry).Plan();
   const Report& r = result.report;
   EXPECT_EQ(r.status, PlanStatus::kSolved) << r.termination;
   EXPECT_GT(r.ik_best_min_manipulability, 0.1);

@@ -24,6 +24,14 @@ std::string Scenario(const std::string& name) {
   return std::string(MANIPOPT_SOURCE_DIR) + "/configs/scenarios/" + name + ".yaml";
 }
 
+// The collision scene ProblemBuilder needs when `spec` checks collision, else null.
+std::shared_ptr<const CollisionScene> SceneFor(const ProblemSpec& spec,
+                                               const LoadedProblem& loaded) {
+  if (!spec.CollisionActive()) return nullptr;
+  return std::make_shared<const CollisionScene>(
+      MakeCollisionScene(spec, *loaded.robot, *loaded.geometry));
+}
+
 // A built problem of a scenario with overrides, from its straight-line initialisation.
 struct Built {
   LoadedProblem loaded;
@@ -32,7 +40,8 @@ struct Built {
 Built Build(const std::string& scenario, const std::vector<std::string>& overrides) {
   Built b{LoadProblem(Scenario(scenario), overrides), nullptr};
   const double m_max = EstimateMaxManipulability(*b.loaded.robot, ManipulabilityRows::kAll);
-  b.builder = std::make_unique<ProblemBuilder>(b.loaded.spec, b.loaded.robot, m_max);
+  b.builder = std::make_unique<ProblemBuilder>(b.loaded.spec, b.loaded.robot, m_max,
+                                               SceneFor(b.loaded.spec, b.loaded));
   b.builder->Build(InitialTrajectory(b.loaded.spec));
   return b;
 }
@@ -152,7 +161,7 @@ TEST(ProblemBuilderTest, SupportStatesAreBoundedExceptHeldComponents) {
   positions[3][1] = robot.joints()[1].upper + 0.5;
   initial = Trajectory(initial.times(), positions, velocities);
   const double m_max = EstimateMaxManipulability(robot, ManipulabilityRows::kAll);
-  ProblemBuilder builder(spec, loaded.robot, m_max);
+  ProblemBuilder builder(spec, loaded.robot, m_max, SceneFor(spec, loaded));
   builder.Build(initial);
   ceres::Problem& problem = builder.problem();
   const Trajectory current = builder.CurrentTrajectory();

@@ -32,7 +32,7 @@ LoadedProblem Load(const std::string& yaml, const std::vector<std::string>& over
 
 TEST(ReachingTest, PlansToTheTipTargetFromTheBestIkLine) {
   const LoadedProblem loaded = Load(Reaching());
-  const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
+  const PlanResult result = Planner(loaded.spec, loaded.robot, loaded.geometry).Plan();
   const Report& r = result.report;
   EXPECT_EQ(r.status, PlanStatus::kSolved) << r.termination;
   for (const Requirement& q : r.requirements) EXPECT_TRUE(q.met) << q.name << ": " << q.detail;
@@ -46,7 +46,7 @@ TEST(ReachingTest, PlansToTheTipTargetFromTheBestIkLine) {
   EXPECT_LT(r.start_error, 1e-9);
   EXPECT_GT(r.manipulability_optimized.min, r.manipulability_initial.min);
   // Deterministic.
-  const PlanResult again = Planner(loaded.spec, loaded.robot).Plan();
+  const PlanResult again = Planner(loaded.spec, loaded.robot, loaded.geometry).Plan();
   EXPECT_EQ(again.optimized.positions().back(), result.optimized.positions().back());
 }
 
@@ -58,7 +58,7 @@ TEST(ReachingTest, MoreIkSolutionsNeverGiveAWorseStartingLine) {
     const LoadedProblem loaded =
         Load(Reaching(), {"initialization.method=straight_line",
                           "initialization.ik_solutions=" + std::to_string(k)});
-    const Report r = Planner(loaded.spec, loaded.robot).Plan().report;
+    const Report r = Planner(loaded.spec, loaded.robot, loaded.geometry).Plan().report;
     EXPECT_EQ(r.ik_solutions, k);
     EXPECT_GE(r.ik_best_min_manipulability, previous) << "K = " << k;
     previous = r.ik_best_min_manipulability;
@@ -83,7 +83,7 @@ TEST(ReachingTest, AutoDurationAndRetimingKeepTheSpeedLimits) {
 
   // Planned with it, the result is within the limits: the soft speed hinges may leave an
   // overshoot, which retiming removes by stretching time (never shrinking it).
-  const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
+  const PlanResult result = Planner(loaded.spec, loaded.robot, loaded.geometry).Plan();
   const Report& r = result.report;
   EXPECT_EQ(r.status, PlanStatus::kSolved) << r.termination;
   EXPECT_GE(r.retime_factor, 1.0);
@@ -100,7 +100,7 @@ TEST(ReachingTest, AutoDurationAndRetimingKeepTheSpeedLimits) {
     EXPECT_LT((q2 - q).norm(), 1e-12);
     EXPECT_LT((2.0 * v2 - v).norm(), 1e-12);
   }
-  EXPECT_EQ(Planner(loaded.spec, loaded.robot).Plan().report.duration,
+  EXPECT_EQ(Planner(loaded.spec, loaded.robot, loaded.geometry).Plan().report.duration,
             r.duration);  // deterministic
 
   // The overshoot is the exact peak speed ratio: never below a fine sampling, and equal to it
@@ -167,7 +167,7 @@ TEST(ReachingTest, BadReachingInputIsAnErrorNamingTheKey) {
   // Out of reach: the plan says so (the CLI's exit code 2), naming the key.
   const LoadedProblem far = Load(Reaching(), {"goal.end_effector=[4, 0, 0.5]"});
   try {
-    Planner(far.spec, far.robot).Plan();
+    Planner(far.spec, far.robot, far.geometry).Plan();
     FAIL() << "planned to an unreachable target";
   } catch (const Error& e) {
     EXPECT_EQ(e.key(), "goal.end_effector");

@@ -18,7 +18,7 @@ std::string Scenario(const std::string& name) {
 
 TEST(RecedingHorizonTest, StartsAtTheStateThenAndPlansTheRestWarm) {
   const LoadedProblem loaded = LoadProblem(Scenario("fig3_goal_config"));
-  const PlanResult first = Planner(loaded.spec, loaded.robot).Plan();
+  const PlanResult first = Planner(loaded.spec, loaded.robot, loaded.geometry).Plan();
   ASSERT_EQ(first.report.status, PlanStatus::kSolved);
 
   const double now = 3.3;  // inside an interval, while moving
@@ -35,7 +35,8 @@ TEST(RecedingHorizonTest, StartsAtTheStateThenAndPlansTheRestWarm) {
   EXPECT_NEAR(replan.warm_start.end_time(), first.optimized.end_time() - now, 1e-12);
 
   replan.spec.goal.position[0] += 0.05;  // the goal moved
-  const PlanResult next = Planner(replan.spec, loaded.robot).Plan(replan.warm_start);
+  const PlanResult next =
+      Planner(replan.spec, loaded.robot, loaded.geometry).Plan(replan.warm_start);
   EXPECT_EQ(next.report.status, PlanStatus::kSolved) << next.report.termination;
   // The new plan leaves from where and how fast the robot is moving, and reaches the new goal.
   Eigen::VectorXd q0, qd0, qT;
@@ -67,7 +68,7 @@ TEST(RecedingHorizonTest, PriorsBehindTheRobotAreDroppedLaterOnesMove) {
 TEST(RecedingHorizonTest, TimedTipTargetsKeepTheirClock) {
   // Waypoints at 3 s and 7.5 s, replanned at 4 s: the first is behind, the second 3.5 s ahead.
   const LoadedProblem waypoints = LoadProblem(Scenario("ur10_tip_waypoints"));
-  const PlanResult first = Planner(waypoints.spec, waypoints.robot).Plan();
+  const PlanResult first = Planner(waypoints.spec, waypoints.robot, waypoints.geometry).Plan();
   const Replan moved = ReplanFrom(waypoints.spec, first.optimized, 4.0);
   ASSERT_EQ(moved.spec.end_effector_waypoints.size(), 1u);
   EXPECT_NEAR(moved.spec.end_effector_waypoints[0].time, 3.5, 1e-12);
@@ -75,7 +76,7 @@ TEST(RecedingHorizonTest, TimedTipTargetsKeepTheirClock) {
   // The tip line, replanned at 3 s: the path now runs from its point at 3 s, and the tip goes
   // on along the same line.
   const LoadedProblem line = LoadProblem(Scenario("ur10_tip_line"));
-  const PlanResult planned = Planner(line.spec, line.robot).Plan();
+  const PlanResult planned = Planner(line.spec, line.robot, line.geometry).Plan();
   ASSERT_EQ(planned.report.status, PlanStatus::kSolved);
   const Replan replan = ReplanFrom(line.spec, planned.optimized, 3.0);
   const TipPath& path = replan.spec.end_effector_path;
@@ -83,7 +84,7 @@ TEST(RecedingHorizonTest, TimedTipTargetsKeepTheirClock) {
   EXPECT_EQ(path.times.front(), 0.0);
   EXPECT_NEAR(path.times.back(), 6.0, 1e-12);
   EXPECT_TRUE(path.positions.front().isApprox(line.spec.end_effector_path.At(3.0).position));
-  const PlanResult next = Planner(replan.spec, line.robot).Plan(replan.warm_start);
+  const PlanResult next = Planner(replan.spec, line.robot, line.geometry).Plan(replan.warm_start);
   EXPECT_EQ(next.report.status, PlanStatus::kSolved) << next.report.termination;
   EXPECT_LE(next.report.path_tracking_optimized.max_distance, 1e-3);
 }

@@ -44,7 +44,7 @@ const Requirement* Find(const Report& r, const std::string& name) {
 
 Report Solve(const std::string& scenario, const std::vector<std::string>& overrides = {}) {
   const LoadedProblem loaded = LoadProblem(Scenario(scenario), overrides);
-  return Planner(loaded.spec, loaded.robot).Plan().report;
+  return Planner(loaded.spec, loaded.robot, loaded.geometry).Plan().report;
 }
 
 std::string WriteTemp(const std::string& name, const std::string& text) {
@@ -122,11 +122,12 @@ TEST(SafetyTest, AMeshThatCannotBeFoundIsAnErrorUnderCollisionCheckingWithAWayOu
                                         "mixed.yaml", "."));
   GeometryOptions kinematics_only;
   kinematics_only.load_meshes = false;
-  const RobotModel robot = RobotModel::FromUrdfFile(urdf, "", "", kinematics_only);
+  const RobotModel robot = RobotModel::FromUrdfFile(urdf);  // the kinematics never read meshes
   ASSERT_EQ(robot.links()[2].name, "fore");
-  EXPECT_EQ(robot.geometry().links[2].skipped.size(), 1u);
-  EXPECT_TRUE(robot.geometry().links[1].skipped.empty());
-  EXPECT_THROW(RobotModel::FromUrdfFile(urdf), Error);
+  const RobotGeometry unloaded = RobotGeometry::FromUrdfFile(robot, urdf, kinematics_only);
+  EXPECT_EQ(unloaded.links[2].skipped.size(), 1u);
+  EXPECT_TRUE(unloaded.links[1].skipped.empty());
+  EXPECT_THROW(RobotGeometry::FromUrdfFile(robot, urdf), Error);
 }
 
 TEST(SafetyTest, BaselinesAmongObstaclesGoThroughTheSameDenseCheck) {
@@ -149,7 +150,7 @@ TEST(SafetyTest, BaselinesAmongObstaclesGoThroughTheSameDenseCheck) {
     // goes through the ball, and the dense check must say so.
     const std::vector<std::string> base = {std::string("planner=") + method, "start.velocity=free"};
     const LoadedProblem free_space = LoadProblem(Scenario("fig3_goal_config"), base);
-    const PlanResult run = Planner(free_space.spec, free_space.robot).Plan();
+    const PlanResult run = Planner(free_space.spec, free_space.robot, free_space.geometry).Plan();
     ASSERT_EQ(run.report.status, PlanStatus::kSolved) << method;
     KinematicsData data(*free_space.robot);
     auto wrist_3_position = [&](const Eigen::VectorXd& q) {
@@ -284,7 +285,7 @@ TEST(SafetyTest, TheLimitVerdictDoesNotDependOnTheOutputStep) {
 
 TEST(SafetyTest, StartAndGoalVelocitiesAreHeldExactlyByDefault) {
   const LoadedProblem loaded = LoadProblem(Scenario("fig3_goal_config"));
-  const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
+  const PlanResult result = Planner(loaded.spec, loaded.robot, loaded.geometry).Plan();
   EXPECT_EQ(result.report.status, PlanStatus::kSolved);
   Eigen::VectorXd q, v;
   result.optimized.Evaluate(result.optimized.start_time(), &q, &v);
@@ -348,7 +349,7 @@ TEST(SafetyTest, AJointWithoutASpeedLimitIsWarnedAbout) {
   const std::vector<std::string> warnings = loaded.spec.Warnings(*loaded.robot);
   ASSERT_EQ(warnings.size(), 2u);
   EXPECT_THAT(warnings[0], HasSubstr("limits.max_velocity"));
-  const Report r = Planner(loaded.spec, loaded.robot).Plan().report;
+  const Report r = Planner(loaded.spec, loaded.robot, loaded.geometry).Plan().report;
   bool warned = false;
   for (const std::string& w : r.warnings) warned = warned || w.find("'c1'") != std::string::npos;
   EXPECT_TRUE(warned);
@@ -401,7 +402,7 @@ TEST(SafetyTest, APlannerChosenSoftGoalInTheMarginIsNotRefused) {
   ProblemSpec spec = loaded.spec;
   spec.goal.fixed = false;
   spec.goal.position[5] = 6.0;  // within the URDF's ±2π, inside the 0.5 margin
-  EXPECT_NO_THROW(spec.Validate(*loaded.robot));
+  EXPECT_NO_THROW(spec.Validate(*loaded.robot, *loaded.geometry));
   EXPECT_NO_THROW(spec.ValidateRanges(*loaded.robot));
   ProblemBuilder builder(spec, loaded.robot, 0.36);
   EXPECT_NO_THROW(builder.Build(InitialTrajectory(spec)));
@@ -424,7 +425,9 @@ TEST(SafetyTest, NonPhysicalUrdfMagnitudesAreRefusedWithTheElement) {
   huge_body.replace(huge_body.find("<link name=\"b\"/>"), 16,
                     "<link name=\"b\"><collision><geometry><sphere radius=\"1e9\"/></geometry>"
                     "</collision></link>");
-  EXPECT_THROW(RobotModel::FromUrdfString(huge_body), Error);
+  // The body belongs to the geometry: the chain loads, its geometry does not.
+  const RobotModel chain = RobotModel::FromUrdfString(huge_body);
+  EXPECT_THROW(RobotGeometry::FromUrdfString(chain, huge_body), Error);
   std::string huge_limit = joint_origin;
   huge_limit.replace(huge_limit.find("1e300"), 5, "0.1");
   huge_limit.replace(huge_limit.find("upper=\"1\""), 9, "upper=\"1e9\"");
@@ -453,9 +456,9 @@ TEST(SafetyTest, ManyObstaclesValidateAndDuplicatesAreStillFound) {
 
 TEST(SafetyTest, ConcurrentWritersNeverLeaveAHalfWrittenFile) {
   const LoadedProblem loaded = LoadProblem(Scenario("fig3_goal_config"), {"output.dt=0.002"});
-  const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
+  const PlanResult result = Planner(loaded.spec, loaded.robot, loaded.geometry).Plan();
   const std::string out = test::ScratchPath("out");
-  WriteOutputs(result, loaded.spec, *loaded.robot, "t", out);
+  WriteOutputs(result, loaded.spec, *loaded.robot, *loaded.geometry, "t", out);
   const std::string whole = [&] {
     std::ifstream in(out + "/report.json");
     std::stringstream s;
@@ -481,7 +484,7 @@ TEST(SafetyTest, ConcurrentWritersNeverLeaveAHalfWrittenFile) {
   for (int w = 0; w < 2; ++w) {
     writers.emplace_back([&] {
       for (int round = 0; round < 6; ++round)
-        WriteOutputs(result, loaded.spec, *loaded.robot, "t", out);
+        WriteOutputs(result, loaded.spec, *loaded.robot, *loaded.geometry, "t", out);
     });
   }
   for (std::thread& w : writers) w.join();
@@ -521,7 +524,7 @@ TEST(SafetyTest, TheSvgOfARetimedTrajectoryPlotsEachSeriesOnItsOwnTimes) {
       LoadProblem(Scenario("fig3_goal_config"),
                   {"trajectory.duration=2", "output.dt=0.05", "limits.max_velocity=0.3"});
   loaded.spec.trajectory.duration_given = false;  // left to the planner, so retimed
-  const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
+  const PlanResult result = Planner(loaded.spec, loaded.robot, loaded.geometry).Plan();
   ASSERT_GT(result.report.retime_factor, 1.0);
   ASSERT_GT(result.optimized_samples.times.size(), result.initial_samples.times.size());
   std::ostringstream svg;
@@ -554,11 +557,27 @@ TEST(SafetyTest, EveryEntryPointRefusesMisuseWithAnError) {
   EXPECT_THROW(Planner(loaded.spec, nullptr), Error);
   ProblemSpec wrong_size = loaded.spec;
   wrong_size.goal.position = Eigen::VectorXd::Zero(4);
-  EXPECT_THROW(Planner(wrong_size, loaded.robot), Error);
+  EXPECT_THROW(Planner(wrong_size, loaded.robot, loaded.geometry), Error);
   EXPECT_THROW(ProblemBuilder(wrong_size, loaded.robot, 0.36), Error);
   EXPECT_THROW(InitialTrajectory(wrong_size), Error);
   EXPECT_THROW(ProblemBuilder(loaded.spec, nullptr, 0.36), Error);
   EXPECT_THROW(ProblemBuilder(loaded.spec, loaded.robot, NAN), Error);
+  // Collision on: the planner needs the robot's geometry (or the config's bodies), and the
+  // builder the collision scene made from it.
+  const LoadedProblem table = LoadProblem(Scenario("fig4_table_obstacle"));
+  try {
+    Planner(table.spec, table.robot);
+    ADD_FAILURE();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.key(), "collision.bodies");
+  }
+  EXPECT_NO_THROW(Planner(table.spec, table.robot, table.geometry));
+  try {
+    ProblemBuilder(table.spec, table.robot, 0.36);
+    ADD_FAILURE();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.key(), "collision");
+  }
   // A reaching spec whose goal configuration only Planner::Plan resolves.
   const LoadedProblem reach = LoadProblem(Scenario("ur10_reach_position"));
   try {
@@ -616,8 +635,8 @@ TEST(SafetyTest, TheObstacleFactorRefusesANonFiniteTrialPoint) {
   const LoadedProblem loaded = LoadProblem(Scenario("fig4_table_obstacle"));
   auto cache = std::make_shared<KinematicsCache>(loaded.robot);
   const int slot = cache->AddSlot();
-  auto scene =
-      std::make_shared<const CollisionScene>(MakeCollisionScene(loaded.spec, *loaded.robot));
+  auto scene = std::make_shared<const CollisionScene>(
+      MakeCollisionScene(loaded.spec, *loaded.robot, *loaded.geometry));
   const ObstacleFactor factor(cache, {slot}, {EvaluationPoint::Support()}, scene, ObstacleHinge());
   std::vector<double> state(12, 0.0);
   for (int j = 0; j < 6; ++j) state[j] = loaded.spec.start.position[j];
@@ -632,7 +651,7 @@ TEST(SafetyTest, TheDenseCheckSaysWhenItStopsAtItsBudget) {
   const LoadedProblem loaded =
       LoadProblem(Scenario("fig4_table_obstacle"), {"initialization=straight_line"});
   const Trajectory line = InitialTrajectory(loaded.spec);
-  const CollisionScene scene = MakeCollisionScene(loaded.spec, *loaded.robot);
+  const CollisionScene scene = MakeCollisionScene(loaded.spec, *loaded.robot, *loaded.geometry);
   const std::vector<double> times = {0, 2, 4, 6, 8, 10};
   const ClearanceCheck full = CheckClearance(line, *loaded.robot, scene, times, 0.005);
   EXPECT_TRUE(full.complete);
@@ -645,7 +664,7 @@ TEST(SafetyTest, TheDenseCheckSaysWhenItStopsAtItsBudget) {
 TEST(SafetyTest, AnObstacleMovedInPlaceIsNotHiddenByAStaleBroadphase) {
   const RobotModel ur10 = test::LoadRobot("ur10");
   CollisionScene scene;
-  scene.bodies = BodiesFromUrdf(ur10);
+  scene.bodies = BodiesFromUrdf(ur10, test::LoadGeometry(ur10, "ur10"));
   for (int i = 0; i < 200; ++i) {  // far away, enough for the tree to be used
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
     pose.translation() << 20.0 + i, 20.0, 0.0;

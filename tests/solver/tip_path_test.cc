@@ -94,7 +94,7 @@ TEST(TipPathTest, TheTipFollowsAStraightLineAtConstantSpeedAndManipulabilityRise
     const LoadedProblem loaded = LineProblem(c.start, c.offset, 9.0);
     ASSERT_TRUE(loaded.spec.goal.position_free);
     EXPECT_DOUBLE_EQ(loaded.spec.trajectory.duration, 9.0);  // the path's end
-    const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
+    const PlanResult result = Planner(loaded.spec, loaded.robot, loaded.geometry).Plan();
     const Report& r = result.report;
     EXPECT_EQ(r.status, PlanStatus::kSolved) << FindRequirement(r, "path_tracked").detail;
     const Eigen::Vector3d from = TipPose(*loaded.robot, c.start).translation();
@@ -115,7 +115,7 @@ TEST(TipPathTest, APathOutOfReachFailsPathTrackedAndSaysWhere) {
   elbow_up << 0.5, -1.0, 1.2, -1.5, -1.2, 0.3;
   const LoadedProblem loaded =
       LineProblem(elbow_up, Eigen::Vector3d(-0.3, 0.2, 0.3).normalized() * 0.9, 9.0);
-  const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
+  const PlanResult result = Planner(loaded.spec, loaded.robot, loaded.geometry).Plan();
   EXPECT_EQ(result.report.status, PlanStatus::kRequirementsNotMet);
   const Requirement& tracked = FindRequirement(result.report, "path_tracked");
   EXPECT_FALSE(tracked.met);
@@ -126,7 +126,7 @@ TEST(TipPathTest, APathOutOfReachFailsPathTrackedAndSaysWhere) {
 
 TEST(TipPathTest, TheBundledScenarioStartsAtThePathsVelocityAndEndsFree) {
   const LoadedProblem loaded = LoadProblem(ScenarioPath("ur10_tip_line"));
-  const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
+  const PlanResult result = Planner(loaded.spec, loaded.robot, loaded.geometry).Plan();
   ASSERT_EQ(result.report.status, PlanStatus::kSolved);
   // J θ̇(0) is the path's 0.1 m/s along −y, with no null-space motion yet.
   Eigen::VectorXd q, v;
@@ -155,7 +155,7 @@ TEST(TipPathTest, WithoutInterpolatedStatesThePathKeepsItsOwnPointsBetweenSuppor
   ProblemBuilder filled(free_end, loaded.robot, 0.36);
   filled.Build(InitialTrajectory(free_end));
   EXPECT_EQ(filled.num_residual_blocks("end_effector_path"), (count - 1) + (count - 1));
-  const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
+  const PlanResult result = Planner(loaded.spec, loaded.robot, loaded.geometry).Plan();
   EXPECT_EQ(result.report.status, PlanStatus::kSolved)
       << FindRequirement(result.report, "path_tracked").detail;
   EXPECT_LE(result.report.path_tracking_optimized.max_distance, 1e-3);
@@ -180,7 +180,7 @@ TEST(TipPathTest, APosePathHoldsPositionAndOrientation) {
                   {"start.position=[0.5, -1.0, 1.2, -1.5, -1.2, 0.3]",
                    std::string("end_effector_path.points=") + rows, "trajectory.duration=4"});
   ASSERT_TRUE(loaded.spec.end_effector_path.has_orientation());
-  const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
+  const PlanResult result = Planner(loaded.spec, loaded.robot, loaded.geometry).Plan();
   EXPECT_EQ(result.report.status, PlanStatus::kSolved)
       << FindRequirement(result.report, "path_tracked").detail;
   EXPECT_LE(result.report.path_tracking_optimized.max_distance, 1e-3);
@@ -200,8 +200,8 @@ TEST(TipPathTest, APathFromAFileGivesTheSameResultAsInline) {
       {"end_effector_path={file: " + csv + "}", "end_effector_path.tolerance.position=0.001"});
   ASSERT_EQ(from_file.spec.end_effector_path.file, csv);
   EXPECT_EQ(from_file.spec.end_effector_path.file_lines, (std::vector<int>{3, 5}));
-  const PlanResult a = Planner(inline_path.spec, inline_path.robot).Plan();
-  const PlanResult b = Planner(from_file.spec, from_file.robot).Plan();
+  const PlanResult a = Planner(inline_path.spec, inline_path.robot, inline_path.geometry).Plan();
+  const PlanResult b = Planner(from_file.spec, from_file.robot, from_file.geometry).Plan();
   ASSERT_EQ(a.optimized.num_support_states(), b.optimized.num_support_states());
   for (int i = 0; i < a.optimized.num_support_states(); ++i) {
     EXPECT_EQ(a.optimized.positions()[i], b.optimized.positions()[i]) << i;
@@ -212,7 +212,7 @@ TEST(TipPathTest, APathOverPartOfTheTrajectoryHoldsItsSpanAndWarns) {
   const LoadedProblem loaded =
       LoadProblem(ScenarioPath("ur10_tip_line"),
                   {"trajectory.duration=10", "end_effector_path.points.1.0=6.0"});
-  const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
+  const PlanResult result = Planner(loaded.spec, loaded.robot, loaded.geometry).Plan();
   EXPECT_EQ(result.report.status, PlanStatus::kSolved)
       << FindRequirement(result.report, "path_tracked").detail;
   EXPECT_THAT(result.report.warnings,
@@ -291,7 +291,7 @@ TEST(TipPathTest, AFilesBadRowIsNamedByItsLine) {
 TEST(TipPathTest, TheZhangQpBaselineTracksThePathReactively) {
   const LoadedProblem loaded =
       LoadProblem(ScenarioPath("ur10_tip_line"), {"planner=zhang_qp", "start.velocity=free"});
-  const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
+  const PlanResult result = Planner(loaded.spec, loaded.robot, loaded.geometry).Plan();
   const Report& r = result.report;
   EXPECT_EQ(r.method, "zhang_qp");
   EXPECT_EQ(r.iterations, 900);  // 9 s at output.dt = 0.01 s
@@ -307,7 +307,7 @@ TEST(TipPathTest, TheZhangQpBaselineTracksThePathReactively) {
   pose.spec.end_effector_path.orientations = {o, o};
   for (const LoadedProblem* refused : {&dls, &pose}) {
     try {
-      Planner(refused->spec, refused->robot).Plan();
+      Planner(refused->spec, refused->robot, refused->geometry).Plan();
       ADD_FAILURE() << ToString(refused->spec.planner.kind) << " was accepted";
     } catch (const Error& e) {
       EXPECT_EQ(e.key(), "planner") << e.what();

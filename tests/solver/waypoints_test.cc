@@ -31,7 +31,7 @@ TEST(WaypointsTest, TheTipPassesEachWaypointAtItsTimeWithinAMillimetre) {
         // time past the waypoints.
         {"limits.max_velocity=1.5"}}) {
     const LoadedProblem loaded = LoadProblem(ScenarioPath("ur10_tip_waypoints"), overrides);
-    const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
+    const PlanResult result = Planner(loaded.spec, loaded.robot, loaded.geometry).Plan();
     EXPECT_EQ(result.report.status, PlanStatus::kSolved)
         << FindRequirement(result.report, "waypoints_reached").detail;
     ASSERT_EQ(result.report.waypoint_errors.size(), loaded.spec.end_effector_waypoints.size());
@@ -61,7 +61,7 @@ TEST(WaypointsTest, AMissedWaypointIsNamedAndFailsThePlan) {
   // Out of the UR10's reach.
   const LoadedProblem loaded = LoadProblem(ScenarioPath("ur10_tip_waypoints"),
                                            {"end_effector_waypoints.0.position=[3.0, 0, 0]"});
-  const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
+  const PlanResult result = Planner(loaded.spec, loaded.robot, loaded.geometry).Plan();
   EXPECT_EQ(result.report.status, PlanStatus::kRequirementsNotMet);
   const Requirement& r = FindRequirement(result.report, "waypoints_reached");
   EXPECT_FALSE(r.met);
@@ -85,14 +85,14 @@ TEST(WaypointsTest, BadWaypointsAreRefusedNamingTheKey) {
   // The baselines servo one target.
   const LoadedProblem loaded =
       LoadProblem(ScenarioPath("ur10_tip_waypoints"), {"planner=zhang_qp"});
-  EXPECT_THROW(Planner(loaded.spec, loaded.robot).Plan(), Error);
+  EXPECT_THROW(Planner(loaded.spec, loaded.robot, loaded.geometry).Plan(), Error);
 }
 
 TEST(WaypointsTest, TheOldEndEffectorKeyStillWorksAndWarns) {
   const LoadedProblem loaded =
       LoadProblem(ScenarioPath("fig3_goal_config"),
                   {"goal.fixed=false", "end_effector={position: [0.45, 0.40, 1.20], index: 3}"});
-  const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
+  const PlanResult result = Planner(loaded.spec, loaded.robot, loaded.geometry).Plan();
   bool warned = false;
   for (const std::string& w : result.report.warnings) {
     warned = warned || w.find("end_effector key is deprecated") != std::string::npos;
@@ -100,7 +100,8 @@ TEST(WaypointsTest, TheOldEndEffectorKeyStillWorksAndWarns) {
   EXPECT_TRUE(warned);
   // goal.end_effector does not warn.
   const LoadedProblem reach = LoadProblem(ScenarioPath("ur10_reach_position"));
-  for (const std::string& w : Planner(reach.spec, reach.robot).Plan().report.warnings) {
+  for (const std::string& w :
+       Planner(reach.spec, reach.robot, reach.geometry).Plan().report.warnings) {
     EXPECT_EQ(w.find("deprecated"), std::string::npos) << w;
   }
 }

@@ -123,15 +123,15 @@ TEST(ZhangQpTest, APoseGoalIsReachedThroughTheOrientationRows) {
   const std::string scenario =
       std::string(MANIPOPT_SOURCE_DIR) + "/configs/scenarios/ur10_reach_pose.yaml";
   const LoadedProblem loaded = LoadProblem(scenario, {"planner=zhang_qp", "start.velocity=free"});
-  const Report r = Planner(loaded.spec, loaded.robot).Plan().report;
+  const Report r = Planner(loaded.spec, loaded.robot, loaded.geometry).Plan().report;
   EXPECT_EQ(r.status, PlanStatus::kSolved) << r.termination;
   EXPECT_LT(r.tip_orientation_error, 0.01);
   const LoadedProblem dls =
       LoadProblem(scenario, {"planner=chiaverini_dls", "start.velocity=free"});
-  EXPECT_THROW(Planner(dls.spec, dls.robot).Plan(), Error);
+  EXPECT_THROW(Planner(dls.spec, dls.robot, dls.geometry).Plan(), Error);
   const LoadedProblem free_axis = LoadProblem(
       scenario, {"planner=zhang_qp", "start.velocity=free", "goal.end_effector.free_axis=z"});
-  EXPECT_THROW(Planner(free_axis.spec, free_axis.robot).Plan(), Error);
+  EXPECT_THROW(Planner(free_axis.spec, free_axis.robot, free_axis.geometry).Plan(), Error);
 }
 
 TEST(BaselinePlannerTest, ConfigsRunEitherBaselineWithTheSameReport) {
@@ -140,14 +140,14 @@ TEST(BaselinePlannerTest, ConfigsRunEitherBaselineWithTheSameReport) {
   for (const char* method : {"zhang_qp", "chiaverini_dls"}) {
     // Velocity controllers leave at their first command: only a free start velocity allows it.
     const LoadedProblem held = LoadProblem(scenario, {std::string("planner=") + method});
-    const Report at_rest = Planner(held.spec, held.robot).Plan().report;
+    const Report at_rest = Planner(held.spec, held.robot, held.geometry).Plan().report;
     EXPECT_EQ(at_rest.status, PlanStatus::kRequirementsNotMet) << method;
     for (const Requirement& q : at_rest.requirements) {
       EXPECT_EQ(q.met, q.name != "start_kept") << method << ": " << q.name << ": " << q.detail;
     }
     const LoadedProblem loaded =
         LoadProblem(scenario, {std::string("planner=") + method, "start.velocity=free"});
-    const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
+    const PlanResult result = Planner(loaded.spec, loaded.robot, loaded.geometry).Plan();
     const Report& r = result.report;
     EXPECT_EQ(r.status, PlanStatus::kSolved) << method << ": " << r.termination;
     EXPECT_EQ(r.method, method);
@@ -166,7 +166,8 @@ TEST(BaselinePlannerTest, ConfigsRunEitherBaselineWithTheSameReport) {
   const LoadedProblem joint_goal =
       LoadProblem(std::string(MANIPOPT_SOURCE_DIR) + "/configs/scenarios/fig3_goal_config.yaml",
                   {"planner=chiaverini_dls", "start.velocity=free"});
-  EXPECT_EQ(Planner(joint_goal.spec, joint_goal.robot).Plan().report.status, PlanStatus::kSolved);
+  EXPECT_EQ(Planner(joint_goal.spec, joint_goal.robot, joint_goal.geometry).Plan().report.status,
+            PlanStatus::kSolved);
   EXPECT_THROW(LoadProblem(scenario, {"planner=teleport"}), Error);
 }
 

@@ -11,8 +11,12 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
+    // The kinematic chain, and beside it the links' collision geometry (what obstacles are
+    // kept from), both read from the URDF.
     auto robot =
         std::make_shared<const manipopt::RobotModel>(manipopt::RobotModel::FromUrdfFile(argv[1]));
+    auto geometry = std::make_shared<const manipopt::RobotGeometry>(
+        manipopt::RobotGeometry::FromUrdfFile(*robot, argv[1]));
 
     manipopt::ProblemSpec spec;  // defaults: 10 s, 11 support states, Qc = 1e5·I, Σ_S = 1e-4
     spec.robot.urdf = argv[1];
@@ -28,7 +32,7 @@ int main(int argc, char** argv) {
     ball.pose.translation() << -0.6, -0.6, 0.3;
     spec.obstacles.push_back(ball);
 
-    const manipopt::Planner planner(spec, robot);  // validates the spec
+    const manipopt::Planner planner(spec, robot, geometry);  // validates the spec
     const manipopt::PlanResult result = planner.Plan();
 
     // The optimised trajectory is continuous: query it at any time.

@@ -14,7 +14,7 @@ int main(int argc, char** argv) {
   try {
     const manipopt::LoadedProblem problem = manipopt::LoadProblem(argv[1]);
     manipopt::ProblemSpec spec = problem.spec;
-    manipopt::PlanResult plan = manipopt::Planner(spec, problem.robot).Plan();
+    manipopt::PlanResult plan = manipopt::Planner(spec, problem.robot, problem.geometry).Plan();
     std::cout << "first plan: " << manipopt::ToString(plan.report.status) << ", "
               << plan.report.iterations << " iterations, " << plan.report.timing_ms.total
               << " ms, duration " << plan.optimized.end_time() << " s\n";
@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
       manipopt::Replan replan = manipopt::ReplanFrom(spec, plan.optimized, now);
       replan.spec.goal.position[0] += 0.05;
       const manipopt::PlanResult next =
-          manipopt::Planner(replan.spec, problem.robot).Plan(replan.warm_start);
+          manipopt::Planner(replan.spec, problem.robot, problem.geometry).Plan(replan.warm_start);
       std::cout << "replan " << round << " at t = " << now
                 << " s: " << manipopt::ToString(next.report.status) << ", "
                 << next.report.iterations << " iterations, " << next.report.timing_ms.total

@@ -26,7 +26,7 @@ class OutputWritersTest : public ::testing::Test {
     loaded_ = new LoadedProblem(
         LoadProblem(std::string(MANIPOPT_SOURCE_DIR) + "/configs/scenarios/fig3_goal_config.yaml",
                     {"output.dt=0.5"}));
-    result_ = new PlanResult(Planner(loaded_->spec, loaded_->robot).Plan());
+    result_ = new PlanResult(Planner(loaded_->spec, loaded_->robot, loaded_->geometry).Plan());
   }
   static void TearDownTestSuite() {
     delete result_;

@@ -68,13 +68,13 @@ class ViewerWriterTest : public ::testing::Test {
   static void SetUpTestSuite() {
     loaded_ = new LoadedProblem(LoadProblem(
         std::string(MANIPOPT_SOURCE_DIR) + "/configs/scenarios/fig4_table_obstacle.yaml", {}));
-    result_ = new PlanResult(Planner(loaded_->spec, loaded_->robot).Plan());
+    result_ = new PlanResult(Planner(loaded_->spec, loaded_->robot, loaded_->geometry).Plan());
     // No test is current here (test::ScratchPath needs one): the suite's own folder, one per
     // process, since ctest runs this suite's tests as parallel processes (one rewrites the page
     // another reads).
     out_ = new std::string(::testing::TempDir() + "/manipopt_ViewerWriterTest_fig4_" +
                            std::to_string(::getpid()));
-    WriteOutputs(*result_, loaded_->spec, *loaded_->robot, "fig4", *out_);
+    WriteOutputs(*result_, loaded_->spec, *loaded_->robot, *loaded_->geometry, "fig4", *out_);
     scene_ = new YAML::Node(YAML::LoadFile(*out_ + "/scene.json"));
   }
   static void TearDownTestSuite() {
@@ -110,7 +110,8 @@ TEST_F(ViewerWriterTest, EachFramesJointAnglesAreItsRowOfTrajectoryCsv) {
 
 TEST_F(ViewerWriterTest, LinkAndBodyPosesTipAndEllipsoidAreTheKinematicsAtThoseAngles) {
   const RobotModel& robot = *loaded_->robot;
-  const std::vector<RobotBody> bodies = BodiesFromUrdf(robot, {}, /*fixed_to_base=*/true);
+  const std::vector<RobotBody> bodies =
+      BodiesFromUrdf(robot, *loaded_->geometry, {}, /*fixed_to_base=*/true);
   ASSERT_EQ((*scene_)["bodies"].size(), bodies.size());
   KinematicsData data(robot);
   for (const YAML::Node& frame : (*scene_)["frames"]) {
@@ -156,7 +157,7 @@ TEST_F(ViewerWriterTest, LinkAndBodyPosesTipAndEllipsoidAreTheKinematicsAtThoseA
 
 TEST_F(ViewerWriterTest, TheNearestBodyHasTheLeastClearanceOfTheFrame) {
   const RobotModel& robot = *loaded_->robot;
-  const CollisionScene scene = MakeCollisionScene(loaded_->spec, robot);
+  const CollisionScene scene = MakeCollisionScene(loaded_->spec, robot, *loaded_->geometry);
   KinematicsData data(robot);
   std::vector<BodyClearance> clearances;
   std::vector<PairClearance> pairs;
@@ -204,10 +205,11 @@ TEST_F(ViewerWriterTest, TheNearestBodyHasTheLeastClearanceOfTheFrame) {
 TEST_F(ViewerWriterTest, TheSceneHasTheRobotsBodiesAndTheObstacles) {
   const YAML::Node& scene = *scene_;
   EXPECT_EQ(scene["format"].as<std::string>(), "manipopt.scene/1");
-  EXPECT_EQ(scene["obstacles"].size(),
-            MakeCollisionScene(loaded_->spec, *loaded_->robot).obstacles.size());
+  EXPECT_EQ(
+      scene["obstacles"].size(),
+      MakeCollisionScene(loaded_->spec, *loaded_->robot, *loaded_->geometry).obstacles.size());
   EXPECT_GE(scene["bodies"].size(),
-            MakeCollisionScene(loaded_->spec, *loaded_->robot).bodies.size());
+            MakeCollisionScene(loaded_->spec, *loaded_->robot, *loaded_->geometry).bodies.size());
   EXPECT_EQ(scene["robot"]["manipulability_unit"].as<std::string>(), "m³");
   EXPECT_EQ(scene["robot"]["joints"].size(), 6u);
   EXPECT_GT(scene["initial"]["tip_path"].size(), 100u);
@@ -264,10 +266,10 @@ TEST(ViewerOutputTest, ALongPlanIsStridedToTheFrameCapAndViewerFalseWritesNoView
   const LoadedProblem loaded =
       LoadProblem(std::string(MANIPOPT_SOURCE_DIR) + "/configs/scenarios/fig3_goal_config.yaml",
                   {"output.dt=0.002"});
-  const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
+  const PlanResult result = Planner(loaded.spec, loaded.robot, loaded.geometry).Plan();
   ASSERT_GT(result.optimized_samples.times.size(), static_cast<size_t>(kMaxViewerFrames));
   std::ostringstream scene_text;
-  WriteSceneJson(result, loaded.spec, *loaded.robot, scene_text);
+  WriteSceneJson(result, loaded.spec, *loaded.robot, *loaded.geometry, scene_text);
   const YAML::Node scene = YAML::Load(scene_text.str());
   EXPECT_LE(scene["frames"].size(), static_cast<size_t>(kMaxViewerFrames));
   EXPECT_EQ(scene["frames"][scene["frames"].size() - 1]["row"].as<size_t>(),
@@ -277,10 +279,10 @@ TEST(ViewerOutputTest, ALongPlanIsStridedToTheFrameCapAndViewerFalseWritesNoView
 
   const std::string dir = test::ScratchPath("viewer_off");
   ProblemSpec spec = loaded.spec;
-  WriteOutputs(result, spec, *loaded.robot, "t", dir);
+  WriteOutputs(result, spec, *loaded.robot, *loaded.geometry, "t", dir);
   EXPECT_TRUE(std::filesystem::exists(dir + "/viewer.html"));
   spec.output.viewer = false;
-  WriteOutputs(result, spec, *loaded.robot, "t", dir);
+  WriteOutputs(result, spec, *loaded.robot, *loaded.geometry, "t", dir);
   // No viewer of an earlier plan is left beside this plan's files.
   EXPECT_FALSE(std::filesystem::exists(dir + "/viewer.html"));
   EXPECT_FALSE(std::filesystem::exists(dir + "/scene.json"));
@@ -325,7 +327,7 @@ TEST(ViewerVisualsTest, TheUrdfsVisualsAreDrawnAndAMissingMeshIsANoteNotAnError)
       << "start: {position: [0.3, 0.4, 0.5]}\ngoal: {position: [1.0, -0.4, 0.2]}\n"
       << "output: {dt: 0.1}\n";
   const LoadedProblem loaded = LoadProblem(config, {});
-  const RobotGeometry& geometry = loaded.robot->geometry();
+  const RobotGeometry& geometry = *loaded.geometry;
   ASSERT_EQ(geometry.links.size(), 5u);
   EXPECT_EQ(geometry.links[0].visuals.at(0).kind, LinkVisual::Kind::kMesh);
   EXPECT_EQ(geometry.links[1].visuals.at(0).kind, LinkVisual::Kind::kCylinder);
@@ -342,9 +344,9 @@ TEST(ViewerVisualsTest, TheUrdfsVisualsAreDrawnAndAMissingMeshIsANoteNotAnError)
   origin.linear() = Eigen::AngleAxisd(1.5707963, Eigen::Vector3d::UnitY()).toRotationMatrix();
   EXPECT_LT((first - origin * (0.5 * base.vertices[0])).norm(), 1e-9);
 
-  const PlanResult result = Planner(loaded.spec, loaded.robot).Plan();
+  const PlanResult result = Planner(loaded.spec, loaded.robot, loaded.geometry).Plan();
   std::ostringstream text;
-  WriteSceneJson(result, loaded.spec, *loaded.robot, text);
+  WriteSceneJson(result, loaded.spec, *loaded.robot, *loaded.geometry, text);
   const YAML::Node scene = YAML::Load(text.str());
   ASSERT_EQ(scene["visuals"].size(), 4u);
   EXPECT_EQ(scene["visuals"][0]["shape"].as<std::string>(), "mesh");
@@ -358,8 +360,8 @@ TEST(ViewerVisualsTest, TheUrdfsVisualsAreDrawnAndAMissingMeshIsANoteNotAnError)
 
   // Without the viewer the visuals are not loaded at all.
   const LoadedProblem plain = LoadProblem(config, {"output.viewer=false"});
-  EXPECT_TRUE(plain.robot->geometry().links[0].visuals.empty());
-  EXPECT_TRUE(plain.robot->geometry().links[3].visuals_skipped.empty());
+  EXPECT_TRUE(plain.geometry->links[0].visuals.empty());
+  EXPECT_TRUE(plain.geometry->links[3].visuals_skipped.empty());
 }
 
 TEST(ViewerVisualsTest, VisualMeshesBeyondTheTriangleBudgetAreLeftOutAndSaidSo) {
@@ -367,11 +369,12 @@ TEST(ViewerVisualsTest, VisualMeshesBeyondTheTriangleBudgetAreLeftOutAndSaidSo) 
   GeometryOptions options;
   options.load_visuals = true;
   options.max_visual_triangles = 10;
-  const RobotModel robot = RobotModel::FromUrdfFile(urdf, "", "", options);
-  EXPECT_TRUE(robot.geometry().links[0].visuals.empty());
-  ASSERT_EQ(robot.geometry().links[0].visuals_skipped.size(), 1u);
-  EXPECT_THAT(robot.geometry().links[0].visuals_skipped[0], HasSubstr("budget of 10 triangles"));
-  EXPECT_EQ(robot.geometry().links[1].visuals.size(), 1u);  // primitives cost nothing
+  const RobotModel robot = RobotModel::FromUrdfFile(urdf);
+  const RobotGeometry geometry = RobotGeometry::FromUrdfFile(robot, urdf, options);
+  EXPECT_TRUE(geometry.links[0].visuals.empty());
+  ASSERT_EQ(geometry.links[0].visuals_skipped.size(), 1u);
+  EXPECT_THAT(geometry.links[0].visuals_skipped[0], HasSubstr("budget of 10 triangles"));
+  EXPECT_EQ(geometry.links[1].visuals.size(), 1u);  // primitives cost nothing
 }
 
 }  // namespace
