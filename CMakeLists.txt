@@ -146,6 +146,7 @@ add_library(manipopt
   solver/spec/spec_fields.cc
   solver/gp/initialization.cc
   solver/backend_logging.cc
+  solver/helper_thread.cc
   solver/planner.cc
   solver/report.cc
   solver/gp/problem_builder.cc

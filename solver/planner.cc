@@ -7,7 +7,6 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
-#include <future>
 #include <map>
 #include <memory>
 #include <numeric>
@@ -31,6 +30,7 @@
 #include <manipopt/solver/gp/initialization.h>
 #include <manipopt/solver/gp/problem_builder.h>
 #include <manipopt/solver/gp/sampling_planner.h>
+#include <manipopt/solver/helper_thread.h>
 #include <manipopt/solver/result_evaluation.h>
 #include <manipopt/solver/run_baseline.h>
 
@@ -1075,10 +1075,10 @@ PlanResult Planner::SolveOnce(const ProblemSpec& given, const Trajectory* warm_s
     feasible_start = start_path.clear && start_path.within_limits;
   }
   const Trajectory* fallback = feasible_start ? &result.initial : nullptr;
-  // Planning alone, the second core samples the initial trajectory for the report meanwhile.
-  std::future<DenseSamples> initial_samples;
+  // Planning alone, the helper thread samples the initial trajectory for the report meanwhile.
+  std::optional<Beside<DenseSamples>> initial_samples;
   if (alone && figures_) {
-    initial_samples = std::async(std::launch::async, [&] {
+    initial_samples.emplace([&] {
       return SampleDensely(result.initial, *robot_, spec.manipulability.rows, spec.output.dt);
     });
   }
@@ -1088,8 +1088,10 @@ PlanResult Planner::SolveOnce(const ProblemSpec& given, const Trajectory* warm_s
           : OptimiseCoarseToFine(spec, robot_, scene_, result.initial, &report,
                                  /*final_level=*/true, fallback);
   result.optimized = optimised.trajectory;
-  EvaluateResult(spec, *robot_, Outcome(spec, optimised, initial, report.termination), &result,
-                 scene_.get(), {&initial_samples, alone ? 2 : 1, figures_});
+  EvaluateResult(
+      spec, *robot_, Outcome(spec, optimised, initial, report.termination), &result, scene_.get(),
+      {initial_samples ? [&] { return initial_samples->Get(); } : std::function<DenseSamples()>(),
+       alone ? 2 : 1, figures_});
   report.timing_ms.init = Milliseconds(start, initialised);
   report.timing_ms.build = optimised.build_ms;
   report.timing_ms.solve = optimised.solve_ms;

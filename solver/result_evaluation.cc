@@ -2,6 +2,7 @@
 #include <manipopt/solver/result_evaluation.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -11,6 +12,7 @@
 #include <manipopt/core/error.h>
 #include <manipopt/kinematics/collision_check.h>
 #include <manipopt/kinematics/kinematics.h>
+#include <manipopt/solver/helper_thread.h>
 #include <manipopt/solver/spec/archive.h>
 
 namespace manipopt {
@@ -132,8 +134,8 @@ void SampleFigures(const ProblemSpec& spec, const RobotModel& robot,
   const double dt = spec.output.dt;
   const ManipulabilityRows rows = spec.manipulability.rows;
   result->initial_samples =
-      options.initial_samples && options.initial_samples->valid()
-          ? options.initial_samples->get()
+      options.initial_samples
+          ? options.initial_samples()
           : SampleDensely(result->initial, robot, rows, dt, options.threads, options.figures);
   result->optimized_samples =
       SampleDensely(result->optimized, robot, rows, dt, options.threads, options.figures);
@@ -635,13 +637,14 @@ DenseSamples SampleDensely(const Trajectory& trajectory, const RobotModel& robot
   for (auto* series : {&s.manipulability, &s.sigma_min, &s.joint_speed_for_tip}) {
     series->resize(count);
   }
-  // Every parts-th block of kBlock samples from block `part` on: each sample is independent of
-  // the others, and interleaved blocks share out the costly near-singular stretches.
+  // Blocks of kBlock samples, each taken by whichever thread is free: each sample is independent
+  // of the others, so the samples are the same whoever computes them.
   constexpr size_t kBlock = 8;
-  auto sample = [&](size_t part, size_t parts) {
+  std::atomic<size_t> next_block{0};
+  auto sample = [&] {
     KinematicsData data(robot);
     Eigen::VectorXd q, v, a;
-    for (size_t first = part * kBlock; first < count; first += parts * kBlock) {
+    for (size_t first; (first = kBlock * next_block.fetch_add(1)) < count;) {
       for (size_t i = first; i < std::min(count, first + kBlock); ++i) {
         trajectory.Evaluate(s.times[i], &q, &v, &a);
         s.positions[i] = q;
@@ -656,27 +659,14 @@ DenseSamples SampleDensely(const Trajectory& trajectory, const RobotModel& robot
       }
     }
   };
-  // A thread (about 30 µs to start) is worth it for a hundred samples (about 1 µs each).
-  const size_t parts = std::max<size_t>(1, std::min<size_t>(threads, count / 128));
-  std::vector<std::exception_ptr> errors(parts);
-  std::vector<std::thread> helpers;
-  for (size_t k = 1; k < parts; ++k) {
-    helpers.emplace_back([&, k] {
-      try {
-        sample(k, parts);
-      } catch (...) {
-        errors[k] = std::current_exception();
-      }
-    });
-  }
-  try {
-    sample(0, parts);
-  } catch (...) {
-    errors[0] = std::current_exception();
-  }
-  for (std::thread& helper : helpers) helper.join();
-  for (const std::exception_ptr& error : errors) {
-    if (error) std::rethrow_exception(error);
+  // With two threads the helper thread (solver/helper_thread.h) takes blocks beside this one,
+  // once a hundred samples (about 1 µs each) make it worth waking.
+  if (threads >= 2 && count >= 128) {
+    HelperTask helper(sample);
+    sample();
+    helper.Wait();
+  } else {
+    sample();
   }
   return s;
 }

@@ -4,7 +4,7 @@
 // the status. An exit code of 0 rests on this list.
 #pragma once
 
-#include <future>
+#include <functional>
 #include <string>
 #include <utility>
 
@@ -96,7 +96,7 @@ double SpeedLimitOvershoot(const Trajectory& trajectory, const ProblemSpec& spec
 /// How EvaluateResult may work.
 struct EvaluationOptions {
   /// result->initial's dense samples being made elsewhere (beside the solve), else sampled here.
-  std::future<DenseSamples>* initial_samples = nullptr;
+  std::function<DenseSamples()> initial_samples;
   int threads = 1;  ///< for the dense sampling
   /// Off: the dense figures (manipulability, σ_min and tip-speed statistics, and the samples'
   /// kinematic series) are left empty; the samples keep their times and every requirement is

@@ -59,6 +59,7 @@ manipopt_test(solver_test
   solver/safety_test.cc
   solver/problem_builder_test.cc
   solver/receding_horizon_test.cc
+  solver/helper_thread_test.cc
   solver/io/output_writers_test.cc
   solver/io/viewer_writer_test.cc
   solver/config_schema_test.cc)

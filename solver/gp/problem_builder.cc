@@ -466,13 +466,17 @@ Trajectory ProblemBuilder::CurrentTrajectory() const {
 }
 
 std::map<std::string, double> ProblemBuilder::FactorCosts() {
+  // Block by block, summed in the group's order as Problem::Evaluate sums them: an Evaluate over
+  // a subset of the blocks first builds a program of them, which costs more than the blocks.
   std::map<std::string, double> costs;
   for (const auto& [group, ids] : groups_) {
-    ceres::Problem::EvaluateOptions options;
-    options.residual_blocks = ids;
-    options.apply_loss_function = false;
     double cost = 0.0;
-    problem_->Evaluate(options, &cost, nullptr, nullptr, nullptr);
+    for (const ceres::ResidualBlockId id : ids) {
+      double block_cost = 0.0;
+      problem_->EvaluateResidualBlock(id, /*apply_loss_function=*/false, &block_cost, nullptr,
+                                      nullptr);
+      cost += block_cost;
+    }
     costs[group] = cost;
   }
   return costs;
