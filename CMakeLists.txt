@@ -147,6 +147,7 @@ add_library(manipopt
   solver/gp/initialization.cc
   solver/backend_logging.cc
   solver/helper_thread.cc
+  solver/gp_method.cc
   solver/planner.cc
   solver/report.cc
   solver/gp/problem_builder.cc

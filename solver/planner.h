@@ -1,6 +1,7 @@
 // Planner: initialise, build, solve, and report — the library entry point a user embeds, and
-// what `manipopt solve` runs. It dispatches to the method the spec names: the GP optimiser, or
-// a Table I baseline (solver/run_baseline.h).
+// what `manipopt solve` runs. It plans through the method the spec names (planner.kind): the GP
+// optimiser (solver/gp_method.h) or a Table I baseline (solver/run_baseline.h), both behind one
+// interface (solver/planning_method.h).
 #pragma once
 
 #include <iosfwd>
@@ -18,6 +19,7 @@
 namespace manipopt {
 
 struct CollisionScene;
+class PlanningMethod;
 
 class Planner {
  public:
@@ -52,17 +54,11 @@ class Planner {
   const RobotGeometry& geometry() const { return *geometry_; }
 
  private:
-  PlanResult Solve(const Trajectory* warm_start) const;
-  /// One plan of `spec` (this planner's spec, or a candidate's variant of it). `alone`: no other
-  /// solve runs beside it, so its report may use the second core.
-  PlanResult SolveOnce(const ProblemSpec& spec, const Trajectory* warm_start, bool alone) const;
-  /// initialization.candidates > 1 with the planner: every candidate solved, the best returned.
-  PlanResult SolveCandidates() const;
-
   ProblemSpec spec_;
   std::shared_ptr<const RobotModel> robot_;
   std::shared_ptr<const RobotGeometry> geometry_;  ///< never null (RobotGeometry::None)
   std::shared_ptr<const CollisionScene> scene_;    ///< null when collision is not active
+  std::shared_ptr<const PlanningMethod> method_;   ///< chosen by planner.kind
   bool figures_ = true;                            ///< set_figures
 };
 

@@ -175,4 +175,14 @@ PlanResult PlanWithBaseline(const ProblemSpec& spec, const RobotModel& robot,
   return result;
 }
 
+PlanResult BaselineMethod::Plan(const MethodContext& context, const Trajectory* warm_start) const {
+  PlanResult result = PlanWithBaseline(context.spec, *context.robot, context.scene.get());
+  if (warm_start) {
+    result.report.warnings.push_back(std::string("the warm start was not used: ") +
+                                     ToString(context.spec.planner.kind) +
+                                     " is a controller run from the start");
+  }
+  return result;
+}
+
 }  // namespace manipopt

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <manipopt/kinematics/robot_model.h>
+#include <manipopt/solver/planning_method.h>
 #include <manipopt/solver/report.h>
 #include <manipopt/solver/spec/problem_spec.h>
 
@@ -15,5 +16,12 @@ namespace manipopt {
 /// `scene`: the spec's MakeCollisionScene when the caller has it (else made when needed).
 PlanResult PlanWithBaseline(const ProblemSpec& spec, const RobotModel& robot,
                             const CollisionScene* scene = nullptr);
+
+/// The baselines as a planning method (PlanWithBaseline). A warm start does not apply to a
+/// controller: the report's warnings say it was not used.
+class BaselineMethod final : public PlanningMethod {
+ public:
+  PlanResult Plan(const MethodContext& context, const Trajectory* warm_start) const override;
+};
 
 }  // namespace manipopt

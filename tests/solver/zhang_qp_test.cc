@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <manipopt/core/error.h>
@@ -123,9 +124,15 @@ TEST(ZhangQpTest, APoseGoalIsReachedThroughTheOrientationRows) {
   const std::string scenario =
       std::string(MANIPOPT_SOURCE_DIR) + "/configs/scenarios/ur10_reach_pose.yaml";
   const LoadedProblem loaded = LoadProblem(scenario, {"planner=zhang_qp", "start.velocity=free"});
-  const Report r = Planner(loaded.spec, loaded.robot, loaded.geometry).Plan().report;
+  const Planner planner(loaded.spec, loaded.robot, loaded.geometry);
+  const PlanResult plan = planner.Plan();
+  const Report& r = plan.report;
   EXPECT_EQ(r.status, PlanStatus::kSolved) << r.termination;
   EXPECT_LT(r.tip_orientation_error, 0.01);
+  // A controller runs from the start: a warm start is not used, and the report says so.
+  const Report warm = planner.Plan(plan.optimized).report;
+  EXPECT_EQ(warm.status, PlanStatus::kSolved);
+  EXPECT_THAT(warm.warnings, ::testing::Contains(::testing::HasSubstr("warm start was not used")));
   const LoadedProblem dls =
       LoadProblem(scenario, {"planner=chiaverini_dls", "start.velocity=free"});
   EXPECT_THROW(Planner(dls.spec, dls.robot, dls.geometry).Plan(), Error);
