@@ -217,7 +217,7 @@ install(TARGETS manipopt manipopt_cli manipopt_factors EXPORT manipoptTargets
 # (Eigen only), and, for building one's own Ceres graph, the factors and the problem builder
 # (manipopt::factors, which links Ceres). The other headers are the library's own.
 set(MANIPOPT_PUBLIC_HEADERS
-  core/error.h core/trajectory.h core/version.h
+  core/enum_names.h core/error.h core/trajectory.h core/version.h
   kinematics/body_fit.h kinematics/collision_model.h kinematics/inspection.h
   kinematics/inverse_kinematics.h kinematics/kinematics.h kinematics/manipulability.h
   kinematics/mesh.h kinematics/obstacle_geometry.h kinematics/obstacle_tree.h

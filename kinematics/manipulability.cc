@@ -357,27 +357,12 @@ double SigmaMinFromGram(const Jacobian& jacobian, const WideGram* wide) {
 
 }  // namespace
 
-const char* ToString(ManipulabilityRows rows) {
-  switch (rows) {
-    case ManipulabilityRows::kTranslational:
-      return "translational";
-    case ManipulabilityRows::kRotational:
-      return "rotational";
-    case ManipulabilityRows::kAll:
-      break;
-  }
-  return "all";
-}
-
-bool ParseManipulabilityRows(const std::string& text, ManipulabilityRows* rows) {
-  for (ManipulabilityRows r : {ManipulabilityRows::kAll, ManipulabilityRows::kTranslational,
-                               ManipulabilityRows::kRotational}) {
-    if (text == ToString(r)) {
-      *rows = r;
-      return true;
-    }
-  }
-  return false;
+const EnumNames<ManipulabilityRows>& ManipulabilityRowNames() {
+  static const EnumNames<ManipulabilityRows> names = {
+      {ManipulabilityRows::kAll, "all"},
+      {ManipulabilityRows::kTranslational, "translational"},
+      {ManipulabilityRows::kRotational, "rotational"}};
+  return names;
 }
 
 double Manipulability(const Jacobian& jacobian, ManipulabilityRows rows) {

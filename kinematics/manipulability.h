@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 
+#include <manipopt/core/enum_names.h>
 #include <manipopt/kinematics/kinematics.h>
 
 namespace manipopt {
@@ -17,10 +18,16 @@ namespace manipopt {
 /// Which rows of J the index measures.
 enum class ManipulabilityRows { kAll, kTranslational, kRotational };
 
+/// The rows' names: "all", "translational", "rotational".
+const EnumNames<ManipulabilityRows>& ManipulabilityRowNames();
 /// "all", "translational" or "rotational".
-const char* ToString(ManipulabilityRows rows);
+inline const char* ToString(ManipulabilityRows rows) {
+  return NameOf(ManipulabilityRowNames(), rows);
+}
 /// Parses the names of ToString; returns false for anything else.
-bool ParseManipulabilityRows(const std::string& text, ManipulabilityRows* rows);
+inline bool ParseManipulabilityRows(const std::string& text, ManipulabilityRows* rows) {
+  return ValueNamed(ManipulabilityRowNames(), text, rows);
+}
 
 /// Singular values of a row block, descending (min(k, n) of them).
 using SingularValues = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, 6, 1>;

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <thread>
 
+#include <manipopt/core/enum_names.h>
 #include <manipopt/core/error.h>
 #include <manipopt/kinematics/kinematics.h>
 #include <manipopt/kinematics/manipulability.h>
@@ -42,34 +43,37 @@ double Uniform01(std::mt19937_64* generator) {
 
 }  // namespace
 
+// Table I's rows in its order: the two GP variants by name, the baselines by the names of the
+// config's `planner` key.
+const EnumNames<Method>& BenchMethodNames() {
+  static const EnumNames<Method> names = {
+      {Method::kGpNoInterp, "gp_no_interp"},
+      {Method::kGpInterp, "gp_interp"},
+      {Method::kZhangQp, ToString(MethodSpec::Kind::kZhangQp)},
+      {Method::kChiaveriniDls, ToString(MethodSpec::Kind::kChiaveriniDls)}};
+  return names;
+}
+
 const std::vector<Method>& AllMethods() {
-  static const std::vector<Method> methods = {Method::kGpNoInterp, Method::kGpInterp,
-                                              Method::kZhangQp, Method::kChiaveriniDls};
+  static const std::vector<Method> methods = [] {
+    std::vector<Method> all;
+    for (const auto& [method, name] : BenchMethodNames()) all.push_back(method);
+    return all;
+  }();
   return methods;
 }
 
-const char* ToString(Method method) {
-  switch (method) {
-    case Method::kGpNoInterp:
-      return "gp_no_interp";
-    case Method::kGpInterp:
-      return "gp_interp";
-    case Method::kZhangQp:
-      return "zhang_qp";
-    case Method::kChiaveriniDls:
-      break;
-  }
-  return "chiaverini_dls";
-}
+const char* ToString(Method method) { return NameOf(BenchMethodNames(), method); }
 
 bool ParseMethod(const std::string& name, Method* method) {
-  for (Method m : AllMethods()) {
-    if (name == ToString(m)) {
-      *method = m;
-      return true;
-    }
-  }
-  return false;
+  return ValueNamed(BenchMethodNames(), name, method);
+}
+
+std::string MethodList() {
+  std::string list;
+  for (Method method : AllMethods())
+    list += (list.empty() ? "" : ", ") + std::string(ToString(method));
+  return list;
 }
 
 BaseProblem MakeBaseProblem(const BenchmarkOptions& options, Method method) {

@@ -24,6 +24,8 @@ const std::vector<Method>& AllMethods();
 const char* ToString(Method method);  ///< gp_no_interp, gp_interp, zhang_qp, chiaverini_dls
 /// Parses a method name; false if unknown.
 bool ParseMethod(const std::string& name, Method* method);
+/// The methods' names, comma-separated, for messages.
+std::string MethodList();
 
 /// What defines a benchmark run (the paper's Table I settings by default, docs/method.md §9).
 struct BenchmarkOptions {

@@ -143,9 +143,7 @@ int RunTable1(const std::vector<std::string>& argv) {
     for (std::string name; std::getline(list, name, ',');) {
       Method m;
       if (!ParseMethod(name, &m)) {
-        throw Error(
-            "unknown method " + name + " (gp_no_interp, gp_interp, zhang_qp, chiaverini_dls)", "",
-            "--methods");
+        throw Error("unknown method " + name + " (" + MethodList() + ")", "", "--methods");
       }
       methods.push_back(m);
     }
@@ -244,7 +242,7 @@ int RunFig5(const std::vector<std::string>& argv) {
                    std::to_string(c.options.seed) + ", " + std::to_string(c.starts.size()) +
                    " problems";
   chart.x_label = "number of initialisations (IK solutions scored)";
-  chart.series = {"gp_no_interp", "gp_interp"};
+  chart.series = {ToString(Method::kGpNoInterp), ToString(Method::kGpInterp)};
   chart.panels = {{"average manipulability", {{}, {}}},
                   {"median total time per problem [ms]", {{}, {}}}};
   std::cout << "| inits | method | m avg | m min | total s | solved |\n|---|---|---|---|---|---|\n";

@@ -13,8 +13,8 @@ from ._manipopt import Robot
 
 __all__ = ["METHODS", "random_starts", "table1"]
 
-#: Table I's rows, in its order.
-METHODS = ("gp_no_interp", "gp_interp", "zhang_qp", "chiaverini_dls")
+#: Table I's rows, in its order (the harness's names).
+METHODS = tuple(_manipopt._bench.methods())
 
 
 def random_starts(robot: Robot, goal: Sequence[float] = (0.4, 0.3, 0.4), count: int = 50,

@@ -40,9 +40,7 @@ std::vector<Method> Methods(const std::vector<std::string>& names) {
   for (const std::string& name : names) {
     Method method;
     if (!bench::ParseMethod(name, &method)) {
-      throw Error(
-          "unknown method '" + name + "' (gp_no_interp, gp_interp, zhang_qp, chiaverini_dls)", "",
-          "methods");
+      throw Error("unknown method '" + name + "' (" + bench::MethodList() + ")", "", "methods");
     }
     methods.push_back(method);
   }
@@ -98,6 +96,14 @@ py::dict SummaryDict(const bench::Summary& s) {
 
 void BindBench(py::module_& m) {
   py::module_ b = m.def_submodule("_bench", "The Table I harness (manipopt.bench wraps it).");
+  b.def(
+      "methods",
+      [] {
+        std::vector<std::string> names;
+        for (Method method : bench::AllMethods()) names.emplace_back(bench::ToString(method));
+        return names;
+      },
+      "Table I's methods by name, in its order.");
   b.def(
       "random_starts",
       [](const RobotHandle& robot, const py::handle& goal, int count, std::uint64_t seed) {

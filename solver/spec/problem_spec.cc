@@ -717,30 +717,31 @@ ObstacleSpec PointCloudObstacle(const std::string& name, const std::string& path
   return obstacle;
 }
 
-const char* ToString(SolverSpec::LinearSolver solver) {
-  switch (solver) {
-    case SolverSpec::LinearSolver::kDenseQr:
-      return "dense_qr";
-    case SolverSpec::LinearSolver::kDenseNormalCholesky:
-      return "dense_normal_cholesky";
-    case SolverSpec::LinearSolver::kSparseNormalCholesky:
-      return "sparse_normal_cholesky";
-    case SolverSpec::LinearSolver::kAuto:
-      break;
-  }
-  return "auto";
+const EnumNames<SolverSpec::LinearSolver>& LinearSolverNames() {
+  using LinearSolver = SolverSpec::LinearSolver;
+  static const EnumNames<LinearSolver> names = {
+      {LinearSolver::kAuto, "auto"},
+      {LinearSolver::kDenseQr, "dense_qr"},
+      {LinearSolver::kDenseNormalCholesky, "dense_normal_cholesky"},
+      {LinearSolver::kSparseNormalCholesky, "sparse_normal_cholesky"}};
+  return names;
 }
 
-const char* ToString(MethodSpec::Kind kind) {
-  switch (kind) {
-    case MethodSpec::Kind::kZhangQp:
-      return "zhang_qp";
-    case MethodSpec::Kind::kChiaveriniDls:
-      return "chiaverini_dls";
-    case MethodSpec::Kind::kGpManipulability:
-      break;
-  }
-  return "gp_manipulability";
+const EnumNames<InitializationSpec::Kind>& InitializationNames() {
+  using Kind = InitializationSpec::Kind;
+  static const EnumNames<Kind> names = {{Kind::kAuto, "auto"},
+                                        {Kind::kStraightLine, "straight_line"},
+                                        {Kind::kWaypoints, "waypoints"},
+                                        {Kind::kPlanner, "planner"}};
+  return names;
+}
+
+const EnumNames<MethodSpec::Kind>& MethodNames() {
+  static const EnumNames<MethodSpec::Kind> names = {
+      {MethodSpec::Kind::kGpManipulability, "gp_manipulability"},
+      {MethodSpec::Kind::kZhangQp, "zhang_qp"},
+      {MethodSpec::Kind::kChiaveriniDls, "chiaverini_dls"}};
+  return names;
 }
 
 InitializationSpec::Kind ProblemSpec::InitializationKind() const {
@@ -748,20 +749,6 @@ InitializationSpec::Kind ProblemSpec::InitializationKind() const {
   const bool plannable = collision.enabled && !obstacles.empty() && !end_effector_path.enabled() &&
                          end_effector_waypoints.empty() && !goal.position_free;
   return plannable ? InitializationSpec::Kind::kPlanner : InitializationSpec::Kind::kStraightLine;
-}
-
-const char* ToString(InitializationSpec::Kind kind) {
-  switch (kind) {
-    case InitializationSpec::Kind::kAuto:
-      return "auto";
-    case InitializationSpec::Kind::kWaypoints:
-      return "waypoints";
-    case InitializationSpec::Kind::kPlanner:
-      return "planner";
-    case InitializationSpec::Kind::kStraightLine:
-      break;
-  }
-  return "straight_line";
 }
 
 }  // namespace manipopt

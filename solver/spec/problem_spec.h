@@ -14,6 +14,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <manipopt/core/enum_names.h>
 #include <manipopt/kinematics/collision_model.h>
 #include <manipopt/kinematics/inverse_kinematics.h>  // FreeAxis, TipTarget
 #include <manipopt/kinematics/manipulability.h>
@@ -412,8 +413,17 @@ CollisionScene MakeCollisionScene(const ProblemSpec& spec, const RobotModel& rob
 GeometryOptions GeometryOptionsFor(const ProblemSpec& spec,
                                    const std::vector<std::string>& extra_package_paths = {});
 
-const char* ToString(SolverSpec::LinearSolver solver);
-const char* ToString(InitializationSpec::Kind kind);
-const char* ToString(MethodSpec::Kind kind);  ///< gp_manipulability, zhang_qp, chiaverini_dls
+/// The words the config spells these by (the reader's choices, ToString).
+const EnumNames<SolverSpec::LinearSolver>& LinearSolverNames();
+const EnumNames<InitializationSpec::Kind>& InitializationNames();
+const EnumNames<MethodSpec::Kind>& MethodNames();  ///< gp_manipulability, zhang_qp, chiaverini_dls
+
+inline const char* ToString(SolverSpec::LinearSolver solver) {
+  return NameOf(LinearSolverNames(), solver);
+}
+inline const char* ToString(InitializationSpec::Kind kind) {
+  return NameOf(InitializationNames(), kind);
+}
+inline const char* ToString(MethodSpec::Kind kind) { return NameOf(MethodNames(), kind); }
 
 }  // namespace manipopt

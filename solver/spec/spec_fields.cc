@@ -547,10 +547,7 @@ void ManipulabilitySpec::Serialize(Archive* a) {
                .Doc("a number > 0, or `auto`: estimated for the robot (below)"),
            &m_max);
   a->Choice(Field("rows").Doc("`all` (the paper's), `translational` or `rotational` rows of J"),
-            &rows,
-            {{ManipulabilityRows::kAll, "all"},
-             {ManipulabilityRows::kTranslational, "translational"},
-             {ManipulabilityRows::kRotational, "rotational"}});
+            &rows, ManipulabilityRowNames());
   a->Visit(Field("interpolated").Doc("also on the interpolated states"), &interpolated);
 }
 
@@ -819,11 +816,7 @@ void InitializationSpec::Serialize(Archive* a) {
   a->Choice(
       Field("method").Doc("`auto`, `straight_line`, `waypoints` or `planner` (the forms above); "
                           "`initialization: straight_line` is short for `{method: straight_line}`"),
-      &kind,
-      {{Kind::kAuto, "auto"},
-       {Kind::kStraightLine, "straight_line"},
-       {Kind::kWaypoints, "waypoints"},
-       {Kind::kPlanner, "planner"}});
+      &kind, InitializationNames());
   a->Key(
       Field("waypoints")
           .Default("—")
@@ -915,11 +908,7 @@ void SolverSpec::Serialize(Archive* a) {
           .Doc(
               "`auto`, `dense_qr`, `dense_normal_cholesky`, `sparse_normal_cholesky`. `auto`: "
               "dense normal equations up to 48 parameters, sparse Cholesky above (measured below)"),
-      &linear_solver,
-      {{LinearSolver::kAuto, "auto"},
-       {LinearSolver::kDenseQr, "dense_qr"},
-       {LinearSolver::kDenseNormalCholesky, "dense_normal_cholesky"},
-       {LinearSolver::kSparseNormalCholesky, "sparse_normal_cholesky"}});
+      &linear_solver, LinearSolverNames());
 }
 
 void OutputSpec::Serialize(Archive* a) {
@@ -1034,10 +1023,7 @@ void ProblemSpec::Serialize(Archive* a) {
   a->Choice(
       Field("planner").Doc(
           R"md(`gp_manipulability` (this library's optimiser), or a Table I baseline, `zhang_qp` or `chiaverini_dls` (docs/baselines.md): a velocity controller stepped at `output.dt` from the start until the tip is within `requirements.tip_tolerance` of the goal (`goal.end_effector`, or the goal configuration's tip) or 5·duration (at least 50 s) has passed, with the same speed limits. Its run is the output trajectory (and the report's "initial" too), judged by the same requirements as the optimiser's (docs/method.md §13): the tip goal is `end_effector_reached`, and `converged` means the tip was reached within the step budget. Obstacles are not seen by the baselines, but the dense check is applied to their runs all the same. A velocity controller leaves at its first command, so a baseline needs `start.velocity: free`)md"),
-      &planner.kind,
-      {{MethodSpec::Kind::kGpManipulability, "gp_manipulability"},
-       {MethodSpec::Kind::kZhangQp, "zhang_qp"},
-       {MethodSpec::Kind::kChiaveriniDls, "chiaverini_dls"}});
+      &planner.kind, MethodNames());
   a->Section(Field("solver").Doc("Ceres Levenberg–Marquardt"), &solver);
   a->Section(Field("output"), &output);
   a->Section(Field("requirements")
