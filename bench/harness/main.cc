@@ -21,26 +21,37 @@
 namespace manipopt::bench {
 namespace {
 
-const char* const kUsage =
-    "usage: manipopt-bench table1 [COMMON] [--inits K] [--methods m1,m2,...]\n"
-    "       manipopt-bench fig5   [COMMON] [--inits 1,5,10,20,50]\n"
-    "       manipopt-bench sweep  zhang_qp|chiaverini_dls [COMMON]\n"
-    "       manipopt-bench clutter [--per-family 4] [--seed 1] [--robots panda,ur10,iiwa14]\n"
-    "                              [--methods m1,...] [--out DIR] [--set key=value]... [--jobs 1]\n"
-    "  COMMON: [--robot URDF] [--problems 50] [--seed 1] [--goal x,y,z] [--interp 2]\n"
-    "          [--out DIR] [--set key.path=value]... [--jobs 1]\n"
-    "  --jobs N: N problems at once on N threads; the results are those of --jobs 1, the\n"
-    "  timings share the machine (compare times at --jobs 1).\n"
-    "  table1: the four methods of Table I on the same seeded random starts; prints the table\n"
-    "  and writes DIR/table1.csv and DIR/problems.csv (default DIR out/table1).\n"
-    "  fig5: gp_no_interp and gp_interp against the number of IK initialisations; writes\n"
-    "  DIR/fig5.csv and DIR/fig5.svg (default DIR out/fig5).\n"
-    "  sweep: a baseline over a grid of its gains; writes DIR/sweep_<method>.csv.\n"
-    "  clutter: seeded shelf, cubby, bin, cage and table scenes for each robot, planned by\n"
-    "  pose_planner, pose_straight_line, joint_planner, path_alone and zhang_qp; prints the\n"
-    "  table and writes DIR/clutter.md, DIR/clutter.csv and each problem's YAML under\n"
-    "  DIR/scenes (default DIR out/clutter).\n"
-    "  Columns and \"solved\" are defined in docs/benchmarks.md.\n";
+// The usage text, with BenchmarkOptions' defaults.
+std::string Usage() {
+  const BenchmarkOptions d;
+  char text[2048];
+  std::snprintf(
+      text, sizeof(text),
+      "usage: manipopt-bench table1 [COMMON] [--inits %d] [--methods m1,m2,...]\n"
+      "       manipopt-bench fig5   [COMMON] [--inits 1,5,10,20,50]\n"
+      "       manipopt-bench sweep  zhang_qp|chiaverini_dls [COMMON]\n"
+      "       manipopt-bench clutter [--per-family 4] [--seed 1] [--robots panda,ur10,iiwa14]\n"
+      "                              [--methods m1,...] [--out DIR] [--set key=value]... [--jobs "
+      "1]\n"
+      "  COMMON: [--robot URDF] [--problems %d] [--seed %llu] [--goal %g,%g,%g] [--interp %d]\n"
+      "          [--out DIR] [--set key.path=value]... [--jobs %d]\n",
+      d.inits, d.problems, static_cast<unsigned long long>(d.seed), d.goal.x(), d.goal.y(),
+      d.goal.z(), d.interpolated_per_interval, d.jobs);
+  return std::string(text) +
+         "  --jobs N: N problems at once on N threads; the results are those of --jobs 1, the\n"
+         "  timings share the machine (compare times at --jobs 1).\n"
+         "  table1: the four methods of Table I on the same seeded random starts; prints the "
+         "table\n"
+         "  and writes DIR/table1.csv and DIR/problems.csv (default DIR out/table1).\n"
+         "  fig5: gp_no_interp and gp_interp against the number of IK initialisations; writes\n"
+         "  DIR/fig5.csv and DIR/fig5.svg (default DIR out/fig5).\n"
+         "  sweep: a baseline over a grid of its gains; writes DIR/sweep_<method>.csv.\n"
+         "  clutter: seeded shelf, cubby, bin, cage and table scenes for each robot, planned by\n"
+         "  pose_planner, pose_straight_line, joint_planner, path_alone and zhang_qp; prints the\n"
+         "  table and writes DIR/clutter.md, DIR/clutter.csv and each problem's YAML under\n"
+         "  DIR/scenes (default DIR out/clutter).\n"
+         "  Columns and \"solved\" are defined in docs/benchmarks.md.\n";
+}
 
 void ShowProgress(int done, int total, const std::string& what) {
   constexpr int kWidth = 30;
@@ -77,10 +88,13 @@ Common ParseCommon(std::vector<std::string> argv, const std::vector<std::string>
   *parsed = cli::Arguments(argv, valued, {"--help"});
   const cli::Arguments& args = *parsed;
   c.options.urdf = args.Get("--robot");
-  c.options.problems = PositiveInteger(args, "--problems", 50, 100000);
-  c.options.seed = static_cast<std::uint64_t>(PositiveInteger(args, "--seed", 1, 2000000000));
-  c.options.interpolated_per_interval = PositiveInteger(args, "--interp", 2, 100);
-  c.options.jobs = PositiveInteger(args, "--jobs", 1, 256);
+  const BenchmarkOptions defaults;
+  c.options.problems = PositiveInteger(args, "--problems", defaults.problems, 100000);
+  c.options.seed = static_cast<std::uint64_t>(
+      PositiveInteger(args, "--seed", static_cast<int>(defaults.seed), 2000000000));
+  c.options.interpolated_per_interval =
+      PositiveInteger(args, "--interp", defaults.interpolated_per_interval, 100);
+  c.options.jobs = PositiveInteger(args, "--jobs", defaults.jobs, 256);
   if (args.Has("--goal")) {
     const Eigen::VectorXd g = cli::ParseNumberList(args.Get("--goal"), "", "--goal");
     if (g.size() != 3) throw Error("needs 3 numbers x,y,z [m]", "", "--goal");
@@ -131,11 +145,11 @@ int RunTable1(const std::vector<std::string>& argv) {
   cli::Arguments args({}, {}, {});
   Common c = ParseCommon(argv, {"--inits", "--methods"}, "out/table1", &args);
   if (args.Has("--help")) {
-    std::cout << kUsage;
+    std::cout << Usage();
     return 0;
   }
   if (!args.positional().empty()) throw Error("unexpected argument " + args.positional()[0]);
-  c.options.inits = PositiveInteger(args, "--inits", 20, 1000);
+  c.options.inits = PositiveInteger(args, "--inits", BenchmarkOptions().inits, 1000);
   std::vector<Method> methods = AllMethods();
   if (args.Has("--methods")) {
     methods.clear();
@@ -216,7 +230,7 @@ int RunFig5(const std::vector<std::string>& argv) {
   cli::Arguments args({}, {}, {});
   Common c = ParseCommon(argv, {"--inits"}, "out/fig5", &args);
   if (args.Has("--help")) {
-    std::cout << kUsage;
+    std::cout << Usage();
     return 0;
   }
   if (!args.positional().empty()) throw Error("unexpected argument " + args.positional()[0]);
@@ -296,7 +310,7 @@ int RunSweep(const std::vector<std::string>& argv) {
   cli::Arguments args({}, {}, {});
   Common c = ParseCommon(argv, {}, "out/sweep", &args);
   if (args.Has("--help")) {
-    std::cout << kUsage;
+    std::cout << Usage();
     return 0;
   }
   Method method;
@@ -352,7 +366,7 @@ int RunClutter(std::vector<std::string> argv) {
   const cli::Arguments args(
       argv, {"--per-family", "--seed", "--robots", "--methods", "--out", "--jobs"}, {"--help"});
   if (args.Has("--help")) {
-    std::cout << kUsage;
+    std::cout << Usage();
     return 0;
   }
   options.per_family = PositiveInteger(args, "--per-family", 4, 10000);
@@ -407,7 +421,7 @@ int main(int argc, char** argv) {
   manipopt::SilenceBackendLogging();
   const std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty() || args[0] == "--help" || args[0] == "-h") {
-    std::cout << kUsage;
+    std::cout << Usage();
     return args.empty() ? 2 : 0;
   }
   const std::vector<std::string> rest(args.begin() + 1, args.end());

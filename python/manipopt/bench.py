@@ -16,19 +16,23 @@ __all__ = ["METHODS", "random_starts", "table1"]
 #: Table I's rows, in its order (the harness's names).
 METHODS = tuple(_manipopt._bench.methods())
 
+_DEFAULTS = _manipopt._bench.defaults()  # manipopt-bench's, so that both run the same table
 
-def random_starts(robot: Robot, goal: Sequence[float] = (0.4, 0.3, 0.4), count: int = 50,
-                  seed: int = 1) -> np.ndarray:
+
+def random_starts(robot: Robot, goal: Sequence[float] = _DEFAULTS["goal"],
+                  count: int = _DEFAULTS["problems"], seed: int = _DEFAULTS["seed"]) -> np.ndarray:
     """The harness's start configurations (count, n): uniform within the limits from a seeded
     64-bit Mersenne Twister, kept when above the base plane, 0.2 m from ``goal`` and away from
     singularities. The same seed gives the same starts everywhere."""
     return _manipopt._bench.random_starts(robot, goal, int(count), int(seed))
 
 
-def table1(robot: Union[str, os.PathLike, None] = None, problems: int = 50, seed: int = 1,
-           goal: Sequence[float] = (0.4, 0.3, 0.4), methods: Optional[Sequence[str]] = None,
-           inits: int = 20, interpolated_per_interval: int = 2,
-           overrides: Optional[Dict[str, Any]] = None, jobs: int = 1) -> Dict[str, Any]:
+def table1(robot: Union[str, os.PathLike, None] = None, problems: int = _DEFAULTS["problems"],
+           seed: int = _DEFAULTS["seed"], goal: Sequence[float] = _DEFAULTS["goal"],
+           methods: Optional[Sequence[str]] = None, inits: int = _DEFAULTS["inits"],
+           interpolated_per_interval: int = _DEFAULTS["interpolated_per_interval"],
+           overrides: Optional[Dict[str, Any]] = None,
+           jobs: int = _DEFAULTS["jobs"]) -> Dict[str, Any]:
     """Runs Table I: every method of ``methods`` (default: all four) on ``problems`` seeded
     starts with the robot (a URDF path; default the bundled UR10), ``jobs`` problems at once
     on as many threads (the same outcomes as one by one; only the times share the machine).

@@ -105,6 +105,20 @@ void BindBench(py::module_& m) {
       },
       "Table I's methods by name, in its order.");
   b.def(
+      "defaults",
+      [] {
+        const bench::BenchmarkOptions d;
+        py::dict out;
+        out["problems"] = d.problems;
+        out["seed"] = d.seed;
+        out["goal"] = py::make_tuple(d.goal.x(), d.goal.y(), d.goal.z());
+        out["inits"] = d.inits;
+        out["interpolated_per_interval"] = d.interpolated_per_interval;
+        out["jobs"] = d.jobs;
+        return out;
+      },
+      "The harness's defaults (manipopt-bench's), by table1's argument names.");
+  b.def(
       "random_starts",
       [](const RobotHandle& robot, const py::handle& goal, int count, std::uint64_t seed) {
         const ConfigurationArray g = CheckVector(goal, 3, "goal");

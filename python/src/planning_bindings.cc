@@ -205,9 +205,7 @@ PlanResult PlanOne(const ProblemHandle& problem, const Trajectory* initial) {
 // The chart title manipopt solve gives, so that write() produces the CLI's files.
 ResultHandle MakeResult(const ProblemHandle& handle, PlanResult result) {
   const LoadedProblem& problem = handle.loaded;
-  std::string title = std::filesystem::path(problem.source).filename().string() + ": m(t), " +
-                      (result.report.collision_checked ? "σ_min(t) and clearance" : "σ_min(t)") +
-                      ", initial and optimised";
+  std::string title = ChartTitle(problem.source, result.report);
   return ResultHandle{std::move(result), problem.robot, problem.geometry, std::move(title),
                       problem.spec};
 }

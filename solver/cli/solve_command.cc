@@ -124,10 +124,7 @@ int RunSolve(const std::vector<std::string>& argv) {
     throw LocateError(loaded, e);  // e.g. goal.end_effector out of reach: name its line
   }
   const std::string out_dir = args.Get("--out", "out");
-  const std::string title =
-      std::filesystem::path(config).filename().string() + ": m(t), " +
-      (result.report.collision_checked ? "σ_min(t) and clearance" : "σ_min(t)") +
-      ", initial and optimised";
+  const std::string title = ChartTitle(config, result.report);
   try {
     WriteOutputs(result, loaded.spec, *loaded.robot, *loaded.geometry, title, out_dir);
   } catch (const Error& e) {

@@ -338,6 +338,12 @@ void WriteManipulabilitySvg(const PlanResult& result, const std::string& title,
       << legend + 4 << "' font-size='12'>optimised</text>\n</svg>\n";
 }
 
+std::string ChartTitle(const std::string& config_path, const Report& report) {
+  return std::filesystem::path(config_path).filename().string() + ": m(t), " +
+         (report.collision_checked ? "σ_min(t) and clearance" : "σ_min(t)") +
+         ", initial and optimised";
+}
+
 void WriteOutputs(const PlanResult& result, const ProblemSpec& spec, const RobotModel& robot,
                   const RobotGeometry& geometry, const std::string& title,
                   const std::string& directory) {

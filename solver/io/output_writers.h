@@ -21,6 +21,9 @@ void WriteReportJson(const Report& report, std::ostream& out);
 void WriteManipulabilitySvg(const PlanResult& result, const std::string& title,
                             const std::string& unit, std::ostream& out);
 
+/// \brief The chart's title for a plan of the config at `config_path`: what the panels show.
+std::string ChartTitle(const std::string& config_path, const Report& report);
+
 /// \brief Writes them all into `directory` (created if missing); scene.json and viewer.html only
 /// with spec.output.viewer. `spec`, `robot` and `geometry` are those the plan was made from.
 /// Throws manipopt::Error if a file cannot be written.
