@@ -422,7 +422,9 @@ void BindConfigHelpers(py::module_& m) {
       py::arg("text"), py::arg("source"), py::arg("overrides"),
       "The config as Python values with the overrides applied as the loader applies them.");
   m.def("_robot_load_count", &RobotLoadCount,
-        "How many robots were read from their URDF in this process (the rest were shared).");
+        "How many robot models were read from their URDF in this process (the rest were shared).");
+  m.def("_geometry_load_count", &GeometryLoadCount,
+        "How many robot geometries were read (meshes loaded and fitted) in this process.");
   m.def("_allowed_keys", &AllowedKeys, py::arg("section"));
 }
 

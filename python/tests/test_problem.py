@@ -155,3 +155,14 @@ def test_setting_keys_one_by_one_loads_the_robot_once():
         problem.trajectory.support_states = 11 + k % 5
     assert manipopt._manipopt._robot_load_count() == loads
     assert problem.trajectory.support_states == 15
+
+
+def test_a_geometry_key_refits_the_meshes_and_keeps_the_model():
+    problem = manipopt.Problem.from_yaml(SCENARIOS / "example_arm_around_box.yaml")
+    models = manipopt._manipopt._robot_load_count()
+    geometries = manipopt._manipopt._geometry_load_count()
+    problem.collision.fit.padding = 0.004
+    assert manipopt._manipopt._robot_load_count() == models
+    assert manipopt._manipopt._geometry_load_count() == geometries + 1
+    problem.trajectory.support_states = 13  # the same geometry again: nothing read
+    assert manipopt._manipopt._geometry_load_count() == geometries + 1
