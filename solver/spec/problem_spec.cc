@@ -31,15 +31,23 @@ std::string Printed(const char* format, double a, double b = 0.0) {
 }
 
 void RequireInRange(double value, double lo, double hi, const std::string& key) {
-  Require(std::isfinite(value) && value >= lo && value <= hi, key,
-          Printed("must be a number from %g to %g", lo, hi));
+  if (std::isfinite(value) && value >= lo && value <= hi) return;  // the message only on failure
+  Require(false, key, Printed("must be a number from %g to %g", lo, hi));
 }
 
 void RequireJointVector(const Eigen::VectorXd& v, int n, const std::string& key) {
+  if (v.size() == n && v.allFinite()) return;
   Require(
       v.size() == n, key,
       "needs " + std::to_string(n) + " values (one per joint), got " + std::to_string(v.size()));
   Require(v.allFinite(), key, "values must be finite");
+}
+
+// Require, naming the key of `member`, which is found (a visit of the whole spec) only when the
+// check fails: the checks run on every ProblemBuilder, and passing is the rule.
+template <typename Member>
+void RequireOf(bool ok, const ProblemSpec& spec, const Member* member, const std::string& message) {
+  if (!ok) Require(false, KeyOf(spec, member), message);
 }
 
 // Every field's range, as its Serialize gives it, and every per-joint vector's length.
@@ -59,13 +67,17 @@ class RangeCheck final : public KeyPathArchive {
   void Visit(const Field& f, std::optional<double>* v) override {
     if (*v) Number(f, **v);
   }
+  // The key path and the message are made only for a value that fails: the check runs on
+  // every ProblemBuilder, and passing values are the rule.
   void Visit(const Field& f, Eigen::VectorXd* v) override {
     const bool one_for_all = f.broadcast && v->size() == 1;
-    if (f.per_joint && (v->size() > 0 || f.required) && !one_for_all) {
+    if (f.per_joint && (v->size() > 0 || f.required) && !one_for_all &&
+        !(v->size() == joints_ && v->allFinite())) {
       RequireJointVector(*v, joints_, PathOf(f));
     }
     for (Eigen::Index i = 0; i < v->size() && f.has_range; ++i) {
-      Require(InRange(f, (*v)[i]), PathOf(f),
+      if (InRange(f, (*v)[i])) continue;
+      Require(false, PathOf(f),
               *f.range_message ? std::string(f.range_message)
                                : Printed("values must be from %g to %g", f.lo, f.hi));
     }
@@ -119,9 +131,9 @@ void ValidateTrajectory(const ProblemSpec& spec, int n) {
   const TrajectorySpec& t = spec.trajectory;
   const double points =
       double(t.support_states) + double(t.support_states - 1) * t.interpolated_per_interval;
-  Require(points <= 100000, KeyOf(spec, &t.interpolated_per_interval),
-          "gives more than 100000 evaluation points in all (support_states + intervals × "
-          "interpolated_per_interval)");
+  RequireOf(points <= 100000, spec, &t.interpolated_per_interval,
+            "gives more than 100000 evaluation points in all (support_states + intervals × "
+            "interpolated_per_interval)");
   const std::string qc = "trajectory.qc";
   if (t.qc.size() == 0) return RequireInRange(t.qc_scale, 1e-12, 1e12, qc);
   Require(t.qc.rows() == n && t.qc.cols() == n, qc,
@@ -164,13 +176,19 @@ void ValidateTargets(const ProblemSpec& spec, int n) {
   const int states = spec.trajectory.support_states;
   for (size_t i = 0; i < spec.state_priors.size(); ++i) {
     const StatePriorSpec& p = spec.state_priors[i];
-    Require(p.index >= 0 && p.index < states, KeyOf(spec, &p.index),
-            "must be a support state index from 0 to " + std::to_string(states - 1));
-    if (!p.mean_from_initial) RequireJointVector(p.position, n, KeyOf(spec, &p.position));
+    RequireOf(p.index >= 0 && p.index < states, spec, &p.index,
+              "must be a support state index from 0 to " + std::to_string(states - 1));
+    if (!p.mean_from_initial && !(p.position.size() == n && p.position.allFinite())) {
+      RequireJointVector(p.position, n, KeyOf(spec, &p.position));
+    }
   }
   Require(spec.end_effector_waypoints.size() <= 10000, "end_effector_waypoints",
           "at most 10000 waypoints");
   for (const TipWaypoint& w : spec.end_effector_waypoints) {
+    if (!spec.trajectory.auto_duration && std::isfinite(w.time) && w.time >= 0.0 &&
+        w.time <= spec.trajectory.duration && w.target.position.allFinite()) {
+      continue;
+    }
     const std::string key = KeyOf(spec, &w.time);
     Require(!spec.trajectory.auto_duration, key,
             "needs a fixed trajectory.duration (not auto) to be placed in time");
@@ -182,36 +200,35 @@ void ValidateTargets(const ProblemSpec& spec, int n) {
   const EndEffectorSpec& e = spec.end_effector;
   if (!e.enabled) return;
   Require(e.position.allFinite(), "end_effector.position", "values must be finite");
-  Require(e.index >= -1 && e.index < states, KeyOf(spec, &e.index),
-          "must be -1 (the last state) or a support state index from 0 to " +
-              std::to_string(states - 1));
+  RequireOf(e.index >= -1 && e.index < states, spec, &e.index,
+            "must be -1 (the last state) or a support state index from 0 to " +
+                std::to_string(states - 1));
   // The planner's own tip goal may sit on a held goal: an IK solution that leaves the arm no
   // freedom, held exactly (the factor then only reports the tip's miss).
   const int index = spec.EndEffectorIndex();
   const bool held_end =
       (index == 0 && spec.start.fixed) || (index == states - 1 && spec.goal.fixed);
-  Require(!held_end || e.from_goal, KeyOf(spec, &e.index),
-          "is on a state whose position is fixed, where the goal can have no effect; set "
-          "goal.fixed (or start.fixed) to false");
+  RequireOf(!held_end || e.from_goal, spec, &e.index,
+            "is on a state whose position is fixed, where the goal can have no effect; set "
+            "goal.fixed (or start.fixed) to false");
 }
 
 void ValidateLimits(const ProblemSpec& spec, const RobotModel& robot) {
   const LimitsSpec& limits = spec.limits;
   if (limits.max_acceleration.size() > 0) {
-    Require(limits.max_acceleration.minCoeff() > limits.acceleration_margin,
-            KeyOf(spec, &limits.max_acceleration),
-            "values must be finite and above limits.acceleration_margin (> 0)");
+    RequireOf(limits.max_acceleration.minCoeff() > limits.acceleration_margin, spec,
+              &limits.max_acceleration,
+              "values must be finite and above limits.acceleration_margin (> 0)");
   }
   for (int j = 0; j < robot.num_joints(); ++j) {
     const Joint& joint = robot.joints()[j];
     if (limits.velocity) {
-      Require(spec.MaxVelocity(robot, j) > limits.velocity_margin,
-              KeyOf(spec, &limits.velocity_margin),
-              "is not below the speed limit of joint '" + joint.name + "'");
+      RequireOf(spec.MaxVelocity(robot, j) > limits.velocity_margin, spec, &limits.velocity_margin,
+                "is not below the speed limit of joint '" + joint.name + "'");
     }
     if (joint.has_position_limits() && limits.position) {
-      Require(joint.upper - joint.lower > 2 * limits.margin, KeyOf(spec, &limits.margin),
-              "leaves no room between the limits of joint '" + joint.name + "'");
+      RequireOf(joint.upper - joint.lower > 2 * limits.margin, spec, &limits.margin,
+                "leaves no room between the limits of joint '" + joint.name + "'");
     }
   }
 }
@@ -344,13 +361,15 @@ void ValidateMethods(const ProblemSpec& spec, int n) {
   }
   // Tracking a path at output.dt, the error shrinks by 1 − gain·dt per step: monotone below 1/dt.
   if (spec.end_effector_path.enabled()) {
-    RequireInRange(spec.planner.zhang_qp.tracking_gain, 0.0, 1.0 / spec.output.dt,
-                   KeyOf(spec, &spec.planner.zhang_qp.tracking_gain));
+    const double gain = spec.planner.zhang_qp.tracking_gain;
+    if (!(gain >= 0.0 && gain <= 1.0 / spec.output.dt)) {
+      RequireInRange(gain, 0.0, 1.0 / spec.output.dt,
+                     KeyOf(spec, &spec.planner.zhang_qp.tracking_gain));
+    }
   }
-  Require(spec.trajectory.duration / spec.output.dt <= kMaxOutputSamples,
-          KeyOf(spec, &spec.output.dt),
-          "gives more than " + std::to_string(static_cast<long>(kMaxOutputSamples)) +
-              " samples over the duration");
+  RequireOf(spec.trajectory.duration / spec.output.dt <= kMaxOutputSamples, spec, &spec.output.dt,
+            "gives more than " + std::to_string(static_cast<long>(kMaxOutputSamples)) +
+                " samples over the duration");
 }
 
 }  // namespace
