@@ -52,6 +52,7 @@ include(cmake/manipoptOmpl.cmake)  # OMPL (RRT-Connect for `initialization: plan
 find_package(yaml-cpp REQUIRED)
 find_package(assimp REQUIRED)  # collision meshes (STL, OBJ, COLLADA, PLY)
 find_package(Qhull REQUIRED)   # convex hulls of meshes (its reentrant C library)
+find_package(tinyxml2 REQUIRED)  # package.xml (urdfdom's own XML library)
 
 include(GNUInstallDirs)
 set(MANIPOPT_WARNINGS -Wall -Wextra)
@@ -178,7 +179,7 @@ target_include_directories(manipopt PUBLIC
 target_link_libraries(manipopt
   PUBLIC Eigen3::Eigen
   PRIVATE Ceres::ceres urdfdom::urdfdom_model yaml-cpp fcl manipopt::ompl assimp::assimp
-    Qhull::qhull_r)
+    Qhull::qhull_r tinyxml2::tinyxml2)
 target_compile_options(manipopt PRIVATE ${MANIPOPT_WARNINGS})
 target_compile_definitions(manipopt PRIVATE MANIPOPT_VERSION="${PROJECT_VERSION}")
 set_target_properties(manipopt PROPERTIES POSITION_INDEPENDENT_CODE ON

@@ -9,18 +9,21 @@ namespace manipopt {
 
 /// \brief The folders searched for `package://PKG/...`, in order: `package_paths` (the config's
 /// robot.package_paths and the CLI's --package-path), then ROS_PACKAGE_PATH's folders, then
-/// each AMENT_PREFIX_PATH prefix's share/. A folder either is the package (its name is PKG) or
-/// holds it (PKG is a folder below it, found within kPackageSearchDepth levels, one with a
-/// package.xml preferred); package.xml is not required.
+/// each AMENT_PREFIX_PATH prefix's share/. Each folder is crawled as rospack crawls it: a
+/// folder with a package.xml is the package its `<name>` names (its folder name need not be
+/// PKG) and is not descended into; folders holding CATKIN_IGNORE, COLCON_IGNORE or
+/// AMENT_IGNORE are skipped; a folder without package.xml named PKG is the fallback.
 struct PackageSearch {
   std::vector<std::string> package_paths;
   /// The search path with the environment's folders appended (read when this is called).
   std::vector<std::string> Folders() const;
 };
 
-/// How deep below a search folder a package folder is looked for (ROS_PACKAGE_PATH holds
-/// workspaces' src/ folders, whose packages sit one or two levels down).
-constexpr int kPackageSearchDepth = 3;
+/// The bounds of one search folder's crawl: how many levels below it, and how many folders in
+/// all (a search folder such as / would otherwise be walked whole). An error for a package not
+/// found says when a crawl stopped at one.
+constexpr int kPackageCrawlDepth = 8;
+constexpr int kPackageCrawlFolders = 20000;
 
 /// \brief The file `uri` names: `package://PKG/rest` through `search`, `file:///abs` or
 /// `file://rel`, an absolute path, or a path relative to `base_dir` (the URDF's folder).

@@ -11,13 +11,14 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 # libompl-dev: RRT-Connect (OMPL, the field's standard sampling-based planners) for
 # `initialization: planner`. libassimp-dev: reading collision meshes (STL, OBJ, COLLADA, PLY),
 # as MoveIt and Tesseract do; libqhull-dev: their convex hulls (Qhull, as geometric_shapes).
+# libtinyxml2-dev: package.xml (and MoveIt's SRDF), with the XML library urdfdom itself uses.
 # The Python package: pybind11 and NumPy for the bindings, pytest for their tests, matplotlib
 # and distributed (Dask) for the examples (docs/python.md).
 packages=(
   build-essential cmake clang clang-format libclang-rt-14-dev
   libceres-dev libeigen3-dev liburdfdom-dev libfcl-dev libccd-dev liboctomap-dev
   libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev libompl-dev
-  libassimp-dev libqhull-dev
+  libassimp-dev libqhull-dev libtinyxml2-dev
   python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest python3-matplotlib
   python3-distributed
 )

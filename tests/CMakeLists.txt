@@ -96,6 +96,7 @@ target_compile_definitions(no_allocation_test PRIVATE EIGEN_RUNTIME_NO_MALLOC
   MANIPOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(no_allocation_test PRIVATE ${MANIPOPT_INCLUDE_ROOT} ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(no_allocation_test PRIVATE Eigen3::Eigen Ceres::ceres urdfdom::urdfdom_model fcl
+  tinyxml2::tinyxml2
   assimp::assimp Qhull::qhull_r GTest::gtest_main)
 gtest_discover_tests(no_allocation_test DISCOVERY_TIMEOUT 60 ${MANIPOPT_TEST_ENV})
 

@@ -46,9 +46,11 @@ class ResourceLocatorTest : public ::testing::Test {
     Touch(root_ / "urdf_dir/meshes/relative.stl");
   }
   void TearDown() override { fs::remove_all(root_); }
-  static void Touch(const fs::path& path) {
+  static void Touch(const fs::path& path) { std::ofstream(Made(path)) << "x"; }
+  // `path`, its folder made.
+  static fs::path Made(const fs::path& path) {
     fs::create_directories(path.parent_path());
-    std::ofstream(path) << "x";
+    return path;
   }
   std::string Resolve(const std::string& uri, const PackageSearch& search = {}) {
     why_.clear();
@@ -79,6 +81,60 @@ TEST_F(ResourceLocatorTest, AmentPrefixPathShareAndConfiguredFolders) {
   search.package_paths = {(root_ / "bare").string()};
   EXPECT_EQ(Resolve("package://plain_arm/meshes/link.stl", search),
             (root_ / "bare/plain_arm/meshes/link.stl").string());
+}
+
+// As rospack finds packages: by the <name> in package.xml, whatever the folder is called (the
+// layout of moveit_resources, whose fanuc_description/ names itself
+// moveit_resources_fanuc_description), never inside another package, never below an ignore
+// marker, and by folder name only where there is no package.xml.
+TEST_F(ResourceLocatorTest, PackagesAreFoundByTheNameTheirManifestGives) {
+  const fs::path src = root_ / "checkout";
+  std::ofstream(Made(src / "fanuc_description/package.xml"))
+      << "<?xml version=\"1.0\"?>\n<package format=\"2\">\n  <!-- <name>not_this</name> -->\n"
+         "  <name>\n    moveit_resources_fanuc_description\n  </name>\n  <version>1.0.0</version>\n"
+         "</package>\n";
+  Touch(src / "fanuc_description/meshes/visual/base_link.stl");
+  // A package inside that package is not a package of the search folder.
+  std::ofstream(Made(src / "fanuc_description/nested/package.xml"))
+      << "<package><name>nested_pkg</name></package>";
+  Touch(src / "fanuc_description/nested/mesh.stl");
+  // Ignored trees.
+  for (const char* marker : {"CATKIN_IGNORE", "COLCON_IGNORE", "AMENT_IGNORE"}) {
+    const fs::path tree = src / (std::string("ignored_") + marker);
+    Touch(tree / marker);
+    std::ofstream(Made(tree / "hidden_pkg/package.xml"))
+        << "<package><name>hidden_" << marker << "</name></package>";
+    Touch(tree / "hidden_pkg/mesh.stl");
+  }
+  const ScopedEnv ros("ROS_PACKAGE_PATH", src.string());
+  const ScopedEnv ament("AMENT_PREFIX_PATH", "");
+  EXPECT_EQ(Resolve("package://moveit_resources_fanuc_description/meshes/visual/base_link.stl"),
+            (src / "fanuc_description/meshes/visual/base_link.stl").string());
+  EXPECT_EQ(Resolve("package://fanuc_description/meshes/visual/base_link.stl"), "") << why_;
+  EXPECT_THAT(why_, HasSubstr("by package.xml <name>, else by folder name"));
+  EXPECT_EQ(Resolve("package://not_this/meshes/visual/base_link.stl"), "");
+  EXPECT_EQ(Resolve("package://nested_pkg/mesh.stl"), "");
+  for (const char* marker : {"CATKIN_IGNORE", "COLCON_IGNORE", "AMENT_IGNORE"}) {
+    EXPECT_EQ(Resolve(std::string("package://hidden_") + marker + "/mesh.stl"), "") << marker;
+  }
+  // The search folder may itself be the package.
+  const ScopedEnv one("ROS_PACKAGE_PATH", (src / "fanuc_description").string());
+  EXPECT_EQ(Resolve("package://moveit_resources_fanuc_description/meshes/visual/base_link.stl"),
+            (src / "fanuc_description/meshes/visual/base_link.stl").string());
+}
+
+TEST_F(ResourceLocatorTest, TheCrawlIsBoundedAndSaysWhereItStopped) {
+  fs::path deep = root_ / "deep";
+  for (int level = 0; level <= kPackageCrawlDepth; ++level) deep /= "d" + std::to_string(level);
+  std::ofstream(Made(deep / "far_pkg/package.xml")) << "<package><name>far_pkg</name></package>";
+  Touch(deep / "far_pkg/mesh.stl");
+  const ScopedEnv ros("ROS_PACKAGE_PATH", (root_ / "deep").string());
+  const ScopedEnv ament("AMENT_PREFIX_PATH", "");
+  EXPECT_EQ(Resolve("package://far_pkg/mesh.stl"), "");
+  EXPECT_THAT(why_, HasSubstr("levels down (kPackageCrawlDepth)"));
+  // Found from a folder nearer to it.
+  const ScopedEnv nearer("ROS_PACKAGE_PATH", (root_ / "deep/d0/d1").string());
+  EXPECT_EQ(Resolve("package://far_pkg/mesh.stl"), (deep / "far_pkg/mesh.stl").string());
 }
 
 TEST_F(ResourceLocatorTest, FileAndRelativePaths) {
