@@ -132,6 +132,7 @@ add_library(manipopt
   kinematics/robot_model.cc
   kinematics/urdf_document.cc
   kinematics/self_collision.cc
+  kinematics/srdf.cc
   kinematics/signed_distance.cc
   factors/end_effector_factor.cc
   factors/gp_prior_factor.cc

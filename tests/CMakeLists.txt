@@ -29,6 +29,7 @@ manipopt_test(kinematics_test
   kinematics/mesh_test.cc
   kinematics/point_cloud_test.cc
   kinematics/resource_locator_test.cc
+  kinematics/srdf_test.cc
   kinematics/robot_cache_test.cc
   kinematics/body_fit_test.cc
   kinematics/obstacle_geometry_test.cc

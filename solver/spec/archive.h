@@ -42,6 +42,9 @@ struct Field {
   /// reader records that it was given; an optional member takes the word as "none".
   const char* keyword = nullptr;
   bool* keyword_given = nullptr;
+  /// Where the reader puts a word given instead of a value that names one defined elsewhere (an
+  /// SRDF's group_state for a position), resolved after reading.
+  std::string* named = nullptr;
   /// Set by the reader when the key is present (with a value or the keyword).
   bool* given = nullptr;
   bool required = false;
@@ -72,6 +75,7 @@ struct Field {
   Field&& Keyword(const char* word, bool* given_flag = nullptr) && {
     return keyword = word, keyword_given = given_flag, std::move(*this);
   }
+  Field&& Named(std::string* name) && { return named = name, std::move(*this); }
   Field&& Given(bool* flag) && { return given = flag, std::move(*this); }
   Field&& Expect(const char* what) && { return expect = what, std::move(*this); }
   Field&& Required() && { return required = true, std::move(*this); }

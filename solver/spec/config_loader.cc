@@ -13,7 +13,9 @@
 
 #include <manipopt/core/error.h>
 #include <manipopt/core/text_file.h>
+#include <manipopt/kinematics/resource_locator.h>
 #include <manipopt/kinematics/robot_cache.h>
+#include <manipopt/kinematics/srdf.h>
 #include <manipopt/solver/spec/archive.h>
 
 namespace manipopt {
@@ -186,7 +188,9 @@ std::string ConfigNode::Text() const {
 std::string ConfigNode::Path() const {
   const std::string path = Text();
   const std::string& base_dir = impl_->source->base_dir;
-  if (path.empty() || path[0] == '/' || base_dir.empty()) return path;
+  if (path.empty() || path[0] == '/' || base_dir.empty() || path.find("://") != std::string::npos) {
+    return path;  // absolute, or a URI (package://, file://) resolved where it is used
+  }
   return base_dir + "/" + path;
 }
 
@@ -362,7 +366,12 @@ class YamlReader final : public Archive {
     }
     if (Keyword(f)) return std::nullopt;
     if (f.given) *f.given = true;
-    return map[f.name];
+    const ConfigNode node = map[f.name];
+    if (f.named && node.IsScalar() && !node.IsNumber()) {
+      *f.named = node.Text();
+      return std::nullopt;
+    }
+    return node;
   }
   bool Keyword(const Field& f) {
     const ConfigNode& map = maps_.back();
@@ -466,6 +475,95 @@ void ApplyOverride(YAML::Node root, const std::string& assignment,
 
 }  // namespace
 
+// A robot file's path: a package:// URI found as the URDF's meshes are, else the path itself.
+std::string ResolveRobotFile(const std::string& path, const ProblemSpec& spec,
+                             const std::vector<std::string>& package_paths) {
+  if (path.rfind("package://", 0) != 0) return path;
+  std::string why;
+  const std::string found =
+      ResolveUri(path, "", GeometryOptionsFor(spec, package_paths).packages, &why);
+  if (found.empty()) throw Error(why);
+  return found;
+}
+
+// robot.srdf, read, and robot.group's chain as the base and tip (none without robot.srdf).
+std::optional<Srdf> ReadSrdf(const YAML::Node& root, const Source& origin,
+                             const std::vector<std::string>& package_paths, ProblemSpec* spec) {
+  RobotSpec& robot = spec->robot;
+  const bool named = !spec->start.position_name.empty() || !spec->goal.position_name.empty();
+  if (robot.srdf.empty()) {
+    if (!robot.group.empty())
+      origin.Fail(Find(root, "robot.group"), "robot.group", "needs robot.srdf");
+    if (named) {
+      const std::string key =
+          spec->start.position_name.empty() ? "goal.position" : "start.position";
+      origin.Fail(Find(root, key), key,
+                  "must be a list of numbers (a named state needs robot.srdf and robot.group)");
+    }
+    return std::nullopt;
+  }
+  std::optional<Srdf> srdf;
+  try {
+    srdf = Srdf::FromFile(ResolveRobotFile(robot.srdf, *spec, package_paths));
+  } catch (const Error& e) {
+    origin.Fail(Find(root, "robot.srdf"), "robot.srdf", e.what());
+  }
+  if (robot.group.empty()) {
+    if (named) {
+      const std::string key =
+          spec->start.position_name.empty() ? "goal.position" : "start.position";
+      origin.Fail(Find(root, key), key, "a named state needs robot.group (its group)");
+    }
+    return srdf;
+  }
+  if (!robot.base.empty() || !robot.tip.empty()) {
+    origin.Fail(Find(root, "robot.group"), "robot.group",
+                "gives the base and tip: leave out robot.base and robot.tip");
+  }
+  try {
+    const auto [base, tip] =
+        GroupChain(*srdf, robot.group, ReadTextFile(robot.urdf, "URDF"), robot.urdf);
+    robot.base = base;
+    robot.tip = tip;
+  } catch (const Error& e) {
+    origin.Fail(Find(root, "robot.group"), "robot.group", e.what());
+  }
+  return srdf;
+}
+
+// start.position and goal.position given as group_state names: the state's value of each joint
+// of the chain.
+void NamedPositions(const YAML::Node& root, const Source& origin, const Srdf& srdf,
+                    const RobotModel& robot, ProblemSpec* spec) {
+  for (auto [boundary, key] :
+       {std::pair(&spec->start, "start.position"), std::pair(&spec->goal, "goal.position")}) {
+    if (boundary->position_name.empty()) continue;
+    const SrdfState* state = srdf.State(spec->robot.group, boundary->position_name);
+    if (!state) {
+      std::string known;
+      for (const SrdfState& s : srdf.states) {
+        if (s.group == spec->robot.group) known += (known.empty() ? "" : ", ") + s.name;
+      }
+      origin.Fail(Find(root, key), key,
+                  "no group_state '" + boundary->position_name + "' of group '" +
+                      spec->robot.group + "' in " + srdf.source +
+                      " (its states: " + (known.empty() ? "none" : known) + ")");
+    }
+    boundary->position.resize(robot.num_joints());
+    for (int j = 0; j < robot.num_joints(); ++j) {
+      const std::string& joint = robot.joints()[j].name;
+      const auto value = std::find_if(state->values.begin(), state->values.end(),
+                                      [&](const auto& v) { return v.first == joint; });
+      if (value == state->values.end()) {
+        origin.Fail(Find(root, key), key,
+                    srdf.source + ":" + std::to_string(state->line) + ": group_state '" +
+                        state->name + "' gives no value for joint '" + joint + "'");
+      }
+      boundary->position[j] = value->second;
+    }
+  }
+}
+
 LoadedProblem LoadProblemFromString(const std::string& yaml_text, const std::string& source,
                                     const std::string& base_dir,
                                     const std::vector<std::string>& overrides,
@@ -492,6 +590,12 @@ LoadedProblem LoadProblemFromString(const std::string& yaml_text, const std::str
                 e.mark.line >= 0 ? e.mark.line + 1 : 0);
   }
   try {
+    loaded.spec.robot.urdf = ResolveRobotFile(loaded.spec.robot.urdf, loaded.spec, package_paths);
+  } catch (const Error& e) {
+    origin->Fail(Find(root, "robot.urdf"), "robot.urdf", e.what());
+  }
+  const std::optional<Srdf> srdf = ReadSrdf(root, *origin, package_paths, &loaded.spec);
+  try {
     loaded.robot = LoadSharedRobot(loaded.spec.robot.urdf, loaded.spec.robot.base,
                                    loaded.spec.robot.tip, loaded.spec.robot.fixed_joints);
     loaded.geometry = LoadSharedGeometry(loaded.spec.robot.urdf, *loaded.robot,
@@ -502,6 +606,7 @@ LoadedProblem LoadProblemFromString(const std::string& yaml_text, const std::str
                                 : "robot.urdf";
     origin->Fail(Find(root, key), key, e.what());
   }
+  if (srdf) NamedPositions(root, *origin, *srdf, *loaded.robot, &loaded.spec);
   try {
     loaded.spec.Validate(*loaded.robot, *loaded.geometry);
   } catch (const Error& e) {

@@ -39,6 +39,10 @@ struct RobotSpec {
   /// Positions of movable joints off the chain (a gripper's fingers), by joint name; the others
   /// are held at zero (RobotModel::held_joints).
   std::vector<std::pair<std::string, double>> fixed_joints;
+  /// A MoveIt SRDF (path or package:// URI): `group` names its planning group, and positions
+  /// may name its group_states. LoadProblem resolves both.
+  std::string srdf;
+  std::string group;           ///< empty: base and tip as given
   void Serialize(Archive* a);  ///< its keys (spec_fields.cc)
 };
 
@@ -61,6 +65,9 @@ struct TrajectorySpec {
 /// A start or goal state: position required, velocity given or free.
 struct BoundarySpec {
   Eigen::VectorXd position;
+  /// A group_state of robot.srdf's robot.group named instead of `position`; LoadProblem fills
+  /// `position` from it.
+  std::string position_name;
   /// Hold the position exactly (the default). Soft priors cannot hold a near-singular start
   /// against the manipulability factors at the paper's Σ_S (docs/config.md explains).
   bool fixed = true;

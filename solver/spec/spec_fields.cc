@@ -363,7 +363,12 @@ void SerializeDls(Archive* a, DlsOptions* o) {
 }  // namespace
 
 void RobotSpec::Serialize(Archive* a) {
-  a->Visit(Field("urdf").Required().FilePath().Default("required").Doc("URDF file"), &urdf);
+  a->Visit(Field("urdf")
+               .Required()
+               .FilePath()
+               .Default("required")
+               .Doc("URDF file (relative to this file, or `package://PKG/…`)"),
+           &urdf);
   a->Visit(Field("base").Default("URDF root").Doc("base link of the chain"), &base);
   a->Visit(Field("tip").Default("default tip (docs/kinematics.md)").Doc("tip link of the chain"),
            &tip);
@@ -374,6 +379,15 @@ void RobotSpec::Serialize(Archive* a) {
                     "`ROS_PACKAGE_PATH` and `AMENT_PREFIX_PATH` (relative to this file; "
                     "docs/own_robot.md). The CLI's `--package-path` adds to them"),
            &package_paths);
+  a->Visit(Field("srdf").FilePath().Default("none").Doc(
+               "a MoveIt SRDF (relative to this file, or `package://…`): with `group`, its "
+               "planning group is the chain, and `start.position` / `goal.position` may name "
+               "its `group_state`s (docs/own_robot.md, \"From a MoveIt config\")"),
+           &srdf);
+  a->Visit(Field("group").Default("none").Doc(
+               "the SRDF's planning group: its `<chain>` (or its joints, when they form one "
+               "serial chain) gives `base` and `tip`, which are then not given"),
+           &group);
   a->Key(Field("fixed_joints")
              .Default("{}")
              .Doc("positions of movable joints off the chain (a gripper's fingers), `{joint: "
@@ -433,13 +447,20 @@ void BoundarySpec::Serialize(Archive* a, bool goal) {
   if (goal) {
     a->Visit(JointPositions("position")
                  .Keyword("free", &position_free)
+                 .Named(&position_name)
                  .Default("required")
-                 .Doc("θ(T), n values; or `free` with an `end_effector_path`: the end state is "
+                 .Doc("θ(T), n values, or the name of a `group_state` of `robot.group` in "
+                      "`robot.srdf`; or `free` with an `end_effector_path`: the end state is "
                       "left to the optimiser (no goal at all means the same). A free goal's "
                       "velocity is free too unless given"),
              &position);
   } else {
-    a->Visit(JointPositions("position").Required().Default("required").Doc("θ(0), n values"),
+    a->Visit(JointPositions("position")
+                 .Required()
+                 .Named(&position_name)
+                 .Default("required")
+                 .Doc("θ(0), n values, or the name of a `group_state` of `robot.group` in "
+                      "`robot.srdf`"),
              &position);
   }
   a->Visit(

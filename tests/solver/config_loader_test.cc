@@ -2,6 +2,7 @@
 // the key path and the line; --set overrides any key.
 #include <manipopt/solver/spec/config_loader.h>
 
+#include <filesystem>
 #include <fstream>
 
 #include <gmock/gmock.h>
@@ -383,6 +384,69 @@ TEST(ConfigLoaderTest, SetAppendsListItems) {
   // Past the end is still an error, naming how many items there are.
   ExpectError(Minimal("state_priors:\n  - {index: 2}\n"), {kOverrideSource, "has 1 items"},
               {"state_priors.2.index=1"});
+}
+
+// A MoveIt SRDF: the group's chain is the base and tip, and a position may name a group_state.
+TEST(ConfigLoaderTest, AnSrdfGroupGivesTheChainAndItsStatesThePositions) {
+  const std::string folder = test::ScratchPath("srdf");
+  std::filesystem::create_directories(folder);
+  std::ofstream(folder + "/ur10.srdf")
+      << "<robot name='ur10'>\n"
+         "  <group name='arm'><chain base_link='base_link' tip_link='wrist_3_link'/></group>\n"
+         "  <group_state name='home' group='arm'>\n"
+         "    <joint name='wrist_3_joint' value='0.4'/><joint name='wrist_2_joint' "
+         "value='-1.57'/>\n"
+         "    <joint name='wrist_1_joint' value='-1.9'/><joint name='elbow_joint' value='0.1'/>\n"
+         "    <joint name='shoulder_lift_joint' value='-1.2'/>\n"
+         "    <joint name='shoulder_pan_joint' value='0.3'/>\n"
+         "  </group_state>\n"
+         "  <group_state name='partial' group='arm'><joint name='elbow_joint' value='0'/>"
+         "</group_state>\n"
+         "</robot>\n";
+  const std::string robot = "robot:\n  urdf: " + test::RobotPath("ur10") + "\n  srdf: ur10.srdf\n";
+  const std::string goal = "goal: {position: [1.0, -1.4, 1.0, -1.2, -1.57, 0.5]}\n";
+  auto load = [&](const std::string& yaml) {
+    return LoadProblemFromString(yaml, "moveit.yaml", folder);
+  };
+  const LoadedProblem p = load(robot + "  group: arm\nstart: {position: home}\n" + goal);
+  EXPECT_EQ(p.spec.robot.base, "base_link");
+  EXPECT_EQ(p.spec.robot.tip, "wrist_3_link");
+  EXPECT_EQ(p.robot->tip_link(), "wrist_3_link");
+  Eigen::VectorXd home(6);
+  home << 0.3, -1.2, 0.1, -1.9, -1.57, 0.4;  // in the chain's joint order
+  EXPECT_EQ(p.spec.start.position, home);
+  // The goal may name one too.
+  const LoadedProblem back = load(
+      robot + "  group: arm\nstart: {position: [0, -1, 1, -1, -1, 0]}\ngoal: {position: home}\n");
+  EXPECT_EQ(back.spec.goal.position, home);
+
+  auto refused = [&](const std::string& yaml, const std::string& fragment, int line) {
+    try {
+      load(yaml);
+      ADD_FAILURE() << yaml;
+    } catch (const Error& e) {
+      EXPECT_THAT(e.what(), HasSubstr(fragment)) << yaml;
+      EXPECT_EQ(e.file(), "moveit.yaml") << yaml;
+      EXPECT_EQ(e.line(), line) << e.what();
+    }
+  };
+  refused(robot + "  group: arm\nstart: {position: away}\n" + goal,
+          "no group_state 'away' of group 'arm'", 5);
+  refused(robot + "  group: arm\nstart: {position: partial}\n" + goal,
+          "gives no value for joint 'shoulder_pan_joint'", 5);
+  refused(robot + "  group: leg\nstart: {position: home}\n" + goal, "no group 'leg' (groups: arm)",
+          4);
+  refused(robot + "  group: arm\n  tip: tool0\nstart: {position: home}\n" + goal,
+          "leave out robot.base and robot.tip", 4);
+  refused("robot:\n  urdf: " + test::RobotPath("ur10") +
+              "\n  group: arm\nstart: {position: [0, 0, 0, 0, 0, 0]}\n" + goal,
+          "robot.group: needs robot.srdf", 3);
+  refused("robot:\n  urdf: " + test::RobotPath("ur10") + "\nstart: {position: home}\n" + goal,
+          "a named state needs robot.srdf and robot.group", 3);
+  refused(robot + "start: {position: home}\n" + goal, "a named state needs robot.group", 4);
+  refused("robot:\n  urdf: " + test::RobotPath("ur10") + "\n  srdf: missing.srdf\n  group: arm\n" +
+              "start: {position: home}\n" + goal,
+          "robot.srdf", 3);
 }
 
 }  // namespace

@@ -34,7 +34,7 @@ TEST(ConfigSchemaTest, DocsTableIsGenerated) {
 
 TEST(ConfigSchemaTest, SectionsListTheirKeys) {
   EXPECT_THAT(AllowedKeys("robot"),
-              ElementsAre("urdf", "base", "tip", "package_paths", "fixed_joints"));
+              ElementsAre("urdf", "base", "tip", "package_paths", "srdf", "group", "fixed_joints"));
   EXPECT_THAT(AllowedKeys("initialization.planner"),
               ElementsAre("seed", "max_iterations", "clearance", "resolution"));
   EXPECT_EQ(AllowedKeys("").size(), 19u);
