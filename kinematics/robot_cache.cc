@@ -96,6 +96,12 @@ std::shared_ptr<const RobotGeometry> LoadSharedGeometry(const std::string& path,
   KeyWriter key;
   key.Add(path);
   for (const Link& link : model.links()) key.Add("link " + link.name);
+  // The self-collision pairs derived with the geometry (RobotGeometry::Derived) depend on the
+  // model's held joints too: fingers held open touch other links than closed ones.
+  for (const HeldJoint& held : model.held_joints()) {
+    key.Add("held " + held.name);
+    key.Add(held.position);
+  }
   key.Add(options.load_meshes ? "meshes" : "no meshes");
   key.Add(options.load_visuals ? "visuals" : "no visuals");
   for (const std::string& link : options.ignore_links) key.Add("ignore " + link);

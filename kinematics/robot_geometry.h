@@ -90,8 +90,9 @@ struct RobotGeometry {
   std::vector<LinkGeometry> links;
 
   /// What is derived from the geometry once, on first use, and kept with it (copies share it):
-  /// the default self-collision pairs (SampledSelfPairs, kinematics/self_collision.h). Change
-  /// `links` on a fresh RobotGeometry, not on one that has been used.
+  /// the default self-collision pairs (SampledSelfPairs, kinematics/self_collision.h), sampled
+  /// with the model first asked with: use a geometry with the model it was read for (held
+  /// joints included), and change `links` on a fresh RobotGeometry, not on one that was used.
   struct Derived {
     std::once_flag self_pairs_once;
     std::vector<std::pair<int, int>> self_pairs;

@@ -61,6 +61,29 @@ TEST(RobotCacheTest, OtherGeometryOptionsRefitTheMeshesAndKeepTheModel) {
   EXPECT_GT(fitted, 0);
 }
 
+TEST(RobotCacheTest, ModelsHeldOtherwiseGetTheirOwnGeometry) {
+  // A finger held open and closed: the same links, but the self-collision pairs sampled with the
+  // geometry differ, so the geometries are not shared.
+  const std::string urdf = test::ScratchPath("gripper.urdf");
+  std::ofstream(urdf) << R"(<robot name="g">
+  <link name="base"/><link name="arm"><collision><geometry><sphere radius="0.05"/></geometry>
+  </collision></link><link name="finger"><collision><geometry><sphere radius="0.02"/></geometry>
+  </collision></link>
+  <joint name="shoulder" type="revolute"><parent link="base"/><child link="arm"/>
+    <axis xyz="0 0 1"/><limit lower="-1" upper="1" velocity="1" effort="1"/></joint>
+  <joint name="grip" type="prismatic"><parent link="arm"/><child link="finger"/>
+    <origin xyz="0.2 0 0"/><axis xyz="0 1 0"/><limit lower="0" upper="0.04" velocity="1"
+    effort="1"/></joint>
+</robot>)";
+  const auto closed = LoadSharedRobot(urdf, "", "arm", {{"grip", 0.0}});
+  const auto open = LoadSharedRobot(urdf, "", "arm", {{"grip", 0.04}});
+  ASSERT_NE(closed.get(), open.get());
+  EXPECT_NE(LoadSharedGeometry(urdf, *closed, GeometryOptions{}).get(),
+            LoadSharedGeometry(urdf, *open, GeometryOptions{}).get());
+  EXPECT_EQ(LoadSharedGeometry(urdf, *open, GeometryOptions{}).get(),
+            LoadSharedGeometry(urdf, *open, GeometryOptions{}).get());
+}
+
 TEST(RobotCacheTest, AnEditedUrdfIsReadAfreshAndErrorsAreNotKept) {
   const std::string path = test::ScratchPath("arm.urdf");
   const std::string source = test::RobotPath("ur10");
