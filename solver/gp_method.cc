@@ -20,7 +20,6 @@
 
 #include <ceres/iteration_callback.h>
 #include <ceres/solver.h>
-#include <glog/logging.h>
 
 #include <manipopt/core/error.h>
 #include <manipopt/kinematics/collision_check.h>
@@ -33,7 +32,6 @@
 #include <manipopt/solver/gp/sampling_planner.h>
 #include <manipopt/solver/helper_thread.h>
 #include <manipopt/solver/result_evaluation.h>
-#include <manipopt/solver/run_baseline.h>
 
 namespace manipopt {
 namespace {
